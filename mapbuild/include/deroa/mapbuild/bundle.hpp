@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "deroa/geometry/layered_grid.hpp"
+#include "deroa/geometry/polygon.hpp"
+
+namespace deroa::mapbuild {
+
+/// Band names of a built bundle, in band order.
+inline const std::vector<std::string> kBundleBands = {"prior",   "road_buffer", "flatness",
+                                                      "shelter", "vegetation",  "obstacle"};
+
+/// A map bundle: the directory `deroa map build` writes and `deroa plan` reads.
+///
+///   X.map/layers.tif        Float32 GeoTIFF, one named band per layer (prior, ..., obstacle)
+///   X.map/obstacles.geojson obstacle polygons (no-fly zones after buffering), in the map CRS
+///   X.map/manifest.json     inputs with checksums, parameters, statistics
+///   X.map/preview.png       the prior, colour-mapped, with roads and obstacles drawn
+///
+/// Every band has the grid's spec; "prior" ∈ [0,1]; "obstacle" ∈ {0,1} and prior = 0 there.
+struct MapBundle {
+  geometry::LayeredGrid layers;
+  std::vector<geometry::Polygon> obstacles;  ///< in the grid CRS [m]
+  nlohmann::json manifest;
+};
+
+/// Writes the bundle directory atomically (temporary sibling, then rename over `dir`).
+/// `preview_png` is the encoded preview image; empty writes none.
+void writeBundle(const std::filesystem::path& dir,
+                 const MapBundle& bundle,
+                 const std::vector<unsigned char>& preview_png);
+
+/// Reads and validates a bundle: the "prior" and "obstacle" bands must exist, contain no NaN,
+/// and hold values in [0,1] and {0,1}. Throws InputError naming the file and the problem.
+MapBundle readBundle(const std::filesystem::path& dir);
+
+}  // namespace deroa::mapbuild

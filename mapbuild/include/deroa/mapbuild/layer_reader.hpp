@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "deroa/geometry/polygon.hpp"
+#include "deroa/geometry/raster.hpp"
+#include "deroa/mapbuild/config.hpp"
+#include "deroa/mapbuild/road_buffer.hpp"
+
+namespace deroa::mapbuild {
+
+/// A CRS given as "EPSG:n", WKT or a PROJ string, as WKT. Throws InputError naming `source` if
+/// it is unknown, not projected, or not in metres.
+std::string projectedMetricCrsWkt(const std::string& crs, const std::string& source);
+
+/// Short human name of a CRS ("WGS 84 / UTM zone 31N (EPSG:32631)").
+std::string crsName(const std::string& wkt);
+
+/// Extent of a layer file (vector or raster) as [xmin, ymin, xmax, ymax] in `target_wkt`
+/// (or in its own CRS when target_wkt is empty), plus its CRS as WKT.
+struct LayerExtent {
+  std::array<double, 4> box;
+  std::string crs_wkt;
+};
+LayerExtent layerExtent(const std::filesystem::path& path, const std::string& target_wkt);
+
+/// Lines of a vector layer, reprojected to the grid CRS, keeping features that meet `window`
+/// ([xmin, ymin, xmax, ymax] in the grid CRS). Polygon features contribute their rings.
+struct LinesRead {
+  std::vector<Polyline> lines;
+  long features_in_layer = 0;
+  long features_used = 0;
+};
+LinesRead readLines(const VectorSource& src, const std::string& grid_wkt,
+                    const std::array<double, 4>& window);
+
+/// Polygons of a vector layer, reprojected to the grid CRS and validated (InputError names the
+/// file and feature id). With a window, features outside it are skipped.
+std::vector<geometry::Polygon> readPolygons(const VectorSource& src, const std::string& grid_wkt,
+                                            const std::optional<std::array<double, 4>>& window);
+
+enum class Resampling { Nearest, Bilinear, Average, Mode };
+
+/// One band of a raster file, warped onto `spec` (reprojected as needed). Nodata and cells
+/// outside the source are NaN. Throws InputError when the file is missing or unreadable, has no
+/// CRS, or has no valid value inside the grid.
+geometry::Raster<float> readRasterOnGrid(const std::filesystem::path& path, int band,
+                                         const geometry::GridSpec& spec, Resampling resampling);
+
+/// The size [m] of the raster's cells measured in the grid CRS (geometric mean of both axes).
+double nativeCellSizeIn(const std::filesystem::path& path, const std::string& grid_wkt);
+
+/// Polygons as a GeoJSON file in `crs_wkt` (written atomically), and read back.
+void writePolygonsGeoJson(const std::filesystem::path& path,
+                          const std::vector<geometry::Polygon>& polygons,
+                          const std::string& crs_wkt);
+std::vector<geometry::Polygon> readPolygonsGeoJson(const std::filesystem::path& path);
+
+/// Hex SHA-256 of a file's bytes.
+std::string sha256File(const std::filesystem::path& path);
+
+}  // namespace deroa::mapbuild

@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "deroa/mapbuild/bundle.hpp"
+#include "deroa/mapbuild/config.hpp"
+#include "deroa/mapbuild/road_buffer.hpp"
+
+namespace deroa::mapbuild {
+
+/// Called with a short stage name as the build goes ("roads", "buffer", ...).
+using ProgressCallback = std::function<void(const std::string& stage)>;
+
+struct BuiltMap {
+  MapBundle bundle;
+  std::vector<Polyline> roads;     ///< road lines used, in the grid CRS (for the preview)
+  std::vector<std::string> notes;  ///< things the user should know (dropped factors, fills)
+};
+
+/// The grid a region config describes (CRS checked projected and metric, extent snapped
+/// outward to whole cells). Throws InputError for a bad CRS, extent or size.
+geometry::GridSpec regionGrid(const RegionConfig& cfg);
+
+/// Stage 1 of DESIGN.md: reads every layer, builds the factors, fuses them (Eq. 1–2) and
+/// applies the obstacle mask. Throws InputError on bad input, before writing anything.
+BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress = {});
+
+/// Per-band min/max/mean, share of enterable cells with prior > 0.6, obstacle share.
+nlohmann::json bundleStatistics(const geometry::LayeredGrid& layers);
+
+}  // namespace deroa::mapbuild

@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "deroa/geometry/raster.hpp"
+
+namespace deroa::mapbuild {
+
+using Polyline = std::vector<Eigen::Vector2d>;  ///< vertices in the grid CRS [m]
+
+/// Road mask Ω_r: 1 in every cell a road segment passes through (supercover), else 0.
+geometry::Raster<std::uint8_t> burnRoads(const geometry::GridSpec& spec,
+                                         const std::vector<Polyline>& roads);
+
+enum class BufferMethod {
+  Auto,    ///< Direct when the kernel is short, Fft otherwise
+  Direct,  ///< separable direct convolution in double precision, cost ∝ σ per cell
+  Fft,     ///< separable convolution by row-wise FFT, cost ∝ log(n) per cell whatever σ
+};
+
+/// Eq. 1 of the DEROA paper: p_rb(i,j) = Σ_(m,n)∈Ω_r 1/(2πσ²) exp(−((i−m)²+(j−n)²)/(2σ²)),
+/// with σ in cells, summing over the road cells of `road_mask` (cells beyond its edge count as
+/// no road). Returns CV_64F values for the cells of `crop` (empty = the whole mask).
+/// Contributions below 3e-18 of a road cell's peak (beyond 9σ) are left out.
+cv::Mat gaussianBuffer(const cv::Mat& road_mask, double sigma_cells,
+                       BufferMethod method = BufferMethod::Auto, cv::Rect crop = {});
+
+/// Which method Auto picks for this σ.
+BufferMethod autoBufferMethod(double sigma_cells);
+
+}  // namespace deroa::mapbuild

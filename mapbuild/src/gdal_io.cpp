@@ -1,0 +1,424 @@
+// SPDX-License-Identifier: MIT
+// GDAL/OGR/PROJ live here (and in geometry/src/geotiff.cpp) only.
+#include <cpl_string.h>
+#include <gdal_priv.h>
+#include <gdal_utils.h>
+#include <ogr_spatialref.h>
+#include <ogrsf_frmts.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "deroa/geometry/atomic_file.hpp"
+#include "deroa/geometry/error.hpp"
+#include "deroa/geometry/gdal_scope.hpp"
+#include "deroa/mapbuild/layer_reader.hpp"
+
+namespace deroa::mapbuild {
+
+namespace fs = std::filesystem;
+using geometry::GdalScope;
+using geometry::GridSpec;
+using geometry::Polygon;
+using geometry::Raster;
+
+namespace {
+
+struct DatasetCloser {
+  void operator()(GDALDataset* ds) const { GDALClose(GDALDataset::ToHandle(ds)); }
+};
+using DatasetPtr = std::unique_ptr<GDALDataset, DatasetCloser>;
+
+struct TransformDeleter {
+  void operator()(OGRCoordinateTransformation* ct) const {
+    OGRCoordinateTransformation::DestroyCT(ct);
+  }
+};
+using TransformPtr = std::unique_ptr<OGRCoordinateTransformation, TransformDeleter>;
+
+void checkExists(const fs::path& path) {
+  if (!fs::exists(path)) throw InputError(path.string(), "file not found");
+}
+
+DatasetPtr openDataset(const fs::path& path, unsigned flags, const GdalScope& gdal,
+                       const char* what) {
+  checkExists(path);
+  DatasetPtr ds(GDALDataset::FromHandle(
+      GDALOpenEx(path.c_str(), flags | GDAL_OF_READONLY, nullptr, nullptr, nullptr)));
+  if (!ds) {
+    throw InputError(path.string(), std::string("cannot open as a ") + what +
+                                        " (unreadable, corrupt or unsupported format)" +
+                                        gdal.lastError());
+  }
+  return ds;
+}
+
+OGRSpatialReference srsFromWkt(const std::string& wkt) {
+  OGRSpatialReference srs;
+  srs.importFromWkt(wkt.c_str());
+  srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+  return srs;
+}
+
+std::string toWkt(const OGRSpatialReference& srs) {
+  char* wkt = nullptr;
+  srs.exportToWkt(&wkt);
+  std::string out = wkt != nullptr ? wkt : "";
+  CPLFree(wkt);
+  return out;
+}
+
+// Transformation from `from` to the grid CRS; nullptr when they are the same CRS or when
+// grid_wkt is empty (coordinates taken as they are).
+TransformPtr transformTo(const OGRSpatialReference& from, const std::string& grid_wkt,
+                         const std::string& source) {
+  if (grid_wkt.empty()) return nullptr;
+  OGRSpatialReference src = from;
+  src.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+  OGRSpatialReference dst = srsFromWkt(grid_wkt);
+  if (src.IsSame(&dst)) return nullptr;
+  TransformPtr ct(OGRCreateCoordinateTransformation(&src, &dst));
+  if (!ct) throw InputError(source, "cannot reproject from the layer's CRS to the grid CRS");
+  return ct;
+}
+
+std::array<double, 4> transformBox(const std::array<double, 4>& box,
+                                   OGRCoordinateTransformation* ct, const std::string& source) {
+  if (ct == nullptr) return box;
+  std::array<double, 4> out{};
+  if (!ct->TransformBounds(box[0], box[1], box[2], box[3], &out[0], &out[1], &out[2], &out[3], 21)) {
+    throw InputError(source, "cannot reproject the layer's extent to the grid CRS");
+  }
+  return out;
+}
+
+bool boxesMeet(const std::array<double, 4>& a, const std::array<double, 4>& b) {
+  return a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3];
+}
+
+OGRLayer* pickLayer(GDALDataset& ds, const VectorSource& src) {
+  const std::string name = src.path.string();
+  if (ds.GetLayerCount() == 0) throw InputError(name, "file holds no vector layer");
+  OGRLayer* layer = src.layer.empty() ? ds.GetLayer(0) : ds.GetLayerByName(src.layer.c_str());
+  if (layer == nullptr) {
+    std::string names;
+    for (int i = 0; i < ds.GetLayerCount(); ++i) {
+      names += (i ? ", " : "") + std::string(ds.GetLayer(i)->GetName());
+    }
+    throw InputError(name, "no layer named '" + src.layer + "' (layers: " + names + ")");
+  }
+  if (layer->GetSpatialRef() == nullptr) {
+    throw InputError(name, "layer '" + std::string(layer->GetName()) + "' has no CRS");
+  }
+  if (!src.where.empty() && layer->SetAttributeFilter(src.where.c_str()) != OGRERR_NONE) {
+    throw InputError(name, "invalid attribute filter 'where: " + src.where + "'");
+  }
+  return layer;
+}
+
+// Appends the line work of a geometry (lines, and the rings of polygons).
+void collectLines(const OGRGeometry* g, std::vector<Polyline>& out) {
+  if (g == nullptr) return;
+  const OGRwkbGeometryType type = wkbFlatten(g->getGeometryType());
+  if (type == wkbLineString || type == wkbLinearRing) {
+    const auto* ls = g->toLineString();
+    Polyline line;
+    line.reserve(static_cast<std::size_t>(ls->getNumPoints()));
+    for (int i = 0; i < ls->getNumPoints(); ++i) line.emplace_back(ls->getX(i), ls->getY(i));
+    if (line.size() >= 2) out.push_back(std::move(line));
+  } else if (type == wkbPolygon) {
+    for (const auto* ring : *g->toPolygon()) collectLines(ring, out);
+  } else if (OGR_GT_IsSubClassOf(type, wkbGeometryCollection)) {
+    for (const auto* part : *g->toGeometryCollection()) collectLines(part, out);
+  }
+}
+
+geometry::Ring ringOf(const OGRLinearRing* ring) {
+  geometry::Ring r;
+  for (int i = 0; i < ring->getNumPoints(); ++i) r.emplace_back(ring->getX(i), ring->getY(i));
+  return r;
+}
+
+const char* resamplingName(Resampling r) {
+  switch (r) {
+    case Resampling::Nearest: return "near";
+    case Resampling::Bilinear: return "bilinear";
+    case Resampling::Average: return "average";
+    case Resampling::Mode: return "mode";
+  }
+  return "near";
+}
+
+}  // namespace
+
+std::string projectedMetricCrsWkt(const std::string& crs, const std::string& source) {
+  GdalScope gdal;
+  OGRSpatialReference srs;
+  if (srs.SetFromUserInput(crs.c_str()) != OGRERR_NONE) {
+    throw InputError(source, "unknown CRS '" + crs + "'" + gdal.lastError());
+  }
+  if (!srs.IsProjected()) {
+    throw InputError(source, "CRS '" + crsName(toWkt(srs)) +
+                                 "' is not projected; use a metric projected CRS (e.g. UTM)");
+  }
+  if (std::abs(srs.GetLinearUnits() - 1.0) > 1e-9) {
+    throw InputError(source, "CRS '" + crsName(toWkt(srs)) + "' is not in metres");
+  }
+  return toWkt(srs);
+}
+
+std::string crsName(const std::string& wkt) {
+  if (wkt.empty()) return "(no CRS)";
+  OGRSpatialReference srs;
+  if (srs.importFromWkt(wkt.c_str()) != OGRERR_NONE) return "(unreadable CRS)";
+  std::string name = srs.GetName() != nullptr ? srs.GetName() : "(unnamed CRS)";
+  const char* auth = srs.GetAuthorityName(nullptr);
+  const char* code = srs.GetAuthorityCode(nullptr);
+  if (auth != nullptr && code != nullptr) name += std::string(" (") + auth + ":" + code + ")";
+  return name;
+}
+
+LayerExtent layerExtent(const fs::path& path, const std::string& target_wkt) {
+  GdalScope gdal;
+  DatasetPtr ds = openDataset(path, GDAL_OF_RASTER | GDAL_OF_VECTOR, gdal, "raster or vector layer");
+  const std::string name = path.string();
+  LayerExtent out{};
+  const OGRSpatialReference* srs = nullptr;
+  if (ds->GetRasterCount() > 0) {
+    double gt[6];
+    if (ds->GetGeoTransform(gt) != CE_None) throw InputError(name, "raster has no georeference");
+    const double x1 = gt[0] + gt[1] * ds->GetRasterXSize();
+    const double y1 = gt[3] + gt[5] * ds->GetRasterYSize();
+    out.box = {std::min(gt[0], x1), std::min(gt[3], y1), std::max(gt[0], x1), std::max(gt[3], y1)};
+    srs = ds->GetSpatialRef();
+  } else {
+    if (ds->GetLayerCount() == 0) throw InputError(name, "file holds no layer");
+    OGREnvelope env;
+    OGRLayer* layer = ds->GetLayer(0);
+    if (layer->GetExtent(&env, TRUE) != OGRERR_NONE) throw InputError(name, "layer has no features");
+    out.box = {env.MinX, env.MinY, env.MaxX, env.MaxY};
+    srs = layer->GetSpatialRef();
+  }
+  if (srs == nullptr) throw InputError(name, "layer has no CRS");
+  out.crs_wkt = toWkt(*srs);
+  if (!target_wkt.empty()) {
+    TransformPtr ct = transformTo(*srs, target_wkt, name);
+    out.box = transformBox(out.box, ct.get(), name);
+    out.crs_wkt = target_wkt;
+  }
+  return out;
+}
+
+LinesRead readLines(const VectorSource& src, const std::string& grid_wkt,
+                    const std::array<double, 4>& window) {
+  GdalScope gdal;
+  const std::string name = src.path.string();
+  DatasetPtr ds = openDataset(src.path, GDAL_OF_VECTOR, gdal, "vector layer");
+  OGRLayer* layer = pickLayer(*ds, src);
+  LinesRead out;
+  out.features_in_layer = static_cast<long>(layer->GetFeatureCount(TRUE));
+  if (out.features_in_layer == 0) {
+    throw InputError(name, src.where.empty() ? "layer has no features"
+                                             : "no feature matches 'where: " + src.where + "'");
+  }
+  TransformPtr ct = transformTo(*layer->GetSpatialRef(), grid_wkt, name);
+  // Spatial filter in the layer's own CRS: the window's bounds taken back.
+  if (ct) {
+    TransformPtr back(ct->GetInverse());
+    if (back) {
+      const auto w = transformBox(window, back.get(), name);
+      layer->SetSpatialFilterRect(w[0], w[1], w[2], w[3]);
+    }
+  } else {
+    layer->SetSpatialFilterRect(window[0], window[1], window[2], window[3]);
+  }
+  layer->ResetReading();
+  for (auto& feature : *layer) {
+    OGRGeometry* g = feature->GetGeometryRef();
+    if (g == nullptr || g->IsEmpty()) continue;
+    if (ct && g->transform(ct.get()) != OGRERR_NONE) {
+      throw InputError(name, "feature " + std::to_string(feature->GetFID()) +
+                                 " cannot be reprojected to the grid CRS");
+    }
+    OGREnvelope env;
+    g->getEnvelope(&env);
+    if (!boxesMeet({env.MinX, env.MinY, env.MaxX, env.MaxY}, window)) continue;
+    const std::size_t before = out.lines.size();
+    collectLines(g, out.lines);
+    if (out.lines.size() > before) ++out.features_used;
+  }
+  if (out.lines.empty()) {
+    throw InputError(name, "none of the layer's " + std::to_string(out.features_in_layer) +
+                               " features has line work inside the region (does the layer "
+                               "overlap the region? check its CRS and extent)");
+  }
+  return out;
+}
+
+std::vector<Polygon> readPolygons(const VectorSource& src, const std::string& grid_wkt,
+                                  const std::optional<std::array<double, 4>>& window) {
+  GdalScope gdal;
+  const std::string name = src.path.string();
+  DatasetPtr ds = openDataset(src.path, GDAL_OF_VECTOR, gdal, "vector layer");
+  OGRLayer* layer = pickLayer(*ds, src);
+  TransformPtr ct = transformTo(*layer->GetSpatialRef(), grid_wkt, name);
+  std::vector<Polygon> out;
+  layer->ResetReading();
+  for (auto& feature : *layer) {
+    OGRGeometry* g = feature->GetGeometryRef();
+    const std::string where = name + ": feature " + std::to_string(feature->GetFID());
+    if (g == nullptr || g->IsEmpty()) continue;
+    if (ct && g->transform(ct.get()) != OGRERR_NONE) {
+      throw InputError(where, "cannot be reprojected to the grid CRS");
+    }
+    OGREnvelope env;
+    g->getEnvelope(&env);
+    if (window && !boxesMeet({env.MinX, env.MinY, env.MaxX, env.MaxY}, *window)) continue;
+    auto add = [&](const OGRPolygon* poly) {
+      Polygon p;
+      p.outer = ringOf(poly->getExteriorRing());
+      for (int i = 0; i < poly->getNumInteriorRings(); ++i) {
+        p.holes.push_back(ringOf(poly->getInteriorRing(i)));
+      }
+      out.push_back(geometry::validatedPolygon(std::move(p), where));
+    };
+    const OGRwkbGeometryType type = wkbFlatten(g->getGeometryType());
+    if (type == wkbPolygon) {
+      add(g->toPolygon());
+    } else if (type == wkbMultiPolygon) {
+      for (const auto* part : *g->toMultiPolygon()) add(part);
+    } else {
+      throw InputError(where, std::string("is a ") + OGRGeometryTypeToName(type) +
+                                  ", expected Polygon or MultiPolygon");
+    }
+  }
+  return out;
+}
+
+Raster<float> readRasterOnGrid(const fs::path& path, int band, const GridSpec& spec,
+                               Resampling resampling) {
+  GdalScope gdal;
+  const std::string name = path.string();
+  DatasetPtr ds = openDataset(path, GDAL_OF_RASTER, gdal, "raster");
+  if (band < 1 || band > ds->GetRasterCount()) {
+    throw InputError(name, "has no band " + std::to_string(band) + " (it has " +
+                               std::to_string(ds->GetRasterCount()) + ")");
+  }
+  double gt[6];
+  if (ds->GetGeoTransform(gt) != CE_None) throw InputError(name, "raster has no georeference");
+  if (ds->GetSpatialRef() == nullptr) throw InputError(name, "raster has no CRS");
+
+  // Select the band (in-memory VRT), then warp it onto the grid.
+  CPLStringList translate_args;
+  translate_args.AddString("-of");
+  translate_args.AddString("VRT");
+  translate_args.AddString("-b");
+  translate_args.AddString(std::to_string(band).c_str());
+  std::unique_ptr<GDALTranslateOptions, decltype(&GDALTranslateOptionsFree)> topts(
+      GDALTranslateOptionsNew(translate_args.List(), nullptr), GDALTranslateOptionsFree);
+  DatasetPtr vrt(GDALDataset::FromHandle(
+      GDALTranslate("", GDALDataset::ToHandle(ds.get()), topts.get(), nullptr)));
+  if (!vrt) throw InputError(name, "cannot read band " + std::to_string(band) + gdal.lastError());
+
+  CPLStringList args;
+  for (const char* a : {"-of", "MEM", "-ot", "Float32", "-dstnodata", "nan", "-multi", "-wo",
+                        "NUM_THREADS=ALL_CPUS", "-wm", "512", "-r"}) {
+    args.AddString(a);
+  }
+  args.AddString(resamplingName(resampling));
+  args.AddString("-t_srs");
+  args.AddString(spec.crs_wkt.c_str());
+  args.AddString("-te");
+  for (double v : {spec.minX(), spec.minY(), spec.maxX(), spec.maxY()}) {
+    args.AddString(CPLSPrintf("%.17g", v));
+  }
+  args.AddString("-ts");
+  args.AddString(std::to_string(spec.cols).c_str());
+  args.AddString(std::to_string(spec.rows).c_str());
+  std::unique_ptr<GDALWarpAppOptions, decltype(&GDALWarpAppOptionsFree)> wopts(
+      GDALWarpAppOptionsNew(args.List(), nullptr), GDALWarpAppOptionsFree);
+  GDALDatasetH src_handle = GDALDataset::ToHandle(vrt.get());
+  int usage_error = 0;
+  DatasetPtr warped(GDALDataset::FromHandle(
+      GDALWarp("", nullptr, 1, &src_handle, wopts.get(), &usage_error)));
+  if (!warped) throw InputError(name, "cannot resample onto the grid" + gdal.lastError());
+
+  Raster<float> out(spec);
+  if (warped->GetRasterBand(1)->RasterIO(GF_Read, 0, 0, spec.cols, spec.rows,
+                                         out.mat().ptr<float>(), spec.cols, spec.rows, GDT_Float32,
+                                         0, 0) != CE_None) {
+    throw InputError(name, "cannot read the resampled raster" + gdal.lastError());
+  }
+  if (cv::countNonZero(out.mat() == out.mat()) == 0) {  // NaN != NaN
+    throw InputError(name, "no valid value inside the region (all nodata, or the raster does "
+                           "not overlap the region)");
+  }
+  return out;
+}
+
+double nativeCellSizeIn(const fs::path& path, const std::string& grid_wkt) {
+  GdalScope gdal;
+  DatasetPtr ds = openDataset(path, GDAL_OF_RASTER, gdal, "raster");
+  const std::string name = path.string();
+  double gt[6];
+  if (ds->GetGeoTransform(gt) != CE_None) throw InputError(name, "raster has no georeference");
+  if (ds->GetSpatialRef() == nullptr) throw InputError(name, "raster has no CRS");
+  const double x1 = gt[0] + gt[1] * ds->GetRasterXSize();
+  const double y1 = gt[3] + gt[5] * ds->GetRasterYSize();
+  TransformPtr ct = transformTo(*ds->GetSpatialRef(), grid_wkt, name);
+  const auto box = transformBox(
+      {std::min(gt[0], x1), std::min(gt[3], y1), std::max(gt[0], x1), std::max(gt[3], y1)},
+      ct.get(), name);
+  const double area = (box[2] - box[0]) * (box[3] - box[1]);
+  return std::sqrt(area / (static_cast<double>(ds->GetRasterXSize()) * ds->GetRasterYSize()));
+}
+
+void writePolygonsGeoJson(const fs::path& path, const std::vector<Polygon>& polygons,
+                          const std::string& crs_wkt) {
+  GdalScope gdal;
+  geometry::writeAtomically(path, [&](const fs::path& tmp) {
+    GDALDriver* driver = GetGDALDriverManager()->GetDriverByName("GeoJSON");
+    DatasetPtr ds(driver->Create(tmp.c_str(), 0, 0, 0, GDT_Unknown, nullptr));
+    if (!ds) throw Error(path.string() + ": cannot create file" + gdal.lastError());
+    OGRSpatialReference srs = srsFromWkt(crs_wkt);
+    CPLStringList options;
+    options.SetNameValue("RFC7946", "NO");
+    options.SetNameValue("COORDINATE_PRECISION", "3");
+    OGRLayer* layer = ds->CreateLayer("obstacles", crs_wkt.empty() ? nullptr : &srs, wkbPolygon,
+                                      options.List());
+    if (layer == nullptr) throw Error(path.string() + ": cannot create layer" + gdal.lastError());
+    OGRFieldDefn area_field("area_m2", OFTReal);
+    layer->CreateField(&area_field);
+    for (const auto& p : polygons) {
+      OGRFeature feature(layer->GetLayerDefn());
+      OGRPolygon poly;
+      auto add_ring = [&](const geometry::Ring& ring) {
+        OGRLinearRing r;
+        for (const auto& v : ring) r.addPoint(v.x(), v.y());
+        r.closeRings();
+        poly.addRing(&r);
+      };
+      add_ring(p.outer);
+      for (const auto& h : p.holes) add_ring(h);
+      feature.SetGeometry(&poly);
+      feature.SetField("area_m2", geometry::area(p));
+      if (layer->CreateFeature(&feature) != OGRERR_NONE) {
+        throw Error(path.string() + ": cannot write a polygon" + gdal.lastError());
+      }
+    }
+  });
+}
+
+std::vector<Polygon> readPolygonsGeoJson(const fs::path& path) {
+  GdalScope gdal;
+  DatasetPtr ds = openDataset(path, GDAL_OF_VECTOR, gdal, "vector layer");
+  if (ds->GetLayerCount() == 0) return {};
+  // Bundle polygons are in the map CRS by construction: read coordinates without reprojection
+  // (a GeoJSON "crs" member cannot name every CRS).
+  OGRLayer* layer = ds->GetLayer(0);
+  if (layer->GetFeatureCount(TRUE) == 0) return {};
+  return readPolygons({path, layer->GetName(), ""}, "", std::nullopt);
+}
+
+}  // namespace deroa::mapbuild

@@ -1,0 +1,359 @@
+// SPDX-License-Identifier: MIT
+#include "deroa/mapbuild/map_builder.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "deroa/geometry/error.hpp"
+#include "deroa/mapbuild/factors.hpp"
+#include "deroa/mapbuild/fusion.hpp"
+#include "deroa/mapbuild/layer_reader.hpp"
+
+namespace deroa::mapbuild {
+
+namespace fs = std::filesystem;
+using geometry::GridSpec;
+using geometry::Raster;
+using nlohmann::json;
+
+namespace {
+
+// Fine grids for DEM slope and land-cover fractions stay under this many cells.
+constexpr std::int64_t kMaxFineCells = 64'000'000;
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+const fs::path* layerPath(const RegionConfig& cfg, const std::string& key) {
+  if (key == "roads" && cfg.roads) return &cfg.roads->path;
+  if (key == "dem" && cfg.dem) return &cfg.dem->path;
+  if (key == "slope" && cfg.slope) return &cfg.slope->path;
+  if (key == "vegetation" && cfg.vegetation) return &cfg.vegetation->path;
+  if (key == "shelter" && cfg.shelter) return &cfg.shelter->path;
+  if (key == "landcover" && cfg.landcover) return &cfg.landcover->path;
+  if (key == "no_fly" && cfg.no_fly) return &cfg.no_fly->vector.path;
+  return nullptr;
+}
+
+// A grid with the same extent and k×k finer cells, for layers sampled finer than the grid.
+GridSpec finerGrid(const GridSpec& spec, int k) {
+  GridSpec fine = spec;
+  fine.cell_size = spec.cell_size / k;
+  fine.rows = spec.rows * k;
+  fine.cols = spec.cols * k;
+  return fine;
+}
+
+int fineFactor(const GridSpec& spec, double native_cell_m) {
+  int k = std::max(1, static_cast<int>(std::floor(spec.cell_size / native_cell_m)));
+  while (k > 1 && spec.cellCount() * k * k > kMaxFineCells) --k;
+  return k;
+}
+
+json inputRecord(const std::string& role, const fs::path& path) {
+  return {{"role", role}, {"path", path.string()}, {"sha256", sha256File(path)}};
+}
+
+json describe(const Raster<float>& r) {
+  const auto [lo, hi] = finiteRange(r);
+  return {{"min", lo}, {"max", hi}, {"mean", cv::mean(r.mat())[0]}};
+}
+
+}  // namespace
+
+GridSpec regionGrid(const RegionConfig& cfg) {
+  const std::string source = cfg.file.string();
+  GridSpec spec;
+  std::array<double, 4> box{};
+  if (cfg.extent) {
+    spec.crs_wkt = projectedMetricCrsWkt(cfg.crs, source + ": region.crs");
+    box = *cfg.extent;
+  } else {
+    const fs::path* path = layerPath(cfg, cfg.extent_of);
+    if (path == nullptr) {
+      throw InputError(source, "region.extent_of names '" + cfg.extent_of +
+                                   "', which is not a layer of this config");
+    }
+    const std::string wkt = cfg.crs.empty() ? layerExtent(*path, "").crs_wkt : cfg.crs;
+    spec.crs_wkt = projectedMetricCrsWkt(wkt, cfg.crs.empty() ? path->string() : source + ": region.crs");
+    box = layerExtent(*path, spec.crs_wkt).box;
+  }
+  spec.cell_size = cfg.cell_size_m;
+  spec.origin = {box[0], box[3]};
+  const double cols = std::ceil((box[2] - box[0]) / cfg.cell_size_m - 1e-9);
+  const double rows = std::ceil((box[3] - box[1]) / cfg.cell_size_m - 1e-9);
+  if (!(cols >= 1 && rows >= 1)) throw InputError(source, "region extent is empty");
+  if (rows * cols > static_cast<double>(cfg.max_cells) || rows > 2e9 || cols > 2e9) {
+    throw InputError(source, "the grid would have " + fmt(rows) + " × " + fmt(cols) + " = " +
+                                 fmt(rows * cols) + " cells, over the limit of " +
+                                 fmt(static_cast<double>(cfg.max_cells)) +
+                                 " (limits.max_cells); use a larger region.cell_size_m");
+  }
+  spec.cols = static_cast<int>(cols);
+  spec.rows = static_cast<int>(rows);
+  return spec;
+}
+
+BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress) {
+  const std::string source = cfg.file.string();
+  auto stage = [&](const char* name) {
+    if (progress) progress(name);
+  };
+  BuiltMap out;
+
+  // Weights first: they are the cheapest thing to get wrong.
+  validateWeights(cfg.weights, source);
+  FusionWeights w = cfg.weights;
+  const std::set<std::string> drop(cfg.drop_factors.begin(), cfg.drop_factors.end());
+  const std::pair<const char*, bool> fed[] = {
+      {"road", cfg.roads.has_value()},
+      {"flatness", cfg.dem || cfg.slope},
+      {"shelter", cfg.shelter || cfg.landcover},
+      {"vegetation", cfg.vegetation || cfg.landcover}};
+  auto weight_of = [&](const std::string& f) -> double& {
+    if (f == "road") return w.road;
+    if (f == "flatness") return w.flatness;
+    if (f == "shelter") return w.shelter;
+    return w.vegetation;
+  };
+  for (const auto& [factor, has_layer] : fed) {
+    if (drop.count(factor)) {
+      weight_of(factor) = 0.0;
+    } else if (!has_layer && weight_of(factor) > 0.0) {
+      throw InputError(source, std::string("weights.") + factor + " is " +
+                                   fmt(weight_of(factor)) +
+                                   " but no layer feeds that factor; add the layer or list '" +
+                                   factor + "' under drop_factors");
+    }
+  }
+  const double kept = w.road + w.flatness + w.shelter + w.vegetation;
+  if (kept <= 0.0) throw InputError(source, "every factor with a weight was dropped");
+  if (!drop.empty()) {
+    w = {w.road / kept, w.flatness / kept, w.shelter / kept, w.vegetation / kept};
+    std::string names;
+    for (const auto& f : drop) names += (names.empty() ? "" : ", ") + f;
+    out.notes.push_back("dropped factor(s) " + names + "; weights renormalized to road " +
+                        fmt(w.road) + ", flatness " + fmt(w.flatness) + ", shelter " +
+                        fmt(w.shelter) + ", vegetation " + fmt(w.vegetation));
+  }
+
+  stage("grid");
+  const GridSpec spec = regionGrid(cfg);
+  const std::array<double, 4> region_box = {spec.minX(), spec.minY(), spec.maxX(), spec.maxY()};
+  json inputs = json::array();
+  json params = {{"cell_size_m", spec.cell_size},
+                 {"weights_given", {{"road", cfg.weights.road}, {"flatness", cfg.weights.flatness},
+                                    {"shelter", cfg.weights.shelter}, {"vegetation", cfg.weights.vegetation}}},
+                 {"weights_used", {{"road", w.road}, {"flatness", w.flatness},
+                                   {"shelter", w.shelter}, {"vegetation", w.vegetation}}},
+                 {"drop_factors", cfg.drop_factors}};
+
+  Factors factors{Raster<float>(spec, 0.0f), Raster<float>(spec, 0.0f), Raster<float>(spec, 0.0f),
+                  Raster<float>(spec, 0.0f)};
+
+  // Roads and the Gaussian buffer (Eq. 1), burnt on a grid grown by a halo so roads just
+  // outside the region still raise the buffer inside it.
+  if (cfg.roads && w.road > 0.0) {
+    stage("roads");
+    const double sigma_cells = cfg.sigma_m / spec.cell_size;
+    const int halo = static_cast<int>(std::ceil(cfg.halo_sigmas * sigma_cells));
+    const GridSpec halo_spec = geometry::grownBy(spec, halo);
+    const LinesRead lines = readLines(*cfg.roads, spec.crs_wkt,
+                                      {halo_spec.minX(), halo_spec.minY(), halo_spec.maxX(), halo_spec.maxY()});
+    inputs.push_back(inputRecord("roads", cfg.roads->path));
+    inputs.back()["layer"] = cfg.roads->layer;
+    inputs.back()["where"] = cfg.roads->where;
+    inputs.back()["features_in_layer"] = lines.features_in_layer;
+    inputs.back()["features_used"] = lines.features_used;
+    const auto mask = burnRoads(halo_spec, lines.lines);
+    stage("buffer");
+    const BufferMethod method = autoBufferMethod(sigma_cells);
+    cv::Mat p_rb = gaussianBuffer(mask.mat(), sigma_cells, method,
+                                  cv::Rect(halo, halo, spec.cols, spec.rows));
+    double max_value = 0.0;
+    cv::minMaxLoc(p_rb, nullptr, &max_value);
+    if (!(max_value > 0.0)) {
+      throw InputError(cfg.roads->path.string(), "no road lies within reach of the region");
+    }
+    p_rb.convertTo(factors.road_buffer.mat(), CV_32F, 1.0 / max_value);
+    params["road_buffer"] = {
+        {"sigma_m", cfg.sigma_m},
+        {"radius_m", cfg.radius_m ? json(*cfg.radius_m) : json(nullptr)},
+        {"radius_to_sigma", "sigma = radius / 2"},
+        {"sigma_cells", sigma_cells},
+        {"halo_cells", halo},
+        {"method", method == BufferMethod::Direct ? "direct separable" : "separable FFT"},
+        {"road_cells_in_halo_grid", cv::countNonZero(mask.mat())},
+        {"eq1_max_in_region", max_value},
+        {"normalization", "Eq. 1 divided by its maximum over the region"}};
+    for (const auto& line : lines.lines) out.roads.push_back(line);
+  }
+
+  // Terrain flatness from a DEM (Horn slope on a grid at about the DEM's resolution, then
+  // averaged per cell) or from a slope raster.
+  if ((cfg.dem || cfg.slope) && w.flatness > 0.0) {
+    stage("slope");
+    Raster<float> slope;
+    if (cfg.dem) {
+      inputs.push_back(inputRecord("dem", cfg.dem->path));
+      const int k = fineFactor(spec, nativeCellSizeIn(cfg.dem->path, spec.crs_wkt));
+      const GridSpec fine = finerGrid(spec, k);
+      const Raster<float> dem = readRasterOnGrid(cfg.dem->path, cfg.dem->band, fine, Resampling::Bilinear);
+      const Raster<float> fine_slope = slopeDegrees(dem);
+      slope = k > 1 ? blockMean(fine_slope, k, spec) : fine_slope;
+      params["flatness"]["slope_from"] = "DEM, Horn's method on " + fmt(fine.cell_size) +
+                                         " m cells, averaged per cell";
+    } else {
+      inputs.push_back(inputRecord("slope", cfg.slope->path));
+      slope = readRasterOnGrid(cfg.slope->path, cfg.slope->band, spec, Resampling::Average);
+      if (cfg.slope->percent) {
+        slope.mat().forEach([](float& v, const int*) {
+          v = static_cast<float>(std::atan(v / 100.0) * 180.0 / M_PI);
+        });
+      }
+      params["flatness"]["slope_from"] = cfg.slope->percent ? "slope raster [percent]" : "slope raster [degrees]";
+    }
+    factors.flatness = flatnessFromSlope(slope, cfg.max_slope_deg);
+    const long filled = fillNaN(factors.flatness, 0.0f);
+    params["flatness"]["max_slope_deg"] = cfg.max_slope_deg;
+    params["flatness"]["formula"] = "p_s = clamp(1 - slope / max_slope_deg, 0, 1)";
+    params["flatness"]["nodata_cells_set_to_0"] = filled;
+    if (filled > 0) out.notes.push_back("flatness: " + std::to_string(filled) + " cells without slope (DEM voids) set to 0");
+  }
+
+  // Vegetation and shelter: continuous rasters, or land cover through a class table.
+  auto cover_raster = [&](const RasterSource& src, const char* role, Raster<float>& factor) {
+    stage(role);
+    inputs.push_back(inputRecord(role, src.path));
+    const Raster<float> raw = readRasterOnGrid(src.path, src.band, spec, Resampling::Average);
+    std::array<double, 2> range{};
+    if (src.range) {
+      range = *src.range;
+    } else {
+      const auto [lo, hi] = finiteRange(raw);
+      range = {std::min(0.0, lo), std::max(1.0, hi)};
+    }
+    factor = normalizedToUnit(raw, range[0], range[1]);
+    const long filled = fillNaN(factor, static_cast<float>(src.nodata_fill));
+    params[role] = {{"range", range}, {"nodata_fill", src.nodata_fill}, {"nodata_cells", filled}};
+  };
+  if (cfg.vegetation && w.vegetation > 0.0) cover_raster(*cfg.vegetation, "vegetation", factors.vegetation);
+  if (cfg.shelter && w.shelter > 0.0) cover_raster(*cfg.shelter, "shelter", factors.shelter);
+  if (cfg.landcover && (w.vegetation > 0.0 || w.shelter > 0.0)) {
+    stage("landcover");
+    const LandcoverSource& lc = *cfg.landcover;
+    inputs.push_back(inputRecord("landcover", lc.path));
+    const int k = fineFactor(spec, nativeCellSizeIn(lc.path, spec.crs_wkt));
+    const GridSpec fine = finerGrid(spec, k);
+    const Raster<float> classes = readRasterOnGrid(lc.path, lc.band, fine, Resampling::Nearest);
+    Raster<float> veg(fine), shel(fine);
+    std::map<int, long> unknown;
+    for (int r = 0; r < fine.rows; ++r) {
+      for (int c = 0; c < fine.cols; ++c) {
+        const float v = classes(r, c);
+        if (std::isnan(v)) {
+          veg(r, c) = shel(r, c) = v;
+          continue;
+        }
+        const auto it = lc.classes.find(static_cast<int>(v));
+        if (it == lc.classes.end()) {
+          ++unknown[static_cast<int>(v)];
+          continue;
+        }
+        veg(r, c) = static_cast<float>(it->second.vegetation);
+        shel(r, c) = static_cast<float>(it->second.shelter);
+      }
+    }
+    if (!unknown.empty()) {
+      std::string list;
+      for (const auto& [code, n] : unknown) list += (list.empty() ? "" : ", ") + std::to_string(code) + " (" + std::to_string(n) + " cells)";
+      throw InputError(lc.path.string(), "class code(s) " + list +
+                                             " occur in the region but are not listed under "
+                                             "layers.landcover.classes in " + source);
+    }
+    factors.vegetation = k > 1 ? blockMean(veg, k, spec) : veg;
+    factors.shelter = k > 1 ? blockMean(shel, k, spec) : shel;
+    const long filled = fillNaN(factors.vegetation, 0.0f);
+    fillNaN(factors.shelter, 0.0f);
+    json table = json::object();
+    for (const auto& [code, v] : lc.classes) table[std::to_string(code)] = {{"vegetation", v.vegetation}, {"shelter", v.shelter}};
+    params["landcover"] = {{"classes", table}, {"sampled_at_m", fine.cell_size},
+                           {"aggregation", "mean of class values per cell"},
+                           {"nodata_cells_set_to_0", filled}};
+  }
+
+  // Obstacles: no-fly polygons grown by the safety buffer; every cell they touch.
+  std::vector<geometry::Polygon> obstacles;
+  if (cfg.no_fly) {
+    stage("no-fly");
+    inputs.push_back(inputRecord("no_fly", cfg.no_fly->vector.path));
+    const double b = cfg.no_fly->buffer_m;
+    const auto polys = readPolygons(cfg.no_fly->vector, spec.crs_wkt,
+                                    std::array<double, 4>{region_box[0] - b, region_box[1] - b,
+                                                          region_box[2] + b, region_box[3] + b});
+    obstacles = geometry::bufferedUnion(polys, b);
+    params["no_fly"] = {{"buffer_m", b}, {"polygons_read", polys.size()}, {"polygons_after_buffer_union", obstacles.size()},
+                        {"rasterization", "every cell the buffered polygon touches"}};
+    if (polys.empty()) out.notes.push_back("no-fly layer has no polygon inside the region");
+  }
+  const Raster<std::uint8_t> obstacle = geometry::rasterizePolygons(spec, obstacles);
+  if (cv::countNonZero(obstacle.mat()) == spec.cellCount()) {
+    throw InputError(cfg.no_fly->vector.path.string(), "no-fly zones cover every cell of the region");
+  }
+
+  stage("fusion");
+  const Raster<float> prior = fuse(factors, w, obstacle);
+  Raster<float> obstacle_f(spec);
+  obstacle.mat().convertTo(obstacle_f.mat(), CV_32F);
+
+  geometry::LayeredGrid layers(spec);
+  layers.add("prior", prior);
+  layers.add("road_buffer", factors.road_buffer);
+  layers.add("flatness", factors.flatness);
+  layers.add("shelter", factors.shelter);
+  layers.add("vegetation", factors.vegetation);
+  layers.add("obstacle", obstacle_f);
+
+  json manifest = {{"format", "deroa-map-bundle"},
+                   {"format_version", 1},
+                   {"kind", "built"},
+                   {"name", cfg.name},
+                   {"config", cfg.file.string()},
+                   {"config_sha256", sha256File(cfg.file)},
+                   {"grid", {{"crs", crsName(spec.crs_wkt)}, {"origin_x", spec.origin.x()},
+                             {"origin_y", spec.origin.y()}, {"cell_size_m", spec.cell_size},
+                             {"rows", spec.rows}, {"cols", spec.cols},
+                             {"extent", {spec.minX(), spec.minY(), spec.maxX(), spec.maxY()}}}},
+                   {"bands", layers.names()},
+                   {"inputs", inputs},
+                   {"parameters", params},
+                   {"fusion", "prior = road*road_buffer + flatness*flatness + shelter*shelter + "
+                              "vegetation*vegetation (Eq. 2, weights_used), 0 in obstacle cells"},
+                   {"statistics", bundleStatistics(layers)}};
+  out.bundle = {std::move(layers), std::move(obstacles), std::move(manifest)};
+  return out;
+}
+
+json bundleStatistics(const geometry::LayeredGrid& layers) {
+  json stats = json::object();
+  for (const auto& name : layers.names()) stats[name] = describe(layers.at(name));
+  if (layers.contains("prior") && layers.contains("obstacle")) {
+    const auto& prior = layers.at("prior").mat();
+    const auto& obstacle = layers.at("obstacle").mat();
+    const long total = static_cast<long>(prior.total());
+    const long blocked = cv::countNonZero(obstacle);
+    const long high = cv::countNonZero((prior > 0.6f) & (obstacle == 0.0f));
+    stats["cells"] = total;
+    stats["obstacle_share"] = static_cast<double>(blocked) / total;
+    stats["share_enterable_cells_prior_above_0.6"] =
+        total > blocked ? static_cast<double>(high) / (total - blocked) : 0.0;
+  }
+  return stats;
+}
+
+}  // namespace deroa::mapbuild

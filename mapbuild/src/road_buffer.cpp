@@ -1,0 +1,119 @@
+// SPDX-License-Identifier: MIT
+#include "deroa/mapbuild/road_buffer.hpp"
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "deroa/geometry/cell_iterators.hpp"
+
+namespace deroa::mapbuild {
+
+namespace {
+
+// Beyond 9σ a road cell adds less than exp(−40.5) ≈ 2.6e-18 of its peak.
+constexpr double kKernelSigmas = 9.0;
+// Direct convolution costs ~2(2r+1) multiply-adds per cell, the FFT path ~constant; direct
+// wins below this radius (measured by the map benchmark, see README).
+constexpr int kDirectMaxRadius = 40;
+
+int kernelRadius(double sigma_cells, int extent) {
+  return std::min(extent, static_cast<int>(std::ceil(kKernelSigmas * sigma_cells)));
+}
+
+// 1-D factor of Eq. 1's kernel: g(k) = exp(−k²/2σ²) / (√(2π) σ), so that g(a)·g(b) equals the
+// 2-D kernel 1/(2πσ²) exp(−(a²+b²)/2σ²).
+cv::Mat gaussianKernel1D(double sigma_cells, int radius) {
+  cv::Mat k(2 * radius + 1, 1, CV_64F);
+  const double norm = 1.0 / (std::sqrt(2.0 * M_PI) * sigma_cells);
+  for (int i = -radius; i <= radius; ++i) {
+    k.at<double>(i + radius) = norm * std::exp(-0.5 * i * i / (sigma_cells * sigma_cells));
+  }
+  return k;
+}
+
+// Convolves every row of `src` (any depth) with the symmetric kernel g (zero outside the row)
+// and keeps output columns [col0, col0 + out_cols), as CV_64F. By FFT: each row is zero-padded
+// to a length N ≥ cols + radius + 1 so that the circular convolution equals the linear one.
+cv::Mat convolveRowsFft(const cv::Mat& src, double sigma_cells, int col0, int out_cols) {
+  const int cols = src.cols;
+  const int radius = kernelRadius(sigma_cells, cols);
+  const int n = cv::getOptimalDFTSize(cols + radius + 1);
+  const cv::Mat g = gaussianKernel1D(sigma_cells, radius);
+  cv::Mat kernel_row = cv::Mat::zeros(1, n, CV_64F);
+  for (int i = -radius; i <= radius; ++i) {
+    kernel_row.at<double>((i + n) % n) = g.at<double>(i + radius);
+  }
+  cv::Mat kernel_spectrum;
+  cv::dft(kernel_row, kernel_spectrum, cv::DFT_ROWS);
+
+  cv::Mat dst(src.rows, out_cols, CV_64F);
+  constexpr int kBlockRows = 64;
+  const int blocks = (src.rows + kBlockRows - 1) / kBlockRows;
+  cv::parallel_for_(cv::Range(0, blocks), [&](const cv::Range& range) {
+    cv::Mat block(kBlockRows, n, CV_64F);
+    cv::Mat spectrum_block;
+    cv::repeat(kernel_spectrum, kBlockRows, 1, spectrum_block);
+    cv::Mat spectrum;
+    cv::Mat result;
+    for (int b = range.start; b < range.end; ++b) {
+      const int r0 = b * kBlockRows;
+      const int count = std::min(kBlockRows, src.rows - r0);
+      block.setTo(0.0);
+      cv::Mat head = block(cv::Rect(0, 0, cols, count));
+      src.rowRange(r0, r0 + count).convertTo(head, CV_64F);
+      cv::dft(block, spectrum, cv::DFT_ROWS, count);
+      cv::mulSpectrums(spectrum, spectrum_block, spectrum, cv::DFT_ROWS);
+      cv::idft(spectrum, result, cv::DFT_ROWS | cv::DFT_SCALE | cv::DFT_REAL_OUTPUT, count);
+      result(cv::Rect(col0, 0, out_cols, count)).copyTo(dst.rowRange(r0, r0 + count));
+    }
+  });
+  return dst;
+}
+
+}  // namespace
+
+geometry::Raster<std::uint8_t> burnRoads(const geometry::GridSpec& spec,
+                                         const std::vector<Polyline>& roads) {
+  geometry::Raster<std::uint8_t> mask(spec, 0);
+  for (const auto& line : roads) {
+    for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+      for (geometry::Cell c : geometry::cellsOnSegment(spec, line[i], line[i + 1])) {
+        if (spec.contains(c)) mask(c) = 1;
+      }
+    }
+  }
+  return mask;
+}
+
+BufferMethod autoBufferMethod(double sigma_cells) {
+  return std::ceil(kKernelSigmas * sigma_cells) <= kDirectMaxRadius ? BufferMethod::Direct
+                                                                      : BufferMethod::Fft;
+}
+
+cv::Mat gaussianBuffer(const cv::Mat& road_mask, double sigma_cells, BufferMethod method,
+                       cv::Rect crop) {
+  CV_Assert(sigma_cells > 0 && road_mask.channels() == 1);
+  if (crop.empty()) crop = cv::Rect(0, 0, road_mask.cols, road_mask.rows);
+  CV_Assert((crop & cv::Rect(0, 0, road_mask.cols, road_mask.rows)) == crop);
+  if (method == BufferMethod::Auto) method = autoBufferMethod(sigma_cells);
+  if (method == BufferMethod::Direct) {
+    cv::Mat src;
+    road_mask.convertTo(src, CV_64F);
+    const cv::Mat kx = gaussianKernel1D(sigma_cells, kernelRadius(sigma_cells, src.cols));
+    const cv::Mat ky = gaussianKernel1D(sigma_cells, kernelRadius(sigma_cells, src.rows));
+    cv::Mat dst;
+    cv::sepFilter2D(src, dst, CV_64F, kx, ky, cv::Point(-1, -1), 0.0, cv::BORDER_CONSTANT);
+    return dst(crop).clone();
+  }
+  // Rows, then columns as rows of the transpose (Eq. 1's kernel is separable); each pass keeps
+  // only the cropped columns to bound memory.
+  cv::Mat transposed = convolveRowsFft(road_mask, sigma_cells, crop.x, crop.width).t();
+  cv::Mat both = convolveRowsFft(transposed, sigma_cells, crop.y, crop.height);
+  transposed.release();
+  return both.t();
+}
+
+}  // namespace deroa::mapbuild

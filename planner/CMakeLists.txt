@@ -1,0 +1,1 @@
+# The planner library arrives with issue 3.

@@ -1,0 +1,169 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "deroa/planner/kinematics.hpp"
+#include "deroa/planner/rng.hpp"
+
+namespace deroa::planner {
+
+/// DE settings (section 3.1).
+struct DeParams {
+  int population = 16;          ///< P ≥ 1
+  int generations = 12;         ///< G ≥ 0
+  double mutation_factor = 0.5; ///< F
+  double crossover_rate = 0.7;  ///< CR ∈ [0, 1]
+};
+
+/// The best plan found and how much work it took.
+struct DeResult {
+  std::vector<Turn> best;   ///< L turns in {−1, 0, +1}
+  double value = 0.0;       ///< fitness of `best`
+  int evaluations = 0;      ///< fitness calls actually made (cache hits excluded)
+  int cache_hits = 0;
+};
+
+/// DE/rand/1/bin over discrete turn sequences, maximizing a fitness.
+///
+/// - Initialization: the caller's seed plans first (we pass "keep straight" and the previous
+///   cycle's plan shifted by the executed steps — a warm start), the rest uniform in {−1,0,1}.
+/// - Mutation: v = x_r1 + F·(x_r2 − x_r3) with r1, r2, r3 distinct and ≠ i (drawn with
+///   replacement when P < 4), rounded to the nearest integer (halves away from 0) and clamped
+///   to {−1, 0, +1}.
+/// - Binomial crossover: u_j = v_j if uniform01 < CR or j = j_rand (forced index), else x_j.
+/// - Greedy selection, in place: u replaces x_i when f(u) ≥ f(x_i).
+/// Fitness values are cached per plan (base-3 code) when 3^L ≤ 2^20, so duplicates in the
+/// discrete space cost nothing. Deterministic for a given rng state.
+class DeOptimizer {
+ public:
+  DeOptimizer(int horizon, DeParams params) : horizon_(horizon), params_(params) {
+    std::int64_t space = 1;
+    for (int i = 0; i < horizon_ && space <= (1 << 20); ++i) {
+      space *= 3;
+    }
+    if (space <= (1 << 20)) {
+      cache_stamp_.assign(static_cast<std::size_t>(space), 0U);
+      cache_value_.assign(static_cast<std::size_t>(space), 0.0);
+    }
+    const int p = std::max(1, params_.population);
+    population_.assign(static_cast<std::size_t>(p) * horizon_, 0);
+    fitness_.assign(static_cast<std::size_t>(p), 0.0);
+    trial_.assign(static_cast<std::size_t>(horizon_), 0);
+  }
+
+  int horizon() const { return horizon_; }
+  const DeParams& params() const { return params_; }
+
+  /// Runs DE. `fitness(const Turn* plan)` returns the value to maximize.
+  template <typename Fitness>
+  DeResult optimize(const std::vector<std::vector<Turn>>& seeds, Rng& rng, Fitness&& fitness) {
+    const int L = horizon_;
+    const int P = std::max(1, params_.population);
+    ++epoch_;
+    if (epoch_ == 0) {
+      std::fill(cache_stamp_.begin(), cache_stamp_.end(), 0U);
+      epoch_ = 1;
+    }
+    DeResult result;
+    auto eval = [&](const Turn* x) {
+      if (!cache_stamp_.empty()) {
+        std::size_t code = 0;
+        for (int j = 0; j < L; ++j) {
+          code = code * 3 + static_cast<std::size_t>(x[j] + 1);
+        }
+        if (cache_stamp_[code] == epoch_) {
+          ++result.cache_hits;
+          return cache_value_[code];
+        }
+        const double v = fitness(x);
+        ++result.evaluations;
+        cache_stamp_[code] = epoch_;
+        cache_value_[code] = v;
+        return v;
+      }
+      ++result.evaluations;
+      return fitness(x);
+    };
+    for (int i = 0; i < P; ++i) {
+      Turn* x = &population_[static_cast<std::size_t>(i) * L];
+      if (i < static_cast<int>(seeds.size())) {
+        for (int j = 0; j < L; ++j) {
+          x[j] = j < static_cast<int>(seeds[i].size()) ? std::clamp(seeds[i][j], -1, 1) : 0;
+        }
+      } else {
+        for (int j = 0; j < L; ++j) {
+          x[j] = uniformIndex(rng, 3) - 1;
+        }
+      }
+      fitness_[i] = eval(x);
+    }
+    const double F = params_.mutation_factor;
+    const double CR = params_.crossover_rate;
+    for (int g = 0; g < params_.generations; ++g) {
+      for (int i = 0; i < P; ++i) {
+        int r1 = 0;
+        int r2 = 0;
+        int r3 = 0;
+        if (P >= 4) {
+          do {
+            r1 = uniformIndex(rng, P);
+          } while (r1 == i);
+          do {
+            r2 = uniformIndex(rng, P);
+          } while (r2 == i || r2 == r1);
+          do {
+            r3 = uniformIndex(rng, P);
+          } while (r3 == i || r3 == r1 || r3 == r2);
+        } else {
+          r1 = uniformIndex(rng, P);
+          r2 = uniformIndex(rng, P);
+          r3 = uniformIndex(rng, P);
+        }
+        const Turn* x = &population_[static_cast<std::size_t>(i) * L];
+        const Turn* x1 = &population_[static_cast<std::size_t>(r1) * L];
+        const Turn* x2 = &population_[static_cast<std::size_t>(r2) * L];
+        const Turn* x3 = &population_[static_cast<std::size_t>(r3) * L];
+        const int j_rand = uniformIndex(rng, L);
+        for (int j = 0; j < L; ++j) {
+          if (j == j_rand || uniform01(rng) < CR) {
+            const double v = x1[j] + F * (x2[j] - x3[j]);
+            trial_[j] = static_cast<Turn>(std::clamp(std::lround(v), -1L, 1L));
+          } else {
+            trial_[j] = x[j];
+          }
+        }
+        const double f = eval(trial_.data());
+        if (f >= fitness_[i]) {
+          std::copy(trial_.begin(), trial_.end(), &population_[static_cast<std::size_t>(i) * L]);
+          fitness_[i] = f;
+        }
+      }
+    }
+    int best = 0;
+    for (int i = 1; i < P; ++i) {
+      if (fitness_[i] > fitness_[best]) {
+        best = i;
+      }
+    }
+    result.best.assign(&population_[static_cast<std::size_t>(best) * L],
+                       &population_[static_cast<std::size_t>(best) * L] + L);
+    result.value = fitness_[best];
+    return result;
+  }
+
+ private:
+  int horizon_;
+  DeParams params_;
+  std::vector<Turn> population_;
+  std::vector<double> fitness_;
+  std::vector<Turn> trial_;
+  std::vector<std::uint32_t> cache_stamp_;
+  std::vector<double> cache_value_;
+  std::uint32_t epoch_ = 0;
+};
+
+}  // namespace deroa::planner

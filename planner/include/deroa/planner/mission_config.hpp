@@ -1,0 +1,97 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "deroa/geometry/grid_spec.hpp"
+#include "deroa/planner/sensor.hpp"
+#include "deroa/planner/world_model.hpp"
+
+namespace deroa::planner {
+
+/// Reward weights of Eq. 6–7 (S1 is the hard constraint and multiplies the sum).
+struct RewardWeights {
+  double beta2 = 0.2;  ///< S2, communication
+  double beta3 = 0.3;  ///< S3, energy (turns), Eq. 4
+  double beta4 = 0.5;  ///< S4, high-probability coverage, Eq. 5
+};
+
+enum class FaultMode { None, Scheduled, Random };
+
+/// "UAV `uav` fails at `time_s`" (UAV ids are 1-based, as in the paper's figures).
+struct ScheduledFault {
+  int uav = 1;
+  double time_s = 0.0;  ///< [s] from mission start
+};
+
+/// Everything in mission.yaml, in SI units. Defaults follow the paper (section 4.1.2).
+/// The YAML schema and its units are listed in planner/README.md.
+struct MissionConfig {
+  // --- fleet ---
+  int uav_count = 10;
+  std::vector<geometry::Cell> starts;       ///< explicit start cells; empty → spread from base
+  std::optional<Eigen::Vector2d> base_xy;   ///< base position [m, grid CRS]; unset → map centre
+  int start_heading = 0;                    ///< 0 = north, clockwise in 45° steps (0..7)
+  double speed_mps = 80.0 / 3.6;            ///< cruise speed [m/s] (80 km/h)
+  double altitude_m = 5000.0;               ///< flight altitude h [m]
+  double endurance_s = 5.0 * 3600.0;        ///< maximum flight time [s] (5 h)
+  // --- sensor ---
+  std::optional<double> sensor_radius_m;    ///< given directly: circular footprint R [m]
+  double half_angle_deg = 45.0;             ///< θ; R = h·tan θ = 5 km with the defaults
+  double tilt_deg = 0.0;                    ///< α; semi-major h·tan(θ + |α|)
+  DetectionModel detection;                 ///< P_d = 0.9, P_fa = 0.05
+  // --- mission ---
+  std::optional<double> duration_s = 150.0 * 60.0;  ///< mission time T [s]
+  std::optional<int> duration_steps;        ///< or T in straight-step times (cell_size/speed)
+  double separation_m = 2000.0;             ///< d_1, minimum distance between UAVs [m]
+  double comm_range_m = 50000.0;            ///< d_2 (d_c), communication range [m]
+  int target_count = 10;                    ///< M simulated ground-truth targets
+  double high_probability_threshold = 0.6;  ///< τ: "high-probability" cells have p > τ
+  // --- planner (DE + DMPC) ---
+  int horizon = 8;                          ///< L, steps per plan (individual dimension)
+  int population = 16;                      ///< DE population size
+  int generations = 12;                     ///< DE generations per planning cycle
+  double mutation_factor = 0.5;             ///< DE F
+  double crossover_rate = 0.7;              ///< DE CR
+  int steps_per_cycle = 1;                  ///< steps executed before re-planning
+  RewardWeights weights_inside{0.2, 0.3, 0.5};   ///< UAV in a cell with prior p > τ (Eq. 6)
+  RewardWeights weights_outside{0.2, 0.1, 0.7};  ///< otherwise (Eq. 7)
+  // --- faults ---
+  FaultMode fault_mode = FaultMode::None;
+  std::vector<ScheduledFault> scheduled_faults;
+  double fault_rate_per_hour = 0.0;         ///< per UAV, exponential failure times
+  // --- simulation ---
+  std::uint64_t seed = 1;
+};
+
+/// Reads mission.yaml strictly: an unknown key, a wrong type or a value out of range throws
+/// InputError "<file>:<line>:<col>: key '<section.key>' …". A missing file throws InputError
+/// naming it. Map-independent cross checks (d_1 < d_2, …) run too; map-dependent ones are in
+/// validateMission.
+MissionConfig loadMissionConfig(const std::filesystem::path& yaml);
+
+/// The same from YAML text; `source` names it in messages.
+MissionConfig parseMissionConfig(const std::string& yaml_text, const std::string& source);
+
+/// Map-independent checks of a config built in code (ranges, d_1 < d_2, duration ≤ endurance
+/// when given in minutes, scheduled faults naming existing UAVs). Throws InputError naming the
+/// key and `source`.
+void validateConfig(const MissionConfig& config, const std::string& source);
+
+/// The footprint shape of the config's sensor.
+FootprintShape footprintShape(const MissionConfig& config);
+
+/// Mission time T [s] on a grid (duration_steps needs the cell size).
+double missionDurationS(const MissionConfig& config, const geometry::GridSpec& spec);
+
+/// Straight-step time cell_size / speed [s].
+inline double straightStepS(const MissionConfig& config, const geometry::GridSpec& spec) {
+  return spec.cell_size / config.speed_mps;
+}
+
+}  // namespace deroa::planner

@@ -1,0 +1,118 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "deroa/geometry/polygon.hpp"
+#include "deroa/geometry/raster.hpp"
+#include "deroa/planner/mission_config.hpp"
+
+namespace deroa::planner {
+
+/// What the CLI hands over after reading a map bundle. All three share prior.spec().
+struct PlanningMap {
+  geometry::Raster<float> prior;             ///< p ∈ [0, 1], no NaN
+  geometry::Raster<std::uint8_t> obstacle;   ///< 1 = cannot be entered, never observed
+  std::vector<geometry::Polygon> obstacles;  ///< obstacle polygons, grid CRS [m] (may be empty)
+};
+
+/// One point of a UAV's cell-by-cell track: where it is, its heading on arrival and when.
+struct TrackPoint {
+  geometry::Cell cell;
+  int heading = 0;       ///< 0 = north, clockwise in 45° steps
+  double time_s = 0.0;   ///< mission time of arrival [s]
+  Eigen::Vector2d xy{0.0, 0.0};  ///< world centre of the cell [m, grid CRS]
+};
+
+/// A waypoint of the simplified path (a kept track point or a shortcut end).
+struct Waypoint {
+  geometry::Cell cell;
+  Eigen::Vector2d xy{0.0, 0.0};  ///< [m, grid CRS]
+  double time_s = 0.0;           ///< arrival time at this cell along the flown track [s]
+  int track_index = 0;           ///< index into UavResult::track
+};
+
+enum class UavStatus { Working, Faulty };
+
+struct UavResult {
+  int id = 1;  ///< 1-based, as in the paper's figures
+  UavStatus status = UavStatus::Working;
+  std::optional<double> failure_time_s;  ///< set when Faulty [s]
+  std::vector<TrackPoint> track;         ///< every cell flown, first = start at t = 0
+  std::vector<Waypoint> waypoints;       ///< simplified path (start, inflections, end)
+  int turns_before = 0;                  ///< ±45° heading changes along the track
+  int turns_after = 0;                   ///< direction changes of the simplified path
+  double path_length_m = 0.0;            ///< along the track (cell centre to centre) [m]
+  /// True when the UAV stopped before the mission end without failing: no feasible step
+  /// existed (boxed in by obstacles, the map edge or neighbours).
+  bool stopped_early = false;
+};
+
+struct TargetResult {
+  geometry::Cell cell;
+  Eigen::Vector2d xy{0.0, 0.0};
+  bool found = false;
+  std::optional<double> first_detection_s;
+  std::optional<int> found_by;  ///< UAV id of the first true detection
+};
+
+/// Wall-clock timing of a run [ms]. Never written to mission.json.
+struct Timing {
+  int planning_calls = 0;        ///< DE runs (one per UAV per control cycle)
+  double cycle_median_ms = 0.0;  ///< per UAV per cycle (DE incl. reward)
+  double cycle_max_ms = 0.0;
+  double planning_total_ms = 0.0;
+  double de_ms = 0.0;            ///< DE bookkeeping (planning minus reward)
+  double reward_ms = 0.0;        ///< inside reward evaluations
+  double map_update_ms = 0.0;    ///< sensing simulation + Bayes updates
+  double mission_ms = 0.0;       ///< whole planMission
+  std::int64_t reward_evaluations = 0;
+  std::int64_t cache_hits = 0;
+};
+
+/// Mission metrics (section 4.1.3 and DESIGN.md). Fractions in [0, 1].
+struct Metrics {
+  int uav_count = 0;
+  int faulty_count = 0;
+  int enterable_cells = 0;   ///< N_t of Eq. 8 (non-obstacle cells)
+  int high_prob_cells = 0;   ///< enterable cells with prior p > τ
+  int covered_cells = 0;     ///< N_c, fleet
+  int covered_cells_working = 0;
+  double coverage = 0.0;                 ///< Eq. 8, fleet: cells ever in a footprint / N_t
+  double coverage_working = 0.0;         ///< Eq. 8, UAVs still Working at the end only
+  double high_prob_coverage = 0.0;       ///< over prior p > τ cells, fleet (0 if none)
+  double high_prob_coverage_working = 0.0;
+  double discovery_probability = 0.0;    ///< Eq. 9 = Σ q(c)(1 − (1−P_d)^looks(c)), fleet
+  double discovery_probability_working = 0.0;
+  double coverage_bound = 0.0;           ///< swath-limited bound on `coverage`
+  double coverage_bound_working = 0.0;
+  double discovery_bound = 0.0;          ///< best-cells prior-mass bound on Eq. 9
+  double swath_area_ratio = 0.0;         ///< N·(πab + 2b·v·T)/area_enterable, continuous form
+  int targets_total = 0;
+  int targets_found = 0;
+  int true_detections = 0;
+  int false_alarms = 0;
+  int turns_before = 0;                  ///< fleet totals
+  int turns_after = 0;
+  double path_length_m = 0.0;            ///< fleet total [m]
+  Timing timing;
+};
+
+/// Everything a plan run produces.
+struct MissionResult {
+  MissionConfig config;
+  geometry::GridSpec spec;
+  double duration_s = 0.0;                ///< T [s]
+  FootprintShape footprint;
+  std::vector<UavResult> uavs;
+  geometry::Raster<float> posterior;      ///< the map after all Bayes updates
+  geometry::Raster<std::int32_t> looks;   ///< observations per cell
+  std::vector<TargetResult> targets;      ///< ground truth of the simulation
+  Metrics metrics;
+};
+
+}  // namespace deroa::planner

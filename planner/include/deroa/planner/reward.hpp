@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "deroa/planner/kinematics.hpp"
+#include "deroa/planner/mission_config.hpp"
+#include "deroa/planner/sensor.hpp"
+#include "deroa/planner/trajectory.hpp"
+#include "deroa/planner/world_model.hpp"
+
+namespace deroa::planner {
+
+/// What a neighbour shared: its motion around now (recent track + the rest of its plan) and
+/// the poses of its plan (used so two UAVs do not both claim the same unseen cells).
+struct NeighbourPlan {
+  int uav_id = 0;
+  TimedPath path;
+  std::vector<Pose> planned_poses;
+};
+
+/// Fixed inputs of the reward (section 3.4).
+struct RewardParams {
+  double separation_m = 2000.0;   ///< d_1 [m]
+  double comm_range_m = 50000.0;  ///< d_2 [m]
+  double threshold = 0.6;         ///< τ, high-probability threshold
+  double speed_mps = 80.0 / 3.6;  ///< [m/s]
+  double end_time_s = 0.0;        ///< steps ending after this time are not flown [s]
+  int horizon = 8;                ///< L
+  RewardWeights inside{0.2, 0.3, 0.5};
+  RewardWeights outside{0.2, 0.1, 0.7};
+};
+
+/// The parts of one plan's reward.
+struct RewardBreakdown {
+  bool feasible = false;   ///< S1: no obstacle, no map edge, no neighbour closer than d_1
+  int feasible_steps = 0;  ///< steps before the first infeasible one (= steps when feasible)
+  int steps = 0;           ///< steps that end before the mission end (≤ L)
+  int turns = 0;           ///< non-zero turns among those steps
+  double s2 = 0.0;         ///< communication ∈ [0, 1]
+  double s3 = 0.0;         ///< energy, Eq. 4: 1 − turns / L
+  double s4 = 0.0;         ///< high-probability coverage, Eq. 5, ∈ [0, 1]
+  double hc = 0.0;         ///< HC(t): soft count of high-probability cells newly observed
+  double dc = 0.0;         ///< ΔC(t): never-observed cells newly observed
+  bool inside = false;     ///< UAV's cell has prior p > τ (Eq. 6 weights) or not (Eq. 7)
+  /// Feasible: β2·S2 + β3·S3 + β4·S4 ∈ [0, 1]. Infeasible: −2 + feasible_steps / L ∈ [−2, −1),
+  /// below every feasible plan, and higher for plans that stay feasible longer.
+  double value = 0.0;
+};
+
+/// Evaluates L-step turn plans of one UAV against the shared map and the neighbours' plans.
+///
+/// S4 (Eq. 5), made concrete: N = cells newly observed by the plan = cells of the footprints at
+/// the plan's poses 1..L, minus the footprint at the start pose (seen already), minus the
+/// footprints along the neighbours' shared plans, each counted once (epoch stamps), obstacle and
+/// off-map cells excluded. Then
+///   HC(t) = Σ_{c∈N} min(1, p(c)/τ)   (high-probability cells, soft below τ; p = current map)
+///   ΔC(t) = |{c ∈ N : looks(c) = 0}|  (cells nobody has observed yet)
+///   S4    = (HC(t) + ΔC(t)) / (HC + C),  HC = C = L · (largest leading edge)
+/// i.e. the paper's normalizers are taken as the most an L-step plan can gain, so S4 ∈ [0, 1].
+///
+/// S2: the fraction of the plan's steps at which the UAV is within d_2 of at least one
+/// neighbour; 1 when no other working UAV exists; 0 when others exist but none is in range.
+/// S1 checks, per step, the exact minimum distance of the piecewise-linear motions against each
+/// neighbour's path (equal times), plus obstacles and map edges.
+class RewardEvaluator {
+ public:
+  RewardEvaluator(const WorldModel& world, const FootprintTables& tables, RewardParams params);
+
+  /// Starts a planning call for a UAV at `start`. `neighbours` are the UAVs in range (their
+  /// data must outlive the calls to evaluate()); `others_working` says whether any other
+  /// working UAV exists at all (for S2).
+  void begin(const Pose& start, const std::vector<const NeighbourPlan*>& neighbours,
+             bool others_working);
+
+  /// Reward of `plan` (params.horizon turns in {−1, 0, +1}).
+  RewardBreakdown evaluate(const Turn* plan);
+  double value(const Turn* plan) { return evaluate(plan).value; }
+
+  /// True when a single step with `turn` from `pose` is feasible (map, obstacles, d_1).
+  bool stepFeasible(const Pose& pose, Turn turn);
+
+  const RewardParams& params() const { return params_; }
+
+ private:
+  const WorldModel& world_;
+  const FootprintTables& tables_;
+  RewardParams params_;
+  Pose start_;
+  std::vector<const NeighbourPlan*> neighbours_;
+  std::vector<int> base_cursor_;
+  std::vector<int> cursor_;
+  bool others_working_ = false;
+  std::vector<std::uint32_t> seen_;  ///< epoch stamps: cell counted in this evaluation
+  std::uint32_t call_epoch_ = 0;     ///< stamp of the start/neighbour footprints this call
+  std::uint32_t eval_epoch_ = 0;
+  double s4_norm_ = 1.0;
+};
+
+}  // namespace deroa::planner

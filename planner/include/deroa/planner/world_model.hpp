@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "deroa/geometry/raster.hpp"
+
+namespace deroa::planner {
+
+/// Sensor reliability: P(D|H) = p_d (detection given a target), P(D|¬H) = p_fa (false alarm).
+struct DetectionModel {
+  double p_d = 0.9;
+  double p_fa = 0.05;
+};
+
+/// Bayes update of one cell, Eq. 3:
+///   detection:     P(H|D)  = P_d·p / (P_d·p + P_fa·(1 − p))
+///   no detection:  P(H|¬D) = (1−P_d)·p / ((1−P_d)·p + (1−P_fa)·(1 − p))
+/// When the denominator is 0 the observation has zero likelihood under both hypotheses (e.g. a
+/// detection with P_fa = 0 at p = 0, or no detection with P_d = 1 at p = 1): the model rules it
+/// out, so it carries no usable information and p is returned unchanged (never NaN).
+/// The result is clamped to [0, 1].
+double bayesUpdate(double p, bool detected, const DetectionModel& model);
+
+/// The shared probability map (paper 3.3): target-existence probability per cell, the obstacle
+/// mask and per-cell look counts. One map for the whole fleet (see planner/README.md).
+/// Storage is row-major, index = row·cols + col.
+class WorldModel {
+ public:
+  WorldModel() = default;
+  /// `prior` values must lie in [0, 1]. Obstacle cells are never observed.
+  WorldModel(const geometry::Raster<float>& prior,
+             const geometry::Raster<std::uint8_t>& obstacle,
+             DetectionModel model);
+
+  const geometry::GridSpec& spec() const { return spec_; }
+  int rows() const { return spec_.rows; }
+  int cols() const { return spec_.cols; }
+  int index(geometry::Cell c) const { return c.row * spec_.cols + c.col; }
+  bool contains(geometry::Cell c) const { return spec_.contains(c); }
+  /// On the map and not an obstacle.
+  bool enterable(geometry::Cell c) const { return contains(c) && blocked_[index(c)] == 0; }
+  bool enterableIndex(int i) const { return blocked_[i] == 0; }
+
+  double probability(geometry::Cell c) const { return probability_[index(c)]; }
+  double probabilityAt(int i) const { return probability_[i]; }
+  double prior(geometry::Cell c) const { return prior_[index(c)]; }
+  double priorAt(int i) const { return prior_[i]; }
+  std::int32_t looks(geometry::Cell c) const { return looks_[index(c)]; }
+  std::int32_t looksAt(int i) const { return looks_[i]; }
+
+  /// One observation of cell `c` (must be enterable): Bayes update Eq. 3 and look count + 1.
+  void observe(geometry::Cell c, bool detected);
+
+  const DetectionModel& detectionModel() const { return model_; }
+
+  /// The current map (after all updates so far) and the look counts as rasters.
+  geometry::Raster<float> posterior() const;
+  geometry::Raster<std::int32_t> lookCounts() const;
+
+ private:
+  geometry::GridSpec spec_;
+  DetectionModel model_;
+  std::vector<float> prior_;
+  std::vector<float> probability_;
+  std::vector<std::int32_t> looks_;
+  std::vector<std::uint8_t> blocked_;
+};
+
+}  // namespace deroa::planner

@@ -1,0 +1,174 @@
+// SPDX-License-Identifier: MIT
+#include "deroa/planner/reward.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "deroa/geometry/grid_spec.hpp"
+
+namespace deroa::planner {
+
+namespace {
+
+TimedPoint pointOf(const geometry::GridSpec& spec, const Pose& pose) {
+  const Eigen::Vector2d xy = geometry::cellCenter(spec, pose.cell);
+  return {pose.time_s, xy.x(), xy.y()};
+}
+
+}  // namespace
+
+RewardEvaluator::RewardEvaluator(const WorldModel& world, const FootprintTables& tables,
+                                 RewardParams params)
+    : world_(world), tables_(tables), params_(params) {
+  seen_.assign(static_cast<std::size_t>(world_.spec().cellCount()), 0U);
+  s4_norm_ = 2.0 * params_.horizon * std::max(1, tables_.maxLeadingEdge());
+}
+
+void RewardEvaluator::begin(const Pose& start, const std::vector<const NeighbourPlan*>& neighbours,
+                            bool others_working) {
+  start_ = start;
+  neighbours_ = neighbours;
+  others_working_ = others_working;
+  if (eval_epoch_ >= std::numeric_limits<std::uint32_t>::max() - 1000000U) {
+    std::fill(seen_.begin(), seen_.end(), 0U);
+    eval_epoch_ = 0;
+  }
+  call_epoch_ = ++eval_epoch_;
+  const int rows = world_.rows();
+  const int cols = world_.cols();
+  auto stamp = [&](const Pose& pose) {
+    for (const Offset o : tables_.footprint(pose.heading)) {
+      const int r = pose.cell.row + o.drow;
+      const int c = pose.cell.col + o.dcol;
+      if (r >= 0 && r < rows && c >= 0 && c < cols) {
+        seen_[static_cast<std::size_t>(r * cols + c)] = call_epoch_;
+      }
+    }
+  };
+  stamp(start);
+  base_cursor_.assign(neighbours_.size(), 0);
+  for (std::size_t n = 0; n < neighbours_.size(); ++n) {
+    for (const Pose& p : neighbours_[n]->planned_poses) {
+      stamp(p);
+    }
+    const TimedPath& path = neighbours_[n]->path;
+    int k = 0;
+    while (k + 1 < static_cast<int>(path.size()) && path[k + 1].t <= start.time_s) {
+      ++k;
+    }
+    base_cursor_[n] = k;
+  }
+  cursor_ = base_cursor_;
+}
+
+bool RewardEvaluator::stepFeasible(const Pose& pose, Turn turn) {
+  const geometry::GridSpec& spec = world_.spec();
+  const Pose next = stepPose(pose, turn, spec.cell_size, params_.speed_mps);
+  if (!world_.enterable(next.cell)) {
+    return false;
+  }
+  const TimedPoint a0 = pointOf(spec, pose);
+  const TimedPoint a1 = pointOf(spec, next);
+  for (std::size_t n = 0; n < neighbours_.size(); ++n) {
+    int cursor = 0;
+    if (segmentMinDistance(a0, a1, neighbours_[n]->path, cursor) < params_.separation_m) {
+      return false;
+    }
+  }
+  return true;
+}
+
+RewardBreakdown RewardEvaluator::evaluate(const Turn* plan) {
+  RewardBreakdown out;
+  const geometry::GridSpec& spec = world_.spec();
+  const int rows = spec.rows;
+  const int cols = spec.cols;
+  const int horizon = params_.horizon;
+  const std::uint32_t epoch = ++eval_epoch_;
+  const std::uint32_t pre = call_epoch_;
+  std::copy(base_cursor_.begin(), base_cursor_.end(), cursor_.begin());
+
+  out.inside = world_.prior(start_.cell) > params_.threshold;
+  const RewardWeights& w = out.inside ? params_.inside : params_.outside;
+  const double inv_tau = params_.threshold > 0.0 ? 1.0 / params_.threshold : 0.0;
+  const std::size_t n_neighbours = neighbours_.size();
+
+  Pose pose = start_;
+  TimedPoint prev = pointOf(spec, pose);
+  int connected_steps = 0;
+  bool feasible = true;
+  double hc = 0.0;
+  double dc = 0.0;
+  for (int k = 0; k < horizon; ++k) {
+    const Turn turn = plan[k];
+    const Pose next = stepPose(pose, turn, spec.cell_size, params_.speed_mps);
+    if (next.time_s > params_.end_time_s) {
+      break;  // the mission ends before this step: the rest of the plan is never flown
+    }
+    if (!world_.enterable(next.cell)) {
+      feasible = false;
+      break;
+    }
+    const TimedPoint cur = pointOf(spec, next);
+    bool connected = false;
+    for (std::size_t n = 0; n < n_neighbours; ++n) {
+      double end_d = 0.0;
+      const double d = segmentMinDistance(prev, cur, neighbours_[n]->path, cursor_[n], &end_d);
+      if (d < params_.separation_m) {
+        feasible = false;
+        break;
+      }
+      connected = connected || end_d <= params_.comm_range_m;
+    }
+    if (!feasible) {
+      break;
+    }
+    if (connected) {
+      ++connected_steps;
+    }
+    if (turn != 0) {
+      ++out.turns;
+    }
+    for (const Offset o : tables_.leadingEdge(pose.heading, turn)) {
+      const int r = next.cell.row + o.drow;
+      const int c = next.cell.col + o.dcol;
+      if (r < 0 || r >= rows || c < 0 || c >= cols) {
+        continue;
+      }
+      const int i = r * cols + c;
+      std::uint32_t& s = seen_[static_cast<std::size_t>(i)];
+      if (s == epoch || s == pre || !world_.enterableIndex(i)) {
+        continue;
+      }
+      s = epoch;
+      const double p = world_.probabilityAt(i);
+      hc += inv_tau > 0.0 ? std::min(1.0, p * inv_tau) : (p > 0.0 ? 1.0 : 0.0);
+      if (world_.looksAt(i) == 0) {
+        dc += 1.0;
+      }
+    }
+    ++out.steps;
+    pose = next;
+    prev = cur;
+  }
+  out.feasible = feasible;
+  out.feasible_steps = out.steps;
+  out.hc = hc;
+  out.dc = dc;
+  out.s3 = 1.0 - static_cast<double>(out.turns) / horizon;
+  out.s4 = std::min(1.0, (hc + dc) / s4_norm_);
+  if (n_neighbours == 0) {
+    out.s2 = others_working_ ? 0.0 : 1.0;
+  } else {
+    out.s2 = out.steps > 0 ? static_cast<double>(connected_steps) / out.steps : 1.0;
+  }
+  if (!feasible) {
+    out.value = -2.0 + static_cast<double>(out.feasible_steps) / horizon;
+    return out;
+  }
+  out.value = w.beta2 * out.s2 + w.beta3 * out.s3 + w.beta4 * out.s4;
+  return out;
+}
+
+}  // namespace deroa::planner

@@ -1,0 +1,13 @@
+add_library(deroa_cli STATIC
+  cli.cpp
+  cmd_map.cpp
+  cmd_plan.cpp
+)
+target_include_directories(deroa_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(deroa_cli PUBLIC deroa::mapbuild CLI11::CLI11)
+deroa_target_defaults(deroa_cli)
+
+add_executable(deroa main.cpp)
+target_link_libraries(deroa PRIVATE deroa_cli)
+deroa_target_defaults(deroa)
+install(TARGETS deroa)

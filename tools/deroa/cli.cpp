@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: MIT
+#include "cli.hpp"
+
+#include <unistd.h>
+
+#include <iostream>
+
+#include "deroa/geometry/error.hpp"
+
+namespace deroa::cli {
+
+namespace {
+constexpr const char* kExitCodes =
+    "Exit codes: 0 ok, 1 bad input or failed run, 2 usage error, 3 internal error.";
+}
+
+void progress(const Dispatch& dispatch, const std::string& what) {
+  if (dispatch.quiet || !::isatty(STDERR_FILENO)) return;
+  std::cerr << "deroa: " << what << "\n";
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"deroa — prior maps and cooperative multi-UAV search plans (DEROA)", "deroa"};
+  app.footer(kExitCodes);
+  app.set_version_flag("--version", "deroa 0.1.0");
+  app.require_subcommand(1);
+  Dispatch dispatch;
+  app.add_flag("-q,--quiet", dispatch.quiet, "Print no progress");
+  addMapCommands(app, dispatch);
+  addPlanCommand(app, dispatch);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? kOk : kUsage;
+  }
+  try {
+    return dispatch.run ? dispatch.run() : kUsage;
+  } catch (const deroa::Error& e) {
+    std::cerr << "deroa: error: " << e.what() << "\n";
+    return kFailed;
+  } catch (const std::exception& e) {
+    std::cerr << "deroa: internal error: " << e.what() << "\n";
+    return kInternal;
+  }
+}
+
+}  // namespace deroa::cli

@@ -1,0 +1,28 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+
+namespace deroa::cli {
+
+/// Exit codes (also in --help and the README).
+enum ExitCode : int { kOk = 0, kFailed = 1, kUsage = 2, kInternal = 3 };
+
+/// What the chosen subcommand will run once parsing succeeded.
+struct Dispatch {
+  std::function<int()> run;
+  bool quiet = false;
+};
+
+void addMapCommands(CLI::App& app, Dispatch& dispatch);
+void addPlanCommand(CLI::App& app, Dispatch& dispatch);
+
+/// Progress on stderr, only when stderr is a terminal and not --quiet.
+void progress(const Dispatch& dispatch, const std::string& what);
+
+/// Parses, runs the subcommand and turns every error into one stderr line and an exit code.
+int run(int argc, char** argv);
+
+}  // namespace deroa::cli

@@ -1,0 +1,188 @@
+// SPDX-License-Identifier: MIT
+// deroa map build | info | import | synth
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "cli.hpp"
+#include "deroa/geometry/error.hpp"
+#include "deroa/geometry/geotiff.hpp"
+#include "deroa/mapbuild/bundle.hpp"
+#include "deroa/mapbuild/layer_reader.hpp"
+#include "deroa/mapbuild/map_builder.hpp"
+#include "deroa/mapbuild/preview.hpp"
+#include "deroa/mapbuild/synth.hpp"
+
+namespace deroa::cli {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+void printSummary(const fs::path& dir, const mapbuild::MapBundle& bundle) {
+  const auto& spec = bundle.layers.spec();
+  const json stats = mapbuild::bundleStatistics(bundle.layers);
+  std::ostringstream out;
+  out << std::setprecision(6);
+  out << "map bundle            " << dir.string() << "\n";
+  out << "grid                  " << spec.rows << " rows x " << spec.cols << " cols of "
+      << spec.cell_size << " m (" << spec.height() / 1000 << " km x " << spec.width() / 1000
+      << " km)\n";
+  out << "CRS                   " << mapbuild::crsName(spec.crs_wkt) << "\n";
+  out << std::fixed << std::setprecision(1);
+  out << "extent [m]            x " << spec.minX() << " .. " << spec.maxX() << ", y "
+      << spec.minY() << " .. " << spec.maxY() << "\n";
+  out << std::setprecision(3);
+  out << "band value ranges     (min / mean / max)\n";
+  for (const auto& band : bundle.layers.names()) {
+    const json& s = stats[band];
+    out << "  " << std::left << std::setw(20) << band << std::right << s["min"].get<double>()
+        << " / " << s["mean"].get<double>() << " / " << s["max"].get<double>() << "\n";
+  }
+  out << std::setprecision(1);
+  out << "enterable cells with prior p > 0.6   "
+      << 100.0 * stats["share_enterable_cells_prior_above_0.6"].get<double>() << " %\n";
+  out << "obstacle cells (share of all cells)  "
+      << 100.0 * stats["obstacle_share"].get<double>() << " % ("
+      << bundle.obstacles.size() << " obstacle polygons)\n";
+  std::cout << out.str();
+}
+
+int mapBuild(const Dispatch& d, const std::string& config_path, const std::string& out_dir) {
+  const auto cfg = mapbuild::loadRegionConfig(config_path);
+  const auto built = mapbuild::buildMap(cfg, [&](const std::string& s) { progress(d, "map build: " + s); });
+  progress(d, "map build: writing " + out_dir);
+  const auto& spec = built.bundle.layers.spec();
+  std::ostringstream title;
+  title << cfg.name << ": prior p (Eq. 2), " << spec.rows << " x " << spec.cols << " cells of "
+        << spec.cell_size << " m";
+  mapbuild::writeBundle(out_dir, built.bundle,
+                        mapbuild::previewPng(built.bundle.layers, built.roads,
+                                             built.bundle.obstacles, title.str()));
+  for (const auto& note : built.notes) std::cout << "note: " << note << "\n";
+  printSummary(out_dir, built.bundle);
+  std::cout << "wrote " << (fs::path(out_dir) / "layers.tif").string() << " (bands: prior, road_buffer, flatness, shelter, vegetation, obstacle)\n"
+            << "      " << (fs::path(out_dir) / "obstacles.geojson").string() << "\n"
+            << "      " << (fs::path(out_dir) / "manifest.json").string() << "\n"
+            << "      " << (fs::path(out_dir) / "preview.png").string() << "\n";
+  return kOk;
+}
+
+int mapInfo(const std::string& dir) {
+  printSummary(dir, mapbuild::readBundle(dir));
+  return kOk;
+}
+
+int mapImport(const std::string& prior_path, const std::string& obstacles_path, double buffer_m,
+              const std::string& out_dir) {
+  if (!fs::exists(prior_path)) throw InputError(prior_path, "file not found");
+  geometry::LayeredGrid source = geometry::readGeoTiff(prior_path);
+  geometry::GridSpec spec = source.spec();
+  if (spec.crs_wkt.empty()) throw InputError(prior_path, "raster has no CRS; assign one (e.g. gdal_edit.py -a_srs)");
+  spec.crs_wkt = mapbuild::projectedMetricCrsWkt(spec.crs_wkt, prior_path);
+  const geometry::Raster<float>& band = source.at(source.names().front());
+  geometry::Raster<float> prior(spec);
+  geometry::Raster<std::uint8_t> nodata(spec, 0);
+  long outside = 0;
+  for (int r = 0; r < spec.rows; ++r) {
+    for (int c = 0; c < spec.cols; ++c) {
+      const float v = band(r, c);
+      if (std::isnan(v)) {
+        nodata(r, c) = 1;
+        prior(r, c) = 0.0f;
+      } else if (v < 0.0f || v > 1.0f) {
+        ++outside;
+      } else {
+        prior(r, c) = v;
+      }
+    }
+  }
+  if (outside > 0) {
+    throw InputError(prior_path, std::to_string(outside) +
+                                     " cells hold values outside [0,1]; a prior is a probability "
+                                     "per cell (rescale it first)");
+  }
+  if (cv::countNonZero(nodata.mat()) == spec.cellCount()) throw InputError(prior_path, "raster holds only nodata");
+  std::vector<geometry::Polygon> obstacles;
+  json inputs = json::array({{{"role", "prior"}, {"path", prior_path}, {"sha256", mapbuild::sha256File(prior_path)}}});
+  if (!obstacles_path.empty()) {
+    const auto polys = mapbuild::readPolygons({obstacles_path, "", ""}, spec.crs_wkt, std::nullopt);
+    obstacles = geometry::bufferedUnion(polys, buffer_m);
+    inputs.push_back({{"role", "no_fly"}, {"path", obstacles_path}, {"sha256", mapbuild::sha256File(obstacles_path)}});
+  }
+  const auto mask = geometry::rasterizePolygons(spec, obstacles);
+  geometry::Raster<float> obstacle(spec);
+  for (int r = 0; r < spec.rows; ++r) {
+    for (int c = 0; c < spec.cols; ++c) {
+      const bool blocked = mask(r, c) || nodata(r, c);
+      obstacle(r, c) = blocked ? 1.0f : 0.0f;
+      if (blocked) prior(r, c) = 0.0f;
+    }
+  }
+  geometry::LayeredGrid layers(spec);
+  layers.add("prior", prior);
+  layers.add("obstacle", obstacle);
+  mapbuild::MapBundle bundle{layers, obstacles, {}};
+  bundle.manifest = {{"format", "deroa-map-bundle"}, {"format_version", 1}, {"kind", "imported"},
+                     {"grid", {{"crs", mapbuild::crsName(spec.crs_wkt)}, {"origin_x", spec.origin.x()},
+                               {"origin_y", spec.origin.y()}, {"cell_size_m", spec.cell_size},
+                               {"rows", spec.rows}, {"cols", spec.cols}}},
+                     {"bands", layers.names()}, {"inputs", inputs},
+                     {"parameters", {{"no_fly_buffer_m", buffer_m},
+                                     {"nodata_cells_as_obstacles", cv::countNonZero(nodata.mat())}}},
+                     {"statistics", mapbuild::bundleStatistics(layers)}};
+  mapbuild::writeBundle(out_dir, bundle,
+                        mapbuild::previewPng(layers, {}, obstacles, "imported prior p: " + fs::path(prior_path).filename().string()));
+  printSummary(out_dir, bundle);
+  return kOk;
+}
+
+}  // namespace
+
+void addMapCommands(CLI::App& app, Dispatch& d) {
+  CLI::App* map = app.add_subcommand("map", "Build, inspect, import or synthesize prior maps");
+  map->require_subcommand(1);
+
+  struct BuildOpts { std::string config, out; };
+  auto b = std::make_shared<BuildOpts>();
+  CLI::App* build = map->add_subcommand("build", "Build a map bundle from the layers named in region.yaml");
+  build->add_option("config", b->config, "region.yaml")->required();
+  build->add_option("-o,--out", b->out, "Output bundle folder, e.g. out/region.map")->required();
+  build->callback([&d, b] { d.run = [&d, b] { return mapBuild(d, b->config, b->out); }; });
+
+  auto info_dir = std::make_shared<std::string>();
+  CLI::App* info = map->add_subcommand("info", "Print a bundle's size, CRS, value ranges and shares");
+  info->add_option("bundle", *info_dir, "Map bundle folder")->required();
+  info->callback([&d, info_dir] { d.run = [info_dir] { return mapInfo(*info_dir); }; });
+
+  struct ImportOpts { std::string prior, obstacles, out; double buffer_m = 0.0; };
+  auto i = std::make_shared<ImportOpts>();
+  CLI::App* imp = map->add_subcommand("import", "Wrap a probability raster ([0,1], projected metric CRS) as a bundle");
+  imp->add_option("prior", i->prior, "Probability raster (GeoTIFF or any GDAL raster)")->required();
+  imp->add_option("--obstacles", i->obstacles, "No-fly polygons (any OGR vector format)");
+  imp->add_option("--buffer-m", i->buffer_m, "Safety buffer around the obstacles [m]")->capture_default_str()->check(CLI::NonNegativeNumber);
+  imp->add_option("-o,--out", i->out, "Output bundle folder")->required();
+  imp->callback([&d, i] { d.run = [i] { return mapImport(i->prior, i->obstacles, i->buffer_m, i->out); }; });
+
+  struct SynthOpts { std::string out; std::uint64_t seed = 1; double width_km = 118, height_km = 121, cell_m = 1000; };
+  auto s = std::make_shared<SynthOpts>();
+  CLI::App* synth = map->add_subcommand("synth", "Write a seeded synthetic region (roads GeoPackage, DEM and land-cover GeoTIFF, no-fly GeoJSON, region.yaml) in UTM 49N, paper-sized by default");
+  synth->add_option("-o,--out", s->out, "Output folder")->required();
+  synth->add_option("--seed", s->seed, "Random seed")->capture_default_str();
+  synth->add_option("--width-km", s->width_km, "East-west size [km]")->capture_default_str()->check(CLI::Range(1.0, 2000.0));
+  synth->add_option("--height-km", s->height_km, "North-south size [km]")->capture_default_str()->check(CLI::Range(1.0, 2000.0));
+  synth->add_option("--cell-m", s->cell_m, "Cell size written into region.yaml [m]")->capture_default_str()->check(CLI::PositiveNumber);
+  synth->callback([&d, s] {
+    d.run = [s] {
+      const auto files = mapbuild::synthesizeRegion({s->out, s->seed, s->width_km * 1000, s->height_km * 1000, s->cell_m});
+      for (const auto& f : files) std::cout << "wrote " << f.string() << "\n";
+      return kOk;
+    };
+  });
+}
+
+}  // namespace deroa::cli
