@@ -41,6 +41,10 @@ if(DEROA_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+if(DEROA_BUILD_BENCHMARKS)
+  add_subdirectory(tests/bench)
+endif()
+
 include(FeatureSummary)
 add_feature_info(tests DEROA_BUILD_TESTS "GoogleTest suites run by ctest")
 add_feature_info(benchmarks DEROA_BUILD_BENCHMARKS "Google Benchmark programs in tests/bench")

@@ -1,1 +1,19 @@
-# The planner library arrives with issue 3.
+add_library(deroa_planner
+  src/dmpc.cpp
+  src/faults.cpp
+  src/metrics.cpp
+  src/mission_config.cpp
+  src/planner.cpp
+  src/reward.cpp
+  src/sensor.cpp
+  src/simplify.cpp
+  src/trajectory.cpp
+  src/world_model.cpp
+)
+add_library(deroa::planner ALIAS deroa_planner)
+target_include_directories(deroa_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# nlohmann_json is PUBLIC: missionToJson/metricsToJson return nlohmann::json.
+target_link_libraries(deroa_planner
+  PUBLIC deroa::geometry nlohmann_json::nlohmann_json
+  PRIVATE yaml-cpp)
+deroa_target_defaults(deroa_planner)

@@ -8,7 +8,7 @@ set(DEROA_SHARED_DATA ${PROJECT_SOURCE_DIR}/../shared/data)
 function(deroa_add_test_suite name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest_main)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(${name} PRIVATE
     DEROA_TEST_DATA="${DEROA_TEST_DATA}"
     DEROA_SAMPLES="${DEROA_SAMPLES}"

@@ -26,8 +26,13 @@ void writeGeoTiff(const std::filesystem::path& path, const LayeredGrid& grid) {
   writeAtomically(path, [&](const std::filesystem::path& tmp) {
     GDALDriver* driver = GetGDALDriverManager()->GetDriverByName("GTiff");
     CPLStringList options;
+    // Band-interleaved so each band's tiles are compressed once, as written (pixel interleave
+    // makes GDAL's block cache recompress tiles when bands are written one after another);
+    // fast DEFLATE on all cores: a 10 000² six-band map is 2.4 GB before compression.
     options.SetNameValue("COMPRESS", "DEFLATE");
-    options.SetNameValue("PREDICTOR", "3");
+    options.SetNameValue("ZLEVEL", "1");
+    options.SetNameValue("NUM_THREADS", "ALL_CPUS");
+    options.SetNameValue("INTERLEAVE", "BAND");
     options.SetNameValue("TILED", "YES");
     options.SetNameValue("BIGTIFF", "IF_SAFER");
     DatasetPtr ds(driver->Create(tmp.c_str(), spec.cols, spec.rows,

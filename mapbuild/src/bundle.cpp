@@ -49,7 +49,7 @@ MapBundle readBundle(const fs::path& dir) {
   }
   for (const auto& band : bundle.layers.names()) {
     const cv::Mat_<float>& m = bundle.layers.at(band).mat();
-    if (cv::countNonZero(m != m) > 0) {
+    if (cv::countNonZero(m == m) != static_cast<int>(m.total())) {  // NaN ≠ NaN
       throw InputError(tif.string(), "band '" + band + "' holds NaN/nodata cells");
     }
   }

@@ -131,7 +131,11 @@ RegionConfig loadRegionConfig(const fs::path& yaml) {
 
   if (root.has("road_buffer")) {
     const YamlNode n = root.child("road_buffer");
-    n.allowOnly({"sigma_m", "radius_m", "halo_sigmas"});
+    n.allowOnly({"sigma_m", "radius_m", "halo_sigmas", "normalize"});
+    cfg.normalize = n.text("normalize", cfg.normalize);
+    if (cfg.normalize != "line" && cfg.normalize != "max") {
+      n.child("normalize").fail("expected 'line' or 'max', found '" + cfg.normalize + "'");
+    }
     if (n.has("sigma_m") && n.has("radius_m")) n.fail("give either 'sigma_m' or 'radius_m' (σ = radius / 2), not both");
     if (n.has("radius_m")) {
       cfg.radius_m = positive(n, "radius_m", 5000.0);

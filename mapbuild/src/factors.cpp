@@ -21,13 +21,14 @@ Raster<float> slopeDegrees(const Raster<float>& dem) {
     for (int r = range.start; r < range.end; ++r) {
       for (int c = 0; c < cols; ++c) {
         const double a = z(r - 1, c - 1), b = z(r - 1, c), cc = z(r - 1, c + 1);
-        const double d = z(r, c - 1), f = z(r, c + 1);
+        const double d = z(r, c - 1), e = z(r, c), f = z(r, c + 1);
         const double g = z(r + 1, c - 1), h = z(r + 1, c), i = z(r + 1, c + 1);
         // Horn (1981): weighted central differences over the 3×3 window.
         const double dzdx = ((cc + 2 * f + i) - (a + 2 * d + g)) / (8 * s);
         const double dzdy = ((g + 2 * h + i) - (a + 2 * b + cc)) / (8 * s);
         const double deg = std::atan(std::hypot(dzdx, dzdy)) * 180.0 / M_PI;
-        slope(r, c) = static_cast<float>(deg);  // NaN in the window propagates
+        // Horn's weights skip the centre; a void there must still void the slope.
+        slope(r, c) = std::isnan(e) ? std::numeric_limits<float>::quiet_NaN() : static_cast<float>(deg);
       }
     }
   });

@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "deroa/mapbuild/map_builder.hpp"
 
+#include <opencv2/imgproc.hpp>
+
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -40,19 +43,44 @@ const fs::path* layerPath(const RegionConfig& cfg, const std::string& key) {
   return nullptr;
 }
 
-// A grid with the same extent and k×k finer cells, for layers sampled finer than the grid.
-GridSpec finerGrid(const GridSpec& spec, int k) {
-  GridSpec fine = spec;
-  fine.cell_size = spec.cell_size / k;
-  fine.rows = spec.rows * k;
-  fine.cols = spec.cols * k;
-  return fine;
+// The grid a raster layer is processed on before it meets the map grid: cells about the
+// size of the layer's own (so slope sees the DEM's relief and land-cover classes keep their
+// shapes), aligned with the map grid and an integer factor finer or coarser than it.
+struct WorkGrid {
+  GridSpec spec;
+  int factor = 1;      ///< map cell / work cell (finer) or work cell / map cell (coarser)
+  bool finer = false;
+};
+
+WorkGrid workGridFor(const GridSpec& spec, double native_cell_m) {
+  WorkGrid wg{spec, 1, native_cell_m < spec.cell_size};
+  if (wg.finer) {
+    int k = std::max(1, static_cast<int>(std::floor(spec.cell_size / native_cell_m)));
+    while (k > 1 && spec.cellCount() * k * k > kMaxFineCells) --k;
+    wg.factor = k;
+    wg.spec.cell_size = spec.cell_size / k;
+    wg.spec.rows = spec.rows * k;
+    wg.spec.cols = spec.cols * k;
+  } else {
+    const int m = std::max(1, static_cast<int>(std::floor(native_cell_m / spec.cell_size)));
+    wg.factor = m;
+    wg.spec.cell_size = spec.cell_size * m;
+    wg.spec.rows = (spec.rows + m - 1) / m;
+    wg.spec.cols = (spec.cols + m - 1) / m;
+  }
+  return wg;
 }
 
-int fineFactor(const GridSpec& spec, double native_cell_m) {
-  int k = std::max(1, static_cast<int>(std::floor(spec.cell_size / native_cell_m)));
-  while (k > 1 && spec.cellCount() * k * k > kMaxFineCells) --k;
-  return k;
+// A work-grid raster on the map grid: mean of the k×k work cells of each map cell, or the
+// coarse cells interpolated (bilinear) or repeated (nearest) onto the map cells.
+Raster<float> onMapGrid(const Raster<float>& work, const WorkGrid& wg, const GridSpec& spec,
+                        bool interpolate) {
+  if (wg.factor == 1) return Raster<float>(spec, work.mat());
+  if (wg.finer) return blockMean(work, wg.factor, spec);
+  cv::Mat up;
+  cv::resize(work.mat(), up, cv::Size(wg.spec.cols * wg.factor, wg.spec.rows * wg.factor), 0, 0,
+             interpolate ? cv::INTER_LINEAR : cv::INTER_NEAREST);
+  return Raster<float>(spec, cv::Mat_<float>(up(cv::Rect(0, 0, spec.cols, spec.rows)).clone()));
 }
 
 json inputRecord(const std::string& role, const fs::path& path) {
@@ -153,8 +181,7 @@ BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress) {
                                    {"shelter", w.shelter}, {"vegetation", w.vegetation}}},
                  {"drop_factors", cfg.drop_factors}};
 
-  Factors factors{Raster<float>(spec, 0.0f), Raster<float>(spec, 0.0f), Raster<float>(spec, 0.0f),
-                  Raster<float>(spec, 0.0f)};
+  Factors factors;  // filled below; a factor without a layer (weight 0) stays 0 everywhere
 
   // Roads and the Gaussian buffer (Eq. 1), burnt on a grid grown by a halo so roads just
   // outside the region still raise the buffer inside it.
@@ -172,7 +199,7 @@ BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress) {
     inputs.back()["features_used"] = lines.features_used;
     const auto mask = burnRoads(halo_spec, lines.lines);
     stage("buffer");
-    const BufferMethod method = autoBufferMethod(sigma_cells);
+    const BufferMethod method = autoBufferMethod(sigma_cells, halo_spec.rows, halo_spec.cols);
     cv::Mat p_rb = gaussianBuffer(mask.mat(), sigma_cells, method,
                                   cv::Rect(halo, halo, spec.cols, spec.rows));
     double max_value = 0.0;
@@ -180,7 +207,11 @@ BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress) {
     if (!(max_value > 0.0)) {
       throw InputError(cfg.roads->path.string(), "no road lies within reach of the region");
     }
-    p_rb.convertTo(factors.road_buffer.mat(), CV_32F, 1.0 / max_value);
+    const bool by_line = cfg.normalize == "line";
+    const double scale = by_line ? std::sqrt(2.0 * M_PI) * sigma_cells : 1.0 / max_value;
+    factors.road_buffer = Raster<float>(spec);
+    p_rb.convertTo(factors.road_buffer.mat(), CV_32F, scale);
+    if (by_line) cv::min(factors.road_buffer.mat(), 1.0f, factors.road_buffer.mat());
     params["road_buffer"] = {
         {"sigma_m", cfg.sigma_m},
         {"radius_m", cfg.radius_m ? json(*cfg.radius_m) : json(nullptr)},
@@ -190,7 +221,9 @@ BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress) {
         {"method", method == BufferMethod::Direct ? "direct separable" : "separable FFT"},
         {"road_cells_in_halo_grid", cv::countNonZero(mask.mat())},
         {"eq1_max_in_region", max_value},
-        {"normalization", "Eq. 1 divided by its maximum over the region"}};
+        {"normalize", cfg.normalize},
+        {"normalization", by_line ? "min(1, Eq. 1 * sqrt(2 pi) * sigma_cells): 1 on an isolated straight road"
+                                  : "Eq. 1 divided by its maximum over the region"}};
     for (const auto& line : lines.lines) out.roads.push_back(line);
   }
 
@@ -201,13 +234,11 @@ BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress) {
     Raster<float> slope;
     if (cfg.dem) {
       inputs.push_back(inputRecord("dem", cfg.dem->path));
-      const int k = fineFactor(spec, nativeCellSizeIn(cfg.dem->path, spec.crs_wkt));
-      const GridSpec fine = finerGrid(spec, k);
-      const Raster<float> dem = readRasterOnGrid(cfg.dem->path, cfg.dem->band, fine, Resampling::Bilinear);
-      const Raster<float> fine_slope = slopeDegrees(dem);
-      slope = k > 1 ? blockMean(fine_slope, k, spec) : fine_slope;
-      params["flatness"]["slope_from"] = "DEM, Horn's method on " + fmt(fine.cell_size) +
-                                         " m cells, averaged per cell";
+      const WorkGrid wg = workGridFor(spec, nativeCellSizeIn(cfg.dem->path, spec.crs_wkt));
+      const Raster<float> dem = readRasterOnGrid(cfg.dem->path, cfg.dem->band, wg.spec, Resampling::Bilinear);
+      slope = onMapGrid(slopeDegrees(dem), wg, spec, true);
+      params["flatness"]["slope_from"] = "DEM, Horn's method on " + fmt(wg.spec.cell_size) + " m cells, " +
+                                         (wg.finer ? "averaged per map cell" : "interpolated (bilinear) to map cells");
     } else {
       inputs.push_back(inputRecord("slope", cfg.slope->path));
       slope = readRasterOnGrid(cfg.slope->path, cfg.slope->band, spec, Resampling::Average);
@@ -231,6 +262,7 @@ BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress) {
     stage(role);
     inputs.push_back(inputRecord(role, src.path));
     const Raster<float> raw = readRasterOnGrid(src.path, src.band, spec, Resampling::Average);
+    factor = Raster<float>(spec);
     std::array<double, 2> range{};
     if (src.range) {
       range = *src.range;
@@ -248,11 +280,14 @@ BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress) {
     stage("landcover");
     const LandcoverSource& lc = *cfg.landcover;
     inputs.push_back(inputRecord("landcover", lc.path));
-    const int k = fineFactor(spec, nativeCellSizeIn(lc.path, spec.crs_wkt));
-    const GridSpec fine = finerGrid(spec, k);
+    const WorkGrid wg = workGridFor(spec, nativeCellSizeIn(lc.path, spec.crs_wkt));
+    const GridSpec& fine = wg.spec;
     const Raster<float> classes = readRasterOnGrid(lc.path, lc.band, fine, Resampling::Nearest);
     Raster<float> veg(fine), shel(fine);
     std::map<int, long> unknown;
+    float last_code = std::numeric_limits<float>::quiet_NaN();  // land cover comes in long runs
+    CoverValues last_values;
+    bool last_known = false;
     for (int r = 0; r < fine.rows; ++r) {
       for (int c = 0; c < fine.cols; ++c) {
         const float v = classes(r, c);
@@ -260,13 +295,18 @@ BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress) {
           veg(r, c) = shel(r, c) = v;
           continue;
         }
-        const auto it = lc.classes.find(static_cast<int>(v));
-        if (it == lc.classes.end()) {
+        if (v != last_code) {
+          const auto it = lc.classes.find(static_cast<int>(v));
+          last_code = v;
+          last_known = it != lc.classes.end();
+          if (last_known) last_values = it->second;
+        }
+        if (!last_known) {
           ++unknown[static_cast<int>(v)];
           continue;
         }
-        veg(r, c) = static_cast<float>(it->second.vegetation);
-        shel(r, c) = static_cast<float>(it->second.shelter);
+        veg(r, c) = static_cast<float>(last_values.vegetation);
+        shel(r, c) = static_cast<float>(last_values.shelter);
       }
     }
     if (!unknown.empty()) {
@@ -276,14 +316,14 @@ BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress) {
                                              " occur in the region but are not listed under "
                                              "layers.landcover.classes in " + source);
     }
-    factors.vegetation = k > 1 ? blockMean(veg, k, spec) : veg;
-    factors.shelter = k > 1 ? blockMean(shel, k, spec) : shel;
+    factors.vegetation = onMapGrid(veg, wg, spec, false);
+    factors.shelter = onMapGrid(shel, wg, spec, false);
     const long filled = fillNaN(factors.vegetation, 0.0f);
     fillNaN(factors.shelter, 0.0f);
     json table = json::object();
     for (const auto& [code, v] : lc.classes) table[std::to_string(code)] = {{"vegetation", v.vegetation}, {"shelter", v.shelter}};
     params["landcover"] = {{"classes", table}, {"sampled_at_m", fine.cell_size},
-                           {"aggregation", "mean of class values per cell"},
+                           {"aggregation", wg.finer ? "mean of class values per map cell" : "class value at the map cell"},
                            {"nodata_cells_set_to_0", filled}};
   }
 
@@ -307,6 +347,9 @@ BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress) {
   }
 
   stage("fusion");
+  for (Raster<float>* f : {&factors.road_buffer, &factors.flatness, &factors.shelter, &factors.vegetation}) {
+    if (f->mat().empty()) *f = Raster<float>(spec, 0.0f);
+  }
   const Raster<float> prior = fuse(factors, w, obstacle);
   Raster<float> obstacle_f(spec);
   obstacle.mat().convertTo(obstacle_f.mat(), CV_32F);

@@ -55,14 +55,23 @@ MapPicture renderProbability(const geometry::Raster<float>& p,
   const int h = std::max(1, static_cast<int>(std::lround(p.rows() * pic.scale)));
   pic.offset = {static_cast<double>(kMargin), static_cast<double>(kTitleHeight)};
 
-  cv::Mat cells(p.rows(), p.cols(), CV_8UC3);
-  for (int r = 0; r < p.rows(); ++r) {
-    for (int c = 0; c < p.cols(); ++c) {
-      cells.at<cv::Vec3b>(r, c) = obstacle(r, c) > 0.5f ? cv::Vec3b(128, 128, 128) : rampColor(p(r, c));
+  // Colour at the coarser of cell and picture resolution: huge grids are averaged down first.
+  cv::Mat_<float> prob = p.mat(), blocked = obstacle.mat();
+  if (pic.scale < 1.0) {
+    cv::resize(p.mat(), prob, cv::Size(w, h), 0, 0, cv::INTER_AREA);
+    cv::resize(obstacle.mat(), blocked, cv::Size(w, h), 0, 0, cv::INTER_AREA);
+  }
+  cv::Vec3b lut[256];
+  for (int k = 0; k < 256; ++k) lut[k] = rampColor(k / 255.0);
+  cv::Mat cells(prob.rows, prob.cols, CV_8UC3);
+  for (int r = 0; r < prob.rows; ++r) {
+    for (int c = 0; c < prob.cols; ++c) {
+      const int k = static_cast<int>(std::lround(std::clamp(prob(r, c), 0.0f, 1.0f) * 255.0f));
+      cells.at<cv::Vec3b>(r, c) = blocked(r, c) >= 0.5f ? cv::Vec3b(128, 128, 128) : lut[k];
     }
   }
   cv::Mat map_img;
-  cv::resize(cells, map_img, cv::Size(w, h), 0, 0, pic.scale >= 1 ? cv::INTER_NEAREST : cv::INTER_AREA);
+  cv::resize(cells, map_img, cv::Size(w, h), 0, 0, cv::INTER_NEAREST);
 
   pic.image = cv::Mat(h + kTitleHeight + kMargin, w + kMargin + kBarWidth, CV_8UC3, cv::Scalar(255, 255, 255));
   map_img.copyTo(pic.image(cv::Rect(kMargin, kTitleHeight, w, h)));

@@ -15,9 +15,12 @@ namespace {
 
 // Beyond 9σ a road cell adds less than exp(−40.5) ≈ 2.6e-18 of its peak.
 constexpr double kKernelSigmas = 9.0;
-// Direct convolution costs ~2(2r+1) multiply-adds per cell, the FFT path ~constant; direct
-// wins below this radius (measured by the map benchmark, see README).
-constexpr int kDirectMaxRadius = 40;
+// Direct convolution costs 2(2r+1) multiply-adds per cell, the FFT path about 2·log2(n)
+// butterflies per cell with a larger constant. Measured (tests/bench/map_bench.cpp, README):
+// on 1000² cells FFT wins from r ≈ 7 on; on small grids direct wins even at r = 23 because
+// everything stays in cache. Direct is chosen when the kernel is short or the work is small.
+constexpr int kDirectMaxRadius = 6;
+constexpr double kDirectMaxTaps = 2e7;  // cells × taps below which direct takes < ~10 ms
 
 int kernelRadius(double sigma_cells, int extent) {
   return std::min(extent, static_cast<int>(std::ceil(kKernelSigmas * sigma_cells)));
@@ -35,25 +38,27 @@ cv::Mat gaussianKernel1D(double sigma_cells, int radius) {
 }
 
 // Convolves every row of `src` (any depth) with the symmetric kernel g (zero outside the row)
-// and keeps output columns [col0, col0 + out_cols), as CV_64F. By FFT: each row is zero-padded
+// and keeps output columns [col0, col0 + out_cols), as CV_32F. By FFT: each row is zero-padded
 // to a length N ≥ cols + radius + 1 so that the circular convolution equals the linear one.
+// Single precision: OpenCV's float DFT is ~6× faster than its double one at these lengths,
+// and the error stays below 1e-6 of the maximum (tested against the naive Eq. 1).
 cv::Mat convolveRowsFft(const cv::Mat& src, double sigma_cells, int col0, int out_cols) {
   const int cols = src.cols;
   const int radius = kernelRadius(sigma_cells, cols);
   const int n = cv::getOptimalDFTSize(cols + radius + 1);
   const cv::Mat g = gaussianKernel1D(sigma_cells, radius);
-  cv::Mat kernel_row = cv::Mat::zeros(1, n, CV_64F);
+  cv::Mat kernel_row = cv::Mat::zeros(1, n, CV_32F);
   for (int i = -radius; i <= radius; ++i) {
-    kernel_row.at<double>((i + n) % n) = g.at<double>(i + radius);
+    kernel_row.at<float>((i + n) % n) = static_cast<float>(g.at<double>(i + radius));
   }
   cv::Mat kernel_spectrum;
   cv::dft(kernel_row, kernel_spectrum, cv::DFT_ROWS);
 
-  cv::Mat dst(src.rows, out_cols, CV_64F);
+  cv::Mat dst(src.rows, out_cols, CV_32F);
   constexpr int kBlockRows = 64;
   const int blocks = (src.rows + kBlockRows - 1) / kBlockRows;
   cv::parallel_for_(cv::Range(0, blocks), [&](const cv::Range& range) {
-    cv::Mat block(kBlockRows, n, CV_64F);
+    cv::Mat block(kBlockRows, n, CV_32F);
     cv::Mat spectrum_block;
     cv::repeat(kernel_spectrum, kBlockRows, 1, spectrum_block);
     cv::Mat spectrum;
@@ -61,9 +66,13 @@ cv::Mat convolveRowsFft(const cv::Mat& src, double sigma_cells, int col0, int ou
     for (int b = range.start; b < range.end; ++b) {
       const int r0 = b * kBlockRows;
       const int count = std::min(kBlockRows, src.rows - r0);
+      if (cv::countNonZero(src.rowRange(r0, r0 + count)) == 0) {  // no road: nothing to spread
+        dst.rowRange(r0, r0 + count).setTo(0.0);
+        continue;
+      }
       block.setTo(0.0);
       cv::Mat head = block(cv::Rect(0, 0, cols, count));
-      src.rowRange(r0, r0 + count).convertTo(head, CV_64F);
+      src.rowRange(r0, r0 + count).convertTo(head, CV_32F);
       cv::dft(block, spectrum, cv::DFT_ROWS, count);
       cv::mulSpectrums(spectrum, spectrum_block, spectrum, cv::DFT_ROWS);
       cv::idft(spectrum, result, cv::DFT_ROWS | cv::DFT_SCALE | cv::DFT_REAL_OUTPUT, count);
@@ -88,9 +97,12 @@ geometry::Raster<std::uint8_t> burnRoads(const geometry::GridSpec& spec,
   return mask;
 }
 
-BufferMethod autoBufferMethod(double sigma_cells) {
-  return std::ceil(kKernelSigmas * sigma_cells) <= kDirectMaxRadius ? BufferMethod::Direct
-                                                                      : BufferMethod::Fft;
+BufferMethod autoBufferMethod(double sigma_cells, int rows, int cols) {
+  const int rx = kernelRadius(sigma_cells, cols);
+  const int ry = kernelRadius(sigma_cells, rows);
+  const double taps = static_cast<double>(rows) * cols * (2.0 * rx + 1 + 2.0 * ry + 1);
+  return std::max(rx, ry) <= kDirectMaxRadius || taps <= kDirectMaxTaps ? BufferMethod::Direct
+                                                                       : BufferMethod::Fft;
 }
 
 cv::Mat gaussianBuffer(const cv::Mat& road_mask, double sigma_cells, BufferMethod method,
@@ -98,7 +110,7 @@ cv::Mat gaussianBuffer(const cv::Mat& road_mask, double sigma_cells, BufferMetho
   CV_Assert(sigma_cells > 0 && road_mask.channels() == 1);
   if (crop.empty()) crop = cv::Rect(0, 0, road_mask.cols, road_mask.rows);
   CV_Assert((crop & cv::Rect(0, 0, road_mask.cols, road_mask.rows)) == crop);
-  if (method == BufferMethod::Auto) method = autoBufferMethod(sigma_cells);
+  if (method == BufferMethod::Auto) method = autoBufferMethod(sigma_cells, road_mask.rows, road_mask.cols);
   if (method == BufferMethod::Direct) {
     cv::Mat src;
     road_mask.convertTo(src, CV_64F);
@@ -113,7 +125,11 @@ cv::Mat gaussianBuffer(const cv::Mat& road_mask, double sigma_cells, BufferMetho
   cv::Mat transposed = convolveRowsFft(road_mask, sigma_cells, crop.x, crop.width).t();
   cv::Mat both = convolveRowsFft(transposed, sigma_cells, crop.y, crop.height);
   transposed.release();
-  return both.t();
+  // The sum is ≥ 0; FFT round-off leaves values of about −1e-8 of the maximum far from roads.
+  cv::max(both, 0.0, both);
+  cv::Mat out;
+  cv::Mat(both.t()).convertTo(out, CV_64F);
+  return out;
 }
 
 }  // namespace deroa::mapbuild

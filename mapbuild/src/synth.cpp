@@ -11,6 +11,7 @@
 #include <fstream>
 #include <memory>
 #include <random>
+#include <iomanip>
 #include <sstream>
 
 #include "deroa/geometry/atomic_file.hpp"
@@ -266,6 +267,7 @@ std::vector<fs::path> synthesizeRegion(const SynthOptions& opt) {
   written.push_back(opt.out_dir / "no_fly.geojson");
 
   std::ostringstream yaml;
+  yaml << std::fixed << std::setprecision(0);
   yaml << "# Synthetic paper-sized region written by `deroa map synth --seed " << opt.seed << "`.\n"
        << "name: synthetic-zhengzhou\n"
        << "region:\n  crs: EPSG:" << kEpsg << "\n"

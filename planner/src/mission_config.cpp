@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include "deroa/planner/mission_config.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <set>
 #include <sstream>
+
+#include <yaml-cpp/yaml.h>
 
 #include "deroa/geometry/error.hpp"
 
@@ -36,10 +36,11 @@ class Section {
   }
 
   [[noreturn]] void fail(const YAML::Node& at, const std::string& problem) const {
-    throw InputError(where(at), "key '" + (path_.empty() ? std::string("(top level)") : path_) +
-                                    "' " + problem);
+    throw InputError(
+        where(at), "key '" + (path_.empty() ? std::string("(top level)") : path_) + "' " + problem);
   }
-  [[noreturn]] void failKey(const YAML::Node& at, const std::string& key,
+  [[noreturn]] void failKey(const YAML::Node& at,
+                            const std::string& key,
                             const std::string& problem) const {
     throw InputError(where(at), "key '" + keyPath(key) + "' " + problem);
   }
@@ -84,16 +85,17 @@ class Section {
   void readInt(const std::string& key, int& out, int min_value) {
     if (auto v = scalar<long long>(key, "an integer")) {
       if (*v < min_value || *v > 1000000000LL) {
-        failKey(get(key), key, "must be an integer >= " + std::to_string(min_value) +
-                                   ", found " + std::to_string(*v));
+        failKey(
+            get(key), key,
+            "must be an integer >= " + std::to_string(min_value) + ", found " + std::to_string(*v));
       }
       out = static_cast<int>(*v);
     }
   }
 
   /// Reads a number, converting it by `scale`; checks lo ≤ v (or lo < v) and v ≤ hi in file units.
-  void readNumber(const std::string& key, double& out, double lo, double hi, bool lo_open,
-                  double scale = 1.0) {
+  void readNumber(
+      const std::string& key, double& out, double lo, double hi, bool lo_open, double scale = 1.0) {
     if (auto v = scalar<double>(key, "a number")) {
       const bool ok = std::isfinite(*v) && (lo_open ? *v > lo : *v >= lo) && *v <= hi;
       if (!ok) {
@@ -118,9 +120,8 @@ class Section {
         for (const auto& k : known_) {
           expected += (expected.empty() ? "" : ", ") + k;
         }
-        throw InputError(where(it->first),
-                         "key '" + keyPath(key) + "' is unknown (expected one of: " + expected +
-                             ")");
+        throw InputError(where(it->first), "key '" + keyPath(key) +
+                                               "' is unknown (expected one of: " + expected + ")");
       }
     }
   }
@@ -191,16 +192,17 @@ MissionConfig parseNode(const YAML::Node& root, const std::string& source) {
     }
     cfg.base_xy = readPair(fleet, "base_xy", "[x, y] in map metres");
     if (!cfg.starts.empty() && cfg.base_xy) {
-      fleet.failKey(fleet.get("base_xy"), "base_xy", "cannot be given together with 'fleet.starts'");
+      fleet.failKey(fleet.get("base_xy"), "base_xy",
+                    "cannot be given together with 'fleet.starts'");
     }
     if (fleet.has("start_heading_deg")) {
       double deg = 0.0;
       fleet.readNumber("start_heading_deg", deg, 0.0, 360.0, false);
       const double steps = deg / 45.0;
       if (std::abs(steps - std::round(steps)) > 1e-9) {
-        fleet.failKey(fleet.get("start_heading_deg"), "start_heading_deg",
-                      "must be a multiple of 45 (0 = north, clockwise), found " +
-                          formatNumber(deg));
+        fleet.failKey(
+            fleet.get("start_heading_deg"), "start_heading_deg",
+            "must be a multiple of 45 (0 = north, clockwise), found " + formatNumber(deg));
       }
       cfg.start_heading = static_cast<int>(std::lround(steps)) % kHeadingCount;
     }
@@ -270,6 +272,7 @@ MissionConfig parseNode(const YAML::Node& root, const std::string& source) {
     planner.readInt("generations", cfg.generations, 0);
     planner.readNumber("mutation_factor", cfg.mutation_factor, 0.0, 2.0, false);
     planner.readNumber("crossover_rate", cfg.crossover_rate, 0.0, 1.0, false);
+    planner.readNumber("reset_rate", cfg.reset_rate, 0.0, 1.0, false);
     planner.readInt("steps_per_cycle", cfg.steps_per_cycle, 1);
     Section weights = planner.child("weights");
     readWeights(weights, "inside", cfg.weights_inside);
@@ -344,9 +347,9 @@ MissionConfig parseMissionConfig(const std::string& yaml_text, const std::string
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::ParserException& e) {
-    throw InputError(source + ":" + std::to_string(e.mark.line + 1) + ":" +
-                         std::to_string(e.mark.column + 1),
-                     "YAML syntax error: " + e.msg);
+    throw InputError(
+        source + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1),
+        "YAML syntax error: " + e.msg);
   }
   if (root && !root.IsNull() && !root.IsMap()) {
     throw InputError(source, "mission file must be a YAML mapping of sections");
@@ -386,21 +389,23 @@ void validateConfig(const MissionConfig& c, const std::string& source) {
   if (c.sensor_radius_m && !(*c.sensor_radius_m >= 0.0)) {
     bad("sensor.radius_m", "must be >= 0");
   }
-  if (!c.sensor_radius_m && !(c.half_angle_deg + std::abs(c.tilt_deg) < 90.0 &&
-                              c.half_angle_deg >= 0.0)) {
+  if (!c.sensor_radius_m &&
+      !(c.half_angle_deg + std::abs(c.tilt_deg) < 90.0 && c.half_angle_deg >= 0.0)) {
     bad("sensor.half_angle_deg", "with |tilt_deg| must lie in [0, 90)");
   }
   for (auto [key, v] : {std::pair<const char*, double>{"sensor.p_d", c.detection.p_d},
                         {"sensor.p_fa", c.detection.p_fa},
                         {"mission.high_probability_threshold", c.high_probability_threshold},
-                        {"planner.crossover_rate", c.crossover_rate}}) {
+                        {"planner.crossover_rate", c.crossover_rate},
+                        {"planner.reset_rate", c.reset_rate}}) {
     if (!(v >= 0.0 && v <= 1.0)) {
       bad(key, "must lie in [0, 1], found " + formatNumber(v));
     }
   }
   if (c.duration_s.has_value() == c.duration_steps.has_value()) {
-    bad("mission.duration_min", "exactly one of 'mission.duration_min' and "
-                                "'mission.duration_steps' must be given");
+    bad("mission.duration_min",
+        "exactly one of 'mission.duration_min' and "
+        "'mission.duration_steps' must be given");
   }
   if (c.duration_s && !(*c.duration_s > 0.0)) {
     bad("mission.duration_min", "must be > 0, found " + formatNumber(*c.duration_s / 60.0));
@@ -440,13 +445,13 @@ void validateConfig(const MissionConfig& c, const std::string& source) {
     bad("planner.mutation_factor", "must lie in [0, 2]");
   }
   if (c.steps_per_cycle < 1 || c.steps_per_cycle > c.horizon) {
-    bad("planner.steps_per_cycle", "must lie in [1, planner.horizon = " +
-                                       std::to_string(c.horizon) + "], found " +
-                                       std::to_string(c.steps_per_cycle));
+    bad("planner.steps_per_cycle",
+        "must lie in [1, planner.horizon = " + std::to_string(c.horizon) + "], found " +
+            std::to_string(c.steps_per_cycle));
   }
-  for (auto [key, w] : {std::pair<const char*, RewardWeights>{"planner.weights.inside",
-                                                              c.weights_inside},
-                        {"planner.weights.outside", c.weights_outside}}) {
+  for (auto [key, w] :
+       {std::pair<const char*, RewardWeights>{"planner.weights.inside", c.weights_inside},
+        {"planner.weights.outside", c.weights_outside}}) {
     if (!(w.beta2 >= 0 && w.beta3 >= 0 && w.beta4 >= 0 && w.beta2 + w.beta3 + w.beta4 > 0)) {
       bad(key, "must be non-negative and not all 0");
     }
@@ -458,8 +463,8 @@ void validateConfig(const MissionConfig& c, const std::string& source) {
     const auto& f = c.scheduled_faults[i];
     const std::string key = "faults.scheduled[" + std::to_string(i) + "]";
     if (f.uav < 1 || f.uav > c.uav_count) {
-      bad(key + ".uav", "must name a UAV 1.." + std::to_string(c.uav_count) + ", found " +
-                            std::to_string(f.uav));
+      bad(key + ".uav",
+          "must name a UAV 1.." + std::to_string(c.uav_count) + ", found " + std::to_string(f.uav));
     }
     if (!(f.time_s >= 0.0)) {
       bad(key + ".minute", "must be >= 0");

@@ -18,14 +18,16 @@ TimedPoint pointOf(const geometry::GridSpec& spec, const Pose& pose) {
 
 }  // namespace
 
-RewardEvaluator::RewardEvaluator(const WorldModel& world, const FootprintTables& tables,
+RewardEvaluator::RewardEvaluator(const WorldModel& world,
+                                 const FootprintTables& tables,
                                  RewardParams params)
     : world_(world), tables_(tables), params_(params) {
   seen_.assign(static_cast<std::size_t>(world_.spec().cellCount()), 0U);
   s4_norm_ = 2.0 * params_.horizon * std::max(1, tables_.maxLeadingEdge());
 }
 
-void RewardEvaluator::begin(const Pose& start, const std::vector<const NeighbourPlan*>& neighbours,
+void RewardEvaluator::begin(const Pose& start,
+                            const std::vector<const NeighbourPlan*>& neighbours,
                             bool others_working) {
   start_ = start;
   neighbours_ = neighbours;
@@ -60,6 +62,48 @@ void RewardEvaluator::begin(const Pose& start, const std::vector<const Neighbour
     base_cursor_[n] = k;
   }
   cursor_ = base_cursor_;
+
+  // Any plan stays within reach = L·√2·cell of the start (plus the UAV's own cell centre).
+  // Neighbours whose whole path is farther than d_1 + reach cannot violate S1, and those
+  // whose whole path lies within d_2 − reach keep S2 connected: skip their per-step checks.
+  const double reach = params_.horizon * std::sqrt(2.0) * world_.spec().cell_size;
+  const Eigen::Vector2d s0 = geometry::cellCenter(world_.spec(), start.cell);
+  check_.assign(neighbours_.size(), 1);
+  always_connected_ = false;
+  std::vector<std::uint8_t>& sep_needed = sep_needed_;
+  std::vector<std::uint8_t>& never = never_connected_;
+  sep_needed.assign(neighbours_.size(), 1);
+  never.assign(neighbours_.size(), 0);
+  for (std::size_t n = 0; n < neighbours_.size(); ++n) {
+    const TimedPath& path = neighbours_[n]->path;
+    if (path.empty()) {
+      sep_needed[n] = 0;
+      never[n] = 1;
+      continue;
+    }
+    double dmin = std::numeric_limits<double>::infinity();
+    double dmax = 0.0;
+    for (std::size_t k = 0; k < path.size(); ++k) {
+      const Eigen::Vector2d p(path[k].x, path[k].y);
+      dmax = std::max(dmax, (p - s0).norm());
+      if (k + 1 < path.size()) {
+        const Eigen::Vector2d q(path[k + 1].x, path[k + 1].y);
+        const Eigen::Vector2d d = q - p;
+        const double dd = d.squaredNorm();
+        const double tau = dd > 0.0 ? std::clamp((s0 - p).dot(d) / dd, 0.0, 1.0) : 0.0;
+        dmin = std::min(dmin, (p + tau * d - s0).norm());
+      } else {
+        dmin = std::min(dmin, (p - s0).norm());
+      }
+    }
+    sep_needed[n] = dmin > params_.separation_m + reach ? 0 : 1;
+    never[n] = dmin > params_.comm_range_m + reach ? 1 : 0;
+    always_connected_ = always_connected_ || dmax + reach <= params_.comm_range_m;
+  }
+  for (std::size_t n = 0; n < neighbours_.size(); ++n) {
+    const bool s2_needed = !always_connected_ && never[n] == 0;
+    check_[n] = (sep_needed[n] != 0 || s2_needed) ? 1 : 0;
+  }
 }
 
 bool RewardEvaluator::stepFeasible(const Pose& pose, Turn turn) {
@@ -71,6 +115,9 @@ bool RewardEvaluator::stepFeasible(const Pose& pose, Turn turn) {
   const TimedPoint a0 = pointOf(spec, pose);
   const TimedPoint a1 = pointOf(spec, next);
   for (std::size_t n = 0; n < neighbours_.size(); ++n) {
+    if (sep_needed_[n] == 0) {
+      continue;  // provably farther than d_1 + reach
+    }
     int cursor = 0;
     if (segmentMinDistance(a0, a1, neighbours_[n]->path, cursor) < params_.separation_m) {
       return false;
@@ -111,8 +158,11 @@ RewardBreakdown RewardEvaluator::evaluate(const Turn* plan) {
       break;
     }
     const TimedPoint cur = pointOf(spec, next);
-    bool connected = false;
+    bool connected = always_connected_;
     for (std::size_t n = 0; n < n_neighbours; ++n) {
+      if (check_[n] == 0) {
+        continue;
+      }
       double end_d = 0.0;
       const double d = segmentMinDistance(prev, cur, neighbours_[n]->path, cursor_[n], &end_d);
       if (d < params_.separation_m) {

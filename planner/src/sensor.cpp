@@ -28,7 +28,10 @@ FootprintShape footprintFromOptics(double altitude_m, double half_angle_deg, dou
   return shape;
 }
 
-bool offsetInFootprint(const FootprintShape& shape, double cell_size_m, int heading, Offset offset) {
+bool offsetInFootprint(const FootprintShape& shape,
+                       double cell_size_m,
+                       int heading,
+                       Offset offset) {
   if (offset.drow == 0 && offset.dcol == 0) {
     return true;
   }
@@ -49,8 +52,9 @@ bool offsetInFootprint(const FootprintShape& shape, double cell_size_m, int head
 
 FootprintTables::FootprintTables(const FootprintShape& shape, double cell_size_m)
     : shape_(shape), cell_size_m_(cell_size_m) {
-  const int reach = static_cast<int>(std::ceil(std::max(shape.semi_major_m, shape.semi_minor_m) /
-                                               cell_size_m)) + 1;
+  const int reach =
+      static_cast<int>(std::ceil(std::max(shape.semi_major_m, shape.semi_minor_m) / cell_size_m)) +
+      1;
   for (int h = 0; h < kHeadingCount; ++h) {
     for (int dr = -reach; dr <= reach; ++dr) {
       for (int dc = -reach; dc <= reach; ++dc) {

@@ -10,7 +10,9 @@ namespace deroa::planner {
 namespace {
 
 /// Signed turn sense at waypoint b on a → b → c: +1 clockwise (right), −1 left, 0 straight.
-int turnSense(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+int turnSense(const Eigen::Vector2d& a,
+              const Eigen::Vector2d& b,
+              const Eigen::Vector2d& c,
               double scale) {
   const Eigen::Vector2d u = b - a;
   const Eigen::Vector2d v = c - b;
@@ -25,7 +27,8 @@ int turnSense(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::V
   return 0;
 }
 
-bool shortcutClear(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+bool shortcutClear(const Eigen::Vector2d& a,
+                   const Eigen::Vector2d& b,
                    const geometry::Raster<std::uint8_t>& obstacle,
                    const std::vector<geometry::Polygon>& polygons) {
   const geometry::GridSpec& spec = obstacle.spec();
@@ -40,8 +43,8 @@ bool shortcutClear(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
 }  // namespace
 
 int trackTurns(const std::vector<TrackPoint>& track) {
-  int turns = 0;
-  for (std::size_t i = 2; i < track.size(); ++i) {
+  int turns = 0;  // a turn at the start (first step leaves the start heading) counts too
+  for (std::size_t i = 1; i < track.size(); ++i) {
     if (track[i].heading != track[i - 1].heading) {
       ++turns;
     }
@@ -90,7 +93,8 @@ SimplifiedPath simplifyTrack(const std::vector<TrackPoint>& track,
       if (!shortcutClear(w[k - 1].xy, w[k + 2].xy, obstacle, polygons)) {
         continue;
       }
-      w.erase(w.begin() + static_cast<std::ptrdiff_t>(k), w.begin() + static_cast<std::ptrdiff_t>(k + 2));
+      w.erase(w.begin() + static_cast<std::ptrdiff_t>(k),
+              w.begin() + static_cast<std::ptrdiff_t>(k + 2));
       changed = true;
       break;
     }

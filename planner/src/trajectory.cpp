@@ -50,8 +50,11 @@ Eigen::Vector2d positionAt(const TimedPath& path, double t) {
   return positionFrom(path, k, t);
 }
 
-double segmentMinDistance(const TimedPoint& a0, const TimedPoint& a1, const TimedPath& b,
-                          int& cursor, double* end_distance) {
+double segmentMinDistance(const TimedPoint& a0,
+                          const TimedPoint& a1,
+                          const TimedPath& b,
+                          int& cursor,
+                          double* end_distance) {
   const int n = static_cast<int>(b.size());
   if (n == 0) {
     if (end_distance != nullptr) {

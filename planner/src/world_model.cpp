@@ -6,9 +6,9 @@
 namespace deroa::planner {
 
 double bayesUpdate(double p, bool detected, const DetectionModel& model) {
-  const double l_h = detected ? model.p_d : 1.0 - model.p_d;      // P(obs | H)
-  const double l_n = detected ? model.p_fa : 1.0 - model.p_fa;    // P(obs | ¬H)
-  const double joint = l_h * p;                                    // P' of Eq. 3
+  const double l_h = detected ? model.p_d : 1.0 - model.p_d;    // P(obs | H)
+  const double l_n = detected ? model.p_fa : 1.0 - model.p_fa;  // P(obs | ¬H)
+  const double joint = l_h * p;                                 // P' of Eq. 3
   const double denominator = joint + l_n * (1.0 - p);
   if (!(denominator > 0.0)) {
     return p;

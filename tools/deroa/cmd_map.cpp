@@ -25,7 +25,9 @@ namespace {
 
 void printSummary(const fs::path& dir, const mapbuild::MapBundle& bundle) {
   const auto& spec = bundle.layers.spec();
-  const json stats = mapbuild::bundleStatistics(bundle.layers);
+  // Built and imported bundles carry their statistics; compute them for older ones.
+  const json stats = bundle.manifest.contains("statistics") ? bundle.manifest["statistics"]
+                                                            : mapbuild::bundleStatistics(bundle.layers);
   std::ostringstream out;
   out << std::setprecision(6);
   out << "map bundle            " << dir.string() << "\n";

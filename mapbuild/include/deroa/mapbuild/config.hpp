@@ -88,6 +88,9 @@ struct RegionConfig {
   double sigma_m = 2500.0;       ///< Gaussian buffer σ [m]; `radius_m: r` sets σ = r / 2
   std::optional<double> radius_m;  ///< as given in the YAML, for the manifest
   double halo_sigmas = 4.0;      ///< roads this many σ outside the region still count
+  /// How Eq. 1 is mapped onto [0,1]: "line" multiplies by √(2π)·σ (so a cell on an isolated
+  /// straight road gets 1) and clamps at 1; "max" divides by the maximum over the region.
+  std::string normalize = "line";
   double max_slope_deg = 30.0;   ///< flatness p_s = 1 − slope / max_slope, clamped to [0,1]
   FusionWeights weights;
   std::vector<std::string> drop_factors;  ///< factors without a layer, dropped on purpose

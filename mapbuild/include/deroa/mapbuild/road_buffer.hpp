@@ -27,7 +27,7 @@ enum class BufferMethod {
 cv::Mat gaussianBuffer(const cv::Mat& road_mask, double sigma_cells,
                        BufferMethod method = BufferMethod::Auto, cv::Rect crop = {});
 
-/// Which method Auto picks for this σ.
-BufferMethod autoBufferMethod(double sigma_cells);
+/// Which method Auto picks for this σ [cells] on a rows × cols mask (the cheaper one).
+BufferMethod autoBufferMethod(double sigma_cells, int rows, int cols);
 
 }  // namespace deroa::mapbuild

@@ -13,17 +13,21 @@ namespace deroa::planner {
 
 /// DE settings (section 3.1).
 struct DeParams {
-  int population = 16;          ///< P ≥ 1
-  int generations = 12;         ///< G ≥ 0
-  double mutation_factor = 0.5; ///< F
-  double crossover_rate = 0.7;  ///< CR ∈ [0, 1]
+  int population = 24;           ///< P ≥ 1
+  int generations = 24;          ///< G ≥ 0
+  double mutation_factor = 0.8;  ///< F
+  double crossover_rate = 0.7;   ///< CR ∈ [0, 1]
+  /// Probability that a crossed-over gene takes a uniformly random turn instead of the DE
+  /// mutant (random-reset mutation). With only three values per gene the difference vectors
+  /// vanish once the population agrees, so plain DE stagnates; this keeps it exploring.
+  double reset_rate = 0.1;
 };
 
 /// The best plan found and how much work it took.
 struct DeResult {
-  std::vector<Turn> best;   ///< L turns in {−1, 0, +1}
-  double value = 0.0;       ///< fitness of `best`
-  int evaluations = 0;      ///< fitness calls actually made (cache hits excluded)
+  std::vector<Turn> best;  ///< L turns in {−1, 0, +1}
+  double value = 0.0;      ///< fitness of `best`
+  int evaluations = 0;     ///< fitness calls actually made (cache hits excluded)
   int cache_hits = 0;
 };
 
@@ -34,6 +38,8 @@ struct DeResult {
 /// - Mutation: v = x_r1 + F·(x_r2 − x_r3) with r1, r2, r3 distinct and ≠ i (drawn with
 ///   replacement when P < 4), rounded to the nearest integer (halves away from 0) and clamped
 ///   to {−1, 0, +1}.
+/// - Random reset: a crossed-over gene is, with probability reset_rate, a uniform random turn
+///   instead of v_j (see DeParams::reset_rate).
 /// - Binomial crossover: u_j = v_j if uniform01 < CR or j = j_rand (forced index), else x_j.
 /// - Greedy selection, in place: u replaces x_i when f(u) ≥ f(x_i).
 /// Fitness values are cached per plan (base-3 code) when 3^L ≤ 2^20, so duplicates in the
@@ -69,7 +75,7 @@ class DeOptimizer {
       epoch_ = 1;
     }
     DeResult result;
-    auto eval = [&](const Turn* x) {
+    auto eval = [&](const Turn* x) -> double {
       if (!cache_stamp_.empty()) {
         std::size_t code = 0;
         for (int j = 0; j < L; ++j) {
@@ -79,14 +85,14 @@ class DeOptimizer {
           ++result.cache_hits;
           return cache_value_[code];
         }
-        const double v = fitness(x);
+        const double v = static_cast<double>(fitness(x));
         ++result.evaluations;
         cache_stamp_[code] = epoch_;
         cache_value_[code] = v;
         return v;
       }
       ++result.evaluations;
-      return fitness(x);
+      return static_cast<double>(fitness(x));
     };
     for (int i = 0; i < P; ++i) {
       Turn* x = &population_[static_cast<std::size_t>(i) * L];
@@ -130,8 +136,14 @@ class DeOptimizer {
         const int j_rand = uniformIndex(rng, L);
         for (int j = 0; j < L; ++j) {
           if (j == j_rand || uniform01(rng) < CR) {
-            const double v = x1[j] + F * (x2[j] - x3[j]);
-            trial_[j] = static_cast<Turn>(std::clamp(std::lround(v), -1L, 1L));
+            if (params_.reset_rate > 0.0 && uniform01(rng) < params_.reset_rate) {
+              trial_[j] = uniformIndex(rng, 3) - 1;
+            } else {
+              const double v = x1[j] + F * (x2[j] - x3[j]);
+              // Round half away from zero, then clamp to {−1, 0, +1}.
+              const int rounded = static_cast<int>(v + (v >= 0.0 ? 0.5 : -0.5));
+              trial_[j] = std::clamp(rounded, -1, 1);
+            }
           } else {
             trial_[j] = x[j];
           }

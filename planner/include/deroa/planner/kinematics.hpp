@@ -14,11 +14,9 @@ inline constexpr int kHeadingCount = 8;
 /// Heading h ∈ {0..7}: 0 = north, then clockwise in 45° steps (1 = NE, 2 = E, …, 7 = NW).
 /// Row 0 is north, so "north" is row − 1.
 ///
-///     7  0  1
-///      \ | /
-///   6 —  x  — 2
-///      / | \
-///     5  4  3
+///   7 (NW)   0 (N)   1 (NE)
+///   6 (W)      x     2 (E)
+///   5 (SW)   4 (S)   3 (SE)
 inline constexpr std::array<int, kHeadingCount> kHeadingDRow{-1, -1, 0, 1, 1, 1, 0, -1};
 inline constexpr std::array<int, kHeadingCount> kHeadingDCol{0, 1, 1, 1, 0, -1, -1, -1};
 
@@ -32,7 +30,9 @@ inline constexpr int turnedHeading(int heading, Turn turn) {
 }
 
 /// True for the four diagonal headings (odd indices), whose step is √2 cells long.
-inline constexpr bool isDiagonal(int heading) { return (heading & 1) != 0; }
+inline constexpr bool isDiagonal(int heading) {
+  return (heading & 1) != 0;
+}
 
 /// Length of one step along `heading` [m]: cell_size, or √2·cell_size on a diagonal.
 inline double stepLength(int heading, double cell_size_m) {

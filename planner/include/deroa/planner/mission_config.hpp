@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "deroa/geometry/grid_spec.hpp"
 #include "deroa/planner/sensor.hpp"
@@ -34,17 +35,17 @@ struct ScheduledFault {
 struct MissionConfig {
   // --- fleet ---
   int uav_count = 10;
-  std::vector<geometry::Cell> starts;       ///< explicit start cells; empty → spread from base
-  std::optional<Eigen::Vector2d> base_xy;   ///< base position [m, grid CRS]; unset → map centre
-  int start_heading = 0;                    ///< 0 = north, clockwise in 45° steps (0..7)
-  double speed_mps = 80.0 / 3.6;            ///< cruise speed [m/s] (80 km/h)
-  double altitude_m = 5000.0;               ///< flight altitude h [m]
-  double endurance_s = 5.0 * 3600.0;        ///< maximum flight time [s] (5 h)
+  std::vector<geometry::Cell> starts;      ///< explicit start cells; empty → spread from base
+  std::optional<Eigen::Vector2d> base_xy;  ///< base position [m, grid CRS]; unset → map centre
+  int start_heading = 0;                   ///< 0 = north, clockwise in 45° steps (0..7)
+  double speed_mps = 80.0 / 3.6;           ///< cruise speed [m/s] (80 km/h)
+  double altitude_m = 5000.0;              ///< flight altitude h [m]
+  double endurance_s = 5.0 * 3600.0;       ///< maximum flight time [s] (5 h)
   // --- sensor ---
-  std::optional<double> sensor_radius_m;    ///< given directly: circular footprint R [m]
-  double half_angle_deg = 45.0;             ///< θ; R = h·tan θ = 5 km with the defaults
-  double tilt_deg = 0.0;                    ///< α; semi-major h·tan(θ + |α|)
-  DetectionModel detection;                 ///< P_d = 0.9, P_fa = 0.05
+  std::optional<double> sensor_radius_m;  ///< given directly: circular footprint R [m]
+  double half_angle_deg = 45.0;           ///< θ; R = h·tan θ = 5 km with the defaults
+  double tilt_deg = 0.0;                  ///< α; semi-major h·tan(θ + |α|)
+  DetectionModel detection;               ///< P_d = 0.9, P_fa = 0.05
   // --- mission ---
   std::optional<double> duration_s = 150.0 * 60.0;  ///< mission time T [s]
   std::optional<int> duration_steps;        ///< or T in straight-step times (cell_size/speed)
@@ -53,18 +54,19 @@ struct MissionConfig {
   int target_count = 10;                    ///< M simulated ground-truth targets
   double high_probability_threshold = 0.6;  ///< τ: "high-probability" cells have p > τ
   // --- planner (DE + DMPC) ---
-  int horizon = 8;                          ///< L, steps per plan (individual dimension)
-  int population = 16;                      ///< DE population size
-  int generations = 12;                     ///< DE generations per planning cycle
-  double mutation_factor = 0.5;             ///< DE F
-  double crossover_rate = 0.7;              ///< DE CR
-  int steps_per_cycle = 1;                  ///< steps executed before re-planning
+  int horizon = 8;                               ///< L, steps per plan (individual dimension)
+  int population = 24;                           ///< DE population size
+  int generations = 24;                          ///< DE generations per planning cycle
+  double mutation_factor = 0.8;                  ///< DE F
+  double crossover_rate = 0.7;                   ///< DE CR
+  double reset_rate = 0.1;                       ///< DE random-reset probability per crossed gene
+  int steps_per_cycle = 1;                       ///< steps executed before re-planning
   RewardWeights weights_inside{0.2, 0.3, 0.5};   ///< UAV in a cell with prior p > τ (Eq. 6)
   RewardWeights weights_outside{0.2, 0.1, 0.7};  ///< otherwise (Eq. 7)
   // --- faults ---
   FaultMode fault_mode = FaultMode::None;
   std::vector<ScheduledFault> scheduled_faults;
-  double fault_rate_per_hour = 0.0;         ///< per UAV, exponential failure times
+  double fault_rate_per_hour = 0.0;  ///< per UAV, exponential failure times
   // --- simulation ---
   std::uint64_t seed = 1;
 };

@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include <Eigen/Core>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "deroa/geometry/polygon.hpp"
 #include "deroa/geometry/raster.hpp"
@@ -23,8 +24,8 @@ struct PlanningMap {
 /// One point of a UAV's cell-by-cell track: where it is, its heading on arrival and when.
 struct TrackPoint {
   geometry::Cell cell;
-  int heading = 0;       ///< 0 = north, clockwise in 45° steps
-  double time_s = 0.0;   ///< mission time of arrival [s]
+  int heading = 0;               ///< 0 = north, clockwise in 45° steps
+  double time_s = 0.0;           ///< mission time of arrival [s]
   Eigen::Vector2d xy{0.0, 0.0};  ///< world centre of the cell [m, grid CRS]
 };
 
@@ -66,10 +67,10 @@ struct Timing {
   double cycle_median_ms = 0.0;  ///< per UAV per cycle (DE incl. reward)
   double cycle_max_ms = 0.0;
   double planning_total_ms = 0.0;
-  double de_ms = 0.0;            ///< DE bookkeeping (planning minus reward)
-  double reward_ms = 0.0;        ///< inside reward evaluations
-  double map_update_ms = 0.0;    ///< sensing simulation + Bayes updates
-  double mission_ms = 0.0;       ///< whole planMission
+  double de_ms = 0.0;          ///< DE bookkeeping (planning minus reward)
+  double reward_ms = 0.0;      ///< inside reward evaluations
+  double map_update_ms = 0.0;  ///< sensing simulation + Bayes updates
+  double mission_ms = 0.0;     ///< whole planMission
   std::int64_t reward_evaluations = 0;
   std::int64_t cache_hits = 0;
 };
@@ -78,27 +79,27 @@ struct Timing {
 struct Metrics {
   int uav_count = 0;
   int faulty_count = 0;
-  int enterable_cells = 0;   ///< N_t of Eq. 8 (non-obstacle cells)
-  int high_prob_cells = 0;   ///< enterable cells with prior p > τ
-  int covered_cells = 0;     ///< N_c, fleet
+  int enterable_cells = 0;  ///< N_t of Eq. 8 (non-obstacle cells)
+  int high_prob_cells = 0;  ///< enterable cells with prior p > τ
+  int covered_cells = 0;    ///< N_c, fleet
   int covered_cells_working = 0;
-  double coverage = 0.0;                 ///< Eq. 8, fleet: cells ever in a footprint / N_t
-  double coverage_working = 0.0;         ///< Eq. 8, UAVs still Working at the end only
-  double high_prob_coverage = 0.0;       ///< over prior p > τ cells, fleet (0 if none)
+  double coverage = 0.0;            ///< Eq. 8, fleet: cells ever in a footprint / N_t
+  double coverage_working = 0.0;    ///< Eq. 8, UAVs still Working at the end only
+  double high_prob_coverage = 0.0;  ///< over prior p > τ cells, fleet (0 if none)
   double high_prob_coverage_working = 0.0;
-  double discovery_probability = 0.0;    ///< Eq. 9 = Σ q(c)(1 − (1−P_d)^looks(c)), fleet
+  double discovery_probability = 0.0;  ///< Eq. 9 = Σ q(c)(1 − (1−P_d)^looks(c)), fleet
   double discovery_probability_working = 0.0;
-  double coverage_bound = 0.0;           ///< swath-limited bound on `coverage`
+  double coverage_bound = 0.0;  ///< swath-limited bound on `coverage`
   double coverage_bound_working = 0.0;
-  double discovery_bound = 0.0;          ///< best-cells prior-mass bound on Eq. 9
-  double swath_area_ratio = 0.0;         ///< N·(πab + 2b·v·T)/area_enterable, continuous form
+  double discovery_bound = 0.0;   ///< best-cells prior-mass bound on Eq. 9
+  double swath_area_ratio = 0.0;  ///< N·(πab + 2b·v·T)/area_enterable, continuous form
   int targets_total = 0;
   int targets_found = 0;
   int true_detections = 0;
   int false_alarms = 0;
-  int turns_before = 0;                  ///< fleet totals
+  int turns_before = 0;  ///< fleet totals
   int turns_after = 0;
-  double path_length_m = 0.0;            ///< fleet total [m]
+  double path_length_m = 0.0;  ///< fleet total [m]
   Timing timing;
 };
 
@@ -106,12 +107,12 @@ struct Metrics {
 struct MissionResult {
   MissionConfig config;
   geometry::GridSpec spec;
-  double duration_s = 0.0;                ///< T [s]
+  double duration_s = 0.0;  ///< T [s]
   FootprintShape footprint;
   std::vector<UavResult> uavs;
-  geometry::Raster<float> posterior;      ///< the map after all Bayes updates
-  geometry::Raster<std::int32_t> looks;   ///< observations per cell
-  std::vector<TargetResult> targets;      ///< ground truth of the simulation
+  geometry::Raster<float> posterior;     ///< the map after all Bayes updates
+  geometry::Raster<std::int32_t> looks;  ///< observations per cell
+  std::vector<TargetResult> targets;     ///< ground truth of the simulation
   Metrics metrics;
 };
 

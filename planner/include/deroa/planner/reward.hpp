@@ -71,7 +71,8 @@ class RewardEvaluator {
   /// Starts a planning call for a UAV at `start`. `neighbours` are the UAVs in range (their
   /// data must outlive the calls to evaluate()); `others_working` says whether any other
   /// working UAV exists at all (for S2).
-  void begin(const Pose& start, const std::vector<const NeighbourPlan*>& neighbours,
+  void begin(const Pose& start,
+             const std::vector<const NeighbourPlan*>& neighbours,
              bool others_working);
 
   /// Reward of `plan` (params.horizon turns in {−1, 0, +1}).
@@ -91,6 +92,12 @@ class RewardEvaluator {
   std::vector<const NeighbourPlan*> neighbours_;
   std::vector<int> base_cursor_;
   std::vector<int> cursor_;
+  /// Per neighbour, decided once per call from the distance of its path to the start (a plan
+  /// stays within L·√2·cell of it): 1 = needs the per-step check, 0 = provably irrelevant.
+  std::vector<std::uint8_t> check_;
+  std::vector<std::uint8_t> sep_needed_;
+  std::vector<std::uint8_t> never_connected_;
+  bool always_connected_ = false;  ///< some neighbour stays within d_2 whatever the plan
   bool others_working_ = false;
   std::vector<std::uint32_t> seen_;  ///< epoch stamps: cell counted in this evaluation
   std::uint32_t call_epoch_ = 0;     ///< stamp of the start/neighbour footprints this call

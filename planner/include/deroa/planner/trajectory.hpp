@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include <Eigen/Core>
 #include <vector>
+
+#include <Eigen/Core>
 
 namespace deroa::planner {
 
@@ -27,8 +28,11 @@ Eigen::Vector2d positionAt(const TimedPath& path, double t);
 /// inside the interval splits it). `cursor` speeds up monotone queries: pass the same int for
 /// increasing ta0 (start it at 0).
 /// `end_distance`, when given, receives the distance at a1.t.
-double segmentMinDistance(const TimedPoint& a0, const TimedPoint& a1, const TimedPath& b,
-                          int& cursor, double* end_distance = nullptr);
+double segmentMinDistance(const TimedPoint& a0,
+                          const TimedPoint& a1,
+                          const TimedPath& b,
+                          int& cursor,
+                          double* end_distance = nullptr);
 
 /// Smallest distance between two paths over the times both exist [m] (+inf when their time
 /// spans do not overlap). Naive reference used by tests and checks.

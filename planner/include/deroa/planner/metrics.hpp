@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "deroa/planner/mission_result.hpp"
+#include "deroa/planner/sensor.hpp"
+
+namespace deroa::planner {
+
+/// Eq. 9 in closed form: P = Σ_c q(c)·(1 − (1 − P_d)^looks(c)), q(c) = p(c)/Σ p over enterable
+/// cells (prior normalized to one target). Obstacle cells are excluded. 0 when Σ p = 0.
+double discoveryProbability(const geometry::Raster<float>& prior,
+                            const geometry::Raster<std::uint8_t>& obstacle,
+                            const geometry::Raster<std::int32_t>& looks,
+                            double p_d);
+
+/// Eq. 9 step by step: P = 1 − Π_i (1 − m_i), where frame i observes the cells `frames[i]`
+/// (row-major indices, distinct within a frame) and m_i = P_d·Σ_{c∈frame i} q_{i−1}(c) is the
+/// probability frame i detects the target given no detection before, q_{i−1} the target
+/// location posterior after i − 1 misses. Reference for the identity test.
+double discoveryProbabilityStepwise(const geometry::Raster<float>& prior,
+                                    const geometry::Raster<std::uint8_t>& obstacle,
+                                    const std::vector<std::vector<int>>& frames,
+                                    double p_d);
+
+/// The cells (row-major indices, enterable, on the map) observed by one frame.
+std::vector<int> frameCells(const FootprintTables& tables,
+                            const geometry::Raster<std::uint8_t>& obstacle,
+                            geometry::Cell cell,
+                            int heading);
+
+/// Fills result.metrics (except timing) from the tracks, looks and targets.
+void computeMetrics(MissionResult& result, const PlanningMap& map, const FootprintTables& tables);
+
+/// Sum of the k largest normalized prior masses q(c) over enterable cells.
+double bestCellsMass(const geometry::Raster<float>& prior,
+                     const geometry::Raster<std::uint8_t>& obstacle,
+                     std::int64_t k);
+
+}  // namespace deroa::planner

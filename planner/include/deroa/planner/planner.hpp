@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "deroa/planner/dmpc.hpp"
+#include "deroa/planner/mission_config.hpp"
+#include "deroa/planner/mission_result.hpp"
+
+namespace deroa::planner {
+
+/// Validates (validateMission with source "mission") and plans a whole mission with DEROA.
+/// Deterministic given config.seed: the same inputs give a byte-identical missionToJson dump.
+MissionResult planMission(const PlanningMap& map,
+                          const MissionConfig& config,
+                          ProgressCallback progress = {});
+
+/// mission.json: grid, per UAV status, failure time, track (cells, headings, times, world x,y),
+/// simplified waypoints, turn counts, path length; ground-truth targets. No wall-clock times.
+nlohmann::json missionToJson(const MissionResult& result, const geometry::GridSpec& spec);
+
+/// metrics.json: every metric with its bound, the scenario and the timings.
+nlohmann::json metricsToJson(const MissionResult& result);
+
+/// A one-screen plain-text summary: each metric named precisely, bounds beside them.
+std::string summaryText(const MissionResult& result);
+
+}  // namespace deroa::planner

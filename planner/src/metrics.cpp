@@ -1,0 +1,231 @@
+// SPDX-License-Identifier: MIT
+#include "deroa/planner/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+namespace deroa::planner {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double enterableMass(const geometry::Raster<float>& prior,
+                     const geometry::Raster<std::uint8_t>& obstacle) {
+  double total = 0.0;
+  for (int r = 0; r < prior.rows(); ++r) {
+    for (int c = 0; c < prior.cols(); ++c) {
+      if (obstacle(r, c) == 0) {
+        total += prior(r, c);
+      }
+    }
+  }
+  return total;
+}
+
+}  // namespace
+
+double discoveryProbability(const geometry::Raster<float>& prior,
+                            const geometry::Raster<std::uint8_t>& obstacle,
+                            const geometry::Raster<std::int32_t>& looks,
+                            double p_d) {
+  const double total = enterableMass(prior, obstacle);
+  if (!(total > 0.0)) {
+    return 0.0;
+  }
+  double p = 0.0;
+  for (int r = 0; r < prior.rows(); ++r) {
+    for (int c = 0; c < prior.cols(); ++c) {
+      if (obstacle(r, c) == 0 && looks(r, c) > 0) {
+        p += prior(r, c) / total * (1.0 - std::pow(1.0 - p_d, looks(r, c)));
+      }
+    }
+  }
+  return std::clamp(p, 0.0, 1.0);
+}
+
+double discoveryProbabilityStepwise(const geometry::Raster<float>& prior,
+                                    const geometry::Raster<std::uint8_t>& obstacle,
+                                    const std::vector<std::vector<int>>& frames,
+                                    double p_d) {
+  const double total = enterableMass(prior, obstacle);
+  if (!(total > 0.0)) {
+    return 0.0;
+  }
+  const int cols = prior.cols();
+  std::vector<double> q(static_cast<std::size_t>(prior.spec().cellCount()), 0.0);
+  for (int r = 0; r < prior.rows(); ++r) {
+    for (int c = 0; c < cols; ++c) {
+      q[static_cast<std::size_t>(r * cols + c)] = obstacle(r, c) == 0 ? prior(r, c) / total : 0.0;
+    }
+  }
+  double miss_all = 1.0;  // Π (1 − m_i)
+  for (const auto& frame : frames) {
+    double in_frame = 0.0;
+    for (const int i : frame) {
+      in_frame += q[static_cast<std::size_t>(i)];
+    }
+    const double m = p_d * in_frame;  // P(detect now | no detection before)
+    miss_all *= (1.0 - m);
+    if (1.0 - m <= 0.0) {
+      break;  // certain detection: every later m_i is irrelevant
+    }
+    // Posterior of the target's cell after a miss: cells seen scale by (1 − P_d), renormalize.
+    for (const int i : frame) {
+      q[static_cast<std::size_t>(i)] *= (1.0 - p_d);
+    }
+    const double norm = 1.0 / (1.0 - m);
+    for (double& v : q) {
+      v *= norm;
+    }
+  }
+  return std::clamp(1.0 - miss_all, 0.0, 1.0);
+}
+
+std::vector<int> frameCells(const FootprintTables& tables,
+                            const geometry::Raster<std::uint8_t>& obstacle,
+                            geometry::Cell cell,
+                            int heading) {
+  std::vector<int> out;
+  const int rows = obstacle.rows();
+  const int cols = obstacle.cols();
+  for (const Offset o : tables.footprint(heading)) {
+    const int r = cell.row + o.drow;
+    const int c = cell.col + o.dcol;
+    if (r >= 0 && r < rows && c >= 0 && c < cols && obstacle(r, c) == 0) {
+      out.push_back(r * cols + c);
+    }
+  }
+  return out;
+}
+
+double bestCellsMass(const geometry::Raster<float>& prior,
+                     const geometry::Raster<std::uint8_t>& obstacle,
+                     std::int64_t k) {
+  const double total = enterableMass(prior, obstacle);
+  if (!(total > 0.0) || k <= 0) {
+    return 0.0;
+  }
+  std::vector<double> v;
+  for (int r = 0; r < prior.rows(); ++r) {
+    for (int c = 0; c < prior.cols(); ++c) {
+      if (obstacle(r, c) == 0) {
+        v.push_back(prior(r, c) / total);
+      }
+    }
+  }
+  const auto kk =
+      static_cast<std::size_t>(std::min<std::int64_t>(k, static_cast<std::int64_t>(v.size())));
+  std::partial_sort(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(kk), v.end(),
+                    std::greater<>());
+  double s = 0.0;
+  for (std::size_t i = 0; i < kk; ++i) {
+    s += v[i];
+  }
+  return std::min(1.0, s);
+}
+
+void computeMetrics(MissionResult& result, const PlanningMap& map, const FootprintTables& tables) {
+  Metrics& m = result.metrics;
+  const auto& prior = map.prior;
+  const auto& obstacle = map.obstacle;
+  const double tau = result.config.high_probability_threshold;
+  const int rows = prior.rows();
+  const int cols = prior.cols();
+
+  m.uav_count = static_cast<int>(result.uavs.size());
+  m.faulty_count = 0;
+  m.turns_before = 0;
+  m.turns_after = 0;
+  m.path_length_m = 0.0;
+  for (const auto& u : result.uavs) {
+    m.faulty_count += u.status == UavStatus::Faulty ? 1 : 0;
+    m.turns_before += u.turns_before;
+    m.turns_after += u.turns_after;
+    m.path_length_m += u.path_length_m;
+  }
+
+  // Looks by the UAVs still working at the end.
+  geometry::Raster<std::int32_t> looks_working(prior.spec(), 0);
+  for (const auto& u : result.uavs) {
+    if (u.status != UavStatus::Working) {
+      continue;
+    }
+    for (const auto& p : u.track) {
+      for (const int i : frameCells(tables, obstacle, p.cell, p.heading)) {
+        ++looks_working(i / cols, i % cols);
+      }
+    }
+  }
+
+  m.enterable_cells = 0;
+  m.high_prob_cells = 0;
+  m.covered_cells = 0;
+  m.covered_cells_working = 0;
+  int high_covered = 0;
+  int high_covered_working = 0;
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      if (obstacle(r, c) != 0) {
+        continue;
+      }
+      ++m.enterable_cells;
+      const bool high = prior(r, c) > tau;
+      m.high_prob_cells += high ? 1 : 0;
+      if (result.looks(r, c) > 0) {
+        ++m.covered_cells;
+        high_covered += high ? 1 : 0;
+      }
+      if (looks_working(r, c) > 0) {
+        ++m.covered_cells_working;
+        high_covered_working += high ? 1 : 0;
+      }
+    }
+  }
+  const double nt = std::max(1, m.enterable_cells);
+  m.coverage = m.covered_cells / nt;
+  m.coverage_working = m.covered_cells_working / nt;
+  m.high_prob_coverage =
+      m.high_prob_cells > 0 ? static_cast<double>(high_covered) / m.high_prob_cells : 0.0;
+  m.high_prob_coverage_working =
+      m.high_prob_cells > 0 ? static_cast<double>(high_covered_working) / m.high_prob_cells : 0.0;
+  const double p_d = result.config.detection.p_d;
+  m.discovery_probability = discoveryProbability(prior, obstacle, result.looks, p_d);
+  m.discovery_probability_working = discoveryProbability(prior, obstacle, looks_working, p_d);
+
+  // Swath bound, discrete form: a UAV's first frame covers at most maxFootprint cells and
+  // every step adds at most maxLeadingEdge new cells.
+  std::int64_t cells_bound = 0;
+  std::int64_t cells_bound_working = 0;
+  double swept_area = 0.0;
+  const double a = result.footprint.semi_major_m;
+  const double b = result.footprint.semi_minor_m;
+  for (const auto& u : result.uavs) {
+    if (u.track.empty()) {
+      continue;
+    }
+    const std::int64_t cells =
+        tables.maxFootprint() +
+        static_cast<std::int64_t>(u.track.size() - 1) * tables.maxLeadingEdge();
+    cells_bound += cells;
+    if (u.status == UavStatus::Working) {
+      cells_bound_working += cells;
+    }
+    swept_area += kPi * a * b + 2.0 * b * u.path_length_m;
+  }
+  m.coverage_bound = std::min(1.0, static_cast<double>(cells_bound) / nt);
+  m.coverage_bound_working = std::min(1.0, static_cast<double>(cells_bound_working) / nt);
+  m.discovery_bound =
+      bestCellsMass(prior, obstacle, std::min<std::int64_t>(cells_bound, m.enterable_cells));
+  const double cell_area = prior.spec().cell_size * prior.spec().cell_size;
+  m.swath_area_ratio = swept_area / (nt * cell_area);
+
+  m.targets_total = static_cast<int>(result.targets.size());
+  m.targets_found = 0;
+  for (const auto& t : result.targets) {
+    m.targets_found += t.found ? 1 : 0;
+  }
+}
+
+}  // namespace deroa::planner

@@ -1,0 +1,230 @@
+// SPDX-License-Identifier: MIT
+#include "deroa/planner/planner.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace deroa::planner {
+
+namespace {
+
+const char* statusName(UavStatus s) {
+  return s == UavStatus::Working ? "Working" : "Faulty";
+}
+
+const char* faultModeName(FaultMode m) {
+  switch (m) {
+    case FaultMode::None:
+      return "none";
+    case FaultMode::Scheduled:
+      return "scheduled";
+    case FaultMode::Random:
+      return "random";
+  }
+  return "none";
+}
+
+/// Rounds to a fixed number of decimals so the JSON text does not depend on last-bit noise
+/// in the printed doubles (times to 1 ms, coordinates to 1 mm).
+double round3(double v) {
+  return std::round(v * 1000.0) / 1000.0;
+}
+
+nlohmann::json scenarioJson(const MissionResult& r) {
+  const MissionConfig& c = r.config;
+  nlohmann::json s;
+  s["uav_count"] = c.uav_count;
+  s["duration_s"] = round3(r.duration_s);
+  s["speed_mps"] = c.speed_mps;
+  s["altitude_m"] = c.altitude_m;
+  s["endurance_s"] = c.endurance_s;
+  s["footprint_semi_major_m"] = r.footprint.semi_major_m;
+  s["footprint_semi_minor_m"] = r.footprint.semi_minor_m;
+  s["p_d"] = c.detection.p_d;
+  s["p_fa"] = c.detection.p_fa;
+  s["separation_m"] = c.separation_m;
+  s["comm_range_m"] = c.comm_range_m;
+  s["high_probability_threshold"] = c.high_probability_threshold;
+  s["horizon"] = c.horizon;
+  s["population"] = c.population;
+  s["generations"] = c.generations;
+  s["mutation_factor"] = c.mutation_factor;
+  s["crossover_rate"] = c.crossover_rate;
+  s["reset_rate"] = c.reset_rate;
+  s["steps_per_cycle"] = c.steps_per_cycle;
+  s["weights_inside"] = {c.weights_inside.beta2, c.weights_inside.beta3, c.weights_inside.beta4};
+  s["weights_outside"] = {c.weights_outside.beta2, c.weights_outside.beta3,
+                          c.weights_outside.beta4};
+  s["faults"] = faultModeName(c.fault_mode);
+  s["fault_rate_per_hour"] = c.fault_rate_per_hour;
+  s["targets"] = c.target_count;
+  s["seed"] = c.seed;
+  return s;
+}
+
+}  // namespace
+
+MissionResult planMission(const PlanningMap& map,
+                          const MissionConfig& config,
+                          ProgressCallback progress) {
+  DmpcCoordinator coordinator(map, config);
+  return coordinator.run(progress);
+}
+
+nlohmann::json missionToJson(const MissionResult& r, const geometry::GridSpec& spec) {
+  nlohmann::json j;
+  j["format"] = "deroa-mission/1";
+  j["grid"] = {{"rows", spec.rows},
+               {"cols", spec.cols},
+               {"cell_size_m", spec.cell_size},
+               {"origin_xy", {spec.origin.x(), spec.origin.y()}}};
+  j["conventions"] = {{"cell", "[row, col], row 0 = north edge, col 0 = west edge"},
+                      {"heading", "0 = north, clockwise in 45 degree steps (1 = NE ... 7 = NW)"},
+                      {"xy", "cell centre in the grid CRS [m]"},
+                      {"t_s", "mission time [s]"}};
+  j["scenario"] = scenarioJson(r);
+  nlohmann::json uavs = nlohmann::json::array();
+  for (const auto& u : r.uavs) {
+    nlohmann::json ju;
+    ju["id"] = u.id;
+    ju["status"] = statusName(u.status);
+    ju["failure_time_s"] =
+        u.failure_time_s ? nlohmann::json(round3(*u.failure_time_s)) : nlohmann::json(nullptr);
+    ju["stopped_early"] = u.stopped_early;
+    ju["turns_before_simplification"] = u.turns_before;
+    ju["turns_after_simplification"] = u.turns_after;
+    ju["path_length_m"] = round3(u.path_length_m);
+    nlohmann::json track = nlohmann::json::array();
+    for (const auto& p : u.track) {
+      track.push_back({{"t_s", round3(p.time_s)},
+                       {"row", p.cell.row},
+                       {"col", p.cell.col},
+                       {"heading", p.heading},
+                       {"x", round3(p.xy.x())},
+                       {"y", round3(p.xy.y())}});
+    }
+    ju["track"] = std::move(track);
+    nlohmann::json wps = nlohmann::json::array();
+    for (const auto& w : u.waypoints) {
+      wps.push_back({{"t_s", round3(w.time_s)},
+                     {"row", w.cell.row},
+                     {"col", w.cell.col},
+                     {"x", round3(w.xy.x())},
+                     {"y", round3(w.xy.y())},
+                     {"track_index", w.track_index}});
+    }
+    ju["waypoints"] = std::move(wps);
+    uavs.push_back(std::move(ju));
+  }
+  j["uavs"] = std::move(uavs);
+  nlohmann::json targets = nlohmann::json::array();
+  for (const auto& t : r.targets) {
+    targets.push_back(
+        {{"row", t.cell.row},
+         {"col", t.cell.col},
+         {"x", round3(t.xy.x())},
+         {"y", round3(t.xy.y())},
+         {"found", t.found},
+         {"first_detection_s", t.first_detection_s ? nlohmann::json(round3(*t.first_detection_s))
+                                                   : nlohmann::json(nullptr)},
+         {"found_by", t.found_by ? nlohmann::json(*t.found_by) : nlohmann::json(nullptr)}});
+  }
+  j["targets"] = std::move(targets);
+  return j;
+}
+
+nlohmann::json metricsToJson(const MissionResult& r) {
+  const Metrics& m = r.metrics;
+  nlohmann::json j;
+  j["format"] = "deroa-metrics/1";
+  j["scenario"] = scenarioJson(r);
+  j["fleet"] = {{"uavs", m.uav_count}, {"faulty", m.faulty_count}};
+  j["cells"] = {{"enterable", m.enterable_cells},
+                {"high_probability", m.high_prob_cells},
+                {"covered_fleet", m.covered_cells},
+                {"covered_working", m.covered_cells_working}};
+  j["coverage_eq8"] = {{"fleet", m.coverage},
+                       {"working_uavs", m.coverage_working},
+                       {"bound_fleet", m.coverage_bound},
+                       {"bound_working_uavs", m.coverage_bound_working},
+                       {"continuous_swath_area_ratio", m.swath_area_ratio}};
+  j["high_probability_coverage"] = {{"fleet", m.high_prob_coverage},
+                                    {"working_uavs", m.high_prob_coverage_working}};
+  j["discovery_probability_eq9"] = {{"fleet", m.discovery_probability},
+                                    {"working_uavs", m.discovery_probability_working},
+                                    {"bound_best_cells_mass", m.discovery_bound}};
+  j["targets"] = {{"total", m.targets_total},
+                  {"found", m.targets_found},
+                  {"true_detections", m.true_detections},
+                  {"false_alarms", m.false_alarms}};
+  j["turns"] = {{"before_simplification", m.turns_before}, {"after_simplification", m.turns_after}};
+  j["path_length_m"] = m.path_length_m;
+  const Timing& t = m.timing;
+  j["timing_ms"] = {{"planning_calls", t.planning_calls},
+                    {"cycle_per_uav_median", t.cycle_median_ms},
+                    {"cycle_per_uav_max", t.cycle_max_ms},
+                    {"planning_total", t.planning_total_ms},
+                    {"de", t.de_ms},
+                    {"reward", t.reward_ms},
+                    {"map_update", t.map_update_ms},
+                    {"mission_total", t.mission_ms},
+                    {"reward_evaluations", t.reward_evaluations},
+                    {"reward_cache_hits", t.cache_hits}};
+  return j;
+}
+
+std::string summaryText(const MissionResult& r) {
+  const Metrics& m = r.metrics;
+  const Timing& t = m.timing;
+  char buf[4096];
+  std::snprintf(
+      buf, sizeof(buf),
+      "DEROA mission: %d UAVs (%d faulty), T = %.1f min, grid %d x %d cells of %.0f m, seed %llu\n"
+      "  footprint: semi-major %.0f m, semi-minor %.0f m; P_d %.3g, P_fa %.3g; d_1 %.0f m, "
+      "d_2 %.0f m\n"
+      "  grid coverage rate C = N_c/N_t (Eq. 8), fleet:        %6.2f %%  (%d of %d enterable "
+      "cells; swath bound %6.2f %%)\n"
+      "  grid coverage rate, non-faulty UAVs only:             %6.2f %%  (swath bound %6.2f "
+      "%%)\n"
+      "  high-probability coverage (prior p > %.2f), fleet:    %6.2f %%  (%d cells; "
+      "non-faulty %6.2f %%)\n"
+      "  max target discovery probability (Eq. 9), fleet:      %6.4f    (best-cells mass "
+      "bound %6.4f; non-faulty %6.4f)\n"
+      "  simulated targets found:                              %d of %d  (%d true "
+      "detections, %d false alarms)\n"
+      "  turns (+-45 deg) before / after path simplification:  %d / %d\n"
+      "  total path length:                                    %.1f km\n"
+      "  planning time per UAV per cycle: median %.3f ms, max %.3f ms over %d cycles\n"
+      "  time split: DE %.1f ms, reward %.1f ms, map update %.1f ms; whole mission %.1f ms\n",
+      m.uav_count, m.faulty_count, r.duration_s / 60.0, r.spec.rows, r.spec.cols, r.spec.cell_size,
+      static_cast<unsigned long long>(r.config.seed), r.footprint.semi_major_m,
+      r.footprint.semi_minor_m, r.config.detection.p_d, r.config.detection.p_fa,
+      r.config.separation_m, r.config.comm_range_m, 100.0 * m.coverage, m.covered_cells,
+      m.enterable_cells, 100.0 * m.coverage_bound, 100.0 * m.coverage_working,
+      100.0 * m.coverage_bound_working, r.config.high_probability_threshold,
+      100.0 * m.high_prob_coverage, m.high_prob_cells, 100.0 * m.high_prob_coverage_working,
+      m.discovery_probability, m.discovery_bound, m.discovery_probability_working, m.targets_found,
+      m.targets_total, m.true_detections, m.false_alarms, m.turns_before, m.turns_after,
+      m.path_length_m / 1000.0, t.cycle_median_ms, t.cycle_max_ms, t.planning_calls, t.de_ms,
+      t.reward_ms, t.map_update_ms, t.mission_ms);
+  std::string out = buf;
+  for (const auto& u : r.uavs) {
+    char line[256];
+    if (u.status == UavStatus::Faulty) {
+      std::snprintf(line, sizeof(line),
+                    "  UAV %d: Faulty at %.1f min, %zu track cells, %.1f km, turns %d -> %d\n",
+                    u.id, u.failure_time_s.value_or(0.0) / 60.0, u.track.size(),
+                    u.path_length_m / 1000.0, u.turns_before, u.turns_after);
+    } else {
+      std::snprintf(line, sizeof(line),
+                    "  UAV %d: Working%s, %zu track cells, %.1f km, turns %d -> %d\n", u.id,
+                    u.stopped_early ? " (stopped early: boxed in)" : "", u.track.size(),
+                    u.path_length_m / 1000.0, u.turns_before, u.turns_after);
+    }
+    out += line;
+  }
+  return out;
+}
+
+}  // namespace deroa::planner

@@ -1,0 +1,157 @@
+// SPDX-License-Identifier: MIT
+#include "deroa/mapbuild/config.hpp"
+
+#include <gtest/gtest.h>
+
+#include "deroa/geometry/error.hpp"
+#include "test_support.hpp"
+
+namespace deroa::mapbuild {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kRegion = R"(name: test
+region:
+  crs: EPSG:32631
+  extent: [371000, 4698000, 389000, 4716000]
+  cell_size_m: 100
+)";
+
+// Loads `yaml`; expects an InputError whose message contains every string of `parts`.
+void expectConfigError(const test::TempDir& dir, const std::string& yaml,
+                       const std::vector<std::string>& parts) {
+  const fs::path file = dir / "region.yaml";
+  test::writeFile(file, yaml);
+  try {
+    loadRegionConfig(file);
+    ADD_FAILURE() << "no InputError for:\n" << yaml;
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find(file.string()), std::string::npos) << msg;
+    for (const auto& p : parts) EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' not in: " << msg;
+  }
+}
+
+TEST(RegionConfig, UnknownTopLevelKeyNamesFileLineAndKey) {
+  test::TempDir dir;
+  expectConfigError(dir, std::string(kRegion) + "colour: red\n", {":6:", "colour"});
+}
+
+TEST(RegionConfig, UnknownNestedKeyNamesFileLineAndKey) {
+  test::TempDir dir;
+  expectConfigError(dir, std::string(kRegion) + "road_buffer:\n  sigma_m: 500\n  sigmaa_m: 400\n",
+                    {":8:", "sigmaa_m"});
+  expectConfigError(dir,
+                    "region:\n  crs: EPSG:32631\n  extent: [0, 0, 1000, 1000]\n  cellsize: 10\n",
+                    {":4:", "cellsize"});
+}
+
+TEST(RegionConfig, WrongTypeNamesTheKey) {
+  test::TempDir dir;
+  expectConfigError(dir,
+                    "region:\n  crs: EPSG:32631\n  extent: [0, 0, 1000, 1000]\n  cell_size_m: abc\n",
+                    {"cell_size_m", "abc", ":4:"});
+  expectConfigError(dir, std::string(kRegion) + "weights: {road: lots}\n", {"weights.road"});
+  expectConfigError(dir, "region:\n  crs: EPSG:32631\n  extent: [0, 0, 1000]\n", {"extent"});
+}
+
+TEST(RegionConfig, CellSizeMustBePositive) {
+  test::TempDir dir;
+  for (const char* bad : {"0", "-100", "-0.5"}) {
+    expectConfigError(dir,
+                      std::string("region:\n  crs: EPSG:32631\n  extent: [0, 0, 1000, 1000]\n  "
+                                  "cell_size_m: ") + bad + "\n",
+                      {"cell_size_m"});
+  }
+}
+
+TEST(RegionConfig, NegativeWeightNamesTheKey) {
+  test::TempDir dir;
+  expectConfigError(dir,
+                    std::string(kRegion) +
+                        "weights: {road: 0.8, flatness: -0.1, shelter: 0.2, vegetation: 0.1}\n",
+                    {"weights.flatness"});
+}
+
+TEST(RegionConfig, SyntaxErrorNamesFileAndLine) {
+  test::TempDir dir;
+  expectConfigError(dir, std::string(kRegion) + "layers: [unclosed\n", {"YAML"});
+}
+
+TEST(RegionConfig, MissingFileIsAnInputErrorNamingIt) {
+  test::TempDir dir;
+  const fs::path file = dir / "nowhere.yaml";
+  try {
+    loadRegionConfig(file);
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();
+  }
+}
+
+TEST(RegionConfig, DefaultsAreDocumentedValues) {
+  test::TempDir dir;
+  const fs::path file = dir / "region.yaml";
+  test::writeFile(file, "region:\n  crs: EPSG:32631\n  extent: [0, 0, 5000, 4000]\n");
+  const RegionConfig cfg = loadRegionConfig(file);
+  EXPECT_EQ(cfg.file, file);
+  EXPECT_EQ(cfg.crs, "EPSG:32631");
+  ASSERT_TRUE(cfg.extent.has_value());
+  EXPECT_EQ((*cfg.extent)[2], 5000.0);
+  EXPECT_EQ(cfg.cell_size_m, 1000.0);
+  EXPECT_EQ(cfg.sigma_m, 2500.0);  // radius 5 km (the paper) → σ = 2.5 km
+  EXPECT_FALSE(cfg.radius_m.has_value());
+  EXPECT_EQ(cfg.halo_sigmas, 4.0);
+  EXPECT_EQ(cfg.normalize, "line");
+  EXPECT_EQ(cfg.max_slope_deg, 30.0);
+  EXPECT_EQ(cfg.weights.road, 0.7);
+  EXPECT_EQ(cfg.weights.flatness, 0.1);
+  EXPECT_EQ(cfg.weights.shelter, 0.1);
+  EXPECT_EQ(cfg.weights.vegetation, 0.1);
+  EXPECT_EQ(cfg.max_cells, 2'000'000'000);
+  EXPECT_FALSE(cfg.roads || cfg.dem || cfg.slope || cfg.vegetation || cfg.shelter ||
+               cfg.landcover || cfg.no_fly);
+}
+
+TEST(RegionConfig, RadiusGivesSigmaHalfTheRadius) {
+  test::TempDir dir;
+  const fs::path file = dir / "region.yaml";
+  test::writeFile(file, std::string(kRegion) + "road_buffer: {radius_m: 3000}\n");
+  const RegionConfig cfg = loadRegionConfig(file);
+  EXPECT_EQ(cfg.sigma_m, 1500.0);
+  ASSERT_TRUE(cfg.radius_m.has_value());
+  EXPECT_EQ(*cfg.radius_m, 3000.0);
+  expectConfigError(dir, std::string(kRegion) + "road_buffer: {radius_m: 3000, sigma_m: 100}\n",
+                    {"radius_m"});
+}
+
+TEST(RegionConfig, LayerPathsResolveAgainstTheYamlFolder) {
+  test::TempDir dir;
+  fs::create_directories(dir / "sub");
+  const fs::path file = dir / "sub" / "region.yaml";
+  test::writeFile(file, std::string(kRegion) +
+                            "layers:\n  roads: {path: data/roads.gpkg, layer: roads}\n"
+                            "  dem: {path: /abs/dem.tif}\n"
+                            "  no_fly: {path: nf.geojson, buffer_m: 150}\n");
+  const RegionConfig cfg = loadRegionConfig(file);
+  ASSERT_TRUE(cfg.roads && cfg.dem && cfg.no_fly);
+  EXPECT_EQ(cfg.roads->path, dir / "sub" / "data/roads.gpkg");
+  EXPECT_EQ(cfg.roads->layer, "roads");
+  EXPECT_EQ(cfg.dem->path, fs::path("/abs/dem.tif"));
+  EXPECT_EQ(cfg.no_fly->buffer_m, 150.0);
+  EXPECT_EQ(cfg.name, "test");
+}
+
+TEST(RegionConfig, TheSampleConfigLoads) {
+  const RegionConfig cfg =
+      loadRegionConfig(fs::path(DEROA_SAMPLES) / "andorra" / "region.yaml");
+  EXPECT_EQ(cfg.cell_size_m, 100.0);
+  EXPECT_EQ(cfg.sigma_m, 500.0);
+  ASSERT_TRUE(cfg.landcover.has_value());
+  EXPECT_EQ(cfg.landcover->classes.size(), 9u);
+  EXPECT_DOUBLE_EQ(cfg.landcover->classes.at(1).vegetation, 1.0);
+}
+
+}  // namespace
+}  // namespace deroa::mapbuild

@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: MIT
+#include "deroa/mapbuild/fusion.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "deroa/geometry/error.hpp"
+#include "test_support.hpp"
+
+namespace deroa::mapbuild {
+namespace {
+
+using geometry::GridSpec;
+using geometry::Raster;
+
+GridSpec smallGrid() {
+  GridSpec spec;
+  spec.origin = {500000, 4000000};
+  spec.cell_size = 100;
+  spec.rows = 13;
+  spec.cols = 17;
+  return spec;
+}
+
+void expectWeightError(const FusionWeights& w, const std::string& must_contain) {
+  try {
+    validateWeights(w, "configs/region.yaml");
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("configs/region.yaml"), std::string::npos) << msg;
+    EXPECT_NE(msg.find(must_contain), std::string::npos) << msg;
+  }
+}
+
+TEST(Fusion, WeightsNotSummingToOneAreAnInputError) {
+  expectWeightError({0.5, 0.2, 0.2, 0.2}, "sum");
+  expectWeightError({0.7, 0.1, 0.1, 0.0}, "sum");
+  expectWeightError({0.0, 0.0, 0.0, 0.0}, "sum");
+}
+
+TEST(Fusion, NegativeOrNonFiniteWeightIsAnInputError) {
+  expectWeightError({1.2, -0.2, 0.0, 0.0}, "flatness");  // sums to 1 but negative
+  expectWeightError({0.5, 0.5, std::nan(""), 0.0}, "shelter");
+  expectWeightError({0.5, 0.5, 0.0, std::numeric_limits<double>::infinity()}, "vegetation");
+}
+
+TEST(Fusion, ValidWeightsPass) {
+  EXPECT_NO_THROW(validateWeights({0.7, 0.1, 0.1, 0.1}, "x"));
+  EXPECT_NO_THROW(validateWeights({1.0, 0.0, 0.0, 0.0}, "x"));
+  EXPECT_NO_THROW(validateWeights({0.25, 0.25, 0.25, 0.25}, "x"));
+  EXPECT_NO_THROW(validateWeights(FusionWeights{}, "x"));  // the defaults
+}
+
+TEST(Fusion, ConstantLayersGiveTheConstantWeightedSum) {
+  const GridSpec spec = smallGrid();
+  const double c[4] = {0.4, 0.8, 0.25, 0.6};
+  const Factors f{Raster<float>(spec, float(c[0])), Raster<float>(spec, float(c[1])),
+                  Raster<float>(spec, float(c[2])), Raster<float>(spec, float(c[3]))};
+  const Raster<std::uint8_t> none(spec, 0);
+  for (const FusionWeights& w : {FusionWeights{0.7, 0.1, 0.1, 0.1}, FusionWeights{0.25, 0.25, 0.25, 0.25},
+                                 FusionWeights{0.0, 1.0, 0.0, 0.0}}) {
+    const auto prior = fuse(f, w, none);
+    const double expected = w.road * c[0] + w.flatness * c[1] + w.shelter * c[2] + w.vegetation * c[3];
+    for (int r = 0; r < spec.rows; ++r) {
+      for (int col = 0; col < spec.cols; ++col) {
+        ASSERT_NEAR(prior(r, col), expected, 1e-6);
+      }
+    }
+  }
+}
+
+TEST(Fusion, RandomLayersMatchEq2AndObstacleCellsAreZero) {
+  const GridSpec spec = smallGrid();
+  std::mt19937_64 rng(17);
+  Factors f{Raster<float>(spec), Raster<float>(spec), Raster<float>(spec), Raster<float>(spec)};
+  Raster<std::uint8_t> obstacle(spec, 0);
+  for (int r = 0; r < spec.rows; ++r) {
+    for (int c = 0; c < spec.cols; ++c) {
+      f.road_buffer(r, c) = float(test::uniform01(rng));
+      f.flatness(r, c) = float(test::uniform01(rng));
+      f.shelter(r, c) = float(test::uniform01(rng));
+      f.vegetation(r, c) = float(test::uniform01(rng));
+      obstacle(r, c) = test::uniform01(rng) < 0.2 ? 1 : 0;
+    }
+  }
+  obstacle(0, 0) = 1;
+  const FusionWeights w{0.55, 0.15, 0.2, 0.1};
+  const auto prior = fuse(f, w, obstacle);
+  for (int r = 0; r < spec.rows; ++r) {
+    for (int c = 0; c < spec.cols; ++c) {
+      if (obstacle(r, c)) {
+        EXPECT_EQ(prior(r, c), 0.0f);
+      } else {
+        const double p = w.road * f.road_buffer(r, c) + w.flatness * f.flatness(r, c) +
+                         w.shelter * f.shelter(r, c) + w.vegetation * f.vegetation(r, c);
+        EXPECT_NEAR(prior(r, c), p, 1e-6);
+        EXPECT_GE(prior(r, c), 0.0f);
+        EXPECT_LE(prior(r, c), 1.0f);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace deroa::mapbuild

@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: MIT
+// Synthetic maps and configs for the planner tests (no files needed).
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "deroa/geometry/grid_spec.hpp"
+#include "deroa/geometry/polygon.hpp"
+#include "deroa/geometry/raster.hpp"
+#include "deroa/planner/mission_config.hpp"
+#include "deroa/planner/mission_result.hpp"
+#include "deroa/planner/rng.hpp"
+
+namespace deroa::planner::test {
+
+inline geometry::GridSpec makeSpec(int rows, int cols, double cell_size = 1000.0) {
+  geometry::GridSpec spec;
+  spec.rows = rows;
+  spec.cols = cols;
+  spec.cell_size = cell_size;
+  spec.origin = {500000.0, 4000000.0 + rows * cell_size};
+  return spec;
+}
+
+/// A map with `blobs` Gaussian hills of probability (peaks up to ~0.95) and, when
+/// `obstacle_boxes` > 0, that many rectangular no-fly boxes (mask cells + a polygon lying
+/// strictly inside those cells).
+inline PlanningMap randomMap(int rows,
+                             int cols,
+                             std::uint64_t seed,
+                             int blobs = 5,
+                             int obstacle_boxes = 0,
+                             double cell_size = 1000.0) {
+  const geometry::GridSpec spec = makeSpec(rows, cols, cell_size);
+  PlanningMap map;
+  map.prior = geometry::Raster<float>(spec, 0.02F);
+  map.obstacle = geometry::Raster<std::uint8_t>(spec, 0);
+  Rng rng(seed);
+  for (int b = 0; b < blobs; ++b) {
+    const double r0 = uniform01(rng) * rows;
+    const double c0 = uniform01(rng) * cols;
+    const double sigma = 1.0 + uniform01(rng) * 0.15 * std::max(rows, cols);
+    const double peak = 0.4 + 0.55 * uniform01(rng);
+    for (int r = 0; r < rows; ++r) {
+      for (int c = 0; c < cols; ++c) {
+        const double d2 = (r - r0) * (r - r0) + (c - c0) * (c - c0);
+        const double v = peak * std::exp(-d2 / (2.0 * sigma * sigma));
+        map.prior(r, c) = static_cast<float>(std::max<double>(map.prior(r, c), v));
+      }
+    }
+  }
+  for (int k = 0; k < obstacle_boxes; ++k) {
+    const int h = 1 + uniformIndex(rng, std::max(1, rows / 6));
+    const int w = 1 + uniformIndex(rng, std::max(1, cols / 6));
+    const int r0 = uniformIndex(rng, std::max(1, rows - h));
+    const int c0 = uniformIndex(rng, std::max(1, cols - w));
+    for (int r = r0; r < r0 + h; ++r) {
+      for (int c = c0; c < c0 + w; ++c) {
+        map.obstacle(r, c) = 1;
+        map.prior(r, c) = 0.0F;
+      }
+    }
+    const double inset = 1.0;  // [m], keeps the polygon inside the masked cells
+    const double x0 = spec.origin.x() + c0 * cell_size + inset;
+    const double x1 = spec.origin.x() + (c0 + w) * cell_size - inset;
+    const double y1 = spec.origin.y() - r0 * cell_size - inset;
+    const double y0 = spec.origin.y() - (r0 + h) * cell_size + inset;
+    geometry::Polygon poly;
+    poly.outer = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+    map.obstacles.push_back(poly);
+  }
+  return map;
+}
+
+/// A small, fast mission on 1 km cells.
+inline MissionConfig smallConfig(int uavs = 4, std::uint64_t seed = 1) {
+  MissionConfig c;
+  c.uav_count = uavs;
+  c.sensor_radius_m = 1500.0;
+  c.duration_s = 60.0 * 60.0;
+  c.separation_m = 1500.0;
+  c.comm_range_m = 20000.0;
+  c.target_count = 5;
+  c.horizon = 6;
+  c.population = 10;
+  c.generations = 8;
+  c.seed = seed;
+  return c;
+}
+
+}  // namespace deroa::planner::test

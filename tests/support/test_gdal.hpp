@@ -1,0 +1,123 @@
+// SPDX-License-Identifier: MIT
+// Builds small rasters and reads outputs through GDAL's C API, independently of the code under
+// test.
+#pragma once
+
+#include <cpl_conv.h>
+#include <cpl_error.h>
+#include <gdal.h>
+#include <ogr_srs_api.h>
+
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace deroa::test {
+
+inline void registerGdal() {
+  static const bool once = [] {
+    GDALAllRegister();
+    return true;
+  }();
+  (void)once;
+}
+
+/// WKT of an EPSG code (e.g. 32631), via OSR.
+inline std::string epsgWkt(int code) {
+  registerGdal();
+  OGRSpatialReferenceH srs = OSRNewSpatialReference(nullptr);
+  if (OSRImportFromEPSG(srs, code) != OGRERR_NONE) {
+    OSRDestroySpatialReference(srs);
+    throw std::runtime_error("test: unknown EPSG code " + std::to_string(code));
+  }
+  char* wkt = nullptr;
+  OSRExportToWkt(srs, &wkt);
+  std::string out = wkt != nullptr ? wkt : "";
+  CPLFree(wkt);
+  OSRDestroySpatialReference(srs);
+  return out;
+}
+
+/// True when two WKT strings describe the same CRS (OSRIsSame).
+inline bool sameCrs(const std::string& a, const std::string& b) {
+  registerGdal();
+  OGRSpatialReferenceH sa = OSRNewSpatialReference(a.c_str());
+  OGRSpatialReferenceH sb = OSRNewSpatialReference(b.c_str());
+  const bool same = sa != nullptr && sb != nullptr && OSRIsSame(sa, sb);
+  if (sa) OSRDestroySpatialReference(sa);
+  if (sb) OSRDestroySpatialReference(sb);
+  return same;
+}
+
+/// Writes a single- or multi-band Float32 GeoTIFF. `gt` is the GDAL geotransform; `wkt` may be
+/// empty (no CRS). `bands[b]` holds rows·cols values, row-major.
+inline void writeFloatTiff(const std::filesystem::path& path, int rows, int cols,
+                           const std::array<double, 6>& gt, const std::string& wkt,
+                           const std::vector<std::vector<float>>& bands,
+                           std::optional<double> nodata = std::nullopt) {
+  registerGdal();
+  GDALDriverH driver = GDALGetDriverByName("GTiff");
+  GDALDatasetH ds = GDALCreate(driver, path.c_str(), cols, rows, static_cast<int>(bands.size()),
+                               GDT_Float32, nullptr);
+  if (ds == nullptr) throw std::runtime_error("test: cannot create " + path.string());
+  double g[6] = {gt[0], gt[1], gt[2], gt[3], gt[4], gt[5]};
+  GDALSetGeoTransform(ds, g);
+  if (!wkt.empty()) GDALSetProjection(ds, wkt.c_str());
+  for (std::size_t b = 0; b < bands.size(); ++b) {
+    GDALRasterBandH band = GDALGetRasterBand(ds, static_cast<int>(b) + 1);
+    if (nodata) GDALSetRasterNoDataValue(band, *nodata);
+    std::vector<float> data = bands[b];
+    if (GDALRasterIO(band, GF_Write, 0, 0, cols, rows, data.data(), cols, rows, GDT_Float32, 0,
+                     0) != CE_None) {
+      GDALClose(ds);
+      throw std::runtime_error("test: cannot write " + path.string());
+    }
+  }
+  GDALClose(ds);
+}
+
+/// What a test needs to know about a GeoTIFF, read with the GDAL C API.
+struct TiffInfo {
+  int rows = 0, cols = 0, bands = 0;
+  std::array<double, 6> gt{};
+  bool has_gt = false;
+  std::string wkt;
+  std::vector<std::string> descriptions;
+  std::vector<std::vector<float>> data;  ///< per band, row-major
+};
+
+inline std::optional<TiffInfo> readTiff(const std::filesystem::path& path) {
+  registerGdal();
+  CPLPushErrorHandler(CPLQuietErrorHandler);
+  GDALDatasetH ds = GDALOpen(path.c_str(), GA_ReadOnly);
+  CPLPopErrorHandler();
+  if (ds == nullptr) return std::nullopt;
+  TiffInfo info;
+  info.rows = GDALGetRasterYSize(ds);
+  info.cols = GDALGetRasterXSize(ds);
+  info.bands = GDALGetRasterCount(ds);
+  double g[6];
+  info.has_gt = GDALGetGeoTransform(ds, g) == CE_None;
+  for (int i = 0; i < 6; ++i) info.gt[i] = g[i];
+  const char* wkt = GDALGetProjectionRef(ds);
+  info.wkt = wkt != nullptr ? wkt : "";
+  for (int b = 1; b <= info.bands; ++b) {
+    GDALRasterBandH band = GDALGetRasterBand(ds, b);
+    const char* d = GDALGetDescription(band);
+    info.descriptions.emplace_back(d != nullptr ? d : "");
+    std::vector<float> values(static_cast<std::size_t>(info.rows) * info.cols);
+    if (GDALRasterIO(band, GF_Read, 0, 0, info.cols, info.rows, values.data(), info.cols,
+                     info.rows, GDT_Float32, 0, 0) != CE_None) {
+      GDALClose(ds);
+      return std::nullopt;
+    }
+    info.data.push_back(std::move(values));
+  }
+  GDALClose(ds);
+  return info;
+}
+
+}  // namespace deroa::test
