@@ -30,13 +30,12 @@ void validateWeights(const FusionWeights& w, const std::string& source) {
 geometry::Raster<float> fuse(const Factors& f, const FusionWeights& w,
                              const geometry::Raster<std::uint8_t>& obstacle) {
   geometry::Raster<float> prior(f.road_buffer.spec());
-  for (int r = 0; r < prior.rows(); ++r) {
-    for (int c = 0; c < prior.cols(); ++c) {
-      const double p = w.road * f.road_buffer(r, c) + w.flatness * f.flatness(r, c) +
-                       w.shelter * f.shelter(r, c) + w.vegetation * f.vegetation(r, c);
-      prior(r, c) = obstacle(r, c) ? 0.0f : static_cast<float>(std::min(1.0, p));
-    }
-  }
+  cv::Mat& p = prior.mat();
+  cv::addWeighted(f.road_buffer.mat(), w.road, f.flatness.mat(), w.flatness, 0.0, p);
+  cv::scaleAdd(f.shelter.mat(), w.shelter, p, p);
+  cv::scaleAdd(f.vegetation.mat(), w.vegetation, p, p);
+  cv::min(p, 1.0, p);  // rounding only: the weights sum to 1 and the factors are in [0,1]
+  p.setTo(0.0f, obstacle.mat());
   return prior;
 }
 

@@ -87,8 +87,10 @@ json inputRecord(const std::string& role, const fs::path& path) {
   return {{"role", role}, {"path", path.string()}, {"sha256", sha256File(path)}};
 }
 
+// Bands of a bundle hold no NaN (validated), so OpenCV's vectorized reductions apply.
 json describe(const Raster<float>& r) {
-  const auto [lo, hi] = finiteRange(r);
+  double lo = 0.0, hi = 0.0;
+  cv::minMaxLoc(r.mat(), &lo, &hi);
   return {{"min", lo}, {"max", hi}, {"mean", cv::mean(r.mat())[0]}};
 }
 
