@@ -2,9 +2,10 @@ add_library(deroa_cli STATIC
   cli.cpp
   cmd_map.cpp
   cmd_plan.cpp
+  render_paths.cpp
 )
 target_include_directories(deroa_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(deroa_cli PUBLIC deroa::mapbuild CLI11::CLI11)
+target_link_libraries(deroa_cli PUBLIC deroa::mapbuild deroa::planner CLI11::CLI11 PRIVATE opencv_imgproc)
 deroa_target_defaults(deroa_cli)
 
 add_executable(deroa main.cpp)

@@ -1,7 +1,93 @@
 // SPDX-License-Identifier: MIT
-// deroa plan (arrives with the planner).
+// deroa plan --map X.map --mission mission.yaml --out DIR
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
 #include "cli.hpp"
+#include "deroa/geometry/atomic_file.hpp"
+#include "deroa/geometry/error.hpp"
+#include "deroa/geometry/geotiff.hpp"
+#include "deroa/mapbuild/bundle.hpp"
+#include "deroa/planner/planner.hpp"
+#include "render_paths.hpp"
 
 namespace deroa::cli {
-void addPlanCommand(CLI::App&, Dispatch&) {}
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct PlanOptions {
+  std::string map;
+  std::string mission;
+  std::string out;
+  std::optional<std::uint64_t> seed;
+};
+
+planner::PlanningMap planningMap(const mapbuild::MapBundle& bundle) {
+  planner::PlanningMap map;
+  map.prior = bundle.layers.at("prior");
+  map.obstacle = geometry::Raster<std::uint8_t>(bundle.layers.spec());
+  bundle.layers.at("obstacle").mat().convertTo(map.obstacle.mat(), CV_8U);
+  map.obstacles = bundle.obstacles;
+  return map;
+}
+
+int plan(const Dispatch& d, const PlanOptions& o) {
+  const mapbuild::MapBundle bundle = mapbuild::readBundle(o.map);
+  const planner::PlanningMap map = planningMap(bundle);
+  planner::MissionConfig config = planner::loadMissionConfig(o.mission);
+  if (o.seed) config.seed = *o.seed;
+  planner::validateMission(config, map, o.mission);
+
+  const planner::MissionResult result = planner::planMission(map, config, [&](const planner::Progress& p) {
+    std::ostringstream s;
+    s << "plan: minute " << std::fixed << std::setprecision(0) << p.time_s / 60 << " of "
+      << p.duration_s / 60 << ", " << p.working_uavs << " UAVs working";
+    progress(d, s.str());
+  });
+
+  const auto& spec = map.prior.spec();
+  geometry::LayeredGrid posterior(spec);
+  posterior.add("posterior", result.posterior);
+  geometry::Raster<float> looks(spec);
+  result.looks.mat().convertTo(looks.mat(), CV_32F);
+  posterior.add("looks", looks);
+  std::ostringstream title;
+  title << config.uav_count << " UAVs, " << std::fixed << std::setprecision(0)
+        << result.duration_s / 60 << " min, seed " << config.seed << ": paths on the prior p";
+  const auto png = renderPathsPng(map, result, title.str());
+
+  const fs::path out(o.out);
+  std::error_code ec;
+  if (out.has_parent_path()) fs::create_directories(out.parent_path(), ec);
+  geometry::writeAtomically(out, [&](const fs::path& tmp) {
+    if (!fs::create_directory(tmp, ec) || ec) {
+      throw InputError(o.out, "output location is not writable (" + ec.message() + ")");
+    }
+    geometry::writeTextFile(tmp / "mission.json", planner::missionToJson(result, spec).dump(1) + "\n");
+    geometry::writeTextFile(tmp / "metrics.json", planner::metricsToJson(result).dump(2) + "\n");
+    geometry::writeTextFile(tmp / "paths.png", std::string(png.begin(), png.end()));
+    geometry::writeGeoTiff(tmp / "posterior.tif", posterior);
+  });
+  std::cout << planner::summaryText(result);
+  std::cout << "wrote " << (out / "mission.json").string() << ", metrics.json, paths.png, posterior.tif\n";
+  return kOk;
+}
+
+}  // namespace
+
+void addPlanCommand(CLI::App& app, Dispatch& d) {
+  auto o = std::make_shared<PlanOptions>();
+  CLI::App* cmd = app.add_subcommand("plan", "Plan a cooperative multi-UAV search on a map bundle with DEROA");
+  cmd->add_option("--map", o->map, "Map bundle folder (deroa map build / import)")->required();
+  cmd->add_option("--mission", o->mission, "mission.yaml (fleet, sensor, duration, planner, faults, seed)")->required();
+  cmd->add_option("-o,--out", o->out, "Output folder: mission.json, metrics.json, paths.png, posterior.tif")->required();
+  cmd->add_option("--seed", o->seed, "Override the seed of mission.yaml");
+  cmd->callback([&d, o] { d.run = [&d, o] { return plan(d, *o); }; });
+}
+
 }  // namespace deroa::cli
