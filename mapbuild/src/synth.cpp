@@ -190,17 +190,23 @@ std::vector<fs::path> synthesizeRegion(const SynthOptions& opt) {
     OGRSpatialReference srs = utm49n();
     OGRLayer* layer = ds->CreateLayer("roads", &srs, wkbLineString, nullptr);
     OGRFieldDefn field("highway", OFTString);
-    layer->CreateField(&field);
-    layer->StartTransaction();
+    if (layer == nullptr || layer->CreateField(&field) != OGRERR_NONE ||
+        layer->StartTransaction() != OGRERR_NONE) {
+      throw Error(roads_path.string() + ": cannot create the roads layer" + gdal.lastError());
+    }
     for (const auto& r : roads) {
       OGRFeature f(layer->GetLayerDefn());
       f.SetField("highway", r.highway);
       OGRLineString ls;
       for (const auto& [x, y] : r.pts) ls.addPoint(kOriginX + x, kOriginY - y);
       f.SetGeometry(&ls);
-      layer->CreateFeature(&f);
+      if (layer->CreateFeature(&f) != OGRERR_NONE) {
+        throw Error(roads_path.string() + ": cannot write a road" + gdal.lastError());
+      }
     }
-    layer->CommitTransaction();
+    if (layer->CommitTransaction() != OGRERR_NONE) {
+      throw Error(roads_path.string() + ": cannot write the roads" + gdal.lastError());
+    }
   });
   written.push_back(roads_path);
 
