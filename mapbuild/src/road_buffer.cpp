@@ -55,7 +55,7 @@ cv::Mat convolveRowsFft(const cv::Mat& src, double sigma_cells, int col0, int ou
   cv::dft(kernel_row, kernel_spectrum, cv::DFT_ROWS);
 
   cv::Mat dst(src.rows, out_cols, CV_32F);
-  constexpr int kBlockRows = 64;
+  constexpr int kBlockRows = 8;  // 8 rows of ~10⁴ floats stay in cache (measured: 64 rows was 2× slower)
   const int blocks = (src.rows + kBlockRows - 1) / kBlockRows;
   cv::parallel_for_(cv::Range(0, blocks), [&](const cv::Range& range) {
     cv::Mat block(kBlockRows, n, CV_32F);
@@ -77,6 +77,28 @@ cv::Mat convolveRowsFft(const cv::Mat& src, double sigma_cells, int col0, int ou
       cv::mulSpectrums(spectrum, spectrum_block, spectrum, cv::DFT_ROWS);
       cv::idft(spectrum, result, cv::DFT_ROWS | cv::DFT_SCALE | cv::DFT_REAL_OUTPUT, count);
       result(cv::Rect(col0, 0, out_cols, count)).copyTo(dst.rowRange(r0, r0 + count));
+    }
+  });
+  return dst;
+}
+
+// Cache-friendly parallel transpose in square tiles (cv::transpose walks whole columns of
+// non-square matrices, which costs seconds at 10⁸ cells).
+template <typename T>
+cv::Mat transposed(const cv::Mat& src) {
+  constexpr int kTile = 64;
+  cv::Mat dst(src.cols, src.rows, src.type());
+  const int tile_rows = (src.rows + kTile - 1) / kTile;
+  cv::parallel_for_(cv::Range(0, tile_rows), [&](const cv::Range& range) {
+    for (int tr = range.start; tr < range.end; ++tr) {
+      const int r0 = tr * kTile, r1 = std::min(src.rows, r0 + kTile);
+      for (int c0 = 0; c0 < src.cols; c0 += kTile) {
+        const int c1 = std::min(src.cols, c0 + kTile);
+        for (int r = r0; r < r1; ++r) {
+          const T* in = src.ptr<T>(r);
+          for (int c = c0; c < c1; ++c) dst.ptr<T>(c)[r] = in[c];
+        }
+      }
     }
   });
   return dst;
@@ -120,16 +142,19 @@ cv::Mat gaussianBuffer(const cv::Mat& road_mask, double sigma_cells, BufferMetho
     cv::sepFilter2D(src, dst, CV_64F, kx, ky, cv::Point(-1, -1), 0.0, cv::BORDER_CONSTANT);
     return dst(crop).clone();
   }
-  // Rows, then columns as rows of the transpose (Eq. 1's kernel is separable); each pass keeps
-  // only the cropped columns to bound memory.
-  cv::Mat transposed = convolveRowsFft(road_mask, sigma_cells, crop.x, crop.width).t();
-  cv::Mat both = convolveRowsFft(transposed, sigma_cells, crop.y, crop.height);
-  transposed.release();
+  // Columns first, as rows of the transposed 8-bit mask (a cheap transpose), keeping the
+  // cropped rows; then the rows of that result transposed back, keeping the cropped columns.
+  // One float transpose in all, and no pass touches cells outside the crop it keeps.
+  cv::Mat mask8;
+  road_mask.convertTo(mask8, CV_8U);
+  cv::Mat columns_done = convolveRowsFft(transposed<std::uint8_t>(mask8), sigma_cells, crop.y, crop.height);
+  mask8.release();
+  cv::Mat rows_in = transposed<float>(columns_done);
+  columns_done.release();
+  cv::Mat both = convolveRowsFft(rows_in, sigma_cells, crop.x, crop.width);
   // The sum is ≥ 0; FFT round-off leaves values of about −1e-8 of the maximum far from roads.
   cv::max(both, 0.0, both);
-  cv::Mat out;
-  cv::Mat(both.t()).convertTo(out, CV_64F);
-  return out;
+  return both;
 }
 
 }  // namespace deroa::mapbuild

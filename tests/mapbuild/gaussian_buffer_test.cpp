@@ -101,8 +101,8 @@ TEST(GaussianBuffer, FftMatchesNaiveEq1ToOneMillionthOfTheMaximum) {
     for (double sigma : kSigmas) {
       const cv::Mat mask = randomRoadMask(size.height, size.width, 100 + seed++);
       const cv::Mat expected = naiveEq1(mask, sigma);
-      const cv::Mat got = gaussianBuffer(mask, sigma, BufferMethod::Fft);
-      ASSERT_EQ(got.type(), CV_64F);
+      cv::Mat got;
+      gaussianBuffer(mask, sigma, BufferMethod::Fft).convertTo(got, CV_64F);
       ASSERT_EQ(got.size(), mask.size());
       const double hi = maxOf(expected);
       double worst = 0;
@@ -116,11 +116,35 @@ TEST(GaussianBuffer, FftMatchesNaiveEq1ToOneMillionthOfTheMaximum) {
   }
 }
 
+// Long signals are where single-precision FFT error grows (log n): a 3000-cell row direction,
+// sparse roads, σ = 40 cells.
+TEST(GaussianBuffer, FftMatchesNaiveEq1OnALongGrid) {
+  cv::Mat mask = cv::Mat::zeros(60, 3000, CV_8U);
+  std::uint64_t state = 12345;
+  for (int k = 0; k < 200; ++k) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    mask.at<std::uint8_t>(static_cast<int>((state >> 33) % 60), static_cast<int>((state >> 13) % 3000)) = 1;
+  }
+  const double sigma = 40.0;
+  const cv::Mat expected = naiveEq1(mask, sigma);
+  cv::Mat got;
+  gaussianBuffer(mask, sigma, BufferMethod::Fft).convertTo(got, CV_64F);
+  const double hi = maxOf(expected);
+  double worst = 0;
+  for (int i = 0; i < mask.rows; ++i) {
+    for (int j = 0; j < mask.cols; ++j) {
+      worst = std::max(worst, std::abs(got.at<double>(i, j) - expected.at<double>(i, j)));
+    }
+  }
+  EXPECT_LE(worst, 1e-6 * hi);
+}
+
 TEST(GaussianBuffer, AutoMatchesNaiveEq1) {
   const cv::Mat mask = randomRoadMask(37, 53, 7);
   for (double sigma : kSigmas) {
     const cv::Mat expected = naiveEq1(mask, sigma);
-    const cv::Mat got = gaussianBuffer(mask, sigma);
+    cv::Mat got;
+    gaussianBuffer(mask, sigma).convertTo(got, CV_64F);
     EXPECT_LE(cv::norm(got, expected, cv::NORM_INF), 1e-6 * maxOf(expected)) << "σ " << sigma;
   }
 }
