@@ -1,6 +1,8 @@
 add_library(deroa_cli STATIC
   cli.cpp
   cmd_map.cpp
+  cmd_experiment.cpp
+  cmd_export.cpp
   cmd_plan.cpp
   render_paths.cpp
 )

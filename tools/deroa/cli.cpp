@@ -28,6 +28,8 @@ int run(int argc, char** argv) {
   app.add_flag("-q,--quiet", dispatch.quiet, "Print no progress");
   addMapCommands(app, dispatch);
   addPlanCommand(app, dispatch);
+  addExportCommand(app, dispatch);
+  addExperimentCommand(app, dispatch);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

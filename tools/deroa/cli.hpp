@@ -18,6 +18,8 @@ struct Dispatch {
 
 void addMapCommands(CLI::App& app, Dispatch& dispatch);
 void addPlanCommand(CLI::App& app, Dispatch& dispatch);
+void addExportCommand(CLI::App& app, Dispatch& dispatch);
+void addExperimentCommand(CLI::App& app, Dispatch& dispatch);
 
 /// Progress on stderr, only when stderr is a terminal and not --quiet.
 void progress(const Dispatch& dispatch, const std::string& what);
