@@ -267,6 +267,21 @@ MissionConfig parseNode(const YAML::Node& root, const std::string& source) {
 
   {
     Section planner = top.child("planner");
+    if (auto kind = planner.scalar<std::string>("kind", "one of deroa, pso, greedy, lawnmower")) {
+      const std::optional<PlannerKind> k = parsePlannerKind(*kind);
+      if (!k) {
+        planner.failKey(planner.get("kind"), "kind",
+                        "must be one of deroa, pso, greedy, lawnmower, found '" + *kind + "'");
+      }
+      cfg.planner_kind = *k;
+    }
+    {
+      Section pso = planner.child("pso");
+      pso.readNumber("inertia", cfg.pso.inertia, 0.0, 2.0, false);
+      pso.readNumber("cognitive", cfg.pso.cognitive, 0.0, 4.0, false);
+      pso.readNumber("social", cfg.pso.social, 0.0, 4.0, false);
+      pso.finish();
+    }
     planner.readInt("horizon", cfg.horizon, 1);
     planner.readInt("population", cfg.population, 1);
     planner.readInt("generations", cfg.generations, 0);
@@ -487,6 +502,30 @@ double missionDurationS(const MissionConfig& config, const geometry::GridSpec& s
     return *config.duration_steps * straightStepS(config, spec);
   }
   return config.duration_s.value_or(0.0);
+}
+
+const char* plannerKindName(PlannerKind kind) {
+  switch (kind) {
+    case PlannerKind::Deroa:
+      return "deroa";
+    case PlannerKind::Pso:
+      return "pso";
+    case PlannerKind::Greedy:
+      return "greedy";
+    case PlannerKind::Lawnmower:
+      return "lawnmower";
+  }
+  return "deroa";
+}
+
+std::optional<PlannerKind> parsePlannerKind(const std::string& name) {
+  for (const PlannerKind k :
+       {PlannerKind::Deroa, PlannerKind::Pso, PlannerKind::Greedy, PlannerKind::Lawnmower}) {
+    if (name == plannerKindName(k)) {
+      return k;
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace deroa::planner

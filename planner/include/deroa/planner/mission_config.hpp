@@ -24,6 +24,24 @@ struct RewardWeights {
 
 enum class FaultMode { None, Scheduled, Random };
 
+/// The per-UAV optimizer inside the shared DMPC loop (planner/README.md, "Planners").
+/// DEROA = DE (the paper); Pso = particle swarm over the same L-step plans and reward;
+/// Greedy = best 1-step reward (the paper's GS); Lawnmower = boustrophedon strips.
+enum class PlannerKind { Deroa, Pso, Greedy, Lawnmower };
+
+/// "deroa", "pso", "greedy", "lawnmower".
+const char* plannerKindName(PlannerKind kind);
+/// Inverse of plannerKindName; std::nullopt for an unknown name.
+std::optional<PlannerKind> parsePlannerKind(const std::string& name);
+
+/// PSO settings (planner.pso). Defaults: Clerc–Kennedy constriction (w = 0.7298,
+/// c1 = c2 = 1.49618), a standard choice, not tuned on any experiment.
+struct PsoParams {
+  double inertia = 0.7298;    ///< w
+  double cognitive = 1.49618; ///< c1, pull towards the particle's best
+  double social = 1.49618;    ///< c2, pull towards the swarm's best
+};
+
 /// "UAV `uav` fails at `time_s`" (UAV ids are 1-based, as in the paper's figures).
 struct ScheduledFault {
   int uav = 1;
@@ -54,6 +72,8 @@ struct MissionConfig {
   int target_count = 10;                    ///< M simulated ground-truth targets
   double high_probability_threshold = 0.6;  ///< τ: "high-probability" cells have p > τ
   // --- planner (DE + DMPC) ---
+  PlannerKind planner_kind = PlannerKind::Deroa;  ///< planner.kind
+  PsoParams pso;                                 ///< planner.pso (Pso only)
   int horizon = 8;                               ///< L, steps per plan (individual dimension)
   int population = 24;                           ///< DE population size
   int generations = 24;                          ///< DE generations per planning cycle

@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "deroa/planner/kinematics.hpp"
+#include "deroa/planner/mission_config.hpp"
+#include "deroa/planner/mission_result.hpp"
+#include "deroa/planner/reward.hpp"
+#include "deroa/planner/rng.hpp"
+#include "deroa/planner/sensor.hpp"
+#include "deroa/planner/world_model.hpp"
+
+namespace deroa::planner {
+
+/// The reward of section 3.4 as the optimizers see it: RewardEvaluator::value, timed and
+/// counted. Every call is one reward evaluation (cache hits are counted by the caller).
+class TimedReward {
+ public:
+  explicit TimedReward(RewardEvaluator& evaluator) : evaluator_(evaluator) {}
+  double operator()(const Turn* plan) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const double v = evaluator_.value(plan);
+    ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+               .count();
+    return v;
+  }
+  RewardEvaluator& evaluator() { return evaluator_; }
+  double ms() const { return ms_; }
+
+ private:
+  RewardEvaluator& evaluator_;
+  double ms_ = 0.0;
+};
+
+/// One planning call of one UAV inside the DMPC loop. The shared `reward` has already been
+/// begun for this UAV, its pose, its neighbours' shared plans (RewardEvaluator::begin).
+struct PlanRequest {
+  int uav_index = 0;  ///< 0-based (UAV id − 1)
+  Pose pose;
+  const std::vector<Turn>* previous = nullptr;  ///< the rest of the last plan, L turns
+  const std::vector<const NeighbourPlan*>* neighbours = nullptr;
+  bool others_working = false;
+  TimedReward* reward = nullptr;
+};
+
+/// What a planner chose: L turns (only the first steps_per_cycle are flown; the rest is shared
+/// with the neighbours as intent) and how much work it took.
+struct PlanChoice {
+  std::vector<Turn> turns;
+  double value = 0.0;     ///< the planner's own score of `turns` (reward, or 0 for lawnmower)
+  int evaluations = 0;    ///< reward evaluations actually made
+  int cache_hits = 0;     ///< plans whose value came from the cache
+  double reward_ms = 0.0; ///< time inside reward evaluations [ms]
+};
+
+/// Fixed inputs every planner may use, valid for the whole mission.
+struct PlannerSetup {
+  const PlanningMap* map = nullptr;
+  const WorldModel* world = nullptr;
+  const FootprintTables* tables = nullptr;
+  const MissionConfig* config = nullptr;
+  RewardParams reward;               ///< the L-step reward's parameters
+  std::vector<geometry::Cell> starts;  ///< start cells, index = UAV id − 1
+  double duration_s = 0.0;           ///< mission time T [s]
+};
+
+/// The per-UAV optimizer behind the shared DMPC loop (OMPL-style: one interface, several
+/// planners). The loop owns everything else — neighbour selection, the shared reward and its
+/// constraint S1, execution with per-step re-checks, sensing, Bayes updates and metrics — so
+/// planners differ only in how they pick turns. Implementations are deterministic given the
+/// rng state; they may keep per-UAV state between calls (the lawnmower does).
+class TurnPlanner {
+ public:
+  virtual ~TurnPlanner() = default;
+  virtual PlannerKind kind() const = 0;
+  virtual PlanChoice plan(const PlanRequest& request, Rng& rng) = 0;
+};
+
+/// The planner of `setup.config->planner_kind`.
+std::unique_ptr<TurnPlanner> makeTurnPlanner(const PlannerSetup& setup);
+
+}  // namespace deroa::planner
