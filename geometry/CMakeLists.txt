@@ -1,15 +1,17 @@
 add_library(deroa_geometry
   src/atomic_file.cpp
   src/cell_iterators.cpp
+  src/crs_transform.cpp
   src/gdal_scope.cpp
   src/geotiff.cpp
   src/grid_spec.cpp
   src/layered_grid.cpp
   src/polygon.cpp
+  src/terrain.cpp
 )
 add_library(deroa::geometry ALIAS deroa_geometry)
 target_include_directories(deroa_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(deroa_geometry
   PUBLIC Eigen3::Eigen opencv_core
-  PRIVATE GDAL::GDAL CGAL::CGAL)
+  PRIVATE GDAL::GDAL CGAL::CGAL deroa::octomap)
 deroa_target_defaults(deroa_geometry)

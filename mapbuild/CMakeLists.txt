@@ -9,6 +9,8 @@ add_library(deroa_mapbuild
   src/road_buffer.cpp
   src/sha256.cpp
   src/synth.cpp
+  src/terrain_build.cpp
+  src/terrain_config.cpp
   src/yaml_node.cpp
 )
 add_library(deroa::mapbuild ALIAS deroa_mapbuild)

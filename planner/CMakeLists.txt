@@ -1,13 +1,20 @@
 add_library(deroa_planner
   src/dmpc.cpp
+  src/experiment.cpp
   src/faults.cpp
+  src/greedy.cpp
+  src/lawnmower.cpp
   src/metrics.cpp
   src/mission_config.cpp
   src/planner.cpp
+  src/pso.cpp
   src/reward.cpp
   src/sensor.cpp
   src/simplify.cpp
+  src/statistics.cpp
   src/trajectory.cpp
+  src/turn_planner.cpp
+  src/visibility.cpp
   src/world_model.cpp
 )
 add_library(deroa::planner ALIAS deroa_planner)

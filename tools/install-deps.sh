@@ -14,6 +14,7 @@ packages=(
   nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libtbb-dev
+  clang libclang-rt-14-dev        # sanitizer build and libFuzzer targets
   python3
 )
 

@@ -1,9 +1,22 @@
 #!/usr/bin/env bash
-# Builds deroa with its tests and runs the whole suite with ctest.
-# Tests that need ../shared/data skip with a message when it is absent.
+# The whole test suite: a Release build with warnings as errors, then the same suite built with
+# clang under AddressSanitizer + UndefinedBehaviorSanitizer, then every fuzz target for
+# DEROA_FUZZ_SECONDS (default 20) seconds. Tests that need ../shared/data skip when it is absent.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir=${DEROA_BUILD_DIR:-build}
-bash tools/build.sh -DDEROA_BUILD_TESTS=ON -DDEROA_WERROR=ON "$@"
-cd "$build_dir"
-ctest --output-on-failure -j "$(nproc)"
+asan_dir=${DEROA_ASAN_BUILD_DIR:-build-asan}
+
+echo "== Release build and tests"
+DEROA_BUILD_DIR=$build_dir bash tools/build.sh -DDEROA_BUILD_TESTS=ON -DDEROA_WERROR=ON
+(cd "$build_dir" && ctest --output-on-failure -j "$(nproc)")
+
+echo "== ASan + UBSan build (clang) and tests"
+DEROA_BUILD_DIR=$asan_dir bash tools/build.sh -DCMAKE_CXX_COMPILER=clang++ \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDEROA_BUILD_TESTS=ON -DDEROA_SANITIZE=address,undefined \
+  -DDEROA_FUZZ=ON
+(cd "$asan_dir" && ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --output-on-failure -j "$(nproc)")
+
+echo "== Fuzzing (${DEROA_FUZZ_SECONDS:-20} s per target)"
+DEROA_FUZZ_BUILD_DIR=$asan_dir bash tools/fuzz.sh "${DEROA_FUZZ_SECONDS:-20}"

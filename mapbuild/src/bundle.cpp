@@ -27,7 +27,14 @@ void writeBundle(const fs::path& dir, const MapBundle& bundle,
     }
     geometry::writeGeoTiff(tmp / "layers.tif", bundle.layers);
     writePolygonsGeoJson(tmp / "obstacles.geojson", bundle.obstacles, bundle.layers.spec().crs_wkt);
-    geometry::writeTextFile(tmp / "manifest.json", bundle.manifest.dump(2) + "\n");
+    nlohmann::json manifest = bundle.manifest;
+    if (bundle.terrain) {
+      const fs::path bt = tmp / "terrain.bt";
+      bundle.terrain->save(bt);
+      manifest["terrain"]["size_bytes"] = fs::file_size(bt);
+      manifest["terrain"]["sha256"] = sha256File(bt);
+    }
+    geometry::writeTextFile(tmp / "manifest.json", manifest.dump(2) + "\n");
     if (!preview_png.empty()) {
       geometry::writeTextFile(tmp / "preview.png",
                               std::string(preview_png.begin(), preview_png.end()));
@@ -71,6 +78,12 @@ MapBundle readBundle(const fs::path& dir) {
     std::ifstream in(manifest);
     bundle.manifest = nlohmann::json::parse(in, nullptr, false);
     if (bundle.manifest.is_discarded()) throw InputError(manifest.string(), "is not valid JSON");
+    const auto t = bundle.manifest.find("terrain");
+    if (t != bundle.manifest.end() && t->is_object()) {
+      const fs::path bt = dir / t->value("file", std::string("terrain.bt"));
+      if (!fs::exists(bt)) throw InputError(bt.string(), "missing: manifest.json lists a terrain model");
+      bundle.terrain_bt = bt;
+    }
   }
   return bundle;
 }

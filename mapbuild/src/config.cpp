@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "terrain_config.hpp"
 #include "yaml_node.hpp"
 
 namespace deroa::mapbuild {
@@ -56,7 +57,7 @@ double positive(const YamlNode& node, const std::string& key, double fallback) {
 RegionConfig loadRegionConfig(const fs::path& yaml) {
   const YamlNode root = YamlNode::load(yaml);
   root.allowOnly({"name", "region", "layers", "road_buffer", "flatness", "weights", "drop_factors",
-                  "limits"});
+                  "limits", "terrain"});
   const fs::path base = yaml.parent_path();
   RegionConfig cfg;
   cfg.file = yaml;
@@ -175,10 +176,15 @@ RegionConfig loadRegionConfig(const fs::path& yaml) {
       cfg.drop_factors.push_back(f);
     }
   }
+  if (root.has("terrain")) {
+    cfg.terrain = detail::terrainConfig(root.child("terrain"), base);
+    if (cfg.terrain.buildings && !cfg.dem) root.child("terrain").fail("'buildings' needs layers.dem (heights are added to the ground)");
+  }
   if (root.has("limits")) {
     const YamlNode n = root.child("limits");
-    n.allowOnly({"max_cells"});
+    n.allowOnly({"max_cells", "max_memory_gb"});
     cfg.max_cells = static_cast<std::int64_t>(positive(n, "max_cells", static_cast<double>(cfg.max_cells)));
+    if (n.has("max_memory_gb")) cfg.max_memory_gb = positive(n, "max_memory_gb", 1.0);
   }
   return cfg;
 }

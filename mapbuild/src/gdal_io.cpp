@@ -296,6 +296,57 @@ std::vector<Polygon> readPolygons(const VectorSource& src, const std::string& gr
   return out;
 }
 
+std::vector<geometry::Building> readBuildings(const BuildingSource& src, const std::string& grid_wkt,
+                                             const std::array<double, 4>& window) {
+  GdalScope gdal;
+  const std::string name = src.vector.path.string();
+  DatasetPtr ds = openDataset(src.vector.path, GDAL_OF_VECTOR, gdal, "vector layer");
+  OGRLayer* layer = pickLayer(*ds, src.vector);
+  const int field = layer->GetLayerDefn()->GetFieldIndex(src.height_field.c_str());
+  if (field < 0) {
+    throw InputError(name, "has no attribute '" + src.height_field +
+                               "' (terrain.buildings.height_field: building heights [m])");
+  }
+  TransformPtr ct = transformTo(*layer->GetSpatialRef(), grid_wkt, name);
+  std::vector<geometry::Building> out;
+  layer->ResetReading();
+  for (auto& feature : *layer) {
+    OGRGeometry* g = feature->GetGeometryRef();
+    const std::string where = name + ": feature " + std::to_string(feature->GetFID());
+    if (g == nullptr || g->IsEmpty()) continue;
+    if (!feature->IsFieldSetAndNotNull(field)) {
+      throw InputError(where, "has no '" + src.height_field + "' value (building height [m])");
+    }
+    const double h = feature->GetFieldAsDouble(field);
+    if (!(std::isfinite(h) && h > 0.0)) {
+      throw InputError(where, "has '" + src.height_field + "' = " + feature->GetFieldAsString(field) +
+                                  "; building heights must be numbers > 0 [m]");
+    }
+    if (ct && g->transform(ct.get()) != OGRERR_NONE) {
+      throw InputError(where, "cannot be reprojected to the grid CRS");
+    }
+    OGREnvelope env;
+    g->getEnvelope(&env);
+    if (!boxesMeet({env.MinX, env.MinY, env.MaxX, env.MaxY}, window)) continue;
+    auto add = [&](const OGRPolygon* poly) {
+      Polygon p;
+      p.outer = ringOf(poly->getExteriorRing());
+      for (int i = 0; i < poly->getNumInteriorRings(); ++i) p.holes.push_back(ringOf(poly->getInteriorRing(i)));
+      out.push_back({geometry::validatedPolygon(std::move(p), where), h});
+    };
+    const OGRwkbGeometryType type = wkbFlatten(g->getGeometryType());
+    if (type == wkbPolygon) {
+      add(g->toPolygon());
+    } else if (type == wkbMultiPolygon) {
+      for (const auto* part : *g->toMultiPolygon()) add(part);
+    } else {
+      throw InputError(where, std::string("is a ") + OGRGeometryTypeToName(type) +
+                                  ", expected a building Polygon or MultiPolygon");
+    }
+  }
+  return out;
+}
+
 Raster<float> readRasterOnGrid(const fs::path& path, int band, const GridSpec& spec,
                                Resampling resampling) {
   GdalScope gdal;

@@ -9,10 +9,13 @@
 #include <set>
 #include <sstream>
 
+#include <unistd.h>
+
 #include "deroa/geometry/error.hpp"
 #include "deroa/mapbuild/factors.hpp"
 #include "deroa/mapbuild/fusion.hpp"
 #include "deroa/mapbuild/layer_reader.hpp"
+#include "deroa/mapbuild/terrain_build.hpp"
 
 namespace deroa::mapbuild {
 
@@ -96,6 +99,11 @@ json describe(const Raster<float>& r) {
 
 }  // namespace
 
+double estimatedBuildBytes(const GridSpec& spec, int halo_cells) {
+  const GridSpec grown = geometry::grownBy(spec, halo_cells);
+  return 40.0 * static_cast<double>(spec.cellCount()) + 10.0 * static_cast<double>(grown.cellCount());
+}
+
 GridSpec regionGrid(const RegionConfig& cfg) {
   const std::string source = cfg.file.string();
   GridSpec spec;
@@ -175,6 +183,22 @@ BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress) {
   stage("grid");
   const GridSpec spec = regionGrid(cfg);
   const std::array<double, 4> region_box = {spec.minX(), spec.minY(), spec.maxX(), spec.maxY()};
+  {
+    const int halo = cfg.roads ? static_cast<int>(std::ceil(cfg.halo_sigmas * cfg.sigma_m / spec.cell_size)) : 0;
+    const double need = estimatedBuildBytes(spec, halo);
+    const double budget =
+        cfg.max_memory_gb > 0 ? cfg.max_memory_gb * 1e9
+                              : 0.8 * static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+    if (need > budget) {
+      std::ostringstream msg;
+      msg.precision(3);
+      msg << "building " << spec.rows << " x " << spec.cols << " cells needs about " << need / 1e9
+          << " GB of memory, over the budget of " << budget / 1e9
+          << " GB (limits.max_memory_gb; default 80 % of this machine's memory); use a larger "
+             "region.cell_size_m or a smaller region";
+      throw InputError(source, msg.str());
+    }
+  }
   json inputs = json::array();
   json params = {{"cell_size_m", spec.cell_size},
                  {"weights_given", {{"road", cfg.weights.road}, {"flatness", cfg.weights.flatness},
@@ -348,6 +372,14 @@ BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress) {
     throw InputError(cfg.no_fly->vector.path.string(), "no-fly zones cover every cell of the region");
   }
 
+  // Elevation band and terrain voxel model (terrain occlusion), from the DEM.
+  BuiltTerrain terrain;
+  if (cfg.dem) {
+    stage("terrain");
+    terrain = buildTerrain(cfg, spec);
+    out.notes.insert(out.notes.end(), terrain.notes.begin(), terrain.notes.end());
+  }
+
   stage("fusion");
   for (Raster<float>* f : {&factors.road_buffer, &factors.flatness, &factors.shelter, &factors.vegetation}) {
     if (f->mat().empty()) *f = Raster<float>(spec, 0.0f);
@@ -363,6 +395,7 @@ BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress) {
   layers.add("shelter", factors.shelter);
   layers.add("vegetation", factors.vegetation);
   layers.add("obstacle", obstacle_f);
+  if (cfg.dem) layers.add(kElevationBand, terrain.elevation);
 
   json manifest = {{"format", "deroa-map-bundle"},
                    {"format_version", 1},
@@ -380,7 +413,11 @@ BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress) {
                    {"fusion", "prior = road*road_buffer + flatness*flatness + shelter*shelter + "
                               "vegetation*vegetation (Eq. 2, weights_used), 0 in obstacle cells"},
                    {"statistics", bundleStatistics(layers)}};
-  out.bundle = {std::move(layers), std::move(obstacles), std::move(manifest)};
+  if (terrain.model) manifest["terrain"] = terrain.manifest;
+  out.bundle.layers = std::move(layers);
+  out.bundle.obstacles = std::move(obstacles);
+  out.bundle.manifest = std::move(manifest);
+  out.bundle.terrain = terrain.model;
   return out;
 }
 

@@ -8,12 +8,12 @@
 #include <sstream>
 
 #include "deroa/geometry/error.hpp"
-#include "deroa/planner/de_optimizer.hpp"
 #include "deroa/planner/faults.hpp"
 #include "deroa/planner/metrics.hpp"
 #include "deroa/planner/reward.hpp"
 #include "deroa/planner/rng.hpp"
 #include "deroa/planner/simplify.hpp"
+#include "deroa/planner/turn_planner.hpp"
 
 namespace deroa::planner {
 
@@ -201,6 +201,9 @@ struct DmpcCoordinator::Impl {
   int true_detections = 0;
   int false_alarms = 0;
   Timing timing;
+  std::unique_ptr<VisibilityCache> visibility;  // terrain occlusion; null = all cells seen
+  std::int64_t frame_cells = 0;
+  std::int64_t hidden_frame_cells = 0;
 
   Impl(const PlanningMap& m, const MissionConfig& c) : map(m), config(c), spec(m.prior.spec()) {}
 
@@ -261,6 +264,11 @@ struct DmpcCoordinator::Impl {
       }
       const int i = r * cols + c;
       if (!world.enterableIndex(i)) {
+        continue;
+      }
+      ++frame_cells;
+      if (visibility && !visibility->visible(pose.cell, {r, c})) {
+        ++hidden_frame_cells;  // in the footprint but hidden by terrain: not observed
         continue;
       }
       const int target = target_at[static_cast<std::size_t>(i)];
@@ -328,6 +336,10 @@ struct DmpcCoordinator::Impl {
     duration_s = missionDurationS(config, spec);
     shape = footprintShape(config);
     tables = FootprintTables(shape, spec.cell_size);
+    if (config.occlusion && map.line_of_sight) {
+      const int reach = static_cast<int>(std::ceil(tables.maxReach() / spec.cell_size)) + 1;
+      visibility = std::make_unique<VisibilityCache>(map.line_of_sight, spec, reach);
+    }
     world = WorldModel(map.prior, map.obstacle, config.detection);
     sensor_rng = Rng(mixSeed(config.seed, kSensorStream));
     drawTargets();
@@ -366,19 +378,21 @@ struct DmpcCoordinator::Impl {
     rp.horizon = L;
     rp.inside = config.weights_inside;
     rp.outside = config.weights_outside;
+    rp.visibility = visibility.get();
     RewardEvaluator evaluator(world, tables, rp);
-    DeParams dp;
-    dp.population = config.population;
-    dp.generations = config.generations;
-    dp.mutation_factor = config.mutation_factor;
-    dp.crossover_rate = config.crossover_rate;
-    dp.reset_rate = config.reset_rate;
-    DeOptimizer de(L, dp);
+    PlannerSetup setup;
+    setup.map = &map;
+    setup.world = &world;
+    setup.tables = &tables;
+    setup.config = &config;
+    setup.reward = rp;
+    setup.starts = starts;
+    setup.duration_s = duration_s;
+    const std::unique_ptr<TurnPlanner> turn_planner = makeTurnPlanner(setup);
 
     std::vector<NeighbourPlan> scratch(static_cast<std::size_t>(n));
     std::vector<const NeighbourPlan*> neighbours;
     std::vector<double> cycle_ms;
-    std::vector<std::vector<Turn>> seeds(2, std::vector<Turn>(static_cast<std::size_t>(L), 0));
     const double straight_s = straightStepS(config, spec);
     int calls_since_progress = 0;
 
@@ -420,19 +434,20 @@ struct DmpcCoordinator::Impl {
         }
       }
 
-      // DE with warm start: "keep straight" and the previous plan shifted.
+      // The per-UAV optimizer (DEROA: DE with the warm start "keep straight" and the
+      // previous plan shifted; or a baseline) on the shared reward.
       const auto t_plan = Clock::now();
       evaluator.begin(u.pose, neighbours, others_working);
-      std::fill(seeds[0].begin(), seeds[0].end(), 0);
-      std::fill(seeds[1].begin(), seeds[1].end(), 0);
-      std::copy(u.plan.begin(), u.plan.end(), seeds[1].begin());
-      double reward_ms = 0.0;
-      const DeResult best = de.optimize(seeds, u.rng, [&](const Turn* x) {
-        const auto t0 = Clock::now();
-        const double v = evaluator.value(x);
-        reward_ms += msSince(t0);
-        return v;
-      });
+      TimedReward reward(evaluator);
+      PlanRequest request;
+      request.uav_index = u.id - 1;
+      request.pose = u.pose;
+      request.previous = &u.plan;
+      request.neighbours = &neighbours;
+      request.others_working = others_working;
+      request.reward = &reward;
+      const PlanChoice best = turn_planner->plan(request, u.rng);
+      const double reward_ms = best.reward_ms;
       const double plan_ms = msSince(t_plan);
       cycle_ms.push_back(plan_ms);
       timing.planning_total_ms += plan_ms;
@@ -443,7 +458,7 @@ struct DmpcCoordinator::Impl {
       ++timing.planning_calls;
 
       // Execute up to steps_per_cycle steps; each is re-checked (map, obstacles, d_1).
-      std::vector<Turn> chosen = best.best;
+      std::vector<Turn> chosen = best.turns;
       int executed = 0;
       bool ended = false;
       auto tryStep = [&](Turn turn) {
@@ -537,7 +552,11 @@ struct DmpcCoordinator::Impl {
     result.posterior = world.posterior();
     result.looks = world.lookCounts();
     result.targets = targets;
-    computeMetrics(result, map, tables);
+    computeMetrics(result, map, tables, visibility.get());
+    result.metrics.occlusion_modelled = visibility != nullptr;
+    result.metrics.frame_cells = frame_cells;
+    result.metrics.hidden_frame_cells = hidden_frame_cells;
+    result.metrics.visibility_rays = visibility ? visibility->rayCasts() : 0;
     result.metrics.true_detections = true_detections;
     result.metrics.false_alarms = false_alarms;
 

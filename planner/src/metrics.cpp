@@ -86,14 +86,16 @@ double discoveryProbabilityStepwise(const geometry::Raster<float>& prior,
 std::vector<int> frameCells(const FootprintTables& tables,
                             const geometry::Raster<std::uint8_t>& obstacle,
                             geometry::Cell cell,
-                            int heading) {
+                            int heading,
+                            const LineOfSight* visibility) {
   std::vector<int> out;
   const int rows = obstacle.rows();
   const int cols = obstacle.cols();
   for (const Offset o : tables.footprint(heading)) {
     const int r = cell.row + o.drow;
     const int c = cell.col + o.dcol;
-    if (r >= 0 && r < rows && c >= 0 && c < cols && obstacle(r, c) == 0) {
+    if (r >= 0 && r < rows && c >= 0 && c < cols && obstacle(r, c) == 0 &&
+        (visibility == nullptr || visibility->visible(cell, {r, c}))) {
       out.push_back(r * cols + c);
     }
   }
@@ -126,7 +128,10 @@ double bestCellsMass(const geometry::Raster<float>& prior,
   return std::min(1.0, s);
 }
 
-void computeMetrics(MissionResult& result, const PlanningMap& map, const FootprintTables& tables) {
+void computeMetrics(MissionResult& result,
+                    const PlanningMap& map,
+                    const FootprintTables& tables,
+                    const LineOfSight* visibility) {
   Metrics& m = result.metrics;
   const auto& prior = map.prior;
   const auto& obstacle = map.obstacle;
@@ -153,7 +158,7 @@ void computeMetrics(MissionResult& result, const PlanningMap& map, const Footpri
       continue;
     }
     for (const auto& p : u.track) {
-      for (const int i : frameCells(tables, obstacle, p.cell, p.heading)) {
+      for (const int i : frameCells(tables, obstacle, p.cell, p.heading, visibility)) {
         ++looks_working(i / cols, i % cols);
       }
     }

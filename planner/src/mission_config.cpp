@@ -208,6 +208,15 @@ MissionConfig parseNode(const YAML::Node& root, const std::string& source) {
     }
     fleet.readNumber("speed_kmh", cfg.speed_mps, 0.0, kInf, true, 1.0 / 3.6);
     fleet.readNumber("altitude_m", cfg.altitude_m, 0.0, kInf, true);
+    if (auto ref = fleet.scalar<std::string>("altitude_reference", "agl or amsl")) {
+      if (*ref != "agl" && *ref != "amsl") {
+        fleet.failKey(fleet.get("altitude_reference"), "altitude_reference",
+                      "must be agl (above the ground under the UAV) or amsl (above sea level), "
+                      "found '" + *ref + "'");
+      }
+      cfg.altitude_reference = *ref == "amsl" ? AltitudeReference::Amsl : AltitudeReference::Agl;
+    }
+    fleet.readNumber("terrain_margin_m", cfg.terrain_margin_m, 0.0, kInf, false);
     fleet.readNumber("endurance_h", cfg.endurance_s, 0.0, kInf, true, 3600.0);
     fleet.finish();
     if (!cfg.starts.empty() && static_cast<int>(cfg.starts.size()) != cfg.uav_count) {
@@ -237,6 +246,9 @@ MissionConfig parseNode(const YAML::Node& root, const std::string& source) {
     }
     sensor.readNumber("p_d", cfg.detection.p_d, 0.0, 1.0, false);
     sensor.readNumber("p_fa", cfg.detection.p_fa, 0.0, 1.0, false);
+    if (auto occlusion = sensor.scalar<bool>("occlusion", "true or false")) {
+      cfg.occlusion = *occlusion;
+    }
     sensor.finish();
   }
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "deroa/planner/planner.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -11,6 +12,20 @@ namespace {
 
 const char* statusName(UavStatus s) {
   return s == UavStatus::Working ? "Working" : "Faulty";
+}
+
+const char* plannerTitle(PlannerKind k) {
+  switch (k) {
+    case PlannerKind::Deroa:
+      return "DEROA";
+    case PlannerKind::Pso:
+      return "PSO";
+    case PlannerKind::Greedy:
+      return "Greedy (GS)";
+    case PlannerKind::Lawnmower:
+      return "Lawnmower";
+  }
+  return "DEROA";
 }
 
 const char* faultModeName(FaultMode m) {
@@ -31,9 +46,19 @@ double round3(double v) {
   return std::round(v * 1000.0) / 1000.0;
 }
 
-nlohmann::json scenarioJson(const MissionResult& r) {
+/// `always_name_planner`: metrics.json always names the planner; mission.json only when it is
+/// not DEROA, so DEROA's mission.json stays what it was before the baselines existed.
+nlohmann::json scenarioJson(const MissionResult& r, bool always_name_planner) {
   const MissionConfig& c = r.config;
   nlohmann::json s;
+  if (always_name_planner || c.planner_kind != PlannerKind::Deroa) {
+    s["planner"] = plannerKindName(c.planner_kind);
+  }
+  if (c.planner_kind == PlannerKind::Pso) {
+    s["pso_inertia"] = c.pso.inertia;
+    s["pso_cognitive"] = c.pso.cognitive;
+    s["pso_social"] = c.pso.social;
+  }
   s["uav_count"] = c.uav_count;
   s["duration_s"] = round3(r.duration_s);
   s["speed_mps"] = c.speed_mps;
@@ -65,6 +90,33 @@ nlohmann::json scenarioJson(const MissionResult& r) {
 
 }  // namespace
 
+nlohmann::json plannerJson(const MissionConfig& c) {
+  nlohmann::json j;
+  j["kind"] = plannerKindName(c.planner_kind);
+  const long long budget = static_cast<long long>(std::max(1, c.population)) * (c.generations + 1);
+  switch (c.planner_kind) {
+    case PlannerKind::Deroa:
+      j["fitness_calls_per_cycle"] = budget;
+      j["note"] = "DE: population x (generations + 1) fitness calls per UAV per cycle";
+      break;
+    case PlannerKind::Pso:
+      j["fitness_calls_per_cycle"] = budget;
+      j["note"] =
+          "PSO: swarm = DE population, iterations = DE generations: the same population x "
+          "(generations + 1) fitness calls per UAV per cycle as DEROA (equal reward evaluations)";
+      break;
+    case PlannerKind::Greedy:
+      j["fitness_calls_per_cycle"] = 3;
+      j["note"] = "GS: the 3 turns scored with the 1-step reward";
+      break;
+    case PlannerKind::Lawnmower:
+      j["fitness_calls_per_cycle"] = 0;
+      j["note"] = "boustrophedon strips; no reward evaluations";
+      break;
+  }
+  return j;
+}
+
 MissionResult planMission(const PlanningMap& map,
                           const MissionConfig& config,
                           ProgressCallback progress) {
@@ -83,7 +135,7 @@ nlohmann::json missionToJson(const MissionResult& r, const geometry::GridSpec& s
                       {"heading", "0 = north, clockwise in 45 degree steps (1 = NE ... 7 = NW)"},
                       {"xy", "cell centre in the grid CRS [m]"},
                       {"t_s", "mission time [s]"}};
-  j["scenario"] = scenarioJson(r);
+  j["scenario"] = scenarioJson(r, false);
   nlohmann::json uavs = nlohmann::json::array();
   for (const auto& u : r.uavs) {
     nlohmann::json ju;
@@ -138,7 +190,8 @@ nlohmann::json metricsToJson(const MissionResult& r) {
   const Metrics& m = r.metrics;
   nlohmann::json j;
   j["format"] = "deroa-metrics/1";
-  j["scenario"] = scenarioJson(r);
+  j["scenario"] = scenarioJson(r, true);
+  j["planner"] = plannerJson(r.config);
   j["fleet"] = {{"uavs", m.uav_count}, {"faulty", m.faulty_count}};
   j["cells"] = {{"enterable", m.enterable_cells},
                 {"high_probability", m.high_prob_cells},
@@ -160,6 +213,15 @@ nlohmann::json metricsToJson(const MissionResult& r) {
                   {"false_alarms", m.false_alarms}};
   j["turns"] = {{"before_simplification", m.turns_before}, {"after_simplification", m.turns_after}};
   j["path_length_m"] = m.path_length_m;
+  j["terrain_occlusion"] = {
+      {"modelled", m.occlusion_modelled},
+      {"altitude_reference", r.config.altitude_reference == AltitudeReference::Amsl ? "amsl" : "agl"},
+      {"footprint_cells_over_all_frames", m.frame_cells},
+      {"hidden_footprint_cells_over_all_frames", m.hidden_frame_cells},
+      {"ray_casts", m.visibility_rays},
+      {"note", m.occlusion_modelled
+                   ? "coverage and Eq. 9 count only cells in line of sight from the UAV"
+                   : "no terrain model (or sensor.occlusion: false): every footprint cell counts"}};
   const Timing& t = m.timing;
   j["timing_ms"] = {{"planning_calls", t.planning_calls},
                     {"cycle_per_uav_median", t.cycle_median_ms},
@@ -180,7 +242,7 @@ std::string summaryText(const MissionResult& r) {
   char buf[4096];
   std::snprintf(
       buf, sizeof(buf),
-      "DEROA mission: %d UAVs (%d faulty), T = %.1f min, grid %d x %d cells of %.0f m, seed %llu\n"
+      "%s mission: %d UAVs (%d faulty), T = %.1f min, grid %d x %d cells of %.0f m, seed %llu\n"
       "  footprint: semi-major %.0f m, semi-minor %.0f m; P_d %.3g, P_fa %.3g; d_1 %.0f m, "
       "d_2 %.0f m\n"
       "  grid coverage rate C = N_c/N_t (Eq. 8), fleet:        %6.2f %%  (%d of %d enterable "
@@ -197,7 +259,7 @@ std::string summaryText(const MissionResult& r) {
       "  total path length:                                    %.1f km\n"
       "  planning time per UAV per cycle: median %.3f ms, max %.3f ms over %d cycles\n"
       "  time split: DE %.1f ms, reward %.1f ms, map update %.1f ms; whole mission %.1f ms\n",
-      m.uav_count, m.faulty_count, r.duration_s / 60.0, r.spec.rows, r.spec.cols, r.spec.cell_size,
+      plannerTitle(r.config.planner_kind), m.uav_count, m.faulty_count, r.duration_s / 60.0, r.spec.rows, r.spec.cols, r.spec.cell_size,
       static_cast<unsigned long long>(r.config.seed), r.footprint.semi_major_m,
       r.footprint.semi_minor_m, r.config.detection.p_d, r.config.detection.p_fa,
       r.config.separation_m, r.config.comm_range_m, 100.0 * m.coverage, m.covered_cells,
@@ -209,6 +271,19 @@ std::string summaryText(const MissionResult& r) {
       m.path_length_m / 1000.0, t.cycle_median_ms, t.cycle_max_ms, t.planning_calls, t.de_ms,
       t.reward_ms, t.map_update_ms, t.mission_ms);
   std::string out = buf;
+  if (m.occlusion_modelled) {
+    char line[256];
+    std::snprintf(line, sizeof(line),
+                  "  terrain occlusion: modelled (altitude %s); %.1f %% of footprint cells hidden "
+                  "over all frames\n",
+                  r.config.altitude_reference == AltitudeReference::Amsl ? "AMSL" : "AGL",
+                  m.frame_cells > 0 ? 100.0 * static_cast<double>(m.hidden_frame_cells) /
+                                          static_cast<double>(m.frame_cells)
+                                    : 0.0);
+    out += line;
+  } else {
+    out += "  terrain occlusion: not modelled (every footprint cell counts as observed)\n";
+  }
   for (const auto& u : r.uavs) {
     char line[256];
     if (u.status == UavStatus::Faulty) {

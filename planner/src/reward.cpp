@@ -43,7 +43,8 @@ void RewardEvaluator::begin(const Pose& start,
     for (const Offset o : tables_.footprint(pose.heading)) {
       const int r = pose.cell.row + o.drow;
       const int c = pose.cell.col + o.dcol;
-      if (r >= 0 && r < rows && c >= 0 && c < cols) {
+      if (r >= 0 && r < rows && c >= 0 && c < cols &&
+          (params_.visibility == nullptr || params_.visibility->visible(pose.cell, {r, c}))) {
         seen_[static_cast<std::size_t>(r * cols + c)] = call_epoch_;
       }
     }
@@ -190,6 +191,9 @@ RewardBreakdown RewardEvaluator::evaluate(const Turn* plan) {
       std::uint32_t& s = seen_[static_cast<std::size_t>(i)];
       if (s == epoch || s == pre || !world_.enterableIndex(i)) {
         continue;
+      }
+      if (params_.visibility != nullptr && !params_.visibility->visible(next.cell, {r, c})) {
+        continue;  // hidden by terrain from this pose
       }
       s = epoch;
       const double p = world_.probabilityAt(i);

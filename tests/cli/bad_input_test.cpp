@@ -239,3 +239,16 @@ TEST_F(BadInput, InfoOnAFolderThatIsNoBundle) {
 
 }  // namespace
 }  // namespace deroa::test
+
+namespace deroa::test {
+namespace {
+
+TEST_F(BadInput, GridOverTheMemoryBudgetIsRefusedWithTheEstimate) {
+  Config cfg;
+  cfg.cell = "10";  // 1800 × 1800 cells: about 0.2 GB, over a 0.05 GB budget
+  cfg.extra = "limits: {max_memory_gb: 0.05}\n";
+  expectCleanFailure(build(cfg), {config().string(), "GB", "limits.max_memory_gb"}, out());
+}
+
+}  // namespace
+}  // namespace deroa::test

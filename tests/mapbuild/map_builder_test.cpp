@@ -22,8 +22,15 @@ using geometry::GridSpec;
 const fs::path kSamples = DEROA_SAMPLES;
 const fs::path kShared = DEROA_SHARED_DATA;
 
+// The six bands, plus "elevation" [m] when the region has a DEM (checked apart: not in [0,1]).
+std::vector<std::string> expectedBands(const MapBundle& bundle) {
+  std::vector<std::string> want = kBundleBands;
+  if (bundle.layers.contains(kElevationBand)) want.push_back(kElevationBand);
+  return want;
+}
+
 void expectValidBundleLayers(const MapBundle& bundle) {
-  EXPECT_EQ(bundle.layers.names(), kBundleBands);
+  EXPECT_EQ(bundle.layers.names(), expectedBands(bundle));
   const auto& prior = bundle.layers.at("prior").mat();
   const auto& obstacle = bundle.layers.at("obstacle").mat();
   for (int r = 0; r < prior.rows; ++r) {
@@ -241,7 +248,7 @@ TEST(BuildMap, SharedAndorraDataAtOneKilometre) {
   // Written and read back as a bundle.
   writeBundle(dir / "andorra.map", built.bundle, {});
   const MapBundle back = readBundle(dir / "andorra.map");
-  EXPECT_EQ(back.layers.names(), kBundleBands);
+  EXPECT_EQ(back.layers.names(), expectedBands(built.bundle));
 
   // The road buffer is highest around the centroid of the road vertices (the towns), lowest far
   // from it.

@@ -10,6 +10,8 @@ deroa_add_test_suite(deroa_planner_tests
   reward_test.cpp
   rng_test.cpp
   simplify_test.cpp
+  planner_contract_test.cpp
+  statistics_test.cpp
   timing_test.cpp
   trajectory_test.cpp
 )

@@ -4,7 +4,10 @@ add_library(deroa_cli STATIC
   cmd_experiment.cpp
   cmd_export.cpp
   cmd_plan.cpp
+  export/export_formats.cpp
+  export/mission_export.cpp
   render_paths.cpp
+  terrain_visibility.cpp
 )
 target_include_directories(deroa_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(deroa_cli PUBLIC deroa::mapbuild deroa::planner CLI11::CLI11 PRIVATE opencv_imgproc)

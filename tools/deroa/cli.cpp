@@ -5,6 +5,7 @@
 
 #include <iostream>
 
+#include "deroa/geometry/atomic_file.hpp"
 #include "deroa/geometry/error.hpp"
 
 namespace deroa::cli {
@@ -30,6 +31,7 @@ int run(int argc, char** argv) {
   addPlanCommand(app, dispatch);
   addExportCommand(app, dispatch);
   addExperimentCommand(app, dispatch);
+  geometry::removeTemporariesOnInterrupt();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

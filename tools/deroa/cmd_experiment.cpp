@@ -1,7 +1,380 @@
 // SPDX-License-Identifier: MIT
-// deroa experiment (arrives with its issue).
+// deroa experiment feasibility|robustness|quality|runtime --map X.map --config experiment.yaml
+//   --out DIR [--jobs N] [--shard i/n] [--runs N] [--times 30,40]
+// deroa experiment merge --out DIR SHARD_DIR...
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+#include <unistd.h>
+
+#include <opencv2/imgproc.hpp>
+
 #include "cli.hpp"
+#include "deroa/geometry/atomic_file.hpp"
+#include "deroa/geometry/error.hpp"
+#include "deroa/mapbuild/bundle.hpp"
+#include "deroa/mapbuild/preview.hpp"
+#include "deroa/planner/experiment.hpp"
+#include "deroa/planner/planner.hpp"
+#include "deroa/planner/statistics.hpp"
+#include "render_paths.hpp"
 
 namespace deroa::cli {
-void addExperimentCommand(CLI::App&, Dispatch&) {}
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct ExperimentOptions {
+  std::string kind;
+  std::string map;
+  std::string config;
+  std::string out;
+  int jobs = 1;
+  std::string shard;  // "i/n"
+  std::optional<int> runs;
+  std::vector<double> times;
+};
+
+struct MergeOptions {
+  std::vector<std::string> dirs;
+  std::string out;
+};
+
+planner::PlanningMap loadMap(const std::string& path) {
+  const mapbuild::MapBundle bundle = mapbuild::readBundle(path);
+  planner::PlanningMap map;
+  map.prior = bundle.layers.at("prior");
+  map.obstacle = geometry::Raster<std::uint8_t>(bundle.layers.spec());
+  bundle.layers.at("obstacle").mat().convertTo(map.obstacle.mat(), CV_8U);
+  map.obstacles = bundle.obstacles;
+  return map;
+}
+
+std::string readText(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) {
+    throw InputError(p.string(), "cannot read the file");
+  }
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// The resolved experiment as YAML (what `merge` reloads), beside a copy of the mission.
+std::string resolvedYaml(const planner::ExperimentConfig& c) {
+  std::ostringstream s;
+  s << "# The exact configuration of this run (after command-line overrides).\n";
+  s << "mission: mission.yaml\nbase_seed: " << c.base_seed << "\nplanners: [";
+  for (std::size_t i = 0; i < c.planners.size(); ++i) {
+    s << (i ? ", " : "") << planner::plannerKindName(c.planners[i]);
+  }
+  s << "]\n" << planner::experimentKindName(c.kind) << ":\n  runs: " << c.runs
+    << "\n  times_min: [";
+  for (std::size_t i = 0; i < c.times_min.size(); ++i) {
+    s << (i ? ", " : "") << c.times_min[i];
+  }
+  s << "]\n  fleet_sizes: [";
+  for (std::size_t i = 0; i < c.fleet_sizes.size(); ++i) {
+    s << (i ? ", " : "") << c.fleet_sizes[i];
+  }
+  s << "]\n";
+  if (c.fault_rate_per_hour) {
+    s << "  fault_rate_per_hour: " << std::setprecision(17) << *c.fault_rate_per_hour << "\n";
+  }
+  return s.str();
+}
+
+cv::Scalar plannerColor(planner::PlannerKind k) {
+  switch (k) {
+    case planner::PlannerKind::Deroa:
+      return {40, 40, 220};
+    case planner::PlannerKind::Pso:
+      return {200, 120, 20};
+    case planner::PlannerKind::Greedy:
+      return {40, 160, 40};
+    case planner::PlannerKind::Lawnmower:
+      return {120, 120, 120};
+  }
+  return {0, 0, 0};
+}
+
+/// Metric vs mission time, one line per planner, error bars ±1 standard deviation.
+std::vector<unsigned char> linePlot(const planner::ExperimentConfig& c,
+                                    const std::vector<planner::RunRecord>& records,
+                                    int fleet,
+                                    const std::string& label,
+                                    double (*metric)(const planner::RunRecord&)) {
+  const int w = 760;
+  const int h = 480;
+  const int l = 80;
+  const int r = 170;
+  const int t = 40;
+  const int b = 60;
+  cv::Mat img(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
+  struct Pt {
+    double x, m, sd;
+  };
+  std::map<planner::PlannerKind, std::vector<Pt>> series;
+  double lo = 1e300;
+  double hi = -1e300;
+  for (const auto k : c.planners) {
+    for (const double tm : c.times_min) {
+      std::vector<double> v;
+      for (const auto& rec : records) {
+        if (rec.spec.planner == k && rec.spec.uav_count == fleet &&
+            std::abs(rec.spec.time_min - tm) < 1e-9) {
+          v.push_back(metric(rec));
+        }
+      }
+      if (v.empty()) {
+        continue;
+      }
+      const double m = planner::mean(v);
+      const double sd = std::sqrt(planner::sampleVariance(v));
+      series[k].push_back({tm, m, sd});
+      lo = std::min(lo, m - sd);
+      hi = std::max(hi, m + sd);
+    }
+  }
+  if (!(hi > lo)) {
+    hi = lo + 1.0;
+  }
+  lo = std::min(lo, 0.0);
+  const double x0 = c.times_min.front();
+  const double x1 = c.times_min.size() > 1 ? c.times_min.back() : x0 + 1.0;
+  auto px = [&](double x) { return l + static_cast<int>((x - x0) / (x1 - x0) * (w - l - r)); };
+  auto py = [&](double y) { return h - b - static_cast<int>((y - lo) / (hi - lo) * (h - t - b)); };
+  cv::rectangle(img, {l, t}, {w - r, h - b}, {0, 0, 0}, 1);
+  for (int i = 0; i <= 4; ++i) {
+    const double y = lo + (hi - lo) * i / 4.0;
+    std::ostringstream s;
+    s << std::setprecision(3) << y;
+    cv::putText(img, s.str(), {5, py(y) + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 0, 0}, 1);
+    cv::line(img, {l, py(y)}, {w - r, py(y)}, {230, 230, 230}, 1);
+  }
+  for (const double tm : c.times_min) {
+    std::ostringstream s;
+    s << tm;
+    cv::putText(img, s.str(), {px(tm) - 10, h - b + 18}, cv::FONT_HERSHEY_SIMPLEX, 0.4,
+                {0, 0, 0}, 1);
+  }
+  cv::putText(img, "mission time [min]", {w / 2 - 80, h - 15}, cv::FONT_HERSHEY_SIMPLEX, 0.5,
+              {0, 0, 0}, 1);
+  cv::putText(img, label + " (" + std::to_string(fleet) + " UAVs, mean +- sd)", {l, 25},
+              cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1);
+  int legend = 0;
+  for (const auto& [k, pts] : series) {
+    const cv::Scalar col = plannerColor(k);
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const cv::Point p{px(pts[i].x), py(pts[i].m)};
+      cv::line(img, {p.x, py(pts[i].m - pts[i].sd)}, {p.x, py(pts[i].m + pts[i].sd)}, col, 1);
+      cv::line(img, {p.x - 4, py(pts[i].m - pts[i].sd)}, {p.x + 4, py(pts[i].m - pts[i].sd)}, col);
+      cv::line(img, {p.x - 4, py(pts[i].m + pts[i].sd)}, {p.x + 4, py(pts[i].m + pts[i].sd)}, col);
+      cv::circle(img, p, 3, col, cv::FILLED);
+      if (i > 0) {
+        cv::line(img, {px(pts[i - 1].x), py(pts[i - 1].m)}, p, col, 2, cv::LINE_AA);
+      }
+    }
+    const int y = t + 20 + 22 * legend++;
+    cv::line(img, {w - r + 15, y}, {w - r + 45, y}, col, 2);
+    cv::putText(img, planner::plannerKindName(k), {w - r + 52, y + 5}, cv::FONT_HERSHEY_SIMPLEX,
+                0.5, {0, 0, 0}, 1);
+  }
+  return mapbuild::encodePng(img);
+}
+
+/// table.md, runs.csv and the plots into `tmp`.
+void writeReport(const fs::path& tmp,
+                 const planner::ExperimentConfig& c,
+                 const std::vector<planner::RunRecord>& records) {
+  geometry::writeTextFile(tmp / "runs.csv", planner::recordsToCsv(records));
+  geometry::writeTextFile(tmp / "table.md", planner::experimentMarkdown(c, records));
+  struct Plot {
+    const char* file;
+    const char* label;
+    double (*metric)(const planner::RunRecord&);
+  };
+  const std::vector<Plot> plots{
+      {"coverage", "grid coverage rate (Eq. 8)", [](const planner::RunRecord& r) { return r.coverage; }},
+      {"high_prob_coverage", "high-probability coverage (p > 0.6)",
+       [](const planner::RunRecord& r) { return r.high_prob_coverage; }},
+      {"discovery_probability", "max target discovery probability (Eq. 9)",
+       [](const planner::RunRecord& r) { return r.discovery_probability; }},
+      {"wall_time", "wall time per mission [s]", [](const planner::RunRecord& r) { return r.wall_s; }},
+      {"turns", "turns before simplification",
+       [](const planner::RunRecord& r) { return static_cast<double>(r.turns_before); }}};
+  for (const int n : c.fleet_sizes) {
+    for (const Plot& p : plots) {
+      const auto png = linePlot(c, records, n, p.label, p.metric);
+      geometry::writeTextFile(tmp / (std::string(p.file) + "-" + std::to_string(n) + "uav.png"),
+                              std::string(png.begin(), png.end()));
+    }
+  }
+}
+
+std::pair<int, int> parseShard(const std::string& s) {
+  const auto slash = s.find('/');
+  try {
+    if (slash != std::string::npos) {
+      const int i = std::stoi(s.substr(0, slash));
+      const int n = std::stoi(s.substr(slash + 1));
+      if (n >= 1 && i >= 0 && i < n) {
+        return {i, n};
+      }
+    }
+  } catch (const std::logic_error&) {
+  }
+  throw CLI::ValidationError("--shard", "expected i/n with 0 <= i < n, found '" + s + "'");
+}
+
+int experiment(const Dispatch& d, const ExperimentOptions& o) {
+  const auto kind = *planner::parseExperimentKind(o.kind);
+  planner::ExperimentConfig cfg = planner::loadExperimentConfig(o.config, kind);
+  if (o.runs) cfg.runs = *o.runs;
+  if (!o.times.empty()) cfg.times_min = o.times;
+  const planner::PlanningMap map = loadMap(o.map);
+  for (const int n : cfg.fleet_sizes) {  // bad scenario: fail before hours of runs
+    planner::ExperimentConfig probe = cfg;
+    planner::RunSpec s;
+    s.uav_count = n;
+    s.time_min = cfg.times_min.front();
+    planner::validateMission(planner::runMission(probe, s), map, cfg.mission_path.string());
+  }
+  std::vector<planner::RunSpec> runs = planner::experimentRuns(cfg);
+  const std::size_t total_runs = runs.size();
+  std::optional<std::pair<int, int>> shard;
+  if (!o.shard.empty()) {
+    shard = parseShard(o.shard);
+    runs = planner::shardRuns(runs, shard->first, shard->second);
+  }
+  const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+  const bool tty = !d.quiet && ::isatty(STDERR_FILENO);
+  const auto records = planner::runExperiment(map, cfg, runs, jobs, [&](int k, int n) {
+    if (!tty) return;
+    const int width = 40;
+    const int filled = n > 0 ? k * width / n : width;
+    std::cerr << "\rderoa: experiment " << o.kind << " [" << std::string(filled, '#')
+              << std::string(width - filled, '.') << "] " << k << "/" << n << std::flush;
+    if (k == n) std::cerr << "\n";
+  });
+
+  const fs::path out(o.out);
+  std::error_code ec;
+  if (out.has_parent_path()) fs::create_directories(out.parent_path(), ec);
+  geometry::writeAtomically(out, [&](const fs::path& tmp) {
+    if (!fs::create_directory(tmp, ec) || ec) {
+      throw InputError(o.out, "output location is not writable (" + ec.message() + ")");
+    }
+    geometry::writeTextFile(tmp / "experiment.yaml", resolvedYaml(cfg));
+    geometry::writeTextFile(tmp / "experiment.orig.yaml", readText(o.config));
+    geometry::writeTextFile(tmp / "mission.yaml", readText(cfg.mission_path));
+    if (shard) {
+      geometry::writeTextFile(tmp / "runs.csv", planner::recordsToCsv(records));
+      geometry::writeTextFile(tmp / "shard.txt", std::to_string(shard->first) + "/" +
+                                                     std::to_string(shard->second) + " of " +
+                                                     std::to_string(total_runs) + " runs\n");
+      return;
+    }
+    writeReport(tmp, cfg, records);
+    if (kind == planner::ExperimentKind::Feasibility) {
+      for (const int n : cfg.fleet_sizes) {  // Figures 3–5: DEROA, run 0
+        planner::RunSpec s;
+        s.planner = planner::PlannerKind::Deroa;
+        s.uav_count = n;
+        s.time_min = cfg.times_min.front();
+        s.seed = cfg.base_seed;
+        const auto result = planner::planMission(map, planner::runMission(cfg, s));
+        const auto png = renderPathsPng(map, result, std::to_string(n) + " UAVs, DEROA, seed " +
+                                                         std::to_string(s.seed));
+        geometry::writeTextFile(tmp / ("paths-" + std::to_string(n) + "uav.png"),
+                                std::string(png.begin(), png.end()));
+      }
+    }
+  });
+  std::cout << "experiment " << o.kind << ": " << records.size() << " runs on " << jobs
+            << " threads";
+  if (shard) {
+    std::cout << " (shard " << shard->first << "/" << shard->second << " of " << total_runs
+              << "); wrote " << (out / "runs.csv").string() << "\n";
+  } else {
+    std::cout << "; wrote " << (out / "table.md").string() << ", runs.csv, plots\n";
+  }
+  return kOk;
+}
+
+int merge(const Dispatch&, const MergeOptions& o) {
+  std::vector<std::vector<planner::RunRecord>> parts;
+  for (const auto& dir : o.dirs) {
+    const fs::path csv = fs::path(dir) / "runs.csv";
+    parts.push_back(planner::recordsFromCsv(readText(csv), csv.string()));
+  }
+  const fs::path first(o.dirs.front());
+  const std::string yaml = readText(first / "experiment.yaml");
+  std::optional<planner::ExperimentKind> kind;
+  for (const char* k : {"feasibility", "robustness", "quality", "runtime"}) {
+    if (yaml.find(std::string("\n") + k + ":") != std::string::npos) kind = planner::parseExperimentKind(k);
+  }
+  if (!kind) throw InputError((first / "experiment.yaml").string(), "names no experiment section");
+  const planner::ExperimentConfig cfg = planner::loadExperimentConfig(first / "experiment.yaml", *kind);
+  for (const auto& dir : o.dirs) {
+    if (readText(fs::path(dir) / "experiment.yaml") != yaml) {
+      throw InputError(dir, "was made with a different experiment configuration than " + first.string());
+    }
+  }
+  const auto records = planner::mergeRecords(std::move(parts), o.dirs.front());
+  const std::size_t expected = planner::experimentRuns(cfg).size();
+  const fs::path out(o.out);
+  std::error_code ec;
+  if (out.has_parent_path()) fs::create_directories(out.parent_path(), ec);
+  geometry::writeAtomically(out, [&](const fs::path& tmp) {
+    if (!fs::create_directory(tmp, ec) || ec) {
+      throw InputError(o.out, "output location is not writable (" + ec.message() + ")");
+    }
+    geometry::writeTextFile(tmp / "experiment.yaml", yaml);
+    geometry::writeTextFile(tmp / "mission.yaml", readText(first / "mission.yaml"));
+    writeReport(tmp, cfg, records);
+  });
+  std::cout << "merged " << records.size() << " of " << expected << " runs from " << o.dirs.size()
+            << " shards into " << (out / "table.md").string() << "\n";
+  if (records.size() != expected) {
+    std::cerr << "deroa: warning: " << expected - records.size() << " runs are missing\n";
+  }
+  return kOk;
+}
+
+}  // namespace
+
+void addExperimentCommand(CLI::App& app, Dispatch& d) {
+  CLI::App* cmd = app.add_subcommand(
+      "experiment", "Reproduce the paper's section 4: seeded runs of DEROA, PSO, GS and lawnmower");
+  cmd->require_subcommand(1);
+  for (const char* k : {"feasibility", "robustness", "quality", "runtime"}) {
+    auto o = std::make_shared<ExperimentOptions>();
+    o->kind = k;
+    CLI::App* sub = cmd->add_subcommand(k, std::string("Run the ") + k + " experiment");
+    sub->add_option("--map", o->map, "Map bundle folder")->required();
+    sub->add_option("--config", o->config, "experiment.yaml (base mission, planners, times, runs)")->required();
+    sub->add_option("-o,--out", o->out, "Output folder: table.md, runs.csv, *.png, the configuration used")->required();
+    sub->add_option("-j,--jobs", o->jobs, "Parallel runs (0 = all cores); results do not depend on it")->check(CLI::NonNegativeNumber);
+    sub->add_option("--shard", o->shard, "Run only slice i of n (0-based, runs with index % n == i); join with 'merge'");
+    sub->add_option("--runs", o->runs, "Override the runs per cell")->check(CLI::PositiveNumber);
+    sub->add_option("--times", o->times, "Override the mission times [min], e.g. --times 30,40")->delimiter(',');
+    sub->callback([&d, o] { d.run = [&d, o] { return experiment(d, *o); }; });
+  }
+  auto m = std::make_shared<MergeOptions>();
+  CLI::App* sub = cmd->add_subcommand("merge", "Join shard folders and re-make the tables and plots");
+  sub->add_option("dirs", m->dirs, "Shard output folders")->required()->check(CLI::ExistingDirectory);
+  sub->add_option("-o,--out", m->out, "Output folder")->required();
+  sub->callback([&d, m] { d.run = [&d, m] { return merge(d, *m); }; });
+}
+
 }  // namespace deroa::cli

@@ -1,7 +1,72 @@
 // SPDX-License-Identifier: MIT
-// deroa export (arrives with its issue).
+// deroa export MISSION_DIR --format plan|wpl|kml|geojson|gpx|csv [--out DIR]
+#include <iostream>
+#include <memory>
+
 #include "cli.hpp"
+#include "export/mission_export.hpp"
 
 namespace deroa::cli {
-void addExportCommand(CLI::App&, Dispatch&) {}
+
+namespace {
+
+struct ExportCommandOptions {
+  std::string mission_dir;
+  std::string format;
+  std::string out;
+  std::string firmware = "px4";
+  std::string vehicle = "fixed-wing";
+  ExportOptions exporter;
+};
+
+int exportMission(ExportCommandOptions o) {
+  o.exporter.firmware = o.firmware == "ardupilot" ? Firmware::ArduPilot : Firmware::Px4;
+  o.exporter.vehicle = o.vehicle == "multirotor" ? VehicleKind::Multirotor : VehicleKind::FixedWing;
+  const ExportMission mission = loadMissionDir(o.mission_dir, o.exporter);
+  const std::vector<ExportFile> files =
+      renderFormat(mission, exportFormatFromName(o.format), o.exporter);
+  const std::filesystem::path out =
+      std::filesystem::path(o.out.empty() ? o.mission_dir : o.out);
+  writeAllOrNothing(out, files);
+  std::cout << clearanceSummary(mission);
+  for (const auto& f : files) std::cout << "wrote " << (out / f.name).string() << "\n";
+  return kOk;
+}
+
+}  // namespace
+
+void addExportCommand(CLI::App& app, Dispatch& d) {
+  auto o = std::make_shared<ExportCommandOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "export", "Export a planned mission for QGroundControl/MAVLink, Google Earth, QGIS and GPS "
+                "devices (every leg is checked against the obstacles first)");
+  cmd->add_option("mission", o->mission_dir, "Mission folder written by deroa plan")->required();
+  cmd->add_option("-f,--format", o->format,
+                  "plan: one QGroundControl .plan per UAV; wpl: one QGC WPL 110 .waypoints per "
+                  "UAV; kml, geojson, gpx, csv: one file for the fleet")
+      ->required()
+      ->check(CLI::IsMember(exportFormatNames()));
+  cmd->add_option("-o,--out", o->out,
+                  "Output folder (created if missing); default: the mission folder");
+  cmd->add_option("--margin-m", o->exporter.margin_m,
+                  "Safety margin [m]: obstacles (already grown by the map's no_fly buffer_m) are "
+                  "grown by this much more before every leg is checked")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e6));
+  cmd->add_option("--firmware", o->firmware,
+                  "Autopilot of .plan files: px4 (firmwareType 12) or ardupilot (3)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"px4", "ardupilot"}));
+  cmd->add_option("--vehicle", o->vehicle,
+                  "Vehicle of .plan/.waypoints files: fixed-wing (vehicleType 1, take-off pitch "
+                  "15 deg) or multirotor (vehicleType 2)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"fixed-wing", "multirotor"}));
+  cmd->add_option("--home-alt-m", o->exporter.home_altitude_amsl_m,
+                  "Home (take-off) altitude above mean sea level [m]: plannedHomePosition, the "
+                  "WPL home row and GPX <ele> (waypoints stay relative to home)")
+      ->capture_default_str();
+  cmd->callback([&d, o] { d.run = [o] { return exportMission(*o); }; });
+}
+
 }  // namespace deroa::cli

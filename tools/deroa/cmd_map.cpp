@@ -23,6 +23,27 @@ using nlohmann::json;
 
 namespace {
 
+// The terrain model of the manifest (resolution, extent, nodes, file size), if any.
+void printTerrain(std::ostream& out, const fs::path& dir, const json& manifest) {
+  const auto t = manifest.find("terrain");
+  if (t == manifest.end() || !t->is_object()) {
+    out << "terrain model         none (no DEM, or terrain: false)\n";
+    return;
+  }
+  const fs::path bt = dir / t->value("file", std::string("terrain.bt"));
+  std::error_code ec;
+  const auto size = t->contains("size_bytes") ? (*t)["size_bytes"].get<std::uintmax_t>() : fs::file_size(bt, ec);
+  const json& e = (*t)["extent"];
+  out << std::fixed << std::setprecision(1);
+  out << "terrain model         " << bt.filename().string() << ": OctoMap voxels of "
+      << (*t)["resolution_m"].get<double>() << " m, " << (*t)["node_count"].get<std::size_t>()
+      << " nodes, " << std::setprecision(2) << static_cast<double>(ec ? 0 : size) / (1024.0 * 1024.0)
+      << " MiB on disk\n" << std::setprecision(1);
+  out << "  extent [m]          x " << e[0].get<double>() << " .. " << e[2].get<double>() << ", y "
+      << e[1].get<double>() << " .. " << e[3].get<double>() << ", z "
+      << (*t)["z_range"][0].get<double>() << " .. " << (*t)["z_range"][1].get<double>() << "\n";
+}
+
 void printSummary(const fs::path& dir, const mapbuild::MapBundle& bundle) {
   const auto& spec = bundle.layers.spec();
   // Built and imported bundles carry their statistics; compute them for older ones.
@@ -51,6 +72,7 @@ void printSummary(const fs::path& dir, const mapbuild::MapBundle& bundle) {
   out << "obstacle cells (share of all cells)  "
       << 100.0 * stats["obstacle_share"].get<double>() << " % ("
       << bundle.obstacles.size() << " obstacle polygons)\n";
+  printTerrain(out, dir, bundle.manifest);
   std::cout << out.str();
 }
 
@@ -71,6 +93,7 @@ int mapBuild(const Dispatch& d, const std::string& config_path, const std::strin
             << "      " << (fs::path(out_dir) / "obstacles.geojson").string() << "\n"
             << "      " << (fs::path(out_dir) / "manifest.json").string() << "\n"
             << "      " << (fs::path(out_dir) / "preview.png").string() << "\n";
+  if (built.bundle.terrain) std::cout << "      " << (fs::path(out_dir) / "terrain.bt").string() << "\n";
   return kOk;
 }
 

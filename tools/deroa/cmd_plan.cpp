@@ -12,7 +12,9 @@
 #include "deroa/geometry/geotiff.hpp"
 #include "deroa/mapbuild/bundle.hpp"
 #include "deroa/planner/planner.hpp"
+#include "export/mission_export.hpp"
 #include "render_paths.hpp"
+#include "terrain_visibility.hpp"
 
 namespace deroa::cli {
 
@@ -25,6 +27,7 @@ struct PlanOptions {
   std::string mission;
   std::string out;
   std::optional<std::uint64_t> seed;
+  std::string planner;  // --planner: overrides planner.kind of mission.yaml
 };
 
 planner::PlanningMap planningMap(const mapbuild::MapBundle& bundle) {
@@ -38,9 +41,11 @@ planner::PlanningMap planningMap(const mapbuild::MapBundle& bundle) {
 
 int plan(const Dispatch& d, const PlanOptions& o) {
   const mapbuild::MapBundle bundle = mapbuild::readBundle(o.map);
-  const planner::PlanningMap map = planningMap(bundle);
+  planner::PlanningMap map = planningMap(bundle);
   planner::MissionConfig config = planner::loadMissionConfig(o.mission);
   if (o.seed) config.seed = *o.seed;
+  if (!o.planner.empty()) config.planner_kind = *planner::parsePlannerKind(o.planner);
+  const auto terrain = attachTerrain(map, bundle, o.map, config);  // occlusion (issue 6)
   planner::validateMission(config, map, o.mission);
 
   const planner::MissionResult result = planner::planMission(map, config, [&](const planner::Progress& p) {
@@ -61,6 +66,13 @@ int plan(const Dispatch& d, const PlanOptions& o) {
         << result.duration_s / 60 << " min, seed " << config.seed << ": paths on the prior p";
   const auto png = renderPathsPng(map, result, title.str());
 
+  // Default exports (issue 4): GeoJSON and one QGroundControl .plan per UAV, from the same
+  // documents `deroa export` reads; a mission that cannot be exported still keeps its results.
+  const nlohmann::json mission_json = planner::missionToJson(result, spec);
+  const nlohmann::json metrics_json = planner::metricsToJson(result);
+  const nlohmann::json map_json = mapSidecarJson(spec, map.obstacles, o.map);
+  const DefaultExports exports = defaultPlanExports(mission_json, map_json, metrics_json, o.out);
+
   const fs::path out(o.out);
   std::error_code ec;
   if (out.has_parent_path()) fs::create_directories(out.parent_path(), ec);
@@ -68,13 +80,19 @@ int plan(const Dispatch& d, const PlanOptions& o) {
     if (!fs::create_directory(tmp, ec) || ec) {
       throw InputError(o.out, "output location is not writable (" + ec.message() + ")");
     }
-    geometry::writeTextFile(tmp / "mission.json", planner::missionToJson(result, spec).dump(1) + "\n");
-    geometry::writeTextFile(tmp / "metrics.json", planner::metricsToJson(result).dump(2) + "\n");
+    geometry::writeTextFile(tmp / "mission.json", mission_json.dump(1) + "\n");
+    geometry::writeTextFile(tmp / "metrics.json", metrics_json.dump(2) + "\n");
+    geometry::writeTextFile(tmp / "map.json", map_json.dump(1) + "\n");
+    for (const ExportFile& f : exports.files) geometry::writeTextFile(tmp / f.name, f.text);
     geometry::writeTextFile(tmp / "paths.png", std::string(png.begin(), png.end()));
     geometry::writeGeoTiff(tmp / "posterior.tif", posterior);
   });
   std::cout << planner::summaryText(result);
-  std::cout << "wrote " << (out / "mission.json").string() << ", metrics.json, paths.png, posterior.tif\n";
+  std::cout << terrainClearanceWarning(result, map, terrain.get());
+  std::cout << "wrote " << (out / "mission.json").string() << ", metrics.json, map.json, paths.png, posterior.tif";
+  for (const ExportFile& f : exports.files) std::cout << ", " << f.name;
+  std::cout << "\n";
+  if (!exports.problem.empty()) std::cerr << "deroa: warning: not exported: " << exports.problem << "\n";
   return kOk;
 }
 
@@ -85,8 +103,10 @@ void addPlanCommand(CLI::App& app, Dispatch& d) {
   CLI::App* cmd = app.add_subcommand("plan", "Plan a cooperative multi-UAV search on a map bundle with DEROA");
   cmd->add_option("--map", o->map, "Map bundle folder (deroa map build / import)")->required();
   cmd->add_option("--mission", o->mission, "mission.yaml (fleet, sensor, duration, planner, faults, seed)")->required();
-  cmd->add_option("-o,--out", o->out, "Output folder: mission.json, metrics.json, paths.png, posterior.tif")->required();
+  cmd->add_option("-o,--out", o->out, "Output folder: mission.json, metrics.json, map.json, paths.png, posterior.tif, mission.geojson, uav-<id>.plan")->required();
   cmd->add_option("--seed", o->seed, "Override the seed of mission.yaml");
+  cmd->add_option("--planner", o->planner, "Override planner.kind: deroa (default), pso, greedy, lawnmower")
+      ->check(CLI::IsMember({"deroa", "pso", "greedy", "lawnmower"}));
   cmd->callback([&d, o] { d.run = [&d, o] { return plan(d, *o); }; });
 }
 

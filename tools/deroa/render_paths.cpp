@@ -3,7 +3,11 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
+#include <cstdlib>
+
 #include "deroa/mapbuild/preview.hpp"
+#include "deroa/planner/metrics.hpp"
 
 namespace deroa::cli {
 
@@ -15,6 +19,76 @@ cv::Scalar uavColor(int id) {
   return palette[(id - 1) % 10];
 }
 
+namespace {
+
+// Terrain occlusion at a glance: the footprint of UAV 1 where terrain hides most of it, visible
+// cells tinted green and hidden ones dark purple, with a one-line legend.
+void drawFootprintVisibility(mapbuild::MapPicture& pic, const planner::PlanningMap& map,
+                             const planner::MissionResult& result) {
+  if (!map.line_of_sight || !result.metrics.occlusion_modelled || result.uavs.empty() ||
+      result.uavs.front().track.empty()) {
+    return;
+  }
+  const auto& spec = map.prior.spec();
+  const planner::FootprintTables tables(result.footprint, spec.cell_size);
+  const planner::UavResult& uav = result.uavs.front();
+  std::size_t best = 0;
+  int best_hidden = -1;
+  for (std::size_t k = 0; k < uav.track.size(); k += std::max<std::size_t>(1, uav.track.size() / 200)) {
+    const auto& p = uav.track[k];
+    const int all = static_cast<int>(planner::frameCells(tables, map.obstacle, p.cell, p.heading).size());
+    const int seen = static_cast<int>(
+        planner::frameCells(tables, map.obstacle, p.cell, p.heading, map.line_of_sight.get()).size());
+    if (all - seen > best_hidden) {
+      best_hidden = all - seen;
+      best = k;
+    }
+  }
+  const auto& p = uav.track[best];
+  cv::Mat overlay = pic.image.clone();
+  int visible = 0;
+  int hidden = 0;
+  for (const int i : planner::frameCells(tables, map.obstacle, p.cell, p.heading)) {
+    const geometry::Cell c{i / spec.cols, i % spec.cols};
+    const bool v = map.line_of_sight->visible(p.cell, c);
+    (v ? visible : hidden) += 1;
+    const Eigen::Vector2d centre = geometry::cellCenter(spec, c);
+    const Eigen::Vector2d half(0.5 * spec.cell_size, -0.5 * spec.cell_size);
+    cv::rectangle(overlay, pic.toPixel(spec, centre - half), pic.toPixel(spec, centre + half),
+                  v ? cv::Scalar(80, 200, 60) : cv::Scalar(110, 30, 90), cv::FILLED);
+  }
+  cv::addWeighted(overlay, 0.6, pic.image, 0.4, 0.0, pic.image);
+  // An enlarged inset (top-left) so that small footprints read at a glance too.
+  int reach = 0;
+  for (const auto& o : tables.footprint(p.heading)) reach = std::max({reach, std::abs(o.drow), std::abs(o.dcol)});
+  const int side = 2 * reach + 1;
+  const int px = std::max(4, std::min(24, 160 / side));
+  const cv::Point corner(static_cast<int>(pic.offset.x) + 6, static_cast<int>(pic.offset.y) + 6);
+  const cv::Rect frame(corner, cv::Size(side * px, side * px));
+  if (frame.br().x < pic.image.cols && frame.br().y < pic.image.rows) {
+    cv::rectangle(pic.image, frame, {255, 255, 255}, cv::FILLED);
+    for (const auto& o : tables.footprint(p.heading)) {
+      const geometry::Cell c{p.cell.row + o.drow, p.cell.col + o.dcol};
+      if (!spec.contains(c) || map.obstacle(c) != 0) continue;
+      const bool v = map.line_of_sight->visible(p.cell, c);
+      const cv::Point tl = corner + cv::Point((o.dcol + reach) * px, (o.drow + reach) * px);
+      cv::rectangle(pic.image, cv::Rect(tl, cv::Size(px - 1, px - 1)),
+                    v ? cv::Scalar(80, 200, 60) : cv::Scalar(110, 30, 90), cv::FILLED);
+    }
+    const cv::Point mid = corner + cv::Point(reach * px + px / 2, reach * px + px / 2);
+    cv::circle(pic.image, mid, std::max(2, px / 4), uavColor(uav.id), cv::FILLED, cv::LINE_AA);
+    cv::rectangle(pic.image, frame, {40, 40, 40}, 1);
+  }
+  const std::string legend = "footprint of UAV " + std::to_string(uav.id) + " at minute " +
+                             std::to_string(static_cast<int>(p.time_s / 60.0)) + ": " +
+                             std::to_string(visible) + " cells visible (green), " +
+                             std::to_string(hidden) + " hidden by terrain (purple)";
+  cv::putText(pic.image, legend, {8, pic.image.rows - 8}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
+              {20, 20, 20}, 1, cv::LINE_AA);
+}
+
+}  // namespace
+
 std::vector<unsigned char> renderPathsPng(const planner::PlanningMap& map,
                                           const planner::MissionResult& result,
                                           const std::string& title) {
@@ -23,6 +97,7 @@ std::vector<unsigned char> renderPathsPng(const planner::PlanningMap& map,
   map.obstacle.mat().convertTo(obstacle.mat(), CV_32F);
   mapbuild::MapPicture pic = mapbuild::renderProbability(map.prior, obstacle, title);
   mapbuild::drawPolygons(pic, spec, map.obstacles, {0, 0, 0});
+  drawFootprintVisibility(pic, map, result);
   const int thick = pic.scale >= 4 ? 2 : 1;
   for (const auto& uav : result.uavs) {
     if (uav.track.empty()) continue;

@@ -16,6 +16,11 @@ std::filesystem::path temporarySibling(const std::filesystem::path& target);
 void writeAtomically(const std::filesystem::path& target,
                      const std::function<void(const std::filesystem::path&)>& write);
 
+/// Installs SIGINT/SIGTERM/SIGHUP handlers that delete the temporaries of writes in progress
+/// and then end the process with the signal as before, so an interrupted run leaves the previous
+/// output intact and no temporary behind. Called once by the CLI.
+void removeTemporariesOnInterrupt();
+
 /// Writes a whole text file atomically. Throws deroa::Error naming the file on failure.
 void writeTextFile(const std::filesystem::path& path, const std::string& text);
 

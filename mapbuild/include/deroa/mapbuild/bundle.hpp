@@ -2,17 +2,22 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <vector>
 
 #include "deroa/geometry/layered_grid.hpp"
 #include "deroa/geometry/polygon.hpp"
+#include "deroa/geometry/terrain.hpp"
 
 namespace deroa::mapbuild {
 
 /// Band names of a built bundle, in band order.
 inline const std::vector<std::string> kBundleBands = {"prior",   "road_buffer", "flatness",
                                                       "shelter", "vegetation",  "obstacle"};
+/// Optional band after those: mean ground elevation per cell [m AMSL], when a DEM was given.
+inline const std::string kElevationBand = "elevation";
 
 /// A map bundle: the directory `deroa map build` writes and `deroa plan` reads.
 ///
@@ -20,12 +25,18 @@ inline const std::vector<std::string> kBundleBands = {"prior",   "road_buffer", 
 ///   X.map/obstacles.geojson obstacle polygons (no-fly zones after buffering), in the map CRS
 ///   X.map/manifest.json     inputs with checksums, parameters, statistics
 ///   X.map/preview.png       the prior, colour-mapped, with roads and obstacles drawn
+///   X.map/terrain.bt        optional terrain voxel model (OctoMap), georeferenced by the
+///                           manifest's "terrain" section (see terrain_build.hpp)
 ///
 /// Every band has the grid's spec; "prior" ∈ [0,1]; "obstacle" ∈ {0,1} and prior = 0 there.
 struct MapBundle {
   geometry::LayeredGrid layers;
   std::vector<geometry::Polygon> obstacles;  ///< in the grid CRS [m]
   nlohmann::json manifest;
+  /// Written as terrain.bt when set (its size and SHA-256 go into manifest "terrain").
+  std::shared_ptr<const geometry::TerrainModel> terrain = nullptr;
+  /// Set by readBundle when the bundle has a terrain model; load it with readBundleTerrain.
+  std::optional<std::filesystem::path> terrain_bt = std::nullopt;
 };
 
 /// Writes the bundle directory atomically (temporary sibling, then rename over `dir`).

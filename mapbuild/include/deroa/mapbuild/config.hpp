@@ -59,6 +59,21 @@ struct NoFlySource {
   double buffer_m = 0.0;  ///< safety margin grown around every polygon [m]
 };
 
+/// Building footprints with a height attribute, extruded on top of the terrain model.
+struct BuildingSource {
+  VectorSource vector;
+  std::string height_field = "height";  ///< numeric attribute: height above ground [m], > 0
+};
+
+/// The terrain voxel model (terrain.bt, OctoMap) for line of sight. Built when a DEM is given,
+/// unless `terrain: false` or `terrain: {enabled: false}`.
+struct TerrainConfig {
+  bool enabled = true;
+  std::optional<double> resolution_m;  ///< voxel edge [m]; unset = the DEM's own cell size
+  double max_memory_mb = 2048.0;       ///< refuse trees estimated above this [MiB]
+  std::optional<BuildingSource> buildings;
+};
+
 /// Fusion weights of Eq. 2 (ω_r, ω_s, ω_c, ω_v); ≥ 0, summing to 1.
 struct FusionWeights {
   double road = 0.7;
@@ -94,8 +109,11 @@ struct RegionConfig {
   double max_slope_deg = 30.0;   ///< flatness p_s = 1 − slope / max_slope, clamped to [0,1]
   FusionWeights weights;
   std::vector<std::string> drop_factors;  ///< factors without a layer, dropped on purpose
+  TerrainConfig terrain;                  ///< `terrain:` section (needs layers.dem)
 
   std::int64_t max_cells = 2'000'000'000;  ///< refuse larger grids
+  /// Refuse builds whose estimated peak memory exceeds this [GB]; 0 = 80 % of physical memory.
+  double max_memory_gb = 0.0;
 };
 
 /// Loads and checks region.yaml. Unknown keys, wrong types and out-of-range values throw

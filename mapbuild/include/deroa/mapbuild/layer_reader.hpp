@@ -9,6 +9,7 @@
 
 #include "deroa/geometry/polygon.hpp"
 #include "deroa/geometry/raster.hpp"
+#include "deroa/geometry/terrain.hpp"
 #include "deroa/mapbuild/config.hpp"
 #include "deroa/mapbuild/road_buffer.hpp"
 
@@ -43,6 +44,12 @@ LinesRead readLines(const VectorSource& src, const std::string& grid_wkt,
 /// file and feature id). With a window, features outside it are skipped.
 std::vector<geometry::Polygon> readPolygons(const VectorSource& src, const std::string& grid_wkt,
                                             const std::optional<std::array<double, 4>>& window);
+
+/// Building footprints with their heights (attribute `src.height_field` [m], > 0), reprojected
+/// to the grid CRS; features outside `window` are skipped. A feature without a positive height
+/// throws InputError naming the file and the feature id.
+std::vector<geometry::Building> readBuildings(const BuildingSource& src, const std::string& grid_wkt,
+                                             const std::array<double, 4>& window);
 
 enum class Resampling { Nearest, Bilinear, Average, Mode };
 

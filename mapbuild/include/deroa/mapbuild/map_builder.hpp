@@ -24,6 +24,11 @@ struct BuiltMap {
 /// outward to whole cells). Throws InputError for a bad CRS, extent or size.
 geometry::GridSpec regionGrid(const RegionConfig& cfg);
 
+/// Estimated peak memory of building this grid [bytes]: about 37 B per cell were measured on
+/// 10⁸ cells (six bands, factors in flight, the preview), plus the road mask and FFT passes on
+/// the grid grown by the halo.
+double estimatedBuildBytes(const geometry::GridSpec& spec, int halo_cells);
+
 /// Stage 1 of DESIGN.md: reads every layer, builds the factors, fuses them (Eq. 1–2) and
 /// applies the obstacle mask. Throws InputError on bad input, before writing anything.
 BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress = {});

@@ -126,9 +126,10 @@ class LawnmowerPlanner final : public TurnPlanner {
  private:
   struct Guide {
     int segment = 0;
+    int pass = 0;           // odd: the pattern flown in reverse
     bool sweeping = false;  // false: transit to the segment's entry
-    int steps_in_phase = 0;
-    int budget = 0;  // steps allowed in this phase before it is skipped
+    double phase_start_s = 0.0;
+    double budget_s = 0.0;  // time allowed in this phase before the segment is skipped [s]
   };
   struct UavState {
     int col_begin = 0;
@@ -138,6 +139,7 @@ class LawnmowerPlanner final : public TurnPlanner {
     bool started = false;
   };
 
+  static SweepSegment segmentOf(const UavState& u, const Guide& g);
   void advance(UavState& u, Guide& g, const Pose& pose);
   void startPhase(UavState& u, Guide& g, const Pose& pose);
   geometry::Cell target(const UavState& u, const Guide& g, const Pose& pose) const;

@@ -26,13 +26,19 @@ double discoveryProbabilityStepwise(const geometry::Raster<float>& prior,
                                     double p_d);
 
 /// The cells (row-major indices, enterable, on the map) observed by one frame.
+/// With `visibility`, only the cells in line of sight from `cell` (terrain occlusion).
 std::vector<int> frameCells(const FootprintTables& tables,
                             const geometry::Raster<std::uint8_t>& obstacle,
                             geometry::Cell cell,
-                            int heading);
+                            int heading,
+                            const LineOfSight* visibility = nullptr);
 
-/// Fills result.metrics (except timing) from the tracks, looks and targets.
-void computeMetrics(MissionResult& result, const PlanningMap& map, const FootprintTables& tables);
+/// Fills result.metrics (except timing) from the tracks, looks and targets. Pass the mission's
+/// `visibility` when occlusion was modelled, so per-UAV recounts see what the frames saw.
+void computeMetrics(MissionResult& result,
+                    const PlanningMap& map,
+                    const FootprintTables& tables,
+                    const LineOfSight* visibility = nullptr);
 
 /// Sum of the k largest normalized prior masses q(c) over enterable cells.
 double bestCellsMass(const geometry::Raster<float>& prior,

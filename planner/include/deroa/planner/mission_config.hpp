@@ -24,6 +24,9 @@ struct RewardWeights {
 
 enum class FaultMode { None, Scheduled, Random };
 
+/// Reference of fleet.altitude_m: above ground level under the UAV, or above mean sea level.
+enum class AltitudeReference { Agl, Amsl };
+
 /// The per-UAV optimizer inside the shared DMPC loop (planner/README.md, "Planners").
 /// DEROA = DE (the paper); Pso = particle swarm over the same L-step plans and reward;
 /// Greedy = best 1-step reward (the paper's GS); Lawnmower = boustrophedon strips.
@@ -58,12 +61,18 @@ struct MissionConfig {
   int start_heading = 0;                   ///< 0 = north, clockwise in 45° steps (0..7)
   double speed_mps = 80.0 / 3.6;           ///< cruise speed [m/s] (80 km/h)
   double altitude_m = 5000.0;              ///< flight altitude h [m]
+  /// What altitude_m is measured from: the ground under the UAV (Agl) or sea level (Amsl).
+  /// Matters only with a terrain model (occlusion, terrain clearance).
+  AltitudeReference altitude_reference = AltitudeReference::Agl;
+  double terrain_margin_m = 100.0;  ///< warn when the UAV comes this close to terrain [m]
   double endurance_s = 5.0 * 3600.0;       ///< maximum flight time [s] (5 h)
   // --- sensor ---
   std::optional<double> sensor_radius_m;  ///< given directly: circular footprint R [m]
   double half_angle_deg = 45.0;           ///< θ; R = h·tan θ = 5 km with the defaults
   double tilt_deg = 0.0;                  ///< α; semi-major h·tan(θ + |α|)
   DetectionModel detection;               ///< P_d = 0.9, P_fa = 0.05
+  /// With a terrain model in the bundle, only footprint cells in line of sight are observed.
+  bool occlusion = true;
   // --- mission ---
   std::optional<double> duration_s = 150.0 * 60.0;  ///< mission time T [s]
   std::optional<int> duration_steps;        ///< or T in straight-step times (cell_size/speed)

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "deroa/geometry/polygon.hpp"
 #include "deroa/geometry/raster.hpp"
 #include "deroa/planner/mission_config.hpp"
+#include "deroa/planner/visibility.hpp"
 
 namespace deroa::planner {
 
@@ -19,6 +21,11 @@ struct PlanningMap {
   geometry::Raster<float> prior;             ///< p ∈ [0, 1], no NaN
   geometry::Raster<std::uint8_t> obstacle;   ///< 1 = cannot be entered, never observed
   std::vector<geometry::Polygon> obstacles;  ///< obstacle polygons, grid CRS [m] (may be empty)
+  /// Ground elevation [m AMSL] per cell (bundle band "elevation"); empty without a DEM.
+  geometry::Raster<float> elevation;
+  /// Line of sight at the mission altitude (terrain occlusion); null = every footprint cell is
+  /// seen. Used only when MissionConfig::occlusion is set.
+  std::shared_ptr<const LineOfSight> line_of_sight;
 };
 
 /// One point of a UAV's cell-by-cell track: where it is, its heading on arrival and when.
@@ -100,6 +107,12 @@ struct Metrics {
   int turns_before = 0;  ///< fleet totals
   int turns_after = 0;
   double path_length_m = 0.0;  ///< fleet total [m]
+  /// Terrain occlusion: true when only cells in line of sight were observed (a terrain model
+  /// and sensor.occlusion); coverage and Eq. 9 then count visible cells only.
+  bool occlusion_modelled = false;
+  std::int64_t hidden_frame_cells = 0;  ///< footprint cells hidden by terrain, over all frames
+  std::int64_t frame_cells = 0;         ///< enterable footprint cells over all frames
+  std::int64_t visibility_rays = 0;     ///< line-of-sight queries answered by ray casting
   Timing timing;
 };
 

@@ -11,7 +11,8 @@
 
 namespace deroa::planner {
 
-/// Validates (validateMission with source "mission") and plans a whole mission with DEROA.
+/// Validates (validateMission with source "mission") and plans a whole mission with the planner
+/// of config.planner_kind (DEROA by default) inside the shared DMPC loop.
 /// Deterministic given config.seed: the same inputs give a byte-identical missionToJson dump.
 MissionResult planMission(const PlanningMap& map,
                           const MissionConfig& config,
@@ -23,6 +24,9 @@ nlohmann::json missionToJson(const MissionResult& result, const geometry::GridSp
 
 /// metrics.json: every metric with its bound, the scenario and the timings.
 nlohmann::json metricsToJson(const MissionResult& result);
+
+/// The planner's name and its reward-evaluation budget (metrics.json "planner").
+nlohmann::json plannerJson(const MissionConfig& config);
 
 /// A one-screen plain-text summary: each metric named precisely, bounds beside them.
 std::string summaryText(const MissionResult& result);

@@ -8,6 +8,7 @@
 #include "deroa/planner/mission_config.hpp"
 #include "deroa/planner/sensor.hpp"
 #include "deroa/planner/trajectory.hpp"
+#include "deroa/planner/visibility.hpp"
 #include "deroa/planner/world_model.hpp"
 
 namespace deroa::planner {
@@ -30,6 +31,10 @@ struct RewardParams {
   int horizon = 8;                ///< L
   RewardWeights inside{0.2, 0.3, 0.5};
   RewardWeights outside{0.2, 0.1, 0.7};
+  /// Terrain occlusion: leading-edge cells count only when visible from the new pose (null =
+  /// all). Cells hidden before and visible now that are not on the leading edge are not counted
+  /// (an approximation that keeps the leading-edge fast path).
+  const LineOfSight* visibility = nullptr;
 };
 
 /// The parts of one plan's reward.

@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "deroa/geometry/raster.hpp"
+#include "deroa/geometry/terrain.hpp"
+#include "deroa/mapbuild/config.hpp"
+
+namespace deroa::mapbuild {
+
+/// The bundle's terrain products: the voxel model (terrain.bt) and the map-grid elevation band.
+struct BuiltTerrain {
+  std::shared_ptr<const geometry::TerrainModel> model;  ///< null when terrain is off
+  geometry::Raster<float> elevation;  ///< mean ground elevation per map cell [m AMSL], no NaN
+  nlohmann::json manifest;            ///< the manifest's "terrain" section (null when off)
+  std::vector<std::string> notes;     ///< things the user should know (voids filled)
+};
+
+/// Builds the elevation band from `cfg.dem` on the map grid (mean per cell; voids and cells
+/// outside the DEM take the lowest valid elevation) and, unless `cfg.terrain.enabled` is false,
+/// the terrain voxel model on a grid of `terrain.resolution_m` cells (default: the DEM's own
+/// cell size) aligned with the map grid, with `terrain.buildings` extruded on top.
+/// Bad input throws InputError naming the file and key: a DEM without CRS or with only
+/// nodata, buildings without a positive height, or a model whose estimated memory exceeds
+/// `terrain.max_memory_mb` (checked before the tree is built, with the estimate in the message).
+BuiltTerrain buildTerrain(const RegionConfig& cfg, const geometry::GridSpec& map_spec);
+
+/// The georeference of a bundle's terrain.bt from its manifest "terrain" section.
+/// Throws InputError naming `manifest_source` when the section is incomplete.
+geometry::TerrainGeoref terrainGeoref(const nlohmann::json& terrain_section,
+                                      const std::string& crs_wkt,
+                                      const std::string& manifest_source);
+
+/// Loads `<bundle>/terrain.bt` with the georeference of the bundle's manifest. Throws
+/// InputError when the manifest lacks the "terrain" section or the file is bad.
+geometry::TerrainModel readBundleTerrain(const std::filesystem::path& bundle_dir,
+                                         const nlohmann::json& manifest,
+                                         const std::string& crs_wkt);
+
+}  // namespace deroa::mapbuild

@@ -1,0 +1,161 @@
+// SPDX-License-Identifier: MIT
+#include "deroa/mapbuild/terrain_build.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "deroa/geometry/error.hpp"
+#include "deroa/mapbuild/layer_reader.hpp"
+
+namespace deroa::mapbuild {
+
+namespace fs = std::filesystem;
+using geometry::GridSpec;
+using geometry::Raster;
+using nlohmann::json;
+
+namespace {
+
+constexpr double kMiB = 1024.0 * 1024.0;
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.precision(4);
+  s << v;
+  return s.str();
+}
+
+// Mean elevation per map cell; voids take the lowest valid elevation (a conservative choice
+// for terrain clearance would be the highest, but voids are mostly water or radar shadow).
+Raster<float> elevationBand(const DemSource& dem, const GridSpec& spec, long& filled) {
+  Raster<float> e = readRasterOnGrid(dem.path, dem.band, spec, Resampling::Average);
+  float lo = std::numeric_limits<float>::infinity();
+  for (int r = 0; r < e.rows(); ++r) {
+    for (int c = 0; c < e.cols(); ++c) {
+      if (std::isfinite(e(r, c))) lo = std::min(lo, e(r, c));
+    }
+  }
+  filled = 0;
+  for (int r = 0; r < e.rows(); ++r) {
+    for (int c = 0; c < e.cols(); ++c) {
+      if (!std::isfinite(e(r, c))) {
+        e(r, c) = lo;
+        ++filled;
+      }
+    }
+  }
+  return e;
+}
+
+}  // namespace
+
+BuiltTerrain buildTerrain(const RegionConfig& cfg, const GridSpec& map_spec) {
+  BuiltTerrain out;
+  if (!cfg.dem) {
+    return out;
+  }
+  const std::string source = cfg.file.string();
+  long filled = 0;
+  out.elevation = elevationBand(*cfg.dem, map_spec, filled);
+  if (filled > 0) {
+    out.notes.push_back("elevation: " + std::to_string(filled) +
+                        " cells without DEM data set to the lowest elevation");
+  }
+  const TerrainConfig& tc = cfg.terrain;
+  if (!tc.enabled) {
+    return out;
+  }
+  const double native = nativeCellSizeIn(cfg.dem->path, map_spec.crs_wkt);
+  const double res = tc.resolution_m.value_or(native);
+  GridSpec tspec = map_spec;
+  tspec.cell_size = res;
+  const double cols = std::ceil(map_spec.width() / res - 1e-9);
+  const double rows = std::ceil(map_spec.height() / res - 1e-9);
+  const auto budget = static_cast<std::int64_t>(tc.max_memory_mb * kMiB);
+  // Every column holds at least one voxel: refuse before reading the DEM at that resolution.
+  const double columns = rows * cols;
+  const double lower = columns > 1e15 ? 1e300
+                                      : static_cast<double>(geometry::TerrainModel::memoryForVoxels(
+                                            static_cast<std::int64_t>(columns)));
+  if (lower > static_cast<double>(budget) || rows >= 65536 || cols >= 65536) {
+    throw InputError(source, "terrain.resolution_m " + fmt(res) + " m gives " + fmt(rows) + " x " +
+                                 fmt(cols) + " voxel columns, at least " + fmt(lower / kMiB) +
+                                 " MiB of terrain model (over terrain.max_memory_mb = " +
+                                 fmt(tc.max_memory_mb) +
+                                 ", or over OctoMap's 65535 voxels per axis); use a coarser "
+                                 "terrain.resolution_m");
+  }
+  tspec.cols = static_cast<int>(cols);
+  tspec.rows = static_cast<int>(rows);
+  const Raster<float> heights = readRasterOnGrid(
+      cfg.dem->path, cfg.dem->band, tspec, res < native ? Resampling::Bilinear : Resampling::Average);
+  std::vector<geometry::Building> buildings;
+  if (tc.buildings) {
+    buildings = readBuildings(*tc.buildings, map_spec.crs_wkt,
+                              {map_spec.minX(), map_spec.minY(), map_spec.maxX(), map_spec.maxY()});
+  }
+  const geometry::TerrainEstimate est = geometry::TerrainModel::estimate(heights);
+  auto model = std::make_shared<geometry::TerrainModel>(
+      geometry::TerrainModel::build(heights, buildings, budget, source + ": terrain"));
+  const geometry::TerrainGeoref& g = model->georef();
+  out.manifest = {
+      {"file", "terrain.bt"},
+      {"format", "OctoMap OcTree binary (.bt); x, y relative to origin, z = elevation AMSL [m]"},
+      {"resolution_m", g.resolution_m},
+      {"origin", {g.origin.x(), g.origin.y()}},
+      {"extent", {g.extent[0], g.extent[1], g.extent[2], g.extent[3]}},
+      {"rows", tspec.rows},
+      {"cols", tspec.cols},
+      {"z_range", {model->minZ(), model->maxZ()}},
+      {"node_count", model->nodeCount()},
+      {"memory_bytes", model->memoryBytes()},
+      {"estimated_voxels_before_pruning", est.voxels},
+      {"dem_resampling", res < native ? "bilinear" : "average"},
+      {"buildings", buildings.size()},
+      {"surface", "cell-constant heights rounded to whole voxels; each column filled down to "
+                  "the lowest of its 8 neighbours"}};
+  if (tc.buildings) {
+    out.manifest["buildings_source"] = {{"path", tc.buildings->vector.path.string()},
+                                        {"sha256", sha256File(tc.buildings->vector.path)},
+                                        {"height_field", tc.buildings->height_field}};
+  }
+  out.model = std::move(model);
+  return out;
+}
+
+geometry::TerrainGeoref terrainGeoref(const json& t, const std::string& crs_wkt,
+                                      const std::string& manifest_source) {
+  geometry::TerrainGeoref g;
+  try {
+    g.resolution_m = t.at("resolution_m").get<double>();
+    const auto& o = t.at("origin");
+    g.origin = {o.at(0).get<double>(), o.at(1).get<double>()};
+    const auto& e = t.at("extent");
+    for (std::size_t i = 0; i < 4; ++i) g.extent[i] = e.at(i).get<double>();
+  } catch (const json::exception& e) {
+    throw InputError(manifest_source, std::string("'terrain' section is incomplete (") + e.what() + ")");
+  }
+  if (!(g.resolution_m > 0.0)) {
+    throw InputError(manifest_source, "'terrain.resolution_m' must be > 0");
+  }
+  g.crs_wkt = crs_wkt;
+  return g;
+}
+
+geometry::TerrainModel readBundleTerrain(const fs::path& dir, const json& manifest,
+                                         const std::string& crs_wkt) {
+  const fs::path mf = dir / "manifest.json";
+  if (!manifest.is_object() || !manifest.contains("terrain") || manifest["terrain"].is_null()) {
+    throw InputError(mf.string(), "has no 'terrain' section (the bundle has no terrain model)");
+  }
+  const json& t = manifest["terrain"];
+  const fs::path bt = dir / t.value("file", std::string("terrain.bt"));
+  if (!fs::exists(bt)) throw InputError(bt.string(), "missing: the manifest lists a terrain model");
+  if (t.contains("sha256") && t["sha256"].is_string() && sha256File(bt) != t["sha256"].get<std::string>()) {
+    throw InputError(bt.string(), "does not match the SHA-256 in manifest.json (damaged or replaced)");
+  }
+  return geometry::TerrainModel::load(bt, terrainGeoref(t, crs_wkt, mf.string()));
+}
+
+}  // namespace deroa::mapbuild

@@ -1,0 +1,698 @@
+// SPDX-License-Identifier: MIT
+#include "deroa/planner/experiment.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include <yaml-cpp/yaml.h>
+
+#include "deroa/geometry/error.hpp"
+#include "deroa/planner/planner.hpp"
+#include "deroa/planner/statistics.hpp"
+
+namespace deroa::planner {
+
+const char* experimentKindName(ExperimentKind kind) {
+  switch (kind) {
+    case ExperimentKind::Feasibility:
+      return "feasibility";
+    case ExperimentKind::Robustness:
+      return "robustness";
+    case ExperimentKind::Quality:
+      return "quality";
+    case ExperimentKind::Runtime:
+      return "runtime";
+  }
+  return "robustness";
+}
+
+std::optional<ExperimentKind> parseExperimentKind(const std::string& name) {
+  for (const ExperimentKind k : {ExperimentKind::Feasibility, ExperimentKind::Robustness,
+                                 ExperimentKind::Quality, ExperimentKind::Runtime}) {
+    if (name == experimentKindName(k)) {
+      return k;
+    }
+  }
+  return std::nullopt;
+}
+
+// ---------------------------------------------------------------------------------------------
+// experiment.yaml
+
+namespace {
+
+[[noreturn]] void fail(const std::string& source, const YAML::Node& n, const std::string& msg) {
+  std::string where = source;
+  if (n && n.Mark().line >= 0) {
+    where += ":" + std::to_string(n.Mark().line + 1) + ":" + std::to_string(n.Mark().column + 1);
+  }
+  throw InputError(where, msg);
+}
+
+void checkKeys(const YAML::Node& n,
+               const std::set<std::string>& known,
+               const std::string& path,
+               const std::string& source) {
+  if (!n) {
+    return;
+  }
+  if (!n.IsMap()) {
+    fail(source, n, "key '" + path + "' must be a mapping");
+  }
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    const std::string k = it->first.as<std::string>();
+    if (known.count(k) == 0) {
+      std::string expected;
+      for (const auto& s : known) {
+        expected += (expected.empty() ? "" : ", ") + s;
+      }
+      fail(source, it->first,
+           "key '" + (path.empty() ? k : path + "." + k) + "' is unknown (expected one of: " +
+               expected + ")");
+    }
+  }
+}
+
+template <typename T>
+T scalarAs(const YAML::Node& n, const std::string& key, const std::string& source, const char* what) {
+  try {
+    return n.as<T>();
+  } catch (const YAML::Exception&) {
+    fail(source, n, "key '" + key + "' must be " + what);
+  }
+}
+
+template <typename T>
+std::vector<T> listAs(const YAML::Node& n,
+                      const std::string& key,
+                      const std::string& source,
+                      const char* what) {
+  if (!n.IsSequence() || n.size() == 0) {
+    fail(source, n, "key '" + key + "' must be a non-empty list of " + what);
+  }
+  std::vector<T> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    out.push_back(scalarAs<T>(n[i], key + "[" + std::to_string(i) + "]", source, what));
+  }
+  return out;
+}
+
+}  // namespace
+
+ExperimentConfig loadExperimentConfig(const std::filesystem::path& yaml, ExperimentKind kind) {
+  const std::string source = yaml.string();
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(source);
+  } catch (const YAML::BadFile&) {
+    throw InputError(source, "cannot read the experiment configuration (missing or unreadable)");
+  } catch (const YAML::Exception& e) {
+    throw InputError(source + ":" + std::to_string(e.mark.line + 1), e.msg);
+  }
+  checkKeys(root, {"mission", "base_seed", "planners", "fleet_size", "feasibility", "robustness",
+                   "quality", "runtime"},
+            "", source);
+  ExperimentConfig c;
+  c.kind = kind;
+  if (!root["mission"]) {
+    throw InputError(source, "key 'mission' (path of the base mission.yaml) is required");
+  }
+  c.mission_path = yaml.parent_path() / scalarAs<std::string>(root["mission"], "mission", source,
+                                                             "a path");
+  c.mission = loadMissionConfig(c.mission_path);
+  if (root["base_seed"]) {
+    c.base_seed = scalarAs<std::uint64_t>(root["base_seed"], "base_seed", source,
+                                          "a non-negative integer");
+  }
+  c.planners = {PlannerKind::Deroa, PlannerKind::Pso, PlannerKind::Greedy, PlannerKind::Lawnmower};
+  if (root["planners"]) {
+    c.planners.clear();
+    const auto names = listAs<std::string>(root["planners"], "planners", source, "planner names");
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      const auto k = parsePlannerKind(names[i]);
+      if (!k) {
+        fail(source, root["planners"][i],
+             "key 'planners[" + std::to_string(i) + "]' must be one of deroa, pso, greedy, "
+             "lawnmower, found '" + names[i] + "'");
+      }
+      c.planners.push_back(*k);
+    }
+  }
+  int fleet = c.mission.uav_count;
+  if (root["fleet_size"]) {
+    fleet = scalarAs<int>(root["fleet_size"], "fleet_size", source, "an integer");
+  }
+  c.fleet_sizes = {fleet};
+  const std::string section = experimentKindName(kind);
+  for (const char* s : {"feasibility", "robustness", "quality", "runtime"}) {
+    checkKeys(root[s], {"times_min", "time_min", "runs", "fleet_sizes", "fault_rate_per_hour",
+                        "planners"},
+              s, source);
+  }
+  const YAML::Node e = root[section];
+  if (!e) {
+    throw InputError(source, "section '" + section + "' is missing");
+  }
+  if (e["times_min"]) {
+    c.times_min = listAs<double>(e["times_min"], section + ".times_min", source, "minutes");
+  } else if (e["time_min"]) {
+    c.times_min = {scalarAs<double>(e["time_min"], section + ".time_min", source, "minutes")};
+  } else {
+    throw InputError(source, "key '" + section + ".times_min' is required");
+  }
+  if (e["runs"]) {
+    c.runs = scalarAs<int>(e["runs"], section + ".runs", source, "an integer");
+  }
+  if (e["fleet_sizes"]) {
+    c.fleet_sizes = listAs<int>(e["fleet_sizes"], section + ".fleet_sizes", source, "integers");
+  }
+  if (e["planners"]) {
+    c.planners.clear();
+    for (const auto& n : listAs<std::string>(e["planners"], section + ".planners", source,
+                                             "planner names")) {
+      const auto k = parsePlannerKind(n);
+      if (!k) {
+        fail(source, e["planners"], "unknown planner '" + n + "' in '" + section + ".planners'");
+      }
+      c.planners.push_back(*k);
+    }
+  }
+  if (e["fault_rate_per_hour"]) {
+    c.fault_rate_per_hour = scalarAs<double>(e["fault_rate_per_hour"],
+                                             section + ".fault_rate_per_hour", source, "a number");
+  }
+  if (c.runs < 1) {
+    fail(source, e["runs"], "key '" + section + ".runs' must be >= 1");
+  }
+  for (const double t : c.times_min) {
+    if (!(t > 0.0) || t * 60.0 > c.mission.endurance_s) {
+      fail(source, e["times_min"], "mission times must be > 0 and within the endurance");
+    }
+  }
+  for (const int n : c.fleet_sizes) {
+    if (n < 1) {
+      fail(source, e["fleet_sizes"], "fleet sizes must be >= 1");
+    }
+  }
+  return c;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Runs
+
+std::vector<RunSpec> experimentRuns(const ExperimentConfig& c) {
+  std::vector<RunSpec> out;
+  for (const int n : c.fleet_sizes) {
+    for (const double t : c.times_min) {
+      for (int r = 0; r < c.runs; ++r) {
+        for (const PlannerKind k : c.planners) {
+          RunSpec s;
+          s.index = static_cast<int>(out.size());
+          s.planner = k;
+          s.uav_count = n;
+          s.time_min = t;
+          s.run = r;
+          s.seed = c.base_seed + static_cast<std::uint64_t>(r);
+          out.push_back(s);
+        }
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<RunSpec> shardRuns(const std::vector<RunSpec>& runs, int shard, int shard_count) {
+  std::vector<RunSpec> out;
+  for (const RunSpec& r : runs) {
+    if (r.index % shard_count == shard) {
+      out.push_back(r);
+    }
+  }
+  return out;
+}
+
+MissionConfig runMission(const ExperimentConfig& c, const RunSpec& run) {
+  MissionConfig m = c.mission;
+  m.planner_kind = run.planner;
+  m.seed = run.seed;
+  m.duration_s = run.time_min * 60.0;
+  m.duration_steps.reset();
+  if (m.uav_count != run.uav_count) {
+    m.uav_count = run.uav_count;
+    m.starts.clear();  // spread from the base instead
+  }
+  if (c.fault_rate_per_hour) {
+    m.fault_mode = FaultMode::Random;
+    m.fault_rate_per_hour = *c.fault_rate_per_hour;
+    m.scheduled_faults.clear();
+  } else {
+    // Scheduled faults naming UAVs beyond the fleet are dropped.
+    std::vector<ScheduledFault> kept;
+    for (const auto& f : m.scheduled_faults) {
+      if (f.uav <= m.uav_count) {
+        kept.push_back(f);
+      }
+    }
+    m.scheduled_faults = kept;
+  }
+  return m;
+}
+
+RunRecord recordOf(const RunSpec& spec, const MissionResult& r) {
+  const Metrics& m = r.metrics;
+  RunRecord o;
+  o.spec = spec;
+  o.coverage = m.coverage;
+  o.coverage_working = m.coverage_working;
+  o.high_prob_coverage = m.high_prob_coverage;
+  o.high_prob_coverage_working = m.high_prob_coverage_working;
+  o.discovery_probability = m.discovery_probability;
+  o.discovery_probability_working = m.discovery_probability_working;
+  o.targets_found = m.targets_found;
+  o.targets_total = m.targets_total;
+  o.faulty = m.faulty_count;
+  for (const auto& u : r.uavs) {
+    o.stopped_early += u.stopped_early ? 1 : 0;
+  }
+  o.turns_before = m.turns_before;
+  o.turns_after = m.turns_after;
+  o.path_length_km = m.path_length_m / 1000.0;
+  o.reward_evaluations = m.timing.reward_evaluations;
+  o.wall_s = m.timing.mission_ms / 1000.0;
+  return o;
+}
+
+std::vector<RunRecord> runExperiment(const PlanningMap& map,
+                                     const ExperimentConfig& config,
+                                     const std::vector<RunSpec>& runs,
+                                     int jobs,
+                                     const std::function<void(int, int)>& done) {
+  std::vector<RunRecord> out(runs.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex lock;
+  int finished = 0;
+  std::exception_ptr error;
+  auto worker = [&] {
+    while (true) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= runs.size()) {
+        return;
+      }
+      try {
+        const MissionResult r = planMission(map, runMission(config, runs[i]));
+        out[i] = recordOf(runs[i], r);
+      } catch (...) {
+        const std::lock_guard<std::mutex> g(lock);
+        if (!error) {
+          error = std::current_exception();
+        }
+        next = runs.size();
+        return;
+      }
+      const std::lock_guard<std::mutex> g(lock);
+      ++finished;
+      if (done) {
+        done(finished, static_cast<int>(runs.size()));
+      }
+    }
+  };
+  const int n = std::max(1, std::min<int>(jobs, static_cast<int>(runs.size())));
+  if (n == 1) {
+    worker();
+  } else {
+    std::vector<std::thread> threads;
+    for (int t = 0; t < n; ++t) {
+      threads.emplace_back(worker);
+    }
+    for (auto& t : threads) {
+      t.join();
+    }
+  }
+  if (error) {
+    std::rethrow_exception(error);
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// CSV
+
+namespace {
+
+const char* kCsvHeader =
+    "index,planner,uav_count,mission_min,run,seed,coverage,coverage_working,high_prob_coverage,"
+    "high_prob_coverage_working,discovery_probability,discovery_probability_working,"
+    "targets_found,targets_total,faulty,stopped_early,turns_before,turns_after,path_length_km,"
+    "reward_evaluations,wall_s";
+
+std::string g17(double v) {
+  char b[64];
+  std::snprintf(b, sizeof(b), "%.17g", v);
+  return b;
+}
+
+}  // namespace
+
+std::string recordsToCsv(const std::vector<RunRecord>& records) {
+  std::ostringstream s;
+  s << kCsvHeader << "\n";
+  for (const RunRecord& r : records) {
+    s << r.spec.index << ',' << plannerKindName(r.spec.planner) << ',' << r.spec.uav_count << ','
+      << g17(r.spec.time_min) << ',' << r.spec.run << ',' << r.spec.seed << ',' << g17(r.coverage)
+      << ',' << g17(r.coverage_working) << ',' << g17(r.high_prob_coverage) << ','
+      << g17(r.high_prob_coverage_working) << ',' << g17(r.discovery_probability) << ','
+      << g17(r.discovery_probability_working) << ',' << r.targets_found << ',' << r.targets_total
+      << ',' << r.faulty << ',' << r.stopped_early << ',' << r.turns_before << ','
+      << r.turns_after << ',' << g17(r.path_length_km) << ',' << r.reward_evaluations << ','
+      << g17(r.wall_s) << "\n";
+  }
+  return s.str();
+}
+
+std::vector<RunRecord> recordsFromCsv(const std::string& text, const std::string& source) {
+  std::istringstream in(text);
+  std::string line;
+  if (!std::getline(in, line) || line != kCsvHeader) {
+    throw InputError(source, "not a deroa experiment CSV (unexpected header line)");
+  }
+  std::vector<RunRecord> out;
+  int line_no = 1;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty()) {
+      continue;
+    }
+    std::vector<std::string> f;
+    std::stringstream ls(line);
+    std::string cell;
+    while (std::getline(ls, cell, ',')) {
+      f.push_back(cell);
+    }
+    const std::string where = source + ":" + std::to_string(line_no);
+    if (f.size() != 21) {
+      throw InputError(where, "expected 21 comma-separated fields, found " +
+                                  std::to_string(f.size()));
+    }
+    try {
+      RunRecord r;
+      r.spec.index = std::stoi(f[0]);
+      const auto k = parsePlannerKind(f[1]);
+      if (!k) {
+        throw InputError(where, "unknown planner '" + f[1] + "'");
+      }
+      r.spec.planner = *k;
+      r.spec.uav_count = std::stoi(f[2]);
+      r.spec.time_min = std::stod(f[3]);
+      r.spec.run = std::stoi(f[4]);
+      r.spec.seed = std::stoull(f[5]);
+      r.coverage = std::stod(f[6]);
+      r.coverage_working = std::stod(f[7]);
+      r.high_prob_coverage = std::stod(f[8]);
+      r.high_prob_coverage_working = std::stod(f[9]);
+      r.discovery_probability = std::stod(f[10]);
+      r.discovery_probability_working = std::stod(f[11]);
+      r.targets_found = std::stoi(f[12]);
+      r.targets_total = std::stoi(f[13]);
+      r.faulty = std::stoi(f[14]);
+      r.stopped_early = std::stoi(f[15]);
+      r.turns_before = std::stoi(f[16]);
+      r.turns_after = std::stoi(f[17]);
+      r.path_length_km = std::stod(f[18]);
+      r.reward_evaluations = std::stoll(f[19]);
+      r.wall_s = std::stod(f[20]);
+      out.push_back(r);
+    } catch (const std::logic_error&) {
+      throw InputError(where, "a field is not a number");
+    }
+  }
+  return out;
+}
+
+std::vector<RunRecord> mergeRecords(std::vector<std::vector<RunRecord>> parts,
+                                    const std::string& source) {
+  std::vector<RunRecord> all;
+  for (auto& p : parts) {
+    all.insert(all.end(), p.begin(), p.end());
+  }
+  std::sort(all.begin(), all.end(),
+            [](const RunRecord& a, const RunRecord& b) { return a.spec.index < b.spec.index; });
+  for (std::size_t i = 1; i < all.size(); ++i) {
+    if (all[i].spec.index == all[i - 1].spec.index) {
+      throw InputError(source, "run " + std::to_string(all[i].spec.index) +
+                                   " appears in more than one shard");
+    }
+  }
+  return all;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Markdown
+
+namespace {
+
+/// The paper's published numbers (Tables 1–3; feasibility from section 4.3.1), GS/PSO/DEROA.
+struct PaperRow {
+  double time;
+  double gs_mean, gs_var, pso_mean, pso_var, deroa_mean, deroa_var;
+};
+const std::vector<PaperRow> kTable1{{30, 0.34, 4.42e-3, 0.63, 4.83e-3, 0.70, 4.05e-3},
+                                    {40, 0.40, 4.68e-3, 0.77, 6.36e-3, 0.82, 2.20e-3},
+                                    {50, 0.45, 2.79e-3, 0.85, 2.95e-3, 0.87, 2.69e-3},
+                                    {60, 0.50, 2.83e-3, 0.89, 2.13e-3, 0.91, 2.09e-3},
+                                    {70, 0.53, 6.09e-3, 0.95, 6.73e-4, 0.94, 2.37e-3},
+                                    {80, 0.59, 7.60e-3, 0.95, 7.38e-4, 0.97, 4.48e-4}};
+const std::vector<PaperRow> kTable2{{50, 0.30, 3.34e-4, 0.39, 1.43e-4, 0.40, 1.22e-4},
+                                    {70, 0.38, 2.51e-4, 0.47, 9.43e-5, 0.48, 1.93e-4},
+                                    {90, 0.42, 1.86e-4, 0.53, 1.91e-5, 0.54, 1.11e-4},
+                                    {110, 0.46, 2.72e-4, 0.57, 5.87e-5, 0.58, 1.72e-4},
+                                    {130, 0.50, 1.63e-4, 0.60, 5.83e-5, 0.61, 4.87e-5},
+                                    {150, 0.52, 2.60e-4, 0.61, 3.15e-5, 0.62, 2.67e-5}};
+// Table 3: mean runtime [s] (no variances).
+const std::vector<PaperRow> kTable3{
+    {20, 0.26, 0, 0.39, 0, 0.48, 0},    {50, 0.72, 0, 0.94, 0, 1.12, 0},
+    {80, 1.23, 0, 1.52, 0, 2.09, 0},    {110, 1.64, 0, 2.37, 0, 2.56, 0},
+    {140, 2.00, 0, 3.64, 0, 4.42, 0},   {170, 3.38, 0, 3.84, 0, 4.21, 0},
+    {200, 4.17, 0, 4.56, 0, 5.24, 0},   {230, 5.75, 0, 7.76, 0, 9.12, 0},
+    {260, 6.99, 0, 9.78, 0, 10.63, 0},  {290, 7.88, 0, 10.89, 0, 12.81, 0}};
+
+const char* title(PlannerKind k) {
+  switch (k) {
+    case PlannerKind::Deroa:
+      return "DEROA";
+    case PlannerKind::Pso:
+      return "PSO";
+    case PlannerKind::Greedy:
+      return "GS";
+    case PlannerKind::Lawnmower:
+      return "Lawnmower";
+  }
+  return "?";
+}
+
+std::string fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof(b), f, v);
+  return b;
+}
+
+std::string meanVar(const std::vector<double>& x) {
+  if (x.empty()) {
+    return "–";
+  }
+  return fmt("%.3f", mean(x)) + " ± (" + fmt("%.2e", sampleVariance(x)) + ")";
+}
+
+using Metric = double (*)(const RunRecord&);
+
+const PaperRow* paperRow(const std::vector<PaperRow>* table, double t) {
+  if (table == nullptr) {
+    return nullptr;
+  }
+  for (const auto& r : *table) {
+    if (std::abs(r.time - t) < 1e-9) {
+      return &r;
+    }
+  }
+  return nullptr;
+}
+
+/// One table: rows = (fleet, time), ours per planner, p-values vs DEROA, paper columns.
+std::string comparisonTable(const ExperimentConfig& c,
+                            const std::vector<RunRecord>& records,
+                            const std::string& heading,
+                            Metric metric,
+                            const std::vector<PaperRow>* paper,
+                            bool with_variance,
+                            bool higher_is_better,
+                            std::vector<std::string>& honesty) {
+  std::ostringstream s;
+  s << "### " << heading << "\n\n| UAVs | Time [min] |";
+  for (const PlannerKind k : c.planners) {
+    s << ' ' << title(k) << " (ours) |";
+  }
+  const bool has_deroa =
+      std::find(c.planners.begin(), c.planners.end(), PlannerKind::Deroa) != c.planners.end();
+  if (has_deroa) {
+    for (const PlannerKind k : c.planners) {
+      if (k != PlannerKind::Deroa) {
+        s << " p DEROA vs " << title(k) << " |";
+      }
+    }
+  }
+  if (paper != nullptr) {
+    s << " GS (paper) | PSO (paper) | DEROA (paper) |";
+  }
+  s << "\n|---|---|";
+  const std::size_t cols = c.planners.size() * (has_deroa ? 2 : 1) - (has_deroa ? 1 : 0) +
+                           (paper != nullptr ? 3 : 0);
+  for (std::size_t i = 0; i < cols; ++i) {
+    s << "---|";
+  }
+  s << "\n";
+  for (const int n : c.fleet_sizes) {
+    for (const double t : c.times_min) {
+      std::map<PlannerKind, std::vector<double>> values;
+      for (const RunRecord& r : records) {
+        if (r.spec.uav_count == n && std::abs(r.spec.time_min - t) < 1e-9) {
+          values[r.spec.planner].push_back(metric(r));
+        }
+      }
+      s << "| " << n << " | " << fmt("%g", t) << " |";
+      for (const PlannerKind k : c.planners) {
+        const auto& v = values[k];
+        s << ' ' << (with_variance ? meanVar(v) : (v.empty() ? "–" : fmt("%.3f", mean(v))))
+          << " |";
+      }
+      if (has_deroa) {
+        const auto& d = values[PlannerKind::Deroa];
+        for (const PlannerKind k : c.planners) {
+          if (k == PlannerKind::Deroa) {
+            continue;
+          }
+          const WelchResult w = welchTTest(d, values[k]);
+          if (!w.valid) {
+            s << " – |";
+            continue;
+          }
+          const bool sig = w.p_value < 0.05;
+          const double diff = mean(d) - mean(values[k]);
+          const bool deroa_better = higher_is_better ? diff > 0 : diff < 0;
+          std::string cell = fmt("%.3g", w.p_value);
+          if (sig) {
+            cell = "**" + cell + "** " + (deroa_better ? "(DEROA better)" : "(DEROA worse)");
+          }
+          s << ' ' << cell << " |";
+          if (!deroa_better && diff != 0.0) {
+            honesty.push_back(heading + ", " + std::to_string(n) + " UAVs, " + fmt("%g", t) +
+                              " min: DEROA " + fmt("%.4g", mean(d)) + " vs " + title(k) + " " +
+                              fmt("%.4g", mean(values[k])) +
+                              (sig ? " (significant, p = " + fmt("%.3g", w.p_value) + ")"
+                                   : " (not significant)"));
+          }
+        }
+      }
+      if (paper != nullptr) {
+        const PaperRow* p = paperRow(paper, t);
+        auto cell = [&](double m, double v) {
+          return with_variance ? fmt("%.2f", m) + " ± (" + fmt("%.2e", v) + ")" : fmt("%.2f", m);
+        };
+        if (p != nullptr) {
+          s << ' ' << cell(p->gs_mean, p->gs_var) << " | " << cell(p->pso_mean, p->pso_var)
+            << " | " << cell(p->deroa_mean, p->deroa_var) << " |";
+        } else {
+          s << " – | – | – |";
+        }
+      }
+      s << "\n";
+    }
+  }
+  s << "\n";
+  return s.str();
+}
+
+}  // namespace
+
+std::string experimentMarkdown(const ExperimentConfig& c, const std::vector<RunRecord>& records) {
+  std::ostringstream s;
+  const MissionConfig& m = c.mission;
+  s << "# deroa experiment: " << experimentKindName(c.kind) << "\n\n";
+  s << "Scenario: " << c.mission_path.filename().string() << ", fleet ";
+  for (std::size_t i = 0; i < c.fleet_sizes.size(); ++i) {
+    s << (i ? ", " : "") << c.fleet_sizes[i];
+  }
+  s << " UAVs, " << c.runs << " runs per cell (seeds " << c.base_seed << ".."
+    << c.base_seed + static_cast<std::uint64_t>(c.runs) - 1
+    << ", the same seeds — targets and faults — for every planner), faults: "
+    << (c.fault_rate_per_hour ? "random, " + fmt("%g", *c.fault_rate_per_hour) + " per UAV-hour"
+                              : std::string(m.fault_mode == FaultMode::None ? "none"
+                                                                            : "from the mission"))
+    << ". DE population " << m.population << " × (generations " << m.generations
+    << " + 1) fitness calls per UAV per cycle; PSO swarm " << m.population << " × (iterations "
+    << m.generations << " + 1): equal reward evaluations. GS scores 3 one-step turns; the "
+    << "lawnmower makes none.\n\n"
+    << "Cells: ours as mean ± (sample variance, n − 1); p = two-sided Welch t-test of DEROA vs "
+       "that planner, **bold** when p < 0.05 (α = 0.05). Paper columns: the published "
+       "GS/PSO/DEROA numbers (different map, fleet size not stated).\n\n";
+  std::vector<std::string> honesty;
+  auto cov = [](const RunRecord& r) { return r.coverage; };
+  auto hp = [](const RunRecord& r) { return r.high_prob_coverage; };
+  auto covw = [](const RunRecord& r) { return r.coverage_working; };
+  auto disc = [](const RunRecord& r) { return r.discovery_probability; };
+  auto found = [](const RunRecord& r) { return static_cast<double>(r.targets_found); };
+  auto wall = [](const RunRecord& r) { return r.wall_s; };
+  auto turns = [](const RunRecord& r) { return static_cast<double>(r.turns_before); };
+  auto turns_after = [](const RunRecord& r) { return static_cast<double>(r.turns_after); };
+  auto stopped = [](const RunRecord& r) { return static_cast<double>(r.stopped_early); };
+  switch (c.kind) {
+    case ExperimentKind::Robustness:
+      s << comparisonTable(c, records, "Table 1: grid coverage rate (Eq. 8, fleet)", cov,
+                           &kTable1, true, true, honesty);
+      s << comparisonTable(c, records, "High-probability coverage (prior p > 0.6)", hp, nullptr,
+                           true, true, honesty);
+      break;
+    case ExperimentKind::Quality:
+      s << comparisonTable(c, records, "Table 2: maximum target discovery probability (Eq. 9)",
+                           disc, &kTable2, true, true, honesty);
+      s << comparisonTable(c, records, "Ground-truth targets found (of " +
+                                           std::to_string(m.target_count) + ")",
+                           found, nullptr, true, true, honesty);
+      break;
+    case ExperimentKind::Runtime:
+      s << comparisonTable(c, records, "Table 3: mean wall time per mission [s]", wall, &kTable3,
+                           false, false, honesty);
+      break;
+    case ExperimentKind::Feasibility:
+      s << comparisonTable(c, records, "Grid coverage rate (paper: 0.44 / 0.90 / 0.97 for 2 / 5 "
+                                       "/ 10 UAVs)",
+                           cov, nullptr, true, true, honesty);
+      s << comparisonTable(c, records, "High-probability coverage (prior p > 0.6)", hp, nullptr,
+                           true, true, honesty);
+      s << comparisonTable(c, records, "Non-faulty UAV task coverage", covw, nullptr, true, true,
+                           honesty);
+      s << comparisonTable(c, records, "Turns (±45°) before simplification, fleet", turns,
+                           nullptr, false, false, honesty);
+      s << comparisonTable(c, records, "Turns after path simplification, fleet", turns_after,
+                           nullptr, false, false, honesty);
+      break;
+  }
+  s << comparisonTable(c, records, "UAVs that stopped early (boxed in)", stopped, nullptr, false,
+                       false, honesty);
+  s << "## Where DEROA does not come out ahead\n\n";
+  if (honesty.empty()) {
+    s << "Nowhere in these tables.\n";
+  }
+  for (const auto& h : honesty) {
+    s << "- " << h << "\n";
+  }
+  return s.str();
+}
+
+}  // namespace deroa::planner

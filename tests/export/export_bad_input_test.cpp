@@ -1,0 +1,228 @@
+// SPDX-License-Identifier: MIT
+// Issue 4 "Obstacle-aware, and checked" and "Bad input": a leg crossing an obstacle, a missing or
+// corrupt mission folder, an unknown format, a map without CRS and an unwritable output all end
+// with one clear line and a non-zero exit, and leave no file behind (STYLE.md §9).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <functional>
+#include <limits>
+
+#include "deroa/geometry/error.hpp"
+#include "export/mission_export.hpp"
+#include "export_test_support.hpp"
+
+namespace deroa::test {
+namespace {
+
+using nlohmann::json;
+
+class ExportBadInput : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const fs::path sample = sampleMissionDir();
+    ASSERT_FALSE(sample.empty());
+    copyMission(sample, mission);
+  }
+  RunResult exportMission(const std::vector<std::string>& extra) {
+    std::vector<std::string> args{"export"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return deroa(scratch, args);
+  }
+  void editJson(const std::string& file, const std::function<void(json&)>& edit) {
+    json j = readJsonFile(mission / file);
+    edit(j);
+    writeFile(mission / file, j.dump(1));
+  }
+
+  TempDir scratch;
+  fs::path mission = scratch / "mission";
+  fs::path out = scratch / "exported";
+};
+
+TEST_F(ExportBadInput, LegCrossingAnObstacleIsRefusedNamingUavAndLeg) {
+  const json map = readJsonFile(mission / "map.json");
+  ASSERT_FALSE(map["obstacles"].empty());
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (const auto& p : map["obstacles"][0]["outer"]) {
+    x0 = std::min(x0, p[0].get<double>());
+    x1 = std::max(x1, p[0].get<double>());
+    y0 = std::min(y0, p[1].get<double>());
+    y1 = std::max(y1, p[1].get<double>());
+  }
+  // A straight leg through the middle of the first obstacle's bounding box crosses it.
+  const double y = 0.5 * (y0 + y1);
+  editJson("mission.json", [&](json& m) {
+    auto& w = m["uavs"][0]["waypoints"];
+    json a = w[0], b = w[0];
+    a["x"] = x0 - 50.0;
+    a["y"] = y;
+    b["x"] = x1 + 50.0;
+    b["y"] = y;
+    w = json::array({a, b});
+  });
+  const int id = readJsonFile(mission / "mission.json")["uavs"][0]["id"].get<int>();
+  const RunResult r = exportMission({mission.string(), "--format", "plan", "--out", out.string()});
+  expectCleanFailure(r, {"mission.json", "UAV " + std::to_string(id), "leg 1", "obstacle"}, out);
+
+  // Without --out the mission folder is the target: nothing new may appear there either.
+  const RunResult r2 = exportMission({mission.string(), "--format", "kml"});
+  expectCleanFailure(r2, {"UAV " + std::to_string(id)}, mission / "mission.kml");
+}
+
+TEST_F(ExportBadInput, SafetyMarginLargerThanTheClearanceIsRefused) {
+  const RunResult r =
+      exportMission({mission.string(), "--format", "geojson", "--out", out.string(), "--margin-m",
+                     "100000"});
+  expectCleanFailure(r, {"safety margin of 100000 m"}, out);
+}
+
+TEST_F(ExportBadInput, MissingMissionFolderNamesIt) {
+  const fs::path missing = scratch / "no-such-mission";
+  const RunResult r = exportMission({missing.string(), "--format", "csv", "--out", out.string()});
+  expectCleanFailure(r, {missing.string(), "not found"}, out);
+}
+
+TEST_F(ExportBadInput, CorruptMissionJsonNamesTheFile) {
+  const std::string text = readFile(mission / "mission.json");
+  writeFile(mission / "mission.json", text.substr(0, text.size() / 2));
+  const RunResult r = exportMission({mission.string(), "--format", "csv", "--out", out.string()});
+  expectCleanFailure(r, {(mission / "mission.json").string(), "not valid JSON"}, out);
+}
+
+TEST_F(ExportBadInput, MissionJsonWithoutWaypointsNamesTheKey) {
+  editJson("mission.json", [](json& m) { m["uavs"][1].erase("waypoints"); });
+  const RunResult r = exportMission({mission.string(), "--format", "gpx", "--out", out.string()});
+  expectCleanFailure(r, {"mission.json", "uavs[1].waypoints"}, out);
+}
+
+TEST_F(ExportBadInput, MissingMapJsonSaysToPlanAgain) {
+  fs::remove(mission / "map.json");
+  const RunResult r = exportMission({mission.string(), "--format", "kml", "--out", out.string()});
+  expectCleanFailure(r, {"map.json", "deroa plan"}, out);
+}
+
+TEST_F(ExportBadInput, MapWithoutCrsCannotBeGeoreferenced) {
+  editJson("map.json", [](json& m) { m["crs_wkt"] = ""; });
+  const RunResult r = exportMission({mission.string(), "--format", "kml", "--out", out.string()});
+  expectCleanFailure(r, {"map.json", "no CRS"}, out);
+}
+
+TEST_F(ExportBadInput, UnknownFormatIsAUsageError) {
+  const RunResult r = exportMission({mission.string(), "--format", "shp", "--out", out.string()});
+  EXPECT_EQ(r.exit_code, 2) << describe(r);
+  EXPECT_NE(r.err.find("shp"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(ExportBadInput, UnwritableOutputLeavesNothing) {
+  const fs::path blocker = scratch / "a-file";
+  writeFile(blocker, "not a folder");
+  const fs::path target = blocker / "sub";
+  const RunResult r =
+      exportMission({mission.string(), "--format", "wpl", "--out", target.string()});
+  expectCleanFailure(r, {target.string()}, target);
+  EXPECT_EQ(readFile(blocker), "not a folder");
+  const RunResult r2 =
+      exportMission({mission.string(), "--format", "wpl", "--out", blocker.string()});
+  EXPECT_EQ(r2.exit_code, 1) << describe(r2);
+  EXPECT_EQ(readFile(blocker), "not a folder");
+}
+
+// --- in process, on a hand-made mission: the check itself and the clearance figure ---
+
+json handMadeMap() {
+  // One 200 m square obstacle, x ∈ [1000, 1200], y ∈ [1000, 1200], on a 30 × 30 grid of 100 m.
+  json map;
+  map["format"] = "deroa-map/1";
+  map["crs_wkt"] = epsgWkt(32631);
+  map["grid"] = {{"rows", 30}, {"cols", 30}, {"cell_size_m", 100.0},
+                 {"origin_xy", {371000.0, 4716000.0}}};
+  const double x0 = 371000.0 + 1000, y0 = 4716000.0 - 3000 + 1000;
+  map["obstacles"] = json::array(
+      {{{"outer", {{x0, y0}, {x0 + 200, y0}, {x0 + 200, y0 + 200}, {x0, y0 + 200}}},
+        {"holes", json::array()}}});
+  return map;
+}
+
+json handMadeMission(const std::vector<std::vector<std::array<double, 2>>>& paths) {
+  json m;
+  m["format"] = "deroa-mission/1";
+  m["grid"] = {{"rows", 30}, {"cols", 30}, {"cell_size_m", 100.0},
+               {"origin_xy", {371000.0, 4716000.0}}};
+  m["scenario"] = {{"altitude_m", 120.0}, {"speed_mps", 15.0}, {"duration_s", 600.0},
+                   {"seed", 1}};
+  json uavs = json::array();
+  int id = 1;
+  for (const auto& p : paths) {
+    json w = json::array();
+    double t = 0;
+    for (const auto& q : p) w.push_back({{"t_s", t += 10}, {"x", q[0]}, {"y", q[1]}});
+    uavs.push_back({{"id", id++}, {"status", "Working"}, {"failure_time_s", nullptr},
+                    {"turns_after_simplification", 0}, {"turns_before_simplification", 0},
+                    {"path_length_m", 0.0}, {"waypoints", w}});
+  }
+  m["uavs"] = uavs;
+  return m;
+}
+
+TEST(ExportCheck, CrossingLegThrowsNamingUavAndLeg) {
+  const double x = 371000.0, y = 4713000.0;  // grid's south-west corner
+  const json mission = handMadeMission({
+      {{x + 500, y + 500}, {x + 500, y + 2500}},                      // clear of the square
+      {{x + 500, y + 500}, {x + 800, y + 1100}, {x + 1500, y + 1100}}  // leg 2 crosses it
+  });
+  try {
+    cli::prepareMission(mission, handMadeMap(), nullptr, "hand", {});
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("UAV 2: leg 2"), std::string::npos) << what;
+    EXPECT_NE(what.find("nothing exported"), std::string::npos) << what;
+  }
+}
+
+TEST(ExportCheck, MinimumClearanceIsTheDistanceToTheNearestObstacle) {
+  const double x = 371000.0, y = 4713000.0;
+  const json mission = handMadeMission({
+      {{x + 500, y + 500}, {x + 500, y + 2500}},  // 500 m west of the square
+      {{x + 900, y + 1500}, {x + 1100, y + 1500}, {x + 1100, y + 2500}},  // 300 m north
+  });
+  const cli::ExportMission m = cli::prepareMission(mission, handMadeMap(), nullptr, "hand", {});
+  ASSERT_EQ(m.uavs.size(), 2u);
+  EXPECT_NEAR(m.uavs[0].min_clearance_m, 500.0, 1e-6);
+  EXPECT_NEAR(m.uavs[1].min_clearance_m, 300.0, 1e-6);
+  EXPECT_NE(cli::clearanceSummary(m).find("UAV 2 (Working): 3 waypoints, 2 legs, minimum "
+                                          "clearance to the nearest obstacle 300.0 m"),
+            std::string::npos)
+      << cli::clearanceSummary(m);
+  // A margin of 400 m refuses UAV 2 (300 m away) but would pass UAV 1 (500 m away).
+  cli::ExportOptions o;
+  o.margin_m = 400.0;
+  try {
+    cli::prepareMission(mission, handMadeMap(), nullptr, "hand", o);
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("UAV 2"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ExportCheck, NoFlyPolygonsAreExportedCounterClockwiseInWgs84) {
+  const double x = 371000.0, y = 4713000.0;
+  const cli::ExportMission m = cli::prepareMission(
+      handMadeMission({{{x + 500, y + 500}, {x + 500, y + 2500}}}), handMadeMap(), nullptr,
+      "hand", {});
+  ASSERT_EQ(m.no_fly.size(), 1u);
+  double a = 0;
+  const auto& r = m.no_fly[0].outer;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    const auto& p = r[i];
+    const auto& q = r[(i + 1) % r.size()];
+    a += p.x() * q.y() - q.x() * p.y();
+  }
+  EXPECT_GT(a, 0.0);
+  EXPECT_EQ(m.search_area.outer.size(), 32u);
+}
+
+}  // namespace
+}  // namespace deroa::test

@@ -1,0 +1,433 @@
+// SPDX-License-Identifier: MIT
+// Issue 4 "Tests that must exist": every format written for the Andorra sample mission is read
+// back by an independent reader — GDAL/OGR's C API for GeoJSON, KML and GPX (feature counts,
+// vertex counts, coordinates to 1e-7 degrees against the mission's waypoints converted by OSR),
+// nlohmann::json for the .plan (field by field), plain text for WPL and CSV.
+#include <gdal.h>
+#include <ogr_api.h>
+
+#include <cmath>
+#include <map>
+
+#include "export_test_support.hpp"
+#include "render_paths.hpp"
+
+namespace deroa::test {
+namespace {
+
+using nlohmann::json;
+constexpr double kDegTol = 1e-7;
+
+struct Dataset {
+  GDALDatasetH h = nullptr;
+  explicit Dataset(const fs::path& path) {
+    registerGdal();
+    h = GDALOpenEx(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, nullptr, nullptr);
+  }
+  ~Dataset() {
+    if (h) GDALClose(h);
+  }
+  Dataset(const Dataset&) = delete;
+  Dataset& operator=(const Dataset&) = delete;
+};
+
+struct Feature {
+  OGRFeatureH h;
+  explicit Feature(OGRFeatureH f) : h(f) {}
+  ~Feature() {
+    if (h) OGR_F_Destroy(h);
+  }
+  Feature(const Feature&) = delete;
+  Feature& operator=(const Feature&) = delete;
+  std::string field(const char* name) const {
+    const int i = OGR_F_GetFieldIndex(h, name);
+    return i < 0 ? std::string("<no field ") + name + ">" : OGR_F_GetFieldAsString(h, i);
+  }
+};
+
+class ExportFormats : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    mission_dir = sampleMissionDir();
+    ASSERT_FALSE(mission_dir.empty());
+    mission = readJsonFile(mission_dir / "mission.json");
+    map = readJsonFile(mission_dir / "map.json");
+    waypoints = missionWaypoints(mission);
+    altitude = mission["scenario"]["altitude_m"].get<double>();
+    ASSERT_GE(waypoints.size(), 2u);
+  }
+
+  /// Runs `deroa export` for one format into a fresh folder and returns that folder.
+  fs::path exportTo(const std::string& format, std::vector<std::string> extra = {}) {
+    const fs::path out = scratch / format;
+    std::vector<std::string> args{"export", mission_dir.string(), "--format", format, "--out",
+                                  out.string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    last = deroa(scratch, args);
+    EXPECT_EQ(last.exit_code, 0) << describe(last);
+    return out;
+  }
+
+  std::vector<std::array<double, 2>> expectedLonLat(std::size_t uav_index) const {
+    return lonLatByOsr(map["crs_wkt"].get<std::string>(), waypoints[uav_index].second);
+  }
+
+  /// Checks a LineString-like geometry against UAV `u`'s waypoints in WGS 84.
+  void expectPath(OGRGeometryH g, std::size_t u, bool with_z) const {
+    const auto expected = expectedLonLat(u);
+    ASSERT_EQ(OGR_G_GetPointCount(g), static_cast<int>(expected.size())) << "UAV index " << u;
+    for (int i = 0; i < OGR_G_GetPointCount(g); ++i) {
+      EXPECT_NEAR(OGR_G_GetX(g, i), expected[i][0], kDegTol) << "UAV index " << u << " point " << i;
+      EXPECT_NEAR(OGR_G_GetY(g, i), expected[i][1], kDegTol) << "UAV index " << u << " point " << i;
+      if (with_z) {
+        EXPECT_NEAR(OGR_G_GetZ(g, i), altitude, 1e-6);
+      }
+    }
+  }
+
+  TempDir scratch;
+  fs::path mission_dir;
+  json mission;
+  json map;
+  std::vector<std::pair<int, std::vector<std::array<double, 2>>>> waypoints;
+  double altitude = 0.0;
+  RunResult last;
+};
+
+TEST_F(ExportFormats, PlanWritesGeoJsonAndOnePlanPerUavByDefault) {
+  EXPECT_TRUE(fs::exists(mission_dir / "mission.geojson"));
+  EXPECT_TRUE(fs::exists(mission_dir / "map.json"));
+  for (const auto& [id, w] : waypoints) {
+    EXPECT_TRUE(fs::exists(mission_dir / ("uav-" + std::to_string(id) + ".plan"))) << id;
+  }
+  EXPECT_FALSE(map["crs_wkt"].get<std::string>().empty());
+  EXPECT_TRUE(sameCrs(map["crs_wkt"].get<std::string>(), epsgWkt(32631)));
+  EXPECT_FALSE(map["obstacles"].empty()) << "the Andorra sample has no-fly zones";
+}
+
+TEST_F(ExportFormats, GeoJsonReadBackByOgrMatchesWaypointsInWgs84) {
+  const fs::path out = exportTo("geojson");
+  Dataset ds(out / "mission.geojson");
+  ASSERT_NE(ds.h, nullptr);
+  ASSERT_EQ(GDALDatasetGetLayerCount(ds.h), 1);
+  OGRLayerH layer = GDALDatasetGetLayer(ds.h, 0);
+  const std::size_t obstacles = map["obstacles"].size();
+  EXPECT_EQ(OGR_L_GetFeatureCount(layer, TRUE),
+            static_cast<GIntBig>(waypoints.size() + obstacles + 1));
+  OGR_L_ResetReading(layer);
+  std::size_t paths = 0, no_fly = 0, area = 0;
+  for (OGRFeatureH fh; (fh = OGR_L_GetNextFeature(layer)) != nullptr;) {
+    Feature f(fh);
+    OGRGeometryH g = OGR_F_GetGeometryRef(f.h);
+    ASSERT_NE(g, nullptr);
+    const std::string kind = f.field("kind");
+    if (kind == "uav_path") {
+      EXPECT_EQ(wkbFlatten(OGR_G_GetGeometryType(g)), wkbLineString);
+      EXPECT_EQ(f.field("uav"), std::to_string(waypoints[paths].first));
+      EXPECT_EQ(f.field("status"), mission["uavs"][paths]["status"].get<std::string>());
+      EXPECT_DOUBLE_EQ(std::stod(f.field("altitude_m")), altitude);
+      EXPECT_EQ(f.field("turns"),
+                std::to_string(mission["uavs"][paths]["turns_after_simplification"].get<int>()));
+      EXPECT_NE(f.field("fleet_discovery_probability_eq9").find('.'), std::string::npos);
+      expectPath(g, paths, true);
+      ++paths;
+    } else if (kind == "no_fly") {
+      EXPECT_EQ(wkbFlatten(OGR_G_GetGeometryType(g)), wkbPolygon);
+      ++no_fly;
+    } else if (kind == "search_area") {
+      EXPECT_EQ(wkbFlatten(OGR_G_GetGeometryType(g)), wkbPolygon);
+      ++area;
+    } else {
+      ADD_FAILURE() << "unexpected feature kind '" << kind << "'";
+    }
+  }
+  EXPECT_EQ(paths, waypoints.size());
+  EXPECT_EQ(no_fly, obstacles);
+  EXPECT_EQ(area, 1u);
+}
+
+double ringSignedArea(const json& ring) {
+  double a = 0.0;
+  for (std::size_t i = 0; i + 1 < ring.size(); ++i) {
+    a += ring[i][0].get<double>() * ring[i + 1][1].get<double>() -
+         ring[i + 1][0].get<double>() * ring[i][1].get<double>();
+  }
+  return 0.5 * a;
+}
+
+TEST_F(ExportFormats, GeoJsonFollowsRfc7946RingsClosedExteriorCounterClockwise) {
+  const json fc = readJsonFile(exportTo("geojson") / "mission.geojson");
+  EXPECT_EQ(fc["type"], "FeatureCollection");
+  EXPECT_FALSE(fc.contains("crs")) << "RFC 7946 has no crs member";
+  int polygons = 0;
+  for (const auto& f : fc["features"]) {
+    EXPECT_EQ(f["type"], "Feature");
+    if (f["geometry"]["type"] != "Polygon") {
+      for (const auto& p : f["geometry"]["coordinates"]) {
+        ASSERT_EQ(p.size(), 3u) << "[lon, lat, alt]";
+      }
+      continue;
+    }
+    ++polygons;
+    const auto& rings = f["geometry"]["coordinates"];
+    for (std::size_t r = 0; r < rings.size(); ++r) {
+      ASSERT_GE(rings[r].size(), 4u);
+      EXPECT_EQ(rings[r].front(), rings[r].back()) << "ring not closed";
+      if (r == 0) {
+        EXPECT_GT(ringSignedArea(rings[r]), 0.0) << "exterior ring must be counter-clockwise";
+      } else {
+        EXPECT_LT(ringSignedArea(rings[r]), 0.0) << "holes must be clockwise";
+      }
+      for (const auto& p : rings[r]) {
+        EXPECT_GT(p[0].get<double>(), 1.0);  // Andorra: lon ≈ 1.5°, lat ≈ 42.5°
+        EXPECT_LT(p[0].get<double>(), 2.0);
+        EXPECT_GT(p[1].get<double>(), 42.0);
+        EXPECT_LT(p[1].get<double>(), 43.0);
+      }
+    }
+  }
+  EXPECT_EQ(polygons, static_cast<int>(map["obstacles"].size()) + 1);
+}
+
+TEST_F(ExportFormats, KmlReadBackByOgrMatchesWaypointsWithExplicitAltitudeMode) {
+  const fs::path out = exportTo("kml");
+  const std::string text = readFile(out / "mission.kml");
+  EXPECT_NE(text.find("<altitudeMode>relativeToGround</altitudeMode>"), std::string::npos);
+  Dataset ds(out / "mission.kml");
+  ASSERT_NE(ds.h, nullptr);
+  OGRLayerH paths = GDALDatasetGetLayerByName(ds.h, "UAV paths");
+  ASSERT_NE(paths, nullptr);
+  EXPECT_EQ(OGR_L_GetFeatureCount(paths, TRUE), static_cast<GIntBig>(waypoints.size()));
+  OGR_L_ResetReading(paths);
+  std::size_t u = 0;
+  for (OGRFeatureH fh; (fh = OGR_L_GetNextFeature(paths)) != nullptr; ++u) {
+    Feature f(fh);
+    EXPECT_EQ(f.field("Name"), "UAV " + std::to_string(waypoints[u].first));
+    OGRGeometryH g = OGR_F_GetGeometryRef(f.h);
+    ASSERT_NE(g, nullptr);
+    EXPECT_EQ(wkbFlatten(OGR_G_GetGeometryType(g)), wkbLineString);
+    expectPath(g, u, true);
+  }
+  EXPECT_EQ(u, waypoints.size());
+  OGRLayerH no_fly = GDALDatasetGetLayerByName(ds.h, "No-fly zones");
+  ASSERT_NE(no_fly, nullptr);
+  EXPECT_EQ(OGR_L_GetFeatureCount(no_fly, TRUE), static_cast<GIntBig>(map["obstacles"].size()));
+  OGRLayerH area = GDALDatasetGetLayerByName(ds.h, "Search area");
+  ASSERT_NE(area, nullptr);
+  EXPECT_EQ(OGR_L_GetFeatureCount(area, TRUE), 1);
+}
+
+TEST_F(ExportFormats, KmlColoursMatchPathsPng) {
+  const std::string text = readFile(exportTo("kml") / "mission.kml");
+  for (const auto& [id, w] : waypoints) {
+    const cv::Scalar bgr = cli::uavColor(id);  // paths.png, BGR
+    char aabbggrr[9];
+    std::snprintf(aabbggrr, sizeof aabbggrr, "ff%02x%02x%02x", static_cast<int>(bgr[0]),
+                  static_cast<int>(bgr[1]), static_cast<int>(bgr[2]));
+    const std::string style = "<Style id=\"uav-" + std::to_string(id) +
+                              "\"><LineStyle><color>" + aabbggrr + "</color>";
+    EXPECT_NE(text.find(style), std::string::npos) << style;
+  }
+}
+
+TEST_F(ExportFormats, GpxReadBackByOgrHasOneTrackPerUav) {
+  const fs::path out = exportTo("gpx", {"--home-alt-m", "1000"});
+  Dataset ds(out / "mission.gpx");
+  ASSERT_NE(ds.h, nullptr);
+  OGRLayerH tracks = GDALDatasetGetLayerByName(ds.h, "tracks");
+  ASSERT_NE(tracks, nullptr);
+  EXPECT_EQ(OGR_L_GetFeatureCount(tracks, TRUE), static_cast<GIntBig>(waypoints.size()));
+  OGR_L_ResetReading(tracks);
+  std::size_t u = 0;
+  for (OGRFeatureH fh; (fh = OGR_L_GetNextFeature(tracks)) != nullptr; ++u) {
+    Feature f(fh);
+    EXPECT_EQ(f.field("name"), "UAV " + std::to_string(waypoints[u].first));
+    OGRGeometryH g = OGR_F_GetGeometryRef(f.h);
+    ASSERT_NE(g, nullptr);
+    ASSERT_EQ(wkbFlatten(OGR_G_GetGeometryType(g)), wkbMultiLineString);
+    ASSERT_EQ(OGR_G_GetGeometryCount(g), 1) << "one <trkseg>";
+    expectPath(OGR_G_GetGeometryRef(g, 0), u, false);
+  }
+  EXPECT_EQ(u, waypoints.size());
+  OGRLayerH points = GDALDatasetGetLayerByName(ds.h, "track_points");
+  ASSERT_NE(points, nullptr);
+  OGR_L_ResetReading(points);
+  std::size_t n = 0;
+  for (OGRFeatureH fh; (fh = OGR_L_GetNextFeature(points)) != nullptr; ++n) {
+    Feature f(fh);
+    EXPECT_NEAR(std::stod(f.field("ele")), 1000.0 + altitude, 1e-6) << "ele = home AMSL + altitude";
+  }
+  std::size_t total = 0;
+  for (const auto& [id, w] : waypoints) total += w.size();
+  EXPECT_EQ(n, total);
+}
+
+TEST_F(ExportFormats, PlanFilesMatchTheQgcStructureFieldByField) {
+  const fs::path out = exportTo("plan", {"--home-alt-m", "1023.5"});
+  const double cell = map["grid"]["cell_size_m"].get<double>();
+  const double speed = mission["scenario"]["speed_mps"].get<double>();
+  for (std::size_t u = 0; u < waypoints.size(); ++u) {
+    const fs::path file = out / ("uav-" + std::to_string(waypoints[u].first) + ".plan");
+    ASSERT_TRUE(fs::exists(file)) << file;
+    const json plan = readJsonFile(file);
+    EXPECT_EQ(plan["fileType"], "Plan");
+    EXPECT_EQ(plan["version"], 1);
+    EXPECT_EQ(plan["groundStation"], "deroa");
+    const json& m = plan["mission"];
+    EXPECT_EQ(m["version"], 2);
+    EXPECT_EQ(m["firmwareType"], 12) << "PX4 by default";
+    EXPECT_EQ(m["vehicleType"], 1) << "fixed wing by default";
+    EXPECT_DOUBLE_EQ(m["cruiseSpeed"].get<double>(), speed);
+    EXPECT_DOUBLE_EQ(m["hoverSpeed"].get<double>(), speed);
+    EXPECT_EQ(m["globalPlanAltitudeMode"], 1);
+    const auto expected = expectedLonLat(u);
+    ASSERT_EQ(m["plannedHomePosition"].size(), 3u);
+    EXPECT_NEAR(m["plannedHomePosition"][0].get<double>(), expected[0][1], kDegTol);  // lat
+    EXPECT_NEAR(m["plannedHomePosition"][1].get<double>(), expected[0][0], kDegTol);  // lon
+    EXPECT_DOUBLE_EQ(m["plannedHomePosition"][2].get<double>(), 1023.5);
+    const json& items = m["items"];
+    ASSERT_EQ(items.size(), expected.size() + 2) << "takeoff + one per waypoint + RTL";
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const json& it = items[i];
+      EXPECT_EQ(it["type"], "SimpleItem");
+      EXPECT_EQ(it["frame"], 3) << "relative to home";
+      EXPECT_EQ(it["doJumpId"], static_cast<int>(i) + 1);
+      EXPECT_EQ(it["autoContinue"], true);
+      ASSERT_EQ(it["params"].size(), 7u);
+      for (const auto& p : it["params"]) EXPECT_TRUE(p.is_number() || p.is_null());
+    }
+    EXPECT_EQ(items.front()["command"], 22);
+    EXPECT_DOUBLE_EQ(items.front()["params"][0].get<double>(), 15.0) << "fixed-wing take-off pitch";
+    EXPECT_DOUBLE_EQ(items.front()["params"][6].get<double>(), altitude);
+    EXPECT_EQ(items.back()["command"], 20);
+    for (std::size_t k = 0; k < expected.size(); ++k) {
+      const json& it = items[k + 1];
+      EXPECT_EQ(it["command"], 16);
+      const json& p = it["params"];
+      EXPECT_DOUBLE_EQ(p[0].get<double>(), 0.0) << "hold";
+      EXPECT_DOUBLE_EQ(p[1].get<double>(), cell / 2) << "acceptance radius";
+      EXPECT_DOUBLE_EQ(p[2].get<double>(), 0.0) << "pass radius";
+      EXPECT_TRUE(p[3].is_null()) << "yaw NaN is written as null";
+      EXPECT_NEAR(p[4].get<double>(), expected[k][1], kDegTol);
+      EXPECT_NEAR(p[5].get<double>(), expected[k][0], kDegTol);
+      EXPECT_DOUBLE_EQ(p[6].get<double>(), altitude);
+      EXPECT_TRUE(it["AMSLAltAboveTerrain"].is_null());
+      EXPECT_DOUBLE_EQ(it["Altitude"].get<double>(), altitude);
+      EXPECT_EQ(it["AltitudeMode"], 1);
+    }
+    const json& fence = plan["geoFence"];
+    EXPECT_EQ(fence["version"], 2);
+    EXPECT_TRUE(fence["circles"].is_array() && fence["circles"].empty());
+    ASSERT_EQ(fence["polygons"].size(), map["obstacles"].size() + 1);
+    EXPECT_EQ(fence["polygons"][0]["inclusion"], true) << "search area first";
+    for (std::size_t i = 0; i < fence["polygons"].size(); ++i) {
+      const json& p = fence["polygons"][i];
+      EXPECT_EQ(p["version"], 1);
+      if (i > 0) {
+        EXPECT_EQ(p["inclusion"], false) << "no-fly";
+      }
+      ASSERT_GE(p["polygon"].size(), 3u);
+      for (const auto& v : p["polygon"]) {
+        ASSERT_EQ(v.size(), 2u);
+        EXPECT_NEAR(v[0].get<double>(), 42.5, 0.5) << "[lat, lon]";
+        EXPECT_NEAR(v[1].get<double>(), 1.5, 0.5) << "[lat, lon]";
+      }
+    }
+    EXPECT_EQ(plan["rallyPoints"]["version"], 2);
+    EXPECT_TRUE(plan["rallyPoints"]["points"].is_array() && plan["rallyPoints"]["points"].empty());
+  }
+}
+
+TEST_F(ExportFormats, PlanFirmwareAndVehicleAreSelectable) {
+  const fs::path out = exportTo("plan", {"--firmware", "ardupilot", "--vehicle", "multirotor"});
+  const json plan = readJsonFile(out / ("uav-" + std::to_string(waypoints[0].first) + ".plan"));
+  EXPECT_EQ(plan["mission"]["firmwareType"], 3);
+  EXPECT_EQ(plan["mission"]["vehicleType"], 2);
+  EXPECT_DOUBLE_EQ(plan["mission"]["items"][0]["params"][0].get<double>(), 0.0);
+}
+
+TEST_F(ExportFormats, WplHasHeaderTwelveTabSeparatedFieldsAndHomeRow) {
+  const fs::path out = exportTo("wpl", {"--home-alt-m", "1200"});
+  for (std::size_t u = 0; u < waypoints.size(); ++u) {
+    const fs::path file = out / ("uav-" + std::to_string(waypoints[u].first) + ".waypoints");
+    ASSERT_TRUE(fs::exists(file)) << file;
+    const auto lines = splitLines(readFile(file));
+    const auto expected = expectedLonLat(u);
+    ASSERT_EQ(lines.size(), 1 + 1 + 1 + expected.size() + 1) << "header, home, takeoff, wps, RTL";
+    EXPECT_EQ(lines[0], "QGC WPL 110");
+    std::vector<std::vector<std::string>> rows;
+    for (std::size_t i = 1; i < lines.size(); ++i) {
+      std::vector<std::string> f;
+      std::stringstream s(lines[i]);
+      for (std::string x; std::getline(s, x, '\t');) f.push_back(x);
+      ASSERT_EQ(f.size(), 12u) << lines[i];
+      EXPECT_EQ(lines[i].find(' '), std::string::npos) << "tabs only: " << lines[i];
+      EXPECT_EQ(std::stoi(f[0]), static_cast<int>(i) - 1) << "index";
+      EXPECT_EQ(f[11], "1") << "autocontinue";
+      rows.push_back(f);
+    }
+    // Row 0: home, current, frame 0 (global, AMSL), NAV_WAYPOINT at the start.
+    EXPECT_EQ(rows[0][1], "1");
+    EXPECT_EQ(rows[0][2], "0");
+    EXPECT_EQ(rows[0][3], "16");
+    EXPECT_NEAR(std::stod(rows[0][8]), expected[0][1], kDegTol);
+    EXPECT_NEAR(std::stod(rows[0][9]), expected[0][0], kDegTol);
+    EXPECT_DOUBLE_EQ(std::stod(rows[0][10]), 1200.0);
+    EXPECT_EQ(rows[1][3], "22");
+    EXPECT_EQ(rows[1][2], "3");
+    for (std::size_t k = 0; k < expected.size(); ++k) {
+      const auto& r = rows[k + 2];
+      EXPECT_EQ(r[1], "0");
+      EXPECT_EQ(r[2], "3");
+      EXPECT_EQ(r[3], "16");
+      EXPECT_NEAR(std::stod(r[8]), expected[k][1], kDegTol);
+      EXPECT_NEAR(std::stod(r[9]), expected[k][0], kDegTol);
+      EXPECT_DOUBLE_EQ(std::stod(r[10]), altitude);
+    }
+    EXPECT_EQ(rows.back()[3], "20");
+  }
+}
+
+TEST_F(ExportFormats, CsvHasOneRowPerWaypoint) {
+  const auto lines = splitLines(readFile(exportTo("csv") / "mission.csv"));
+  ASSERT_FALSE(lines.empty());
+  EXPECT_EQ(lines[0], "uav,seq,time_s,x,y,lat,lon,alt");
+  std::size_t row = 1;
+  for (std::size_t u = 0; u < waypoints.size(); ++u) {
+    const auto expected = expectedLonLat(u);
+    const auto& wps = mission["uavs"][u]["waypoints"];
+    for (std::size_t k = 0; k < expected.size(); ++k, ++row) {
+      ASSERT_LT(row, lines.size());
+      std::vector<std::string> f;
+      std::stringstream s(lines[row]);
+      for (std::string x; std::getline(s, x, ',');) f.push_back(x);
+      ASSERT_EQ(f.size(), 8u) << lines[row];
+      EXPECT_EQ(std::stoi(f[0]), waypoints[u].first);
+      EXPECT_EQ(std::stoul(f[1]), k);
+      EXPECT_NEAR(std::stod(f[2]), wps[k]["t_s"].get<double>(), 1e-3);
+      EXPECT_NEAR(std::stod(f[3]), waypoints[u].second[k][0], 1e-3);
+      EXPECT_NEAR(std::stod(f[4]), waypoints[u].second[k][1], 1e-3);
+      EXPECT_NEAR(std::stod(f[5]), expected[k][1], kDegTol);
+      EXPECT_NEAR(std::stod(f[6]), expected[k][0], kDegTol);
+      EXPECT_NEAR(std::stod(f[7]), altitude, 1e-3);
+    }
+  }
+  EXPECT_EQ(row, lines.size());
+}
+
+TEST_F(ExportFormats, SummaryStatesMinimumClearancePerUav) {
+  exportTo("csv");
+  for (const auto& [id, w] : waypoints) {
+    const std::string needle = "UAV " + std::to_string(id) + " (";
+    const auto at = last.out.find(needle);
+    ASSERT_NE(at, std::string::npos) << last.out;
+    const auto line_end = last.out.find('\n', at);
+    EXPECT_NE(last.out.substr(at, line_end - at).find("minimum clearance to the nearest obstacle"),
+              std::string::npos)
+        << last.out;
+  }
+  EXPECT_NE(last.out.find("wrote "), std::string::npos);
+}
+
+}  // namespace
+}  // namespace deroa::test

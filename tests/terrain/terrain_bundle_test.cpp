@@ -1,0 +1,186 @@
+// SPDX-License-Identifier: MIT
+// The terrain model in the map bundle: region.yaml `terrain:`, map build, manifest, round trip,
+// bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <random>
+
+#include "deroa/geometry/error.hpp"
+#include "deroa/mapbuild/bundle.hpp"
+#include "deroa/mapbuild/config.hpp"
+#include "deroa/mapbuild/map_builder.hpp"
+#include "deroa/mapbuild/terrain_build.hpp"
+#include "test_gdal.hpp"
+#include "test_support.hpp"
+
+namespace deroa::mapbuild {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A 3 km × 3 km DEM in UTM 31N on 30 m pixels: a valley between two ridges.
+void writeDem(const fs::path& path, bool with_crs = true, bool all_nodata = false) {
+  const int n = 100;
+  std::vector<float> v(static_cast<std::size_t>(n * n));
+  for (int r = 0; r < n; ++r) {
+    for (int c = 0; c < n; ++c) {
+      const double x = (c - 50) / 50.0;
+      v[static_cast<std::size_t>(r * n + c)] =
+          all_nodata ? -9999.0F : static_cast<float>(1000.0 + 400.0 * x * x + 20.0 * std::sin(r / 6.0));
+    }
+  }
+  test::writeFloatTiff(path, n, n, {400000.0, 30.0, 0.0, 4700000.0, 0.0, -30.0},
+                       with_crs ? test::epsgWkt(32631) : "", {v},
+                       all_nodata ? std::optional<double>(-9999.0) : std::nullopt);
+}
+
+fs::path writeRegion(const fs::path& dir, const std::string& terrain_yaml) {
+  const fs::path yaml = dir / "region.yaml";
+  test::writeFile(yaml, "region:\n  crs: EPSG:32631\n  extent: [400000, 4697000, 403000, 4700000]\n"
+                        "  cell_size_m: 100\n"
+                        "layers:\n  dem: {path: dem.tif}\n"
+                        "weights: {road: 0, flatness: 1, shelter: 0, vegetation: 0}\n" +
+                            terrain_yaml);
+  return yaml;
+}
+
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no InputError)";
+}
+
+TEST(TerrainBundle, MapBuildWritesTerrainAndElevationAndTheBundleRoundTrips) {
+  const test::TempDir dir;
+  writeDem(dir.path() / "dem.tif");
+  const RegionConfig cfg = loadRegionConfig(writeRegion(dir.path(), "terrain: {resolution_m: 30}\n"));
+  const BuiltMap built = buildMap(cfg);
+  ASSERT_TRUE(built.bundle.terrain);
+  ASSERT_TRUE(built.bundle.layers.contains(kElevationBand));
+  const auto& elevation = built.bundle.layers.at(kElevationBand).mat();
+  double lo = 0, hi = 0;
+  cv::minMaxLoc(elevation, &lo, &hi);
+  EXPECT_GT(lo, 950.0);
+  EXPECT_LT(hi, 1450.0);
+
+  const fs::path out = dir.path() / "x.map";
+  writeBundle(out, built.bundle, {});
+  ASSERT_TRUE(fs::exists(out / "terrain.bt"));
+  const MapBundle back = readBundle(out);
+  ASSERT_TRUE(back.terrain_bt);
+  const auto& t = back.manifest["terrain"];
+  EXPECT_EQ(t["resolution_m"].get<double>(), 30.0);
+  EXPECT_EQ(t["node_count"].get<std::size_t>(), built.bundle.terrain->nodeCount());
+  EXPECT_EQ(t["size_bytes"].get<std::uintmax_t>(), fs::file_size(out / "terrain.bt"));
+  EXPECT_EQ(t["sha256"].get<std::string>().size(), 64U);
+  EXPECT_EQ(t["extent"][0].get<double>(), 400000.0);
+
+  const geometry::TerrainModel model = readBundleTerrain(out, back.manifest, back.layers.spec().crs_wkt);
+  EXPECT_EQ(model.nodeCount(), built.bundle.terrain->nodeCount());
+  std::mt19937_64 rng(11);
+  int hidden = 0;
+  for (int k = 0; k < 1000; ++k) {
+    const Eigen::Vector3d eye(test::uniform(rng, 400000, 403000), test::uniform(rng, 4697000, 4700000),
+                              test::uniform(rng, 1000, 1500));
+    const Eigen::Vector2d g(test::uniform(rng, 400000, 403000), test::uniform(rng, 4697000, 4700000));
+    const Eigen::Vector3d ground(g.x(), g.y(), *model.surfaceHeight(g));
+    const bool v = model.isVisible(eye, ground);
+    hidden += v ? 0 : 1;
+    ASSERT_EQ(v, built.bundle.terrain->isVisible(eye, ground)) << k;
+  }
+  EXPECT_GT(hidden, 0);
+}
+
+TEST(TerrainBundle, TerrainFalseBuildsNoModelButKeepsTheElevationBand) {
+  const test::TempDir dir;
+  writeDem(dir.path() / "dem.tif");
+  const BuiltMap built = buildMap(loadRegionConfig(writeRegion(dir.path(), "terrain: false\n")));
+  EXPECT_FALSE(built.bundle.terrain);
+  EXPECT_TRUE(built.bundle.layers.contains(kElevationBand));
+  EXPECT_FALSE(built.bundle.manifest.contains("terrain"));
+}
+
+TEST(TerrainBundle, BuildingsAreExtrudedFromTheirHeightAttribute) {
+  const test::TempDir dir;
+  writeDem(dir.path() / "dem.tif");
+  test::writeFile(dir.path() / "buildings.geojson",
+                  R"({"type": "FeatureCollection", "crs": {"type": "name", "properties": {"name": "EPSG:32631"}},
+  "features": [{"type": "Feature", "properties": {"height": 150},
+    "geometry": {"type": "Polygon", "coordinates": [[[401000, 4698000], [401300, 4698000], [401300, 4698300], [401000, 4698300], [401000, 4698000]]]}}]})");
+  const BuiltMap built = buildMap(loadRegionConfig(writeRegion(
+      dir.path(), "terrain: {resolution_m: 30, buildings: {path: buildings.geojson}}\n")));
+  ASSERT_TRUE(built.bundle.terrain);
+  const auto roof = built.bundle.terrain->surfaceHeight({401150, 4698150});
+  const auto ground = built.bundle.terrain->surfaceHeight({401150, 4698600});
+  ASSERT_TRUE(roof && ground);
+  EXPECT_GT(*roof - *ground, 100.0);
+  EXPECT_EQ(built.bundle.manifest["terrain"]["buildings"].get<int>(), 1);
+}
+
+TEST(TerrainBundle, BadInputIsAClearErrorNamingTheFileAndKey) {
+  const test::TempDir dir;
+  writeDem(dir.path() / "dem.tif");
+  // resolution ≤ 0
+  std::string m = errorOf([&] { loadRegionConfig(writeRegion(dir.path(), "terrain: {resolution_m: 0}\n")); });
+  EXPECT_NE(m.find("region.yaml"), std::string::npos) << m;
+  EXPECT_NE(m.find("terrain.resolution_m"), std::string::npos) << m;
+  // unknown key
+  m = errorOf([&] { loadRegionConfig(writeRegion(dir.path(), "terrain: {voxel: 3}\n")); });
+  EXPECT_NE(m.find("voxel"), std::string::npos) << m;
+  // so fine that the tree would exceed the memory budget: refused before building, with the estimate
+  m = errorOf([&] {
+    buildMap(loadRegionConfig(writeRegion(dir.path(), "terrain: {resolution_m: 0.5, max_memory_mb: 64}\n")));
+  });
+  EXPECT_NE(m.find("region.yaml"), std::string::npos) << m;
+  EXPECT_NE(m.find("MiB"), std::string::npos) << m;
+  EXPECT_NE(m.find("max_memory_mb"), std::string::npos) << m;
+  // buildings without heights
+  test::writeFile(dir.path() / "nohight.geojson",
+                  R"({"type": "FeatureCollection", "crs": {"type": "name", "properties": {"name": "EPSG:32631"}},
+  "features": [{"type": "Feature", "properties": {"height": null, "name": "x"},
+    "geometry": {"type": "Polygon", "coordinates": [[[401000, 4698000], [401300, 4698000], [401300, 4698300], [401000, 4698000]]]}}]})");
+  m = errorOf([&] {
+    buildMap(loadRegionConfig(writeRegion(dir.path(), "terrain: {buildings: {path: nohight.geojson}}\n")));
+  });
+  EXPECT_NE(m.find("nohight.geojson"), std::string::npos) << m;
+  EXPECT_NE(m.find("height"), std::string::npos) << m;
+  m = errorOf([&] {
+    buildMap(loadRegionConfig(writeRegion(dir.path(), "terrain: {buildings: {path: nohight.geojson, height_field: levels}}\n")));
+  });
+  EXPECT_NE(m.find("levels"), std::string::npos) << m;
+  // DEM without CRS, DEM with only nodata
+  writeDem(dir.path() / "dem.tif", false);
+  m = errorOf([&] { buildMap(loadRegionConfig(writeRegion(dir.path(), ""))); });
+  EXPECT_NE(m.find("dem.tif"), std::string::npos) << m;
+  EXPECT_NE(m.find("CRS"), std::string::npos) << m;
+  writeDem(dir.path() / "dem.tif", true, true);
+  m = errorOf([&] { buildMap(loadRegionConfig(writeRegion(dir.path(), ""))); });
+  EXPECT_NE(m.find("dem.tif"), std::string::npos) << m;
+  EXPECT_NE(m.find("no valid value"), std::string::npos) << m;
+}
+
+TEST(TerrainBundle, DamagedTerrainFileIsRejectedNamingIt) {
+  const test::TempDir dir;
+  writeDem(dir.path() / "dem.tif");
+  const BuiltMap built = buildMap(loadRegionConfig(writeRegion(dir.path(), "")));
+  const fs::path out = dir.path() / "x.map";
+  writeBundle(out, built.bundle, {});
+  const MapBundle back = readBundle(out);
+  {
+    std::ofstream f(out / "terrain.bt", std::ios::binary | std::ios::app);
+    f << "tail";
+  }
+  const std::string m = errorOf([&] { readBundleTerrain(out, back.manifest, back.layers.spec().crs_wkt); });
+  EXPECT_NE(m.find("terrain.bt"), std::string::npos) << m;
+  fs::remove(out / "terrain.bt");
+  const std::string m2 = errorOf([&] { readBundle(out); });
+  EXPECT_NE(m2.find("terrain.bt"), std::string::npos) << m2;
+}
+
+}  // namespace
+}  // namespace deroa::mapbuild

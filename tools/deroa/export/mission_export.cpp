@@ -1,0 +1,426 @@
+// SPDX-License-Identifier: MIT
+#include "export/mission_export.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "deroa/geometry/atomic_file.hpp"
+#include "deroa/geometry/crs_transform.hpp"
+#include "deroa/geometry/error.hpp"
+
+namespace deroa::cli {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+// --- strict access to the JSON documents: every miss names the file and the key path ---
+
+const json& member(const json& j, const char* key, const std::string& file,
+                   const std::string& path) {
+  if (!j.is_object() || !j.contains(key)) {
+    throw InputError(file, "key '" + path + key + "' is missing");
+  }
+  return j.at(key);
+}
+
+double number(const json& j, const char* key, const std::string& file, const std::string& path) {
+  const json& v = member(j, key, file, path);
+  if (!v.is_number() || !std::isfinite(v.get<double>())) {
+    throw InputError(file, "key '" + path + key + "' must be a finite number, found " + v.dump());
+  }
+  return v.get<double>();
+}
+
+int integer(const json& j, const char* key, const std::string& file, const std::string& path) {
+  const json& v = member(j, key, file, path);
+  if (!v.is_number_integer()) {
+    throw InputError(file, "key '" + path + key + "' must be an integer, found " + v.dump());
+  }
+  return v.get<int>();
+}
+
+const json& array(const json& j, const char* key, const std::string& file,
+                  const std::string& path) {
+  const json& v = member(j, key, file, path);
+  if (!v.is_array()) throw InputError(file, "key '" + path + key + "' must be an array");
+  return v;
+}
+
+Eigen::Vector2d point(const json& v, const std::string& file, const std::string& where) {
+  if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number()) {
+    throw InputError(file, "'" + where + "' must be an [x, y] pair, found " + v.dump());
+  }
+  return {v[0].get<double>(), v[1].get<double>()};
+}
+
+geometry::Ring ring(const json& v, const std::string& file, const std::string& where) {
+  if (!v.is_array()) throw InputError(file, "'" + where + "' must be an array of [x, y]");
+  geometry::Ring r;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    r.push_back(point(v[i], file, where + "[" + std::to_string(i) + "]"));
+  }
+  return r;
+}
+
+json readJson(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file.string(), "cannot open the file");
+  try {
+    return json::parse(in);
+  } catch (const json::exception& e) {
+    throw InputError(file.string(), std::string("not valid JSON (") + e.what() + ")");
+  }
+}
+
+std::string xyText(const Eigen::Vector2d& p) {
+  std::ostringstream s;
+  s << std::fixed;
+  s.precision(1);
+  s << "(" << p.x() << ", " << p.y() << ")";
+  return s.str();
+}
+
+double signedArea(const geometry::Ring& r) {
+  double a = 0.0;
+  for (std::size_t i = 0, n = r.size(); i < n; ++i) {
+    const auto& p = r[i];
+    const auto& q = r[(i + 1) % n];
+    a += p.x() * q.y() - q.x() * p.y();
+  }
+  return 0.5 * a;
+}
+
+void orient(geometry::Ring& r, bool ccw) {
+  if ((signedArea(r) > 0.0) != ccw) std::reverse(r.begin(), r.end());
+}
+
+/// The map extent as a ring, each edge cut into pieces so that its curvature in WGS 84 shows.
+geometry::Ring extentRing(const geometry::GridSpec& spec) {
+  constexpr int kPiecesPerEdge = 8;
+  const Eigen::Vector2d corners[4] = {{spec.minX(), spec.minY()},
+                                      {spec.maxX(), spec.minY()},
+                                      {spec.maxX(), spec.maxY()},
+                                      {spec.minX(), spec.maxY()}};
+  geometry::Ring r;
+  for (int e = 0; e < 4; ++e) {
+    const Eigen::Vector2d& a = corners[e];
+    const Eigen::Vector2d& b = corners[(e + 1) % 4];
+    for (int k = 0; k < kPiecesPerEdge; ++k) {
+      r.push_back(a + (b - a) * (double(k) / kPiecesPerEdge));
+    }
+  }
+  return r;
+}
+
+}  // namespace
+
+const std::vector<std::string>& exportFormatNames() {
+  static const std::vector<std::string> names = {"plan", "wpl", "kml", "geojson", "gpx", "csv"};
+  return names;
+}
+
+ExportFormat exportFormatFromName(const std::string& name) {
+  const auto& names = exportFormatNames();
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i] == name) return static_cast<ExportFormat>(i);
+  }
+  throw std::out_of_range("unknown export format '" + name + "'");
+}
+
+json mapSidecarJson(const geometry::GridSpec& spec,
+                    const std::vector<geometry::Polygon>& obstacles,
+                    const std::string& bundle_path) {
+  auto ringJson = [](const geometry::Ring& r) {
+    json a = json::array();
+    for (const auto& p : r) a.push_back({p.x(), p.y()});
+    return a;
+  };
+  json polys = json::array();
+  for (const auto& p : obstacles) {
+    json holes = json::array();
+    for (const auto& h : p.holes) holes.push_back(ringJson(h));
+    polys.push_back({{"outer", ringJson(p.outer)}, {"holes", std::move(holes)}});
+  }
+  json j;
+  j["format"] = "deroa-map/1";
+  j["bundle"] = bundle_path;
+  j["crs_wkt"] = spec.crs_wkt;
+  j["grid"] = {{"rows", spec.rows},
+               {"cols", spec.cols},
+               {"cell_size_m", spec.cell_size},
+               {"origin_xy", {spec.origin.x(), spec.origin.y()}}};
+  j["obstacles"] = std::move(polys);
+  j["conventions"] = {{"obstacles", "polygons of the bundle's obstacles.geojson, map CRS [m]; "
+                                    "outer ring counter-clockwise, holes clockwise, open rings"}};
+  return j;
+}
+
+ExportMission prepareMission(const json& mission,
+                             const json& map,
+                             const json* metrics,
+                             const std::string& source,
+                             const ExportOptions& options) {
+  const std::string mission_file = (fs::path(source) / "mission.json").string();
+  const std::string map_file = (fs::path(source) / "map.json").string();
+  ExportMission out;
+  out.source = source;
+  out.margin_m = options.margin_m;
+
+  if (!mission.is_object() || mission.value("format", "") != "deroa-mission/1") {
+    throw InputError(mission_file,
+                     "not a deroa mission (expected \"format\": \"deroa-mission/1\")");
+  }
+  if (!map.is_object() || map.value("format", "") != "deroa-map/1") {
+    throw InputError(map_file, "not a deroa map sidecar (expected \"format\": \"deroa-map/1\")");
+  }
+
+  // --- the map: CRS, grid, obstacles ---
+  const json& crs = member(map, "crs_wkt", map_file, "");
+  if (!crs.is_string()) throw InputError(map_file, "key 'crs_wkt' must be a string");
+  out.spec.crs_wkt = crs.get<std::string>();
+  const json& grid = member(map, "grid", map_file, "");
+  out.spec.rows = integer(grid, "rows", map_file, "grid.");
+  out.spec.cols = integer(grid, "cols", map_file, "grid.");
+  out.spec.cell_size = number(grid, "cell_size_m", map_file, "grid.");
+  out.spec.origin = point(member(grid, "origin_xy", map_file, "grid."), map_file, "grid.origin_xy");
+  if (out.spec.rows <= 0 || out.spec.cols <= 0 || out.spec.cell_size <= 0.0) {
+    throw InputError(map_file, "key 'grid' must have rows, cols and cell_size_m > 0");
+  }
+  const json& mgrid = member(mission, "grid", mission_file, "");
+  if (integer(mgrid, "rows", mission_file, "grid.") != out.spec.rows ||
+      integer(mgrid, "cols", mission_file, "grid.") != out.spec.cols ||
+      number(mgrid, "cell_size_m", mission_file, "grid.") != out.spec.cell_size) {
+    throw InputError(map_file, "grid differs from the one in mission.json (files of two runs?)");
+  }
+  const json& polys = array(map, "obstacles", map_file, "");
+  for (std::size_t i = 0; i < polys.size(); ++i) {
+    const std::string where = "obstacles[" + std::to_string(i) + "]";
+    geometry::Polygon p;
+    p.outer = ring(member(polys[i], "outer", map_file, where + "."), map_file, where + ".outer");
+    const json& holes = array(polys[i], "holes", map_file, where + ".");
+    for (std::size_t h = 0; h < holes.size(); ++h) {
+      p.holes.push_back(ring(holes[h], map_file, where + ".holes[" + std::to_string(h) + "]"));
+    }
+    out.obstacles.push_back(geometry::validatedPolygon(std::move(p), map_file + ": " + where));
+  }
+
+  // --- the mission: scenario and UAV paths ---
+  const json& scenario = member(mission, "scenario", mission_file, "");
+  out.altitude_m = number(scenario, "altitude_m", mission_file, "scenario.");
+  out.speed_mps = number(scenario, "speed_mps", mission_file, "scenario.");
+  out.duration_s = number(scenario, "duration_s", mission_file, "scenario.");
+  const json& seed = member(scenario, "seed", mission_file, "scenario.");
+  if (!seed.is_number_unsigned() && !seed.is_number_integer()) {
+    throw InputError(mission_file, "key 'scenario.seed' must be an integer");
+  }
+  out.seed = seed.get<std::uint64_t>();
+  const json& uavs = array(mission, "uavs", mission_file, "");
+  if (uavs.empty()) throw InputError(mission_file, "key 'uavs' is empty: nothing to export");
+  for (std::size_t i = 0; i < uavs.size(); ++i) {
+    const json& ju = uavs[i];
+    const std::string where = "uavs[" + std::to_string(i) + "].";
+    ExportUav u;
+    u.id = integer(ju, "id", mission_file, where);
+    const json& status = member(ju, "status", mission_file, where);
+    if (!status.is_string()) {
+      throw InputError(mission_file, "key '" + where + "status' must be a string");
+    }
+    u.status = status.get<std::string>();
+    const json& fail = member(ju, "failure_time_s", mission_file, where);
+    if (!fail.is_null()) u.failure_time_s = number(ju, "failure_time_s", mission_file, where);
+    u.turns = integer(ju, "turns_after_simplification", mission_file, where);
+    u.turns_before_simplification = integer(ju, "turns_before_simplification", mission_file, where);
+    u.path_length_m = number(ju, "path_length_m", mission_file, where);
+    const json& wps = array(ju, "waypoints", mission_file, where);
+    if (wps.empty()) throw InputError(mission_file, "key '" + where + "waypoints' is empty");
+    for (std::size_t k = 0; k < wps.size(); ++k) {
+      const std::string wk = where + "waypoints[" + std::to_string(k) + "].";
+      ExportWaypoint w;
+      w.xy = {number(wps[k], "x", mission_file, wk), number(wps[k], "y", mission_file, wk)};
+      w.time_s = number(wps[k], "t_s", mission_file, wk);
+      u.waypoints.push_back(w);
+    }
+    out.uavs.push_back(std::move(u));
+  }
+  if (metrics != nullptr && metrics->is_object() &&
+      metrics->contains("discovery_probability_eq9")) {
+    const json& d = (*metrics)["discovery_probability_eq9"];
+    if (d.is_object() && d.contains("fleet") && d["fleet"].is_number()) {
+      out.fleet_discovery_probability = d["fleet"].get<double>();
+    }
+  }
+
+  // --- obstacle check of every simplified leg (CGAL), before anything is converted ---
+  const std::vector<geometry::Polygon> no_fly =
+      geometry::bufferedUnion(out.obstacles, options.margin_m);
+  std::ostringstream margin;
+  margin << options.margin_m;
+  for (ExportUav& u : out.uavs) {
+    u.min_clearance_m = std::numeric_limits<double>::infinity();
+    const std::size_t n = u.waypoints.size();
+    for (std::size_t k = 0; k + 1 < std::max<std::size_t>(n, 2); ++k) {
+      const Eigen::Vector2d& a = u.waypoints[k].xy;
+      const Eigen::Vector2d& b = u.waypoints[std::min(k + 1, n - 1)].xy;
+      if (!no_fly.empty() && !geometry::segmentIsClear(no_fly, a, b)) {
+        const std::string leg = n == 1 ? "waypoint 1 " + xyText(a)
+                                       : "leg " + std::to_string(k + 1) + " (waypoint " +
+                                             std::to_string(k + 1) + " " + xyText(a) +
+                                             " to waypoint " + std::to_string(k + 2) + " " +
+                                             xyText(b) + ")";
+        throw InputError(mission_file, "UAV " + std::to_string(u.id) + ": " + leg +
+                                           " crosses an obstacle grown by the safety margin of " +
+                                           margin.str() + " m; nothing exported");
+      }
+      if (!out.obstacles.empty()) {
+        u.min_clearance_m =
+            std::min(u.min_clearance_m, geometry::segmentClearance(out.obstacles, a, b));
+      }
+    }
+  }
+
+  // --- georeference everything with one PROJ transformation ---
+  std::vector<Eigen::Vector2d> xy;
+  for (const auto& u : out.uavs) {
+    for (const auto& w : u.waypoints) xy.push_back(w.xy);
+  }
+  const geometry::Ring extent = extentRing(out.spec);
+  xy.insert(xy.end(), extent.begin(), extent.end());
+  for (const auto& p : no_fly) {
+    xy.insert(xy.end(), p.outer.begin(), p.outer.end());
+    for (const auto& h : p.holes) xy.insert(xy.end(), h.begin(), h.end());
+  }
+  const std::vector<Eigen::Vector2d> ll = geometry::toLonLat(xy, out.spec.crs_wkt, map_file);
+  std::size_t next = 0;
+  auto take = [&](std::size_t count) {
+    geometry::Ring r(ll.begin() + static_cast<std::ptrdiff_t>(next),
+                     ll.begin() + static_cast<std::ptrdiff_t>(next + count));
+    next += count;
+    return r;
+  };
+  for (auto& u : out.uavs) {
+    for (auto& w : u.waypoints) w.lon_lat = ll[next++];
+  }
+  out.search_area.outer = take(extent.size());
+  orient(out.search_area.outer, true);
+  for (const auto& p : no_fly) {
+    LonLatPolygon q;
+    q.outer = take(p.outer.size());
+    orient(q.outer, true);
+    for (const auto& h : p.holes) {
+      q.holes.push_back(take(h.size()));
+      orient(q.holes.back(), false);
+    }
+    out.no_fly.push_back(std::move(q));
+  }
+  return out;
+}
+
+ExportMission loadMissionDir(const fs::path& dir, const ExportOptions& options) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) {
+    throw InputError(dir.string(), fs::exists(dir, ec) ? "is not a folder (expected the output "
+                                                         "folder of deroa plan)"
+                                                       : "mission folder not found");
+  }
+  const fs::path mission_file = dir / "mission.json";
+  const fs::path map_file = dir / "map.json";
+  if (!fs::exists(mission_file, ec)) {
+    throw InputError(mission_file.string(), "not found (is this the output folder of deroa plan?)");
+  }
+  if (!fs::exists(map_file, ec)) {
+    throw InputError(map_file.string(), "not found: the mission was planned by a deroa without "
+                                        "export support; run deroa plan again");
+  }
+  const json mission = readJson(mission_file);
+  const json map = readJson(map_file);
+  json metrics;
+  const fs::path metrics_file = dir / "metrics.json";
+  if (fs::exists(metrics_file, ec)) metrics = readJson(metrics_file);
+  return prepareMission(mission, map, metrics.is_null() ? nullptr : &metrics, dir.string(),
+                        options);
+}
+
+void writeAllOrNothing(const fs::path& dir, const std::vector<ExportFile>& files) {
+  std::error_code ec;
+  fs::path created;  // the topmost folder this call creates, removed again on failure
+  if (!fs::exists(dir, ec)) {
+    for (fs::path p = dir; !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
+      created = p;
+      if (p == p.parent_path()) break;
+    }
+    fs::create_directories(dir, ec);
+    if (ec) {
+      throw InputError(dir.string(), "cannot create the output folder (" + ec.message() + ")");
+    }
+  } else if (!fs::is_directory(dir, ec)) {
+    throw InputError(dir.string(), "output location exists and is not a folder");
+  }
+  std::vector<fs::path> tmps;
+  try {
+    for (const ExportFile& f : files) {
+      tmps.push_back(geometry::temporarySibling(dir / f.name));
+      std::ofstream out(tmps.back(), std::ios::binary);
+      out << f.text;
+      out.close();
+      if (!out) {
+        throw InputError(dir.string(), "cannot write " + f.name + " (output folder not writable?)");
+      }
+    }
+    for (std::size_t i = 0; i < files.size(); ++i) {
+      fs::rename(tmps[i], dir / files[i].name, ec);
+      if (ec) {
+        throw InputError(dir.string(), "cannot write " + files[i].name + " (" + ec.message() + ")");
+      }
+    }
+  } catch (...) {
+    for (const auto& t : tmps) fs::remove(t, ec);
+    if (!created.empty()) fs::remove_all(created, ec);
+    throw;
+  }
+}
+
+std::string clearanceSummary(const ExportMission& mission) {
+  std::ostringstream s;
+  s << std::fixed;
+  s.precision(1);
+  s << "obstacle check: every leg clear of the obstacles grown by " << mission.margin_m
+    << " m (" << mission.obstacles.size() << " obstacle polygons)\n";
+  for (const auto& u : mission.uavs) {
+    const std::size_t n = u.waypoints.size();
+    s << "  UAV " << u.id << " (" << u.status << "): " << n << " waypoints, "
+      << (n > 0 ? n - 1 : 0) << " legs, minimum clearance to the nearest obstacle ";
+    if (std::isinf(u.min_clearance_m)) {
+      s << "n/a (no obstacles)\n";
+    } else {
+      s << u.min_clearance_m << " m\n";
+    }
+  }
+  return s.str();
+}
+
+DefaultExports defaultPlanExports(const json& mission,
+                                  const json& map,
+                                  const json& metrics,
+                                  const std::string& source) {
+  DefaultExports out;
+  try {
+    const ExportOptions options;
+    const ExportMission m = prepareMission(mission, map, &metrics, source, options);
+    for (const ExportFormat f : {ExportFormat::GeoJson, ExportFormat::Plan}) {
+      auto files = renderFormat(m, f, options);
+      out.files.insert(out.files.end(), files.begin(), files.end());
+    }
+  } catch (const InputError& e) {
+    out.files.clear();
+    out.problem = e.what();
+  }
+  return out;
+}
+
+}  // namespace deroa::cli

@@ -1,0 +1,133 @@
+// SPDX-License-Identifier: MIT
+// Mission export (issue 4): a planned mission directory → files that ground stations, Google
+// Earth, QGIS and search teams load. Reading and checking here; the format writers are in
+// export_formats.cpp.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "deroa/geometry/grid_spec.hpp"
+#include "deroa/geometry/polygon.hpp"
+
+namespace deroa::cli {
+
+enum class ExportFormat { Plan, Wpl, Kml, GeoJson, Gpx, Csv };
+
+/// "plan", "wpl", ... (the --format values), in ExportFormat order.
+const std::vector<std::string>& exportFormatNames();
+ExportFormat exportFormatFromName(const std::string& name);  ///< throws std::out_of_range
+
+enum class Firmware { Px4, ArduPilot };
+enum class VehicleKind { FixedWing, Multirotor };
+
+/// Choices the mission directory does not hold (README "Exporting missions").
+struct ExportOptions {
+  double margin_m = 0.0;  ///< obstacles grown by this before the leg check [m]
+  Firmware firmware = Firmware::Px4;
+  VehicleKind vehicle = VehicleKind::FixedWing;
+  double home_altitude_amsl_m = 0.0;  ///< home (take-off) altitude above mean sea level [m]
+};
+
+/// One waypoint of a UAV's simplified path, in the map CRS and in WGS 84.
+struct ExportWaypoint {
+  Eigen::Vector2d xy{0.0, 0.0};       ///< [m, map CRS]
+  Eigen::Vector2d lon_lat{0.0, 0.0};  ///< [deg, WGS 84]
+  double time_s = 0.0;                ///< arrival time [s]
+};
+
+struct ExportUav {
+  int id = 1;
+  std::string status;  ///< "Working" or "Faulty"
+  std::optional<double> failure_time_s;
+  int turns = 0;  ///< direction changes of the simplified path
+  int turns_before_simplification = 0;
+  double path_length_m = 0.0;
+  std::vector<ExportWaypoint> waypoints;
+  /// Smallest distance of the simplified path to an obstacle polygon of the map (unbuffered)
+  /// [m]; +infinity when the map has none.
+  double min_clearance_m = 0.0;
+};
+
+/// A polygon in WGS 84 (x = longitude, y = latitude) [deg]: closed-free rings, exterior
+/// counter-clockwise, holes clockwise (as seen with north up, east right).
+struct LonLatPolygon {
+  geometry::Ring outer;
+  std::vector<geometry::Ring> holes;
+};
+
+/// Everything the format writers need, checked and georeferenced.
+struct ExportMission {
+  std::string source;  ///< the mission directory, for messages and titles
+  geometry::GridSpec spec;
+  double altitude_m = 0.0;  ///< flight altitude above home [m]
+  double speed_mps = 0.0;   ///< cruise speed [m/s]
+  double duration_s = 0.0;
+  std::uint64_t seed = 0;
+  std::optional<double> fleet_discovery_probability;  ///< Eq. 9, fleet (metrics.json)
+  std::vector<ExportUav> uavs;
+  std::vector<geometry::Polygon> obstacles;  ///< the map's obstacle polygons [m, map CRS]
+  double margin_m = 0.0;
+  std::vector<LonLatPolygon> no_fly;  ///< obstacles buffered by margin_m, in WGS 84
+  LonLatPolygon search_area;          ///< the map extent, in WGS 84
+};
+
+/// One output file: name inside the output directory and its bytes.
+struct ExportFile {
+  std::string name;
+  std::string text;
+};
+
+/// map.json of a mission directory: the map CRS (WKT), the grid and the obstacle polygons in
+/// the map CRS, so that `deroa export` does not need the map bundle.
+nlohmann::json mapSidecarJson(const geometry::GridSpec& spec,
+                              const std::vector<geometry::Polygon>& obstacles,
+                              const std::string& bundle_path);
+
+/// Reads mission.json, map.json and (optional) metrics.json of a `deroa plan` output folder,
+/// checks every simplified leg against the obstacles buffered by options.margin_m (CGAL) and
+/// converts every position to WGS 84 (PROJ).
+/// @throws InputError naming the file and key for a missing or corrupt directory, a map without
+///         CRS, or naming the UAV and leg when a leg crosses a buffered obstacle.
+ExportMission loadMissionDir(const std::filesystem::path& dir, const ExportOptions& options);
+
+/// The same from the parsed documents; `metrics` may be null. `source` names the directory.
+ExportMission prepareMission(const nlohmann::json& mission,
+                             const nlohmann::json& map,
+                             const nlohmann::json* metrics,
+                             const std::string& source,
+                             const ExportOptions& options);
+
+/// Renders one format: one file per UAV for plan (uav-<id>.plan) and wpl
+/// (uav-<id>.waypoints), one file for the whole fleet otherwise (mission.kml, mission.geojson,
+/// mission.gpx, mission.csv).
+std::vector<ExportFile> renderFormat(const ExportMission& mission,
+                                     ExportFormat format,
+                                     const ExportOptions& options);
+
+/// Writes all files into `dir` (created if missing) or none: every file goes to a temporary
+/// sibling first, and only when all are complete are they renamed into place.
+/// @throws InputError naming `dir` when it cannot be created or written.
+void writeAllOrNothing(const std::filesystem::path& dir, const std::vector<ExportFile>& files);
+
+/// Per-UAV lines for stdout: waypoints, legs and the minimum clearance to the nearest obstacle.
+std::string clearanceSummary(const ExportMission& mission);
+
+/// What `deroa plan` writes by default besides its own outputs: mission.geojson and one .plan
+/// per UAV, or nothing plus a one-line reason when the mission cannot be exported (no CRS, a
+/// leg crossing an obstacle).
+struct DefaultExports {
+  std::vector<ExportFile> files;
+  std::string problem;  ///< empty when `files` holds the exports
+};
+DefaultExports defaultPlanExports(const nlohmann::json& mission,
+                                  const nlohmann::json& map,
+                                  const nlohmann::json& metrics,
+                                  const std::string& source);
+
+}  // namespace deroa::cli
