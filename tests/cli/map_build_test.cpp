@@ -33,9 +33,11 @@ TEST(MapBuildCli, SampleRegionProducesABundleThatGdalOpens) {
 
   const auto info = readTiff(out / "layers.tif");
   ASSERT_TRUE(info.has_value()) << "GDAL cannot open layers.tif";
-  EXPECT_EQ(info->bands, 6);
+  EXPECT_EQ(info->bands, 7);  // the region has a DEM: "elevation" follows the six (issue 6)
   EXPECT_EQ(info->descriptions, (std::vector<std::string>{"prior", "road_buffer", "flatness",
-                                                          "shelter", "vegetation", "obstacle"}));
+                                                          "shelter", "vegetation", "obstacle",
+                                                          "elevation"}));
+  EXPECT_TRUE(fs::exists(out / "terrain.bt"));
   // region.yaml: extent [371000, 4698000, 389000, 4716000], 100 m cells.
   ASSERT_TRUE(info->has_gt);
   EXPECT_EQ(info->gt[0], 371000.0);
@@ -123,7 +125,7 @@ TEST(MapSynthCli, PaperSizedRegionBuildsA121By118GridOf1000mCells) {
   EXPECT_EQ(info->cols, 118);
   EXPECT_EQ(info->gt[1], 1000.0);
   EXPECT_EQ(info->gt[5], -1000.0);
-  EXPECT_EQ(info->bands, 6);
+  EXPECT_EQ(info->bands, 7);  // six factor bands + elevation (the synthetic region has a DEM)
   EXPECT_TRUE(sameCrs(info->wkt, epsgWkt(32649))) << info->wkt;
 }
 
