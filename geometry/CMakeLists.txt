@@ -15,3 +15,8 @@ target_link_libraries(deroa_geometry
   PUBLIC Eigen3::Eigen opencv_core
   PRIVATE GDAL::GDAL CGAL::CGAL deroa::octomap)
 deroa_target_defaults(deroa_geometry)
+if(DEROA_SANITIZE MATCHES "undefined")
+  # CGAL's arrangement iterators downcast list nodes to their derived face type (In_place_list),
+  # which UBSan's vptr check reports inside CGAL's headers; keep every other check.
+  set_source_files_properties(src/polygon.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=vptr")
+endif()

@@ -5,10 +5,10 @@ fleet:
   base_xy: [380500, 4707000]   # near Andorra la Vella; UAVs take the nearest free cells
   start_heading_deg: 90        # east
   speed_kmh: 54
-  altitude_m: 120
+  altitude_m: 250
   endurance_h: 0.75
 sensor:
-  half_angle_deg: 40           # R = h·tan θ ≈ 100 m: the cell below and its neighbours
+  half_angle_deg: 22           # R = h·tan θ ≈ 100 m: the cell below and its neighbours
   p_d: 0.9
   p_fa: 0.05
 mission:
