@@ -18,6 +18,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "cli.hpp"
+#include "planning_map.hpp"
 #include "deroa/geometry/atomic_file.hpp"
 #include "deroa/geometry/error.hpp"
 #include "deroa/mapbuild/bundle.hpp"
@@ -48,16 +49,6 @@ struct MergeOptions {
   std::vector<std::string> dirs;
   std::string out;
 };
-
-planner::PlanningMap loadMap(const std::string& path) {
-  const mapbuild::MapBundle bundle = mapbuild::readBundle(path);
-  planner::PlanningMap map;
-  map.prior = bundle.layers.at("prior");
-  map.obstacle = geometry::Raster<std::uint8_t>(bundle.layers.spec());
-  bundle.layers.at("obstacle").mat().convertTo(map.obstacle.mat(), CV_8U);
-  map.obstacles = bundle.obstacles;
-  return map;
-}
 
 std::string readText(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -241,7 +232,7 @@ int experiment(const Dispatch& d, const ExperimentOptions& o) {
   planner::ExperimentConfig cfg = planner::loadExperimentConfig(o.config, kind);
   if (o.runs) cfg.runs = *o.runs;
   if (!o.times.empty()) cfg.times_min = o.times;
-  const planner::PlanningMap map = loadMap(o.map);
+  const planner::PlanningMap map = planningMap(mapbuild::readBundle(o.map));
   for (const int n : cfg.fleet_sizes) {  // bad scenario: fail before hours of runs
     planner::ExperimentConfig probe = cfg;
     planner::RunSpec s;

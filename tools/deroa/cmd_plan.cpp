@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "cli.hpp"
+#include "planning_map.hpp"
 #include "deroa/geometry/atomic_file.hpp"
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/geotiff.hpp"
@@ -29,15 +30,6 @@ struct PlanOptions {
   std::optional<std::uint64_t> seed;
   std::string planner;  // --planner: overrides planner.kind of mission.yaml
 };
-
-planner::PlanningMap planningMap(const mapbuild::MapBundle& bundle) {
-  planner::PlanningMap map;
-  map.prior = bundle.layers.at("prior");
-  map.obstacle = geometry::Raster<std::uint8_t>(bundle.layers.spec());
-  bundle.layers.at("obstacle").mat().convertTo(map.obstacle.mat(), CV_8U);
-  map.obstacles = bundle.obstacles;
-  return map;
-}
 
 int plan(const Dispatch& d, const PlanOptions& o) {
   const mapbuild::MapBundle bundle = mapbuild::readBundle(o.map);

@@ -1,0 +1,15 @@
+// SPDX-License-Identifier: MIT
+#include "planning_map.hpp"
+
+namespace deroa::cli {
+
+planner::PlanningMap planningMap(const mapbuild::MapBundle& bundle) {
+  planner::PlanningMap map;
+  map.prior = bundle.layers.at("prior");
+  map.obstacle = geometry::Raster<std::uint8_t>(bundle.layers.spec());
+  bundle.layers.at("obstacle").mat().convertTo(map.obstacle.mat(), CV_8U);
+  map.obstacles = bundle.obstacles;
+  return map;
+}
+
+}  // namespace deroa::cli
