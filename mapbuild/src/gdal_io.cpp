@@ -140,6 +140,30 @@ geometry::Ring ringOf(const OGRLinearRing* ring) {
   return r;
 }
 
+// The polygons of a Polygon or MultiPolygon geometry, validated; anything else is an error.
+std::vector<Polygon> validatedPolygonsOf(const OGRGeometry* g, const std::string& where,
+                                         const char* expected) {
+  std::vector<Polygon> out;
+  auto add = [&](const OGRPolygon* poly) {
+    Polygon p;
+    p.outer = ringOf(poly->getExteriorRing());
+    for (int i = 0; i < poly->getNumInteriorRings(); ++i) {
+      p.holes.push_back(ringOf(poly->getInteriorRing(i)));
+    }
+    out.push_back(geometry::validatedPolygon(std::move(p), where));
+  };
+  const OGRwkbGeometryType type = wkbFlatten(g->getGeometryType());
+  if (type == wkbPolygon) {
+    add(g->toPolygon());
+  } else if (type == wkbMultiPolygon) {
+    for (const auto* part : *g->toMultiPolygon()) add(part);
+  } else {
+    throw InputError(where, std::string("is a ") + OGRGeometryTypeToName(type) + ", expected " +
+                                expected);
+  }
+  return out;
+}
+
 const char* resamplingName(Resampling r) {
   switch (r) {
     case Resampling::Nearest: return "near";
@@ -275,23 +299,7 @@ std::vector<Polygon> readPolygons(const VectorSource& src, const std::string& gr
     OGREnvelope env;
     g->getEnvelope(&env);
     if (window && !boxesMeet({env.MinX, env.MinY, env.MaxX, env.MaxY}, *window)) continue;
-    auto add = [&](const OGRPolygon* poly) {
-      Polygon p;
-      p.outer = ringOf(poly->getExteriorRing());
-      for (int i = 0; i < poly->getNumInteriorRings(); ++i) {
-        p.holes.push_back(ringOf(poly->getInteriorRing(i)));
-      }
-      out.push_back(geometry::validatedPolygon(std::move(p), where));
-    };
-    const OGRwkbGeometryType type = wkbFlatten(g->getGeometryType());
-    if (type == wkbPolygon) {
-      add(g->toPolygon());
-    } else if (type == wkbMultiPolygon) {
-      for (const auto* part : *g->toMultiPolygon()) add(part);
-    } else {
-      throw InputError(where, std::string("is a ") + OGRGeometryTypeToName(type) +
-                                  ", expected Polygon or MultiPolygon");
-    }
+    for (auto& p : validatedPolygonsOf(g, where, "Polygon or MultiPolygon")) out.push_back(std::move(p));
   }
   return out;
 }
@@ -328,20 +336,8 @@ std::vector<geometry::Building> readBuildings(const BuildingSource& src, const s
     OGREnvelope env;
     g->getEnvelope(&env);
     if (!boxesMeet({env.MinX, env.MinY, env.MaxX, env.MaxY}, window)) continue;
-    auto add = [&](const OGRPolygon* poly) {
-      Polygon p;
-      p.outer = ringOf(poly->getExteriorRing());
-      for (int i = 0; i < poly->getNumInteriorRings(); ++i) p.holes.push_back(ringOf(poly->getInteriorRing(i)));
-      out.push_back({geometry::validatedPolygon(std::move(p), where), h});
-    };
-    const OGRwkbGeometryType type = wkbFlatten(g->getGeometryType());
-    if (type == wkbPolygon) {
-      add(g->toPolygon());
-    } else if (type == wkbMultiPolygon) {
-      for (const auto* part : *g->toMultiPolygon()) add(part);
-    } else {
-      throw InputError(where, std::string("is a ") + OGRGeometryTypeToName(type) +
-                                  ", expected a building Polygon or MultiPolygon");
+    for (auto& p : validatedPolygonsOf(g, where, "a building Polygon or MultiPolygon")) {
+      out.push_back({std::move(p), h});
     }
   }
   return out;
