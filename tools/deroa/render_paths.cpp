@@ -114,8 +114,14 @@ std::vector<unsigned char> renderPathsPng(const planner::PlanningMap& map,
     if (uav.status == planner::UavStatus::Faulty) {
       cv::line(pic.image, end - cv::Point(7, 7), end + cv::Point(7, 7), {0, 0, 255}, 2, cv::LINE_AA);
       cv::line(pic.image, end + cv::Point(-7, 7), end + cv::Point(7, -7), {0, 0, 255}, 2, cv::LINE_AA);
-      cv::putText(pic.image, "Faulty", end + cv::Point(9, 4), cv::FONT_HERSHEY_SIMPLEX, 0.5,
-                  {0, 0, 255}, 1, cv::LINE_AA);
+      // Left of the mark when it would run off the picture; a white halo keeps the red label
+      // readable on the dark-red high-probability cells.
+      int baseline = 0;
+      const cv::Size size = cv::getTextSize("Faulty", cv::FONT_HERSHEY_SIMPLEX, 0.5, 1, &baseline);
+      cv::Point at = end + cv::Point(9, 4);
+      if (at.x + size.width > pic.image.cols) at.x = end.x - 9 - size.width;
+      cv::putText(pic.image, "Faulty", at, cv::FONT_HERSHEY_SIMPLEX, 0.5, {255, 255, 255}, 3, cv::LINE_AA);
+      cv::putText(pic.image, "Faulty", at, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 255}, 1, cv::LINE_AA);
     }
   }
   return mapbuild::encodePng(pic.image);
