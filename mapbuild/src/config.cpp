@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "terrain_config.hpp"
+#include "deroa/geometry/error.hpp"
 #include "yaml_node.hpp"
 
 namespace deroa::mapbuild {
@@ -52,10 +53,25 @@ double positive(const YamlNode& node, const std::string& key, double fallback) {
   return v;
 }
 
+RegionConfig regionConfigFrom(const YamlNode& root, const fs::path& yaml);
+
 }  // namespace
 
 RegionConfig loadRegionConfig(const fs::path& yaml) {
-  const YamlNode root = YamlNode::load(yaml);
+  // yaml-cpp throws from lookups in unusual documents (e.g. a mapping used as a key); those
+  // are still the user's file to fix, so they become InputErrors with the position.
+  try {
+    return regionConfigFrom(YamlNode::load(yaml), yaml);
+  } catch (const YAML::Exception& e) {
+    throw InputError(yaml.string() + ":" + std::to_string(e.mark.line + 1) + ":" +
+                         std::to_string(e.mark.column + 1),
+                     "unexpected YAML structure (" + e.msg + ")");
+  }
+}
+
+namespace {
+
+RegionConfig regionConfigFrom(const YamlNode& root, const fs::path& yaml) {
   root.allowOnly({"name", "region", "layers", "road_buffer", "flatness", "weights", "drop_factors",
                   "limits", "terrain"});
   const fs::path base = yaml.parent_path();
@@ -188,5 +204,7 @@ RegionConfig loadRegionConfig(const fs::path& yaml) {
   }
   return cfg;
 }
+
+}  // namespace
 
 }  // namespace deroa::mapbuild

@@ -381,7 +381,15 @@ MissionConfig parseMissionConfig(const std::string& yaml_text, const std::string
   if (root && !root.IsNull() && !root.IsMap()) {
     throw InputError(source, "mission file must be a YAML mapping of sections");
   }
-  return parseNode(root, source);
+  // yaml-cpp throws from lookups in unusual documents (e.g. a mapping used as a key); those
+  // are still the user's file to fix.
+  try {
+    return parseNode(root, source);
+  } catch (const YAML::Exception& e) {
+    throw InputError(
+        source + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1),
+        "unexpected YAML structure (" + e.msg + ")");
+  }
 }
 
 MissionConfig loadMissionConfig(const std::filesystem::path& yaml) {

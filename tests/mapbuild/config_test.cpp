@@ -38,6 +38,14 @@ TEST(RegionConfig, UnknownTopLevelKeyNamesFileLineAndKey) {
   expectConfigError(dir, std::string(kRegion) + "colour: red\n", {":6:", "colour"});
 }
 
+// Found by fuzz_region_yaml: a mapping used as a key made yaml-cpp throw past the loader.
+TEST(RegionConfig, MappingUsedAsAKeyIsAnInputErrorWithItsPosition) {
+  test::TempDir dir;
+  expectConfigError(dir, std::string(kRegion) + "layers:\n  landcover:\n    path: lc.tif\n"
+                         "    classes:\n      1: {vegetation: 1.0}\n  ?   6: {vegetation: 0.6}\n",
+                    {"region.yaml"});
+}
+
 TEST(RegionConfig, UnknownNestedKeyNamesFileLineAndKey) {
   test::TempDir dir;
   expectConfigError(dir, std::string(kRegion) + "road_buffer:\n  sigma_m: 500\n  sigmaa_m: 400\n",
