@@ -89,7 +89,9 @@ int mapBuild(const Dispatch& d, const std::string& config_path, const std::strin
                                              built.bundle.obstacles, title.str()));
   for (const auto& note : built.notes) std::cout << "note: " << note << "\n";
   printSummary(out_dir, built.bundle);
-  std::cout << "wrote " << (fs::path(out_dir) / "layers.tif").string() << " (bands: prior, road_buffer, flatness, shelter, vegetation, obstacle)\n"
+  std::string bands;  // from the bundle itself, so the list cannot go stale (e.g. elevation)
+  for (const auto& name : built.bundle.layers.names()) bands += (bands.empty() ? "" : ", ") + name;
+  std::cout << "wrote " << (fs::path(out_dir) / "layers.tif").string() << " (bands: " << bands << ")\n"
             << "      " << (fs::path(out_dir) / "obstacles.geojson").string() << "\n"
             << "      " << (fs::path(out_dir) / "manifest.json").string() << "\n"
             << "      " << (fs::path(out_dir) / "preview.png").string() << "\n";
