@@ -545,6 +545,7 @@ struct DmpcCoordinator::Impl {
       }
       SimplifiedPath s = simplifyTrack(r.track, map.obstacle, map.obstacles);
       r.waypoints = std::move(s.waypoints);
+      attachGround(r.waypoints, map.elevation);
       r.turns_before = s.turns_before;
       r.turns_after = s.turns_after;
       result.uavs.push_back(std::move(r));

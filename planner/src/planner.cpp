@@ -63,6 +63,7 @@ nlohmann::json scenarioJson(const MissionResult& r, bool always_name_planner) {
   s["duration_s"] = round3(r.duration_s);
   s["speed_mps"] = c.speed_mps;
   s["altitude_m"] = c.altitude_m;
+  s["altitude_reference"] = c.altitude_reference == AltitudeReference::Amsl ? "amsl" : "agl";
   s["endurance_s"] = c.endurance_s;
   s["footprint_semi_major_m"] = r.footprint.semi_major_m;
   s["footprint_semi_minor_m"] = r.footprint.semi_minor_m;
@@ -134,7 +135,10 @@ nlohmann::json missionToJson(const MissionResult& r, const geometry::GridSpec& s
   j["conventions"] = {{"cell", "[row, col], row 0 = north edge, col 0 = west edge"},
                       {"heading", "0 = north, clockwise in 45 degree steps (1 = NE ... 7 = NW)"},
                       {"xy", "cell centre in the grid CRS [m]"},
-                      {"t_s", "mission time [s]"}};
+                      {"t_s", "mission time [s]"},
+                      {"ground_m", "waypoint cell's value of the map's elevation band [m AMSL]; "
+                                   "leg_max_ground_m: highest value under the leg to the next "
+                                   "waypoint (both only with a DEM)"}};
   j["scenario"] = scenarioJson(r, false);
   nlohmann::json uavs = nlohmann::json::array();
   for (const auto& u : r.uavs) {
@@ -159,12 +163,15 @@ nlohmann::json missionToJson(const MissionResult& r, const geometry::GridSpec& s
     ju["track"] = std::move(track);
     nlohmann::json wps = nlohmann::json::array();
     for (const auto& w : u.waypoints) {
-      wps.push_back({{"t_s", round3(w.time_s)},
-                     {"row", w.cell.row},
-                     {"col", w.cell.col},
-                     {"x", round3(w.xy.x())},
-                     {"y", round3(w.xy.y())},
-                     {"track_index", w.track_index}});
+      nlohmann::json jw = {{"t_s", round3(w.time_s)},
+                           {"row", w.cell.row},
+                           {"col", w.cell.col},
+                           {"x", round3(w.xy.x())},
+                           {"y", round3(w.xy.y())},
+                           {"track_index", w.track_index}};
+      if (w.ground_m) jw["ground_m"] = round3(*w.ground_m);
+      if (w.leg_max_ground_m) jw["leg_max_ground_m"] = round3(*w.leg_max_ground_m);
+      wps.push_back(std::move(jw));
     }
     ju["waypoints"] = std::move(wps);
     uavs.push_back(std::move(ju));

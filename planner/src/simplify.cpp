@@ -2,6 +2,7 @@
 #include "deroa/planner/simplify.hpp"
 
 #include <cmath>
+#include <optional>
 
 #include "deroa/geometry/cell_iterators.hpp"
 
@@ -62,7 +63,12 @@ SimplifiedPath simplifyTrack(const std::vector<TrackPoint>& track,
   }
   out.turns_before = trackTurns(track);
   auto make = [&](std::size_t i) {
-    return Waypoint{track[i].cell, track[i].xy, track[i].time_s, static_cast<int>(i)};
+    Waypoint w;
+    w.cell = track[i].cell;
+    w.xy = track[i].xy;
+    w.time_s = track[i].time_s;
+    w.track_index = static_cast<int>(i);
+    return w;
   };
   std::vector<Waypoint> w;
   w.push_back(make(0));
@@ -112,6 +118,28 @@ SimplifiedPath simplifyTrack(const std::vector<TrackPoint>& track,
   out.waypoints = std::move(final_w);
   out.turns_after = std::max(0, static_cast<int>(out.waypoints.size()) - 2);
   return out;
+}
+
+void attachGround(std::vector<Waypoint>& waypoints, const geometry::Raster<float>& elevation) {
+  if (elevation.mat().empty()) return;
+  const geometry::GridSpec& spec = elevation.spec();
+  auto ground = [&](geometry::Cell c) -> std::optional<double> {
+    if (!spec.contains(c)) return std::nullopt;
+    const float z = elevation(c);
+    return std::isnan(z) ? std::nullopt : std::optional<double>(z);
+  };
+  for (std::size_t k = 0; k < waypoints.size(); ++k) {
+    Waypoint& w = waypoints[k];
+    w.ground_m = ground(w.cell);
+    if (k + 1 == waypoints.size()) break;
+    std::optional<double> highest;
+    for (const geometry::Cell c :
+         geometry::cellsOnSegment(spec, w.xy, waypoints[k + 1].xy)) {
+      const auto z = ground(c);
+      if (z && (!highest || *z > *highest)) highest = z;
+    }
+    w.leg_max_ground_m = highest;
+  }
 }
 
 }  // namespace deroa::planner

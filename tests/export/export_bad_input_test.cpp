@@ -207,6 +207,69 @@ TEST(ExportCheck, MinimumClearanceIsTheDistanceToTheNearestObstacle) {
   }
 }
 
+// Expects prepareMission to throw an InputError containing every one of `words`.
+void expectRefused(const json& mission, const cli::ExportOptions& o,
+                   const std::vector<std::string>& words) {
+  try {
+    cli::prepareMission(mission, handMadeMap(), nullptr, "hand", o);
+    ADD_FAILURE() << "no exception";
+  } catch (const InputError& e) {
+    for (const auto& w : words) EXPECT_NE(std::string(e.what()).find(w), std::string::npos) << e.what();
+  }
+}
+
+TEST(ExportAltitude, AglWithoutDemFliesAboveHomeAndNeedsHomeForAmsl) {
+  const double x = 371000.0, y = 4713000.0;
+  const json mission = handMadeMission({{{x + 500, y + 500}, {x + 500, y + 2500}}});
+  const cli::ExportMission rel = cli::prepareMission(mission, handMadeMap(), nullptr, "hand", {});
+  for (const auto& w : rel.uavs[0].waypoints) {
+    ASSERT_TRUE(w.altitude_above_home_m);
+    EXPECT_DOUBLE_EQ(*w.altitude_above_home_m, 120.0);
+    EXPECT_FALSE(w.altitude_amsl_m) << "no DEM and no home altitude: AMSL unknown";
+  }
+  EXPECT_NE(cli::clearanceSummary(rel).find("terrain assumed flat"), std::string::npos);
+  cli::ExportOptions amsl;
+  amsl.altitude_frame = cli::AltitudeFrame::Amsl;
+  expectRefused(mission, amsl, {"UAV 1", "--altitude-frame amsl", "--home-alt-m"});
+  amsl.home_altitude_amsl_m = 500.0;
+  const cli::ExportMission a = cli::prepareMission(mission, handMadeMap(), nullptr, "hand", amsl);
+  for (const auto& w : a.uavs[0].waypoints) EXPECT_DOUBLE_EQ(*w.altitude_amsl_m, 620.0);
+}
+
+TEST(ExportAltitude, AmslMissionFliesConstantAndIsRefusedBelowTheGround) {
+  const double x = 371000.0, y = 4713000.0;
+  json mission = handMadeMission({{{x + 500, y + 500}, {x + 500, y + 1500}, {x + 1500, y + 1500}}});
+  mission["scenario"]["altitude_reference"] = "amsl";
+  mission["scenario"]["altitude_m"] = 1000.0;
+  auto& w = mission["uavs"][0]["waypoints"];
+  w[0]["ground_m"] = 400.0;
+  w[0]["leg_max_ground_m"] = 700.0;
+  w[1]["ground_m"] = 700.0;
+  w[1]["leg_max_ground_m"] = 900.0;
+  w[2]["ground_m"] = 650.0;
+  const cli::ExportMission m = cli::prepareMission(mission, handMadeMap(), nullptr, "hand", {});
+  const auto& u = m.uavs[0];
+  ASSERT_TRUE(u.home_amsl_m);
+  EXPECT_DOUBLE_EQ(*u.home_amsl_m, 400.0) << "home = DEM at the first waypoint";
+  for (const auto& p : u.waypoints) {
+    EXPECT_DOUBLE_EQ(*p.altitude_amsl_m, 1000.0);
+    EXPECT_DOUBLE_EQ(*p.altitude_above_home_m, 600.0);
+  }
+  ASSERT_TRUE(u.min_ground_clearance_m);
+  EXPECT_DOUBLE_EQ(*u.min_ground_clearance_m, 100.0) << "1000 m over the 900 m ridge of leg 2";
+  w[1]["leg_max_ground_m"] = 1040.0;
+  expectRefused(mission, {}, {"UAV 1: leg 2", "40.0 m below", "nothing exported"});
+}
+
+TEST(ExportAltitude, AmslMissionWithoutDemNeedsTheHomeAltitudeForRelativeFrames) {
+  const double x = 371000.0, y = 4713000.0;
+  json mission = handMadeMission({{{x + 500, y + 500}, {x + 500, y + 2500}}});
+  mission["scenario"]["altitude_reference"] = "amsl";
+  expectRefused(mission, {}, {"UAV 1", "take-off point", "--home-alt-m"});
+  mission["scenario"]["altitude_reference"] = "sea";
+  expectRefused(mission, {}, {"scenario.altitude_reference", "\"sea\""});
+}
+
 TEST(ExportCheck, NoFlyPolygonsAreExportedCounterClockwiseInWgs84) {
   const double x = 371000.0, y = 4713000.0;
   const cli::ExportMission m = cli::prepareMission(

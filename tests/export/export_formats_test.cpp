@@ -55,6 +55,22 @@ class ExportFormats : public ::testing::Test {
     waypoints = missionWaypoints(mission);
     altitude = mission["scenario"]["altitude_m"].get<double>();
     ASSERT_GE(waypoints.size(), 2u);
+    ASSERT_EQ(mission["scenario"]["altitude_reference"], "agl");
+    // The reference rule, written out: each waypoint flies h above the highest ground of the
+    // legs meeting there; home is the ground at the first waypoint.
+    for (const auto& u : mission["uavs"]) {
+      const auto& w = u["waypoints"];
+      ASSERT_TRUE(w[0].contains("ground_m")) << "the Andorra sample has a DEM";
+      std::vector<double> a;
+      for (std::size_t k = 0; k < w.size(); ++k) {
+        double g = w[k]["ground_m"].get<double>();
+        if (k + 1 < w.size()) g = std::max(g, w[k]["leg_max_ground_m"].get<double>());
+        if (k > 0) g = std::max(g, w[k - 1]["leg_max_ground_m"].get<double>());
+        a.push_back(g + altitude);
+      }
+      amsl.push_back(a);
+      home.push_back(w[0]["ground_m"].get<double>());
+    }
   }
 
   /// Runs `deroa export` for one format into a fresh folder and returns that folder.
@@ -72,7 +88,8 @@ class ExportFormats : public ::testing::Test {
     return lonLatByOsr(map["crs_wkt"].get<std::string>(), waypoints[uav_index].second);
   }
 
-  /// Checks a LineString-like geometry against UAV `u`'s waypoints in WGS 84.
+  /// Checks a LineString-like geometry against UAV `u`'s waypoints in WGS 84 (and, with_z, the
+  /// flown altitudes AMSL).
   void expectPath(OGRGeometryH g, std::size_t u, bool with_z) const {
     const auto expected = expectedLonLat(u);
     ASSERT_EQ(OGR_G_GetPointCount(g), static_cast<int>(expected.size())) << "UAV index " << u;
@@ -80,7 +97,8 @@ class ExportFormats : public ::testing::Test {
       EXPECT_NEAR(OGR_G_GetX(g, i), expected[i][0], kDegTol) << "UAV index " << u << " point " << i;
       EXPECT_NEAR(OGR_G_GetY(g, i), expected[i][1], kDegTol) << "UAV index " << u << " point " << i;
       if (with_z) {
-        EXPECT_NEAR(OGR_G_GetZ(g, i), altitude, 1e-6);
+        const std::size_t k = std::min<std::size_t>(i, amsl[u].size() - 1);
+        EXPECT_NEAR(OGR_G_GetZ(g, i), amsl[u][k], 1e-3) << "UAV index " << u << " point " << i;
       }
     }
   }
@@ -91,6 +109,8 @@ class ExportFormats : public ::testing::Test {
   json map;
   std::vector<std::pair<int, std::vector<std::array<double, 2>>>> waypoints;
   double altitude = 0.0;
+  std::vector<std::vector<double>> amsl;  ///< expected flown altitude per UAV and waypoint
+  std::vector<double> home;               ///< expected take-off altitude per UAV [m AMSL]
   RunResult last;
 };
 
@@ -192,7 +212,8 @@ TEST_F(ExportFormats, GeoJsonFollowsRfc7946RingsClosedExteriorCounterClockwise) 
 TEST_F(ExportFormats, KmlReadBackByOgrMatchesWaypointsWithExplicitAltitudeMode) {
   const fs::path out = exportTo("kml");
   const std::string text = readFile(out / "mission.kml");
-  EXPECT_NE(text.find("<altitudeMode>relativeToGround</altitudeMode>"), std::string::npos);
+  EXPECT_NE(text.find("<altitudeMode>absolute</altitudeMode>"), std::string::npos)
+      << "with a DEM every altitude is known above mean sea level";
   Dataset ds(out / "mission.kml");
   ASSERT_NE(ds.h, nullptr);
   OGRLayerH paths = GDALDatasetGetLayerByName(ds.h, "UAV paths");
@@ -252,10 +273,16 @@ TEST_F(ExportFormats, GpxReadBackByOgrHasOneTrackPerUav) {
   OGRLayerH points = GDALDatasetGetLayerByName(ds.h, "track_points");
   ASSERT_NE(points, nullptr);
   OGR_L_ResetReading(points);
-  std::size_t n = 0;
-  for (OGRFeatureH fh; (fh = OGR_L_GetNextFeature(points)) != nullptr; ++n) {
+  std::size_t n = 0, uav = 0, k = 0;
+  for (OGRFeatureH fh; (fh = OGR_L_GetNextFeature(points)) != nullptr; ++n, ++k) {
     Feature f(fh);
-    EXPECT_NEAR(std::stod(f.field("ele")), 1000.0 + altitude, 1e-6) << "ele = home AMSL + altitude";
+    if (k == amsl[uav].size()) {
+      ++uav;
+      k = 0;
+    }
+    ASSERT_LT(uav, amsl.size());
+    EXPECT_NEAR(std::stod(f.field("ele")), amsl[uav][k], 1e-3)
+        << "ele = flown altitude AMSL (DEM), whatever --home-alt-m says";
   }
   std::size_t total = 0;
   for (const auto& [id, w] : waypoints) total += w.size();
@@ -298,7 +325,7 @@ TEST_F(ExportFormats, PlanFilesMatchTheQgcStructureFieldByField) {
     }
     EXPECT_EQ(items.front()["command"], 22);
     EXPECT_DOUBLE_EQ(items.front()["params"][0].get<double>(), 15.0) << "fixed-wing take-off pitch";
-    EXPECT_DOUBLE_EQ(items.front()["params"][6].get<double>(), altitude);
+    EXPECT_NEAR(items.front()["params"][6].get<double>(), amsl[u][0] - 1023.5, 1e-3);
     EXPECT_EQ(items.back()["command"], 20);
     for (std::size_t k = 0; k < expected.size(); ++k) {
       const json& it = items[k + 1];
@@ -310,9 +337,9 @@ TEST_F(ExportFormats, PlanFilesMatchTheQgcStructureFieldByField) {
       EXPECT_TRUE(p[3].is_null()) << "yaw NaN is written as null";
       EXPECT_NEAR(p[4].get<double>(), expected[k][1], kDegTol);
       EXPECT_NEAR(p[5].get<double>(), expected[k][0], kDegTol);
-      EXPECT_DOUBLE_EQ(p[6].get<double>(), altitude);
+      EXPECT_NEAR(p[6].get<double>(), amsl[u][k] - 1023.5, 1e-3) << "above the given home";
       EXPECT_TRUE(it["AMSLAltAboveTerrain"].is_null());
-      EXPECT_DOUBLE_EQ(it["Altitude"].get<double>(), altitude);
+      EXPECT_DOUBLE_EQ(it["Altitude"].get<double>(), p[6].get<double>());
       EXPECT_EQ(it["AltitudeMode"], 1);
     }
     const json& fence = plan["geoFence"];
@@ -382,7 +409,7 @@ TEST_F(ExportFormats, WplHasHeaderTwelveTabSeparatedFieldsAndHomeRow) {
       EXPECT_EQ(r[3], "16");
       EXPECT_NEAR(std::stod(r[8]), expected[k][1], kDegTol);
       EXPECT_NEAR(std::stod(r[9]), expected[k][0], kDegTol);
-      EXPECT_DOUBLE_EQ(std::stod(r[10]), altitude);
+      EXPECT_NEAR(std::stod(r[10]), amsl[u][k] - 1200.0, 1e-3);
     }
     EXPECT_EQ(rows.back()[3], "20");
   }
@@ -391,7 +418,7 @@ TEST_F(ExportFormats, WplHasHeaderTwelveTabSeparatedFieldsAndHomeRow) {
 TEST_F(ExportFormats, CsvHasOneRowPerWaypoint) {
   const auto lines = splitLines(readFile(exportTo("csv") / "mission.csv"));
   ASSERT_FALSE(lines.empty());
-  EXPECT_EQ(lines[0], "uav,seq,time_s,x,y,lat,lon,alt");
+  EXPECT_EQ(lines[0], "uav,seq,time_s,x,y,lat,lon,alt_amsl_m,alt_above_home_m,ground_m");
   std::size_t row = 1;
   for (std::size_t u = 0; u < waypoints.size(); ++u) {
     const auto expected = expectedLonLat(u);
@@ -401,7 +428,7 @@ TEST_F(ExportFormats, CsvHasOneRowPerWaypoint) {
       std::vector<std::string> f;
       std::stringstream s(lines[row]);
       for (std::string x; std::getline(s, x, ',');) f.push_back(x);
-      ASSERT_EQ(f.size(), 8u) << lines[row];
+      ASSERT_EQ(f.size(), 10u) << lines[row];
       EXPECT_EQ(std::stoi(f[0]), waypoints[u].first);
       EXPECT_EQ(std::stoul(f[1]), k);
       EXPECT_NEAR(std::stod(f[2]), wps[k]["t_s"].get<double>(), 1e-3);
@@ -409,10 +436,52 @@ TEST_F(ExportFormats, CsvHasOneRowPerWaypoint) {
       EXPECT_NEAR(std::stod(f[4]), waypoints[u].second[k][1], 1e-3);
       EXPECT_NEAR(std::stod(f[5]), expected[k][1], kDegTol);
       EXPECT_NEAR(std::stod(f[6]), expected[k][0], kDegTol);
-      EXPECT_NEAR(std::stod(f[7]), altitude, 1e-3);
+      EXPECT_NEAR(std::stod(f[7]), amsl[u][k], 1e-3);
+      EXPECT_NEAR(std::stod(f[8]), amsl[u][k] - home[u], 1e-3) << "home = DEM at the start";
+      EXPECT_NEAR(std::stod(f[9]), wps[k]["ground_m"].get<double>(), 1e-3);
     }
   }
   EXPECT_EQ(row, lines.size());
+}
+
+TEST_F(ExportFormats, PlanInAmslFrameUsesGlobalFrameAndDemHome) {
+  const fs::path out = exportTo("plan", {"--altitude-frame", "amsl"});
+  for (std::size_t u = 0; u < waypoints.size(); ++u) {
+    const json m =
+        readJsonFile(out / ("uav-" + std::to_string(waypoints[u].first) + ".plan"))["mission"];
+    EXPECT_EQ(m["globalPlanAltitudeMode"], 2);
+    EXPECT_NEAR(m["plannedHomePosition"][2].get<double>(), home[u], 1e-3) << "DEM at the start";
+    const json& items = m["items"];
+    for (std::size_t k = 0; k < amsl[u].size(); ++k) {
+      const json& it = items[k + 1];
+      EXPECT_EQ(it["frame"], 0) << "MAV_FRAME_GLOBAL";
+      EXPECT_EQ(it["AltitudeMode"], 2) << "QGC AltitudeModeAbsolute";
+      EXPECT_NEAR(it["params"][6].get<double>(), amsl[u][k], 1e-3);
+    }
+  }
+}
+
+TEST_F(ExportFormats, EveryLegStaysAtLeastTheFlightAltitudeAboveTheGroundItCrosses) {
+  // leg_max_ground_m itself is checked against dense sampling in the planner's tests; here the
+  // flown altitudes are checked against it.
+  const fs::path out = exportTo("csv");
+  const json exported = readJsonFile(mission_dir / "mission.json");
+  for (std::size_t u = 0; u < amsl.size(); ++u) {
+    const auto& w = exported["uavs"][u]["waypoints"];
+    for (std::size_t k = 0; k + 1 < w.size(); ++k) {
+      const double leg_max = w[k]["leg_max_ground_m"].get<double>();
+      EXPECT_GE(leg_max, w[k]["ground_m"].get<double>());
+      EXPECT_GE(leg_max, w[k + 1]["ground_m"].get<double>());
+      EXPECT_GE(std::min(amsl[u][k], amsl[u][k + 1]) - leg_max, altitude - 1e-6)
+          << "UAV index " << u << " leg " << k + 1;
+    }
+  }
+  EXPECT_NE(last.out.find("lowest height above the ground crossed"), std::string::npos)
+      << last.out;
+  EXPECT_NE(last.out.find("m above ground level; each waypoint at that height above the "
+                          "highest ground of its legs"),
+            std::string::npos)
+      << last.out;
 }
 
 TEST_F(ExportFormats, SummaryStatesMinimumClearancePerUav) {

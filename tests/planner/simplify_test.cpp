@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+#include <random>
+
 #include "planner_test_support.hpp"
 
 namespace deroa::planner {
@@ -86,6 +90,57 @@ TEST(PlannerSimplify, LongJogsAreNotMerged) {
   const auto t = trackFrom(spec, Pose{{25, 5}, 0, 0.0}, {0, 0, 1, 0, 0, 0, 0, -1, 0, 0});
   EXPECT_EQ(simplifyTrack(t, free, {}, 3).turns_after, 2);
   EXPECT_EQ(simplifyTrack(t, free, {}, 6).turns_after, 0);
+}
+
+// attachGround against a naive reference: the highest ground under 2000 evenly spaced points
+// of each leg never exceeds leg_max_ground_m (those points lie in the supercover), and
+// leg_max_ground_m is the ground of a cell within one cell of the leg.
+TEST(PlannerSimplify, GroundUnderLegsMatchesDenseSampling) {
+  const auto spec = test::makeSpec(30, 40, 100.0);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<float> height(0.0F, 3000.0F);
+  geometry::Raster<float> elevation(spec, 0.0F);
+  for (int r = 0; r < spec.rows; ++r) {
+    for (int c = 0; c < spec.cols; ++c) elevation(r, c) = height(rng);
+  }
+  elevation(3, 3) = std::numeric_limits<float>::quiet_NaN();  // nodata is skipped
+  std::uniform_int_distribution<int> row(0, spec.rows - 1), col(0, spec.cols - 1);
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<Waypoint> w(3);
+    for (auto& p : w) {
+      p.cell = {row(rng), col(rng)};
+      p.xy = geometry::cellCenter(spec, p.cell);
+    }
+    attachGround(w, elevation);
+    for (std::size_t k = 0; k < w.size(); ++k) {
+      const float g = elevation(w[k].cell);
+      EXPECT_EQ(w[k].ground_m.has_value(), !std::isnan(g));
+      if (k + 1 == w.size()) {
+        EXPECT_FALSE(w[k].leg_max_ground_m) << "the last waypoint has no leg";
+        continue;
+      }
+      ASSERT_TRUE(w[k].leg_max_ground_m);
+      double sampled = -1.0, near = -1.0;
+      for (int i = 0; i <= 2000; ++i) {
+        const Eigen::Vector2d q = w[k].xy + (w[k + 1].xy - w[k].xy) * (i / 2000.0);
+        const geometry::Cell cell = *geometry::cellAt(spec, q);
+        if (!std::isnan(elevation(cell))) sampled = std::max(sampled, double(elevation(cell)));
+        for (int dr = -1; dr <= 1; ++dr) {
+          for (int dc = -1; dc <= 1; ++dc) {
+            const geometry::Cell n{cell.row + dr, cell.col + dc};
+            if (spec.contains(n) && !std::isnan(elevation(n))) {
+              near = std::max(near, double(elevation(n)));
+            }
+          }
+        }
+      }
+      EXPECT_GE(*w[k].leg_max_ground_m, sampled);
+      EXPECT_LE(*w[k].leg_max_ground_m, near);
+    }
+  }
+  std::vector<Waypoint> none(2);
+  attachGround(none, geometry::Raster<float>());
+  EXPECT_FALSE(none[0].ground_m || none[0].leg_max_ground_m) << "no DEM: nothing attached";
 }
 
 }  // namespace

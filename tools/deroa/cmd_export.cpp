@@ -16,12 +16,15 @@ struct ExportCommandOptions {
   std::string out;
   std::string firmware = "px4";
   std::string vehicle = "fixed-wing";
+  std::string altitude_frame = "relative";
   ExportOptions exporter;
 };
 
 int exportMission(ExportCommandOptions o) {
   o.exporter.firmware = o.firmware == "ardupilot" ? Firmware::ArduPilot : Firmware::Px4;
   o.exporter.vehicle = o.vehicle == "multirotor" ? VehicleKind::Multirotor : VehicleKind::FixedWing;
+  o.exporter.altitude_frame =
+      o.altitude_frame == "amsl" ? AltitudeFrame::Amsl : AltitudeFrame::RelativeToHome;
   const ExportMission mission = loadMissionDir(o.mission_dir, o.exporter);
   const std::vector<ExportFile> files =
       renderFormat(mission, exportFormatFromName(o.format), o.exporter);
@@ -62,10 +65,15 @@ void addExportCommand(CLI::App& app, Dispatch& d) {
                   "15 deg) or multirotor (vehicleType 2)")
       ->capture_default_str()
       ->check(CLI::IsMember({"fixed-wing", "multirotor"}));
+  cmd->add_option("--altitude-frame", o->altitude_frame,
+                  "Altitudes of .plan/.waypoints items: relative (above each UAV's take-off "
+                  "point, MAV_FRAME_GLOBAL_RELATIVE_ALT) or amsl (MAV_FRAME_GLOBAL)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"relative", "amsl"}));
   cmd->add_option("--home-alt-m", o->exporter.home_altitude_amsl_m,
-                  "Home (take-off) altitude above mean sea level [m]: plannedHomePosition, the "
-                  "WPL home row and GPX <ele> (waypoints stay relative to home)")
-      ->capture_default_str();
+                  "Take-off altitude above mean sea level [m] for every UAV; default: the map's "
+                  "DEM at each UAV's start (needed without a DEM for AMSL missions or "
+                  "--altitude-frame amsl)");
   cmd->callback([&d, o] { d.run = [o] { return exportMission(*o); }; });
 }
 

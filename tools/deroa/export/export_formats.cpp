@@ -104,6 +104,36 @@ std::vector<ExportWaypoint> linePoints(const ExportUav& u) {
 
 double acceptanceRadiusM(const ExportMission& m) { return 0.5 * m.spec.cell_size; }
 
+// --- altitudes (fixed by resolveAltitudes in mission_export.cpp) ---
+
+/// The altitude an autopilot file gives for a waypoint, in the frame of the options (both are
+/// known there: prepareMission refuses the export otherwise).
+double autopilotAltitude(const ExportWaypoint& w, const ExportOptions& o) {
+  return o.altitude_frame == AltitudeFrame::Amsl ? w.altitude_amsl_m.value_or(kNaN)
+                                                 : w.altitude_above_home_m.value_or(kNaN);
+}
+
+int autopilotFrame(const ExportOptions& o) {
+  return o.altitude_frame == AltitudeFrame::Amsl ? kFrameGlobal : kFrameGlobalRelativeAlt;
+}
+
+/// True when every waypoint of every UAV has an altitude above mean sea level.
+bool allAmslKnown(const ExportMission& m) {
+  return std::all_of(m.uavs.begin(), m.uavs.end(), [](const ExportUav& u) {
+    return std::all_of(u.waypoints.begin(), u.waypoints.end(),
+                       [](const ExportWaypoint& w) { return w.altitude_amsl_m.has_value(); });
+  });
+}
+
+std::string plannedAltitudeText(const ExportMission& m) {
+  return metres(m.altitude_m) + (m.altitude_is_amsl ? " m above mean sea level"
+                                                    : " m above ground level");
+}
+
+json optionalJson(const std::optional<double>& v) {
+  return v ? json(rounded(*v, 3)) : json(nullptr);
+}
+
 // ------------------------------------------------------------------ QGroundControl .plan --
 
 json params(const std::array<double, 7>& p) {
@@ -112,18 +142,20 @@ json params(const std::array<double, 7>& p) {
   return a;
 }
 
-json simpleItem(int jump_id, int command, const std::array<double, 7>& p, bool has_altitude) {
+json simpleItem(int jump_id, int command, const std::array<double, 7>& p, bool has_altitude,
+               const ExportOptions& o) {
   json item;
   item["type"] = "SimpleItem";
   item["command"] = command;
-  item["frame"] = kFrameGlobalRelativeAlt;
+  item["frame"] = autopilotFrame(o);
   item["params"] = params(p);
   item["doJumpId"] = jump_id;
   item["autoContinue"] = true;
   if (has_altitude) {  // QGC writes these only for commands that carry an altitude
     item["AMSLAltAboveTerrain"] = nullptr;
     item["Altitude"] = p[6];
-    item["AltitudeMode"] = 1;  // relative to home
+    // QGroundControlQmlGlobal::AltMode: 1 = relative to home, 2 = absolute (AMSL)
+    item["AltitudeMode"] = o.altitude_frame == AltitudeFrame::Amsl ? 2 : 1;
   }
   return item;
 }
@@ -139,23 +171,23 @@ json fencePolygon(const geometry::Ring& ring, bool inclusion) {
 
 std::string planFile(const ExportMission& m, const ExportUav& u, const ExportOptions& o) {
   const bool fixed_wing = o.vehicle == VehicleKind::FixedWing;
-  const double alt = m.altitude_m;
   const double lat0 = rounded(u.waypoints.front().lon_lat.y(), kDegreeDecimals);
   const double lon0 = rounded(u.waypoints.front().lon_lat.x(), kDegreeDecimals);
   json items = json::array();
   int jump = 1;
   items.push_back(simpleItem(jump++, kCmdNavTakeoff,
                              {fixed_wing ? kFixedWingTakeoffPitchDeg : 0.0, 0.0, 0.0, kNaN, lat0,
-                              lon0, alt},
-                             true));
+                              lon0, rounded(autopilotAltitude(u.waypoints.front(), o), 3)},
+                             true, o));
   for (const ExportWaypoint& w : u.waypoints) {
     items.push_back(simpleItem(jump++, kCmdNavWaypoint,
                                {0.0, acceptanceRadiusM(m), 0.0, kNaN,
                                 rounded(w.lon_lat.y(), kDegreeDecimals),
-                                rounded(w.lon_lat.x(), kDegreeDecimals), alt},
-                               true));
+                                rounded(w.lon_lat.x(), kDegreeDecimals),
+                                rounded(autopilotAltitude(w, o), 3)},
+                               true, o));
   }
-  items.push_back(simpleItem(jump++, kCmdNavReturnToLaunch, {0, 0, 0, 0, 0, 0, 0}, false));
+  items.push_back(simpleItem(jump++, kCmdNavReturnToLaunch, {0, 0, 0, 0, 0, 0, 0}, false, o));
 
   json mission;
   mission["version"] = 2;
@@ -163,8 +195,9 @@ std::string planFile(const ExportMission& m, const ExportUav& u, const ExportOpt
   mission["vehicleType"] = fixed_wing ? kTypeFixedWing : kTypeQuadrotor;
   mission["cruiseSpeed"] = m.speed_mps;
   mission["hoverSpeed"] = m.speed_mps;
-  mission["globalPlanAltitudeMode"] = 1;
-  mission["plannedHomePosition"] = {lat0, lon0, o.home_altitude_amsl_m};
+  mission["globalPlanAltitudeMode"] = o.altitude_frame == AltitudeFrame::Amsl ? 2 : 1;
+  // QGC needs a number here; 0 when the take-off altitude is unknown (no DEM, no --home-alt-m).
+  mission["plannedHomePosition"] = {lat0, lon0, rounded(u.home_amsl_m.value_or(0.0), 3)};
   mission["items"] = std::move(items);
 
   json polygons = json::array();
@@ -201,15 +234,17 @@ std::string wplFile(const ExportMission& m, const ExportUav& u, const ExportOpti
   // Plain text has no null: yaw (param 4) is 0, which autopilots ignore for fixed wings.
   std::string s = "QGC WPL 110\n";
   int i = 0;
+  const int frame = autopilotFrame(o);
+  // Row 0 is home, always AMSL; 0 when the take-off altitude is unknown.
   s += wplLine(i++, true, kFrameGlobal, kCmdNavWaypoint, {0, 0, 0, 0}, lat0, lon0,
-               o.home_altitude_amsl_m);
-  s += wplLine(i++, false, kFrameGlobalRelativeAlt, kCmdNavTakeoff, {pitch, 0, 0, 0}, lat0, lon0,
-               m.altitude_m);
+               u.home_amsl_m.value_or(0.0));
+  s += wplLine(i++, false, frame, kCmdNavTakeoff, {pitch, 0, 0, 0}, lat0, lon0,
+               autopilotAltitude(u.waypoints.front(), o));
   for (const ExportWaypoint& w : u.waypoints) {
-    s += wplLine(i++, false, kFrameGlobalRelativeAlt, kCmdNavWaypoint,
-                 {0, acceptanceRadiusM(m), 0, 0}, w.lon_lat.y(), w.lon_lat.x(), m.altitude_m);
+    s += wplLine(i++, false, frame, kCmdNavWaypoint, {0, acceptanceRadiusM(m), 0, 0},
+                 w.lon_lat.y(), w.lon_lat.x(), autopilotAltitude(w, o));
   }
-  s += wplLine(i++, false, kFrameGlobalRelativeAlt, kCmdNavReturnToLaunch, {0, 0, 0, 0}, 0, 0, 0);
+  s += wplLine(i++, false, frame, kCmdNavReturnToLaunch, {0, 0, 0, 0}, 0, 0, 0);
   return s;
 }
 
@@ -232,12 +267,15 @@ json polygonGeometry(const LonLatPolygon& p) {
 }
 
 std::string geoJsonFile(const ExportMission& m) {
+  const bool with_z = allAmslKnown(m);
   json features = json::array();
   for (const ExportUav& u : m.uavs) {
     json coords = json::array();
     for (const ExportWaypoint& w : linePoints(u)) {
-      coords.push_back({rounded(w.lon_lat.x(), kDegreeDecimals),
-                        rounded(w.lon_lat.y(), kDegreeDecimals), m.altitude_m});
+      json position = {rounded(w.lon_lat.x(), kDegreeDecimals),
+                       rounded(w.lon_lat.y(), kDegreeDecimals)};
+      if (with_z) position.push_back(rounded(*w.altitude_amsl_m, 3));
+      coords.push_back(std::move(position));
     }
     json props;
     props["kind"] = "uav_path";
@@ -245,7 +283,11 @@ std::string geoJsonFile(const ExportMission& m) {
     props["status"] = u.status;
     props["failure_time_s"] = u.failure_time_s ? json(*u.failure_time_s) : json(nullptr);
     props["altitude_m"] = m.altitude_m;
-    props["altitude_reference"] = "above home (take-off point)";
+    props["altitude_reference"] = m.altitude_is_amsl ? "above mean sea level"
+                                                     : "above ground level";
+    props["z"] = with_z ? json("flown altitude above mean sea level [m]") : json(nullptr);
+    props["home_altitude_amsl_m"] = optionalJson(u.home_amsl_m);
+    props["min_ground_clearance_m"] = optionalJson(u.min_ground_clearance_m);
     props["turns"] = u.turns;
     props["turns_before_simplification"] = u.turns_before_simplification;
     props["waypoints"] = u.waypoints.size();
@@ -288,6 +330,8 @@ std::string kmlCoords(const geometry::Ring& r, bool close) {
 }
 
 std::string kmlFile(const ExportMission& m) {
+  // Absolute altitudes when they are known; else the planned height over the ground.
+  const bool absolute = allAmslKnown(m);
   std::ostringstream s;
   s << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
     << "<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n<Document>\n"
@@ -306,17 +350,19 @@ std::string kmlFile(const ExportMission& m) {
         u.failure_time_s ? ", failed at " + fixed(*u.failure_time_s, 1) + " s" : std::string();
     s << "<Placemark><name>UAV " << u.id << "</name>\n<description>"
       << xmlEscape(u.status + failed + "; " + std::to_string(u.waypoints.size()) +
-                   " waypoints, " + std::to_string(u.turns) + " turns; altitude " +
-                   metres(m.altitude_m) + " m above ground (autopilot: above home)")
+                   " waypoints, " + std::to_string(u.turns) + " turns; planned altitude " +
+                   plannedAltitudeText(m))
       << "</description>\n<styleUrl>#uav-" << u.id << "</styleUrl>\n<ExtendedData>"
       << "<Data name=\"uav\"><value>" << u.id << "</value></Data>"
       << "<Data name=\"status\"><value>" << xmlEscape(u.status) << "</value></Data>"
       << "<Data name=\"altitude_m\"><value>" << metres(m.altitude_m) << "</value></Data>"
       << "<Data name=\"turns\"><value>" << u.turns << "</value></Data>"
       << "</ExtendedData>\n<LineString><tessellate>0</tessellate>"
-      << "<altitudeMode>relativeToGround</altitudeMode>\n<coordinates>";
+      << "<altitudeMode>" << (absolute ? "absolute" : "relativeToGround")
+      << "</altitudeMode>\n<coordinates>";
     for (const ExportWaypoint& w : linePoints(u)) {
-      s << deg(w.lon_lat.x()) << "," << deg(w.lon_lat.y()) << "," << metres(m.altitude_m) << " ";
+      s << deg(w.lon_lat.x()) << "," << deg(w.lon_lat.y()) << ","
+        << metres(absolute ? *w.altitude_amsl_m : m.altitude_m) << " ";
     }
     s << "</coordinates>\n</LineString></Placemark>\n";
   }
@@ -344,7 +390,7 @@ std::string kmlFile(const ExportMission& m) {
 
 // -------------------------------------------------------------------------------- GPX --
 
-std::string gpxFile(const ExportMission& m, const ExportOptions& o) {
+std::string gpxFile(const ExportMission& m) {
   std::ostringstream s;
   s << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
     << "<gpx version=\"1.1\" creator=\"deroa\" xmlns=\"http://www.topografix.com/GPX/1/1\" "
@@ -352,16 +398,16 @@ std::string gpxFile(const ExportMission& m, const ExportOptions& o) {
        "xsi:schemaLocation=\"http://www.topografix.com/GPX/1/1 "
        "http://www.topografix.com/GPX/1/1/gpx.xsd\">\n"
     << "<metadata><name>" << xmlEscape(title(m)) << "</name><desc>"
-    << xmlEscape("UAV search paths; ele = home altitude " + metres(o.home_altitude_amsl_m) +
-                 " m + flight altitude " + metres(m.altitude_m) + " m")
+    << xmlEscape("UAV search paths; planned altitude " + plannedAltitudeText(m) +
+                 "; ele = flown altitude above mean sea level, left out where unknown")
     << "</desc></metadata>\n";
-  const double ele = o.home_altitude_amsl_m + m.altitude_m;
   for (const ExportUav& u : m.uavs) {
     s << "<trk><name>UAV " << u.id << "</name><desc>" << xmlEscape(u.status) << "</desc>"
       << "<type>uav path</type>\n<trkseg>\n";
     for (const ExportWaypoint& w : u.waypoints) {
-      s << "<trkpt lat=\"" << deg(w.lon_lat.y()) << "\" lon=\"" << deg(w.lon_lat.x())
-        << "\"><ele>" << metres(ele) << "</ele></trkpt>\n";
+      s << "<trkpt lat=\"" << deg(w.lon_lat.y()) << "\" lon=\"" << deg(w.lon_lat.x()) << "\">";
+      if (w.altitude_amsl_m) s << "<ele>" << metres(*w.altitude_amsl_m) << "</ele>";
+      s << "</trkpt>\n";
     }
     s << "</trkseg>\n</trk>\n";
   }
@@ -372,13 +418,15 @@ std::string gpxFile(const ExportMission& m, const ExportOptions& o) {
 // -------------------------------------------------------------------------------- CSV --
 
 std::string csvFile(const ExportMission& m) {
-  std::string s = "uav,seq,time_s,x,y,lat,lon,alt\n";
+  auto cell = [](const std::optional<double>& v) { return v ? metres(*v) : std::string(); };
+  std::string s = "uav,seq,time_s,x,y,lat,lon,alt_amsl_m,alt_above_home_m,ground_m\n";
   for (const ExportUav& u : m.uavs) {
     for (std::size_t k = 0; k < u.waypoints.size(); ++k) {
       const ExportWaypoint& w = u.waypoints[k];
       s += csvField(std::to_string(u.id)) + "," + std::to_string(k) + "," + fixed(w.time_s, 3) +
            "," + metres(w.xy.x()) + "," + metres(w.xy.y()) + "," + deg(w.lon_lat.y()) + "," +
-           deg(w.lon_lat.x()) + "," + metres(m.altitude_m) + "\n";
+           deg(w.lon_lat.x()) + "," + cell(w.altitude_amsl_m) + "," +
+           cell(w.altitude_above_home_m) + "," + cell(w.ground_m) + "\n";
     }
   }
   return s;
@@ -409,7 +457,7 @@ std::vector<ExportFile> renderFormat(const ExportMission& mission,
       files.push_back({"mission.geojson", geoJsonFile(mission)});
       break;
     case ExportFormat::Gpx:
-      files.push_back({"mission.gpx", gpxFile(mission, options)});
+      files.push_back({"mission.gpx", gpxFile(mission)});
       break;
     case ExportFormat::Csv:
       files.push_back({"mission.csv", csvFile(mission)});

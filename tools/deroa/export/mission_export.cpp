@@ -45,6 +45,13 @@ int integer(const json& j, const char* key, const std::string& file, const std::
   return v.get<int>();
 }
 
+/// A number that may be absent or null (then empty).
+std::optional<double> optionalNumber(const json& j, const char* key, const std::string& file,
+                                     const std::string& path) {
+  if (!j.is_object() || !j.contains(key) || j.at(key).is_null()) return std::nullopt;
+  return number(j, key, file, path);
+}
+
 const json& array(const json& j, const char* key, const std::string& file,
                   const std::string& path) {
   const json& v = member(j, key, file, path);
@@ -118,6 +125,96 @@ geometry::Ring extentRing(const geometry::GridSpec& spec) {
   return r;
 }
 
+std::string metresText(double v) {
+  std::ostringstream s;
+  s << std::fixed;
+  s.precision(1);
+  s << v;
+  return s.str();
+}
+
+/// The altitudes one UAV flies (see loadMissionDir) and its clearance over the ground.
+void resolveAltitudes(const ExportMission& m, ExportUav& u, const ExportOptions& options,
+                      const std::string& mission_file) {
+  const std::string uav = "UAV " + std::to_string(u.id);
+  u.home_amsl_m = options.home_altitude_amsl_m ? options.home_altitude_amsl_m
+                                               : u.waypoints.front().ground_m;
+  const std::size_t n = u.waypoints.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    ExportWaypoint& w = u.waypoints[k];
+    if (m.altitude_is_amsl) {
+      w.altitude_amsl_m = m.altitude_m;
+    } else if (w.ground_m) {
+      // h above the highest ground of both legs meeting here: straight legs between such
+      // waypoints never come closer than h to the ground they cross.
+      double ground = *w.ground_m;
+      if (w.leg_max_ground_m) ground = std::max(ground, *w.leg_max_ground_m);
+      if (k > 0 && u.waypoints[k - 1].leg_max_ground_m) {
+        ground = std::max(ground, *u.waypoints[k - 1].leg_max_ground_m);
+      }
+      w.altitude_amsl_m = ground + m.altitude_m;
+    } else if (u.home_amsl_m) {
+      w.altitude_amsl_m = *u.home_amsl_m + m.altitude_m;  // no DEM: flat at h above home
+    }
+    if (w.altitude_amsl_m && u.home_amsl_m) {
+      w.altitude_above_home_m = *w.altitude_amsl_m - *u.home_amsl_m;
+    } else if (!m.altitude_is_amsl && !w.ground_m) {
+      w.altitude_above_home_m = m.altitude_m;
+    }
+    if (options.altitude_frame == AltitudeFrame::RelativeToHome && !w.altitude_above_home_m) {
+      throw InputError(mission_file, uav + ": altitudes above the take-off point need its "
+                                         "altitude, unknown without a DEM value there: give "
+                                         "--home-alt-m");
+    }
+    if (options.altitude_frame == AltitudeFrame::Amsl && !w.altitude_amsl_m) {
+      throw InputError(mission_file, uav + ": --altitude-frame amsl needs the ground "
+                                         "altitude, unknown without a DEM: give --home-alt-m");
+    }
+  }
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    const ExportWaypoint& a = u.waypoints[k];
+    const ExportWaypoint& b = u.waypoints[k + 1];
+    if (!a.leg_max_ground_m || !a.altitude_amsl_m || !b.altitude_amsl_m) continue;
+    const double clearance =
+        std::min(*a.altitude_amsl_m, *b.altitude_amsl_m) - *a.leg_max_ground_m;
+    if (clearance < 0.0) {
+      throw InputError(mission_file,
+                       uav + ": leg " + std::to_string(k + 1) + " flies " +
+                           metresText(-clearance) + " m below the highest ground it crosses (" +
+                           metresText(*a.leg_max_ground_m) + " m AMSL in the map's elevation "
+                           "band) at " + metresText(m.altitude_m) + " m AMSL; nothing exported");
+    }
+    if (!u.min_ground_clearance_m || clearance < *u.min_ground_clearance_m) {
+      u.min_ground_clearance_m = clearance;
+    }
+  }
+}
+
+/// How the exported altitudes were chosen, for stdout.
+std::string altitudeSummary(const ExportMission& m) {
+  const bool dem = std::any_of(m.uavs.begin(), m.uavs.end(), [](const ExportUav& u) {
+    return u.waypoints.front().ground_m.has_value();
+  });
+  std::string s = "altitude: planned " + metresText(m.altitude_m) +
+                  (m.altitude_is_amsl ? " m above mean sea level" : " m above ground level");
+  if (!m.altitude_is_amsl) {
+    s += dem ? "; each waypoint at that height above the highest ground of its legs (map "
+               "elevation band)"
+             : "; no DEM in the map, so flown at that height above the take-off point "
+               "(terrain assumed flat)";
+  }
+  s += m.altitude_frame == AltitudeFrame::Amsl ? "; autopilot files use AMSL (MAV_FRAME_GLOBAL)"
+                                               : "; autopilot files use heights above the "
+                                                 "take-off point (MAV_FRAME_GLOBAL_RELATIVE_ALT)";
+  const ExportUav& first = m.uavs.front();
+  if (first.home_amsl_m) {
+    s += m.home_from_option ? "; take-off altitude " + metresText(*first.home_amsl_m) +
+                                  " m AMSL (--home-alt-m)"
+                            : "; take-off altitude from the DEM at each UAV's start";
+  }
+  return s + "\n";
+}
+
 }  // namespace
 
 const std::vector<std::string>& exportFormatNames() {
@@ -171,6 +268,8 @@ ExportMission prepareMission(const json& mission,
   ExportMission out;
   out.source = source;
   out.margin_m = options.margin_m;
+  out.altitude_frame = options.altitude_frame;
+  out.home_from_option = options.home_altitude_amsl_m.has_value();
 
   if (!mission.is_object() || mission.value("format", "") != "deroa-mission/1") {
     throw InputError(mission_file,
@@ -213,6 +312,14 @@ ExportMission prepareMission(const json& mission,
   // --- the mission: scenario and UAV paths ---
   const json& scenario = member(mission, "scenario", mission_file, "");
   out.altitude_m = number(scenario, "altitude_m", mission_file, "scenario.");
+  if (scenario.contains("altitude_reference")) {  // absent in files of older deroa: AGL
+    const json& ref = scenario["altitude_reference"];
+    if (ref != "agl" && ref != "amsl") {
+      throw InputError(mission_file, "key 'scenario.altitude_reference' must be \"agl\" or "
+                                     "\"amsl\", found " + ref.dump());
+    }
+    out.altitude_is_amsl = ref == "amsl";
+  }
   out.speed_mps = number(scenario, "speed_mps", mission_file, "scenario.");
   out.duration_s = number(scenario, "duration_s", mission_file, "scenario.");
   const json& seed = member(scenario, "seed", mission_file, "scenario.");
@@ -244,6 +351,8 @@ ExportMission prepareMission(const json& mission,
       ExportWaypoint w;
       w.xy = {number(wps[k], "x", mission_file, wk), number(wps[k], "y", mission_file, wk)};
       w.time_s = number(wps[k], "t_s", mission_file, wk);
+      w.ground_m = optionalNumber(wps[k], "ground_m", mission_file, wk);
+      w.leg_max_ground_m = optionalNumber(wps[k], "leg_max_ground_m", mission_file, wk);
       u.waypoints.push_back(w);
     }
     out.uavs.push_back(std::move(u));
@@ -283,6 +392,8 @@ ExportMission prepareMission(const json& mission,
       }
     }
   }
+
+  for (ExportUav& u : out.uavs) resolveAltitudes(out, u, options, mission_file);
 
   // --- georeference everything with one PROJ transformation ---
   std::vector<Eigen::Vector2d> xy;
@@ -396,11 +507,16 @@ std::string clearanceSummary(const ExportMission& mission) {
     s << "  UAV " << u.id << " (" << u.status << "): " << n << " waypoints, "
       << (n > 0 ? n - 1 : 0) << " legs, minimum clearance to the nearest obstacle ";
     if (std::isinf(u.min_clearance_m)) {
-      s << "n/a (no obstacles)\n";
+      s << "n/a (no obstacles)";
     } else {
-      s << u.min_clearance_m << " m\n";
+      s << u.min_clearance_m << " m";
     }
+    if (u.min_ground_clearance_m) {
+      s << "; lowest height above the ground crossed " << *u.min_ground_clearance_m << " m";
+    }
+    s << "\n";
   }
+  s << altitudeSummary(mission);
   return s.str();
 }
 

@@ -26,19 +26,31 @@ ExportFormat exportFormatFromName(const std::string& name);  ///< throws std::ou
 enum class Firmware { Px4, ArduPilot };
 enum class VehicleKind { FixedWing, Multirotor };
 
+/// How the autopilot files give altitudes: above the take-off point (MAV_FRAME_GLOBAL_RELATIVE_ALT,
+/// what QGroundControl uses by default) or above mean sea level (MAV_FRAME_GLOBAL).
+enum class AltitudeFrame { RelativeToHome, Amsl };
+
 /// Choices the mission directory does not hold (README "Exporting missions").
 struct ExportOptions {
   double margin_m = 0.0;  ///< obstacles grown by this before the leg check [m]
   Firmware firmware = Firmware::Px4;
   VehicleKind vehicle = VehicleKind::FixedWing;
-  double home_altitude_amsl_m = 0.0;  ///< home (take-off) altitude above mean sea level [m]
+  AltitudeFrame altitude_frame = AltitudeFrame::RelativeToHome;
+  /// Home (take-off) altitude above mean sea level [m] for every UAV; default: the map's
+  /// elevation at each UAV's first waypoint, unknown without a DEM.
+  std::optional<double> home_altitude_amsl_m;
 };
 
-/// One waypoint of a UAV's simplified path, in the map CRS and in WGS 84.
+/// One waypoint of a UAV's simplified path, in the map CRS and in WGS 84, with the altitude
+/// the exported mission flies there.
 struct ExportWaypoint {
   Eigen::Vector2d xy{0.0, 0.0};       ///< [m, map CRS]
   Eigen::Vector2d lon_lat{0.0, 0.0};  ///< [deg, WGS 84]
   double time_s = 0.0;                ///< arrival time [s]
+  std::optional<double> ground_m;          ///< elevation band at the waypoint [m AMSL]
+  std::optional<double> leg_max_ground_m;  ///< highest ground under the leg to the next [m AMSL]
+  std::optional<double> altitude_amsl_m;   ///< flown altitude above mean sea level [m]
+  std::optional<double> altitude_above_home_m;  ///< flown altitude above the take-off point [m]
 };
 
 struct ExportUav {
@@ -52,6 +64,10 @@ struct ExportUav {
   /// Smallest distance of the simplified path to an obstacle polygon of the map (unbuffered)
   /// [m]; +infinity when the map has none.
   double min_clearance_m = 0.0;
+  std::optional<double> home_amsl_m;  ///< take-off point altitude [m AMSL]; empty = unknown
+  /// Lowest height of the straight legs above the highest ground they cross (elevation band)
+  /// [m]; empty without a DEM.
+  std::optional<double> min_ground_clearance_m;
 };
 
 /// A polygon in WGS 84 (x = longitude, y = latitude) [deg]: closed-free rings, exterior
@@ -65,7 +81,10 @@ struct LonLatPolygon {
 struct ExportMission {
   std::string source;  ///< the mission directory, for messages and titles
   geometry::GridSpec spec;
-  double altitude_m = 0.0;  ///< flight altitude above home [m]
+  double altitude_m = 0.0;  ///< the planned flight altitude h [m]
+  bool altitude_is_amsl = false;  ///< h above mean sea level (else above the ground below)
+  AltitudeFrame altitude_frame = AltitudeFrame::RelativeToHome;  ///< of the autopilot files
+  bool home_from_option = false;  ///< take-off altitude given by the user, not the DEM
   double speed_mps = 0.0;   ///< cruise speed [m/s]
   double duration_s = 0.0;
   std::uint64_t seed = 0;
@@ -90,10 +109,15 @@ nlohmann::json mapSidecarJson(const geometry::GridSpec& spec,
                               const std::string& bundle_path);
 
 /// Reads mission.json, map.json and (optional) metrics.json of a `deroa plan` output folder,
-/// checks every simplified leg against the obstacles buffered by options.margin_m (CGAL) and
-/// converts every position to WGS 84 (PROJ).
+/// checks every simplified leg against the obstacles buffered by options.margin_m (CGAL),
+/// converts every position to WGS 84 (PROJ) and fixes the flown altitudes: an AMSL mission
+/// flies h everywhere; an AGL mission over a DEM flies each waypoint at h above the highest
+/// ground of the legs that meet there, so every straight leg stays at least h above the ground
+/// it crosses; an AGL mission without a DEM flies h above the take-off point.
 /// @throws InputError naming the file and key for a missing or corrupt directory, a map without
-///         CRS, or naming the UAV and leg when a leg crosses a buffered obstacle.
+///         CRS, naming the UAV and leg when a leg crosses a buffered obstacle or passes below
+///         the ground, or naming the option to give when options.altitude_frame needs a home
+///         altitude that is unknown.
 ExportMission loadMissionDir(const std::filesystem::path& dir, const ExportOptions& options);
 
 /// The same from the parsed documents; `metrics` may be null. `source` names the directory.

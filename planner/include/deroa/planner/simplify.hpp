@@ -34,6 +34,10 @@ SimplifiedPath simplifyTrack(const std::vector<TrackPoint>& track,
                              const std::vector<geometry::Polygon>& polygons,
                              int max_zigzag_steps = 3);
 
+/// Fills Waypoint::ground_m and Waypoint::leg_max_ground_m from `elevation` [m AMSL]; leaves
+/// them empty when `elevation` is empty (no DEM). NaN cells (nodata) are skipped.
+void attachGround(std::vector<Waypoint>& waypoints, const geometry::Raster<float>& elevation);
+
 /// Heading changes along a track (the turn count before simplification).
 int trackTurns(const std::vector<TrackPoint>& track);
 
