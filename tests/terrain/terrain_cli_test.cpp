@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <fstream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "test_cli.hpp"
@@ -34,6 +36,17 @@ fs::path region(const TempDir& dir, const std::string& terrain) {
                   "  cell_size_m: 100\nlayers:\n  dem: {path: dem.tif}\n"
                   "weights: {road: 0, flatness: 1, shelter: 0, vegetation: 0}\n" + terrain);
   return yaml;
+}
+
+std::vector<std::string> splitCsv(const std::string& line) {
+  std::vector<std::string> f;
+  std::stringstream s(line);
+  for (std::string x; std::getline(s, x, ',');) f.push_back(x);
+  return f;
+}
+
+bool sameMissionJson(const fs::path& a, const fs::path& b) {
+  return readFile(a / "mission.json") == readFile(b / "mission.json");
 }
 
 TEST(TerrainCli, MapBuildInfoAndPlanWithOcclusion) {
@@ -69,6 +82,91 @@ TEST(TerrainCli, MapBuildInfoAndPlanWithOcclusion) {
                   (dir.path() / "out2").string()});
   ASSERT_EQ(r.exit_code, 0) << describe(r);
   EXPECT_NE(r.out.find("terrain occlusion: not modelled"), std::string::npos) << r.out;
+}
+
+TEST(TerrainCli, ShowVisibilityDrawsTheChosenUavAndStep) {
+  const TempDir dir;
+  const fs::path map = dir.path() / "v.map";
+  ASSERT_EQ(deroa(dir, {"map", "build", region(dir, "terrain: {resolution_m: 30}\n").string(),
+                        "--out", map.string()}).exit_code, 0);
+  const fs::path mission = dir.path() / "mission.yaml";
+  writeFile(mission, "seed: 2\nfleet: {count: 2, speed_kmh: 54, altitude_m: 60, endurance_h: 1,"
+                     " base_xy: [401500, 4698500]}\nsensor: {half_angle_deg: 80}\n"
+                     "mission: {duration_min: 10, separation_m: 150, comm_range_m: 3000, targets: 2}\n");
+  auto pathsPng = [&](const std::string& name, std::vector<std::string> extra) {
+    std::vector<std::string> args{"plan", "--map", map.string(), "--mission", mission.string(),
+                                  "--out", (dir.path() / name).string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const RunResult r = deroa(dir, args);
+    EXPECT_EQ(r.exit_code, 0) << describe(r);
+    return readFile(dir.path() / name / "paths.png");
+  };
+  const std::string by_default = pathsPng("default", {});
+  EXPECT_EQ(pathsPng("uav1", {"--show-visibility", "1"}), by_default)
+      << "the default is UAV 1 where terrain hides most";
+  const std::string early = pathsPng("early", {"--show-visibility", "2:3"});
+  const std::string late = pathsPng("late", {"--show-visibility", "2:8"});
+  EXPECT_NE(early, late) << "another step draws another footprint";
+  EXPECT_NE(early, by_default);
+  EXPECT_TRUE(sameMissionJson(dir.path() / "early", dir.path() / "default"))
+      << "the picture option does not change the plan";
+
+  const fs::path out = dir.path() / "bad";
+  for (const auto& [value, words] : std::vector<std::pair<std::string, std::vector<std::string>>>{
+           {"3", {"--show-visibility", "UAV 3 does not exist", "1 to 2"}},
+           {"2:100000", {"--show-visibility", "UAV 2 has track steps 0 to"}}}) {
+    expectCleanFailure(deroa(dir, {"plan", "--map", map.string(), "--mission", mission.string(),
+                                   "--out", out.string(), "--show-visibility", value}),
+                       words, out);
+  }
+  for (const std::string value : {"0", "x", "1:", "1:-2"}) {
+    const RunResult r = deroa(dir, {"plan", "--map", map.string(), "--mission", mission.string(),
+                                    "--out", out.string(), "--show-visibility", value});
+    EXPECT_EQ(r.exit_code, 2) << value << ": " << describe(r);
+    EXPECT_FALSE(fs::exists(out)) << value;
+  }
+  // Without terrain occlusion there is nothing to show: refused before planning.
+  writeFile(mission, "seed: 2\nfleet: {count: 2, speed_kmh: 54, altitude_m: 60, endurance_h: 1,"
+                     " base_xy: [401500, 4698500]}\nsensor: {half_angle_deg: 80, occlusion: false}\n"
+                     "mission: {duration_min: 10, separation_m: 150, comm_range_m: 3000, targets: 2}\n");
+  expectCleanFailure(deroa(dir, {"plan", "--map", map.string(), "--mission", mission.string(),
+                                 "--out", out.string(), "--show-visibility", "1"}),
+                     {"--show-visibility", "terrain occlusion"}, out);
+}
+
+// deroa experiment models occlusion like deroa plan: a run of the experiment and the plan of
+// the same mission and seed measure the same coverage.
+TEST(TerrainCli, ExperimentRunsMatchPlanWithOcclusion) {
+  const TempDir dir;
+  const fs::path map = dir.path() / "v.map";
+  ASSERT_EQ(deroa(dir, {"map", "build", region(dir, "terrain: {resolution_m: 30}\n").string(),
+                        "--out", map.string()}).exit_code, 0);
+  writeFile(dir.path() / "mission.yaml",
+            "seed: 2\nfleet: {count: 2, speed_kmh: 54, altitude_m: 60, endurance_h: 1,"
+            " base_xy: [401500, 4698500]}\nsensor: {half_angle_deg: 80}\n"
+            "mission: {duration_min: 10, separation_m: 150, comm_range_m: 3000, targets: 2}\n");
+  writeFile(dir.path() / "experiment.yaml",
+            "mission: mission.yaml\nbase_seed: 2\nplanners: [deroa]\nfleet_size: 2\n"
+            "robustness:\n  times_min: [10]\n  runs: 1\n");
+  RunResult r = deroa(dir, {"experiment", "robustness", "--map", map.string(), "--config",
+                            (dir.path() / "experiment.yaml").string(), "--out",
+                            (dir.path() / "exp").string(), "--jobs", "1"});
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  EXPECT_NE(r.out.find("terrain occlusion modelled"), std::string::npos) << r.out;
+  r = deroa(dir, {"plan", "--map", map.string(), "--mission",
+                  (dir.path() / "mission.yaml").string(), "--out", (dir.path() / "plan").string()});
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  std::ifstream in(dir.path() / "plan" / "metrics.json");
+  const auto metrics = nlohmann::json::parse(in);
+  ASSERT_TRUE(metrics["terrain_occlusion"]["modelled"].get<bool>());
+  const auto rows = splitLines(readFile(dir.path() / "exp" / "runs.csv"));
+  ASSERT_EQ(rows.size(), 2u) << "header + one run";
+  const auto header = splitCsv(rows[0]);
+  const auto row = splitCsv(rows[1]);
+  const auto column = std::find(header.begin(), header.end(), "coverage") - header.begin();
+  ASSERT_LT(static_cast<std::size_t>(column), row.size());
+  EXPECT_NEAR(std::stod(row[static_cast<std::size_t>(column)]),
+              metrics["coverage_eq8"]["fleet"].get<double>(), 1e-12);
 }
 
 TEST(TerrainCli, BadTerrainInputFailsCleanly) {

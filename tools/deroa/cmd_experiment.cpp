@@ -27,6 +27,7 @@
 #include "deroa/planner/planner.hpp"
 #include "deroa/planner/statistics.hpp"
 #include "render_paths.hpp"
+#include "terrain_visibility.hpp"
 
 namespace deroa::cli {
 
@@ -232,7 +233,10 @@ int experiment(const Dispatch& d, const ExperimentOptions& o) {
   planner::ExperimentConfig cfg = planner::loadExperimentConfig(o.config, kind);
   if (o.runs) cfg.runs = *o.runs;
   if (!o.times.empty()) cfg.times_min = o.times;
-  const planner::PlanningMap map = planningMap(mapbuild::readBundle(o.map));
+  const mapbuild::MapBundle bundle = mapbuild::readBundle(o.map);
+  planner::PlanningMap map = planningMap(bundle);
+  // Terrain occlusion as in deroa plan: every run shares the base mission's altitude.
+  attachTerrain(map, bundle, o.map, cfg.mission);
   for (const int n : cfg.fleet_sizes) {  // bad scenario: fail before hours of runs
     planner::ExperimentConfig probe = cfg;
     planner::RunSpec s;
@@ -292,7 +296,8 @@ int experiment(const Dispatch& d, const ExperimentOptions& o) {
     }
   });
   std::cout << "experiment " << o.kind << ": " << records.size() << " runs on " << jobs
-            << " threads";
+            << " threads, terrain occlusion "
+            << (map.line_of_sight ? "modelled (terrain.bt)" : "not modelled");
   if (shard) {
     std::cout << " (shard " << shard->first << "/" << shard->second << " of " << total_runs
               << "); wrote " << (out / "runs.csv").string() << "\n";

@@ -29,7 +29,18 @@ struct PlanOptions {
   std::string out;
   std::optional<std::uint64_t> seed;
   std::string planner;  // --planner: overrides planner.kind of mission.yaml
+  std::string show_visibility;  // --show-visibility UAV[:STEP]
 };
+
+/// --show-visibility "UAV" or "UAV:STEP" (the CLI validator has checked the digits).
+VisibilityView visibilityView(const std::string& text) {
+  VisibilityView v;
+  if (text.empty()) return v;
+  const auto colon = text.find(':');
+  v.uav_id = std::stoi(text.substr(0, colon));
+  if (colon != std::string::npos) v.step = std::stoul(text.substr(colon + 1));
+  return v;
+}
 
 int plan(const Dispatch& d, const PlanOptions& o) {
   const mapbuild::MapBundle bundle = mapbuild::readBundle(o.map);
@@ -39,6 +50,12 @@ int plan(const Dispatch& d, const PlanOptions& o) {
   if (!o.planner.empty()) config.planner_kind = *planner::parsePlannerKind(o.planner);
   const auto terrain = attachTerrain(map, bundle, o.map, config);  // occlusion (issue 6)
   planner::validateMission(config, map, o.mission);
+  const VisibilityView view = visibilityView(o.show_visibility);
+  if (!o.show_visibility.empty() && !map.line_of_sight) {
+    throw InputError("--show-visibility", "needs terrain occlusion: the bundle has no terrain "
+                                          "model (terrain.bt) or the mission sets "
+                                          "sensor.occlusion: false");
+  }
 
   const planner::MissionResult result = planner::planMission(map, config, [&](const planner::Progress& p) {
     std::ostringstream s;
@@ -56,7 +73,7 @@ int plan(const Dispatch& d, const PlanOptions& o) {
   std::ostringstream title;
   title << config.uav_count << " UAVs, " << std::fixed << std::setprecision(0)
         << result.duration_s / 60 << " min, seed " << config.seed << ": paths on the prior p";
-  const auto png = renderPathsPng(map, result, title.str());
+  const auto png = renderPathsPng(map, result, title.str(), view);
 
   // Default exports (issue 4): GeoJSON and one QGroundControl .plan per UAV, from the same
   // documents `deroa export` reads; a mission that cannot be exported still keeps its results.
@@ -99,6 +116,23 @@ void addPlanCommand(CLI::App& app, Dispatch& d) {
   cmd->add_option("--seed", o->seed, "Override the seed of mission.yaml");
   cmd->add_option("--planner", o->planner, "Override planner.kind: deroa (default), pso, greedy, lawnmower")
       ->check(CLI::IsMember({"deroa", "pso", "greedy", "lawnmower"}));
+  cmd->add_option("--show-visibility", o->show_visibility,
+                  "paths.png shows the footprint cells seen and hidden by terrain for UAV N at "
+                  "track step S (N:S, steps count from 0 at the start), or where terrain hides "
+                  "most of UAV N's footprint (N); default: UAV 1 where terrain hides most")
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            const auto colon = v.find(':');
+            auto digits = [](const std::string& t) {
+              return !t.empty() && t.size() < 9 &&
+                     t.find_first_not_of("0123456789") == std::string::npos;
+            };
+            const bool ok = digits(v.substr(0, colon)) &&
+                            (colon == std::string::npos || digits(v.substr(colon + 1))) &&
+                            std::stoi(v.substr(0, colon)) >= 1;
+            return ok ? std::string() : "expected UAV or UAV:STEP, e.g. 2 or 2:140 (UAV >= 1)";
+          },
+          "UAV[:STEP]"));
   cmd->callback([&d, o] { d.run = [&d, o] { return plan(d, *o); }; });
 }
 

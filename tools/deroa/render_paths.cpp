@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <sstream>
 
+#include "deroa/geometry/error.hpp"
 #include "deroa/mapbuild/preview.hpp"
 #include "deroa/planner/metrics.hpp"
 
@@ -21,17 +23,9 @@ cv::Scalar uavColor(int id) {
 
 namespace {
 
-// Terrain occlusion at a glance: the footprint of UAV 1 where terrain hides most of it, visible
-// cells tinted green and hidden ones dark purple, with a one-line legend.
-void drawFootprintVisibility(mapbuild::MapPicture& pic, const planner::PlanningMap& map,
-                             const planner::MissionResult& result) {
-  if (!map.line_of_sight || !result.metrics.occlusion_modelled || result.uavs.empty() ||
-      result.uavs.front().track.empty()) {
-    return;
-  }
-  const auto& spec = map.prior.spec();
-  const planner::FootprintTables tables(result.footprint, spec.cell_size);
-  const planner::UavResult& uav = result.uavs.front();
+// The track index where terrain hides most of the UAV's footprint (about 200 samples).
+std::size_t mostHiddenStep(const planner::PlanningMap& map, const planner::FootprintTables& tables,
+                           const planner::UavResult& uav) {
   std::size_t best = 0;
   int best_hidden = -1;
   for (std::size_t k = 0; k < uav.track.size(); k += std::max<std::size_t>(1, uav.track.size() / 200)) {
@@ -44,7 +38,31 @@ void drawFootprintVisibility(mapbuild::MapPicture& pic, const planner::PlanningM
       best = k;
     }
   }
-  const auto& p = uav.track[best];
+  return best;
+}
+
+// Terrain occlusion at a glance: one footprint of the chosen UAV, visible cells tinted green and
+// hidden ones dark purple, with an enlarged inset and a one-line legend.
+void drawFootprintVisibility(mapbuild::MapPicture& pic, const planner::PlanningMap& map,
+                             const planner::MissionResult& result, const VisibilityView& view) {
+  if (!map.line_of_sight || !result.metrics.occlusion_modelled) return;
+  const auto found = std::find_if(result.uavs.begin(), result.uavs.end(),
+                                  [&](const planner::UavResult& u) { return u.id == view.uav_id; });
+  if (found == result.uavs.end()) {
+    throw InputError("--show-visibility", "UAV " + std::to_string(view.uav_id) +
+                                              " does not exist: the mission has UAVs 1 to " +
+                                              std::to_string(result.uavs.size()));
+  }
+  const planner::UavResult& uav = *found;
+  if (uav.track.empty()) return;
+  if (view.step && *view.step >= uav.track.size()) {
+    throw InputError("--show-visibility", "UAV " + std::to_string(uav.id) + " has track steps 0 to " +
+                                              std::to_string(uav.track.size() - 1) + ", not " +
+                                              std::to_string(*view.step));
+  }
+  const auto& spec = map.prior.spec();
+  const planner::FootprintTables tables(result.footprint, spec.cell_size);
+  const auto& p = uav.track[view.step ? *view.step : mostHiddenStep(map, tables, uav)];
   cv::Mat overlay = pic.image.clone();
   int visible = 0;
   int hidden = 0;
@@ -79,8 +97,11 @@ void drawFootprintVisibility(mapbuild::MapPicture& pic, const planner::PlanningM
     cv::circle(pic.image, mid, std::max(2, px / 4), uavColor(uav.id), cv::FILLED, cv::LINE_AA);
     cv::rectangle(pic.image, frame, {40, 40, 40}, 1);
   }
+  std::ostringstream minute;
+  minute.precision(1);
+  minute << std::fixed << p.time_s / 60.0;
   const std::string legend = "footprint of UAV " + std::to_string(uav.id) + " at minute " +
-                             std::to_string(static_cast<int>(p.time_s / 60.0)) + ": " +
+                             minute.str() + ": " +
                              std::to_string(visible) + " cells visible (green), " +
                              std::to_string(hidden) + " hidden by terrain (purple)";
   cv::putText(pic.image, legend, {8, pic.image.rows - 8}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
@@ -91,13 +112,14 @@ void drawFootprintVisibility(mapbuild::MapPicture& pic, const planner::PlanningM
 
 std::vector<unsigned char> renderPathsPng(const planner::PlanningMap& map,
                                           const planner::MissionResult& result,
-                                          const std::string& title) {
+                                          const std::string& title,
+                                          const VisibilityView& view) {
   const auto& spec = map.prior.spec();
   geometry::Raster<float> obstacle(spec);
   map.obstacle.mat().convertTo(obstacle.mat(), CV_32F);
   mapbuild::MapPicture pic = mapbuild::renderProbability(map.prior, obstacle, title);
   mapbuild::drawPolygons(pic, spec, map.obstacles, {0, 0, 0});
-  drawFootprintVisibility(pic, map, result);
+  drawFootprintVisibility(pic, map, result, view);
   const int thick = pic.scale >= 4 ? 2 : 1;
   for (const auto& uav : result.uavs) {
     if (uav.track.empty()) continue;
