@@ -5,6 +5,7 @@ add_library(deroa_planner
   src/greedy.cpp
   src/lawnmower.cpp
   src/metrics.cpp
+  src/memory_budget.cpp
   src/mission_config.cpp
   src/planner.cpp
   src/pso.cpp

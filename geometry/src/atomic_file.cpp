@@ -3,13 +3,15 @@
 
 #include <dirent.h>
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <csignal>
 #include <cstring>
-#include <fstream>
 #include <mutex>
 #include <system_error>
 
@@ -45,6 +47,17 @@ int claimSlot(const fs::path& tmp) {
 
 void releaseSlot(int slot) {
   if (slot >= 0) g_used[slot].store(false);
+}
+
+// Messages name the output the user asked for, not its temporary sibling.
+std::string namingTarget(std::string message, const fs::path& tmp, const fs::path& target) {
+  const std::string from = tmp.string();
+  const std::string to = target.string();
+  for (std::size_t at = message.find(from); at != std::string::npos;
+       at = message.find(from, at + to.size())) {
+    message.replace(at, from.size(), to);
+  }
+  return message;
 }
 
 // Recursive delete with system calls only (no allocation), for the signal handler.
@@ -99,33 +112,85 @@ void writeAtomically(const fs::path& target, const std::function<void(const fs::
   std::error_code ec;
   fs::remove_all(tmp, ec);
   const int slot = claimSlot(tmp);
+  auto cleanUp = [&] {
+    fs::remove_all(tmp, ec);
+    releaseSlot(slot);
+  };
   try {
     write(tmp);
     if (fs::is_directory(target) && fs::is_directory(tmp)) {
-      // rename() cannot replace a non-empty directory: move the old one aside first.
+      // rename() cannot replace a non-empty directory: move the old one aside first, and back
+      // when the new one cannot take its place.
       const fs::path old = tmp.string() + "-old";
       fs::remove_all(old, ec);
       fs::rename(target, old);
-      fs::rename(tmp, target);
+      try {
+        fs::rename(tmp, target);
+      } catch (...) {
+        fs::rename(old, target, ec);
+        throw;
+      }
       releaseSlot(slot);
       fs::remove_all(old, ec);
     } else {
       fs::rename(tmp, target);
       releaseSlot(slot);
     }
+  } catch (const InputError& e) {
+    cleanUp();
+    throw InputError("", namingTarget(e.what(), tmp, target));
+  } catch (const Error& e) {
+    cleanUp();
+    throw Error(namingTarget(e.what(), tmp, target));
+  } catch (const fs::filesystem_error& e) {
+    cleanUp();
+    throw Error(target.string() + ": cannot write the output (" + e.code().message() + ")");
   } catch (...) {
-    fs::remove_all(tmp, ec);
-    releaseSlot(slot);
+    cleanUp();
     throw;
   }
 }
 
+std::string writeFailureReason(const fs::path& file) {
+  const int err = errno;
+  auto reason = [](int e) { return std::string(" (") + std::strerror(e) + ")"; };
+  if (err == ENOSPC || err == EFBIG || err == EDQUOT || err == EIO || err == EROFS) {
+    return reason(err);
+  }
+  std::error_code ec;
+  const fs::path dir = fs::absolute(file, ec).parent_path();
+  struct statvfs fs_info {};
+  if (::statvfs(dir.c_str(), &fs_info) == 0 && fs_info.f_bavail == 0) return reason(ENOSPC);
+  rlimit limit{};
+  if (::getrlimit(RLIMIT_FSIZE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY) {
+    const auto size = fs::file_size(file, ec);
+    if (!ec && size + (std::uintmax_t{1} << 20) >= limit.rlim_cur) return reason(EFBIG);
+  }
+  return "";
+}
+
 void writeTextFile(const fs::path& path, const std::string& text) {
   writeAtomically(path, [&](const fs::path& tmp) {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) throw Error(path.string() + ": cannot write file");
+    // POSIX calls rather than a stream: a full disk or a file size limit must end the run with
+    // the system's reason, and a stream keeps only "failed".
+    auto fail = [&](const char* what) {
+      throw Error(path.string() + ": cannot " + what + " the file (" + std::strerror(errno) + ")");
+    };
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0) fail("create");
+    for (std::size_t done = 0; done < text.size();) {
+      const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) {
+        if (n == 0) errno = ENOSPC;
+        const int err = errno;
+        ::close(fd);
+        errno = err;
+        fail("write");
+      }
+      done += static_cast<std::size_t>(n);
+    }
+    if (::close(fd) != 0) fail("write");
   });
 }
 

@@ -4,6 +4,8 @@
 #include <cpl_string.h>
 #include <gdal_priv.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <memory>
 
@@ -24,6 +26,7 @@ void writeGeoTiff(const std::filesystem::path& path, const LayeredGrid& grid) {
   GdalScope gdal;
   const GridSpec& spec = grid.spec();
   writeAtomically(path, [&](const std::filesystem::path& tmp) {
+    errno = 0;
     GDALDriver* driver = GetGDALDriverManager()->GetDriverByName("GTiff");
     CPLStringList options;
     // Band-interleaved so each band's tiles are compressed once, as written (pixel interleave
@@ -38,7 +41,10 @@ void writeGeoTiff(const std::filesystem::path& path, const LayeredGrid& grid) {
     DatasetPtr ds(driver->Create(tmp.c_str(), spec.cols, spec.rows,
                                  static_cast<int>(grid.names().size()), GDT_Float32,
                                  options.List()));
-    if (!ds) throw Error(path.string() + ": cannot create GeoTIFF" + gdal.lastError());
+    if (!ds) {
+      throw Error(path.string() + ": cannot create GeoTIFF" + writeFailureReason(tmp) +
+                  gdal.lastError());
+    }
     double gt[6] = {spec.origin.x(), spec.cell_size, 0.0, spec.origin.y(), 0.0, -spec.cell_size};
     ds->SetGeoTransform(gt);
     if (!spec.crs_wkt.empty()) ds->SetProjection(spec.crs_wkt.c_str());
@@ -51,14 +57,16 @@ void writeGeoTiff(const std::filesystem::path& path, const LayeredGrid& grid) {
       band->SetDescription(name.c_str());
       if (band->RasterIO(GF_Write, 0, 0, spec.cols, spec.rows, const_cast<float*>(data.ptr<float>()),
                          spec.cols, spec.rows, GDT_Float32, 0, 0) != CE_None) {
-        throw Error(path.string() + ": cannot write band '" + name + "'" + gdal.lastError());
+        throw Error(path.string() + ": cannot write band '" + name + "'" +
+                    writeFailureReason(tmp) + gdal.lastError());
       }
     }
     // GDAL 3.6 reports a failed final flush only through the error state.
     CPLErrorReset();
     ds.reset();
     if (CPLGetLastErrorType() == CE_Failure || CPLGetLastErrorType() == CE_Fatal) {
-      throw Error(path.string() + ": cannot finish writing the GeoTIFF" + gdal.lastError());
+      throw Error(path.string() + ": cannot finish writing the GeoTIFF" +
+                  writeFailureReason(tmp) + gdal.lastError());
     }
   });
 }
@@ -71,6 +79,9 @@ LayeredGrid readGeoTiff(const std::filesystem::path& path) {
   if (!ds) throw InputError(name, "cannot open as a raster" + gdal.lastError());
   double gt[6];
   if (ds->GetGeoTransform(gt) != CE_None) throw InputError(name, "raster has no georeference");
+  if (!std::all_of(gt, gt + 6, [](double v) { return std::isfinite(v); }) || !(gt[1] > 0.0)) {
+    throw InputError(name, "raster georeference is not finite or has no positive cell size");
+  }
   if (gt[2] != 0.0 || gt[4] != 0.0 || gt[5] >= 0.0) {
     throw InputError(name, "raster is not north-up (rotated or flipped geotransform)");
   }

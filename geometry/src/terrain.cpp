@@ -5,8 +5,10 @@
 #include <octomap/OcTree.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <climits>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <limits>
@@ -436,8 +438,9 @@ void TerrainModel::save(const std::filesystem::path& bt) const {
     if (m.tree->getRoot() != nullptr) {
       m.tree->writeBinaryNode(out, m.tree->getRoot());
     }
-    if (!out || !out.flush()) {
-      throw Error(bt.string() + ": cannot write the terrain model");
+    out.close();
+    if (!out) {
+      throw Error(bt.string() + ": cannot write the terrain model (" + std::strerror(errno) + ")");
     }
   });
 }

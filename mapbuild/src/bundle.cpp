@@ -80,7 +80,11 @@ MapBundle readBundle(const fs::path& dir) {
     if (bundle.manifest.is_discarded()) throw InputError(manifest.string(), "is not valid JSON");
     const auto t = bundle.manifest.find("terrain");
     if (t != bundle.manifest.end() && t->is_object()) {
-      const fs::path bt = dir / t->value("file", std::string("terrain.bt"));
+      const auto file = t->find("file");
+      if (file != t->end() && !file->is_string()) {
+        throw InputError(manifest.string(), "key 'terrain.file' must be a string");
+      }
+      const fs::path bt = dir / (file != t->end() ? file->get<std::string>() : "terrain.bt");
       if (!fs::exists(bt)) throw InputError(bt.string(), "missing: manifest.json lists a terrain model");
       bundle.terrain_bt = bt;
     }

@@ -159,6 +159,13 @@ RegionConfig regionConfigFrom(const YamlNode& root, const fs::path& yaml) {
       cfg.sigma_m = *cfg.radius_m / 2.0;
     }
     cfg.sigma_m = positive(n, "sigma_m", cfg.sigma_m);
+    // Beyond that the halo (halo_sigmas · σ) overflows any projected CRS and the roads window
+    // becomes meaningless; such a buffer is flat over any region anyway.
+    constexpr double kMaxSigmaM = 1e7;
+    if (cfg.sigma_m > kMaxSigmaM) {
+      n.child(n.has("radius_m") ? "radius_m" : "sigma_m")
+          .fail("gives a σ over 1e7 m (10 000 km); use a smaller buffer");
+    }
     cfg.halo_sigmas = n.number("halo_sigmas", cfg.halo_sigmas);
     if (cfg.halo_sigmas < 0 || cfg.halo_sigmas > 10) n.child("halo_sigmas").fail("expected a value in [0, 10]");
   }

@@ -6,6 +6,7 @@
 #include <ogr_spatialref.h>
 #include <ogrsf_frmts.h>
 
+#include <cerrno>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -453,6 +454,14 @@ void writePolygonsGeoJson(const fs::path& path, const std::vector<Polygon>& poly
       if (layer->CreateFeature(&feature) != OGRERR_NONE) {
         throw Error(path.string() + ": cannot write a polygon" + gdal.lastError());
       }
+    }
+    // The GeoJSON driver writes on close and reports a failure only through the error state.
+    CPLErrorReset();
+    errno = 0;
+    ds.reset();
+    if (CPLGetLastErrorType() == CE_Failure || CPLGetLastErrorType() == CE_Fatal) {
+      throw Error(path.string() + ": cannot write the file" + geometry::writeFailureReason(tmp) +
+                  gdal.lastError());
     }
   });
 }

@@ -9,6 +9,7 @@
 
 #include "deroa/geometry/error.hpp"
 #include "deroa/planner/faults.hpp"
+#include "deroa/planner/memory_budget.hpp"
 #include "deroa/planner/metrics.hpp"
 #include "deroa/planner/reward.hpp"
 #include "deroa/planner/rng.hpp"
@@ -49,7 +50,8 @@ constexpr std::uint64_t kUavStreamBase = 100;
 
 void validateMission(const MissionConfig& config,
                      const PlanningMap& map,
-                     const std::string& source) {
+                     const std::string& source,
+                     int parallel_runs) {
   validateConfig(config, source);
   const geometry::GridSpec& spec = map.prior.spec();
   if (spec.rows <= 0 || spec.cols <= 0 || !(spec.cell_size > 0.0)) {
@@ -119,6 +121,7 @@ void validateMission(const MissionConfig& config,
                                  num(spec.minY()) + ".." + num(spec.maxY()) + ")");
   }
   (void)startCells(config, map, source);
+  checkPlanningMemory(config, map, source, parallel_runs);
 }
 
 std::vector<geometry::Cell> startCells(const MissionConfig& config,

@@ -105,18 +105,52 @@ std::vector<T> listAs(const YAML::Node& n,
   return out;
 }
 
-}  // namespace
-
-ExperimentConfig loadExperimentConfig(const std::filesystem::path& yaml, ExperimentKind kind) {
-  const std::string source = yaml.string();
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(source);
-  } catch (const YAML::BadFile&) {
-    throw InputError(source, "cannot read the experiment configuration (missing or unreadable)");
-  } catch (const YAML::Exception& e) {
-    throw InputError(source + ":" + std::to_string(e.mark.line + 1), e.msg);
+/// A repeated entry would put the same seeds twice into one table cell (or one column twice):
+/// refused, naming both positions.
+template <typename T>
+void checkDistinct(const std::vector<T>& values,
+                   const YAML::Node& list,
+                   const std::string& key,
+                   const std::string& source) {
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (values[i] == values[j]) {
+        fail(source, list[i],
+             "key '" + key + "[" + std::to_string(i) + "]' repeats '" + key + "[" +
+                 std::to_string(j) + "]'; list each value once");
+      }
+    }
   }
+}
+
+std::vector<PlannerKind> plannersOf(const YAML::Node& n,
+                                    const std::string& key,
+                                    const std::string& source) {
+  std::vector<PlannerKind> out;
+  const auto names = listAs<std::string>(n, key, source, "planner names");
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const auto k = parsePlannerKind(names[i]);
+    if (!k) {
+      fail(source, n[i],
+           "key '" + key + "[" + std::to_string(i) +
+               "]' must be one of deroa, pso, greedy, lawnmower, found '" + names[i] + "'");
+    }
+    out.push_back(*k);
+  }
+  checkDistinct(out, n, key, source);
+  return out;
+}
+
+std::string num(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+ExperimentConfig parseExperiment(const YAML::Node& root,
+                                 const std::filesystem::path& yaml,
+                                 ExperimentKind kind,
+                                 const std::string& source) {
   checkKeys(root, {"mission", "base_seed", "planners", "fleet_size", "feasibility", "robustness",
                    "quality", "runtime"},
             "", source);
@@ -125,30 +159,33 @@ ExperimentConfig loadExperimentConfig(const std::filesystem::path& yaml, Experim
   if (!root["mission"]) {
     throw InputError(source, "key 'mission' (path of the base mission.yaml) is required");
   }
-  c.mission_path = yaml.parent_path() / scalarAs<std::string>(root["mission"], "mission", source,
-                                                             "a path");
+  const auto mission = scalarAs<std::string>(root["mission"], "mission", source, "a path");
+  c.mission_path = yaml.parent_path() / mission;
+  std::error_code ec;
+  if (mission.empty() || !std::filesystem::is_regular_file(c.mission_path, ec)) {
+    fail(source, root["mission"],
+         "key 'mission' = '" + mission + "': no mission file at " + c.mission_path.string());
+  }
   c.mission = loadMissionConfig(c.mission_path);
   if (root["base_seed"]) {
-    c.base_seed = scalarAs<std::uint64_t>(root["base_seed"], "base_seed", source,
-                                          "a non-negative integer");
+    const YAML::Node n = root["base_seed"];
+    // yaml-cpp reads "-1" as 2^64 − 1 for unsigned types; a seed is never negative.
+    if (!n.IsScalar() || n.Scalar().empty() || n.Scalar().front() == '-') {
+      fail(source, n, "key 'base_seed' must be a non-negative integer");
+    }
+    c.base_seed = scalarAs<std::uint64_t>(n, "base_seed", source, "a non-negative integer");
   }
   c.planners = {PlannerKind::Deroa, PlannerKind::Pso, PlannerKind::Greedy, PlannerKind::Lawnmower};
   if (root["planners"]) {
-    c.planners.clear();
-    const auto names = listAs<std::string>(root["planners"], "planners", source, "planner names");
-    for (std::size_t i = 0; i < names.size(); ++i) {
-      const auto k = parsePlannerKind(names[i]);
-      if (!k) {
-        fail(source, root["planners"][i],
-             "key 'planners[" + std::to_string(i) + "]' must be one of deroa, pso, greedy, "
-             "lawnmower, found '" + names[i] + "'");
-      }
-      c.planners.push_back(*k);
-    }
+    c.planners = plannersOf(root["planners"], "planners", source);
   }
   int fleet = c.mission.uav_count;
   if (root["fleet_size"]) {
     fleet = scalarAs<int>(root["fleet_size"], "fleet_size", source, "an integer");
+    if (fleet < 1) {
+      fail(source, root["fleet_size"],
+           "key 'fleet_size' must be >= 1, found " + std::to_string(fleet));
+    }
   }
   c.fleet_sizes = {fleet};
   const std::string section = experimentKindName(kind);
@@ -161,48 +198,148 @@ ExperimentConfig loadExperimentConfig(const std::filesystem::path& yaml, Experim
   if (!e) {
     throw InputError(source, "section '" + section + "' is missing");
   }
-  if (e["times_min"]) {
-    c.times_min = listAs<double>(e["times_min"], section + ".times_min", source, "minutes");
-  } else if (e["time_min"]) {
-    c.times_min = {scalarAs<double>(e["time_min"], section + ".time_min", source, "minutes")};
-  } else {
+  if (e["times_min"] && e["time_min"]) {
+    fail(source, e["time_min"],
+         "keys '" + section + ".times_min' and '" + section + ".time_min': give one, not both");
+  }
+  if (!e["times_min"] && !e["time_min"]) {
     throw InputError(source, "key '" + section + ".times_min' is required");
+  }
+  // (No Node reassignment: yaml-cpp's Node::operator= writes through to the referenced node.)
+  const bool single = !e["times_min"];
+  const std::string times_key = section + (single ? ".time_min" : ".times_min");
+  const YAML::Node times_node = single ? e["time_min"] : e["times_min"];
+  if (single) {
+    c.times_min = {scalarAs<double>(times_node, times_key, source, "minutes")};
+  } else {
+    c.times_min = listAs<double>(times_node, times_key, source, "minutes");
+    checkDistinct(c.times_min, times_node, times_key, source);
+  }
+  const double endurance_min = c.mission.endurance_s / 60.0;
+  for (std::size_t i = 0; i < c.times_min.size(); ++i) {
+    const double t = c.times_min[i];
+    if (!(t > 0.0) || !(t <= endurance_min)) {
+      const bool list = times_node.IsSequence();
+      fail(source, list ? times_node[i] : times_node,
+           "key '" + times_key + (list ? "[" + std::to_string(i) + "]" : "") +
+               "' must be > 0 and at most the mission's endurance 'fleet.endurance_h' (" +
+               num(endurance_min) + " min), found " + num(t));
+    }
   }
   if (e["runs"]) {
     c.runs = scalarAs<int>(e["runs"], section + ".runs", source, "an integer");
+    if (c.runs < 1) {
+      fail(source, e["runs"],
+           "key '" + section + ".runs' must be >= 1, found " + std::to_string(c.runs));
+    }
   }
   if (e["fleet_sizes"]) {
-    c.fleet_sizes = listAs<int>(e["fleet_sizes"], section + ".fleet_sizes", source, "integers");
+    const YAML::Node n = e["fleet_sizes"];
+    const std::string key = section + ".fleet_sizes";
+    c.fleet_sizes = listAs<int>(n, key, source, "integers");
+    for (std::size_t i = 0; i < c.fleet_sizes.size(); ++i) {
+      if (c.fleet_sizes[i] < 1) {
+        fail(source, n[i],
+             "key '" + key + "[" + std::to_string(i) + "]' must be >= 1, found " +
+                 std::to_string(c.fleet_sizes[i]));
+      }
+    }
+    checkDistinct(c.fleet_sizes, n, key, source);
   }
   if (e["planners"]) {
-    c.planners.clear();
-    for (const auto& n : listAs<std::string>(e["planners"], section + ".planners", source,
-                                             "planner names")) {
-      const auto k = parsePlannerKind(n);
-      if (!k) {
-        fail(source, e["planners"], "unknown planner '" + n + "' in '" + section + ".planners'");
-      }
-      c.planners.push_back(*k);
-    }
+    c.planners = plannersOf(e["planners"], section + ".planners", source);
   }
   if (e["fault_rate_per_hour"]) {
-    c.fault_rate_per_hour = scalarAs<double>(e["fault_rate_per_hour"],
-                                             section + ".fault_rate_per_hour", source, "a number");
-  }
-  if (c.runs < 1) {
-    fail(source, e["runs"], "key '" + section + ".runs' must be >= 1");
-  }
-  for (const double t : c.times_min) {
-    if (!(t > 0.0) || t * 60.0 > c.mission.endurance_s) {
-      fail(source, e["times_min"], "mission times must be > 0 and within the endurance");
+    const std::string key = section + ".fault_rate_per_hour";
+    const double rate = scalarAs<double>(e["fault_rate_per_hour"], key, source, "a number");
+    if (!(rate > 0.0) || !std::isfinite(rate)) {
+      fail(source, e["fault_rate_per_hour"],
+           "key '" + key + "' must be a finite rate > 0 [1/h] (leave it out for the mission's "
+           "own faults), found " + num(rate));
     }
+    c.fault_rate_per_hour = rate;
+  }
+  return c;
+}
+
+}  // namespace
+
+ExperimentConfig loadExperimentConfig(const std::filesystem::path& yaml, ExperimentKind kind) {
+  const std::string source = yaml.string();
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(source);
+  } catch (const YAML::BadFile&) {
+    throw InputError(source, "cannot read the experiment configuration (missing or unreadable)");
+  } catch (const YAML::Exception& e) {
+    throw InputError(source + ":" + std::to_string(e.mark.line + 1) + ":" +
+                         std::to_string(e.mark.column + 1),
+                     "YAML syntax error: " + e.msg);
+  }
+  if (!root.IsMap()) {
+    throw InputError(source, "the experiment file must be a YAML mapping (mission, planners, "
+                             "one section per experiment)");
+  }
+  // yaml-cpp throws from conversions in unusual documents (e.g. a mapping used as a key);
+  // those are still the user's file to fix.
+  try {
+    return parseExperiment(root, yaml, kind, source);
+  } catch (const YAML::Exception& e) {
+    const std::string where = e.mark.is_null() ? source
+                                               : source + ":" + std::to_string(e.mark.line + 1) +
+                                                     ":" + std::to_string(e.mark.column + 1);
+    throw InputError(where, "unexpected YAML structure (" + e.msg + ")");
+  }
+}
+
+void validateExperimentConfig(const ExperimentConfig& c, const std::string& source) {
+  const std::string section = experimentKindName(c.kind);
+  auto bad = [&](const std::string& key, const std::string& msg) {
+    throw InputError(source, "'" + key + "' " + msg);
+  };
+  auto distinct = [&](const auto& v, const std::string& key) {
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      for (std::size_t j = 0; j < i; ++j) {
+        if (v[i] == v[j]) {
+          bad(key, "lists entry " + std::to_string(j) + " twice (again at " + std::to_string(i) +
+                       "); list each value once");
+        }
+      }
+    }
+  };
+  if (c.runs < 1) {
+    bad(section + ".runs", "must be >= 1, found " + std::to_string(c.runs));
+  }
+  if (c.planners.empty()) {
+    bad("planners", "must name at least one planner");
+  }
+  distinct(c.planners, "planners");
+  if (c.fleet_sizes.empty()) {
+    bad(section + ".fleet_sizes", "must list at least one fleet size");
   }
   for (const int n : c.fleet_sizes) {
     if (n < 1) {
-      fail(source, e["fleet_sizes"], "fleet sizes must be >= 1");
+      bad(section + ".fleet_sizes", "must be >= 1, found " + std::to_string(n));
     }
   }
-  return c;
+  distinct(c.fleet_sizes, section + ".fleet_sizes");
+  if (c.times_min.empty()) {
+    bad(section + ".times_min", "must list at least one mission time");
+  }
+  const double endurance_min = c.mission.endurance_s / 60.0;
+  for (const double t : c.times_min) {
+    if (!(t > 0.0) || !(t <= endurance_min)) {
+      bad(section + ".times_min",
+          "must be > 0 and at most the mission's endurance 'fleet.endurance_h' (" +
+              num(endurance_min) + " min), found " + num(t));
+    }
+  }
+  distinct(c.times_min, section + ".times_min");
+  if (c.fault_rate_per_hour &&
+      (!(*c.fault_rate_per_hour > 0.0) || !std::isfinite(*c.fault_rate_per_hour))) {
+    bad(section + ".fault_rate_per_hour",
+        "must be a finite rate > 0 [1/h], found " + num(*c.fault_rate_per_hour));
+  }
 }
 
 // ---------------------------------------------------------------------------------------------

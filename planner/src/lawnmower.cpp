@@ -12,6 +12,7 @@ namespace deroa::planner {
 
 namespace {
 constexpr int kUnreachable = std::numeric_limits<int>::max();
+constexpr long long kDeadEnd = 1LL << 60;  // above every distance score (≤ 2^20·10^6 + cells²)
 
 int chebyshev(geometry::Cell a, geometry::Cell b) {
   return std::max(std::abs(a.row - b.row), std::abs(a.col - b.col));
@@ -254,6 +255,20 @@ PlanChoice LawnmowerPlanner::plan(const PlanRequest& request, Rng& /*rng*/) {
       if (field != nullptr) {
         const int d = (*field)[static_cast<std::size_t>(next.cell.row * spec.cols + next.cell.col)];
         score += static_cast<long long>(d == kUnreachable ? 1 << 20 : d) * 1000000LL;
+      }
+      // A step after which no step is feasible boxes the UAV in: taken only when nothing else
+      // is feasible. (A UAV entering its sweep facing the wrong way keeps flying away from the
+      // goal, which moves with it; without this it flew straight into the map edge, where all
+      // three moves leave the map, and stopped there. Now it turns along the edge and back.)
+      bool dead_end = true;
+      for (const Turn t2 : {0, -1, 1}) {
+        if (ev.stepFeasible(next, t2)) {
+          dead_end = false;
+          break;
+        }
+      }
+      if (dead_end) {
+        score += kDeadEnd;
       }
       if (score < best_score) {
         best_score = score;

@@ -10,6 +10,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "deroa/geometry/error.hpp"
+#include "deroa/planner/memory_budget.hpp"
 
 namespace deroa::planner {
 
@@ -362,7 +363,14 @@ MissionConfig parseNode(const YAML::Node& root, const std::string& source) {
     faults.finish();
   }
 
+  {
+    Section limits = top.child("limits");
+    limits.readNumber("max_memory_gb", cfg.limits.max_memory_gb, 0.0, kInf, true);
+    limits.finish();
+  }
+
   top.finish();
+  cfg.source = source;
   validateConfig(cfg, source);
   return cfg;
 }
@@ -475,6 +483,17 @@ void validateConfig(const MissionConfig& c, const std::string& source) {
   }
   if (c.generations < 0) {
     bad("planner.generations", "must be >= 0");
+  }
+  if (!(c.limits.max_memory_gb > 0.0 && std::isfinite(c.limits.max_memory_gb))) {
+    bad("limits.max_memory_gb",
+        "must be a number > 0, found " + formatNumber(c.limits.max_memory_gb));
+  }
+  if (const double bytes = optimizerMemoryBytes(c); bytes > c.limits.max_memory_gb * 1e9) {
+    bad("planner.population",
+        "x 'planner.horizon' (" + std::to_string(c.population) + " x " +
+            std::to_string(c.horizon) + " genes) needs an estimated " + formatNumber(bytes / 1e9) +
+            " GB for the optimizer, over the memory budget of " +
+            formatNumber(c.limits.max_memory_gb) + " GB (limits.max_memory_gb)");
   }
   if (!(c.mutation_factor >= 0.0 && c.mutation_factor <= 2.0)) {
     bad("planner.mutation_factor", "must lie in [0, 2]");

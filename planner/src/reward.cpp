@@ -2,6 +2,7 @@
 #include "deroa/planner/reward.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -16,6 +17,8 @@ TimedPoint pointOf(const geometry::GridSpec& spec, const Pose& pose) {
   return {pose.time_s, xy.x(), xy.y()};
 }
 
+constexpr int kMaxMemoDepth = 7;
+
 }  // namespace
 
 RewardEvaluator::RewardEvaluator(const WorldModel& world,
@@ -24,6 +27,18 @@ RewardEvaluator::RewardEvaluator(const WorldModel& world,
     : world_(world), tables_(tables), params_(params) {
   seen_.assign(static_cast<std::size_t>(world_.spec().cellCount()), 0U);
   s4_norm_ = 2.0 * params_.horizon * std::max(1, tables_.maxLeadingEdge());
+  // Prefixes of up to L − 1 turns (the full plan is the optimizers' own cache), at most
+  // 3^7 = 2187 nodes on the deepest level.
+  memo_depth_ = std::clamp(params_.horizon - 1, 0, kMaxMemoDepth);
+  memo_offset_.assign(static_cast<std::size_t>(memo_depth_) + 1, 0);
+  int nodes = 0;
+  int level = 1;
+  for (int k = 1; k <= memo_depth_; ++k) {
+    level *= 3;
+    memo_offset_[static_cast<std::size_t>(k)] = nodes;
+    nodes += level;
+  }
+  memo_.assign(static_cast<std::size_t>(nodes), PrefixState{});
 }
 
 void RewardEvaluator::begin(const Pose& start,
@@ -34,9 +49,13 @@ void RewardEvaluator::begin(const Pose& start,
   others_working_ = others_working;
   if (eval_epoch_ >= std::numeric_limits<std::uint32_t>::max() - 1000000U) {
     std::fill(seen_.begin(), seen_.end(), 0U);
+    for (PrefixState& m : memo_) {
+      m.stamp = 0U;
+    }
     eval_epoch_ = 0;
   }
   call_epoch_ = ++eval_epoch_;
+  memo_cells_.clear();
   const int rows = world_.rows();
   const int cols = world_.cols();
   auto stamp = [&](const Pose& pose) {
@@ -143,13 +162,46 @@ RewardBreakdown RewardEvaluator::evaluate(const Turn* plan) {
   const std::size_t n_neighbours = neighbours_.size();
 
   Pose pose = start_;
-  TimedPoint prev = pointOf(spec, pose);
   int connected_steps = 0;
   bool feasible = true;
   double hc = 0.0;
   double dc = 0.0;
-  for (int k = 0; k < horizon; ++k) {
+  // Resume after the longest prefix of `plan` memoized in this call (see PrefixState): its
+  // state, and its counted cells stamped again for this evaluation.
+  std::array<std::size_t, kMaxMemoDepth + 1> node{};
+  int k0 = 0;
+  {
+    std::size_t code = 0;
+    bool chain = true;
+    for (int k = 1; k <= memo_depth_; ++k) {
+      code = code * 3 + static_cast<std::size_t>(plan[k - 1] + 1);
+      node[static_cast<std::size_t>(k)] =
+          static_cast<std::size_t>(memo_offset_[static_cast<std::size_t>(k)]) + code;
+      chain = chain && memo_[node[static_cast<std::size_t>(k)]].stamp == pre;
+      if (chain) {
+        k0 = k;
+      }
+    }
+  }
+  if (k0 > 0) {
+    for (int k = 1; k <= k0; ++k) {
+      const PrefixState& m = memo_[node[static_cast<std::size_t>(k)]];
+      for (int c = m.cells_begin; c < m.cells_end; ++c) {
+        seen_[static_cast<std::size_t>(memo_cells_[static_cast<std::size_t>(c)])] = epoch;
+      }
+    }
+    const PrefixState& m = memo_[node[static_cast<std::size_t>(k0)]];
+    pose = m.pose;
+    hc = m.hc;
+    dc = m.dc;
+    connected_steps = m.connected_steps;
+    out.turns = m.turns;
+    out.steps = k0;
+  }
+  TimedPoint prev = pointOf(spec, pose);
+  for (int k = k0; k < horizon; ++k) {
     const Turn turn = plan[k];
+    const int cells_begin = static_cast<int>(memo_cells_.size());
     const Pose next = stepPose(pose, turn, spec.cell_size, params_.speed_mps);
     if (next.time_s > params_.end_time_s) {
       break;  // the mission ends before this step: the rest of the plan is never flown
@@ -196,6 +248,9 @@ RewardBreakdown RewardEvaluator::evaluate(const Turn* plan) {
         continue;  // hidden by terrain from this pose
       }
       s = epoch;
+      if (k < memo_depth_) {
+        memo_cells_.push_back(i);
+      }
       const double p = world_.probabilityAt(i);
       hc += inv_tau > 0.0 ? std::min(1.0, p * inv_tau) : (p > 0.0 ? 1.0 : 0.0);
       if (world_.looksAt(i) == 0) {
@@ -205,6 +260,17 @@ RewardBreakdown RewardEvaluator::evaluate(const Turn* plan) {
     ++out.steps;
     pose = next;
     prev = cur;
+    if (k < memo_depth_) {
+      PrefixState& m = memo_[node[static_cast<std::size_t>(k) + 1]];
+      m.stamp = pre;
+      m.pose = pose;
+      m.hc = hc;
+      m.dc = dc;
+      m.connected_steps = connected_steps;
+      m.turns = out.turns;
+      m.cells_begin = cells_begin;
+      m.cells_end = static_cast<int>(memo_cells_.size());
+    }
   }
   out.feasible = feasible;
   out.feasible_steps = out.steps;

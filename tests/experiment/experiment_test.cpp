@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <sys/wait.h>
+
 #include <gtest/gtest.h>
 
 #include "deroa/geometry/error.hpp"
@@ -103,6 +105,230 @@ TEST(ExperimentRunner, CsvRoundTripsExactlyAndTableAgreesWithIt) {
   EXPECT_THROW(recordsFromCsv("bad header\n", "x.csv"), InputError);
 }
 
+// ---------------------------------------------------------------------------------------------
+// experiment.yaml: every bad file ends with one InputError naming the file, the position and
+// the key (strict like mission.yaml).
+
+class ExperimentYaml : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("deroa-experiment-yaml-" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    std::ofstream(dir_ / "mission.yaml")
+        << "seed: 1\nfleet: {count: 4, endurance_h: 2}\nmission: {duration_min: 60}\n";
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path write(const std::string& text) const {
+    const fs::path p = dir_ / "experiment.yaml";
+    std::ofstream(p) << text;
+    return p;
+  }
+
+  /// Expects loadExperimentConfig(`text`, kind) to throw one InputError whose message starts
+  /// with the file's path followed by `where` (":line:col: " or ": ") and contains every needle.
+  void expectBad(const std::string& text,
+                 ExperimentKind kind,
+                 const std::string& where,
+                 const std::vector<std::string>& needles) const {
+    const fs::path p = write(text);
+    try {
+      (void)loadExperimentConfig(p, kind);
+      ADD_FAILURE() << "no InputError for:\n" << text;
+    } catch (const InputError& e) {
+      const std::string msg = e.what();
+      EXPECT_EQ(msg.rfind(p.string() + where, 0), 0U)
+          << "message '" << msg << "' does not start with '" << p.string() + where << "'";
+      for (const auto& n : needles) {
+        EXPECT_NE(msg.find(n), std::string::npos) << "message '" << msg << "' lacks '" << n << "'";
+      }
+      EXPECT_EQ(msg.find('\n'), std::string::npos) << "one line: " << msg;
+    }
+  }
+
+  fs::path dir_;
+};
+
+constexpr ExperimentKind kRob = ExperimentKind::Robustness;
+constexpr ExperimentKind kFeas = ExperimentKind::Feasibility;
+
+TEST_F(ExperimentYaml, SampleFileLoadsWithItsValuesForEveryKind) {
+  const fs::path sample = fs::path(DEROA_SAMPLES) / "synth-zhengzhou" / "experiment.yaml";
+  const ExperimentConfig f = loadExperimentConfig(sample, kFeas);
+  EXPECT_EQ(f.fleet_sizes, (std::vector<int>{2, 5, 10}));
+  EXPECT_EQ(f.times_min, (std::vector<double>{50}));
+  EXPECT_EQ(f.runs, 10);
+  ASSERT_TRUE(f.fault_rate_per_hour.has_value());
+  EXPECT_DOUBLE_EQ(*f.fault_rate_per_hour, 0.2);
+  const ExperimentConfig r = loadExperimentConfig(sample, kRob);
+  EXPECT_EQ(r.base_seed, 5000U);
+  EXPECT_EQ(r.fleet_sizes, (std::vector<int>{10}));
+  EXPECT_EQ(r.times_min.size(), 6U);
+  EXPECT_EQ(r.runs, 25);
+  EXPECT_FALSE(r.fault_rate_per_hour.has_value());
+  EXPECT_EQ(r.planners.size(), 4U);
+  EXPECT_EQ(r.mission.fault_mode, FaultMode::Scheduled);
+  EXPECT_EQ(loadExperimentConfig(sample, ExperimentKind::Runtime).times_min.back(), 290.0);
+  EXPECT_EQ(loadExperimentConfig(sample, ExperimentKind::Quality).times_min.front(), 50.0);
+}
+
+TEST_F(ExperimentYaml, UnknownKeysAreErrorsInEverySection) {
+  expectBad("mission: mission.yaml\nplannerz: [deroa]\nrobustness: {times_min: [30]}\n", kRob,
+            ":2:1: ", {"key 'plannerz' is unknown", "planners"});
+  expectBad("mission: mission.yaml\nrobustness:\n  times_min: [30]\n  run: 3\n", kRob, ":4:3: ",
+            {"key 'robustness.run' is unknown", "runs"});
+  // A section of another experiment is checked too: a typo there is not silently ignored.
+  expectBad("mission: mission.yaml\nrobustness: {times_min: [30]}\nquality: {time: [50]}\n", kRob,
+            ":3:11: ", {"key 'quality.time' is unknown"});
+  expectBad("mission: mission.yaml\nquality: {times_min: [50]}\n", kRob, ": ",
+            {"section 'robustness' is missing"});
+}
+
+TEST_F(ExperimentYaml, WrongTypesNameTheKeyAndPosition) {
+  const std::string head = "mission: mission.yaml\n";
+  expectBad(head + "base_seed: abc\nrobustness: {times_min: [30]}\n", kRob, ":2:12: ",
+            {"key 'base_seed'", "non-negative integer"});
+  expectBad(head + "base_seed: -1\nrobustness: {times_min: [30]}\n", kRob, ":2:12: ",
+            {"key 'base_seed'", "non-negative integer"});
+  expectBad(head + "fleet_size: [10]\nrobustness: {times_min: [30]}\n", kRob, ":2:13: ",
+            {"key 'fleet_size'", "integer"});
+  expectBad(head + "robustness: {times_min: 30}\n", kRob, ":2:25: ",
+            {"key 'robustness.times_min'", "non-empty list"});
+  expectBad(head + "robustness: {times_min: [30, x]}\n", kRob, ":2:30: ",
+            {"key 'robustness.times_min[1]'", "minutes"});
+  expectBad(head + "robustness: {times_min: [30], runs: three}\n", kRob, ":2:37: ",
+            {"key 'robustness.runs'", "integer"});
+  expectBad(head + "robustness: {times_min: [30], runs: 2.5}\n", kRob, ":2:37: ",
+            {"key 'robustness.runs'", "integer"});
+  expectBad(head + "robustness: [30, 40]\n", kRob, ":2:13: ",
+            {"key 'robustness' must be a mapping"});
+  expectBad(head + "robustness: {times_min: [30], fault_rate_per_hour: high}\n", kRob, ":2:52: ",
+            {"key 'robustness.fault_rate_per_hour'", "number"});
+  expectBad(head + "planners: deroa\nrobustness: {times_min: [30]}\n", kRob, ":2:11: ",
+            {"key 'planners'", "non-empty list"});
+  expectBad("- mission.yaml\n- 30\n", kRob, ": ", {"must be a YAML mapping"});
+  expectBad("", kRob, ": ", {"must be a YAML mapping"});
+  // A mapping used as a key makes yaml-cpp throw from inside the loader: still an InputError.
+  expectBad(head + "? [a, b]\n: 1\nrobustness: {times_min: [30]}\n", kRob, ":", {"YAML"});
+  expectBad(head + "robustness: {times_min: [30]\n", kRob, ":", {"YAML syntax error"});
+}
+
+TEST_F(ExperimentYaml, PlannerListsMustNameDistinctKnownPlanners) {
+  const std::string tail = "robustness: {times_min: [30]}\n";
+  expectBad("mission: mission.yaml\nplanners: []\n" + tail, kRob, ":2:11: ",
+            {"key 'planners'", "non-empty list"});
+  expectBad("mission: mission.yaml\nplanners: [deroa, rrt]\n" + tail, kRob, ":2:19: ",
+            {"key 'planners[1]'", "found 'rrt'", "deroa, pso, greedy, lawnmower"});
+  expectBad("mission: mission.yaml\nplanners: [deroa, pso, deroa]\n" + tail, kRob, ":2:24: ",
+            {"key 'planners[2]' repeats 'planners[0]'"});
+  expectBad("mission: mission.yaml\nrobustness: {times_min: [30], planners: []}\n", kRob,
+            ":2:41: ", {"key 'robustness.planners'", "non-empty list"});
+  expectBad("mission: mission.yaml\nrobustness: {times_min: [30], planners: [gs]}\n", kRob,
+            ":2:42: ", {"key 'robustness.planners[0]'", "found 'gs'"});
+}
+
+TEST_F(ExperimentYaml, RunsTimesFleetSizesAndFaultRatesMustBePositive) {
+  const std::string head = "mission: mission.yaml\n";
+  expectBad(head + "robustness: {times_min: [30], runs: 0}\n", kRob, ":2:37: ",
+            {"key 'robustness.runs' must be >= 1, found 0"});
+  expectBad(head + "robustness: {times_min: [30], runs: -2}\n", kRob, ":2:37: ",
+            {"key 'robustness.runs' must be >= 1, found -2"});
+  expectBad(head + "robustness: {times_min: [30, 0]}\n", kRob, ":2:30: ",
+            {"key 'robustness.times_min[1]' must be > 0", "found 0"});
+  expectBad(head + "robustness: {times_min: [-10]}\n", kRob, ":2:26: ",
+            {"key 'robustness.times_min[0]'", "found -10"});
+  expectBad(head + "feasibility: {time_min: 0, fleet_sizes: [2]}\n", kFeas, ":2:25: ",
+            {"key 'feasibility.time_min' must be > 0", "found 0"});
+  // mission.yaml gives a 2 h endurance: 121 minutes cannot be flown.
+  expectBad(head + "robustness: {times_min: [30, 121]}\n", kRob, ":2:30: ",
+            {"key 'robustness.times_min[1]'", "endurance", "120 min", "found 121"});
+  expectBad(head + "robustness: {times_min: [30, .nan]}\n", kRob, ":2:30: ",
+            {"key 'robustness.times_min[1]'"});
+  expectBad(head + "robustness: {times_min: [30, 40, 30]}\n", kRob, ":2:34: ",
+            {"key 'robustness.times_min[2]' repeats 'robustness.times_min[0]'"});
+  expectBad(head + "feasibility: {time_min: 50, times_min: [50]}\n", kFeas, ":2:25: ",
+            {"'feasibility.times_min' and 'feasibility.time_min'", "not both"});
+  expectBad(head + "fleet_size: 0\nrobustness: {times_min: [30]}\n", kRob, ":2:13: ",
+            {"key 'fleet_size' must be >= 1, found 0"});
+  expectBad(head + "feasibility: {time_min: 50, fleet_sizes: [2, 0]}\n", kFeas, ":2:46: ",
+            {"key 'feasibility.fleet_sizes[1]' must be >= 1, found 0"});
+  expectBad(head + "feasibility: {time_min: 50, fleet_sizes: [2, 5, 2]}\n", kFeas, ":2:49: ",
+            {"key 'feasibility.fleet_sizes[2]' repeats 'feasibility.fleet_sizes[0]'"});
+  expectBad(head + "feasibility: {time_min: 50, fault_rate_per_hour: -0.2}\n", kFeas, ":2:50: ",
+            {"key 'feasibility.fault_rate_per_hour'", "> 0", "found -0.2"});
+  expectBad(head + "feasibility: {time_min: 50, fault_rate_per_hour: 0}\n", kFeas, ":2:50: ",
+            {"key 'feasibility.fault_rate_per_hour'", "found 0"});
+}
+
+TEST_F(ExperimentYaml, MissionFileMustExist) {
+  expectBad("mission: nope.yaml\nrobustness: {times_min: [30]}\n", kRob, ":1:10: ",
+            {"key 'mission' = 'nope.yaml'", (dir_ / "nope.yaml").string()});
+  expectBad("mission: ''\nrobustness: {times_min: [30]}\n", kRob, ":1:10: ", {"key 'mission'"});
+  expectBad("robustness: {times_min: [30]}\n", kRob, ": ", {"key 'mission'", "required"});
+  // The experiment file itself missing.
+  try {
+    (void)loadExperimentConfig(dir_ / "absent.yaml", kRob);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find((dir_ / "absent.yaml").string()), std::string::npos);
+  }
+  // A bad mission file is reported by the mission loader, naming that file, line and key.
+  std::ofstream(dir_ / "bad-mission.yaml") << "fleet: {count: 0}\n";
+  try {
+    (void)loadExperimentConfig(write("mission: bad-mission.yaml\nrobustness: {times_min: [30]}\n"),
+                               kRob);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.rfind((dir_ / "bad-mission.yaml").string() + ":1:", 0), 0U) << msg;
+    EXPECT_NE(msg.find("fleet.count"), std::string::npos) << msg;
+  }
+}
+
+TEST(ExperimentConfigCheck, OverridesAfterLoadingAreCheckedLikeTheFile) {
+  const fs::path sample = fs::path(DEROA_SAMPLES) / "synth-zhengzhou" / "experiment.yaml";
+  const ExperimentConfig good = loadExperimentConfig(sample, ExperimentKind::Robustness);
+  EXPECT_NO_THROW(validateExperimentConfig(good, "--times"));
+  auto expectBad = [&](ExperimentConfig c, const std::string& needle) {
+    try {
+      validateExperimentConfig(c, "--times");
+      ADD_FAILURE() << "no InputError for " << needle;
+    } catch (const InputError& e) {
+      const std::string msg = e.what();
+      EXPECT_EQ(msg.rfind("--times: ", 0), 0U) << msg;
+      EXPECT_NE(msg.find(needle), std::string::npos) << msg;
+    }
+  };
+  ExperimentConfig c = good;
+  c.runs = 0;
+  expectBad(c, "'robustness.runs' must be >= 1, found 0");
+  c = good;
+  c.times_min = {20, 400};  // only the second is beyond the 5 h endurance
+  expectBad(c, "found 400");
+  c.times_min = {20, 0};
+  expectBad(c, "found 0");
+  c.times_min = {20, 30, 20};
+  expectBad(c, "twice");
+  c.times_min.clear();
+  expectBad(c, "at least one mission time");
+  c = good;
+  c.fleet_sizes = {0};
+  expectBad(c, "'robustness.fleet_sizes' must be >= 1, found 0");
+  c.fleet_sizes = {5, 5};
+  expectBad(c, "twice");
+  c = good;
+  c.planners = {PlannerKind::Deroa, PlannerKind::Deroa};
+  expectBad(c, "'planners' lists entry 0 twice");
+  c.planners.clear();
+  expectBad(c, "at least one planner");
+  c = good;
+  c.fault_rate_per_hour = -1.0;
+  expectBad(c, "fault_rate_per_hour");
+}
+
 std::string readFile(const fs::path& p) {
   std::ifstream in(p);
   std::ostringstream s;
@@ -153,6 +379,83 @@ TEST(ExperimentCli, SmallRobustnessExperimentEndToEndAndShardsMerge) {
   EXPECT_NE(sh(deroa + " experiment robustness" + common + " --shard 2/2 --out " +
                (dir / "bad").string()),
             0);
+  fs::remove_all(dir);
+}
+
+/// Runs `cmd` with stdout and stderr into one string; returns the exit status (-1 if killed).
+int shOut(const std::string& cmd, std::string& output) {
+  const fs::path log = fs::temp_directory_path() / "deroa-experiment-cli-output.txt";
+  const int status = std::system((cmd + " > " + log.string() + " 2>&1").c_str());
+  output = readFile(log);
+  fs::remove(log);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(ExperimentCli, BadShardSpecsAndShardsOfDifferentConfigurationsAreRefused) {
+  const fs::path dir = fs::temp_directory_path() / "deroa-experiment-cli-refusals";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string deroa = DEROA_BINARY;
+  const std::string samples = DEROA_SAMPLES;
+  const std::string map = (dir / "s.map").string();
+  ASSERT_EQ(sh(deroa + " map build " + samples + "/synth-zhengzhou/region.yaml --out " + map), 0);
+  const std::string common = " --map " + map + " --config " + samples +
+                             "/synth-zhengzhou/experiment.yaml --times 5 --jobs 1";
+  std::string out;
+  for (const char* spec : {"0/0", "-1/2", "2/2", "a/b", "1", "3/2", "1/2x", "0/2/3", " 0/2"}) {
+    const fs::path target = dir / "bad-shard";
+    EXPECT_EQ(shOut(deroa + " experiment robustness" + common + " --runs 1 --shard '" + spec +
+                        "' --out " + target.string(),
+                    out),
+              2)
+        << "a usage error: " << spec;
+    EXPECT_NE(out.find("--shard"), std::string::npos) << spec << ": " << out;
+    EXPECT_NE(out.find(spec), std::string::npos) << "names what it found: " << out;
+    EXPECT_FALSE(fs::exists(target)) << spec;
+  }
+  // Command-line overrides are checked like the file, before any run.
+  for (const char* times : {"5,5", "5,100000"}) {
+    const fs::path target = dir / "bad-times";
+    EXPECT_EQ(shOut(deroa + " experiment robustness --map " + map + " --config " + samples +
+                        "/synth-zhengzhou/experiment.yaml --jobs 1 --runs 1 --times " + times +
+                        " --out " + target.string(),
+                    out),
+              1)
+        << times << ": " << out;
+    EXPECT_NE(out.find("--runs/--times"), std::string::npos) << out;
+    EXPECT_FALSE(fs::exists(target)) << times;
+  }
+  // Two halves of different experiments (2 runs vs 3 runs per cell) must not be merged.
+  ASSERT_EQ(sh(deroa + " experiment robustness" + common + " --runs 2 --shard 0/2 --out " +
+               (dir / "a").string()),
+            0);
+  ASSERT_EQ(sh(deroa + " experiment robustness" + common + " --runs 3 --shard 1/2 --out " +
+               (dir / "b").string()),
+            0);
+  EXPECT_NE(shOut(deroa + " experiment merge " + (dir / "a").string() + " " +
+                      (dir / "b").string() + " --out " + (dir / "merged").string(),
+                  out),
+            0);
+  EXPECT_NE(out.find("different experiment configuration"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(dir / "merged"));
+  // Two halves with the same experiment.yaml but another mission.yaml neither.
+  ASSERT_EQ(sh(deroa + " experiment robustness" + common + " --runs 2 --shard 1/2 --out " +
+               (dir / "c").string()),
+            0);
+  std::ofstream(dir / "c" / "mission.yaml", std::ios::app) << "# edited\n";
+  EXPECT_NE(shOut(deroa + " experiment merge " + (dir / "a").string() + " " +
+                      (dir / "c").string() + " --out " + (dir / "merged").string(),
+                  out),
+            0);
+  EXPECT_NE(out.find("different mission.yaml"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(dir / "merged"));
+  // The same shard twice: its runs would be counted twice.
+  EXPECT_NE(shOut(deroa + " experiment merge " + (dir / "a").string() + " " +
+                      (dir / "a").string() + " --out " + (dir / "merged").string(),
+                  out),
+            0);
+  EXPECT_NE(out.find("more than one shard"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(dir / "merged"));
   fs::remove_all(dir);
 }
 

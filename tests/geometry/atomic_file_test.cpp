@@ -2,10 +2,15 @@
 #include "deroa/geometry/atomic_file.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <csignal>
+#include <cstring>
 #include <stdexcept>
 
+#include "deroa/geometry/error.hpp"
 #include "test_support.hpp"
 
 namespace deroa::geometry {
@@ -110,6 +115,62 @@ TEST(AtomicFile, WriteTextFileWritesTheText) {
   writeTextFile(target, "second");
   EXPECT_EQ(test::readFile(target), "second");
   EXPECT_TRUE(test::tmpSiblings(target).empty());
+}
+
+}  // namespace
+}  // namespace deroa::geometry
+
+namespace deroa::geometry {
+namespace {
+
+TEST(AtomicFile, ErrorsNameTheTargetNotTheTemporary) {
+  test::TempDir dir;
+  const auto target = dir / "out.map";
+  try {
+    writeAtomically(target, [](const fs::path& tmp) {
+      throw InputError(tmp.string() + "/layers.tif", "cannot finish writing");
+    });
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), target.string() + "/layers.tif: cannot finish writing");
+  }
+  EXPECT_TRUE(test::entriesStartingWith(dir.path(), "").empty());
+}
+
+// A file size limit (RLIMIT_FSIZE, SIGXFSZ ignored) makes write() fail with EFBIG, as a full disk
+// fails with ENOSPC: writeTextFile must say so, name the file and leave nothing behind. Run in a
+// child process so the limit does not reach the test runner.
+TEST(AtomicFile, WriteTextFileReportsTheSystemReasonAndLeavesNothing) {
+  test::TempDir dir;
+  const auto target = dir / "big.txt";
+  int fds[2];
+  ASSERT_EQ(::pipe(fds), 0);
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::close(fds[0]);
+    ::signal(SIGXFSZ, SIG_IGN);
+    const rlimit limit{4096, 4096};
+    ::setrlimit(RLIMIT_FSIZE, &limit);
+    std::string message = "no error";
+    try {
+      writeTextFile(target, std::string(100000, 'x'));
+    } catch (const Error& e) {
+      message = e.what();
+    }
+    (void)!::write(fds[1], message.data(), message.size());
+    ::_exit(0);
+  }
+  ::close(fds[1]);
+  std::string message;
+  char buf[512];
+  for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) > 0;) message.append(buf, std::size_t(n));
+  ::close(fds[0]);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  EXPECT_NE(message.find(target.string()), std::string::npos) << message;
+  EXPECT_NE(message.find(std::strerror(EFBIG)), std::string::npos) << message;
+  EXPECT_TRUE(test::entriesStartingWith(dir.path(), "").empty());
 }
 
 }  // namespace

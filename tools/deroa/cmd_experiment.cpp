@@ -213,19 +213,19 @@ void writeReport(const fs::path& tmp,
   }
 }
 
-std::pair<int, int> parseShard(const std::string& s) {
+/// "i/n" with 0 <= i < n, digits only; nullopt otherwise.
+std::optional<std::pair<int, int>> parseShard(const std::string& s) {
   const auto slash = s.find('/');
-  try {
-    if (slash != std::string::npos) {
-      const int i = std::stoi(s.substr(0, slash));
-      const int n = std::stoi(s.substr(slash + 1));
-      if (n >= 1 && i >= 0 && i < n) {
-        return {i, n};
-      }
-    }
-  } catch (const std::logic_error&) {
+  auto digits = [](const std::string& t) {
+    return !t.empty() && t.size() < 9 && t.find_first_not_of("0123456789") == std::string::npos;
+  };
+  if (slash == std::string::npos || !digits(s.substr(0, slash)) || !digits(s.substr(slash + 1))) {
+    return std::nullopt;
   }
-  throw CLI::ValidationError("--shard", "expected i/n with 0 <= i < n, found '" + s + "'");
+  const int i = std::stoi(s.substr(0, slash));
+  const int n = std::stoi(s.substr(slash + 1));
+  if (n < 1 || i >= n) return std::nullopt;
+  return std::pair<int, int>{i, n};
 }
 
 int experiment(const Dispatch& d, const ExperimentOptions& o) {
@@ -233,25 +233,27 @@ int experiment(const Dispatch& d, const ExperimentOptions& o) {
   planner::ExperimentConfig cfg = planner::loadExperimentConfig(o.config, kind);
   if (o.runs) cfg.runs = *o.runs;
   if (!o.times.empty()) cfg.times_min = o.times;
+  if (o.runs || !o.times.empty()) planner::validateExperimentConfig(cfg, "--runs/--times");
   const mapbuild::MapBundle bundle = mapbuild::readBundle(o.map);
   planner::PlanningMap map = planningMap(bundle);
   // Terrain occlusion as in deroa plan: every run shares the base mission's altitude.
   attachTerrain(map, bundle, o.map, cfg.mission);
-  for (const int n : cfg.fleet_sizes) {  // bad scenario: fail before hours of runs
-    planner::ExperimentConfig probe = cfg;
+  const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+  // A bad scenario fails before hours of runs: every fleet size at the longest time, with the
+  // memory of `jobs` missions at once.
+  for (const int n : cfg.fleet_sizes) {
     planner::RunSpec s;
     s.uav_count = n;
-    s.time_min = cfg.times_min.front();
-    planner::validateMission(planner::runMission(probe, s), map, cfg.mission_path.string());
+    s.time_min = *std::max_element(cfg.times_min.begin(), cfg.times_min.end());
+    planner::validateMission(planner::runMission(cfg, s), map, cfg.mission_path.string(), jobs);
   }
   std::vector<planner::RunSpec> runs = planner::experimentRuns(cfg);
   const std::size_t total_runs = runs.size();
   std::optional<std::pair<int, int>> shard;
   if (!o.shard.empty()) {
-    shard = parseShard(o.shard);
+    shard = *parseShard(o.shard);  // checked by the option's validator
     runs = planner::shardRuns(runs, shard->first, shard->second);
   }
-  const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
   const bool tty = !d.quiet && ::isatty(STDERR_FILENO);
   const auto records = planner::runExperiment(map, cfg, runs, jobs, [&](int k, int n) {
     if (!tty) return;
@@ -321,9 +323,13 @@ int merge(const Dispatch&, const MergeOptions& o) {
   }
   if (!kind) throw InputError((first / "experiment.yaml").string(), "names no experiment section");
   const planner::ExperimentConfig cfg = planner::loadExperimentConfig(first / "experiment.yaml", *kind);
+  const std::string mission = readText(first / "mission.yaml");
   for (const auto& dir : o.dirs) {
     if (readText(fs::path(dir) / "experiment.yaml") != yaml) {
       throw InputError(dir, "was made with a different experiment configuration than " + first.string());
+    }
+    if (readText(fs::path(dir) / "mission.yaml") != mission) {
+      throw InputError(dir, "was made with a different mission.yaml than " + first.string());
     }
   }
   const auto records = planner::mergeRecords(std::move(parts), o.dirs.front());
@@ -336,7 +342,7 @@ int merge(const Dispatch&, const MergeOptions& o) {
       throw InputError(o.out, "output location is not writable (" + ec.message() + ")");
     }
     geometry::writeTextFile(tmp / "experiment.yaml", yaml);
-    geometry::writeTextFile(tmp / "mission.yaml", readText(first / "mission.yaml"));
+    geometry::writeTextFile(tmp / "mission.yaml", mission);
     writeReport(tmp, cfg, records);
   });
   std::cout << "merged " << records.size() << " of " << expected << " runs from " << o.dirs.size()
@@ -361,8 +367,14 @@ void addExperimentCommand(CLI::App& app, Dispatch& d) {
     sub->add_option("--config", o->config, "experiment.yaml (base mission, planners, times, runs)")->required();
     sub->add_option("-o,--out", o->out, "Output folder: table.md, runs.csv, *.png, the configuration used")->required();
     sub->add_option("-j,--jobs", o->jobs, "Parallel runs (0 = all cores); results do not depend on it")->check(CLI::NonNegativeNumber);
-    sub->add_option("--shard", o->shard, "Run only slice i of n (0-based, runs with index % n == i); join with 'merge'");
-    sub->add_option("--runs", o->runs, "Override the runs per cell")->check(CLI::PositiveNumber);
+    sub->add_option("--shard", o->shard, "Run only slice i of n (0-based, runs with index % n == i); join with 'merge'")
+        ->check(CLI::Validator(
+            [](std::string& v) {
+              return parseShard(v) ? std::string()
+                                   : "expected i/n with 0 <= i < n, e.g. 0/4, found '" + v + "'";
+            },
+            "i/n"));
+    sub->add_option("--runs", o->runs, "Override the runs per cell")->check(CLI::Range(1, 1000000));
     sub->add_option("--times", o->times, "Override the mission times [min], e.g. --times 30,40")->delimiter(',');
     sub->callback([&d, o] { d.run = [&d, o] { return experiment(d, *o); }; });
   }

@@ -18,7 +18,7 @@ cv::Scalar uavColor(int id) {
   static const cv::Scalar palette[] = {
       {180, 119, 31}, {44, 160, 44},  {189, 103, 148}, {0, 0, 0},     {207, 190, 23},
       {194, 119, 227}, {75, 86, 140}, {255, 0, 0},     {34, 189, 188}, {127, 127, 127}};
-  return palette[(id - 1) % 10];
+  return palette[((id - 1) % 10 + 10) % 10];  // any int id, also ≤ 0
 }
 
 namespace {

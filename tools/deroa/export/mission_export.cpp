@@ -39,8 +39,10 @@ double number(const json& j, const char* key, const std::string& file, const std
 
 int integer(const json& j, const char* key, const std::string& file, const std::string& path) {
   const json& v = member(j, key, file, path);
-  if (!v.is_number_integer()) {
-    throw InputError(file, "key '" + path + key + "' must be an integer, found " + v.dump());
+  if (!v.is_number_integer() || v.get<std::int64_t>() < std::numeric_limits<int>::min() ||
+      v.get<std::int64_t>() > std::numeric_limits<int>::max()) {
+    throw InputError(file, "key '" + path + key + "' must be an integer of at most 9 digits, "
+                                                  "found " + v.dump());
   }
   return v.get<int>();
 }
@@ -87,7 +89,7 @@ json readJson(const fs::path& file) {
 
 std::string xyText(const Eigen::Vector2d& p) {
   std::ostringstream s;
-  s << std::fixed;
+  if (p.cwiseAbs().maxCoeff() < 1e12) s << std::fixed;  // else scientific: no 300-digit numbers
   s.precision(1);
   s << "(" << p.x() << ", " << p.y() << ")";
   return s.str();
@@ -271,11 +273,11 @@ ExportMission prepareMission(const json& mission,
   out.altitude_frame = options.altitude_frame;
   out.home_from_option = options.home_altitude_amsl_m.has_value();
 
-  if (!mission.is_object() || mission.value("format", "") != "deroa-mission/1") {
+  if (!mission.is_object() || mission.value("format", json()) != "deroa-mission/1") {
     throw InputError(mission_file,
                      "not a deroa mission (expected \"format\": \"deroa-mission/1\")");
   }
-  if (!map.is_object() || map.value("format", "") != "deroa-map/1") {
+  if (!map.is_object() || map.value("format", json()) != "deroa-map/1") {
     throw InputError(map_file, "not a deroa map sidecar (expected \"format\": \"deroa-map/1\")");
   }
 
@@ -334,6 +336,7 @@ ExportMission prepareMission(const json& mission,
     const std::string where = "uavs[" + std::to_string(i) + "].";
     ExportUav u;
     u.id = integer(ju, "id", mission_file, where);
+    if (u.id < 1) throw InputError(mission_file, "key '" + where + "id' must be >= 1 (1-based)");
     const json& status = member(ju, "status", mission_file, where);
     if (!status.is_string()) {
       throw InputError(mission_file, "key '" + where + "status' must be a string");
@@ -476,11 +479,13 @@ void writeAllOrNothing(const fs::path& dir, const std::vector<ExportFile>& files
   try {
     for (const ExportFile& f : files) {
       tmps.push_back(geometry::temporarySibling(dir / f.name));
-      std::ofstream out(tmps.back(), std::ios::binary);
-      out << f.text;
-      out.close();
-      if (!out) {
-        throw InputError(dir.string(), "cannot write " + f.name + " (output folder not writable?)");
+      try {
+        geometry::writeTextFile(tmps.back(), f.text);
+      } catch (const Error& e) {  // name the file asked for, not its temporary
+        std::string what = e.what();
+        const std::string tmp = tmps.back().string();
+        if (what.rfind(tmp, 0) == 0) what.replace(0, tmp.size(), (dir / f.name).string());
+        throw Error(what);
       }
     }
     for (std::size_t i = 0; i < files.size(); ++i) {

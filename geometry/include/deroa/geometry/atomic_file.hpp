@@ -13,6 +13,9 @@ std::filesystem::path temporarySibling(const std::filesystem::path& target);
 /// Calls `write(tmp)` for a temporary sibling of `target`, then renames it onto `target`.
 /// On any exception the temporary is removed and the previous `target` stays intact.
 /// Works for files and for directories (a directory target is replaced whole).
+/// A deroa::Error from `write` is rethrown (same kind) with the temporary's path in its message
+/// replaced by `target`; a std::filesystem error (e.g. the final rename) becomes a deroa::Error
+/// naming `target` and the system's reason.
 void writeAtomically(const std::filesystem::path& target,
                      const std::function<void(const std::filesystem::path&)>& write);
 
@@ -21,7 +24,14 @@ void writeAtomically(const std::filesystem::path& target,
 /// output intact and no temporary behind. Called once by the CLI.
 void removeTemporariesOnInterrupt();
 
-/// Writes a whole text file atomically. Throws deroa::Error naming the file on failure.
+/// Why writing `file` failed, as the system words it (" (No space left on device)",
+/// " (File too large)", ...), or "" when the cause cannot be told. For libraries that report a
+/// failed write without errno (GDAL): errno itself when it holds a write error, else a full
+/// file system, else a file size limit (RLIMIT_FSIZE) that `file` has come within 1 MiB of.
+std::string writeFailureReason(const std::filesystem::path& file);
+
+/// Writes a whole text file atomically. Throws deroa::Error naming the file and the system's
+/// reason ("No space left on device", "File too large", ...) on failure.
 void writeTextFile(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace deroa::geometry

@@ -36,6 +36,13 @@ struct ExperimentConfig {
 /// mission.yaml (unknown keys are errors). `mission:` is a path relative to the YAML file.
 ExperimentConfig loadExperimentConfig(const std::filesystem::path& yaml, ExperimentKind kind);
 
+/// The loader's value checks, for a config changed after loading (command-line overrides such
+/// as --runs and --times): runs ≥ 1; planners, fleet sizes and times non-empty and without
+/// repeats; fleet sizes ≥ 1; every time > 0 and within the mission's endurance; a fault rate
+/// > 0 and finite. Throws InputError naming `source` and the field. (loadExperimentConfig
+/// already applies them with file positions.)
+void validateExperimentConfig(const ExperimentConfig& config, const std::string& source);
+
 /// One run of an experiment.
 struct RunSpec {
   int index = 0;  ///< position in the full run list

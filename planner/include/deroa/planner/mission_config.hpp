@@ -51,6 +51,13 @@ struct ScheduledFault {
   double time_s = 0.0;  ///< [s] from mission start
 };
 
+/// Resource limits of a run (mission.yaml `limits:`, like region.yaml's `limits:`).
+struct PlanningLimits {
+  /// Missions whose estimated planner memory exceeds this are refused before planning [GB]
+  /// (memory_budget.hpp).
+  double max_memory_gb = 4.0;
+};
+
 /// Everything in mission.yaml, in SI units. Defaults follow the paper (section 4.1.2).
 /// The YAML schema and its units are listed in planner/README.md.
 struct MissionConfig {
@@ -98,6 +105,10 @@ struct MissionConfig {
   double fault_rate_per_hour = 0.0;  ///< per UAV, exponential failure times
   // --- simulation ---
   std::uint64_t seed = 1;
+  PlanningLimits limits;
+  /// Where the config was read from (the mission.yaml path, for messages); empty when built in
+  /// code.
+  std::string source;
 };
 
 /// Reads mission.yaml strictly: an unknown key, a wrong type or a value out of range throws
@@ -110,8 +121,8 @@ MissionConfig loadMissionConfig(const std::filesystem::path& yaml);
 MissionConfig parseMissionConfig(const std::string& yaml_text, const std::string& source);
 
 /// Map-independent checks of a config built in code (ranges, d_1 < d_2, duration ≤ endurance
-/// when given in minutes, scheduled faults naming existing UAVs). Throws InputError naming the
-/// key and `source`.
+/// when given in minutes, scheduled faults naming existing UAVs, the optimizer population
+/// within limits.max_memory_gb). Throws InputError naming the key and `source`.
 void validateConfig(const MissionConfig& config, const std::string& source);
 
 /// The footprint shape of the config's sensor.

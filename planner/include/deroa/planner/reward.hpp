@@ -108,6 +108,27 @@ class RewardEvaluator {
   std::uint32_t call_epoch_ = 0;     ///< stamp of the start/neighbour footprints this call
   std::uint32_t eval_epoch_ = 0;
   double s4_norm_ = 1.0;
+
+  /// Prefix memo, valid for one planning call (stamped with call_epoch_): the state after the
+  /// first k turns of a plan (k = 1 .. memo depth), so a plan that shares its first turns with
+  /// one evaluated before in this call resumes there. The optimizers' populations share
+  /// prefixes heavily. Results equal a full evaluation exactly: the resumed state holds the
+  /// same sums (same terms, same order), and the prefix's counted cells are re-stamped so the
+  /// rest of the plan skips the same cells. Only prefixes whose k steps were all flown are kept.
+  struct PrefixState {
+    std::uint32_t stamp = 0;
+    Pose pose;
+    double hc = 0.0;
+    double dc = 0.0;
+    int connected_steps = 0;
+    int turns = 0;
+    int cells_begin = 0;  ///< this step's counted cells: memo_cells_[cells_begin, cells_end)
+    int cells_end = 0;
+  };
+  int memo_depth_ = 0;
+  std::vector<int> memo_offset_;  ///< node of depth k, prefix code c: memo_[memo_offset_[k] + c]
+  std::vector<PrefixState> memo_;
+  std::vector<int> memo_cells_;
 };
 
 }  // namespace deroa::planner

@@ -1,0 +1,5 @@
+deroa_add_test_suite(deroa_badinput_tests
+  bad_input_catalogue_test.cpp
+)
+target_link_libraries(deroa_badinput_tests PRIVATE yaml-cpp)
+add_dependencies(deroa_badinput_tests deroa)

@@ -1,0 +1,267 @@
+// SPDX-License-Identifier: MIT
+// The planner's parts and whole missions: DE alone, one reward evaluation, one sensor frame,
+// one planning cycle of one UAV, and the paper-sized mission with DEROA, PSO, GS, lawnmower.
+//   deroa_planner_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// Map: samples/synth-zhengzhou built in memory (118 × 121 cells of 1 km, no terrain model, as
+// `deroa experiment` plans); mission: samples/synth-zhengzhou/mission.yaml (10 UAVs, 150 min).
+#include <benchmark/benchmark.h>
+
+#include <string>
+#include <vector>
+
+#include "deroa/mapbuild/config.hpp"
+#include "deroa/mapbuild/map_builder.hpp"
+#include "deroa/planner/baselines.hpp"
+#include "deroa/planner/de_optimizer.hpp"
+#include "deroa/planner/dmpc.hpp"
+#include "deroa/planner/planner.hpp"
+#include "deroa/planner/reward.hpp"
+#include "deroa/planner/sensor.hpp"
+#include "deroa/planner/turn_planner.hpp"
+#include "deroa/planner/world_model.hpp"
+
+namespace {
+
+using namespace deroa::planner;
+
+const std::string kSample = std::string(DEROA_SAMPLES) + "/synth-zhengzhou";
+
+/// The sample's prior and obstacles, built once (GDAL, ≈ 1 s) and shared by every benchmark.
+const PlanningMap& paperMap() {
+  static const PlanningMap map = [] {
+    const auto built = deroa::mapbuild::buildMap(
+        deroa::mapbuild::loadRegionConfig(kSample + "/region.yaml"));
+    PlanningMap m;
+    m.prior = built.bundle.layers.at("prior");
+    m.obstacle = deroa::geometry::Raster<std::uint8_t>(built.bundle.layers.spec());
+    built.bundle.layers.at("obstacle").mat().convertTo(m.obstacle.mat(), CV_8U);
+    m.obstacles = built.bundle.obstacles;
+    return m;
+  }();
+  return map;
+}
+
+const MissionConfig& paperMission() {
+  static const MissionConfig config = loadMissionConfig(kSample + "/mission.yaml");
+  return config;
+}
+
+/// The first planning call of UAV 1 on the fresh map: every other UAV is a neighbour at its
+/// start cell (the fleet starts packed around the map centre, so S1 and S2 checks are live),
+/// sharing "keep straight" as its plan.
+struct CycleScene {
+  const MissionConfig& config = paperMission();
+  deroa::geometry::GridSpec spec = paperMap().prior.spec();
+  FootprintTables tables{footprintShape(config), spec.cell_size};
+  WorldModel world{paperMap().prior, paperMap().obstacle, config.detection};
+  RewardParams params;
+  std::vector<deroa::geometry::Cell> starts = startCells(config, paperMap(), "bench");
+  std::vector<NeighbourPlan> plans;
+  std::vector<const NeighbourPlan*> neighbours;
+  Pose start{starts.front(), config.start_heading, 0.0};
+
+  CycleScene() {
+    params.separation_m = config.separation_m;
+    params.comm_range_m = config.comm_range_m;
+    params.threshold = config.high_probability_threshold;
+    params.speed_mps = config.speed_mps;
+    params.end_time_s = missionDurationS(config, spec);
+    params.horizon = config.horizon;
+    params.inside = config.weights_inside;
+    params.outside = config.weights_outside;
+    plans.resize(starts.size() - 1);
+    for (std::size_t u = 1; u < starts.size(); ++u) {
+      NeighbourPlan& n = plans[u - 1];
+      n.uav_id = static_cast<int>(u) + 1;
+      Pose p{starts[u], config.start_heading, 0.0};
+      const auto xy = deroa::geometry::cellCenter(spec, p.cell);
+      n.path.push_back({0.0, xy.x(), xy.y()});
+      for (int k = 0; k < config.horizon; ++k) {
+        p = stepPose(p, 0, spec.cell_size, config.speed_mps);
+        const auto q = deroa::geometry::cellCenter(spec, p.cell);
+        n.path.push_back({p.time_s, q.x(), q.y()});
+        n.planned_poses.push_back(p);
+      }
+    }
+    for (const auto& n : plans) {
+      neighbours.push_back(&n);
+    }
+  }
+};
+
+/// Uniform random L-step plans (seeded, fixed).
+std::vector<std::vector<Turn>> randomPlans(int count, int horizon) {
+  Rng rng(7);
+  std::vector<std::vector<Turn>> out(static_cast<std::size_t>(count));
+  for (auto& p : out) {
+    for (int j = 0; j < horizon; ++j) {
+      p.push_back(uniformIndex(rng, 3) - 1);
+    }
+  }
+  return out;
+}
+
+// DE alone (L = 8, P = 24, G = 24, the defaults) on a fitness that costs almost nothing: the
+// optimizer's own bookkeeping (mutation, crossover, selection, base-3 cache) per cycle.
+void BM_DeOptimizerAlone(benchmark::State& state) {
+  const MissionConfig& c = paperMission();
+  DeParams dp;
+  dp.population = c.population;
+  dp.generations = c.generations;
+  dp.mutation_factor = c.mutation_factor;
+  dp.crossover_rate = c.crossover_rate;
+  dp.reset_rate = c.reset_rate;
+  DeOptimizer de(c.horizon, dp);
+  const std::vector<std::vector<Turn>> seeds(2, std::vector<Turn>(c.horizon, 0));
+  const std::vector<Turn> goal = randomPlans(1, c.horizon).front();
+  Rng rng(3);
+  long calls = 0;
+  for (auto _ : state) {
+    const DeResult r = de.optimize(seeds, rng, [&](const Turn* x) {
+      int match = 0;
+      for (int j = 0; j < c.horizon; ++j) {
+        match += x[j] == goal[static_cast<std::size_t>(j)] ? 1 : 0;
+      }
+      return static_cast<double>(match);
+    });
+    calls += r.evaluations;
+    benchmark::DoNotOptimize(r.value);
+  }
+  state.counters["fitness_calls"] = benchmark::Counter(static_cast<double>(calls),
+                                                       benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_DeOptimizerAlone)->Unit(benchmark::kMicrosecond);
+
+// One reward evaluation (S1–S4) of a random 8-step plan from UAV 1's start, 9 neighbours.
+void BM_RewardEvaluate(benchmark::State& state) {
+  CycleScene scene;
+  RewardEvaluator evaluator(scene.world, scene.tables, scene.params);
+  evaluator.begin(scene.start, scene.neighbours, true);
+  const auto plans = randomPlans(1024, scene.params.horizon);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(evaluator.evaluate(plans[k].data()).value);
+    k = (k + 1) % plans.size();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_RewardEvaluate)->Unit(benchmark::kNanosecond);
+
+// begin() of the reward for one planning call: stamps the start and neighbour footprints.
+void BM_RewardBegin(benchmark::State& state) {
+  CycleScene scene;
+  RewardEvaluator evaluator(scene.world, scene.tables, scene.params);
+  for (auto _ : state) {
+    evaluator.begin(scene.start, scene.neighbours, true);
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_RewardBegin)->Unit(benchmark::kMicrosecond);
+
+// One sensor frame: the footprint (81 cells for R = 5 km) gets one Bayes update each (Eq. 3),
+// as the coordinator does after every step (a fixed detection pattern instead of the draws).
+void BM_FootprintMapUpdate(benchmark::State& state) {
+  CycleScene scene;
+  const auto& footprint = scene.tables.footprint(scene.start.heading);
+  int frame = 0;
+  for (auto _ : state) {
+    for (std::size_t k = 0; k < footprint.size(); ++k) {
+      const deroa::geometry::Cell c{scene.start.cell.row + footprint[k].drow,
+                                    scene.start.cell.col + footprint[k].dcol};
+      if (scene.world.enterable(c)) {
+        scene.world.observe(c, (k + static_cast<std::size_t>(frame)) % 17 == 0);
+      }
+    }
+    ++frame;
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(footprint.size()));
+}
+BENCHMARK(BM_FootprintMapUpdate)->Unit(benchmark::kNanosecond);
+
+// The footprint tables themselves (built once per mission).
+void BM_FootprintTables(benchmark::State& state) {
+  const FootprintShape shape = footprintShape(paperMission());
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(FootprintTables(shape, 1000.0).maxLeadingEdge());
+  }
+}
+BENCHMARK(BM_FootprintTables)->Unit(benchmark::kMicrosecond);
+
+// One planning cycle of one UAV: reward begin + the planner's choice (DEROA: P·(G+1) = 600
+// fitness calls before the cache; PSO the same; GS 3; lawnmower none).
+void BM_PlanningCycle(benchmark::State& state) {
+  CycleScene scene;
+  MissionConfig config = scene.config;
+  config.planner_kind = static_cast<PlannerKind>(state.range(0));
+  state.SetLabel(plannerKindName(config.planner_kind));
+  RewardEvaluator evaluator(scene.world, scene.tables, scene.params);
+  PlannerSetup setup;
+  setup.map = &paperMap();
+  setup.world = &scene.world;
+  setup.tables = &scene.tables;
+  setup.config = &config;
+  setup.reward = scene.params;
+  setup.starts = scene.starts;
+  setup.duration_s = scene.params.end_time_s;
+  const auto planner = makeTurnPlanner(setup);
+  const std::vector<Turn> previous(static_cast<std::size_t>(config.horizon), 0);
+  Rng rng(11);
+  long evaluations = 0;
+  for (auto _ : state) {
+    evaluator.begin(scene.start, scene.neighbours, true);
+    TimedReward reward(evaluator);
+    PlanRequest request;
+    request.uav_index = 0;
+    request.pose = scene.start;
+    request.previous = &previous;
+    request.neighbours = &scene.neighbours;
+    request.others_working = true;
+    request.reward = &reward;
+    const PlanChoice choice = planner->plan(request, rng);
+    evaluations += choice.evaluations;
+    benchmark::DoNotOptimize(choice.value);
+  }
+  state.counters["evaluations"] = benchmark::Counter(static_cast<double>(evaluations),
+                                                     benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_PlanningCycle)
+    ->Arg(static_cast<int>(PlannerKind::Deroa))
+    ->Arg(static_cast<int>(PlannerKind::Pso))
+    ->Arg(static_cast<int>(PlannerKind::Greedy))
+    ->Arg(static_cast<int>(PlannerKind::Lawnmower))
+    ->Unit(benchmark::kMicrosecond);
+
+// The whole paper-sized mission (mission.yaml: 10 UAVs, 150 min, UAV 3 fails at minute 20),
+// one planner per argument, same seed. Counters show what each planner found for its time.
+void BM_Mission(benchmark::State& state) {
+  const PlanningMap& map = paperMap();
+  MissionConfig config = paperMission();
+  config.planner_kind = static_cast<PlannerKind>(state.range(0));
+  state.SetLabel(plannerKindName(config.planner_kind));
+  MissionResult result;
+  for (auto _ : state) {
+    result = planMission(map, config);
+    // Not DoNotOptimize(result.metrics.coverage): with GCC, DoNotOptimize on a double lvalue
+    // can write garbage back into it (google/benchmark#903; we saw coverage = 7e-310).
+    benchmark::ClobberMemory();
+  }
+  const Metrics& m = result.metrics;
+  state.counters["coverage"] = m.coverage;
+  state.counters["hp_coverage"] = m.high_prob_coverage;
+  state.counters["discovery_eq9"] = m.discovery_probability;
+  state.counters["targets_found"] = m.targets_found;
+  state.counters["evaluations"] = static_cast<double>(m.timing.reward_evaluations);
+  state.counters["cycles"] = static_cast<double>(m.timing.planning_calls);
+}
+BENCHMARK(BM_Mission)
+    ->Arg(static_cast<int>(PlannerKind::Deroa))
+    ->Arg(static_cast<int>(PlannerKind::Pso))
+    ->Arg(static_cast<int>(PlannerKind::Greedy))
+    ->Arg(static_cast<int>(PlannerKind::Lawnmower))
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

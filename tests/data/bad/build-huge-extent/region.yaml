@@ -1,0 +1,10 @@
+name: tiny
+region:
+  crs: EPSG:32631
+  extent: [-1e300, -1e300, 1e300, 1e300]
+  cell_size_m: 100
+layers:
+  roads: {path: roads.geojson}
+  dem: {path: dem.tif}
+road_buffer: {sigma_m: 200}
+weights: {road: 0.8, flatness: 0.2, shelter: 0, vegetation: 0}
