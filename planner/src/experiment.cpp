@@ -773,7 +773,8 @@ std::string experimentMarkdown(const ExperimentConfig& c, const std::vector<RunR
                                                                             : "from the mission"))
     << ". DE population " << m.population << " × (generations " << m.generations
     << " + 1) fitness calls per UAV per cycle; PSO swarm " << m.population << " × (iterations "
-    << m.generations << " + 1): equal reward evaluations. GS scores 3 one-step turns; the "
+    << m.generations << " + 1): the same fitness calls (each optimizer's plan cache answers "
+    << "repeats, so runs.csv's reward_evaluations differ). GS scores 3 one-step turns; the "
     << "lawnmower makes none.\n\n"
     << "Cells: ours as mean ± (sample variance, n − 1); p = two-sided Welch t-test of DEROA vs "
        "that planner, **bold** when p < 0.05 (α = 0.05). Paper columns: the published "

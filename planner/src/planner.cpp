@@ -104,7 +104,8 @@ nlohmann::json plannerJson(const MissionConfig& c) {
       j["fitness_calls_per_cycle"] = budget;
       j["note"] =
           "PSO: swarm = DE population, iterations = DE generations: the same population x "
-          "(generations + 1) fitness calls per UAV per cycle as DEROA (equal reward evaluations)";
+          "(generations + 1) fitness calls per UAV per cycle as DEROA (repeated plans are answered by "
+          "each optimizer's cache: timing_ms.reward_evaluations counts the rest)";
       break;
     case PlannerKind::Greedy:
       j["fitness_calls_per_cycle"] = 3;

@@ -133,50 +133,6 @@ fs::path sampleOutput(const std::string& what) {
   return result;
 }
 
-/// Runs argv in `cwd` with stdout/stderr captured in `capture`, optionally under an
-/// RLIMIT_FSIZE of `fsize_bytes` (SIGXFSZ ignored, so a write beyond it fails with EFBIG).
-RunResult runIn(const std::vector<std::string>& argv, const fs::path& cwd, const fs::path& capture,
-                std::optional<rlim_t> fsize_bytes) {
-  const fs::path out_path = capture / "stdout";
-  const fs::path err_path = capture / "stderr";
-  RunResult result;
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    result.err = "fork failed";
-    return result;
-  }
-  if (pid == 0) {
-    const int out_fd = ::open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int err_fd = ::open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int in_fd = ::open("/dev/null", O_RDONLY);
-    if (out_fd < 0 || err_fd < 0 || in_fd < 0 || ::chdir(cwd.c_str()) != 0) ::_exit(126);
-    ::dup2(in_fd, 0);
-    ::dup2(out_fd, 1);
-    ::dup2(err_fd, 2);
-    if (fsize_bytes) {
-      ::signal(SIGXFSZ, SIG_IGN);  // exec keeps an ignored disposition
-      const rlimit limit{*fsize_bytes, *fsize_bytes};
-      if (::setrlimit(RLIMIT_FSIZE, &limit) != 0) ::_exit(125);
-    }
-    std::vector<char*> args;
-    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    ::execv(args[0], args.data());
-    ::_exit(127);
-  }
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  if (WIFEXITED(status)) {
-    result.exit_code = WEXITSTATUS(status);
-  } else if (WIFSIGNALED(status)) {
-    result.exit_code = 128 + WTERMSIG(status);
-  }
-  result.out = readFile(out_path);
-  result.err = readFile(err_path);
-  return result;
-}
-
 /// Every entry under `root` (relative path → file bytes, or "<dir>").
 std::map<std::string, std::string> snapshot(const fs::path& root) {
   std::map<std::string, std::string> entries;
@@ -292,7 +248,7 @@ TEST_P(BadInputCatalogue, FailsCleanly) {
   const auto before = snapshot(scratch.path());
   std::optional<rlim_t> fsize;
   if (c.setup.file_size_limit_kb) fsize = static_cast<rlim_t>(*c.setup.file_size_limit_kb) * 1024;
-  const RunResult r = runIn(argv, work, capture.path(), fsize);
+  const RunResult r = runCommand(argv, capture.path(), {work, fsize});
 
   EXPECT_EQ(r.exit_code, c.exit_code) << describe(r);
   const auto lines = splitLines(r.err);

@@ -5,8 +5,10 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <sys/types.h>
 #include <sys/wait.h>
+#include <csignal>
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -14,6 +16,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -104,8 +107,17 @@ struct RunResult {
   std::string err;
 };
 
-/// Runs `argv[0]` with arguments (no shell), capturing stdout and stderr separately.
-inline RunResult runCommand(const std::vector<std::string>& argv, const fs::path& scratch_dir) {
+/// How runCommand starts the child.
+struct RunOptions {
+  std::optional<fs::path> cwd;              ///< working folder of the child (default: ours)
+  std::optional<rlim_t> file_size_limit;    ///< RLIMIT_FSIZE [bytes], SIGXFSZ ignored: writes
+                                            ///< beyond it fail with EFBIG (a "full disk")
+};
+
+/// Runs `argv[0]` with arguments (no shell), capturing stdout and stderr separately in files
+/// under `scratch_dir` (removed afterwards).
+inline RunResult runCommand(const std::vector<std::string>& argv, const fs::path& scratch_dir,
+                            const RunOptions& options = {}) {
   static std::atomic<int> counter{0};
   const int n = counter++;
   const fs::path out_path = scratch_dir / (".run-" + std::to_string(n) + ".stdout");
@@ -121,9 +133,15 @@ inline RunResult runCommand(const std::vector<std::string>& argv, const fs::path
     const int err_fd = ::open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const int in_fd = ::open("/dev/null", O_RDONLY);
     if (out_fd < 0 || err_fd < 0 || in_fd < 0) ::_exit(126);
+    if (options.cwd && ::chdir(options.cwd->c_str()) != 0) ::_exit(126);
     ::dup2(in_fd, 0);
     ::dup2(out_fd, 1);
     ::dup2(err_fd, 2);
+    if (options.file_size_limit) {
+      ::signal(SIGXFSZ, SIG_IGN);  // exec keeps an ignored disposition
+      const rlimit limit{*options.file_size_limit, *options.file_size_limit};
+      if (::setrlimit(RLIMIT_FSIZE, &limit) != 0) ::_exit(125);
+    }
     std::vector<char*> args;
     for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
     args.push_back(nullptr);
