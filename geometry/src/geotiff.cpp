@@ -78,7 +78,7 @@ LayeredGrid readGeoTiff(const std::filesystem::path& path) {
       GDALOpenEx(name.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr)));
   if (!ds) throw InputError(name, "cannot open as a raster" + gdal.lastError());
   double gt[6];
-  if (ds->GetGeoTransform(gt) != CE_None) throw InputError(name, "raster has no georeference");
+  if (ds->GetGeoTransform(gt) != CE_None) throw InputError(name, "raster has no georeference" + gdal.lastError());
   if (!std::all_of(gt, gt + 6, [](double v) { return std::isfinite(v); }) || !(gt[1] > 0.0)) {
     throw InputError(name, "raster georeference is not finite or has no positive cell size");
   }

@@ -212,7 +212,7 @@ LayerExtent layerExtent(const fs::path& path, const std::string& target_wkt) {
   const OGRSpatialReference* srs = nullptr;
   if (ds->GetRasterCount() > 0) {
     double gt[6];
-    if (ds->GetGeoTransform(gt) != CE_None) throw InputError(name, "raster has no georeference");
+    if (ds->GetGeoTransform(gt) != CE_None) throw InputError(name, "raster has no georeference" + gdal.lastError());
     const double x1 = gt[0] + gt[1] * ds->GetRasterXSize();
     const double y1 = gt[3] + gt[5] * ds->GetRasterYSize();
     out.box = {std::min(gt[0], x1), std::min(gt[3], y1), std::max(gt[0], x1), std::max(gt[3], y1)};
@@ -225,7 +225,7 @@ LayerExtent layerExtent(const fs::path& path, const std::string& target_wkt) {
     out.box = {env.MinX, env.MinY, env.MaxX, env.MaxY};
     srs = layer->GetSpatialRef();
   }
-  if (srs == nullptr) throw InputError(name, "layer has no CRS");
+  if (srs == nullptr) throw InputError(name, "layer has no CRS" + gdal.lastError());
   out.crs_wkt = toWkt(*srs);
   if (!target_wkt.empty()) {
     TransformPtr ct = transformTo(*srs, target_wkt, name);
@@ -354,8 +354,8 @@ Raster<float> readRasterOnGrid(const fs::path& path, int band, const GridSpec& s
                                std::to_string(ds->GetRasterCount()) + ")");
   }
   double gt[6];
-  if (ds->GetGeoTransform(gt) != CE_None) throw InputError(name, "raster has no georeference");
-  if (ds->GetSpatialRef() == nullptr) throw InputError(name, "raster has no CRS");
+  if (ds->GetGeoTransform(gt) != CE_None) throw InputError(name, "raster has no georeference" + gdal.lastError());
+  if (ds->GetSpatialRef() == nullptr) throw InputError(name, "raster has no CRS" + gdal.lastError());
 
   // Select the band (in-memory VRT), then warp it onto the grid.
   CPLStringList translate_args;
@@ -410,8 +410,8 @@ double nativeCellSizeIn(const fs::path& path, const std::string& grid_wkt) {
   DatasetPtr ds = openDataset(path, GDAL_OF_RASTER, gdal, "raster");
   const std::string name = path.string();
   double gt[6];
-  if (ds->GetGeoTransform(gt) != CE_None) throw InputError(name, "raster has no georeference");
-  if (ds->GetSpatialRef() == nullptr) throw InputError(name, "raster has no CRS");
+  if (ds->GetGeoTransform(gt) != CE_None) throw InputError(name, "raster has no georeference" + gdal.lastError());
+  if (ds->GetSpatialRef() == nullptr) throw InputError(name, "raster has no CRS" + gdal.lastError());
   const double x1 = gt[0] + gt[1] * ds->GetRasterXSize();
   const double y1 = gt[3] + gt[5] * ds->GetRasterYSize();
   TransformPtr ct = transformTo(*ds->GetSpatialRef(), grid_wkt, name);
