@@ -3,6 +3,7 @@
 
 #include <dirent.h>
 #include <fcntl.h>
+#include <pthread.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/statvfs.h>
@@ -92,13 +93,35 @@ extern "C" void onInterrupt(int sig) {
   std::raise(sig);
 }
 
+constexpr int kCleanedSignals[] = {SIGINT, SIGTERM, SIGHUP};
+
+// Holds the cleaned signals back in this thread while alive; they arrive when it ends.
+class SignalBlock {
+ public:
+  SignalBlock() {
+    sigset_t set;
+    sigemptyset(&set);
+    for (const int sig : kCleanedSignals) sigaddset(&set, sig);
+    pthread_sigmask(SIG_BLOCK, &set, &previous_);
+  }
+  ~SignalBlock() { pthread_sigmask(SIG_SETMASK, &previous_, nullptr); }
+  SignalBlock(const SignalBlock&) = delete;
+  SignalBlock& operator=(const SignalBlock&) = delete;
+
+ private:
+  sigset_t previous_;
+};
+
 }  // namespace
 
 void removeTemporariesOnInterrupt() {
   struct sigaction sa {};
   sa.sa_handler = onInterrupt;
   sigemptyset(&sa.sa_mask);
-  for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaction(sig, &sa, nullptr);
+  for (const int sig : kCleanedSignals) sigaction(sig, &sa, nullptr);
+  // Past a file size limit (ulimit -f) a write then fails with EFBIG and is reported like a
+  // full disk, instead of SIGXFSZ killing the process with its temporaries left behind.
+  std::signal(SIGXFSZ, SIG_IGN);
 }
 
 fs::path temporarySibling(const fs::path& target) {
@@ -123,15 +146,21 @@ void writeAtomically(const fs::path& target, const std::function<void(const fs::
       // when the new one cannot take its place.
       const fs::path old = tmp.string() + "-old";
       fs::remove_all(old, ec);
-      fs::rename(target, old);
-      try {
-        fs::rename(tmp, target);
-      } catch (...) {
-        fs::rename(old, target, ec);
-        throw;
+      {
+        // No signal between the two renames: a handler there would find the target gone.
+        const SignalBlock block;
+        fs::rename(target, old);
+        try {
+          fs::rename(tmp, target);
+        } catch (...) {
+          fs::rename(old, target, ec);
+          throw;
+        }
+        releaseSlot(slot);
       }
-      releaseSlot(slot);
+      const int old_slot = claimSlot(old);  // a signal now removes what is left of it
       fs::remove_all(old, ec);
+      releaseSlot(old_slot);
     } else {
       fs::rename(tmp, target);
       releaseSlot(slot);

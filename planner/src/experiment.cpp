@@ -719,10 +719,11 @@ std::string comparisonTable(const ExperimentConfig& c,
             s << " – |";
             continue;
           }
-          const bool sig = w.p_value < 0.05;
+          // Welch's test is undefined without spread: no p-value and no significance claimed.
+          const bool sig = !w.no_variance && w.p_value < 0.05;
           const double diff = mean(d) - mean(values[k]);
           const bool deroa_better = higher_is_better ? diff > 0 : diff < 0;
-          std::string cell = fmt("%.3g", w.p_value);
+          std::string cell = w.no_variance ? "n/a (no variance)" : fmt("%.3g", w.p_value);
           if (sig) {
             cell = "**" + cell + "** " + (deroa_better ? "(DEROA better)" : "(DEROA worse)");
           }
@@ -731,8 +732,9 @@ std::string comparisonTable(const ExperimentConfig& c,
             honesty.push_back(heading + ", " + std::to_string(n) + " UAVs, " + fmt("%g", t) +
                               " min: DEROA " + fmt("%.4g", mean(d)) + " vs " + title(k) + " " +
                               fmt("%.4g", mean(values[k])) +
-                              (sig ? " (significant, p = " + fmt("%.3g", w.p_value) + ")"
-                                   : " (not significant)"));
+                              (w.no_variance ? " (every run the same: no variance)"
+                               : sig ? " (significant, p = " + fmt("%.3g", w.p_value) + ")"
+                                     : " (not significant)"));
           }
         }
       }

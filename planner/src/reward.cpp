@@ -29,7 +29,7 @@ RewardEvaluator::RewardEvaluator(const WorldModel& world,
   s4_norm_ = 2.0 * params_.horizon * std::max(1, tables_.maxLeadingEdge());
   // Prefixes of up to L − 1 turns (the full plan is the optimizers' own cache), at most
   // 3^7 = 2187 nodes on the deepest level.
-  memo_depth_ = std::clamp(params_.horizon - 1, 0, kMaxMemoDepth);
+  memo_depth_ = params_.memoize_prefixes ? std::clamp(params_.horizon - 1, 0, kMaxMemoDepth) : 0;
   memo_offset_.assign(static_cast<std::size_t>(memo_depth_) + 1, 0);
   int nodes = 0;
   int level = 1;

@@ -124,6 +124,7 @@ WelchResult welchTTest(const std::vector<double>& a, const std::vector<double>& 
   const double diff = mean(a) - mean(b);
   const double se2 = va + vb;
   if (!(se2 > 0.0)) {
+    r.no_variance = true;
     r.t = diff == 0.0 ? 0.0 : std::copysign(std::numeric_limits<double>::infinity(), diff);
     r.df = na + nb - 2.0;
     r.p_value = diff == 0.0 ? 1.0 : 0.0;

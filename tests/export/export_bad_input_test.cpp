@@ -115,6 +115,16 @@ TEST_F(ExportBadInput, UnknownFormatIsAUsageError) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST_F(ExportBadInput, NonFiniteOrAbsurdHomeAltitudeIsAUsageError) {
+  for (const char* alt : {"nan", "inf", "-1e9", "1e9"}) {
+    const RunResult r = exportMission(
+        {mission.string(), "--format", "plan", "--home-alt-m", alt, "--out", out.string()});
+    EXPECT_EQ(r.exit_code, 2) << alt << ": " << describe(r);
+    EXPECT_NE(r.err.find("--home-alt-m"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << alt;
+  }
+}
+
 TEST_F(ExportBadInput, UnwritableOutputLeavesNothing) {
   const fs::path blocker = scratch / "a-file";
   writeFile(blocker, "not a folder");
@@ -207,11 +217,13 @@ TEST(ExportCheck, MinimumClearanceIsTheDistanceToTheNearestObstacle) {
   }
 }
 
-// Expects prepareMission to throw an InputError containing every one of `words`.
+// Expects preparing `mission` and rendering it as a .plan to throw an InputError containing
+// every one of `words`.
 void expectRefused(const json& mission, const cli::ExportOptions& o,
                    const std::vector<std::string>& words) {
   try {
-    cli::prepareMission(mission, handMadeMap(), nullptr, "hand", o);
+    const cli::ExportMission m = cli::prepareMission(mission, handMadeMap(), nullptr, "hand", o);
+    cli::renderFormat(m, cli::ExportFormat::Plan, o);
     ADD_FAILURE() << "no exception";
   } catch (const InputError& e) {
     for (const auto& w : words) EXPECT_NE(std::string(e.what()).find(w), std::string::npos) << e.what();
@@ -261,11 +273,35 @@ TEST(ExportAltitude, AmslMissionFliesConstantAndIsRefusedBelowTheGround) {
   expectRefused(mission, {}, {"UAV 1: leg 2", "40.0 m below", "nothing exported"});
 }
 
+TEST(ExportAltitude, AWaypointOnNodataFliesAboveTheGroundOfItsLegs) {
+  const double x = 371000.0, y = 4713000.0;
+  json mission = handMadeMission({{{x + 500, y + 500}, {x + 500, y + 1500}, {x + 1500, y + 1500}}});
+  auto& w = mission["uavs"][0]["waypoints"];
+  w[0]["ground_m"] = 400.0;
+  w[0]["leg_max_ground_m"] = 800.0;
+  w[1]["leg_max_ground_m"] = 700.0;  // waypoint 2 sits on a DEM void: no ground_m
+  w[2]["ground_m"] = 650.0;
+  const cli::ExportMission m = cli::prepareMission(mission, handMadeMap(), nullptr, "hand", {});
+  const auto& p = m.uavs[0].waypoints;
+  EXPECT_DOUBLE_EQ(*p[1].altitude_amsl_m, 800.0 + 120.0) << "h above the higher of its legs";
+  EXPECT_DOUBLE_EQ(*p[1].altitude_above_home_m, 800.0 + 120.0 - 400.0);
+  EXPECT_DOUBLE_EQ(*m.uavs[0].min_ground_clearance_m, 120.0);
+}
+
 TEST(ExportAltitude, AmslMissionWithoutDemNeedsTheHomeAltitudeForRelativeFrames) {
   const double x = 371000.0, y = 4713000.0;
   json mission = handMadeMission({{{x + 500, y + 500}, {x + 500, y + 2500}}});
   mission["scenario"]["altitude_reference"] = "amsl";
   expectRefused(mission, {}, {"UAV 1", "take-off point", "--home-alt-m"});
+  // What deroa plan writes by default: the GeoJSON (2-D) stays, the .plan files are left out.
+  const cli::DefaultExports d = cli::defaultPlanExports(mission, handMadeMap(), json::object(), "hand");
+  ASSERT_EQ(d.files.size(), 1u);
+  EXPECT_EQ(d.files[0].name, "mission.geojson");
+  EXPECT_NE(d.problem.find("--home-alt-m"), std::string::npos) << d.problem;
+  const json fc = json::parse(d.files[0].text);
+  const json& first = fc["features"][0]["geometry"]["coordinates"][0];
+  ASSERT_EQ(first.size(), 3u) << "an AMSL mission knows its AMSL altitude";
+  EXPECT_DOUBLE_EQ(first[2].get<double>(), 120.0);
   mission["scenario"]["altitude_reference"] = "sea";
   expectRefused(mission, {}, {"scenario.altitude_reference", "\"sea\""});
 }

@@ -463,16 +463,25 @@ TEST_F(ExportFormats, PlanInAmslFrameUsesGlobalFrameAndDemHome) {
 
 TEST_F(ExportFormats, EveryLegStaysAtLeastTheFlightAltitudeAboveTheGroundItCrosses) {
   // leg_max_ground_m itself is checked against dense sampling in the planner's tests; here the
-  // flown altitudes are checked against it.
-  const fs::path out = exportTo("csv");
-  const json exported = readJsonFile(mission_dir / "mission.json");
+  // exported altitudes (mission.csv's alt_amsl_m) are checked against it.
+  const auto lines = splitLines(readFile(exportTo("csv") / "mission.csv"));
+  std::size_t row = 1;
   for (std::size_t u = 0; u < amsl.size(); ++u) {
-    const auto& w = exported["uavs"][u]["waypoints"];
+    const auto& w = mission["uavs"][u]["waypoints"];
+    std::vector<double> flown;
+    for (std::size_t k = 0; k < w.size(); ++k, ++row) {
+      ASSERT_LT(row, lines.size());
+      std::vector<std::string> f;
+      std::stringstream s(lines[row]);
+      for (std::string x; std::getline(s, x, ',');) f.push_back(x);
+      ASSERT_EQ(f.size(), 10u) << lines[row];
+      flown.push_back(std::stod(f[7]));
+    }
     for (std::size_t k = 0; k + 1 < w.size(); ++k) {
       const double leg_max = w[k]["leg_max_ground_m"].get<double>();
       EXPECT_GE(leg_max, w[k]["ground_m"].get<double>());
       EXPECT_GE(leg_max, w[k + 1]["ground_m"].get<double>());
-      EXPECT_GE(std::min(amsl[u][k], amsl[u][k + 1]) - leg_max, altitude - 1e-6)
+      EXPECT_GE(std::min(flown[k], flown[k + 1]) - leg_max, altitude - 1e-3)
           << "UAV index " << u << " leg " << k + 1;
     }
   }

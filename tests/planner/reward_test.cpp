@@ -190,6 +190,62 @@ TEST(PlannerReward, FastPathEqualsNaiveReferenceOnRandomInputs) {
   }
 }
 
+// The prefix memo changes nothing: plans that share their first turns (as DE's population
+// does), scored with and without it, give the same breakdown to the last bit.
+TEST(PlannerReward, PrefixMemoGivesBitIdenticalResults) {
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    PlanningMap map = test::randomMap(30, 34, seed, 4, 3);
+    WorldModel world(map.prior, map.obstacle, {0.9, 0.05});
+    Rng rng(seed * 91);
+    for (int k = 0; k < 300; ++k) {
+      const geometry::Cell c{uniformIndex(rng, 30), uniformIndex(rng, 34)};
+      if (world.enterable(c)) world.observe(c, uniform01(rng) < 0.1);
+    }
+    const FootprintTables tables(FootprintShape{2500, 1500}, 1000.0);
+    RewardParams rp;
+    rp.horizon = 8;
+    rp.separation_m = 2500.0;
+    rp.comm_range_m = 6000.0;
+    rp.end_time_s = seed == 2 ? 250.0 : 1e9;
+    RewardParams plain = rp;
+    plain.memoize_prefixes = false;
+    RewardEvaluator memo(world, tables, rp);
+    RewardEvaluator reference(world, tables, plain);
+    for (int call = 0; call < 15; ++call) {
+      Pose start;
+      do {
+        start.cell = {uniformIndex(rng, 30), uniformIndex(rng, 34)};
+      } while (!world.enterable(start.cell));
+      start.heading = uniformIndex(rng, 8);
+      NeighbourPlan n;
+      const auto xy = geometry::cellCenter(world.spec(), start.cell);
+      n.path = {{start.time_s, xy.x() + 3000.0, xy.y()}, {start.time_s + 300.0, xy.x(), xy.y() + 3000.0}};
+      const std::vector<const NeighbourPlan*> nbrs{&n};
+      memo.begin(start, nbrs, true);
+      reference.begin(start, nbrs, true);
+      std::vector<std::vector<Turn>> plans{randomPlan(rng, rp.horizon)};
+      for (int k = 0; k < 200; ++k) {
+        std::vector<Turn> p = plans[static_cast<std::size_t>(uniformIndex(rng, static_cast<int>(plans.size())))];
+        const int from = uniformIndex(rng, rp.horizon);  // keep a prefix, redraw the rest
+        for (int j = from; j < rp.horizon; ++j) p[static_cast<std::size_t>(j)] = uniformIndex(rng, 3) - 1;
+        plans.push_back(p);
+        const RewardBreakdown a = memo.evaluate(p.data());
+        const RewardBreakdown b = reference.evaluate(p.data());
+        ASSERT_EQ(a.feasible, b.feasible) << "seed " << seed << " call " << call << " plan " << k;
+        ASSERT_EQ(a.feasible_steps, b.feasible_steps);
+        ASSERT_EQ(a.steps, b.steps);
+        ASSERT_EQ(a.turns, b.turns);
+        ASSERT_EQ(a.hc, b.hc);
+        ASSERT_EQ(a.dc, b.dc);
+        ASSERT_EQ(a.s2, b.s2);
+        ASSERT_EQ(a.s3, b.s3);
+        ASSERT_EQ(a.s4, b.s4);
+        ASSERT_EQ(a.value, b.value);
+      }
+    }
+  }
+}
+
 TEST(PlannerReward, ObstacleAndEdgeMakeAPlanInfeasibleAndRankBelowFeasible) {
   PlanningMap map = test::randomMap(10, 10, 3);
   map.obstacle(3, 5) = 1;

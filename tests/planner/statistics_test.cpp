@@ -59,6 +59,8 @@ TEST(PlannerStatistics, WelchDegenerateCases) {
   EXPECT_FALSE(welchTTest({1.0}, {1.0, 2.0}).valid);
   EXPECT_DOUBLE_EQ(welchTTest({1, 1, 1}, {1, 1}).p_value, 1.0);
   EXPECT_DOUBLE_EQ(welchTTest({1, 1, 1}, {2, 2}).p_value, 0.0);
+  EXPECT_TRUE(welchTTest({1, 1, 1}, {2, 2}).no_variance) << "tables print n/a, not p = 0";
+  EXPECT_FALSE(welchTTest({1, 2, 1}, {2, 2}).no_variance);
 }
 
 }  // namespace

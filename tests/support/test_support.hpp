@@ -8,7 +8,6 @@
 #include <sys/resource.h>
 #include <sys/types.h>
 #include <sys/wait.h>
-#include <csignal>
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -110,8 +109,9 @@ struct RunResult {
 /// How runCommand starts the child.
 struct RunOptions {
   std::optional<fs::path> cwd;              ///< working folder of the child (default: ours)
-  std::optional<rlim_t> file_size_limit;    ///< RLIMIT_FSIZE [bytes], SIGXFSZ ignored: writes
-                                            ///< beyond it fail with EFBIG (a "full disk")
+  /// RLIMIT_FSIZE [bytes]: a write beyond it raises SIGXFSZ, which the child must ignore itself
+  /// (deroa does) to see EFBIG instead of being killed.
+  std::optional<rlim_t> file_size_limit;
 };
 
 /// Runs `argv[0]` with arguments (no shell), capturing stdout and stderr separately in files
@@ -138,7 +138,6 @@ inline RunResult runCommand(const std::vector<std::string>& argv, const fs::path
     ::dup2(out_fd, 1);
     ::dup2(err_fd, 2);
     if (options.file_size_limit) {
-      ::signal(SIGXFSZ, SIG_IGN);  // exec keeps an ignored disposition
       const rlimit limit{*options.file_size_limit, *options.file_size_limit};
       if (::setrlimit(RLIMIT_FSIZE, &limit) != 0) ::_exit(125);
     }

@@ -165,8 +165,20 @@ TEST(TerrainCli, ExperimentRunsMatchPlanWithOcclusion) {
   const auto row = splitCsv(rows[1]);
   const auto column = std::find(header.begin(), header.end(), "coverage") - header.begin();
   ASSERT_LT(static_cast<std::size_t>(column), row.size());
-  EXPECT_NEAR(std::stod(row[static_cast<std::size_t>(column)]),
-              metrics["coverage_eq8"]["fleet"].get<double>(), 1e-12);
+  const double experiment_coverage = std::stod(row[static_cast<std::size_t>(column)]);
+  EXPECT_NEAR(experiment_coverage, metrics["coverage_eq8"]["fleet"].get<double>(), 1e-12);
+  // Occlusion matters here: the same plan without it covers more, so the equality above
+  // could not hold if the experiment ignored terrain.bt.
+  writeFile(dir.path() / "flat.yaml",
+            "seed: 2\nfleet: {count: 2, speed_kmh: 54, altitude_m: 60, endurance_h: 1,"
+            " base_xy: [401500, 4698500]}\nsensor: {half_angle_deg: 80, occlusion: false}\n"
+            "mission: {duration_min: 10, separation_m: 150, comm_range_m: 3000, targets: 2}\n");
+  r = deroa(dir, {"plan", "--map", map.string(), "--mission", (dir.path() / "flat.yaml").string(),
+                  "--out", (dir.path() / "flat").string()});
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  std::ifstream flat_in(dir.path() / "flat" / "metrics.json");
+  const auto flat = nlohmann::json::parse(flat_in);
+  EXPECT_GT(std::abs(flat["coverage_eq8"]["fleet"].get<double>() - experiment_coverage), 1e-6);
 }
 
 TEST(TerrainCli, BadTerrainInputFailsCleanly) {

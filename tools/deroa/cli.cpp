@@ -3,7 +3,10 @@
 
 #include <unistd.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <iostream>
+#include <sstream>
 
 #include "deroa/geometry/atomic_file.hpp"
 #include "deroa/geometry/error.hpp"
@@ -13,6 +16,19 @@ namespace deroa::cli {
 namespace {
 constexpr const char* kExitCodes =
     "Exit codes: 0 ok, 1 bad input or failed run, 2 usage error, 3 internal error.";
+}
+
+CLI::Validator finiteIn(double lo, double hi) {
+  std::ostringstream range;
+  range << "[" << lo << ", " << hi << "]";
+  return CLI::Validator(
+      [lo, hi, range = range.str()](std::string& v) {
+        char* end = nullptr;
+        const double x = std::strtod(v.c_str(), &end);
+        const bool ok = end != v.c_str() && *end == '\0' && std::isfinite(x) && x >= lo && x <= hi;
+        return ok ? std::string() : "expected a number in " + range + ", found " + v;
+      },
+      "NUMBER in " + range.str());
 }
 
 void progress(const Dispatch& dispatch, const std::string& what) {

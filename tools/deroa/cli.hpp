@@ -21,6 +21,9 @@ void addPlanCommand(CLI::App& app, Dispatch& dispatch);
 void addExportCommand(CLI::App& app, Dispatch& dispatch);
 void addExperimentCommand(CLI::App& app, Dispatch& dispatch);
 
+/// A number in [lo, hi]: unlike CLI::Range, it refuses NaN (every comparison with NaN is false).
+CLI::Validator finiteIn(double lo, double hi);
+
 /// Progress on stderr, only when stderr is a terminal and not --quiet.
 void progress(const Dispatch& dispatch, const std::string& what);
 

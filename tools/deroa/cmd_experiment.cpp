@@ -22,6 +22,7 @@
 #include "deroa/geometry/atomic_file.hpp"
 #include "deroa/geometry/error.hpp"
 #include "deroa/mapbuild/bundle.hpp"
+#include "deroa/mapbuild/layer_reader.hpp"
 #include "deroa/mapbuild/preview.hpp"
 #include "deroa/planner/experiment.hpp"
 #include "deroa/planner/planner.hpp"
@@ -213,6 +214,15 @@ void writeReport(const fs::path& tmp,
   }
 }
 
+/// Which map bundle the runs were made on, for map.txt: what `merge` compares. The manifest
+/// holds the SHA-256 of every input and every parameter, so its hash names the bundle; the
+/// terrain model's presence is part of it too. No path: shards of a cluster see other paths.
+std::string mapIdentity(const std::string& bundle) {
+  const fs::path dir(bundle);
+  return "manifest.json sha256: " + mapbuild::sha256File(dir / "manifest.json") +
+         "\nterrain.bt: " + (fs::exists(dir / "terrain.bt") ? "yes" : "no") + "\n";
+}
+
 /// "i/n" with 0 <= i < n, digits only; nullopt otherwise.
 std::optional<std::pair<int, int>> parseShard(const std::string& s) {
   const auto slash = s.find('/');
@@ -238,21 +248,23 @@ int experiment(const Dispatch& d, const ExperimentOptions& o) {
   planner::PlanningMap map = planningMap(bundle);
   // Terrain occlusion as in deroa plan: every run shares the base mission's altitude.
   attachTerrain(map, bundle, o.map, cfg.mission);
-  const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
-  // A bad scenario fails before hours of runs: every fleet size at the longest time, with the
-  // memory of `jobs` missions at once.
-  for (const int n : cfg.fleet_sizes) {
-    planner::RunSpec s;
-    s.uav_count = n;
-    s.time_min = *std::max_element(cfg.times_min.begin(), cfg.times_min.end());
-    planner::validateMission(planner::runMission(cfg, s), map, cfg.mission_path.string(), jobs);
-  }
   std::vector<planner::RunSpec> runs = planner::experimentRuns(cfg);
   const std::size_t total_runs = runs.size();
   std::optional<std::pair<int, int>> shard;
   if (!o.shard.empty()) {
     shard = *parseShard(o.shard);  // checked by the option's validator
     runs = planner::shardRuns(runs, shard->first, shard->second);
+  }
+  const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+  // A bad scenario fails before hours of runs: every fleet size at the longest time, with the
+  // memory of as many missions at once as will run.
+  const int at_once = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(jobs),
+                                                             std::max<std::size_t>(1, runs.size())));
+  for (const int n : cfg.fleet_sizes) {
+    planner::RunSpec s;
+    s.uav_count = n;
+    s.time_min = *std::max_element(cfg.times_min.begin(), cfg.times_min.end());
+    planner::validateMission(planner::runMission(cfg, s), map, cfg.mission_path.string(), at_once);
   }
   const bool tty = !d.quiet && ::isatty(STDERR_FILENO);
   const auto records = planner::runExperiment(map, cfg, runs, jobs, [&](int k, int n) {
@@ -274,6 +286,7 @@ int experiment(const Dispatch& d, const ExperimentOptions& o) {
     geometry::writeTextFile(tmp / "experiment.yaml", resolvedYaml(cfg));
     geometry::writeTextFile(tmp / "experiment.orig.yaml", readText(o.config));
     geometry::writeTextFile(tmp / "mission.yaml", readText(cfg.mission_path));
+    geometry::writeTextFile(tmp / "map.txt", mapIdentity(o.map));
     if (shard) {
       geometry::writeTextFile(tmp / "runs.csv", planner::recordsToCsv(records));
       geometry::writeTextFile(tmp / "shard.txt", std::to_string(shard->first) + "/" +
@@ -324,7 +337,12 @@ int merge(const Dispatch&, const MergeOptions& o) {
   if (!kind) throw InputError((first / "experiment.yaml").string(), "names no experiment section");
   const planner::ExperimentConfig cfg = planner::loadExperimentConfig(first / "experiment.yaml", *kind);
   const std::string mission = readText(first / "mission.yaml");
+  const std::string map = readText(first / "map.txt");
   for (const auto& dir : o.dirs) {
+    if (readText(fs::path(dir) / "map.txt") != map) {
+      throw InputError(dir, "was run on another map bundle than " + first.string() +
+                                " (map.txt differs)");
+    }
     if (readText(fs::path(dir) / "experiment.yaml") != yaml) {
       throw InputError(dir, "was made with a different experiment configuration than " + first.string());
     }
@@ -343,6 +361,7 @@ int merge(const Dispatch&, const MergeOptions& o) {
     }
     geometry::writeTextFile(tmp / "experiment.yaml", yaml);
     geometry::writeTextFile(tmp / "mission.yaml", mission);
+    geometry::writeTextFile(tmp / "map.txt", map);
     writeReport(tmp, cfg, records);
   });
   std::cout << "merged " << records.size() << " of " << expected << " runs from " << o.dirs.size()

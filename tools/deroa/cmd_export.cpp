@@ -55,7 +55,7 @@ void addExportCommand(CLI::App& app, Dispatch& d) {
                   "Safety margin [m]: obstacles (already grown by the map's no_fly buffer_m) are "
                   "grown by this much more before every leg is checked")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 1e6));
+      ->check(finiteIn(0.0, 1e6));
   cmd->add_option("--firmware", o->firmware,
                   "Autopilot of .plan files: px4 (firmwareType 12) or ardupilot (3)")
       ->capture_default_str()
@@ -73,7 +73,8 @@ void addExportCommand(CLI::App& app, Dispatch& d) {
   cmd->add_option("--home-alt-m", o->exporter.home_altitude_amsl_m,
                   "Take-off altitude above mean sea level [m] for every UAV; default: the map's "
                   "DEM at each UAV's start (needed without a DEM for AMSL missions or "
-                  "--altitude-frame amsl)");
+                  "--altitude-frame amsl)")
+      ->check(finiteIn(-1000.0, 10000.0));
   cmd->callback([&d, o] { d.run = [o] { return exportMission(*o); }; });
 }
 

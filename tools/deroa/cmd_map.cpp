@@ -200,8 +200,8 @@ void addMapCommands(CLI::App& app, Dispatch& d) {
   CLI::App* synth = map->add_subcommand("synth", "Write a seeded synthetic region (roads GeoPackage, DEM and land-cover GeoTIFF, no-fly GeoJSON, region.yaml) in UTM 49N, paper-sized by default");
   synth->add_option("-o,--out", s->out, "Output folder")->required();
   synth->add_option("--seed", s->seed, "Random seed")->capture_default_str();
-  synth->add_option("--width-km", s->width_km, "East-west size [km]")->capture_default_str()->check(CLI::Range(1.0, 2000.0));
-  synth->add_option("--height-km", s->height_km, "North-south size [km]")->capture_default_str()->check(CLI::Range(1.0, 2000.0));
+  synth->add_option("--width-km", s->width_km, "East-west size [km]")->capture_default_str()->check(finiteIn(1.0, 2000.0));
+  synth->add_option("--height-km", s->height_km, "North-south size [km]")->capture_default_str()->check(finiteIn(1.0, 2000.0));
   synth->add_option("--cell-m", s->cell_m, "Cell size written into region.yaml [m]")->capture_default_str()->check(CLI::PositiveNumber);
   synth->callback([&d, s] {
     d.run = [s] {

@@ -51,6 +51,11 @@ int plan(const Dispatch& d, const PlanOptions& o) {
   const auto terrain = attachTerrain(map, bundle, o.map, config);  // occlusion (issue 6)
   planner::validateMission(config, map, o.mission);
   const VisibilityView view = visibilityView(o.show_visibility);
+  if (view.uav_id > config.uav_count) {
+    throw InputError("--show-visibility", "UAV " + std::to_string(view.uav_id) +
+                                              " does not exist: the mission has UAVs 1 to " +
+                                              std::to_string(config.uav_count));
+  }
   if (!o.show_visibility.empty() && !map.line_of_sight) {
     throw InputError("--show-visibility", "needs terrain occlusion: the bundle has no terrain "
                                           "model (terrain.bt) or the mission sets "

@@ -8,6 +8,7 @@
 #include <limits>
 #include <sstream>
 
+#include "deroa/geometry/error.hpp"
 #include "export/mission_export.hpp"
 #include "render_paths.hpp"
 
@@ -115,6 +116,27 @@ double autopilotAltitude(const ExportWaypoint& w, const ExportOptions& o) {
 
 int autopilotFrame(const ExportOptions& o) {
   return o.altitude_frame == AltitudeFrame::Amsl ? kFrameGlobal : kFrameGlobalRelativeAlt;
+}
+
+/// Autopilot files need every altitude in their frame.
+/// @throws InputError naming mission.json, the UAV and the option that would give it.
+void requireAutopilotAltitudes(const ExportMission& m, const ExportOptions& o) {
+  const std::string mission_file = (std::filesystem::path(m.source) / "mission.json").string();
+  for (const ExportUav& u : m.uavs) {
+    for (const ExportWaypoint& w : u.waypoints) {
+      if (o.altitude_frame == AltitudeFrame::RelativeToHome && !w.altitude_above_home_m) {
+        throw InputError(mission_file, "UAV " + std::to_string(u.id) +
+                                           ": altitudes above the take-off point need its "
+                                           "altitude, unknown without a DEM value there: give "
+                                           "--home-alt-m");
+      }
+      if (o.altitude_frame == AltitudeFrame::Amsl && !w.altitude_amsl_m) {
+        throw InputError(mission_file, "UAV " + std::to_string(u.id) +
+                                           ": --altitude-frame amsl needs the ground altitude, "
+                                           "unknown without a DEM: give --home-alt-m");
+      }
+    }
+  }
 }
 
 /// True when every waypoint of every UAV has an altitude above mean sea level.
@@ -437,6 +459,9 @@ std::string csvFile(const ExportMission& m) {
 std::vector<ExportFile> renderFormat(const ExportMission& mission,
                                      ExportFormat format,
                                      const ExportOptions& options) {
+  if (format == ExportFormat::Plan || format == ExportFormat::Wpl) {
+    requireAutopilotAltitudes(mission, options);
+  }
   std::vector<ExportFile> files;
   switch (format) {
     case ExportFormat::Plan:

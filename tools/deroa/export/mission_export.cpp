@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <initializer_list>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -135,42 +136,41 @@ std::string metresText(double v) {
   return s.str();
 }
 
-/// The altitudes one UAV flies (see loadMissionDir) and its clearance over the ground.
+/// The highest of the ground values that exist, or empty when none does.
+std::optional<double> highest(std::initializer_list<std::optional<double>> values) {
+  std::optional<double> top;
+  for (const auto& v : values) {
+    if (v && (!top || *v > *top)) top = v;
+  }
+  return top;
+}
+
+/// The altitudes one UAV flies (see loadMissionDir) and its clearance over the ground. Leaves
+/// an altitude empty when it cannot be known; the autopilot writers refuse those
+/// (requireAutopilotAltitudes), the others leave them out.
 void resolveAltitudes(const ExportMission& m, ExportUav& u, const ExportOptions& options,
                       const std::string& mission_file) {
-  const std::string uav = "UAV " + std::to_string(u.id);
   u.home_amsl_m = options.home_altitude_amsl_m ? options.home_altitude_amsl_m
                                                : u.waypoints.front().ground_m;
   const std::size_t n = u.waypoints.size();
   for (std::size_t k = 0; k < n; ++k) {
     ExportWaypoint& w = u.waypoints[k];
+    // h above the highest ground of both legs meeting here: straight legs between such
+    // waypoints never come closer than h to the ground they cross.
+    const std::optional<double> ground =
+        highest({w.ground_m, w.leg_max_ground_m,
+                 k > 0 ? u.waypoints[k - 1].leg_max_ground_m : std::nullopt});
     if (m.altitude_is_amsl) {
       w.altitude_amsl_m = m.altitude_m;
-    } else if (w.ground_m) {
-      // h above the highest ground of both legs meeting here: straight legs between such
-      // waypoints never come closer than h to the ground they cross.
-      double ground = *w.ground_m;
-      if (w.leg_max_ground_m) ground = std::max(ground, *w.leg_max_ground_m);
-      if (k > 0 && u.waypoints[k - 1].leg_max_ground_m) {
-        ground = std::max(ground, *u.waypoints[k - 1].leg_max_ground_m);
-      }
-      w.altitude_amsl_m = ground + m.altitude_m;
+    } else if (ground) {
+      w.altitude_amsl_m = *ground + m.altitude_m;
     } else if (u.home_amsl_m) {
-      w.altitude_amsl_m = *u.home_amsl_m + m.altitude_m;  // no DEM: flat at h above home
+      w.altitude_amsl_m = *u.home_amsl_m + m.altitude_m;  // no DEM here: flat at h above home
     }
     if (w.altitude_amsl_m && u.home_amsl_m) {
       w.altitude_above_home_m = *w.altitude_amsl_m - *u.home_amsl_m;
-    } else if (!m.altitude_is_amsl && !w.ground_m) {
+    } else if (!m.altitude_is_amsl && !ground) {
       w.altitude_above_home_m = m.altitude_m;
-    }
-    if (options.altitude_frame == AltitudeFrame::RelativeToHome && !w.altitude_above_home_m) {
-      throw InputError(mission_file, uav + ": altitudes above the take-off point need its "
-                                         "altitude, unknown without a DEM value there: give "
-                                         "--home-alt-m");
-    }
-    if (options.altitude_frame == AltitudeFrame::Amsl && !w.altitude_amsl_m) {
-      throw InputError(mission_file, uav + ": --altitude-frame amsl needs the ground "
-                                         "altitude, unknown without a DEM: give --home-alt-m");
     }
   }
   for (std::size_t k = 0; k + 1 < n; ++k) {
@@ -181,10 +181,13 @@ void resolveAltitudes(const ExportMission& m, ExportUav& u, const ExportOptions&
         std::min(*a.altitude_amsl_m, *b.altitude_amsl_m) - *a.leg_max_ground_m;
     if (clearance < 0.0) {
       throw InputError(mission_file,
-                       uav + ": leg " + std::to_string(k + 1) + " flies " +
-                           metresText(-clearance) + " m below the highest ground it crosses (" +
+                       "UAV " + std::to_string(u.id) + ": leg " + std::to_string(k + 1) +
+                           " flies " + metresText(-clearance) +
+                           " m below the highest ground it crosses (" +
                            metresText(*a.leg_max_ground_m) + " m AMSL in the map's elevation "
-                           "band) at " + metresText(m.altitude_m) + " m AMSL; nothing exported");
+                           "band) at " + metresText(m.altitude_m) +
+                           (m.altitude_is_amsl ? " m AMSL" : " m above the take-off point") +
+                           "; nothing exported");
     }
     if (!u.min_ground_clearance_m || clearance < *u.min_ground_clearance_m) {
       u.min_ground_clearance_m = clearance;
@@ -530,16 +533,22 @@ DefaultExports defaultPlanExports(const json& mission,
                                   const json& metrics,
                                   const std::string& source) {
   DefaultExports out;
+  const ExportOptions options;
+  std::optional<ExportMission> m;
   try {
-    const ExportOptions options;
-    const ExportMission m = prepareMission(mission, map, &metrics, source, options);
-    for (const ExportFormat f : {ExportFormat::GeoJson, ExportFormat::Plan}) {
-      auto files = renderFormat(m, f, options);
-      out.files.insert(out.files.end(), files.begin(), files.end());
-    }
+    m = prepareMission(mission, map, &metrics, source, options);
   } catch (const InputError& e) {
-    out.files.clear();
     out.problem = e.what();
+    return out;
+  }
+  // GeoJSON needs no autopilot altitude frame: it stays when the .plan files cannot be made.
+  for (const ExportFormat f : {ExportFormat::GeoJson, ExportFormat::Plan}) {
+    try {
+      auto files = renderFormat(*m, f, options);
+      out.files.insert(out.files.end(), files.begin(), files.end());
+    } catch (const InputError& e) {
+      out.problem = e.what();
+    }
   }
   return out;
 }

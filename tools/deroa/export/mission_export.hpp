@@ -115,9 +115,8 @@ nlohmann::json mapSidecarJson(const geometry::GridSpec& spec,
 /// ground of the legs that meet there, so every straight leg stays at least h above the ground
 /// it crosses; an AGL mission without a DEM flies h above the take-off point.
 /// @throws InputError naming the file and key for a missing or corrupt directory, a map without
-///         CRS, naming the UAV and leg when a leg crosses a buffered obstacle or passes below
-///         the ground, or naming the option to give when options.altitude_frame needs a home
-///         altitude that is unknown.
+///         CRS, or naming the UAV and leg when a leg crosses a buffered obstacle or passes
+///         below the ground.
 ExportMission loadMissionDir(const std::filesystem::path& dir, const ExportOptions& options);
 
 /// The same from the parsed documents; `metrics` may be null. `source` names the directory.
@@ -130,6 +129,8 @@ ExportMission prepareMission(const nlohmann::json& mission,
 /// Renders one format: one file per UAV for plan (uav-<id>.plan) and wpl
 /// (uav-<id>.waypoints), one file for the whole fleet otherwise (mission.kml, mission.geojson,
 /// mission.gpx, mission.csv).
+/// @throws InputError for plan and wpl when an altitude in options.altitude_frame is unknown
+///         (no DEM value and no --home-alt-m), naming the UAV and the option to give.
 std::vector<ExportFile> renderFormat(const ExportMission& mission,
                                      ExportFormat format,
                                      const ExportOptions& options);

@@ -21,7 +21,9 @@ void writeAtomically(const std::filesystem::path& target,
 
 /// Installs SIGINT/SIGTERM/SIGHUP handlers that delete the temporaries of writes in progress
 /// and then end the process with the signal as before, so an interrupted run leaves the previous
-/// output intact and no temporary behind. Called once by the CLI.
+/// output intact and no temporary behind; and ignores SIGXFSZ, so that a write past a file
+/// size limit fails (EFBIG) and is reported instead of killing the process. Called once by the
+/// CLI.
 void removeTemporariesOnInterrupt();
 
 /// Why writing `file` failed, as the system words it (" (No space left on device)",

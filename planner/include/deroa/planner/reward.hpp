@@ -35,6 +35,9 @@ struct RewardParams {
   /// all). Cells hidden before and visible now that are not on the leading edge are not counted
   /// (an approximation that keeps the leading-edge fast path).
   const LineOfSight* visibility = nullptr;
+  /// Resume plans from the memoized state after their first turns (same results, faster);
+  /// off only to check that claim.
+  bool memoize_prefixes = true;
 };
 
 /// The parts of one plan's reward.

@@ -27,6 +27,8 @@ struct WelchResult {
   double df = 0.0;       ///< Welch–Satterthwaite degrees of freedom
   double p_value = 1.0;  ///< two-sided
   bool valid = false;    ///< false when n < 2 in a sample (p = 1)
+  /// Both samples without spread: the test is undefined (p is set to 0 or 1 by convention).
+  bool no_variance = false;
 };
 
 /// Welch's t-test. When both variances are 0: p = 1 if the means are equal, else 0 (t = ±inf).
