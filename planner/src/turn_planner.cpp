@@ -24,7 +24,6 @@ std::unique_ptr<TurnPlanner> makeTurnPlanner(const PlannerSetup& setup) {
 // ---------------------------------------------------------------------------------------------
 // DEROA
 
-namespace {
 DeParams deParams(const MissionConfig& c) {
   DeParams dp;
   dp.population = c.population;
@@ -34,7 +33,6 @@ DeParams deParams(const MissionConfig& c) {
   dp.reset_rate = c.reset_rate;
   return dp;
 }
-}  // namespace
 
 DeroaPlanner::DeroaPlanner(const PlannerSetup& setup)
     : horizon_(setup.config->horizon),

@@ -105,13 +105,7 @@ std::vector<std::vector<Turn>> randomPlans(int count, int horizon) {
 // optimizer's own bookkeeping (mutation, crossover, selection, base-3 cache) per cycle.
 void BM_DeOptimizerAlone(benchmark::State& state) {
   const MissionConfig& c = paperMission();
-  DeParams dp;
-  dp.population = c.population;
-  dp.generations = c.generations;
-  dp.mutation_factor = c.mutation_factor;
-  dp.crossover_rate = c.crossover_rate;
-  dp.reset_rate = c.reset_rate;
-  DeOptimizer de(c.horizon, dp);
+  DeOptimizer de(c.horizon, deParams(c));
   const std::vector<std::vector<Turn>> seeds(2, std::vector<Turn>(c.horizon, 0));
   const std::vector<Turn> goal = randomPlans(1, c.horizon).front();
   Rng rng(3);

@@ -384,9 +384,7 @@ TEST_F(ExportFormats, WplHasHeaderTwelveTabSeparatedFieldsAndHomeRow) {
     EXPECT_EQ(lines[0], "QGC WPL 110");
     std::vector<std::vector<std::string>> rows;
     for (std::size_t i = 1; i < lines.size(); ++i) {
-      std::vector<std::string> f;
-      std::stringstream s(lines[i]);
-      for (std::string x; std::getline(s, x, '\t');) f.push_back(x);
+      const std::vector<std::string> f = splitFields(lines[i], '\t');
       ASSERT_EQ(f.size(), 12u) << lines[i];
       EXPECT_EQ(lines[i].find(' '), std::string::npos) << "tabs only: " << lines[i];
       EXPECT_EQ(std::stoi(f[0]), static_cast<int>(i) - 1) << "index";
@@ -425,9 +423,7 @@ TEST_F(ExportFormats, CsvHasOneRowPerWaypoint) {
     const auto& wps = mission["uavs"][u]["waypoints"];
     for (std::size_t k = 0; k < expected.size(); ++k, ++row) {
       ASSERT_LT(row, lines.size());
-      std::vector<std::string> f;
-      std::stringstream s(lines[row]);
-      for (std::string x; std::getline(s, x, ',');) f.push_back(x);
+      const std::vector<std::string> f = splitFields(lines[row]);
       ASSERT_EQ(f.size(), 10u) << lines[row];
       EXPECT_EQ(std::stoi(f[0]), waypoints[u].first);
       EXPECT_EQ(std::stoul(f[1]), k);
@@ -471,9 +467,7 @@ TEST_F(ExportFormats, EveryLegStaysAtLeastTheFlightAltitudeAboveTheGroundItCross
     std::vector<double> flown;
     for (std::size_t k = 0; k < w.size(); ++k, ++row) {
       ASSERT_LT(row, lines.size());
-      std::vector<std::string> f;
-      std::stringstream s(lines[row]);
-      for (std::string x; std::getline(s, x, ',');) f.push_back(x);
+      const std::vector<std::string> f = splitFields(lines[row]);
       ASSERT_EQ(f.size(), 10u) << lines[row];
       flown.push_back(std::stod(f[7]));
     }

@@ -115,18 +115,22 @@ std::vector<Turn> randomPlan(Rng& rng, int L) {
   return p;
 }
 
+// Some looks already (300 random observations), so ΔC and p differ from the prior.
+void lookAtRandomCells(WorldModel& world, Rng& rng) {
+  for (int k = 0; k < 300; ++k) {
+    const geometry::Cell c{uniformIndex(rng, world.rows()), uniformIndex(rng, world.cols())};
+    if (world.enterable(c)) {
+      world.observe(c, uniform01(rng) < 0.1);
+    }
+  }
+}
+
 TEST(PlannerReward, FastPathEqualsNaiveReferenceOnRandomInputs) {
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     PlanningMap map = test::randomMap(30, 34, seed, 4, 3);
     WorldModel world(map.prior, map.obstacle, {0.9, 0.05});
     Rng rng(seed * 77);
-    // Some looks already, so ΔC and p differ from the prior.
-    for (int k = 0; k < 300; ++k) {
-      const geometry::Cell c{uniformIndex(rng, 30), uniformIndex(rng, 34)};
-      if (world.enterable(c)) {
-        world.observe(c, uniform01(rng) < 0.1);
-      }
-    }
+    lookAtRandomCells(world, rng);
     const double radius = seed % 2 == 0 ? 2500.0 : 1200.0;
     const FootprintTables tables(
         seed % 3 == 0 ? FootprintShape{3000, 1500} : FootprintShape{radius, radius}, 1000.0);
@@ -197,10 +201,7 @@ TEST(PlannerReward, PrefixMemoGivesBitIdenticalResults) {
     PlanningMap map = test::randomMap(30, 34, seed, 4, 3);
     WorldModel world(map.prior, map.obstacle, {0.9, 0.05});
     Rng rng(seed * 91);
-    for (int k = 0; k < 300; ++k) {
-      const geometry::Cell c{uniformIndex(rng, 30), uniformIndex(rng, 34)};
-      if (world.enterable(c)) world.observe(c, uniform01(rng) < 0.1);
-    }
+    lookAtRandomCells(world, rng);
     const FootprintTables tables(FootprintShape{2500, 1500}, 1000.0);
     RewardParams rp;
     rp.horizon = 8;

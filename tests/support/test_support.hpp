@@ -172,4 +172,12 @@ inline std::vector<std::string> splitLines(const std::string& text) {
   return lines;
 }
 
+/// The fields of one line of plain CSV (no quoting), or of another separator.
+inline std::vector<std::string> splitFields(const std::string& line, char separator = ',') {
+  std::vector<std::string> fields;
+  std::stringstream in(line);
+  for (std::string f; std::getline(in, f, separator);) fields.push_back(f);
+  return fields;
+}
+
 }  // namespace deroa::test

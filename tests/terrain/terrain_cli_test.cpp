@@ -6,7 +6,6 @@
 #include <cmath>
 #include <algorithm>
 #include <fstream>
-#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "test_cli.hpp"
@@ -36,13 +35,6 @@ fs::path region(const TempDir& dir, const std::string& terrain) {
                   "  cell_size_m: 100\nlayers:\n  dem: {path: dem.tif}\n"
                   "weights: {road: 0, flatness: 1, shelter: 0, vegetation: 0}\n" + terrain);
   return yaml;
-}
-
-std::vector<std::string> splitCsv(const std::string& line) {
-  std::vector<std::string> f;
-  std::stringstream s(line);
-  for (std::string x; std::getline(s, x, ',');) f.push_back(x);
-  return f;
 }
 
 bool sameMissionJson(const fs::path& a, const fs::path& b) {
@@ -161,8 +153,8 @@ TEST(TerrainCli, ExperimentRunsMatchPlanWithOcclusion) {
   ASSERT_TRUE(metrics["terrain_occlusion"]["modelled"].get<bool>());
   const auto rows = splitLines(readFile(dir.path() / "exp" / "runs.csv"));
   ASSERT_EQ(rows.size(), 2u) << "header + one run";
-  const auto header = splitCsv(rows[0]);
-  const auto row = splitCsv(rows[1]);
+  const auto header = splitFields(rows[0]);
+  const auto row = splitFields(rows[1]);
   const auto column = std::find(header.begin(), header.end(), "coverage") - header.begin();
   ASSERT_LT(static_cast<std::size_t>(column), row.size());
   const double experiment_coverage = std::stod(row[static_cast<std::size_t>(column)]);

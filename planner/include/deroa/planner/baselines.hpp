@@ -12,6 +12,9 @@
 
 namespace deroa::planner {
 
+/// The DE settings of a mission (population, generations, F, CR, reset rate).
+DeParams deParams(const MissionConfig& config);
+
 /// DEROA's optimizer (section 3.1): DE over L-step turn plans, seeded with "keep straight" and
 /// the previous plan shifted (warm start). Exactly the pre-interface behaviour.
 class DeroaPlanner final : public TurnPlanner {
