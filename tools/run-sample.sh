@@ -15,6 +15,6 @@ for region in andorra synth-zhengzhou; do
 done
 echo "outputs:"
 for region in andorra synth-zhengzhou; do
-  echo "  out/$region.map/          prior map bundle (layers.tif, obstacles.geojson, manifest.json, preview.png)"
-  echo "  out/$region-mission/      mission.json, metrics.json, paths.png, posterior.tif"
+  echo "  out/$region.map/: prior map bundle (layers.tif, obstacles.geojson, manifest.json, preview.png, terrain.bt)"
+  echo "  out/$region-mission/: mission.json, metrics.json, paths.png, posterior.tif, map.json, mission.geojson, uav-<id>.plan"
 done
