@@ -31,6 +31,13 @@ CLI::Validator finiteIn(double lo, double hi) {
       "NUMBER in " + range.str());
 }
 
+std::optional<int> parseCount(const std::string& text) {
+  if (text.empty() || text.size() > 8 || text.find_first_not_of("0123456789") != std::string::npos) {
+    return std::nullopt;
+  }
+  return std::stoi(text);
+}
+
 void progress(const Dispatch& dispatch, const std::string& what) {
   if (dispatch.quiet || !::isatty(STDERR_FILENO)) return;
   std::cerr << "deroa: " << what << "\n";

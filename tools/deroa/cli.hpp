@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <optional>
 #include <string>
 
 namespace deroa::cli {
@@ -23,6 +24,10 @@ void addExperimentCommand(CLI::App& app, Dispatch& dispatch);
 
 /// A number in [lo, hi]: unlike CLI::Range, it refuses NaN (every comparison with NaN is false).
 CLI::Validator finiteIn(double lo, double hi);
+
+/// `text` as a count of 1 to 8 decimal digits (no sign, no spaces); nullopt otherwise. For
+/// options with several numbers in one value (--shard i/n, --show-visibility N:S).
+std::optional<int> parseCount(const std::string& text);
 
 /// Progress on stderr, only when stderr is a terminal and not --quiet.
 void progress(const Dispatch& dispatch, const std::string& what);

@@ -226,16 +226,11 @@ std::string mapIdentity(const std::string& bundle) {
 /// "i/n" with 0 <= i < n, digits only; nullopt otherwise.
 std::optional<std::pair<int, int>> parseShard(const std::string& s) {
   const auto slash = s.find('/');
-  auto digits = [](const std::string& t) {
-    return !t.empty() && t.size() < 9 && t.find_first_not_of("0123456789") == std::string::npos;
-  };
-  if (slash == std::string::npos || !digits(s.substr(0, slash)) || !digits(s.substr(slash + 1))) {
-    return std::nullopt;
-  }
-  const int i = std::stoi(s.substr(0, slash));
-  const int n = std::stoi(s.substr(slash + 1));
-  if (n < 1 || i >= n) return std::nullopt;
-  return std::pair<int, int>{i, n};
+  if (slash == std::string::npos) return std::nullopt;
+  const auto i = parseCount(s.substr(0, slash));
+  const auto n = parseCount(s.substr(slash + 1));
+  if (!i || !n || *n < 1 || *i >= *n) return std::nullopt;
+  return std::pair<int, int>{*i, *n};
 }
 
 int experiment(const Dispatch& d, const ExperimentOptions& o) {

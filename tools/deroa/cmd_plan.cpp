@@ -32,13 +32,18 @@ struct PlanOptions {
   std::string show_visibility;  // --show-visibility UAV[:STEP]
 };
 
-/// --show-visibility "UAV" or "UAV:STEP" (the CLI validator has checked the digits).
-VisibilityView visibilityView(const std::string& text) {
-  VisibilityView v;
-  if (text.empty()) return v;
+/// --show-visibility "UAV" or "UAV:STEP" (UAV ≥ 1); nullopt otherwise.
+std::optional<VisibilityView> parseVisibilityView(const std::string& text) {
   const auto colon = text.find(':');
-  v.uav_id = std::stoi(text.substr(0, colon));
-  if (colon != std::string::npos) v.step = std::stoul(text.substr(colon + 1));
+  const auto uav = parseCount(text.substr(0, colon));
+  if (!uav || *uav < 1) return std::nullopt;
+  VisibilityView v;
+  v.uav_id = *uav;
+  if (colon != std::string::npos) {
+    const auto step = parseCount(text.substr(colon + 1));
+    if (!step) return std::nullopt;
+    v.step = static_cast<std::size_t>(*step);
+  }
   return v;
 }
 
@@ -50,7 +55,9 @@ int plan(const Dispatch& d, const PlanOptions& o) {
   if (!o.planner.empty()) config.planner_kind = *planner::parsePlannerKind(o.planner);
   const auto terrain = attachTerrain(map, bundle, o.map, config);  // occlusion (issue 6)
   planner::validateMission(config, map, o.mission);
-  const VisibilityView view = visibilityView(o.show_visibility);
+  // Checked by the option's validator; the default is UAV 1 where terrain hides most.
+  const VisibilityView view =
+      o.show_visibility.empty() ? VisibilityView{} : *parseVisibilityView(o.show_visibility);
   if (view.uav_id > config.uav_count) {
     throw InputError("--show-visibility", "UAV " + std::to_string(view.uav_id) +
                                               " does not exist: the mission has UAVs 1 to " +
@@ -127,15 +134,8 @@ void addPlanCommand(CLI::App& app, Dispatch& d) {
                   "most of UAV N's footprint (N); default: UAV 1 where terrain hides most")
       ->check(CLI::Validator(
           [](std::string& v) {
-            const auto colon = v.find(':');
-            auto digits = [](const std::string& t) {
-              return !t.empty() && t.size() < 9 &&
-                     t.find_first_not_of("0123456789") == std::string::npos;
-            };
-            const bool ok = digits(v.substr(0, colon)) &&
-                            (colon == std::string::npos || digits(v.substr(colon + 1))) &&
-                            std::stoi(v.substr(0, colon)) >= 1;
-            return ok ? std::string() : "expected UAV or UAV:STEP, e.g. 2 or 2:140 (UAV >= 1)";
+            return parseVisibilityView(v) ? std::string()
+                                          : "expected UAV or UAV:STEP, e.g. 2 or 2:140 (UAV >= 1)";
           },
           "UAV[:STEP]"));
   cmd->callback([&d, o] { d.run = [&d, o] { return plan(d, *o); }; });
