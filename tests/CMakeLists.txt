@@ -15,7 +15,8 @@ function(deroa_add_test_suite name)
     DEROA_SHARED_DATA="${DEROA_SHARED_DATA}"
     DEROA_BINARY="$<TARGET_FILE:deroa>")
   deroa_target_defaults(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  # A hang fails its test after 5 minutes instead of stalling the whole CI run.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
 add_subdirectory(geometry)

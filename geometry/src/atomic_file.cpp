@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "deroa/geometry/atomic_file.hpp"
 
-#include <dirent.h>
 #include <fcntl.h>
 #include <pthread.h>
 #include <sys/resource.h>
+#include <sys/syscall.h>
 #include <sys/stat.h>
 #include <sys/statvfs.h>
 #include <unistd.h>
@@ -61,28 +61,45 @@ std::string namingTarget(std::string message, const fs::path& tmp, const fs::pat
   return message;
 }
 
-// Recursive delete with system calls only (no allocation), for the signal handler.
-void removeTree(int dir_fd, const char* name) {
+// A directory entry as getdents64(2) returns it.
+struct LinuxDirent64 {
+  ino64_t d_ino;
+  off64_t d_off;
+  unsigned short d_reclen;
+  unsigned char d_type;
+  char d_name[1];
+};
+
+bool isDotOrDotDot(const char* n) {
+  return n[0] == '.' && (n[1] == '\0' || (n[1] == '.' && n[2] == '\0'));
+}
+
+// Recursive delete for the signal handler: system calls only. opendir/readdir allocate, and
+// a signal that lands inside malloc would deadlock the handler on malloc's lock. Returns
+// whether `name` is gone.
+bool removeTree(int dir_fd, const char* name) {
   struct stat st;
-  if (fstatat(dir_fd, name, &st, AT_SYMLINK_NOFOLLOW) != 0) return;
-  if (S_ISDIR(st.st_mode)) {
-    const int fd = openat(dir_fd, name, O_RDONLY | O_DIRECTORY);
-    if (fd >= 0) {
-      if (DIR* d = fdopendir(fd)) {
-        while (dirent* e = readdir(d)) {
-          if (std::strcmp(e->d_name, ".") != 0 && std::strcmp(e->d_name, "..") != 0) {
-            removeTree(fd, e->d_name);
-          }
+  if (fstatat(dir_fd, name, &st, AT_SYMLINK_NOFOLLOW) != 0) return true;
+  if (!S_ISDIR(st.st_mode)) return unlinkat(dir_fd, name, 0) == 0;
+  const int fd = openat(dir_fd, name, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd >= 0) {
+    alignas(8) char buf[4096];
+    // Read from the start again after a pass that removed something: entries removed while
+    // reading can make the kernel skip others. Entries that cannot be removed end the loop.
+    for (bool removed = true; removed;) {
+      removed = false;
+      lseek(fd, 0, SEEK_SET);
+      for (long n; (n = syscall(SYS_getdents64, fd, buf, sizeof buf)) > 0;) {
+        for (long at = 0; at < n;) {
+          const auto* e = reinterpret_cast<const LinuxDirent64*>(buf + at);
+          if (!isDotOrDotDot(e->d_name) && removeTree(fd, e->d_name)) removed = true;
+          at += e->d_reclen;
         }
-        closedir(d);
-      } else {
-        close(fd);
       }
     }
-    unlinkat(dir_fd, name, AT_REMOVEDIR);
-  } else {
-    unlinkat(dir_fd, name, 0);
+    close(fd);
   }
+  return unlinkat(dir_fd, name, AT_REMOVEDIR) == 0;
 }
 
 extern "C" void onInterrupt(int sig) {
