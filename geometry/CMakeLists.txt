@@ -6,6 +6,7 @@ add_library(deroa_geometry
   src/geotiff.cpp
   src/grid_spec.cpp
   src/layered_grid.cpp
+  src/memory.cpp
   src/polygon.cpp
   src/terrain.cpp
 )

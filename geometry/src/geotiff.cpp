@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cmath>
 #include <memory>
+#include <sstream>
 
 #include "deroa/geometry/atomic_file.hpp"
 #include "deroa/geometry/error.hpp"
@@ -71,7 +72,7 @@ void writeGeoTiff(const std::filesystem::path& path, const LayeredGrid& grid) {
   });
 }
 
-LayeredGrid readGeoTiff(const std::filesystem::path& path) {
+LayeredGrid readGeoTiff(const std::filesystem::path& path, double max_bytes) {
   GdalScope gdal;
   const std::string name = path.string();
   DatasetPtr ds(GDALDataset::FromHandle(
@@ -94,6 +95,16 @@ LayeredGrid readGeoTiff(const std::filesystem::path& path) {
   spec.cell_size = gt[1];
   spec.rows = ds->GetRasterYSize();
   spec.cols = ds->GetRasterXSize();
+  const double bytes = static_cast<double>(spec.rows) * spec.cols * ds->GetRasterCount() * sizeof(float);
+  if (bytes > max_bytes) {
+    std::ostringstream msg;
+    msg.precision(3);
+    msg << "raster of " << spec.rows << " x " << spec.cols << " cells x " << ds->GetRasterCount()
+        << " bands needs about " << bytes / 1e9 << " GB of memory to read, over the memory budget of "
+        << max_bytes / 1e9 << " GB; crop or coarsen it "
+        << "(gdal_translate -srcwin / -tr), or check that its header is not damaged";
+    throw InputError(name, msg.str());
+  }
   const char* wkt = ds->GetProjectionRef();
   spec.crs_wkt = wkt != nullptr ? wkt : "";
   LayeredGrid grid(spec);

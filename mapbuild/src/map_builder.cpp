@@ -9,9 +9,8 @@
 #include <set>
 #include <sstream>
 
-#include <unistd.h>
-
 #include "deroa/geometry/error.hpp"
+#include "deroa/geometry/memory.hpp"
 #include "deroa/mapbuild/factors.hpp"
 #include "deroa/mapbuild/fusion.hpp"
 #include "deroa/mapbuild/layer_reader.hpp"
@@ -187,8 +186,7 @@ BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress) {
     const int halo = cfg.roads ? static_cast<int>(std::ceil(cfg.halo_sigmas * cfg.sigma_m / spec.cell_size)) : 0;
     const double need = estimatedBuildBytes(spec, halo);
     const double budget =
-        cfg.max_memory_gb > 0 ? cfg.max_memory_gb * 1e9
-                              : 0.8 * static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+        cfg.max_memory_gb > 0 ? cfg.max_memory_gb * 1e9 : geometry::defaultMemoryBudgetBytes();
     if (need > budget) {
       std::ostringstream msg;
       msg.precision(3);

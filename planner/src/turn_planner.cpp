@@ -35,8 +35,7 @@ DeParams deParams(const MissionConfig& c) {
 }
 
 DeroaPlanner::DeroaPlanner(const PlannerSetup& setup)
-    : horizon_(setup.config->horizon),
-      de_(setup.config->horizon, deParams(*setup.config)),
+    : de_(setup.config->horizon, deParams(*setup.config)),
       seeds_(2, std::vector<Turn>(static_cast<std::size_t>(setup.config->horizon), 0)) {}
 
 PlanChoice DeroaPlanner::plan(const PlanRequest& request, Rng& rng) {

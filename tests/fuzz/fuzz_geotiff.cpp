@@ -17,7 +17,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }();
   const auto path = deroa::fuzz::writeInput("raster.tif", data, size);
   try {
-    deroa::geometry::readGeoTiff(path);
+    deroa::geometry::readGeoTiff(path, 256e6);  // below -rss_limit_mb: a huge declared raster must be refused, not allocated
   } catch (const deroa::Error&) {
   }
   try {

@@ -68,6 +68,28 @@ TEST(GeoTiff, ThreeNamedRandomBandsRoundTrip) {
   EXPECT_EQ(info->gt[5], -spec.cell_size);
 }
 
+TEST(GeoTiff, RasterNeedingMoreThanTheMemoryBudgetIsRefusedBeforeReading) {
+  test::TempDir dir;
+  const GridSpec spec = utmSpec();
+  LayeredGrid grid(spec);
+  grid.add("a", Raster<float>(spec, 1.0f));
+  grid.add("b", Raster<float>(spec, 2.0f));
+  const auto path = dir / "two-bands.tif";
+  writeGeoTiff(path, grid);
+  const double bytes = 2.0 * spec.rows * spec.cols * sizeof(float);
+  EXPECT_EQ(readGeoTiff(path, bytes).names().size(), 2u);  // exactly the budget is enough
+  try {
+    readGeoTiff(path, bytes - 1.0);
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    for (const std::string& word : {path.string(), std::string("37 x 53 cells x 2 bands"),
+                                   std::string("GB of memory")}) {
+      EXPECT_NE(what.find(word), std::string::npos) << word << " not in: " << what;
+    }
+  }
+}
+
 TEST(GeoTiff, ReadingAMissingFileThrowsInputErrorNamingIt) {
   test::TempDir dir;
   const auto path = dir / "no-such-raster.tif";

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "deroa/geometry/layered_grid.hpp"
+#include "deroa/geometry/memory.hpp"
 
 namespace deroa::geometry {
 
@@ -14,7 +15,10 @@ namespace deroa::geometry {
 void writeGeoTiff(const std::filesystem::path& path, const LayeredGrid& grid);
 
 /// Reads every band of a north-up GeoTIFF with square cells; layer names come from the band
-/// descriptions ("band_N" when empty). Throws InputError naming the file on any problem.
-LayeredGrid readGeoTiff(const std::filesystem::path& path);
+/// descriptions ("band_N" when empty). Throws InputError naming the file on any problem, also
+/// before allocating when the bands would need more than `max_bytes` (a damaged header or a
+/// sparse file can declare a raster far larger than the file).
+LayeredGrid readGeoTiff(const std::filesystem::path& path,
+                        double max_bytes = defaultMemoryBudgetBytes());
 
 }  // namespace deroa::geometry

@@ -24,7 +24,6 @@ class DeroaPlanner final : public TurnPlanner {
   PlanChoice plan(const PlanRequest& request, Rng& rng) override;
 
  private:
-  int horizon_;
   DeOptimizer de_;
   std::vector<std::vector<Turn>> seeds_;
 };
