@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <map>
 #include <mutex>
 #include <set>
@@ -413,6 +414,8 @@ RunRecord recordOf(const RunSpec& spec, const MissionResult& r) {
   o.high_prob_coverage_working = m.high_prob_coverage_working;
   o.discovery_probability = m.discovery_probability;
   o.discovery_probability_working = m.discovery_probability_working;
+  o.coverage_swath_bound = m.coverage_bound;
+  o.discovery_best_cells_bound = m.discovery_bound;
   o.targets_found = m.targets_found;
   o.targets_total = m.targets_total;
   o.faulty = m.faulty_count;
@@ -487,8 +490,11 @@ namespace {
 const char* kCsvHeader =
     "index,planner,uav_count,mission_min,run,seed,coverage,coverage_working,high_prob_coverage,"
     "high_prob_coverage_working,discovery_probability,discovery_probability_working,"
-    "targets_found,targets_total,faulty,stopped_early,turns_before,turns_after,path_length_km,"
+    "coverage_swath_bound,discovery_best_cells_bound,targets_found,targets_total,faulty,stopped_early,turns_before,turns_after,path_length_km,"
     "reward_evaluations,wall_s";
+
+const std::size_t kCsvFields =
+    static_cast<std::size_t>(std::count(kCsvHeader, kCsvHeader + std::strlen(kCsvHeader), ',')) + 1;
 
 std::string g17(double v) {
   char b[64];
@@ -506,7 +512,8 @@ std::string recordsToCsv(const std::vector<RunRecord>& records) {
       << g17(r.spec.time_min) << ',' << r.spec.run << ',' << r.spec.seed << ',' << g17(r.coverage)
       << ',' << g17(r.coverage_working) << ',' << g17(r.high_prob_coverage) << ','
       << g17(r.high_prob_coverage_working) << ',' << g17(r.discovery_probability) << ','
-      << g17(r.discovery_probability_working) << ',' << r.targets_found << ',' << r.targets_total
+      << g17(r.discovery_probability_working) << ',' << g17(r.coverage_swath_bound) << ','
+      << g17(r.discovery_best_cells_bound) << ',' << r.targets_found << ',' << r.targets_total
       << ',' << r.faulty << ',' << r.stopped_early << ',' << r.turns_before << ','
       << r.turns_after << ',' << g17(r.path_length_km) << ',' << r.reward_evaluations << ','
       << g17(r.wall_s) << "\n";
@@ -534,37 +541,41 @@ std::vector<RunRecord> recordsFromCsv(const std::string& text, const std::string
       f.push_back(cell);
     }
     const std::string where = source + ":" + std::to_string(line_no);
-    if (f.size() != 21) {
-      throw InputError(where, "expected 21 comma-separated fields, found " +
-                                  std::to_string(f.size()));
+    if (f.size() != kCsvFields) {
+      throw InputError(where, "expected " + std::to_string(kCsvFields) +
+                                  " comma-separated fields, found " + std::to_string(f.size()));
     }
     try {
       RunRecord r;
-      r.spec.index = std::stoi(f[0]);
-      const auto k = parsePlannerKind(f[1]);
+      std::size_t i = 0;
+      r.spec.index = std::stoi(f[i++]);
+      const auto k = parsePlannerKind(f[i]);
       if (!k) {
-        throw InputError(where, "unknown planner '" + f[1] + "'");
+        throw InputError(where, "unknown planner '" + f[i] + "'");
       }
+      ++i;
       r.spec.planner = *k;
-      r.spec.uav_count = std::stoi(f[2]);
-      r.spec.time_min = std::stod(f[3]);
-      r.spec.run = std::stoi(f[4]);
-      r.spec.seed = std::stoull(f[5]);
-      r.coverage = std::stod(f[6]);
-      r.coverage_working = std::stod(f[7]);
-      r.high_prob_coverage = std::stod(f[8]);
-      r.high_prob_coverage_working = std::stod(f[9]);
-      r.discovery_probability = std::stod(f[10]);
-      r.discovery_probability_working = std::stod(f[11]);
-      r.targets_found = std::stoi(f[12]);
-      r.targets_total = std::stoi(f[13]);
-      r.faulty = std::stoi(f[14]);
-      r.stopped_early = std::stoi(f[15]);
-      r.turns_before = std::stoi(f[16]);
-      r.turns_after = std::stoi(f[17]);
-      r.path_length_km = std::stod(f[18]);
-      r.reward_evaluations = std::stoll(f[19]);
-      r.wall_s = std::stod(f[20]);
+      r.spec.uav_count = std::stoi(f[i++]);
+      r.spec.time_min = std::stod(f[i++]);
+      r.spec.run = std::stoi(f[i++]);
+      r.spec.seed = std::stoull(f[i++]);
+      r.coverage = std::stod(f[i++]);
+      r.coverage_working = std::stod(f[i++]);
+      r.high_prob_coverage = std::stod(f[i++]);
+      r.high_prob_coverage_working = std::stod(f[i++]);
+      r.discovery_probability = std::stod(f[i++]);
+      r.discovery_probability_working = std::stod(f[i++]);
+      r.coverage_swath_bound = std::stod(f[i++]);
+      r.discovery_best_cells_bound = std::stod(f[i++]);
+      r.targets_found = std::stoi(f[i++]);
+      r.targets_total = std::stoi(f[i++]);
+      r.faulty = std::stoi(f[i++]);
+      r.stopped_early = std::stoi(f[i++]);
+      r.turns_before = std::stoi(f[i++]);
+      r.turns_after = std::stoi(f[i++]);
+      r.path_length_km = std::stod(f[i++]);
+      r.reward_evaluations = std::stoll(f[i++]);
+      r.wall_s = std::stod(f[i++]);
       out.push_back(r);
     } catch (const std::logic_error&) {
       throw InputError(where, "a field is not a number");
@@ -661,19 +672,45 @@ const PaperRow* paperRow(const std::vector<PaperRow>* table, double t) {
   return nullptr;
 }
 
-/// One table: rows = (fleet, time), ours per planner, p-values vs DEROA, paper columns.
+/// What one table shows: a metric per run, how to compare it, and what to put beside ours.
+struct TableSpec {
+  TableSpec(std::string heading_, Metric metric_, bool with_variance_ = true,
+            bool higher_is_better_ = true)
+      : heading(std::move(heading_)),
+        metric(metric_),
+        with_variance(with_variance_),
+        higher_is_better(higher_is_better_) {}
+  TableSpec& withPaper(const std::vector<PaperRow>& rows) {
+    paper = &rows;
+    return *this;
+  }
+  TableSpec& withLimit(Metric per_run, std::string title_) {
+    bound = per_run;
+    bound_title = std::move(title_);
+    return *this;
+  }
+
+  std::string heading;
+  Metric metric;
+  bool with_variance;
+  bool higher_is_better;
+  const std::vector<PaperRow>* paper = nullptr;  ///< the paper's GS/PSO/DEROA columns
+  Metric bound = nullptr;  ///< a physical limit per run; the table shows its maximum per row
+  std::string bound_title;
+};
+
+/// One table: rows = (fleet, time), ours per planner, the limit, p-values vs DEROA, paper columns.
 std::string comparisonTable(const ExperimentConfig& c,
                             const std::vector<RunRecord>& records,
-                            const std::string& heading,
-                            Metric metric,
-                            const std::vector<PaperRow>* paper,
-                            bool with_variance,
-                            bool higher_is_better,
+                            const TableSpec& t,
                             std::vector<std::string>& honesty) {
   std::ostringstream s;
-  s << "### " << heading << "\n\n| UAVs | Time [min] |";
+  s << "### " << t.heading << "\n\n| UAVs | Time [min] |";
   for (const PlannerKind k : c.planners) {
     s << ' ' << title(k) << " (ours) |";
+  }
+  if (t.bound != nullptr) {
+    s << ' ' << t.bound_title << " |";
   }
   const bool has_deroa =
       std::find(c.planners.begin(), c.planners.end(), PlannerKind::Deroa) != c.planners.end();
@@ -684,29 +721,34 @@ std::string comparisonTable(const ExperimentConfig& c,
       }
     }
   }
-  if (paper != nullptr) {
+  if (t.paper != nullptr) {
     s << " GS (paper) | PSO (paper) | DEROA (paper) |";
   }
   s << "\n|---|---|";
   const std::size_t cols = c.planners.size() * (has_deroa ? 2 : 1) - (has_deroa ? 1 : 0) +
-                           (paper != nullptr ? 3 : 0);
+                           (t.bound != nullptr ? 1 : 0) + (t.paper != nullptr ? 3 : 0);
   for (std::size_t i = 0; i < cols; ++i) {
     s << "---|";
   }
   s << "\n";
   for (const int n : c.fleet_sizes) {
-    for (const double t : c.times_min) {
+    for (const double time : c.times_min) {
       std::map<PlannerKind, std::vector<double>> values;
+      std::optional<double> limit;
       for (const RunRecord& r : records) {
-        if (r.spec.uav_count == n && std::abs(r.spec.time_min - t) < 1e-9) {
-          values[r.spec.planner].push_back(metric(r));
+        if (r.spec.uav_count == n && std::abs(r.spec.time_min - time) < 1e-9) {
+          values[r.spec.planner].push_back(t.metric(r));
+          if (t.bound != nullptr) limit = std::max(limit.value_or(0.0), t.bound(r));
         }
       }
-      s << "| " << n << " | " << fmt("%g", t) << " |";
+      s << "| " << n << " | " << fmt("%g", time) << " |";
       for (const PlannerKind k : c.planners) {
         const auto& v = values[k];
-        s << ' ' << (with_variance ? meanVar(v) : (v.empty() ? "–" : fmt("%.3f", mean(v))))
+        s << ' ' << (t.with_variance ? meanVar(v) : (v.empty() ? "–" : fmt("%.3f", mean(v))))
           << " |";
+      }
+      if (t.bound != nullptr) {
+        s << ' ' << (limit ? fmt("%.3f", *limit) : "–") << " |";
       }
       if (has_deroa) {
         const auto& d = values[PlannerKind::Deroa];
@@ -722,14 +764,14 @@ std::string comparisonTable(const ExperimentConfig& c,
           // Welch's test is undefined without spread: no p-value and no significance claimed.
           const bool sig = !w.no_variance && w.p_value < 0.05;
           const double diff = mean(d) - mean(values[k]);
-          const bool deroa_better = higher_is_better ? diff > 0 : diff < 0;
+          const bool deroa_better = t.higher_is_better ? diff > 0 : diff < 0;
           std::string cell = w.no_variance ? "n/a (no variance)" : fmt("%.3g", w.p_value);
           if (sig) {
             cell = "**" + cell + "** " + (deroa_better ? "(DEROA better)" : "(DEROA worse)");
           }
           s << ' ' << cell << " |";
           if (!deroa_better && diff != 0.0) {
-            honesty.push_back(heading + ", " + std::to_string(n) + " UAVs, " + fmt("%g", t) +
+            honesty.push_back(t.heading + ", " + std::to_string(n) + " UAVs, " + fmt("%g", time) +
                               " min: DEROA " + fmt("%.4g", mean(d)) + " vs " + title(k) + " " +
                               fmt("%.4g", mean(values[k])) +
                               (w.no_variance ? " (every run the same: no variance)"
@@ -738,10 +780,10 @@ std::string comparisonTable(const ExperimentConfig& c,
           }
         }
       }
-      if (paper != nullptr) {
-        const PaperRow* p = paperRow(paper, t);
+      if (t.paper != nullptr) {
+        const PaperRow* p = paperRow(t.paper, time);
         auto cell = [&](double m, double v) {
-          return with_variance ? fmt("%.2f", m) + " ± (" + fmt("%.2e", v) + ")" : fmt("%.2f", m);
+          return t.with_variance ? fmt("%.2f", m) + " ± (" + fmt("%.2e", v) + ")" : fmt("%.2f", m);
         };
         if (p != nullptr) {
           s << ' ' << cell(p->gs_mean, p->gs_var) << " | " << cell(p->pso_mean, p->pso_var)
@@ -779,52 +821,57 @@ std::string experimentMarkdown(const ExperimentConfig& c, const std::vector<RunR
     << "repeats, so runs.csv's reward_evaluations differ). GS scores 3 one-step turns; the "
     << "lawnmower makes none.\n\n"
     << "Cells: ours as mean ± (sample variance, n − 1); p = two-sided Welch t-test of DEROA vs "
-       "that planner, **bold** when p < 0.05 (α = 0.05). Paper columns: the published "
-       "GS/PSO/DEROA numbers (different map, fleet size not stated).\n\n";
+       "that planner, **bold** when p < 0.05 (α = 0.05). Limits: the most any run of the row "
+       "could reach with the tracks it flew — swath limit = (first footprint + one leading "
+       "edge per step, per UAV) / enterable cells; best-cells limit = prior mass of that many "
+       "best cells. Paper columns: the published GS/PSO/DEROA numbers (different map, fleet "
+       "size not stated).\n\n";
   std::vector<std::string> honesty;
   auto cov = [](const RunRecord& r) { return r.coverage; };
+  auto cov_bound = [](const RunRecord& r) { return r.coverage_swath_bound; };
   auto hp = [](const RunRecord& r) { return r.high_prob_coverage; };
   auto covw = [](const RunRecord& r) { return r.coverage_working; };
   auto disc = [](const RunRecord& r) { return r.discovery_probability; };
+  auto disc_bound = [](const RunRecord& r) { return r.discovery_best_cells_bound; };
   auto found = [](const RunRecord& r) { return static_cast<double>(r.targets_found); };
   auto wall = [](const RunRecord& r) { return r.wall_s; };
   auto turns = [](const RunRecord& r) { return static_cast<double>(r.turns_before); };
   auto turns_after = [](const RunRecord& r) { return static_cast<double>(r.turns_after); };
   auto stopped = [](const RunRecord& r) { return static_cast<double>(r.stopped_early); };
+  const std::string kSwath = "Swath limit (max over runs)";
+  std::vector<TableSpec> tables;
   switch (c.kind) {
     case ExperimentKind::Robustness:
-      s << comparisonTable(c, records, "Table 1: grid coverage rate (Eq. 8, fleet)", cov,
-                           &kTable1, true, true, honesty);
-      s << comparisonTable(c, records, "High-probability coverage (prior p > 0.6)", hp, nullptr,
-                           true, true, honesty);
+      tables.push_back(TableSpec("Table 1: grid coverage rate (Eq. 8, fleet)", cov)
+                           .withPaper(kTable1)
+                           .withLimit(cov_bound, kSwath));
+      tables.emplace_back("High-probability coverage (prior p > 0.6)", hp);
       break;
     case ExperimentKind::Quality:
-      s << comparisonTable(c, records, "Table 2: maximum target discovery probability (Eq. 9)",
-                           disc, &kTable2, true, true, honesty);
-      s << comparisonTable(c, records, "Ground-truth targets found (of " +
-                                           std::to_string(m.target_count) + ")",
-                           found, nullptr, true, true, honesty);
+      tables.push_back(TableSpec("Table 2: maximum target discovery probability (Eq. 9)", disc)
+                           .withPaper(kTable2)
+                           .withLimit(disc_bound, "Best-cells limit (max over runs)"));
+      tables.emplace_back("Ground-truth targets found (of " + std::to_string(m.target_count) + ")",
+                          found);
       break;
     case ExperimentKind::Runtime:
-      s << comparisonTable(c, records, "Table 3: mean wall time per mission [s]", wall, &kTable3,
-                           false, false, honesty);
+      tables.push_back(
+          TableSpec("Table 3: mean wall time per mission [s]", wall, false, false).withPaper(kTable3));
       break;
     case ExperimentKind::Feasibility:
-      s << comparisonTable(c, records, "Grid coverage rate (paper: 0.44 / 0.90 / 0.97 for 2 / 5 "
-                                       "/ 10 UAVs)",
-                           cov, nullptr, true, true, honesty);
-      s << comparisonTable(c, records, "High-probability coverage (prior p > 0.6)", hp, nullptr,
-                           true, true, honesty);
-      s << comparisonTable(c, records, "Non-faulty UAV task coverage", covw, nullptr, true, true,
-                           honesty);
-      s << comparisonTable(c, records, "Turns (±45°) before simplification, fleet", turns,
-                           nullptr, false, false, honesty);
-      s << comparisonTable(c, records, "Turns after path simplification, fleet", turns_after,
-                           nullptr, false, false, honesty);
+      tables.push_back(
+          TableSpec("Grid coverage rate (paper: 0.44 / 0.90 / 0.97 for 2 / 5 / 10 UAVs)", cov)
+              .withLimit(cov_bound, kSwath));
+      tables.emplace_back("High-probability coverage (prior p > 0.6)", hp);
+      tables.emplace_back("Non-faulty UAV task coverage", covw);
+      tables.emplace_back("Turns (±45°) before simplification, fleet", turns, false, false);
+      tables.emplace_back("Turns after path simplification, fleet", turns_after, false, false);
       break;
   }
-  s << comparisonTable(c, records, "UAVs that stopped early (boxed in)", stopped, nullptr, false,
-                       false, honesty);
+  tables.emplace_back("UAVs that stopped early (boxed in)", stopped, false, false);
+  for (const TableSpec& t : tables) {
+    s << comparisonTable(c, records, t, honesty);
+  }
   s << "## Where DEROA does not come out ahead\n\n";
   if (honesty.empty()) {
     s << "Nowhere in these tables.\n";

@@ -105,6 +105,53 @@ TEST(ExperimentRunner, CsvRoundTripsExactlyAndTableAgreesWithIt) {
   EXPECT_THROW(recordsFromCsv("bad header\n", "x.csv"), InputError);
 }
 
+/// The cells of the first row of `table_heading`'s table that starts with `row_start`.
+std::vector<std::string> tableRow(const std::string& md, const std::string& table_heading,
+                                  const std::string& row_start) {
+  const auto at = md.find("### " + table_heading);
+  const auto row = md.find("\n" + row_start, at);
+  if (at == std::string::npos || row == std::string::npos) return {};
+  std::vector<std::string> cells;
+  std::stringstream line(md.substr(row + 1, md.find('\n', row + 1) - row - 1));
+  std::string cell;
+  std::getline(line, cell, '|');  // before the first bar
+  while (std::getline(line, cell, '|')) {
+    cells.push_back(cell.substr(cell.find_first_not_of(' '),
+                                cell.find_last_not_of(' ') - cell.find_first_not_of(' ') + 1));
+  }
+  return cells;
+}
+
+TEST(ExperimentRunner, EveryRunStaysWithinItsLimitsAndTheTableShowsTheirMaximum) {
+  const PlanningMap map = test::randomMap(25, 25, 3, 3, 0);
+  ExperimentConfig c = smallExperiment();
+  c.times_min = {20};
+  const auto records = recordsFromCsv(recordsToCsv(runExperiment(map, c, experimentRuns(c), 2)),
+                                      "x.csv");
+  double cov_limit = 0.0;
+  double disc_limit = 0.0;
+  for (const auto& r : records) {
+    EXPECT_GT(r.coverage_swath_bound, 0.0);
+    EXPECT_LE(r.coverage, r.coverage_swath_bound + 1e-12) << plannerKindName(r.spec.planner);
+    EXPECT_LE(r.discovery_probability, r.discovery_best_cells_bound + 1e-12)
+        << plannerKindName(r.spec.planner);
+    cov_limit = std::max(cov_limit, r.coverage_swath_bound);
+    disc_limit = std::max(disc_limit, r.discovery_best_cells_bound);
+  }
+  char expected[32];
+  // Robustness: Table 1 has the swath limit right after the planners' columns.
+  const auto row = tableRow(experimentMarkdown(c, records), "Table 1", "| 3 | 20 |");
+  ASSERT_GT(row.size(), 2 + c.planners.size());
+  std::snprintf(expected, sizeof(expected), "%.3f", cov_limit);
+  EXPECT_EQ(row[2 + c.planners.size()], expected);
+  // Quality: Table 2 has the best-cells limit there.
+  c.kind = ExperimentKind::Quality;
+  const auto row2 = tableRow(experimentMarkdown(c, records), "Table 2", "| 3 | 20 |");
+  ASSERT_GT(row2.size(), 2 + c.planners.size());
+  std::snprintf(expected, sizeof(expected), "%.3f", disc_limit);
+  EXPECT_EQ(row2[2 + c.planners.size()], expected);
+}
+
 // ---------------------------------------------------------------------------------------------
 // experiment.yaml: every bad file ends with one InputError naming the file, the position and
 // the key (strict like mission.yaml).
