@@ -548,6 +548,7 @@ struct DmpcCoordinator::Impl {
       }
       SimplifiedPath s = simplifyTrack(r.track, map.obstacle, map.obstacles);
       r.waypoints = std::move(s.waypoints);
+      followTerrain(r.waypoints, map.elevation, terrainFollowingM(config));
       attachGround(r.waypoints, map.elevation);
       r.turns_before = s.turns_before;
       r.turns_after = s.turns_after;

@@ -218,6 +218,11 @@ MissionConfig parseNode(const YAML::Node& root, const std::string& source) {
       cfg.altitude_reference = *ref == "amsl" ? AltitudeReference::Amsl : AltitudeReference::Agl;
     }
     fleet.readNumber("terrain_margin_m", cfg.terrain_margin_m, 0.0, kInf, false);
+    if (fleet.has("terrain_following_m")) {
+      double v = 0.0;
+      fleet.readNumber("terrain_following_m", v, 0.0, kInf, false);
+      cfg.terrain_following_m = v;
+    }
     fleet.readNumber("endurance_h", cfg.endurance_s, 0.0, kInf, true, 3600.0);
     fleet.finish();
     if (!cfg.starts.empty() && static_cast<int>(cfg.starts.size()) != cfg.uav_count) {
@@ -534,6 +539,11 @@ FootprintShape footprintShape(const MissionConfig& config) {
     return {*config.sensor_radius_m, *config.sensor_radius_m};
   }
   return footprintFromOptics(config.altitude_m, config.half_angle_deg, config.tilt_deg);
+}
+
+double terrainFollowingM(const MissionConfig& config) {
+  if (config.altitude_reference == AltitudeReference::Amsl) return 0.0;
+  return config.terrain_following_m.value_or(config.altitude_m / 5.0);
 }
 
 double missionDurationS(const MissionConfig& config, const geometry::GridSpec& spec) {

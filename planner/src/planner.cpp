@@ -64,6 +64,7 @@ nlohmann::json scenarioJson(const MissionResult& r, bool always_name_planner) {
   s["speed_mps"] = c.speed_mps;
   s["altitude_m"] = c.altitude_m;
   s["altitude_reference"] = c.altitude_reference == AltitudeReference::Amsl ? "amsl" : "agl";
+  s["terrain_following_m"] = terrainFollowingM(c);
   s["endurance_s"] = c.endurance_s;
   s["footprint_semi_major_m"] = r.footprint.semi_major_m;
   s["footprint_semi_minor_m"] = r.footprint.semi_minor_m;
@@ -135,11 +136,16 @@ nlohmann::json missionToJson(const MissionResult& r, const geometry::GridSpec& s
                {"origin_xy", {spec.origin.x(), spec.origin.y()}}};
   j["conventions"] = {{"cell", "[row, col], row 0 = north edge, col 0 = west edge"},
                       {"heading", "0 = north, clockwise in 45 degree steps (1 = NE ... 7 = NW)"},
-                      {"xy", "cell centre in the grid CRS [m]"},
+                      {"xy", "position in the grid CRS [m]: the cell centre, or for a "
+                             "terrain_following waypoint a point on the leg"},
                       {"t_s", "mission time [s]"},
                       {"ground_m", "waypoint cell's value of the map's elevation band [m AMSL]; "
-                                   "leg_max_ground_m: highest value under the leg to the next "
-                                   "waypoint (both only with a DEM)"}};
+                                   "leg_max_ground_m / leg_min_ground_m: highest / lowest value "
+                                   "under the leg to the next waypoint (all only with a DEM)"},
+                      {"terrain_following", "true on a waypoint added along a leg so that an "
+                                            "AGL mission flies between altitude_m and altitude_m "
+                                            "+ scenario.terrain_following_m above the ground; "
+                                            "its track_index is that of the leg's first waypoint"}};
   j["scenario"] = scenarioJson(r, false);
   nlohmann::json uavs = nlohmann::json::array();
   for (const auto& u : r.uavs) {
@@ -172,6 +178,8 @@ nlohmann::json missionToJson(const MissionResult& r, const geometry::GridSpec& s
                            {"track_index", w.track_index}};
       if (w.ground_m) jw["ground_m"] = round3(*w.ground_m);
       if (w.leg_max_ground_m) jw["leg_max_ground_m"] = round3(*w.leg_max_ground_m);
+      if (w.leg_min_ground_m) jw["leg_min_ground_m"] = round3(*w.leg_min_ground_m);
+      if (w.terrain_following) jw["terrain_following"] = true;
       wps.push_back(std::move(jw));
     }
     ju["waypoints"] = std::move(wps);
@@ -291,6 +299,19 @@ std::string summaryText(const MissionResult& r) {
     out += line;
   } else {
     out += "  terrain occlusion: not modelled (every footprint cell counts as observed)\n";
+  }
+  int added = 0;
+  for (const auto& u : r.uavs) {
+    for (const auto& w : u.waypoints) added += w.terrain_following ? 1 : 0;
+  }
+  if (added > 0) {
+    char line[256];
+    std::snprintf(line, sizeof(line),
+                  "  terrain following: %d waypoints added along legs to keep them within %.0f m "
+                  "of %.0f m above the ground (fleet.terrain_following_m; cliffs between "
+                  "neighbouring cells can exceed it: deroa export prints the heights flown)\n",
+                  added, terrainFollowingM(r.config), r.config.altitude_m);
+    out += line;
   }
   for (const auto& u : r.uavs) {
     char line[256];

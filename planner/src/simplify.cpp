@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "deroa/planner/simplify.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
+#include <utility>
 
 #include "deroa/geometry/cell_iterators.hpp"
 
@@ -41,7 +43,94 @@ bool shortcutClear(const Eigen::Vector2d& a,
   return polygons.empty() || geometry::segmentIsClear(polygons, a, b);
 }
 
+/// The part [t0, t1] (t in [0, 1] along a → b) of the segment inside cell c's square.
+std::pair<double, double> intervalInCell(const geometry::GridSpec& spec, geometry::Cell c,
+                                         const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d centre = geometry::cellCenter(spec, c);
+  const Eigen::Vector2d d = b - a;
+  double t0 = 0.0;
+  double t1 = 1.0;
+  for (int axis = 0; axis < 2; ++axis) {
+    const double lo = centre[axis] - 0.5 * spec.cell_size;
+    const double hi = centre[axis] + 0.5 * spec.cell_size;
+    if (d[axis] == 0.0) continue;  // the supercover put the segment inside this slab
+    double enter = (lo - a[axis]) / d[axis];
+    double leave = (hi - a[axis]) / d[axis];
+    if (enter > leave) std::swap(enter, leave);
+    t0 = std::max(t0, enter);
+    t1 = std::min(t1, leave);
+  }
+  return {t0, std::max(t0, t1)};
+}
+
 }  // namespace
+
+void followTerrain(std::vector<Waypoint>& waypoints, const geometry::Raster<float>& elevation,
+                   double tolerance_m) {
+  if (elevation.mat().empty() || !(tolerance_m > 0.0) || waypoints.size() < 2) return;
+  const geometry::GridSpec& spec = elevation.spec();
+  const double span = 0.5 * tolerance_m;
+  struct Crossed {
+    geometry::Cell cell;
+    double t0, t1;  // where the leg is inside the cell
+    double z;
+    double mid() const { return 0.5 * (t0 + t1); }
+  };
+  std::vector<Waypoint> out;
+  std::vector<Crossed> crossed;
+  for (std::size_t k = 0; k + 1 < waypoints.size(); ++k) {
+    const Waypoint& a = waypoints[k];
+    const Waypoint& b = waypoints[k + 1];
+    out.push_back(a);
+    crossed.clear();
+    // Cells the leg passes through; cells it only touches at a corner are left out (whether a
+    // sub-leg's supercover still touches them depends on rounding of the split point).
+    const double min_chord = 1e-6 * spec.cell_size / std::max((b.xy - a.xy).norm(), 1e-9);
+    for (const geometry::Cell c : geometry::cellsOnSegment(spec, a.xy, b.xy)) {
+      if (!spec.contains(c) || std::isnan(elevation(c))) continue;
+      const auto [t0, t1] = intervalInCell(spec, c, a.xy, b.xy);
+      if (t1 - t0 > min_chord) crossed.push_back({c, t0, t1, elevation(c)});
+    }
+    std::stable_sort(crossed.begin(), crossed.end(),
+                     [](const Crossed& x, const Crossed& y) { return x.mid() < y.mid(); });
+    // Grow the current piece of the leg cell by cell; when the next cell would widen its span
+    // of ground beyond `span`, end the piece in the middle of the last cell taken, which the
+    // next piece then shares.
+    double start = 0.0;
+    std::size_t first = 0;  // no cell before this one reaches into the current piece
+    double lo = INFINITY;
+    double hi = -INFINITY;
+    for (std::size_t i = 0; i < crossed.size(); ++i) {
+      const double z = crossed[i].z;
+      if (std::max(hi, z) - std::min(lo, z) > span && i > 0 && crossed[i - 1].mid() > start) {
+        const Crossed& shared = crossed[i - 1];
+        start = shared.mid();
+        Waypoint w;
+        w.cell = shared.cell;
+        w.xy = a.xy + start * (b.xy - a.xy);
+        w.time_s = a.time_s + start * (b.time_s - a.time_s);
+        w.track_index = a.track_index;
+        w.terrain_following = true;
+        out.push_back(w);
+        lo = INFINITY;
+        hi = -INFINITY;
+        std::size_t new_first = i - 1;
+        for (std::size_t j = first; j < i; ++j) {
+          if (crossed[j].t1 >= start) {
+            new_first = std::min(new_first, j);
+            lo = std::min(lo, crossed[j].z);
+            hi = std::max(hi, crossed[j].z);
+          }
+        }
+        first = new_first;
+      }
+      lo = std::min(lo, z);
+      hi = std::max(hi, z);
+    }
+  }
+  out.push_back(waypoints.back());
+  waypoints = std::move(out);
+}
 
 int trackTurns(const std::vector<TrackPoint>& track) {
   int turns = 0;  // a turn at the start (first step leaves the start heading) counts too
@@ -133,12 +222,15 @@ void attachGround(std::vector<Waypoint>& waypoints, const geometry::Raster<float
     w.ground_m = ground(w.cell);
     if (k + 1 == waypoints.size()) break;
     std::optional<double> highest;
+    std::optional<double> lowest;
     for (const geometry::Cell c :
          geometry::cellsOnSegment(spec, w.xy, waypoints[k + 1].xy)) {
       const auto z = ground(c);
       if (z && (!highest || *z > *highest)) highest = z;
+      if (z && (!lowest || *z < *lowest)) lowest = z;
     }
     w.leg_max_ground_m = highest;
+    w.leg_min_ground_m = lowest;
   }
 }
 

@@ -440,6 +440,45 @@ TEST_F(ExportFormats, CsvHasOneRowPerWaypoint) {
   EXPECT_EQ(row, lines.size());
 }
 
+/// The highest "highest at most X m" of an export summary.
+double highestAboveGround(const std::string& summary) {
+  double highest = -1.0;
+  for (auto at = summary.find("highest at most "); at != std::string::npos;
+       at = summary.find("highest at most ", at + 1)) {
+    highest = std::max(highest, std::stod(summary.substr(at + 16)));
+  }
+  return highest;
+}
+
+// Terrain following, end to end on the steep Andorra sample: with it off, the straight legs fly
+// far above the valleys; with the default (h / 5) they stay much closer to h.
+TEST_F(ExportFormats, TerrainFollowingKeepsTheLegsCloserToThePlannedHeight) {
+  const fs::path bundle = mission_dir.parent_path() / "andorra.map";
+  const fs::path samples = fs::path(DEROA_SAMPLES) / "andorra";
+  const std::string yaml = readFile(samples / "mission.yaml");
+  const auto at = yaml.find("  endurance_h:");
+  ASSERT_NE(at, std::string::npos);
+  writeFile(scratch / "off.yaml", yaml.substr(0, at) + "  terrain_following_m: 0\n" + yaml.substr(at));
+  const RunResult plan = deroa(scratch, {"--quiet", "plan", "--map", bundle.string(), "--mission",
+                                         (scratch / "off.yaml").string(), "--out",
+                                         (scratch / "off").string()});
+  ASSERT_EQ(plan.exit_code, 0) << describe(plan);
+  const RunResult off = deroa(scratch, {"export", (scratch / "off").string(), "--format", "csv",
+                                        "--out", (scratch / "off-csv").string()});
+  ASSERT_EQ(off.exit_code, 0) << describe(off);
+  exportTo("csv");
+  const double with = highestAboveGround(last.out), without = highestAboveGround(off.out);
+  EXPECT_GT(without, 3.0 * altitude) << off.out;
+  EXPECT_LT(with, 0.5 * without) << last.out;
+  EXPECT_GE(with, altitude);
+  // Same planned tracks: only waypoints were added.
+  EXPECT_EQ(readJsonFile(scratch / "off" / "mission.json")["uavs"][0]["track"],
+            mission["uavs"][0]["track"]);
+  int added = 0;
+  for (const auto& w : mission["uavs"][0]["waypoints"]) added += w.value("terrain_following", false);
+  EXPECT_GT(added, 0);
+}
+
 TEST_F(ExportFormats, PlanInAmslFrameUsesGlobalFrameAndDemHome) {
   const fs::path out = exportTo("plan", {"--altitude-frame", "amsl"});
   for (std::size_t u = 0; u < waypoints.size(); ++u) {
@@ -471,15 +510,25 @@ TEST_F(ExportFormats, EveryLegStaysAtLeastTheFlightAltitudeAboveTheGroundItCross
       ASSERT_EQ(f.size(), 10u) << lines[row];
       flown.push_back(std::stod(f[7]));
     }
+    double highest = 0.0;
     for (std::size_t k = 0; k + 1 < w.size(); ++k) {
       const double leg_max = w[k]["leg_max_ground_m"].get<double>();
       EXPECT_GE(leg_max, w[k]["ground_m"].get<double>());
       EXPECT_GE(leg_max, w[k + 1]["ground_m"].get<double>());
       EXPECT_GE(std::min(flown[k], flown[k + 1]) - leg_max, altitude - 1e-3)
           << "UAV index " << u << " leg " << k + 1;
+      highest = std::max(highest, std::max(flown[k], flown[k + 1]) -
+                                      w[k]["leg_min_ground_m"].get<double>());
     }
+    // The summary's "highest at most" is the higher end of each leg over its lowest ground.
+    const std::string uav = "UAV " + std::to_string(mission["uavs"][u]["id"].get<int>()) + " (";
+    const auto line_at = last.out.find(uav);
+    ASSERT_NE(line_at, std::string::npos) << last.out;
+    const auto at = last.out.find("highest at most ", line_at);
+    ASSERT_NE(at, std::string::npos) << last.out;
+    EXPECT_NEAR(std::stod(last.out.substr(at + 16)), highest, 0.06) << last.out;
   }
-  EXPECT_NE(last.out.find("lowest height above the ground crossed"), std::string::npos)
+  EXPECT_NE(last.out.find("height above the ground crossed: lowest"), std::string::npos)
       << last.out;
   EXPECT_NE(last.out.find("m above ground level; each waypoint at that height above the "
                           "highest ground of its legs"),

@@ -101,6 +101,24 @@ faults:
   EXPECT_EQ(r.fault_mode, FaultMode::Random);
 }
 
+TEST(PlannerConfig, TerrainFollowingDefaultsToAFifthOfTheAltitudeAndIsOffForAmsl) {
+  EXPECT_DOUBLE_EQ(terrainFollowingM(parseMissionConfig("fleet: {altitude_m: 250}\n", "m.yaml")),
+                   50.0);
+  EXPECT_DOUBLE_EQ(terrainFollowingM(parseMissionConfig(
+                       "fleet: {altitude_m: 250, terrain_following_m: 30}\n", "m.yaml")),
+                   30.0);
+  EXPECT_DOUBLE_EQ(terrainFollowingM(parseMissionConfig(
+                       "fleet: {altitude_m: 250, terrain_following_m: 0}\n", "m.yaml")),
+                   0.0);
+  EXPECT_DOUBLE_EQ(terrainFollowingM(parseMissionConfig(
+                       "fleet: {altitude_m: 2500, altitude_reference: amsl, "
+                       "terrain_following_m: 30}\n",
+                       "m.yaml")),
+                   0.0);
+  expectBad("fleet: {terrain_following_m: -1}\n", {"fleet.terrain_following_m", ">= 0"});
+  expectBad("fleet: {terrain_following_m: high}\n", {"fleet.terrain_following_m", "number"});
+}
+
 TEST(PlannerConfig, UnknownKeysAreErrorsWithPosition) {
   expectBad("fleet:\n  count: 3\n  colour: red\n", {"mission.yaml:3:3", "fleet.colour", "unknown"});
   expectBad("seeed: 3\n", {"mission.yaml:1:1", "'seeed'", "unknown"});

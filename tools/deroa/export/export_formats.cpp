@@ -310,6 +310,7 @@ std::string geoJsonFile(const ExportMission& m) {
     props["z"] = with_z ? json("flown altitude above mean sea level [m]") : json(nullptr);
     props["home_altitude_amsl_m"] = optionalJson(u.home_amsl_m);
     props["min_ground_clearance_m"] = optionalJson(u.min_ground_clearance_m);
+    props["max_height_above_ground_m"] = optionalJson(u.max_height_above_ground_m);
     props["turns"] = u.turns;
     props["turns_before_simplification"] = u.turns_before_simplification;
     props["waypoints"] = u.waypoints.size();

@@ -192,6 +192,11 @@ void resolveAltitudes(const ExportMission& m, ExportUav& u, const ExportOptions&
     if (!u.min_ground_clearance_m || clearance < *u.min_ground_clearance_m) {
       u.min_ground_clearance_m = clearance;
     }
+    if (a.leg_min_ground_m) {
+      const double height =
+          std::max(*a.altitude_amsl_m, *b.altitude_amsl_m) - *a.leg_min_ground_m;
+      u.max_height_above_ground_m = std::max(u.max_height_above_ground_m.value_or(height), height);
+    }
   }
 }
 
@@ -359,6 +364,7 @@ ExportMission prepareMission(const json& mission,
       w.time_s = number(wps[k], "t_s", mission_file, wk);
       w.ground_m = optionalNumber(wps[k], "ground_m", mission_file, wk);
       w.leg_max_ground_m = optionalNumber(wps[k], "leg_max_ground_m", mission_file, wk);
+      w.leg_min_ground_m = optionalNumber(wps[k], "leg_min_ground_m", mission_file, wk);
       u.waypoints.push_back(w);
     }
     out.uavs.push_back(std::move(u));
@@ -520,7 +526,10 @@ std::string clearanceSummary(const ExportMission& mission) {
       s << u.min_clearance_m << " m";
     }
     if (u.min_ground_clearance_m) {
-      s << "; lowest height above the ground crossed " << *u.min_ground_clearance_m << " m";
+      s << "; height above the ground crossed: lowest " << *u.min_ground_clearance_m << " m";
+      if (u.max_height_above_ground_m) {
+        s << ", highest at most " << metresText(*u.max_height_above_ground_m) << " m";
+      }
     }
     s << "\n";
   }

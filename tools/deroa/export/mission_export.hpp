@@ -49,6 +49,7 @@ struct ExportWaypoint {
   double time_s = 0.0;                ///< arrival time [s]
   std::optional<double> ground_m;          ///< elevation band at the waypoint [m AMSL]
   std::optional<double> leg_max_ground_m;  ///< highest ground under the leg to the next [m AMSL]
+  std::optional<double> leg_min_ground_m;  ///< lowest ground under the leg to the next [m AMSL]
   std::optional<double> altitude_amsl_m;   ///< flown altitude above mean sea level [m]
   std::optional<double> altitude_above_home_m;  ///< flown altitude above the take-off point [m]
 };
@@ -68,6 +69,9 @@ struct ExportUav {
   /// Lowest height of the straight legs above the highest ground they cross (elevation band)
   /// [m]; empty without a DEM.
   std::optional<double> min_ground_clearance_m;
+  /// Most the straight legs can be above the ground they cross: the higher end of each leg over
+  /// its lowest ground [m]; empty without a DEM (or from a mission.json without leg minima).
+  std::optional<double> max_height_above_ground_m;
 };
 
 /// A polygon in WGS 84 (x = longitude, y = latitude) [deg]: closed-free rings, exterior

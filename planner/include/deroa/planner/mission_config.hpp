@@ -72,6 +72,9 @@ struct MissionConfig {
   /// Matters only with a terrain model (occlusion, terrain clearance).
   AltitudeReference altitude_reference = AltitudeReference::Agl;
   double terrain_margin_m = 100.0;  ///< warn when the UAV comes this close to terrain [m]
+  /// AGL missions over a DEM: extra height above the ground the exported legs may fly
+  /// (followTerrain); unset → altitude_m / 5, 0 → legs as planned (no waypoints added).
+  std::optional<double> terrain_following_m;
   double endurance_s = 5.0 * 3600.0;       ///< maximum flight time [s] (5 h)
   // --- sensor ---
   std::optional<double> sensor_radius_m;  ///< given directly: circular footprint R [m]
@@ -127,6 +130,10 @@ void validateConfig(const MissionConfig& config, const std::string& source);
 
 /// The footprint shape of the config's sensor.
 FootprintShape footprintShape(const MissionConfig& config);
+
+/// The terrain-following tolerance of the exported legs [m]: fleet.terrain_following_m, by
+/// default altitude_m / 5; 0 for AMSL missions (they fly level).
+double terrainFollowingM(const MissionConfig& config);
 
 /// Mission time T [s] on a grid (duration_steps needs the cell size).
 double missionDurationS(const MissionConfig& config, const geometry::GridSpec& spec);

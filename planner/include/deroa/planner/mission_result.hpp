@@ -42,6 +42,8 @@ struct Waypoint {
   Eigen::Vector2d xy{0.0, 0.0};  ///< [m, grid CRS]
   double time_s = 0.0;           ///< arrival time at this cell along the flown track [s]
   int track_index = 0;           ///< index into UavResult::track
+  /// Added along a leg to follow the terrain (followTerrain), not a turn of the track.
+  bool terrain_following = false;
   /// Ground under the waypoint: the map's elevation band at its cell [m AMSL]; empty without
   /// a DEM (or a nodata cell).
   std::optional<double> ground_m;
@@ -49,6 +51,9 @@ struct Waypoint {
   /// through (supercover, both ends included) [m AMSL]; empty at the last waypoint or without
   /// a DEM. Lets an exporter keep each leg clear of the ground it crosses.
   std::optional<double> leg_max_ground_m;
+  /// Lowest elevation-band value under the same leg [m AMSL] (how high above the ground the leg
+  /// may fly).
+  std::optional<double> leg_min_ground_m;
 };
 
 enum class UavStatus { Working, Faulty };

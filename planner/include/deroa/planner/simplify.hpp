@@ -34,7 +34,21 @@ SimplifiedPath simplifyTrack(const std::vector<TrackPoint>& track,
                              const std::vector<geometry::Polygon>& polygons,
                              int max_zigzag_steps = 3);
 
-/// Fills Waypoint::ground_m and Waypoint::leg_max_ground_m from `elevation` [m AMSL]; leaves
+/// Terrain following for missions flown at a height above the ground: splits legs so that the
+/// ground under each leg (the elevation band's cells it passes through; attachGround also
+/// counts cells touched only at a corner, which can only raise the flown altitude) spans at
+/// most `tolerance_m` / 2 from its lowest to its highest cell. Each new waypoint
+/// lies on the leg at the centre of a crossed cell, so consecutive legs share that cell; an
+/// exporter that flies each waypoint h above the highest ground of its two legs then keeps the
+/// UAV between h and h + tolerance_m above every crossed cell, except where neighbouring cells
+/// of a leg differ by more than tolerance_m / 2 (a straight leg cannot climb a cliff). A leg is
+/// split only where keeping it whole would break that span. New waypoints carry
+/// `terrain_following` = true, the time interpolated along the leg and the track index of the
+/// leg's first waypoint. Nothing changes when `elevation` is empty or `tolerance_m` <= 0.
+void followTerrain(std::vector<Waypoint>& waypoints, const geometry::Raster<float>& elevation,
+                   double tolerance_m);
+
+/// Fills Waypoint::ground_m, leg_max_ground_m and leg_min_ground_m from `elevation` [m AMSL]; leaves
 /// them empty when `elevation` is empty (no DEM). NaN cells (nodata) are skipped.
 void attachGround(std::vector<Waypoint>& waypoints, const geometry::Raster<float>& elevation);
 
