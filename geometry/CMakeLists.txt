@@ -9,11 +9,12 @@ add_library(deroa_geometry
   src/memory.cpp
   src/polygon.cpp
   src/terrain.cpp
+  src/yaml_checks.cpp
 )
 add_library(deroa::geometry ALIAS deroa_geometry)
 target_include_directories(deroa_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(deroa_geometry
-  PUBLIC Eigen3::Eigen opencv_core
+  PUBLIC Eigen3::Eigen opencv_core yaml-cpp
   PRIVATE GDAL::GDAL CGAL::CGAL deroa::octomap)
 deroa_target_defaults(deroa_geometry)
 if(DEROA_SANITIZE MATCHES "undefined")

@@ -2,9 +2,12 @@
 #include "deroa/mapbuild/config.hpp"
 
 #include <algorithm>
+#include <map>
+#include <set>
 
 #include "terrain_config.hpp"
 #include "deroa/geometry/error.hpp"
+#include "deroa/geometry/yaml_checks.hpp"
 #include "yaml_node.hpp"
 
 namespace deroa::mapbuild {
@@ -28,7 +31,7 @@ int bandOf(const YamlNode& node) {
 }
 
 VectorSource vectorSource(const YamlNode& node, const fs::path& base) {
-  return {resolvedPath(node, base), node.text("layer", ""), node.text("where", "")};
+  return {resolvedPath(node, base), node.text("layer", ""), node.text("where", ""), node.keyPath()};
 }
 
 double unitValue(const YamlNode& node, const std::string& key, double fallback) {
@@ -55,13 +58,18 @@ double positive(const YamlNode& node, const std::string& key, double fallback) {
 
 RegionConfig regionConfigFrom(const YamlNode& root, const fs::path& yaml);
 
+
 }  // namespace
 
 RegionConfig loadRegionConfig(const fs::path& yaml) {
+  std::error_code ec;
+  if (fs::is_directory(yaml, ec)) throw InputError(yaml.string(), "is a directory, expected a YAML file");
   // yaml-cpp throws from lookups in unusual documents (e.g. a mapping used as a key); those
   // are still the user's file to fix, so they become InputErrors with the position.
   try {
-    return regionConfigFrom(YamlNode::load(yaml), yaml);
+    const YamlNode root = YamlNode::load(yaml);
+    geometry::rejectDuplicateYamlKeys(root.raw(), yaml.string());
+    return regionConfigFrom(root, yaml);
   } catch (const YAML::Exception& e) {
     throw InputError(yaml.string() + ":" + std::to_string(e.mark.line + 1) + ":" +
                          std::to_string(e.mark.column + 1),
@@ -126,6 +134,7 @@ RegionConfig regionConfigFrom(const YamlNode& root, const fs::path& yaml) {
       for (const auto& kv : classes.raw()) {
         const YamlNode key(kv.first, yaml.string(), classes.keyPath());
         const int code = key.asInteger();
+        if (lc.classes.count(code) != 0) key.fail("class " + std::to_string(code) + " is given twice");
         const YamlNode values(kv.second, yaml.string(), classes.keyPath() + "." + std::to_string(code));
         values.allowOnly({"vegetation", "shelter"});
         lc.classes[code] = {unitValue(values, "vegetation", 0.0), unitValue(values, "shelter", 0.0)};
@@ -197,6 +206,17 @@ RegionConfig regionConfigFrom(const YamlNode& root, const fs::path& yaml) {
         item.fail("unknown factor '" + f + "' (road, flatness, shelter, vegetation)");
       }
       cfg.drop_factors.push_back(f);
+    }
+  }
+  // A factor that is dropped and has no weight of its own in 'weights' gets none: the weights
+  // the user wrote for the kept factors must sum to 1, not those plus defaults never written.
+  // (Without a 'weights' section the defaults stay and are renormalized over the kept ones.)
+  if (root.has("weights")) {
+    const YamlNode n = root.child("weights");
+    FusionWeights& w = cfg.weights;
+    for (const auto& f : cfg.drop_factors) {
+      if (n.has(f)) continue;
+      (f == "road" ? w.road : f == "flatness" ? w.flatness : f == "shelter" ? w.shelter : w.vegetation) = 0.0;
     }
   }
   if (root.has("terrain")) {

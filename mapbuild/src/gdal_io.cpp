@@ -98,7 +98,7 @@ bool boxesMeet(const std::array<double, 4>& a, const std::array<double, 4>& b) {
   return a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3];
 }
 
-OGRLayer* pickLayer(GDALDataset& ds, const VectorSource& src) {
+OGRLayer* pickLayer(GDALDataset& ds, const VectorSource& src, const GdalScope& gdal) {
   const std::string name = src.path.string();
   if (ds.GetLayerCount() == 0) throw InputError(name, "file holds no vector layer");
   OGRLayer* layer = src.layer.empty() ? ds.GetLayer(0) : ds.GetLayerByName(src.layer.c_str());
@@ -112,8 +112,22 @@ OGRLayer* pickLayer(GDALDataset& ds, const VectorSource& src) {
   if (layer->GetSpatialRef() == nullptr) {
     throw InputError(name, "layer '" + std::string(layer->GetName()) + "' has no CRS");
   }
-  if (!src.where.empty() && layer->SetAttributeFilter(src.where.c_str()) != OGRERR_NONE) {
-    throw InputError(name, "invalid attribute filter 'where: " + src.where + "'");
+  if (!src.where.empty()) {
+    // "key 'layers.no_fly.where': " when the source came from region.yaml.
+    const std::string key = src.yaml_key.empty() ? "" : "key '" + src.yaml_key + ".where': ";
+    const auto invalid = [&] {
+      throw InputError(name, key + "invalid attribute filter 'where: " + src.where + "'" +
+                                 gdal.lastError());
+    };
+    if (layer->SetAttributeFilter(src.where.c_str()) != OGRERR_NONE) invalid();
+    // SQL drivers (GeoPackage, SQLite) accept any filter here and fail only when it runs:
+    // the count is then -1 and reading gives no feature at all.
+    const GIntBig matching = layer->GetFeatureCount(TRUE);
+    if (matching < 0) invalid();
+    if (matching == 0) {
+      throw InputError(name, key + "no feature of layer '" + layer->GetName() + "' matches 'where: " +
+                                 src.where + "'");
+    }
   }
   return layer;
 }
@@ -171,6 +185,7 @@ const char* resamplingName(Resampling r) {
     case Resampling::Bilinear: return "bilinear";
     case Resampling::Average: return "average";
     case Resampling::Mode: return "mode";
+    case Resampling::Max: return "max";
   }
   return "near";
 }
@@ -240,7 +255,7 @@ LinesRead readLines(const VectorSource& src, const std::string& grid_wkt,
   GdalScope gdal;
   const std::string name = src.path.string();
   DatasetPtr ds = openDataset(src.path, GDAL_OF_VECTOR, gdal, "vector layer");
-  OGRLayer* layer = pickLayer(*ds, src);
+  OGRLayer* layer = pickLayer(*ds, src, gdal);
   LinesRead out;
   out.features_in_layer = static_cast<long>(layer->GetFeatureCount(TRUE));
   if (out.features_in_layer == 0) {
@@ -286,7 +301,7 @@ std::vector<Polygon> readPolygons(const VectorSource& src, const std::string& gr
   GdalScope gdal;
   const std::string name = src.path.string();
   DatasetPtr ds = openDataset(src.path, GDAL_OF_VECTOR, gdal, "vector layer");
-  OGRLayer* layer = pickLayer(*ds, src);
+  OGRLayer* layer = pickLayer(*ds, src, gdal);
   TransformPtr ct = transformTo(*layer->GetSpatialRef(), grid_wkt, name);
   std::vector<Polygon> out;
   layer->ResetReading();
@@ -310,7 +325,7 @@ std::vector<geometry::Building> readBuildings(const BuildingSource& src, const s
   GdalScope gdal;
   const std::string name = src.vector.path.string();
   DatasetPtr ds = openDataset(src.vector.path, GDAL_OF_VECTOR, gdal, "vector layer");
-  OGRLayer* layer = pickLayer(*ds, src.vector);
+  OGRLayer* layer = pickLayer(*ds, src.vector, gdal);
   const int field = layer->GetLayerDefn()->GetFieldIndex(src.height_field.c_str());
   if (field < 0) {
     throw InputError(name, "has no attribute '" + src.height_field +

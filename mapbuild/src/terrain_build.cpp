@@ -28,19 +28,24 @@ std::string fmt(double v) {
 
 // Mean elevation per map cell; voids take the lowest valid elevation (a conservative choice
 // for terrain clearance would be the highest, but voids are mostly water or radar shadow).
-Raster<float> elevationBand(const DemSource& dem, const GridSpec& spec, long& filled) {
-  Raster<float> e = readRasterOnGrid(dem.path, dem.band, spec, Resampling::Average);
-  float lo = std::numeric_limits<float>::infinity();
+Raster<float> elevationBand(const DemSource& dem, const GridSpec& spec, long& filled, float& hi) {
+  // The highest DEM value in each cell, and the region's highest where the DEM has no data:
+  // exporters keep legs above this ground, so it must never be lower than the real one.
+  Raster<float> e = readRasterOnGrid(dem.path, dem.band, spec, Resampling::Max);
+  hi = -std::numeric_limits<float>::infinity();
   for (int r = 0; r < e.rows(); ++r) {
     for (int c = 0; c < e.cols(); ++c) {
-      if (std::isfinite(e(r, c))) lo = std::min(lo, e(r, c));
+      if (std::isfinite(e(r, c))) hi = std::max(hi, e(r, c));
     }
+  }
+  if (!std::isfinite(hi)) {
+    throw InputError(dem.path.string(), "has no elevation data inside the region");
   }
   filled = 0;
   for (int r = 0; r < e.rows(); ++r) {
     for (int c = 0; c < e.cols(); ++c) {
       if (!std::isfinite(e(r, c))) {
-        e(r, c) = lo;
+        e(r, c) = hi;
         ++filled;
       }
     }
@@ -57,10 +62,16 @@ BuiltTerrain buildTerrain(const RegionConfig& cfg, const GridSpec& map_spec) {
   }
   const std::string source = cfg.file.string();
   long filled = 0;
-  out.elevation = elevationBand(*cfg.dem, map_spec, filled);
+  float highest = 0.0f;
+  out.elevation = elevationBand(*cfg.dem, map_spec, filled, highest);
   if (filled > 0) {
-    out.notes.push_back("elevation: " + std::to_string(filled) +
-                        " cells without DEM data set to the lowest elevation");
+    out.notes.push_back(
+        "elevation: " + std::to_string(filled) + " of " + std::to_string(map_spec.cellCount()) +
+        " cells (" + fmt(100.0 * filled / static_cast<double>(map_spec.cellCount())) +
+        " %) have no DEM data (voids or outside " + cfg.dem->path.filename().string() +
+        "): set to the region's highest elevation, " + fmt(highest) +
+        " m, so that exported legs stay above the real ground; fill voids "
+        "(gdal_fillnodata.py) or use a DEM that covers the region");
   }
   const TerrainConfig& tc = cfg.terrain;
   if (!tc.enabled) {

@@ -4,11 +4,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <sstream>
 
 #include "deroa/geometry/error.hpp"
 #include "deroa/planner/faults.hpp"
+#include "deroa/planner/kinematics.hpp"
 #include "deroa/planner/memory_budget.hpp"
 #include "deroa/planner/metrics.hpp"
 #include "deroa/planner/reward.hpp"
@@ -34,6 +36,48 @@ std::string num(double v) {
   std::ostringstream s;
   s << v;
   return s.str();
+}
+
+// Automatic start placement: a start cell needs this many free, on-map cells straight ahead
+// along fleet.start_heading_deg. The whole fleet shares that heading and speed, so flying
+// straight keeps the starting distances (all >= d_1): no UAV's start can block another's first
+// steps, and a UAV cannot start facing the map edge, a wall or a one-cell dead end.
+constexpr int kStartRunSteps = 3;
+
+bool freeCell(const PlanningMap& map, geometry::Cell c) {
+  return map.prior.spec().contains(c) && map.obstacle(c) == 0;
+}
+
+geometry::Cell stepCell(geometry::Cell c, int heading) {
+  return {c.row + kHeadingDRow[heading], c.col + kHeadingDCol[heading]};
+}
+
+/// Free on-map cells straight ahead of `c` along `heading`, counted up to `max_steps`.
+int clearRun(const PlanningMap& map, geometry::Cell c, int heading, int max_steps) {
+  int n = 0;
+  while (n < max_steps) {
+    c = stepCell(c, heading);
+    if (!freeCell(map, c)) {
+      break;
+    }
+    ++n;
+  }
+  return n;
+}
+
+/// "" when a first step (turn −1, 0 or +1 into a free on-map cell) exists from `c`, else why
+/// not: each of the three cells and what is wrong with it.
+std::string firstStepProblem(const PlanningMap& map, geometry::Cell c, int heading) {
+  std::string why;
+  for (const Turn t : {-1, 0, 1}) {
+    const geometry::Cell n = stepCell(c, turnedHeading(heading, t));
+    if (freeCell(map, n)) {
+      return "";
+    }
+    why += (why.empty() ? "" : ", ") + cellText(n) +
+           (map.prior.spec().contains(n) ? " is an obstacle" : " is off the map");
+  }
+  return why;
 }
 
 // Stream ids for mixSeed: each random process has its own engine, so changing one (e.g. the
@@ -103,6 +147,14 @@ void validateMission(const MissionConfig& config,
     if (map.obstacle(c) != 0) {
       throw InputError(source, "key '" + key + "' = " + cellText(c) + " is inside an obstacle");
     }
+    const std::string stuck = firstStepProblem(map, c, config.start_heading);
+    if (!stuck.empty()) {
+      throw InputError(source, "key '" + key + "' = " + cellText(c) +
+                                   " has no feasible first step with 'fleet.start_heading_deg' = " +
+                                   std::to_string(45 * config.start_heading) + " (a step turns " +
+                                   "-45, 0 or +45 deg): " + stuck +
+                                   "; choose another cell or heading");
+    }
     for (std::size_t j = 0; j < i; ++j) {
       const double d =
           (geometry::cellCenter(spec, c) - geometry::cellCenter(spec, config.starts[j])).norm();
@@ -111,6 +163,23 @@ void validateMission(const MissionConfig& config,
                                      " m from fleet.starts[" + std::to_string(j) +
                                      "], closer than 'mission.separation_m' (" +
                                      num(config.separation_m) + " m)");
+      }
+    }
+  }
+  if (config.altitude_reference == AltitudeReference::Amsl) {
+    // The planner does not steer around terrain: an AMSL mission has to clear the highest
+    // ground it may fly over, i.e. of every enterable cell.
+    if (const std::optional<EnterableGround> ground = enterableGround(map)) {
+      const double need = ground->highest_m + config.terrain_margin_m;
+      if (config.altitude_m < need) {
+        std::ostringstream s;
+        s << std::fixed << std::setprecision(1) << "key 'fleet.altitude_m' (" << config.altitude_m
+          << " m AMSL) is below the highest ground of the enterable cells ("
+          << ground->highest_m << " m at cell " << cellText(ground->highest_cell)
+          << ") + 'fleet.terrain_margin_m' (" << config.terrain_margin_m << " m) = " << need
+          << " m; the planner does not steer around terrain, so raise the altitude or use "
+             "'fleet.altitude_reference: agl'";
+        throw InputError(source, s.str());
       }
     }
   }
@@ -140,7 +209,8 @@ std::vector<geometry::Cell> startCells(const MissionConfig& config,
   std::vector<Candidate> candidates;
   for (int r = 0; r < spec.rows; ++r) {
     for (int c = 0; c < spec.cols; ++c) {
-      if (map.obstacle(r, c) == 0) {
+      if (map.obstacle(r, c) == 0 &&
+          clearRun(map, {r, c}, config.start_heading, kStartRunSteps) == kStartRunSteps) {
         candidates.push_back({(geometry::cellCenter(spec, {r, c}) - base).squaredNorm(), {r, c}});
       }
     }
@@ -169,7 +239,39 @@ std::vector<geometry::Cell> startCells(const MissionConfig& config,
     }
   }
   throw InputError(source, "key 'fleet.base_xy': cannot place " + std::to_string(config.uav_count) +
-                               " UAVs on free cells at least 'mission.separation_m' apart");
+                               " UAVs on free cells at least 'mission.separation_m' apart with " +
+                               std::to_string(kStartRunSteps) + " free cells straight ahead " +
+                               "along 'fleet.start_heading_deg'");
+}
+
+std::string startPlacementNote(const MissionConfig& config, const PlanningMap& map) {
+  if (!config.starts.empty() || config.uav_count < 1) {
+    return "";
+  }
+  const geometry::GridSpec& spec = map.prior.spec();
+  const Eigen::Vector2d base = config.base_xy.value_or(
+      Eigen::Vector2d(0.5 * (spec.minX() + spec.maxX()), 0.5 * (spec.minY() + spec.maxY())));
+  const geometry::Cell first = startCells(config, map, "mission").front();
+  const double d = (geometry::cellCenter(spec, first) - base).norm();
+  const auto base_cell = geometry::cellAt(spec, base);
+  const bool in_obstacle = base_cell && map.obstacle(*base_cell) != 0;
+  const double far_m = std::max(config.separation_m, 2.0 * spec.cell_size);
+  if (!in_obstacle && d <= far_m) {
+    return "";
+  }
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(0);
+  if (config.base_xy) {
+    s << "'fleet.base_xy' [" << base.x() << ", " << base.y() << "]";
+  } else {
+    s << "the map centre (fleet.base_xy unset)";
+  }
+  s << (in_obstacle ? " lies in an obstacle / no-fly cell"
+                    : " has no start cell near it with " + std::to_string(kStartRunSteps) +
+                          " free cells straight ahead")
+    << "; the first UAV starts " << std::setprecision(2) << d / 1000.0 << " km from it, at cell "
+    << cellText(first);
+  return s.str();
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -337,7 +439,7 @@ struct DmpcCoordinator::Impl {
     const auto t_mission = Clock::now();
     validateMission(config, map, "mission");
     duration_s = missionDurationS(config, spec);
-    shape = footprintShape(config);
+    shape = footprintShape(config, map);
     tables = FootprintTables(shape, spec.cell_size);
     if (config.occlusion && map.line_of_sight) {
       const int reach = static_cast<int>(std::ceil(tables.maxReach() / spec.cell_size)) + 1;

@@ -16,6 +16,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "deroa/geometry/error.hpp"
+#include "deroa/geometry/yaml_checks.hpp"
 #include "deroa/planner/planner.hpp"
 #include "deroa/planner/statistics.hpp"
 
@@ -267,6 +268,10 @@ ExperimentConfig parseExperiment(const YAML::Node& root,
 
 ExperimentConfig loadExperimentConfig(const std::filesystem::path& yaml, ExperimentKind kind) {
   const std::string source = yaml.string();
+  std::error_code ec;
+  if (std::filesystem::is_directory(yaml, ec)) {
+    throw InputError(source, "is a directory, expected a YAML file");
+  }
   YAML::Node root;
   try {
     root = YAML::LoadFile(source);
@@ -284,6 +289,7 @@ ExperimentConfig loadExperimentConfig(const std::filesystem::path& yaml, Experim
   // yaml-cpp throws from conversions in unusual documents (e.g. a mapping used as a key);
   // those are still the user's file to fix.
   try {
+    geometry::rejectDuplicateYamlKeys(root, source);
     return parseExperiment(root, yaml, kind, source);
   } catch (const YAML::Exception& e) {
     const std::string where = e.mark.is_null() ? source
@@ -770,7 +776,12 @@ std::string comparisonTable(const ExperimentConfig& c,
             cell = "**" + cell + "** " + (deroa_better ? "(DEROA better)" : "(DEROA worse)");
           }
           s << ' ' << cell << " |";
-          if (!deroa_better && diff != 0.0) {
+          // Ties are listed too: "not ahead" includes level (e.g. identical runs).
+          if (diff == 0.0) {
+            honesty.push_back(t.heading + ", " + std::to_string(n) + " UAVs, " + fmt("%g", time) +
+                              " min: DEROA " + fmt("%.4g", mean(d)) + " = " + title(k) + " " +
+                              fmt("%.4g", mean(values[k])) + " (tie)");
+          } else if (!deroa_better) {
             honesty.push_back(t.heading + ", " + std::to_string(n) + " UAVs, " + fmt("%g", time) +
                               " min: DEROA " + fmt("%.4g", mean(d)) + " vs " + title(k) + " " +
                               fmt("%.4g", mean(values[k])) +

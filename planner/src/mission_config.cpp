@@ -1,16 +1,20 @@
 // SPDX-License-Identifier: MIT
 #include "deroa/planner/mission_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <set>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
 
 #include "deroa/geometry/error.hpp"
+#include "deroa/geometry/yaml_checks.hpp"
 #include "deroa/planner/memory_budget.hpp"
+#include "deroa/planner/mission_result.hpp"
 
 namespace deroa::planner {
 
@@ -136,6 +140,7 @@ class Section {
   const std::string& source_;
   std::set<std::string> known_;
 };
+
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -397,6 +402,7 @@ MissionConfig parseMissionConfig(const std::string& yaml_text, const std::string
   // yaml-cpp throws from lookups in unusual documents (e.g. a mapping used as a key); those
   // are still the user's file to fix.
   try {
+    geometry::rejectDuplicateYamlKeys(root, source);
     return parseNode(root, source);
   } catch (const YAML::Exception& e) {
     throw InputError(
@@ -406,6 +412,11 @@ MissionConfig parseMissionConfig(const std::string& yaml_text, const std::string
 }
 
 MissionConfig loadMissionConfig(const std::filesystem::path& yaml) {
+  // A directory opens as a stream that reads nothing, which would plan with every default.
+  std::error_code ec;
+  if (std::filesystem::is_directory(yaml, ec)) {
+    throw InputError(yaml.string(), "is a directory, expected a YAML file");
+  }
   std::ifstream in(yaml, std::ios::binary);
   if (!in) {
     throw InputError(yaml.string(), "cannot open the mission file");
@@ -539,6 +550,49 @@ FootprintShape footprintShape(const MissionConfig& config) {
     return {*config.sensor_radius_m, *config.sensor_radius_m};
   }
   return footprintFromOptics(config.altitude_m, config.half_angle_deg, config.tilt_deg);
+}
+
+std::optional<EnterableGround> enterableGround(const PlanningMap& map) {
+  const geometry::Raster<float>& z = map.elevation;
+  if (z.mat().empty() || z.rows() != map.prior.rows() || z.cols() != map.prior.cols()) {
+    return std::nullopt;
+  }
+  EnterableGround g;
+  double sum = 0.0;
+  for (int r = 0; r < z.rows(); ++r) {
+    for (int c = 0; c < z.cols(); ++c) {
+      const double h = z(r, c);
+      if (map.obstacle(r, c) != 0 || std::isnan(h)) {
+        continue;
+      }
+      if (g.cells == 0 || h > g.highest_m) {
+        g.highest_m = h;
+        g.highest_cell = {r, c};
+      }
+      sum += h;
+      ++g.cells;
+    }
+  }
+  if (g.cells == 0) {
+    return std::nullopt;
+  }
+  g.mean_m = sum / g.cells;
+  return g;
+}
+
+FootprintShape footprintShape(const MissionConfig& config, const PlanningMap& map) {
+  if (config.sensor_radius_m || config.altitude_reference != AltitudeReference::Amsl) {
+    return footprintShape(config);
+  }
+  const std::optional<EnterableGround> ground = enterableGround(map);
+  if (!ground) {
+    return footprintShape(config);
+  }
+  // Below the mean ground only when validateMission was skipped; the cell below then.
+  const double h = std::max(0.0, config.altitude_m - ground->mean_m);
+  FootprintShape shape = footprintFromOptics(h, config.half_angle_deg, config.tilt_deg);
+  shape.height_is_mean_above_ground = true;
+  return shape;
 }
 
 double terrainFollowingM(const MissionConfig& config) {

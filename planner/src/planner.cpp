@@ -68,6 +68,9 @@ nlohmann::json scenarioJson(const MissionResult& r, bool always_name_planner) {
   s["endurance_s"] = c.endurance_s;
   s["footprint_semi_major_m"] = r.footprint.semi_major_m;
   s["footprint_semi_minor_m"] = r.footprint.semi_minor_m;
+  if (r.footprint.height_is_mean_above_ground) {
+    s["footprint_mean_height_above_ground_m"] = round3(r.footprint.height_m);
+  }
   s["p_d"] = c.detection.p_d;
   s["p_fa"] = c.detection.p_fa;
   s["separation_m"] = c.separation_m;
@@ -287,6 +290,23 @@ std::string summaryText(const MissionResult& r) {
       m.path_length_m / 1000.0, t.cycle_median_ms, t.cycle_max_ms, t.planning_calls, t.de_ms,
       t.reward_ms, t.map_update_ms, t.mission_ms);
   std::string out = buf;
+  if (r.config.altitude_reference == AltitudeReference::Amsl && !r.config.sensor_radius_m) {
+    char line[256];
+    if (r.footprint.height_is_mean_above_ground) {
+      std::snprintf(line, sizeof(line),
+                    "  footprint from %.0f m mean height above the ground (AMSL mission: %.0f m "
+                    "minus the mean ground of the enterable cells)\n",
+                    r.footprint.height_m, r.config.altitude_m);
+    } else {
+      std::snprintf(line, sizeof(line),
+                    "  footprint from %.0f m altitude (AMSL mission without elevation band: "
+                    "ground taken at sea level)\n",
+                    r.config.altitude_m);
+    }
+    // Right after the "footprint:" line.
+    const std::size_t second_line_end = out.find('\n', out.find('\n') + 1);
+    out.insert(second_line_end + 1, line);
+  }
   if (m.occlusion_modelled) {
     char line[256];
     std::snprintf(line, sizeof(line),

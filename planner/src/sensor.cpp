@@ -25,6 +25,7 @@ FootprintShape footprintFromOptics(double altitude_m, double half_angle_deg, dou
   FootprintShape shape;
   shape.semi_minor_m = altitude_m * std::tan(theta);
   shape.semi_major_m = altitude_m * std::tan(theta + alpha);
+  shape.height_m = altitude_m;
   return shape;
 }
 

@@ -12,7 +12,9 @@
 //   exit: 1
 //   stderr: [region.yaml, cell_size_m]          # placeholders allowed
 //   setup:                                      # optional
-//     previous_output: true     # {out} exists beforehand (a folder with one file), must survive
+//     previous_output: true     # {out} exists beforehand (a previous output of the command's
+//                               # kind: its marker file and one more), must survive
+//     unrelated_output: true    # {out} exists beforehand holding a user's file, must survive
 //     read_only_output: true    # {out} lies in a folder nobody may write to
 //     file_size_limit_kb: 64    # RLIMIT_FSIZE in the child (SIGXFSZ ignored: writes get EFBIG)
 //     tmpfs_kb: 64              # {out} lies on a tmpfs of that size (root only, else skipped)
@@ -50,6 +52,7 @@ const fs::path kCatalogue = fs::path(DEROA_TEST_DATA) / "bad";
 
 struct CaseSetup {
   bool previous_output = false;
+  bool unrelated_output = false;
   bool read_only_output = false;
   std::optional<long> file_size_limit_kb;
   std::optional<long> tmpfs_kb;
@@ -75,6 +78,7 @@ BadCase loadCase(const fs::path& dir) {
   c.stderr_words = y["stderr"].as<std::vector<std::string>>(std::vector<std::string>{});
   if (const YAML::Node s = y["setup"]) {
     c.setup.previous_output = s["previous_output"].as<bool>(false);
+    c.setup.unrelated_output = s["unrelated_output"].as<bool>(false);
     c.setup.read_only_output = s["read_only_output"].as<bool>(false);
     if (s["file_size_limit_kb"]) c.setup.file_size_limit_kb = s["file_size_limit_kb"].as<long>();
     if (s["tmpfs_kb"]) c.setup.tmpfs_kb = s["tmpfs_kb"].as<long>();
@@ -223,8 +227,19 @@ TEST_P(BadInputCatalogue, FailsCleanly) {
 
   const fs::path target = out_parent / "out";
   if (c.setup.previous_output) {
+    // deroa replaces only folders it wrote itself: they hold the file it names its outputs by.
     fs::create_directory(target);
     writeFile(target / "previous.txt", "the previous output, which a failed run must keep\n");
+    const std::string kind = c.command.size() > 1 ? c.command[1] : "";
+    const char* marker = kind == "map"          ? "manifest.json"
+                         : kind == "plan"       ? "mission.json"
+                         : kind == "experiment" ? "runs.csv"
+                                                : nullptr;
+    if (marker != nullptr) writeFile(target / marker, "{}\n");
+  }
+  if (c.setup.unrelated_output) {
+    fs::create_directory(target);
+    writeFile(target / "notes.txt", "a user's file that deroa must not delete\n");
   }
 
   auto expand = [&](std::string s) {

@@ -105,6 +105,30 @@ TEST(ExperimentRunner, CsvRoundTripsExactlyAndTableAgreesWithIt) {
   EXPECT_THROW(recordsFromCsv("bad header\n", "x.csv"), InputError);
 }
 
+TEST(ExperimentRunner, TiesAreListedWhereDeroaDoesNotComeOutAhead) {
+  const PlanningMap map = test::randomMap(25, 25, 3, 3, 0);
+  ExperimentConfig c = smallExperiment();
+  c.planners = {PlannerKind::Deroa};
+  c.times_min = {20};
+  auto records = runExperiment(map, c, experimentRuns(c), 2);
+  // GS runs identical to DEROA's: every cell of every table is a tie.
+  const std::size_t n = records.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    RunRecord r = records[i];
+    r.spec.planner = PlannerKind::Greedy;
+    records.push_back(r);
+  }
+  c.planners = {PlannerKind::Deroa, PlannerKind::Greedy};
+  const std::string md = experimentMarkdown(c, records);
+  const std::string section = md.substr(md.find("## Where DEROA does not come out ahead"));
+  EXPECT_EQ(section.find("Nowhere in these tables."), std::string::npos) << section;
+  std::vector<double> cov;
+  for (std::size_t i = 0; i < n; ++i) cov.push_back(records[i].coverage);
+  char tie[64];
+  std::snprintf(tie, sizeof(tie), "DEROA %.4g = GS %.4g (tie)", mean(cov), mean(cov));
+  EXPECT_NE(section.find(tie), std::string::npos) << tie << " not in:\n" << section;
+}
+
 /// The cells of the first row of `table_heading`'s table that starts with `row_start`.
 std::vector<std::string> tableRow(const std::string& md, const std::string& table_heading,
                                   const std::string& row_start) {
@@ -232,6 +256,24 @@ TEST_F(ExperimentYaml, UnknownKeysAreErrorsInEverySection) {
             ":3:11: ", {"key 'quality.time' is unknown"});
   expectBad("mission: mission.yaml\nquality: {times_min: [50]}\n", kRob, ": ",
             {"section 'robustness' is missing"});
+}
+
+TEST_F(ExperimentYaml, ADirectoryIsRefusedNamingIt) {
+  fs::create_directories(dir_ / "experiment.d");
+  try {
+    (void)loadExperimentConfig(dir_ / "experiment.d", kRob);
+    ADD_FAILURE() << "a directory loaded as experiment.yaml";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              (dir_ / "experiment.d").string() + ": is a directory, expected a YAML file");
+  }
+}
+
+TEST_F(ExperimentYaml, AKeyGivenTwiceNamesTheSecondAndTheFirstLine) {
+  expectBad("mission: mission.yaml\nrobustness: {times_min: [30]}\nrobustness: {times_min: [40]}\n",
+            kRob, ":3:1: ", {"key 'robustness' is given twice (first at line 2)"});
+  expectBad("mission: mission.yaml\nrobustness:\n  times_min: [30]\n  runs: 2\n  runs: 5\n", kRob,
+            ":5:3: ", {"key 'robustness.runs' is given twice (first at line 4)"});
 }
 
 TEST_F(ExperimentYaml, WrongTypesNameTheKeyAndPosition) {

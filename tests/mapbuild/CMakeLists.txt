@@ -7,6 +7,7 @@ deroa_add_test_suite(deroa_mapbuild_tests
   map_builder_test.cpp
   road_burning_test.cpp
   sha256_test.cpp
+  vector_filter_test.cpp
 )
 target_include_directories(deroa_mapbuild_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(deroa_mapbuild_tests PRIVATE deroa::mapbuild deroa::geometry GDAL::GDAL)

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "deroa/geometry/error.hpp"
+#include "deroa/mapbuild/fusion.hpp"
 #include "test_support.hpp"
 
 namespace deroa::mapbuild {
@@ -159,6 +160,71 @@ TEST(RegionConfig, TheSampleConfigLoads) {
   ASSERT_TRUE(cfg.landcover.has_value());
   EXPECT_EQ(cfg.landcover->classes.size(), 9u);
   EXPECT_DOUBLE_EQ(cfg.landcover->classes.at(1).vegetation, 1.0);
+}
+
+TEST(RegionConfig, ADirectoryIsRefusedNamingIt) {
+  test::TempDir dir;
+  fs::create_directories(dir / "region.yaml");
+  try {
+    loadRegionConfig(dir / "region.yaml");
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              (dir / "region.yaml").string() + ": is a directory, expected a YAML file");
+  }
+}
+
+TEST(RegionConfig, AKeyGivenTwiceNamesTheSecondAndTheFirstLine) {
+  test::TempDir dir;
+  // Top level: two region blocks (the first used to win without a word).
+  expectConfigError(dir, std::string(kRegion) + "region:\n  crs: EPSG:32631\n",
+                    {":6:1:", "key 'region' is given twice (first at line 2)"});
+  // Nested, block style.
+  expectConfigError(dir, std::string(kRegion) + "road_buffer:\n  sigma_m: 500\n  sigma_m: 900\n",
+                    {":8:3:", "key 'road_buffer.sigma_m' is given twice (first at line 7)"});
+  // Nested, flow style, two levels down.
+  expectConfigError(dir,
+                    std::string(kRegion) + "layers:\n  no_fly: {path: a.geojson, path: b.geojson}\n",
+                    {":7:", "key 'layers.no_fly.path' is given twice (first at line 7)"});
+  // A land-cover class code written twice, also as "1" and "01".
+  expectConfigError(dir,
+                    std::string(kRegion) + "layers:\n  landcover:\n    path: lc.tif\n    classes:\n"
+                                           "      1: {vegetation: 1.0}\n      01: {vegetation: 0.5}\n",
+                    {":11:", "class 1 is given twice"});
+}
+
+TEST(RegionConfig, DroppedFactorsWithoutAWeightGetNone) {
+  test::TempDir dir;
+  const fs::path file = dir / "region.yaml";
+  test::writeFile(file, std::string(kRegion) + "drop_factors: [shelter, vegetation]\n"
+                                               "weights: {road: 0.8, flatness: 0.2}\n");
+  const RegionConfig cfg = loadRegionConfig(file);
+  EXPECT_EQ(cfg.weights.road, 0.8);
+  EXPECT_EQ(cfg.weights.flatness, 0.2);
+  EXPECT_EQ(cfg.weights.shelter, 0.0);
+  EXPECT_EQ(cfg.weights.vegetation, 0.0);
+  EXPECT_NO_THROW(validateWeights(cfg.weights, file.string()));
+}
+
+TEST(RegionConfig, AWeightWrittenForADroppedFactorStillCounts) {
+  test::TempDir dir;
+  const fs::path file = dir / "region.yaml";
+  test::writeFile(file, std::string(kRegion) + "drop_factors: [shelter]\n"
+                                               "weights: {road: 0.8, flatness: 0.1, shelter: 0.1}\n");
+  const RegionConfig cfg = loadRegionConfig(file);
+  EXPECT_EQ(cfg.weights.shelter, 0.1);     // written: kept (and renormalized away at build)
+  EXPECT_EQ(cfg.weights.vegetation, 0.1);  // not dropped: its default stays
+  EXPECT_THROW(validateWeights(cfg.weights, file.string()), InputError);  // 1.1
+}
+
+TEST(RegionConfig, WithoutWeightsTheDefaultsStayForDroppedFactors) {
+  test::TempDir dir;
+  const fs::path file = dir / "region.yaml";
+  test::writeFile(file, std::string(kRegion) + "drop_factors: [shelter, vegetation]\n");
+  const RegionConfig cfg = loadRegionConfig(file);
+  EXPECT_EQ(cfg.weights.shelter, FusionWeights{}.shelter);
+  EXPECT_EQ(cfg.weights.vegetation, FusionWeights{}.vegetation);
+  EXPECT_NO_THROW(validateWeights(cfg.weights, file.string()));
 }
 
 }  // namespace

@@ -11,6 +11,8 @@ deroa_add_test_suite(deroa_planner_tests
   reward_test.cpp
   rng_test.cpp
   simplify_test.cpp
+  start_placement_test.cpp
+  amsl_footprint_test.cpp
   planner_contract_test.cpp
   statistics_test.cpp
   timing_test.cpp

@@ -179,6 +179,27 @@ TEST(PlannerConfig, MissingFileNamesIt) {
   }
 }
 
+TEST(PlannerConfig, ADirectoryIsRefusedNotPlannedWithDefaults) {
+  const auto dir = std::filesystem::path(::testing::TempDir()) / "planner_mission_dir.yaml";
+  std::filesystem::create_directories(dir);
+  try {
+    loadMissionConfig(dir);
+    FAIL() << "a directory loaded as a mission";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), dir.string() + ": is a directory, expected a YAML file");
+  }
+}
+
+TEST(PlannerConfig, AKeyGivenTwiceNamesTheSecondAndTheFirstLine) {
+  // The first used to win: fleet.count 2 planned 2 UAVs.
+  expectBad("fleet: {count: 2}\nfleet: {count: 3}\n",
+            {"mission.yaml:2:1:", "key 'fleet' is given twice (first at line 1)"});
+  expectBad("seed: 1\nfleet:\n  count: 2\n  speed_kmh: 80\n  count: 3\n",
+            {"mission.yaml:5:3:", "key 'fleet.count' is given twice (first at line 3)"});
+  expectBad("faults:\n  scheduled:\n    - {uav: 1, at_min: 5, at_min: 6}\n",
+            {"mission.yaml:3:", "key 'faults.scheduled[0].at_min' is given twice (first at line 3)"});
+}
+
 TEST(PlannerConfig, ValidateMissionChecksTheMap) {
   PlanningMap map = test::randomMap(10, 12, 1);
   map.obstacle(4, 4) = 1;

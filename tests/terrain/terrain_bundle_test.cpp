@@ -96,6 +96,47 @@ TEST(TerrainBundle, MapBuildWritesTerrainAndElevationAndTheBundleRoundTrips) {
   EXPECT_GT(hidden, 0);
 }
 
+// The elevation band is what exporters keep legs above: against every DEM pixel (naive
+// reference), the band of the map cell holding the pixel's centre is never lower; cells with no
+// DEM data (a void, and the part of the region west of the DEM) hold the region's highest value.
+TEST(TerrainBundle, ElevationBandNeverUnderstatesTheGround) {
+  const test::TempDir dir;
+  const int n = 100;
+  std::mt19937_64 rng(4);
+  std::vector<float> v(static_cast<std::size_t>(n * n));
+  for (auto& z : v) z = static_cast<float>(test::uniform(rng, 800.0, 2600.0));
+  for (int r = 40; r < 60; ++r) {
+    for (int c = 40; c < 60; ++c) v[static_cast<std::size_t>(r * n + c)] = -9999.0F;  // a void
+  }
+  test::writeFloatTiff(dir.path() / "dem.tif", n, n, {400000.0, 30.0, 0.0, 4700000.0, 0.0, -30.0},
+                       test::epsgWkt(32631), {v}, -9999.0);
+  test::writeFile(dir.path() / "region.yaml",
+                  "region:\n  crs: EPSG:32631\n  extent: [399000, 4697000, 403000, 4700000]\n"
+                  "  cell_size_m: 100\nlayers:\n  dem: {path: dem.tif}\n"
+                  "weights: {road: 0, flatness: 1, shelter: 0, vegetation: 0}\nterrain: false\n");
+  const BuiltMap built = buildMap(loadRegionConfig(dir.path() / "region.yaml"));
+  const geometry::Raster<float>& band = built.bundle.layers.at(kElevationBand);
+  const geometry::GridSpec& spec = band.spec();
+  double highest = 0.0;
+  for (int r = 0; r < n; ++r) {
+    for (int c = 0; c < n; ++c) {
+      const float z = v[static_cast<std::size_t>(r * n + c)];
+      if (z == -9999.0F) continue;
+      const auto cell = geometry::cellAt(spec, {400000.0 + 30.0 * (c + 0.5), 4700000.0 - 30.0 * (r + 0.5)});
+      ASSERT_TRUE(cell);
+      ASSERT_GE(band(*cell), z) << "pixel " << r << ", " << c;
+      highest = std::max(highest, double(z));
+    }
+  }
+  const auto west = geometry::cellAt(spec, {399500.0, 4698500.0});
+  const auto in_void = geometry::cellAt(spec, {400000.0 + 30.0 * 50, 4700000.0 - 30.0 * 50});
+  EXPECT_FLOAT_EQ(band(*west), static_cast<float>(highest)) << "outside the DEM";
+  EXPECT_FLOAT_EQ(band(*in_void), static_cast<float>(highest)) << "inside the void";
+  bool noted = false;
+  for (const auto& note : built.notes) noted |= note.find("no DEM data") != std::string::npos;
+  EXPECT_TRUE(noted) << "map build says how many cells have no DEM data";
+}
+
 TEST(TerrainBundle, TerrainFalseBuildsNoModelButKeepsTheElevationBand) {
   const test::TempDir dir;
   writeDem(dir.path() / "dem.tif");

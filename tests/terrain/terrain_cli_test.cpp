@@ -65,7 +65,9 @@ TEST(TerrainCli, MapBuildInfoAndPlanWithOcclusion) {
   const auto metrics = nlohmann::json::parse(in);
   EXPECT_TRUE(metrics["terrain_occlusion"]["modelled"].get<bool>());
   EXPECT_GT(metrics["terrain_occlusion"]["hidden_footprint_cells_over_all_frames"].get<long>(), 0);
-  EXPECT_NE(r.out.find("warning: the flight altitude"), std::string::npos) << r.out;  // 60 m < 100 m margin
+  EXPECT_NE(r.err.find("deroa: warning: the flight altitude (60 m AGL) "),
+            std::string::npos)
+      << r.err;  // 60 m < 100 m margin
 
   writeFile(mission, "seed: 2\nfleet: {count: 2, speed_kmh: 54, altitude_m: 60, endurance_h: 1,"
                      " base_xy: [401500, 4698500]}\nsensor: {half_angle_deg: 80, occlusion: false}\n"

@@ -4,6 +4,7 @@ add_library(deroa_cli STATIC
   cmd_experiment.cpp
   cmd_export.cpp
   cmd_plan.cpp
+  output_folder.cpp
   planning_map.cpp
   export/export_formats.cpp
   export/mission_export.cpp

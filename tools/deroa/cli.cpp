@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -29,6 +30,22 @@ CLI::Validator finiteIn(double lo, double hi) {
         return ok ? std::string() : "expected a number in " + range + ", found " + v;
       },
       "NUMBER in " + range.str());
+}
+
+CLI::Validator decimalIn(std::uint64_t lo, std::uint64_t hi) {
+  const std::string range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  return CLI::Validator(
+      [lo, hi, range](std::string& v) {
+        std::uint64_t x = 0;
+        const char* end = v.data() + v.size();
+        const auto [stop, ec] = std::from_chars(v.data(), end, x);  // digits only, no overflow
+        if (v.empty() || v.front() == '+' || ec != std::errc() || stop != end || x < lo || x > hi) {
+          return "expected a decimal integer in " + range + ", found '" + v + "'";
+        }
+        v = std::to_string(x);  // "010" stays ten, not CLI11's octal eight
+        return std::string();
+      },
+      "INTEGER in " + range);
 }
 
 std::optional<int> parseCount(const std::string& text) {

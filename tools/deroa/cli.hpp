@@ -2,6 +2,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -24,6 +25,12 @@ void addExperimentCommand(CLI::App& app, Dispatch& dispatch);
 
 /// A number in [lo, hi]: unlike CLI::Range, it refuses NaN (every comparison with NaN is false).
 CLI::Validator finiteIn(double lo, double hi);
+
+/// A decimal integer in [lo, hi]: digits only (no sign, no spaces, no 0x/octal forms, which
+/// CLI11's own conversion would accept, and no wrap-around: "-1" and 2^64 are refused). The
+/// value is rewritten without leading zeros, so CLI11 reads it as decimal: add it with
+/// `transform()` (`check()` would not pass the rewritten value on).
+CLI::Validator decimalIn(std::uint64_t lo, std::uint64_t hi);
 
 /// `text` as a count of 1 to 8 decimal digits (no sign, no spaces); nullopt otherwise. For
 /// options with several numbers in one value (--shard i/n, --show-visibility N:S).

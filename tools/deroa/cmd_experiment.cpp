@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -18,6 +19,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "cli.hpp"
+#include "output_folder.hpp"
 #include "planning_map.hpp"
 #include "deroa/geometry/atomic_file.hpp"
 #include "deroa/geometry/error.hpp"
@@ -239,6 +241,8 @@ int experiment(const Dispatch& d, const ExperimentOptions& o) {
   if (o.runs) cfg.runs = *o.runs;
   if (!o.times.empty()) cfg.times_min = o.times;
   if (o.runs || !o.times.empty()) planner::validateExperimentConfig(cfg, "--runs/--times");
+  checkOutputFolder(o.out, "runs.csv", "deroa experiment folder",
+                    {o.map, o.config, cfg.mission_path});
   const mapbuild::MapBundle bundle = mapbuild::readBundle(o.map);
   planner::PlanningMap map = planningMap(bundle);
   // Terrain occlusion as in deroa plan: every run shares the base mission's altitude.
@@ -318,6 +322,8 @@ int experiment(const Dispatch& d, const ExperimentOptions& o) {
 }
 
 int merge(const Dispatch&, const MergeOptions& o) {
+  checkOutputFolder(o.out, "runs.csv", "deroa experiment folder",
+                    std::vector<fs::path>(o.dirs.begin(), o.dirs.end()));
   std::vector<std::vector<planner::RunRecord>> parts;
   for (const auto& dir : o.dirs) {
     const fs::path csv = fs::path(dir) / "runs.csv";
@@ -380,7 +386,8 @@ void addExperimentCommand(CLI::App& app, Dispatch& d) {
     sub->add_option("--map", o->map, "Map bundle folder")->required();
     sub->add_option("--config", o->config, "experiment.yaml (base mission, planners, times, runs)")->required();
     sub->add_option("-o,--out", o->out, "Output folder: table.md, runs.csv, *.png, the configuration used")->required();
-    sub->add_option("-j,--jobs", o->jobs, "Parallel runs (0 = all cores); results do not depend on it")->check(CLI::NonNegativeNumber);
+    sub->add_option("-j,--jobs", o->jobs, "Parallel runs (0 = all cores); results do not depend on it")
+        ->transform(decimalIn(0, static_cast<std::uint64_t>(std::numeric_limits<int>::max())));
     sub->add_option("--shard", o->shard, "Run only slice i of n (0-based, runs with index % n == i); join with 'merge'")
         ->check(CLI::Validator(
             [](std::string& v) {
@@ -388,7 +395,7 @@ void addExperimentCommand(CLI::App& app, Dispatch& d) {
                                    : "expected i/n with 0 <= i < n, e.g. 0/4, found '" + v + "'";
             },
             "i/n"));
-    sub->add_option("--runs", o->runs, "Override the runs per cell")->check(CLI::Range(1, 1000000));
+    sub->add_option("--runs", o->runs, "Override the runs per cell")->transform(decimalIn(1, 1000000));
     sub->add_option("--times", o->times, "Override the mission times [min], e.g. --times 30,40")->delimiter(',');
     sub->callback([&d, o] { d.run = [&d, o] { return experiment(d, *o); }; });
   }

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "cli.hpp"
+#include "output_folder.hpp"
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/geotiff.hpp"
 #include "deroa/mapbuild/bundle.hpp"
@@ -78,6 +79,16 @@ void printSummary(const fs::path& dir, const mapbuild::MapBundle& bundle) {
 
 int mapBuild(const Dispatch& d, const std::string& config_path, const std::string& out_dir) {
   const auto cfg = mapbuild::loadRegionConfig(config_path);
+  std::vector<fs::path> inputs{config_path};
+  if (cfg.roads) inputs.push_back(cfg.roads->path);
+  if (cfg.dem) inputs.push_back(cfg.dem->path);
+  if (cfg.slope) inputs.push_back(cfg.slope->path);
+  if (cfg.vegetation) inputs.push_back(cfg.vegetation->path);
+  if (cfg.shelter) inputs.push_back(cfg.shelter->path);
+  if (cfg.landcover) inputs.push_back(cfg.landcover->path);
+  if (cfg.no_fly) inputs.push_back(cfg.no_fly->vector.path);
+  if (cfg.terrain.buildings) inputs.push_back(cfg.terrain.buildings->vector.path);
+  checkOutputFolder(out_dir, "manifest.json", "deroa map bundle", inputs);
   const auto built = mapbuild::buildMap(cfg, [&](const std::string& s) { progress(d, "map build: " + s); });
   progress(d, "map build: writing " + out_dir);
   const auto& spec = built.bundle.layers.spec();
@@ -107,6 +118,7 @@ int mapInfo(const std::string& dir) {
 int mapImport(const std::string& prior_path, const std::string& obstacles_path, double buffer_m,
               const std::string& out_dir) {
   if (!fs::exists(prior_path)) throw InputError(prior_path, "file not found");
+  checkOutputFolder(out_dir, "manifest.json", "deroa map bundle", {prior_path, obstacles_path});
   geometry::LayeredGrid source = geometry::readGeoTiff(prior_path);
   geometry::GridSpec spec = source.spec();
   if (spec.crs_wkt.empty()) throw InputError(prior_path, "raster has no CRS; assign one (e.g. gdal_edit.py -a_srs)");

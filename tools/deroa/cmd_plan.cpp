@@ -3,10 +3,12 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <sstream>
 
 #include "cli.hpp"
+#include "output_folder.hpp"
 #include "planning_map.hpp"
 #include "deroa/geometry/atomic_file.hpp"
 #include "deroa/geometry/error.hpp"
@@ -48,6 +50,7 @@ std::optional<VisibilityView> parseVisibilityView(const std::string& text) {
 }
 
 int plan(const Dispatch& d, const PlanOptions& o) {
+  checkOutputFolder(o.out, "mission.json", "deroa mission folder", {o.map, o.mission});
   const mapbuild::MapBundle bundle = mapbuild::readBundle(o.map);
   planner::PlanningMap map = planningMap(bundle);
   planner::MissionConfig config = planner::loadMissionConfig(o.mission);
@@ -55,6 +58,8 @@ int plan(const Dispatch& d, const PlanOptions& o) {
   if (!o.planner.empty()) config.planner_kind = *planner::parsePlannerKind(o.planner);
   const auto terrain = attachTerrain(map, bundle, o.map, config);  // occlusion (issue 6)
   planner::validateMission(config, map, o.mission);
+  const std::string start_note = planner::startPlacementNote(config, map);
+  if (!start_note.empty()) std::cerr << "deroa: note: " << o.mission << ": " << start_note << "\n";
   // Checked by the option's validator; the default is UAV 1 where terrain hides most.
   const VisibilityView view =
       o.show_visibility.empty() ? VisibilityView{} : *parseVisibilityView(o.show_visibility);
@@ -109,7 +114,7 @@ int plan(const Dispatch& d, const PlanOptions& o) {
     geometry::writeGeoTiff(tmp / "posterior.tif", posterior);
   });
   std::cout << planner::summaryText(result);
-  std::cout << terrainClearanceWarning(result, map, terrain.get());
+  std::cerr << terrainClearanceWarning(result, map, terrain.get());
   std::cout << "wrote " << (out / "mission.json").string() << ", metrics.json, map.json, paths.png, posterior.tif";
   for (const ExportFile& f : exports.files) std::cout << ", " << f.name;
   std::cout << "\n";
@@ -125,7 +130,8 @@ void addPlanCommand(CLI::App& app, Dispatch& d) {
   cmd->add_option("--map", o->map, "Map bundle folder (deroa map build / import)")->required();
   cmd->add_option("--mission", o->mission, "mission.yaml (fleet, sensor, duration, planner, faults, seed)")->required();
   cmd->add_option("-o,--out", o->out, "Output folder: mission.json, metrics.json, map.json, paths.png, posterior.tif, mission.geojson, uav-<id>.plan")->required();
-  cmd->add_option("--seed", o->seed, "Override the seed of mission.yaml");
+  cmd->add_option("--seed", o->seed, "Override the seed of mission.yaml")
+      ->transform(decimalIn(0, std::numeric_limits<std::uint64_t>::max()));
   cmd->add_option("--planner", o->planner, "Override planner.kind: deroa (default), pso, greedy, lawnmower")
       ->check(CLI::IsMember({"deroa", "pso", "greedy", "lawnmower"}));
   cmd->add_option("--show-visibility", o->show_visibility,

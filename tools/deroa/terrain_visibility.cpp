@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <sstream>
 
@@ -125,12 +126,12 @@ std::string terrainClearanceWarning(const planner::MissionResult& result,
   const auto c = minTerrainClearance(result, map, terrain);
   if (!c || *c >= result.config.terrain_margin_m) return "";
   std::ostringstream s;
-  s.precision(4);
-  s << "warning: the flight altitude (" << result.config.altitude_m << " m "
+  s << std::fixed << std::setprecision(0) << "deroa: warning: the flight altitude ("
+    << result.config.altitude_m << " m "
     << (result.config.altitude_reference == planner::AltitudeReference::Amsl ? "AMSL" : "AGL")
-    << ") comes within " << *c << " m of the terrain along the tracks"
-    << (*c < 0 ? " (below it)" : "") << ", under the safety margin fleet.terrain_margin_m = "
-    << result.config.terrain_margin_m << " m\n";
+    << ") " << (*c < 0 ? "passes " : "comes within ") << std::abs(*c)
+    << (*c < 0 ? " m below" : " m of") << " the terrain along the tracks, under the safety "
+    << "margin fleet.terrain_margin_m = " << result.config.terrain_margin_m << " m\n";
   return s.str();
 }
 

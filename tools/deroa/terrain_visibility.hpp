@@ -59,7 +59,7 @@ std::optional<double> minTerrainClearance(const planner::MissionResult& result,
                                           const planner::PlanningMap& map,
                                           const geometry::TerrainModel* terrain);
 
-/// "warning: ..." line when the clearance is below config.terrain_margin_m, else "".
+/// "deroa: warning: ..." line (for stderr) when the clearance is below config.terrain_margin_m, else "".
 std::string terrainClearanceWarning(const planner::MissionResult& result,
                                     const planner::PlanningMap& map,
                                     const geometry::TerrainModel* terrain);

@@ -17,6 +17,7 @@ struct VectorSource {
   std::filesystem::path path;  ///< resolved against the YAML file's folder
   std::string layer;           ///< "" = the file's only (or first) layer
   std::string where;           ///< OGR attribute filter, "" = all features
+  std::string yaml_key{};      ///< its key in region.yaml for messages ("layers.roads"), or ""
 };
 
 /// A continuous raster factor (vegetation or shelter cover).
@@ -108,7 +109,9 @@ struct RegionConfig {
   std::string normalize = "line";
   double max_slope_deg = 30.0;   ///< flatness p_s = 1 − slope / max_slope, clamped to [0,1]
   FusionWeights weights;
-  std::vector<std::string> drop_factors;  ///< factors without a layer, dropped on purpose
+  /// Factors without a layer, dropped on purpose. With a 'weights' section, a dropped factor
+  /// not listed in it has weight 0 (not its default); the weights are renormalized at build.
+  std::vector<std::string> drop_factors;
   TerrainConfig terrain;                  ///< `terrain:` section (needs layers.dem)
 
   std::int64_t max_cells = 2'000'000'000;  ///< refuse larger grids

@@ -51,7 +51,7 @@ std::vector<geometry::Polygon> readPolygons(const VectorSource& src, const std::
 std::vector<geometry::Building> readBuildings(const BuildingSource& src, const std::string& grid_wkt,
                                              const std::array<double, 4>& window);
 
-enum class Resampling { Nearest, Bilinear, Average, Mode };
+enum class Resampling { Nearest, Bilinear, Average, Mode, Max };
 
 /// One band of a raster file, warped onto `spec` (reprojected as needed). Nodata and cells
 /// outside the source are NaN. Throws InputError when the file is missing or unreadable, has no

@@ -15,6 +15,8 @@
 
 namespace deroa::planner {
 
+struct PlanningMap;
+
 /// Reward weights of Eq. 6–7 (S1 is the hard constraint and multiplies the sum).
 struct RewardWeights {
   double beta2 = 0.2;  ///< S2, communication
@@ -128,12 +130,38 @@ MissionConfig parseMissionConfig(const std::string& yaml_text, const std::string
 /// within limits.max_memory_gb). Throws InputError naming the key and `source`.
 void validateConfig(const MissionConfig& config, const std::string& source);
 
-/// The footprint shape of the config's sensor.
+/// The footprint shape of the config's sensor, with h = fleet.altitude_m (AGL missions, and
+/// AMSL missions without an elevation band: the ground is then taken at sea level).
 FootprintShape footprintShape(const MissionConfig& config);
+
+/// The ground under the enterable (non-obstacle) cells that have elevation data.
+struct EnterableGround {
+  double mean_m = 0.0;     ///< mean ground elevation [m AMSL]
+  double highest_m = 0.0;  ///< highest ground elevation [m AMSL]
+  geometry::Cell highest_cell;
+  int cells = 0;  ///< enterable cells with data
+};
+
+/// Ground statistics from map.elevation (NaN = no data); nullopt without an elevation band of
+/// the map's size or without data on any enterable cell.
+std::optional<EnterableGround> enterableGround(const PlanningMap& map);
+
+/// The footprint shape on `map`. An AMSL mission over an elevation band uses one constant
+/// height for the whole mission: h = altitude_m − mean ground of the enterable cells with data
+/// (the mean height above the ground; validateMission guarantees altitude_m clears the highest
+/// ground). Otherwise as footprintShape(config).
+FootprintShape footprintShape(const MissionConfig& config, const PlanningMap& map);
 
 /// The terrain-following tolerance of the exported legs [m]: fleet.terrain_following_m, by
 /// default altitude_m / 5; 0 for AMSL missions (they fly level).
 double terrainFollowingM(const MissionConfig& config);
+
+/// A note on the automatic start placement (fleet.starts empty), for the CLI to print: the
+/// base (fleet.base_xy, or the map centre) lies in an obstacle cell, or the first UAV starts
+/// more than max(d_1, 2 cells) from it because no nearer cell has free cells straight ahead
+/// (startCells); says how far [km] and where. "" otherwise. Defined next to startCells
+/// (dmpc.cpp); throws InputError like startCells.
+std::string startPlacementNote(const MissionConfig& config, const PlanningMap& map);
 
 /// Mission time T [s] on a grid (duration_steps needs the cell size).
 double missionDurationS(const MissionConfig& config, const geometry::GridSpec& spec);

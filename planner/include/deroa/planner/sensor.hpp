@@ -28,6 +28,12 @@ struct Offset {
 struct FootprintShape {
   double semi_major_m = 0.0;  ///< along the heading [m]
   double semi_minor_m = 0.0;  ///< across the heading [m]
+  /// The height h above the ground the shape was computed from [m]; 0 when sensor.radius_m
+  /// gives R directly.
+  double height_m = 0.0;
+  /// True when height_m is the mean height above the ground of an AMSL mission over an
+  /// elevation band (footprintShape(config, map)), false when it is fleet.altitude_m itself.
+  bool height_is_mean_above_ground = false;
 };
 
 /// R = h·tan θ, and the tilted ellipse. Angles in degrees. Throws std::invalid_argument when

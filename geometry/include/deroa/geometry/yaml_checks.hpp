@@ -1,0 +1,16 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+
+namespace deroa::geometry {
+
+/// Throws InputError ("<source>:line:col", naming the key path and the first line) when a
+/// mapping anywhere under `root` gives the same key twice: yaml-cpp keeps both entries and a
+/// lookup returns the first, so the second would be ignored without a word. Collections reached
+/// again through an alias (same position) are walked once.
+void rejectDuplicateYamlKeys(const YAML::Node& root, const std::string& source);
+
+}  // namespace deroa::geometry

@@ -1,0 +1,11 @@
+name: tiny
+region:
+  crs: EPSG:32631
+  extent: [380000, 4700000, 381000, 4701000]
+  cell_size_m: 100
+layers: {roads: {path: roads.geojson}}
+region:
+  crs: EPSG:32631
+  extent: [380000, 4700000, 382000, 4702000]
+  cell_size_m: 50
+drop_factors: [flatness, shelter, vegetation]

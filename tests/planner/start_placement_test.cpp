@@ -1,0 +1,181 @@
+// SPDX-License-Identifier: MIT
+// Start placement: automatic starts can fly away; explicit starts without a first step are
+// refused naming fleet.starts[i]; a UAV boxed in later is allowed.
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "deroa/geometry/error.hpp"
+#include "deroa/planner/dmpc.hpp"
+#include "deroa/planner/kinematics.hpp"
+#include "deroa/planner/planner.hpp"
+#include "planner_test_support.hpp"
+
+namespace deroa::planner {
+namespace {
+
+/// An empty map of 200 m cells with a uniform prior.
+PlanningMap openMap(int rows, int cols) {
+  PlanningMap map;
+  const geometry::GridSpec spec = test::makeSpec(rows, cols, 200.0);
+  map.prior = geometry::Raster<float>(spec, 0.3F);
+  map.obstacle = geometry::Raster<std::uint8_t>(spec, 0);
+  return map;
+}
+
+void block(PlanningMap& map, int r0, int r1, int c0, int c1) {
+  for (int r = r0; r <= r1; ++r) {
+    for (int c = c0; c <= c1; ++c) {
+      map.obstacle(r, c) = 1;
+      map.prior(r, c) = 0.0F;
+    }
+  }
+}
+
+/// 200 m cells, 60 km/h, 10 min, d_1 = 300 m (as the judge's 20-UAV reproducer).
+MissionConfig fastConfig(int uavs) {
+  MissionConfig c;
+  c.uav_count = uavs;
+  c.sensor_radius_m = 250.0;
+  c.speed_mps = 60.0 / 3.6;
+  c.duration_s = 10.0 * 60.0;
+  c.separation_m = 300.0;
+  c.comm_range_m = 3000.0;
+  c.target_count = 3;
+  c.horizon = 6;
+  c.population = 10;
+  c.generations = 6;
+  return c;
+}
+
+std::string validationError(const MissionConfig& c, const PlanningMap& map) {
+  try {
+    validateMission(c, map, "m.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+int freeRunAhead(const PlanningMap& map, geometry::Cell c, int heading) {
+  int n = 0;
+  for (;;) {
+    c = {c.row + kHeadingDRow[heading], c.col + kHeadingDCol[heading]};
+    if (!map.prior.spec().contains(c) || map.obstacle(c) != 0) {
+      return n;
+    }
+    ++n;
+  }
+}
+
+TEST(PlannerStartPlacement, ExplicitStartFacingTheMapEdgeIsRefused) {
+  const PlanningMap map = openMap(10, 10);
+  MissionConfig c = fastConfig(2);
+  c.starts = {{5, 5}, {0, 0}};  // row 0 heading north: every first step leaves the map
+  const std::string e = validationError(c, map);
+  EXPECT_NE(e.find("m.yaml"), std::string::npos) << e;
+  EXPECT_NE(e.find("fleet.starts[1]"), std::string::npos) << e;
+  EXPECT_NE(e.find("no feasible first step"), std::string::npos) << e;
+  EXPECT_NE(e.find("off the map"), std::string::npos) << e;
+  c.start_heading = 4;  // heading south it can leave
+  EXPECT_EQ(validationError(c, map), "");
+}
+
+TEST(PlannerStartPlacement, ExplicitStartFacingAnObstacleWallIsRefused) {
+  PlanningMap map = openMap(10, 10);
+  block(map, 4, 4, 0, 9);
+  MissionConfig c = fastConfig(1);
+  c.starts = {{5, 5}};
+  const std::string e = validationError(c, map);
+  EXPECT_NE(e.find("fleet.starts[0]"), std::string::npos) << e;
+  EXPECT_NE(e.find("[4, 4] is an obstacle, [4, 5] is an obstacle, [4, 6] is an obstacle"),
+            std::string::npos)
+      << e;
+  map.obstacle(4, 6) = 0;  // one free diagonal is enough
+  EXPECT_EQ(validationError(c, map), "");
+}
+
+TEST(PlannerStartPlacement, AutomaticStartHasFreeCellsStraightAhead) {
+  // The map centre lies inside a block; the nearest free cells south of it face the block.
+  PlanningMap map = openMap(30, 30);
+  block(map, 9, 15, 9, 18);
+  MissionConfig c = fastConfig(1);
+  const auto starts = startCells(c, map, "m.yaml");
+  ASSERT_EQ(starts.size(), 1U);
+  EXPECT_GE(freeRunAhead(map, starts[0], c.start_heading), 3);
+  const MissionResult r = planMission(map, c);
+  EXPECT_FALSE(r.uavs[0].stopped_early);
+  EXPECT_GT(r.uavs[0].track.size(), 10U);
+  // The base is in the block: the CLI gets a note saying how far the UAV starts from it.
+  const std::string note = startPlacementNote(c, map);
+  EXPECT_NE(note.find("map centre"), std::string::npos) << note;
+  EXPECT_NE(note.find("obstacle"), std::string::npos) << note;
+  EXPECT_NE(note.find(" km from it"), std::string::npos) << note;
+}
+
+TEST(PlannerStartPlacement, NoNoteWhenTheBaseIsFree) {
+  const PlanningMap map = openMap(30, 30);
+  EXPECT_EQ(startPlacementNote(fastConfig(4), map), "");
+  MissionConfig c = fastConfig(4);
+  c.starts = {{5, 5}, {5, 10}, {10, 5}, {10, 10}};
+  EXPECT_EQ(startPlacementNote(c, map), "");
+}
+
+TEST(PlannerStartPlacement, NoteNamesBaseXyInANoFlyZone) {
+  PlanningMap map = openMap(30, 30);
+  block(map, 0, 12, 0, 12);
+  MissionConfig c = fastConfig(3);
+  c.base_xy = geometry::cellCenter(map.prior.spec(), {4, 4});
+  const std::string note = startPlacementNote(c, map);
+  EXPECT_NE(note.find("'fleet.base_xy' [500900, 4005100]"), std::string::npos) << note;
+  EXPECT_NE(note.find("obstacle"), std::string::npos) << note;
+}
+
+TEST(PlannerStartPlacement, StartsOnTheTopRowHeadingNorthAreNotChosen) {
+  const PlanningMap map = openMap(20, 20);
+  MissionConfig c = fastConfig(4);
+  c.base_xy = geometry::cellCenter(map.prior.spec(), {0, 10});
+  for (const geometry::Cell s : startCells(c, map, "m.yaml")) {
+    EXPECT_GE(s.row, 3) << s.row << "," << s.col;
+  }
+  c.start_heading = 6;  // west: the top row is fine, the left edge is not
+  c.base_xy = geometry::cellCenter(map.prior.spec(), {10, 0});
+  for (const geometry::Cell s : startCells(c, map, "m.yaml")) {
+    EXPECT_GE(s.col, 3) << s.row << "," << s.col;
+  }
+}
+
+TEST(PlannerStartPlacement, PackedFleetBehindAWallTakesItsFirstSteps) {
+  // 12 UAVs packed d_1 apart south of a block around the centre: before the fix the front row
+  // faced the block and every row behind was held by the row in front (13 of 20 never moved).
+  PlanningMap map = openMap(30, 30);
+  block(map, 9, 15, 9, 18);
+  for (const PlannerKind kind : {PlannerKind::Deroa, PlannerKind::Greedy}) {
+    MissionConfig c = fastConfig(12);
+    c.planner_kind = kind;
+    const MissionResult r = planMission(map, c);
+    for (const UavResult& u : r.uavs) {
+      EXPECT_GT(u.track.size(), 1U) << plannerKindName(kind) << " UAV " << u.id;
+    }
+  }
+}
+
+TEST(PlannerStartPlacement, BoxedInLaterIsAllowed) {
+  // A one-cell corridor two cells long: the start can take its first steps, then the UAV is
+  // boxed in. That is a planning outcome (stopped_early), not an input error.
+  PlanningMap map = openMap(10, 10);
+  block(map, 0, 9, 0, 9);
+  for (int r = 5; r <= 7; ++r) {
+    map.obstacle(r, 5) = 0;
+    map.prior(r, 5) = 0.3F;
+  }
+  MissionConfig c = fastConfig(1);
+  c.starts = {{7, 5}};
+  EXPECT_EQ(validationError(c, map), "");
+  const MissionResult r = planMission(map, c);
+  EXPECT_TRUE(r.uavs[0].stopped_early);
+  EXPECT_EQ(r.uavs[0].track.size(), 3U);
+}
+
+}  // namespace
+}  // namespace deroa::planner
