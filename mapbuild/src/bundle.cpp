@@ -71,10 +71,17 @@ MapBundle readBundle(const fs::path& dir) {
     throw InputError(tif.string(), "band 'obstacle' has values other than 0 and 1");
   }
   if (bundle.layers.spec().crs_wkt.empty()) throw InputError(tif.string(), "has no CRS");
+  // Both are written with every bundle; without them a damaged copy would plan without its
+  // no-fly polygons (geofences) or without the check of its terrain model.
   const fs::path polys = dir / "obstacles.geojson";
-  if (fs::exists(polys)) bundle.obstacles = readPolygonsGeoJson(polys);
   const fs::path manifest = dir / "manifest.json";
-  if (fs::exists(manifest)) {
+  for (const fs::path& part : {polys, manifest}) {
+    if (!fs::exists(part)) {
+      throw InputError(part.string(), "missing: the bundle is incomplete (rebuild it with "
+                                      "'deroa map build' or 'deroa map import')");
+    }
+  }
+  {
     std::ifstream in(manifest);
     bundle.manifest = nlohmann::json::parse(in, nullptr, false);
     if (bundle.manifest.is_discarded()) throw InputError(manifest.string(), "is not valid JSON");
@@ -89,6 +96,7 @@ MapBundle readBundle(const fs::path& dir) {
       bundle.terrain_bt = bt;
     }
   }
+  bundle.obstacles = readPolygonsGeoJson(polys);
   return bundle;
 }
 

@@ -222,6 +222,9 @@ RegionConfig regionConfigFrom(const YamlNode& root, const fs::path& yaml) {
   if (root.has("terrain")) {
     cfg.terrain = detail::terrainConfig(root.child("terrain"), base);
     if (cfg.terrain.buildings && !cfg.dem) root.child("terrain").fail("'buildings' needs layers.dem (heights are added to the ground)");
+    if (cfg.terrain.enabled && !cfg.dem) {
+      root.child("terrain").fail("the terrain model is built from layers.dem, which is not given");
+    }
   }
   if (root.has("limits")) {
     const YamlNode n = root.child("limits");

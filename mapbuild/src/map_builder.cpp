@@ -125,6 +125,11 @@ GridSpec regionGrid(const RegionConfig& cfg) {
   const double cols = std::ceil((box[2] - box[0]) / cfg.cell_size_m - 1e-9);
   const double rows = std::ceil((box[3] - box[1]) / cfg.cell_size_m - 1e-9);
   if (!(cols >= 1 && rows >= 1)) throw InputError(source, "region extent is empty");
+  if (box[2] - box[0] < cfg.cell_size_m || box[3] - box[1] < cfg.cell_size_m) {
+    throw InputError(source, "region.cell_size_m (" + fmt(cfg.cell_size_m) + " m) is larger than "
+                             "the region (" + fmt(box[2] - box[0]) + " x " + fmt(box[3] - box[1]) +
+                             " m)");
+  }
   if (rows * cols > static_cast<double>(cfg.max_cells) || rows > 2e9 || cols > 2e9) {
     throw InputError(source, "the grid would have " + fmt(rows) + " × " + fmt(cols) + " = " +
                                  fmt(rows * cols) + " cells, over the limit of " +
@@ -182,6 +187,15 @@ BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress) {
   stage("grid");
   const GridSpec spec = regionGrid(cfg);
   const std::array<double, 4> region_box = {spec.minX(), spec.minY(), spec.maxX(), spec.maxY()};
+  if (cfg.extent) {
+    const double east = spec.maxX() - (*cfg.extent)[2];
+    const double south = (*cfg.extent)[1] - spec.minY();
+    if (east > 1e-6 * spec.cell_size || south > 1e-6 * spec.cell_size) {
+      out.notes.push_back("region: the extent is not a whole number of " + fmt(spec.cell_size) +
+                          " m cells; the grid reaches " + fmt(east) + " m further east and " +
+                          fmt(south) + " m further south");
+    }
+  }
   {
     const int halo = cfg.roads ? static_cast<int>(std::ceil(cfg.halo_sigmas * cfg.sigma_m / spec.cell_size)) : 0;
     const double need = estimatedBuildBytes(spec, halo);
@@ -190,10 +204,12 @@ BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress) {
     if (need > budget) {
       std::ostringstream msg;
       msg.precision(3);
-      msg << "building " << spec.rows << " x " << spec.cols << " cells needs about " << need / 1e9
-          << " GB of memory, over the budget of " << budget / 1e9
+      msg << "building " << spec.rows << " x " << spec.cols << " cells";
+      if (halo > 0) msg << " with a road halo of " << halo << " cells (halo_sigmas x sigma_m)";
+      msg << " needs about " << need / 1e9 << " GB of memory, over the budget of " << budget / 1e9
           << " GB (limits.max_memory_gb; default 80 % of this machine's memory); use a larger "
-             "region.cell_size_m or a smaller region";
+             "region.cell_size_m, a smaller region"
+          << (halo > 0 ? " or a smaller road_buffer.sigma_m" : "");
       throw InputError(source, msg.str());
     }
   }

@@ -26,8 +26,7 @@ std::string fmt(double v) {
   return s.str();
 }
 
-// Mean elevation per map cell; voids take the lowest valid elevation (a conservative choice
-// for terrain clearance would be the highest, but voids are mostly water or radar shadow).
+// The elevation band (see buildTerrain).
 Raster<float> elevationBand(const DemSource& dem, const GridSpec& spec, long& filled, float& hi) {
   // The highest DEM value in each cell, and the region's highest where the DEM has no data:
   // exporters keep legs above this ground, so it must never be lower than the real one.

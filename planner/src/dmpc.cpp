@@ -129,7 +129,7 @@ void validateMission(const MissionConfig& config,
   }
   const double margin =
       config.separation_m + 2.0 * std::sqrt(2.0) * config.steps_per_cycle * spec.cell_size;
-  if (config.comm_range_m < margin) {
+  if (config.uav_count > 1 && config.comm_range_m < margin) {  // one UAV meets nobody
     throw InputError(source, "key 'mission.comm_range_m' (d_2 = " + num(config.comm_range_m) +
                                  " m) must be at least separation_m + 2*sqrt(2)*steps_per_cycle*"
                                  "cell_size = " +

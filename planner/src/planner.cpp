@@ -268,7 +268,7 @@ std::string summaryText(const MissionResult& r) {
       "cells; swath bound %6.2f %%)\n"
       "  grid coverage rate, non-faulty UAVs only:             %6.2f %%  (swath bound %6.2f "
       "%%)\n"
-      "  high-probability coverage (prior p > %.2f), fleet:    %6.2f %%  (%d cells; "
+      "  high-probability coverage (prior p > %.2f), fleet:    %6.2f %%  (of %d such cells; "
       "non-faulty %6.2f %%)\n"
       "  max target discovery probability (Eq. 9), fleet:      %6.4f    (best-cells mass "
       "bound %6.4f; non-faulty %6.4f)\n"

@@ -3,6 +3,7 @@
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/geotiff.hpp"
 #include "deroa/mapbuild/bundle.hpp"
+#include "deroa/mapbuild/layer_reader.hpp"
 #include "fuzz_support.hpp"
 
 namespace {
@@ -20,6 +21,7 @@ std::filesystem::path bundle() {
     layers.add("prior", deroa::geometry::Raster<float>(spec, 0.5f));
     layers.add("obstacle", deroa::geometry::Raster<float>(spec, 0.0f));
     deroa::geometry::writeGeoTiff(d / "layers.tif", layers);
+    deroa::mapbuild::writePolygonsGeoJson(d / "obstacles.geojson", {}, spec.crs_wkt);
     return d;
   }();
   return dir;

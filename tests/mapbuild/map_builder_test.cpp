@@ -194,6 +194,25 @@ TEST(BuildMap, RegionGridSnapsTheExtentOutwardToWholeCells) {
   EXPECT_LE(spec.minY(), 4700000);
 }
 
+TEST(BuildMap, AnExtentThatIsNotWholeCellsIsEnlargedWithANote) {
+  test::TempDir dir;
+  fs::copy_file(fs::path(DEROA_TEST_DATA) / "bad" / "build-out-holds-the-config" / "roads.geojson",
+                dir / "roads.geojson");
+  test::writeFile(dir / "region.yaml", R"(region:
+  crs: EPSG:32631
+  extent: [380000, 4700000, 381050, 4701030]
+  cell_size_m: 100
+layers:
+  roads: {path: roads.geojson}
+road_buffer: {sigma_m: 200}
+weights: {road: 1, flatness: 0, shelter: 0, vegetation: 0}
+)");
+  const BuiltMap built = buildMap(loadRegionConfig(dir / "region.yaml"));
+  std::string notes;
+  for (const auto& n : built.notes) notes += n + "\n";
+  EXPECT_NE(notes.find("50 m further east and 70 m further south"), std::string::npos) << notes;
+}
+
 // Road vertices read with OGR directly (independently of the library).
 std::vector<Eigen::Vector2d> roadVertices(const fs::path& gpkg) {
   test::registerGdal();

@@ -232,6 +232,11 @@ TEST(PlannerConfig, ValidateMissionChecksTheMap) {
   c.uav_count = 2;
   c.comm_range_m = 2000.0;  // d_1 = 1500 m: too small a margin for one step
   expectInvalid(c, "mission.comm_range_m");
+  c.uav_count = 1;  // ... which a single UAV never needs
+  c.starts = {{6, 6}};
+  EXPECT_NO_THROW(validateMission(c, map, "m.yaml"));
+  c.uav_count = 2;
+  c.starts.clear();
   c.comm_range_m = 20000.0;
   c.duration_s.reset();
   c.duration_steps = 1000;  // 1000 · 45 s > 5 h

@@ -309,8 +309,9 @@ int experiment(const Dispatch& d, const ExperimentOptions& o) {
       }
     }
   });
-  std::cout << "experiment " << o.kind << ": " << records.size() << " runs on " << jobs
-            << " threads, terrain occlusion "
+  const std::size_t threads = std::min<std::size_t>(static_cast<std::size_t>(jobs), records.size());
+  std::cout << "experiment " << o.kind << ": " << records.size() << " runs on " << threads
+            << (threads == 1 ? " thread" : " threads") << ", terrain occlusion "
             << (map.line_of_sight ? "modelled (terrain.bt)" : "not modelled");
   if (shard) {
     std::cout << " (shard " << shard->first << "/" << shard->second << " of " << total_runs

@@ -65,7 +65,8 @@ void printSummary(const fs::path& dir, const mapbuild::MapBundle& bundle) {
   for (const auto& band : bundle.layers.names()) {
     const json& s = stats[band];
     out << "  " << std::left << std::setw(20) << band << std::right << s["min"].get<double>()
-        << " / " << s["mean"].get<double>() << " / " << s["max"].get<double>() << "\n";
+        << " / " << s["mean"].get<double>() << " / " << s["max"].get<double>()
+        << (band == "elevation" ? " m AMSL (highest DEM value per cell)" : "") << "\n";
   }
   out << std::setprecision(1);
   out << "enterable cells with prior p > 0.6   "

@@ -92,8 +92,9 @@ std::string webColor(int id) {
   return "#" + hex2(bgr[2]) + hex2(bgr[1]) + hex2(bgr[0]);
 }
 
+/// The same for the same mission wherever its folder is, so identical runs export identically.
 std::string title(const ExportMission& m) {
-  return "deroa mission " + m.source + " (seed " + std::to_string(m.seed) + ")";
+  return "deroa mission (seed " + std::to_string(m.seed) + ")";
 }
 
 /// A LineString needs two positions; a UAV that never left its start repeats it.

@@ -83,7 +83,7 @@ struct LonLatPolygon {
 
 /// Everything the format writers need, checked and georeferenced.
 struct ExportMission {
-  std::string source;  ///< the mission directory, for messages and titles
+  std::string source;  ///< the mission directory, for messages
   geometry::GridSpec spec;
   double altitude_m = 0.0;  ///< the planned flight altitude h [m]
   bool altitude_is_amsl = false;  ///< h above mean sea level (else above the ground below)

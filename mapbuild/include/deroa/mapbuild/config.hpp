@@ -83,7 +83,7 @@ struct FusionWeights {
   double vegetation = 0.1;
 };
 
-/// The whole of region.yaml. Every field has a documented default (see README.md).
+/// The whole of region.yaml. Every field has a documented default (see mapbuild/README.md).
 struct RegionConfig {
   std::filesystem::path file;  ///< the YAML file itself (for messages and the manifest)
   std::string name;            ///< region name, default: the YAML file's folder name

@@ -20,9 +20,11 @@ struct Progress {
 using ProgressCallback = std::function<void(const Progress&)>;
 
 /// Checks a config against a map: the map itself (equal specs, p ∈ [0,1] without NaN), start
-/// cells on the map, not in obstacles and at least d_1 apart, the base position on the map,
-/// duration (minutes or steps) within the endurance, and d_2 ≥ d_1 + 2·√2·steps_per_cycle·cell
-/// (so two UAVs out of communication range cannot close to d_1 within one executed cycle), and
+/// cells on the map, not in obstacles, at least d_1 apart and with a feasible first step, the
+/// base position on the map, duration (minutes or steps) within the endurance, an AMSL altitude
+/// above the highest enterable ground + terrain_margin_m, and, with more than one UAV,
+/// d_2 ≥ d_1 + 2·√2·steps_per_cycle·cell (so two UAVs out of communication range cannot close
+/// to d_1 within one executed cycle), and
 /// the memory budget of `parallel_runs` such missions at once (checkPlanningMemory; the map's
 /// line of sight must be attached first, its memo counts). Throws InputError naming `source`
 /// and the key.
@@ -31,9 +33,10 @@ void validateMission(const MissionConfig& config,
                      const std::string& source,
                      int parallel_runs = 1);
 
-/// The start cells: `fleet.starts`, or spread from the base position (map centre when unset):
-/// free cells in order of distance from the base (ties: row, then col), each at least d_1 from
-/// the cells already chosen. Throws InputError when not enough cells exist.
+/// The start cells: `fleet.starts` as given (validateMission checks them), or spread from the
+/// base position (map centre when unset): free cells with 3 free on-map cells straight ahead
+/// along the start heading, in order of distance from the base (ties: row, then col), each at
+/// least d_1 from the cells already chosen. Throws InputError when not enough cells exist.
 std::vector<geometry::Cell> startCells(const MissionConfig& config,
                                        const PlanningMap& map,
                                        const std::string& source);

@@ -71,7 +71,8 @@ struct MissionConfig {
   double speed_mps = 80.0 / 3.6;           ///< cruise speed [m/s] (80 km/h)
   double altitude_m = 5000.0;              ///< flight altitude h [m]
   /// What altitude_m is measured from: the ground under the UAV (Agl) or sea level (Amsl).
-  /// Matters only with a terrain model (occlusion, terrain clearance).
+  /// Matters with an elevation band or terrain model: occlusion, terrain clearance, exported
+  /// altitudes and, for AMSL, the footprint height (mean height above the ground).
   AltitudeReference altitude_reference = AltitudeReference::Agl;
   double terrain_margin_m = 100.0;  ///< warn when the UAV comes this close to terrain [m]
   /// AGL missions over a DEM: extra height above the ground the exported legs may fly
