@@ -39,15 +39,6 @@ MissionConfig amslConfig(double altitude_m) {
   return c;
 }
 
-std::string validationError(const MissionConfig& c, const PlanningMap& map) {
-  try {
-    validateMission(c, map, "m.yaml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 TEST(PlannerAmslFootprint, HeightAboveFlatGroundGivesTheRadius) {
   const PlanningMap map = flatMap(2000.0F);
   const MissionConfig amsl = amslConfig(3500.0);
@@ -98,17 +89,17 @@ TEST(PlannerAmslFootprint, AltitudeBelowHighestGroundPlusMarginIsRefused) {
   map.elevation(3, 3) = 5000.0F;  // inside an obstacle: ignored
   map.obstacle(3, 3) = 1;
   MissionConfig c = amslConfig(2050.0);  // margin 100 m: needs 2100 m
-  const std::string e = validationError(c, map);
+  const std::string e = test::validationError(c, map);
   EXPECT_NE(e.find("m.yaml"), std::string::npos) << e;
   EXPECT_NE(e.find("fleet.altitude_m"), std::string::npos) << e;
   EXPECT_NE(e.find("2000.0 m at cell [7, 9]"), std::string::npos) << e;
   EXPECT_NE(e.find("fleet.terrain_margin_m"), std::string::npos) << e;
   c.altitude_m = 2100.0;
-  EXPECT_EQ(validationError(c, map), "");
+  EXPECT_EQ(test::validationError(c, map), "");
   c.altitude_m = 500.0;  // below the ground everywhere
-  EXPECT_NE(validationError(c, map).find("fleet.altitude_m"), std::string::npos);
+  EXPECT_NE(test::validationError(c, map).find("fleet.altitude_m"), std::string::npos);
   c.altitude_reference = AltitudeReference::Agl;  // AGL: 500 m above any ground
-  EXPECT_EQ(validationError(c, map), "");
+  EXPECT_EQ(test::validationError(c, map), "");
 }
 
 TEST(PlannerAmslFootprint, MissionSummaryAndScenarioNameTheHeight) {

@@ -4,11 +4,14 @@
 
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <vector>
 
+#include "deroa/geometry/error.hpp"
 #include "deroa/geometry/grid_spec.hpp"
 #include "deroa/geometry/polygon.hpp"
 #include "deroa/geometry/raster.hpp"
+#include "deroa/planner/dmpc.hpp"
 #include "deroa/planner/mission_config.hpp"
 #include "deroa/planner/mission_result.hpp"
 #include "deroa/planner/rng.hpp"
@@ -88,6 +91,16 @@ inline MissionConfig smallConfig(int uavs = 4, std::uint64_t seed = 1) {
   c.generations = 8;
   c.seed = seed;
   return c;
+}
+
+/// validateMission's message for `c` on `map` (source "m.yaml"), or "" when it accepts.
+inline std::string validationError(const MissionConfig& c, const PlanningMap& map) {
+  try {
+    validateMission(c, map, "m.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 }  // namespace deroa::planner::test

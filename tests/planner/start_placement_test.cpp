@@ -48,15 +48,6 @@ MissionConfig fastConfig(int uavs) {
   return c;
 }
 
-std::string validationError(const MissionConfig& c, const PlanningMap& map) {
-  try {
-    validateMission(c, map, "m.yaml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 int freeRunAhead(const PlanningMap& map, geometry::Cell c, int heading) {
   int n = 0;
   for (;;) {
@@ -72,13 +63,13 @@ TEST(PlannerStartPlacement, ExplicitStartFacingTheMapEdgeIsRefused) {
   const PlanningMap map = openMap(10, 10);
   MissionConfig c = fastConfig(2);
   c.starts = {{5, 5}, {0, 0}};  // row 0 heading north: every first step leaves the map
-  const std::string e = validationError(c, map);
+  const std::string e = test::validationError(c, map);
   EXPECT_NE(e.find("m.yaml"), std::string::npos) << e;
   EXPECT_NE(e.find("fleet.starts[1]"), std::string::npos) << e;
   EXPECT_NE(e.find("no feasible first step"), std::string::npos) << e;
   EXPECT_NE(e.find("off the map"), std::string::npos) << e;
   c.start_heading = 4;  // heading south it can leave
-  EXPECT_EQ(validationError(c, map), "");
+  EXPECT_EQ(test::validationError(c, map), "");
 }
 
 TEST(PlannerStartPlacement, ExplicitStartFacingAnObstacleWallIsRefused) {
@@ -86,13 +77,13 @@ TEST(PlannerStartPlacement, ExplicitStartFacingAnObstacleWallIsRefused) {
   block(map, 4, 4, 0, 9);
   MissionConfig c = fastConfig(1);
   c.starts = {{5, 5}};
-  const std::string e = validationError(c, map);
+  const std::string e = test::validationError(c, map);
   EXPECT_NE(e.find("fleet.starts[0]"), std::string::npos) << e;
   EXPECT_NE(e.find("[4, 4] is an obstacle, [4, 5] is an obstacle, [4, 6] is an obstacle"),
             std::string::npos)
       << e;
   map.obstacle(4, 6) = 0;  // one free diagonal is enough
-  EXPECT_EQ(validationError(c, map), "");
+  EXPECT_EQ(test::validationError(c, map), "");
 }
 
 TEST(PlannerStartPlacement, AutomaticStartHasFreeCellsStraightAhead) {
@@ -171,7 +162,7 @@ TEST(PlannerStartPlacement, BoxedInLaterIsAllowed) {
   }
   MissionConfig c = fastConfig(1);
   c.starts = {{7, 5}};
-  EXPECT_EQ(validationError(c, map), "");
+  EXPECT_EQ(test::validationError(c, map), "");
   const MissionResult r = planMission(map, c);
   EXPECT_TRUE(r.uavs[0].stopped_early);
   EXPECT_EQ(r.uavs[0].track.size(), 3U);
