@@ -40,6 +40,13 @@ void walk(const YAML::Node& node, const std::string& source, const std::string& 
 
 }  // namespace
 
+void rejectYamlDirectory(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw InputError(path.string(), "is a directory, expected a YAML file");
+  }
+}
+
 void rejectDuplicateYamlKeys(const YAML::Node& root, const std::string& source) {
   std::set<int> walked;
   walk(root, source, "", walked);

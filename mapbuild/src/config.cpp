@@ -2,8 +2,6 @@
 #include "deroa/mapbuild/config.hpp"
 
 #include <algorithm>
-#include <map>
-#include <set>
 
 #include "terrain_config.hpp"
 #include "deroa/geometry/error.hpp"
@@ -62,8 +60,7 @@ RegionConfig regionConfigFrom(const YamlNode& root, const fs::path& yaml);
 }  // namespace
 
 RegionConfig loadRegionConfig(const fs::path& yaml) {
-  std::error_code ec;
-  if (fs::is_directory(yaml, ec)) throw InputError(yaml.string(), "is a directory, expected a YAML file");
+  geometry::rejectYamlDirectory(yaml);
   // yaml-cpp throws from lookups in unusual documents (e.g. a mapping used as a key); those
   // are still the user's file to fix, so they become InputErrors with the position.
   try {

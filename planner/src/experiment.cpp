@@ -268,10 +268,7 @@ ExperimentConfig parseExperiment(const YAML::Node& root,
 
 ExperimentConfig loadExperimentConfig(const std::filesystem::path& yaml, ExperimentKind kind) {
   const std::string source = yaml.string();
-  std::error_code ec;
-  if (std::filesystem::is_directory(yaml, ec)) {
-    throw InputError(source, "is a directory, expected a YAML file");
-  }
+  geometry::rejectYamlDirectory(yaml);
   YAML::Node root;
   try {
     root = YAML::LoadFile(source);

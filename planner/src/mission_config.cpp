@@ -412,11 +412,7 @@ MissionConfig parseMissionConfig(const std::string& yaml_text, const std::string
 }
 
 MissionConfig loadMissionConfig(const std::filesystem::path& yaml) {
-  // A directory opens as a stream that reads nothing, which would plan with every default.
-  std::error_code ec;
-  if (std::filesystem::is_directory(yaml, ec)) {
-    throw InputError(yaml.string(), "is a directory, expected a YAML file");
-  }
+  geometry::rejectYamlDirectory(yaml);
   std::ifstream in(yaml, std::ios::binary);
   if (!in) {
     throw InputError(yaml.string(), "cannot open the mission file");

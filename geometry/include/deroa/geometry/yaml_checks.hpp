@@ -3,9 +3,14 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <filesystem>
 #include <string>
 
 namespace deroa::geometry {
+
+/// Throws InputError when `path` is a directory: it opens as a stream that reads nothing, which
+/// a loader would take for an empty file (every default).
+void rejectYamlDirectory(const std::filesystem::path& path);
 
 /// Throws InputError ("<source>:line:col", naming the key path and the first line) when a
 /// mapping anywhere under `root` gives the same key twice: yaml-cpp keeps both entries and a
