@@ -47,6 +47,13 @@ void rejectYamlDirectory(const std::filesystem::path& path) {
   }
 }
 
+void rejectEmptyYamlDocument(const YAML::Node& root, const std::string& source) {
+  if (!root || root.IsNull()) {
+    throw InputError(source, "is empty: no YAML mapping in it (write the keys you mean; "
+                             "'{}' takes every default)");
+  }
+}
+
 void rejectDuplicateYamlKeys(const YAML::Node& root, const std::string& source) {
   std::set<int> walked;
   walk(root, source, "", walked);

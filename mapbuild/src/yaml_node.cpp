@@ -6,6 +6,7 @@
 #include <set>
 
 #include "deroa/geometry/error.hpp"
+#include "deroa/geometry/yaml_checks.hpp"
 
 namespace deroa::mapbuild::detail {
 
@@ -14,6 +15,7 @@ YamlNode YamlNode::load(const std::filesystem::path& file) {
   if (!std::filesystem::exists(file)) throw InputError(name, "file not found");
   try {
     YAML::Node root = YAML::LoadFile(name);
+    geometry::rejectEmptyYamlDocument(root, name);
     if (!root.IsMap()) throw InputError(name, "expected a YAML mapping at the top level");
     return YamlNode(root, name, "");
   } catch (const YAML::Exception& e) {

@@ -279,6 +279,7 @@ ExperimentConfig loadExperimentConfig(const std::filesystem::path& yaml, Experim
                          std::to_string(e.mark.column + 1),
                      "YAML syntax error: " + e.msg);
   }
+  geometry::rejectEmptyYamlDocument(root, source);
   if (!root.IsMap()) {
     throw InputError(source, "the experiment file must be a YAML mapping (mission, planners, "
                              "one section per experiment)");

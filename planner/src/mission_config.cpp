@@ -396,7 +396,8 @@ MissionConfig parseMissionConfig(const std::string& yaml_text, const std::string
         source + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1),
         "YAML syntax error: " + e.msg);
   }
-  if (root && !root.IsNull() && !root.IsMap()) {
+  geometry::rejectEmptyYamlDocument(root, source);
+  if (!root.IsMap()) {
     throw InputError(source, "mission file must be a YAML mapping of sections");
   }
   // yaml-cpp throws from lookups in unusual documents (e.g. a mapping used as a key); those
@@ -456,6 +457,11 @@ void validateConfig(const MissionConfig& c, const std::string& source) {
     if (!(v >= 0.0 && v <= 1.0)) {
       bad(key, "must lie in [0, 1], found " + formatNumber(v));
     }
+  }
+  if (!(c.detection.p_d > c.detection.p_fa)) {
+    bad("sensor.p_d", "(" + formatNumber(c.detection.p_d) + ") must be greater than 'sensor.p_fa' (" +
+                          formatNumber(c.detection.p_fa) + "): a sensor that reports a target "
+                          "no more often where one is than where none is tells nothing");
   }
   if (c.duration_s.has_value() == c.duration_steps.has_value()) {
     bad("mission.duration_min",

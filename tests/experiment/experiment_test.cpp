@@ -299,7 +299,7 @@ TEST_F(ExperimentYaml, WrongTypesNameTheKeyAndPosition) {
   expectBad(head + "planners: deroa\nrobustness: {times_min: [30]}\n", kRob, ":2:11: ",
             {"key 'planners'", "non-empty list"});
   expectBad("- mission.yaml\n- 30\n", kRob, ": ", {"must be a YAML mapping"});
-  expectBad("", kRob, ": ", {"must be a YAML mapping"});
+  expectBad("", kRob, ": ", {"is empty"});
   // A mapping used as a key makes yaml-cpp throw from inside the loader: still an InputError.
   expectBad(head + "? [a, b]\n: 1\nrobustness: {times_min: [30]}\n", kRob, ":", {"YAML"});
   expectBad(head + "robustness: {times_min: [30]\n", kRob, ":", {"YAML syntax error"});

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <limits>
 
@@ -41,25 +42,15 @@ class ExportBadInput : public ::testing::Test {
 };
 
 TEST_F(ExportBadInput, LegCrossingAnObstacleIsRefusedNamingUavAndLeg) {
-  const json map = readJsonFile(mission / "map.json");
-  ASSERT_FALSE(map["obstacles"].empty());
-  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
-  for (const auto& p : map["obstacles"][0]["outer"]) {
-    x0 = std::min(x0, p[0].get<double>());
-    x1 = std::max(x1, p[0].get<double>());
-    y0 = std::min(y0, p[1].get<double>());
-    y1 = std::max(y1, p[1].get<double>());
-  }
-  // A straight leg through the middle of the first obstacle's bounding box crosses it.
-  const double y = 0.5 * (y0 + y1);
-  editJson("mission.json", [&](json& m) {
-    auto& w = m["uavs"][0]["waypoints"];
-    json a = w[0], b = w[0];
-    a["x"] = x0 - 50.0;
-    a["y"] = y;
-    b["x"] = x1 + 50.0;
-    b["y"] = y;
-    w = json::array({a, b});
+  // A 20 m square obstacle on the middle of the first UAV's first leg.
+  const json w = readJsonFile(mission / "mission.json")["uavs"][0]["waypoints"];
+  ASSERT_GE(w.size(), 2u);
+  const double x = 0.5 * (w[0]["x"].get<double>() + w[1]["x"].get<double>());
+  const double y = 0.5 * (w[0]["y"].get<double>() + w[1]["y"].get<double>());
+  editJson("map.json", [&](json& m) {
+    m["obstacles"].push_back({{"outer", {{x - 10, y - 10}, {x + 10, y - 10}, {x + 10, y + 10},
+                                         {x - 10, y + 10}}},
+                              {"holes", json::array()}});
   });
   const int id = readJsonFile(mission / "mission.json")["uavs"][0]["id"].get<int>();
   const RunResult r = exportMission({mission.string(), "--format", "plan", "--out", out.string()});
@@ -141,43 +132,68 @@ TEST_F(ExportBadInput, UnwritableOutputLeavesNothing) {
 
 // --- in process, on a hand-made mission: the check itself and the clearance figure ---
 
+// A 30 × 30 grid of 100 m whose cell centres lie on whole hundreds of metres: x = 371000 +
+// 100 k, y = 4713100 + 100 k. kX, kY: a point 50 m west and south of the south-west centre.
+constexpr double kX = 371000.0, kY = 4713000.0;
+
+json handMadeGrid() {
+  return {{"rows", 30}, {"cols", 30}, {"cell_size_m", 100.0}, {"origin_xy", {370950.0, 4716050.0}}};
+}
+
 json handMadeMap() {
-  // One 200 m square obstacle, x ∈ [1000, 1200], y ∈ [1000, 1200], on a 30 × 30 grid of 100 m.
+  // One 200 m square obstacle, x ∈ [372000, 372200], y ∈ [4714000, 4714200].
   json map;
   map["format"] = "deroa-map/1";
   map["crs_wkt"] = epsgWkt(32631);
-  map["grid"] = {{"rows", 30}, {"cols", 30}, {"cell_size_m", 100.0},
-                 {"origin_xy", {371000.0, 4716000.0}}};
-  const double x0 = 371000.0 + 1000, y0 = 4716000.0 - 3000 + 1000;
+  map["grid"] = handMadeGrid();
+  const double x0 = kX + 1000, y0 = kY + 1000;
   map["obstacles"] = json::array(
       {{{"outer", {{x0, y0}, {x0 + 200, y0}, {x0 + 200, y0 + 200}, {x0, y0 + 200}}},
         {"holes", json::array()}}});
   return map;
 }
 
+/// A mission whose UAVs fly straight legs between the given cell centres; each UAV's cell track
+/// steps diagonally, then straight, from one waypoint's cell to the next, at 15 m/s.
 json handMadeMission(const std::vector<std::vector<std::array<double, 2>>>& paths) {
+  constexpr double kSpeed = 15.0, kCell = 100.0;
   json m;
   m["format"] = "deroa-mission/1";
-  m["grid"] = {{"rows", 30}, {"cols", 30}, {"cell_size_m", 100.0},
-               {"origin_xy", {371000.0, 4716000.0}}};
-  m["scenario"] = {{"altitude_m", 120.0}, {"speed_mps", 15.0}, {"duration_s", 600.0},
+  m["grid"] = handMadeGrid();
+  m["scenario"] = {{"altitude_m", 120.0}, {"speed_mps", kSpeed}, {"duration_s", 600.0},
                    {"seed", 1}};
   json uavs = json::array();
   int id = 1;
   for (const auto& p : paths) {
+    json track = json::array();
     json w = json::array();
-    double t = 0;
-    for (const auto& q : p) w.push_back({{"t_s", t += 10}, {"x", q[0]}, {"y", q[1]}});
+    double t = 0.0;
+    int row = 0, col = 0;
+    auto stepTo = [&](int r, int c) {
+      if (!track.empty()) t += std::hypot(r - row, c - col) * kCell / kSpeed;
+      row = r;
+      col = c;
+      track.push_back({{"t_s", t}, {"row", r}, {"col", c}, {"heading", 0},
+                       {"x", 370950.0 + (c + 0.5) * kCell}, {"y", 4716050.0 - (r + 0.5) * kCell}});
+    };
+    for (const auto& q : p) {
+      const int r = static_cast<int>(std::lround((4716000.0 - q[1]) / kCell));
+      const int c = static_cast<int>(std::lround((q[0] - 371000.0) / kCell));
+      if (track.empty()) stepTo(r, c);
+      while (row != r || col != c) stepTo(row + (r > row) - (r < row), col + (c > col) - (c < col));
+      w.push_back({{"t_s", t}, {"x", q[0]}, {"y", q[1]}, {"row", r}, {"col", c},
+                   {"track_index", track.size() - 1}});
+    }
     uavs.push_back({{"id", id++}, {"status", "Working"}, {"failure_time_s", nullptr},
                     {"turns_after_simplification", 0}, {"turns_before_simplification", 0},
-                    {"path_length_m", 0.0}, {"waypoints", w}});
+                    {"path_length_m", 0.0}, {"track", track}, {"waypoints", w}});
   }
   m["uavs"] = uavs;
   return m;
 }
 
 TEST(ExportCheck, CrossingLegThrowsNamingUavAndLeg) {
-  const double x = 371000.0, y = 4713000.0;  // grid's south-west corner
+  const double x = kX, y = kY;
   const json mission = handMadeMission({
       {{x + 500, y + 500}, {x + 500, y + 2500}},                      // clear of the square
       {{x + 500, y + 500}, {x + 800, y + 1100}, {x + 1500, y + 1100}}  // leg 2 crosses it
@@ -193,7 +209,7 @@ TEST(ExportCheck, CrossingLegThrowsNamingUavAndLeg) {
 }
 
 TEST(ExportCheck, MinimumClearanceIsTheDistanceToTheNearestObstacle) {
-  const double x = 371000.0, y = 4713000.0;
+  const double x = kX, y = kY;
   const json mission = handMadeMission({
       {{x + 500, y + 500}, {x + 500, y + 2500}},  // 500 m west of the square
       {{x + 900, y + 1500}, {x + 1100, y + 1500}, {x + 1100, y + 2500}},  // 300 m north
@@ -231,7 +247,7 @@ void expectRefused(const json& mission, const cli::ExportOptions& o,
 }
 
 TEST(ExportAltitude, AglWithoutDemFliesAboveHomeAndNeedsHomeForAmsl) {
-  const double x = 371000.0, y = 4713000.0;
+  const double x = kX, y = kY;
   const json mission = handMadeMission({{{x + 500, y + 500}, {x + 500, y + 2500}}});
   const cli::ExportMission rel = cli::prepareMission(mission, handMadeMap(), nullptr, "hand", {});
   for (const auto& w : rel.uavs[0].waypoints) {
@@ -249,7 +265,7 @@ TEST(ExportAltitude, AglWithoutDemFliesAboveHomeAndNeedsHomeForAmsl) {
 }
 
 TEST(ExportAltitude, AmslMissionFliesConstantAndIsRefusedBelowTheGround) {
-  const double x = 371000.0, y = 4713000.0;
+  const double x = kX, y = kY;
   json mission = handMadeMission({{{x + 500, y + 500}, {x + 500, y + 1500}, {x + 1500, y + 1500}}});
   mission["scenario"]["altitude_reference"] = "amsl";
   mission["scenario"]["altitude_m"] = 1000.0;
@@ -274,7 +290,7 @@ TEST(ExportAltitude, AmslMissionFliesConstantAndIsRefusedBelowTheGround) {
 }
 
 TEST(ExportAltitude, AWaypointOnNodataFliesAboveTheGroundOfItsLegs) {
-  const double x = 371000.0, y = 4713000.0;
+  const double x = kX, y = kY;
   json mission = handMadeMission({{{x + 500, y + 500}, {x + 500, y + 1500}, {x + 1500, y + 1500}}});
   auto& w = mission["uavs"][0]["waypoints"];
   w[0]["ground_m"] = 400.0;
@@ -289,7 +305,7 @@ TEST(ExportAltitude, AWaypointOnNodataFliesAboveTheGroundOfItsLegs) {
 }
 
 TEST(ExportAltitude, AmslMissionWithoutDemNeedsTheHomeAltitudeForRelativeFrames) {
-  const double x = 371000.0, y = 4713000.0;
+  const double x = kX, y = kY;
   json mission = handMadeMission({{{x + 500, y + 500}, {x + 500, y + 2500}}});
   mission["scenario"]["altitude_reference"] = "amsl";
   expectRefused(mission, {}, {"UAV 1", "take-off point", "--home-alt-m"});
@@ -307,7 +323,7 @@ TEST(ExportAltitude, AmslMissionWithoutDemNeedsTheHomeAltitudeForRelativeFrames)
 }
 
 TEST(ExportCheck, NoFlyPolygonsAreExportedCounterClockwiseInWgs84) {
-  const double x = 371000.0, y = 4713000.0;
+  const double x = kX, y = kY;
   const cli::ExportMission m = cli::prepareMission(
       handMadeMission({{{x + 500, y + 500}, {x + 500, y + 2500}}}), handMadeMap(), nullptr,
       "hand", {});
@@ -321,6 +337,102 @@ TEST(ExportCheck, NoFlyPolygonsAreExportedCounterClockwiseInWgs84) {
   }
   EXPECT_GT(a, 0.0);
   EXPECT_EQ(m.search_area.outer.size(), 32u);
+}
+
+
+// --- every waypoint on the map, in its cell, on its track; times forward ---
+
+struct PathEdit {
+  std::string name;
+  std::function<void(json& uav)> edit;
+  std::vector<std::string> words;
+};
+
+class ExportPathCheck : public ::testing::TestWithParam<PathEdit> {};
+
+TEST_P(ExportPathCheck, InconsistentPathIsRefusedNamingUavAndPoint) {
+  // UAV 2 flies three legs; the edit breaks one thing about it.
+  json mission = handMadeMission({{{kX + 500, kY + 500}, {kX + 500, kY + 2500}},
+                                  {{kX + 300, kY + 300}, {kX + 300, kY + 800},
+                                   {kX + 800, kY + 800}, {kX + 800, kY + 2000}}});
+  ASSERT_NO_THROW(cli::prepareMission(mission, handMadeMap(), nullptr, "hand", {}));
+  GetParam().edit(mission["uavs"][1]);
+  try {
+    cli::prepareMission(mission, handMadeMap(), nullptr, "hand", {});
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    for (const auto& w : GetParam().words) {
+      EXPECT_NE(std::string(e.what()).find(w), std::string::npos) << e.what();
+    }
+  }
+}
+
+// Inserts a terrain-following waypoint halfway along leg 2 (waypoint 2 at (kX + 300, kY + 800)
+// to waypoint 3 at (kX + 800, kY + 800), track indices 5 → 10), `off_leg_m` north of it.
+void addFollowingWaypoint(json& u, double off_leg_m, int track_index) {
+  json w = u["waypoints"][1];
+  w["x"] = kX + 550.0;
+  w["y"] = kY + 800.0 + off_leg_m;
+  w["col"] = 6;
+  w["t_s"] = 0.5 * (u["waypoints"][1]["t_s"].get<double>() + u["waypoints"][2]["t_s"].get<double>());
+  w["track_index"] = track_index;
+  w["terrain_following"] = true;
+  u["waypoints"].insert(u["waypoints"].begin() + 2, w);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Edits, ExportPathCheck,
+    ::testing::Values(
+        PathEdit{"NonFinite", [](json& u) { u["waypoints"][1]["y"] = 1e300; },
+                 {"UAV 2, waypoint 2", "outside the map"}},
+        PathEdit{"OffTheMap", [](json& u) { u["waypoints"][2]["x"] = kX - 2000.0; },
+                 {"UAV 2, waypoint 3", "uavs[1].waypoints[2]", "outside the map"}},
+        PathEdit{"NotInItsCell", [](json& u) { u["waypoints"][1]["x"] = kX + 700.0; },
+                 {"UAV 2, waypoint 2", "not in its cell"}},
+        PathEdit{"NotOnItsTrackPoint",
+                 [](json& u) { u["waypoints"][1]["t_s"] = u["waypoints"][1]["t_s"].get<double>() + 1.0; },
+                 {"UAV 2, waypoint 2", "not the track point it names"}},
+        PathEdit{"TimeBackwards", [](json& u) { u["waypoints"][2]["t_s"] = 1.0; },
+                 {"UAV 2, waypoint 3", "not after the previous waypoint"}},
+        PathEdit{"TrackIndexBackwards", [](json& u) { u["waypoints"][2]["track_index"] = 1; },
+                 {"UAV 2, waypoint 3", "track_index 1"}},
+        PathEdit{"TrackIndexOffTheTrack", [](json& u) { u["waypoints"][2]["track_index"] = 999; },
+                 {"UAV 2, waypoint 3", "not a point of the track"}},
+        PathEdit{"FirstWaypointNotTheStart",
+                 [](json& u) { u["waypoints"].erase(u["waypoints"].begin()); },
+                 {"UAV 2, waypoint 1", "first waypoint must be the track's first point"}},
+        PathEdit{"LastWaypointNotTheEnd",
+                 [](json& u) { u["waypoints"].erase(u["waypoints"].end() - 1); },
+                 {"UAV 2, waypoint 3", "last waypoint must be the track's last point"}},
+        PathEdit{"TrackPointOffTheMap", [](json& u) { u["track"][0]["row"] = -1; },
+                 {"UAV 2, track point 0", "uavs[1].track[0]", "off the map"}},
+        PathEdit{"TrackPointNotACellCentre", [](json& u) { u["track"][3]["x"] = kX + 333.0; },
+                 {"UAV 2, track point 3", "not the centre of its cell"}},
+        PathEdit{"TrackJump",
+                 [](json& u) {
+                   u["track"][3]["col"] = u["track"][3]["col"].get<int>() + 2;
+                   u["track"][3]["x"] = u["track"][3]["x"].get<double>() + 200.0;
+                 },
+                 {"UAV 2, track point 3", "not a neighbour"}},
+        PathEdit{"TrackTimeBackwards", [](json& u) { u["track"][4]["t_s"] = 0.5; },
+                 {"UAV 2, track point 4", "not after the previous point"}},
+        PathEdit{"TrackAfterTheMissionEnd",
+                 [](json& u) { u["track"].back()["t_s"] = 1e6; },
+                 {"UAV 2, track point", "after the end of the mission"}},
+        PathEdit{"FollowingWaypointOffItsLeg", [](json& u) { addFollowingWaypoint(u, 40.0, 5); },
+                 {"UAV 2, waypoint 3", "terrain-following waypoint off the leg from waypoint 2 "
+                                       "to waypoint 4"}},
+        PathEdit{"FollowingWaypointWithAnotherLegsIndex",
+                 [](json& u) { addFollowingWaypoint(u, 0.0, 7); },
+                 {"UAV 2, waypoint 3", "track_index of the leg's first waypoint (5)"}}),
+    [](const ::testing::TestParamInfo<PathEdit>& p) { return p.param.name; });
+
+TEST(ExportPathCheck, FollowingWaypointOnItsLegIsAccepted) {
+  json mission = handMadeMission({{{kX + 300, kY + 300}, {kX + 300, kY + 800},
+                                   {kX + 800, kY + 800}, {kX + 800, kY + 2000}}});
+  addFollowingWaypoint(mission["uavs"][0], 0.0, 5);
+  const cli::ExportMission m = cli::prepareMission(mission, handMadeMap(), nullptr, "hand", {});
+  EXPECT_EQ(m.uavs[0].waypoints.size(), 5u);
 }
 
 }  // namespace

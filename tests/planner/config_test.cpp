@@ -26,7 +26,7 @@ void expectBad(const std::string& yaml, const std::vector<std::string>& needles)
 }
 
 TEST(PlannerConfig, DefaultsFollowThePaper) {
-  const MissionConfig c = parseMissionConfig("", "empty.yaml");
+  const MissionConfig c = parseMissionConfig("{}\n", "defaults.yaml");
   EXPECT_EQ(c.uav_count, 10);
   EXPECT_NEAR(c.speed_mps * 3.6, 80.0, 1e-12);
   EXPECT_NEAR(footprintShape(c).semi_minor_m, 5000.0, 1e-6);  // 5000 m · tan 45°
@@ -141,6 +141,10 @@ TEST(PlannerConfig, BadValuesNameTheKey) {
   expectBad("mission: {separation_m: 6000, comm_range_m: 5000}\n", {"mission.separation_m"});
   expectBad("sensor: {p_d: 1.2}\n", {"sensor.p_d", "1.2"});
   expectBad("sensor: {p_fa: -0.1}\n", {"sensor.p_fa"});
+  // A sensor that carries no information: the posterior would equal the prior everywhere.
+  expectBad("sensor: {p_d: 1, p_fa: 1}\n", {"sensor.p_d", "(1)", "greater than 'sensor.p_fa' (1)"});
+  expectBad("sensor: {p_d: 0, p_fa: 0}\n", {"sensor.p_d", "greater than 'sensor.p_fa'"});
+  expectBad("sensor: {p_d: 0.3, p_fa: 0.5}\n", {"sensor.p_d", "(0.3)", "(0.5)"});
   expectBad("mission: {high_probability_threshold: 2}\n", {"mission.high_probability_threshold"});
   expectBad("planner: {crossover_rate: 1.5}\n", {"planner.crossover_rate"});
   expectBad("planner: {horizon: 0}\n", {"planner.horizon"});
@@ -188,6 +192,13 @@ TEST(PlannerConfig, ADirectoryIsRefusedNotPlannedWithDefaults) {
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()), dir.string() + ": is a directory, expected a YAML file");
   }
+}
+
+TEST(PlannerConfig, AnEmptyFileIsRefusedNotPlannedWithDefaults) {
+  for (const char* text : {"", "\n", "# only a comment\n", "---\n"}) {
+    expectBad(text, {"mission.yaml", "is empty", "'{}' takes every default"});
+  }
+  EXPECT_EQ(parseMissionConfig("{}\n", "m.yaml").uav_count, 10) << "{} still means the defaults";
 }
 
 TEST(PlannerConfig, AKeyGivenTwiceNamesTheSecondAndTheFirstLine) {

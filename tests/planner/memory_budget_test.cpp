@@ -22,7 +22,7 @@ std::string refusal(const MissionConfig& c, const PlanningMap& map) {
 }
 
 TEST(PlannerMemoryBudget, LimitsSectionIsReadAndChecked) {
-  EXPECT_DOUBLE_EQ(parseMissionConfig("", "m.yaml").limits.max_memory_gb, 4.0);
+  EXPECT_DOUBLE_EQ(parseMissionConfig("{}\n", "m.yaml").limits.max_memory_gb, 4.0);
   EXPECT_DOUBLE_EQ(parseMissionConfig("limits: {max_memory_gb: 0.5}\n", "m.yaml")
                        .limits.max_memory_gb,
                    0.5);

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <initializer_list>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -200,6 +201,200 @@ void resolveAltitudes(const ExportMission& m, ExportUav& u, const ExportOptions&
   }
 }
 
+// mission.json rounds positions to 1 mm and times to 1 ms.
+constexpr double kPositionToleranceM = 0.002;
+constexpr double kTimeToleranceS = 0.002;
+
+std::string cellText(geometry::Cell c) {
+  return "[" + std::to_string(c.row) + ", " + std::to_string(c.col) + "]";
+}
+
+std::string secondsText(double t) {
+  std::ostringstream s;
+  s << std::fixed;
+  s.precision(3);
+  s << t << " s";
+  return s.str();
+}
+
+geometry::Cell cellOf(const json& j, const std::string& file, const std::string& where) {
+  return {integer(j, "row", file, where), integer(j, "col", file, where)};
+}
+
+/// Whether `xy` lies in `cell` (its edges widened by the rounding of mission.json).
+bool inCell(const geometry::GridSpec& spec, geometry::Cell cell, const Eigen::Vector2d& xy) {
+  const Eigen::Vector2d d = (xy - geometry::cellCenter(spec, cell)).cwiseAbs();
+  return d.maxCoeff() <= 0.5 * spec.cell_size + kPositionToleranceM;
+}
+
+double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                         const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+struct TrackStep {
+  geometry::Cell cell;
+  double t_s = 0.0;
+  Eigen::Vector2d xy{0.0, 0.0};
+};
+
+/// The cell track of one UAV: on the map, at cell centres, one step to a neighbouring cell at
+/// a time, times increasing from 0 to at most the mission's duration. `name` is "UAV <id>".
+std::vector<TrackStep> readTrack(const json& ju, const std::string& where,
+                                 const std::string& name, const ExportMission& m,
+                                 const std::string& file) {
+  const json& points = array(ju, "track", file, where);
+  if (points.empty()) throw InputError(file, "key '" + where + "track' is empty");
+  std::vector<TrackStep> track;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const std::string wk = where + "track[" + std::to_string(k) + "].";
+    const std::string at = name + ", track point " + std::to_string(k) + " (" +
+                           wk.substr(0, wk.size() - 1) + "): ";
+    TrackStep p;
+    p.cell = cellOf(points[k], file, wk);
+    p.t_s = number(points[k], "t_s", file, wk);
+    p.xy = {number(points[k], "x", file, wk), number(points[k], "y", file, wk)};
+    if (!m.spec.contains(p.cell)) {
+      throw InputError(file, at + "cell " + cellText(p.cell) + " is off the map (" +
+                                 std::to_string(m.spec.rows) + " x " +
+                                 std::to_string(m.spec.cols) + " cells)");
+    }
+    if ((p.xy - geometry::cellCenter(m.spec, p.cell)).norm() > kPositionToleranceM) {
+      throw InputError(file, at + "position " + xyText(p.xy) + " is not the centre of its cell " +
+                                 cellText(p.cell));
+    }
+    if (k == 0 ? p.t_s < 0.0 : p.t_s <= track.back().t_s) {
+      throw InputError(file, at + "time " + secondsText(p.t_s) +
+                                 (k == 0 ? " is before the mission start"
+                                         : " is not after the previous point's " +
+                                               secondsText(track.back().t_s)));
+    }
+    if (p.t_s > m.duration_s + kTimeToleranceS) {
+      throw InputError(file, at + "time " + secondsText(p.t_s) + " is after the end of the "
+                                 "mission (scenario.duration_s " + secondsText(m.duration_s) + ")");
+    }
+    if (k > 0) {
+      const geometry::Cell q = track.back().cell;
+      const int dr = std::abs(p.cell.row - q.row);
+      const int dc = std::abs(p.cell.col - q.col);
+      if (std::max(dr, dc) != 1) {
+        throw InputError(file, at + "cell " + cellText(p.cell) + " is not a neighbour of the "
+                                   "previous point's cell " + cellText(q));
+      }
+    }
+    track.push_back(p);
+  }
+  return track;
+}
+
+/// One UAV of mission.json. Every waypoint lies on the map inside its cell; a track waypoint
+/// is the track point it names (cell, position, time), a terrain-following one lies on the leg
+/// between the track waypoints around it; times increase; the path starts and ends where the
+/// track does.
+ExportUav readUav(const json& ju, const std::string& where, const ExportMission& m,
+                  const std::string& file) {
+  ExportUav u;
+  u.id = integer(ju, "id", file, where);
+  if (u.id < 1) throw InputError(file, "key '" + where + "id' must be >= 1 (1-based)");
+  const std::string name = "UAV " + std::to_string(u.id);
+  const json& status = member(ju, "status", file, where);
+  if (!status.is_string()) throw InputError(file, "key '" + where + "status' must be a string");
+  u.status = status.get<std::string>();
+  const json& fail = member(ju, "failure_time_s", file, where);
+  if (!fail.is_null()) u.failure_time_s = number(ju, "failure_time_s", file, where);
+  u.turns = integer(ju, "turns_after_simplification", file, where);
+  u.turns_before_simplification = integer(ju, "turns_before_simplification", file, where);
+  u.path_length_m = number(ju, "path_length_m", file, where);
+  const json& wps = array(ju, "waypoints", file, where);
+  if (wps.empty()) throw InputError(file, "key '" + where + "waypoints' is empty");
+  const std::vector<TrackStep> track = readTrack(ju, where, name, m, file);
+  std::optional<std::size_t> last_on_track;  // waypoint index of the latest track waypoint
+  int previous = 0;                          // and its track_index
+  std::vector<std::size_t> following;        // terrain-following waypoints since then
+  for (std::size_t k = 0; k < wps.size(); ++k) {
+    const std::string wk = where + "waypoints[" + std::to_string(k) + "].";
+    const std::string at = name + ", waypoint " + std::to_string(k + 1) + " (" +
+                           wk.substr(0, wk.size() - 1) + "): ";
+    ExportWaypoint w;
+    w.xy = {number(wps[k], "x", file, wk), number(wps[k], "y", file, wk)};
+    w.time_s = number(wps[k], "t_s", file, wk);
+    w.ground_m = optionalNumber(wps[k], "ground_m", file, wk);
+    w.leg_max_ground_m = optionalNumber(wps[k], "leg_max_ground_m", file, wk);
+    w.leg_min_ground_m = optionalNumber(wps[k], "leg_min_ground_m", file, wk);
+    const geometry::Cell cell = cellOf(wps[k], file, wk);
+    const int index = integer(wps[k], "track_index", file, wk);
+    const json flag = wps[k].value("terrain_following", json(false));
+    if (!flag.is_boolean()) {
+      throw InputError(file, "key '" + wk + "terrain_following' must be true or false");
+    }
+    const bool on_track = !flag.get<bool>();
+
+    if (!geometry::cellAt(m.spec, w.xy)) {
+      throw InputError(file, at + "position " + xyText(w.xy) + " is outside the map (x " +
+                                 metresText(m.spec.minX()) + " .. " + metresText(m.spec.maxX()) +
+                                 ", y " + metresText(m.spec.minY()) + " .. " +
+                                 metresText(m.spec.maxY()) + " m in the map CRS)");
+    }
+    if (!m.spec.contains(cell) || !inCell(m.spec, cell, w.xy)) {
+      throw InputError(file, at + "position " + xyText(w.xy) + " is not in its cell " +
+                                 cellText(cell));
+    }
+    if (index < 0 || static_cast<std::size_t>(index) >= track.size()) {
+      throw InputError(file, at + "track_index " + std::to_string(index) + " is not a point of "
+                                 "the track (0 .. " + std::to_string(track.size() - 1) + ")");
+    }
+    if (k > 0 && w.time_s <= u.waypoints.back().time_s) {
+      throw InputError(file, at + "time " + secondsText(w.time_s) + " is not after the previous "
+                                 "waypoint's " + secondsText(u.waypoints.back().time_s));
+    }
+    const std::size_t first_or_last = k == 0 ? 0 : track.size() - 1;
+    if ((k == 0 || k + 1 == wps.size()) &&
+        (!on_track || static_cast<std::size_t>(index) != first_or_last)) {
+      throw InputError(file, at + "the " + std::string(k == 0 ? "first" : "last") +
+                                 " waypoint must be the track's " + (k == 0 ? "first" : "last") +
+                                 " point (track_index " + std::to_string(first_or_last) + ")");
+    }
+    if (on_track) {
+      const TrackStep& p = track[static_cast<std::size_t>(index)];
+      if (last_on_track && index <= previous) {
+        throw InputError(file, at + "track_index " + std::to_string(index) + " does not come "
+                                   "after the previous waypoint's " + std::to_string(previous));
+      }
+      if (p.cell != cell || (p.xy - w.xy).norm() > kPositionToleranceM ||
+          std::abs(p.t_s - w.time_s) > kTimeToleranceS) {
+        throw InputError(file, at + "cell " + cellText(cell) + ", position " + xyText(w.xy) +
+                                   " at " + secondsText(w.time_s) + " is not the track point it "
+                                   "names (track_index " + std::to_string(index) + ": cell " +
+                                   cellText(p.cell) + " at " + secondsText(p.t_s) + ")");
+      }
+      for (const std::size_t f : following) {
+        const Eigen::Vector2d& a = u.waypoints[*last_on_track].xy;
+        if (distanceToSegment(u.waypoints[f].xy, a, w.xy) > kPositionToleranceM) {
+          throw InputError(file, name + ", waypoint " + std::to_string(f + 1) + " (" + where +
+                                     "waypoints[" + std::to_string(f) + "]): a terrain-following "
+                                     "waypoint off the leg from waypoint " +
+                                     std::to_string(*last_on_track + 1) + " to waypoint " +
+                                     std::to_string(k + 1));
+        }
+      }
+      following.clear();
+      last_on_track = k;
+      previous = index;
+    } else {
+      if (index != previous) {
+        throw InputError(file, at + "a terrain-following waypoint must carry the track_index of "
+                                   "the leg's first waypoint (" + std::to_string(previous) + ")");
+      }
+      following.push_back(k);
+    }
+    u.waypoints.push_back(w);
+  }
+  return u;
+}
+
 /// How the exported altitudes were chosen, for stdout.
 std::string altitudeSummary(const ExportMission& m) {
   const bool dem = std::any_of(m.uavs.begin(), m.uavs.end(), [](const ExportUav& u) {
@@ -339,35 +534,16 @@ ExportMission prepareMission(const json& mission,
   out.seed = seed.get<std::uint64_t>();
   const json& uavs = array(mission, "uavs", mission_file, "");
   if (uavs.empty()) throw InputError(mission_file, "key 'uavs' is empty: nothing to export");
+  std::map<int, std::size_t> index_of_id;
   for (std::size_t i = 0; i < uavs.size(); ++i) {
-    const json& ju = uavs[i];
-    const std::string where = "uavs[" + std::to_string(i) + "].";
-    ExportUav u;
-    u.id = integer(ju, "id", mission_file, where);
-    if (u.id < 1) throw InputError(mission_file, "key '" + where + "id' must be >= 1 (1-based)");
-    const json& status = member(ju, "status", mission_file, where);
-    if (!status.is_string()) {
-      throw InputError(mission_file, "key '" + where + "status' must be a string");
+    out.uavs.push_back(readUav(uavs[i], "uavs[" + std::to_string(i) + "].", out, mission_file));
+    const auto [at, fresh] = index_of_id.emplace(out.uavs.back().id, i);
+    if (!fresh) {
+      throw InputError(mission_file, "UAV id " + std::to_string(out.uavs.back().id) +
+                                         " is given twice (uavs[" + std::to_string(at->second) +
+                                         "] and uavs[" + std::to_string(i) + "]); ids must be "
+                                         "unique");
     }
-    u.status = status.get<std::string>();
-    const json& fail = member(ju, "failure_time_s", mission_file, where);
-    if (!fail.is_null()) u.failure_time_s = number(ju, "failure_time_s", mission_file, where);
-    u.turns = integer(ju, "turns_after_simplification", mission_file, where);
-    u.turns_before_simplification = integer(ju, "turns_before_simplification", mission_file, where);
-    u.path_length_m = number(ju, "path_length_m", mission_file, where);
-    const json& wps = array(ju, "waypoints", mission_file, where);
-    if (wps.empty()) throw InputError(mission_file, "key '" + where + "waypoints' is empty");
-    for (std::size_t k = 0; k < wps.size(); ++k) {
-      const std::string wk = where + "waypoints[" + std::to_string(k) + "].";
-      ExportWaypoint w;
-      w.xy = {number(wps[k], "x", mission_file, wk), number(wps[k], "y", mission_file, wk)};
-      w.time_s = number(wps[k], "t_s", mission_file, wk);
-      w.ground_m = optionalNumber(wps[k], "ground_m", mission_file, wk);
-      w.leg_max_ground_m = optionalNumber(wps[k], "leg_max_ground_m", mission_file, wk);
-      w.leg_min_ground_m = optionalNumber(wps[k], "leg_min_ground_m", mission_file, wk);
-      u.waypoints.push_back(w);
-    }
-    out.uavs.push_back(std::move(u));
   }
   if (metrics != nullptr && metrics->is_object() &&
       metrics->contains("discovery_probability_eq9")) {

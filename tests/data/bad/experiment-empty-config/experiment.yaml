@@ -1,0 +1,1 @@
+# an experiment file with only a comment

@@ -1,0 +1,3 @@
+sensor:
+  p_d: 0
+  p_fa: 0

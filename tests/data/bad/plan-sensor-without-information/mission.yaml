@@ -1,0 +1,3 @@
+sensor:
+  p_d: 1
+  p_fa: 1
