@@ -228,6 +228,7 @@ MissionConfig parseNode(const YAML::Node& root, const std::string& source) {
       fleet.readNumber("terrain_following_m", v, 0.0, kInf, false);
       cfg.terrain_following_m = v;
     }
+    fleet.readNumber("max_climb_deg", cfg.max_climb_deg, 0.0, 90.0, true);
     fleet.readNumber("endurance_h", cfg.endurance_s, 0.0, kInf, true, 3600.0);
     fleet.finish();
     if (!cfg.starts.empty() && static_cast<int>(cfg.starts.size()) != cfg.uav_count) {

@@ -65,6 +65,7 @@ nlohmann::json scenarioJson(const MissionResult& r, bool always_name_planner) {
   s["altitude_m"] = c.altitude_m;
   s["altitude_reference"] = c.altitude_reference == AltitudeReference::Amsl ? "amsl" : "agl";
   s["terrain_following_m"] = terrainFollowingM(c);
+  s["max_climb_deg"] = c.max_climb_deg;
   s["endurance_s"] = c.endurance_s;
   s["footprint_semi_major_m"] = r.footprint.semi_major_m;
   s["footprint_semi_minor_m"] = r.footprint.semi_minor_m;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <random>
 
 #include "deroa/geometry/error.hpp"
 #include "export/mission_export.hpp"
@@ -320,6 +321,60 @@ TEST(ExportAltitude, AmslMissionWithoutDemNeedsTheHomeAltitudeForRelativeFrames)
   EXPECT_DOUBLE_EQ(first[2].get<double>(), 120.0);
   mission["scenario"]["altitude_reference"] = "sea";
   expectRefused(mission, {}, {"scenario.altitude_reference", "\"sea\""});
+}
+
+TEST(ExportAltitude, LegsStayWithinTheClimbLimitAtTheLeastRaise) {
+  // A UAV zig-zagging over random ground; every waypoint is h above the highest ground of its
+  // legs, then raised just enough that no leg is steeper than fleet.max_climb_deg. Reference:
+  // z'_k = max_j (z_j - tan(limit) * |s_j - s_k|), s the distance along the path.
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> ground(300.0, 900.0);
+  std::vector<std::array<double, 2>> path;
+  for (int k = 0; k < 12; ++k) path.push_back({kX + 300 + 200 * (k % 2), kY + 300 + 200 * k});
+  for (const double limit : {5.0, 12.0, 30.0}) {
+    for (int trial = 0; trial < 20; ++trial) {
+      json mission = handMadeMission({path});
+      mission["scenario"]["max_climb_deg"] = limit;
+      auto& w = mission["uavs"][0]["waypoints"];
+      for (auto& p : w) p["ground_m"] = p["leg_max_ground_m"] = ground(rng);
+      w.back().erase("leg_max_ground_m");
+      const std::size_t n = w.size();
+      std::vector<double> base(n), s(n, 0.0);
+      for (std::size_t k = 0; k < n; ++k) {
+        double g = w[k]["leg_max_ground_m"].is_number() ? w[k]["leg_max_ground_m"].get<double>()
+                                                        : w[k]["ground_m"].get<double>();
+        if (k > 0) g = std::max(g, w[k - 1]["leg_max_ground_m"].get<double>());
+        base[k] = std::max(g, w[k]["ground_m"].get<double>()) + 120.0;
+        if (k > 0) {
+          s[k] = s[k - 1] + std::hypot(path[k][0] - path[k - 1][0], path[k][1] - path[k - 1][1]);
+        }
+      }
+      const cli::ExportMission m = cli::prepareMission(mission, handMadeMap(), nullptr, "hand", {});
+      const auto& got = m.uavs[0].waypoints;
+      const double slope = std::tan(limit * M_PI / 180.0);
+      int raised = 0;
+      for (std::size_t k = 0; k < n; ++k) {
+        double want = base[k];
+        for (std::size_t j = 0; j < n; ++j) want = std::max(want, base[j] - slope * std::abs(s[j] - s[k]));
+        ASSERT_NEAR(*got[k].altitude_amsl_m, want, 1e-6) << "limit " << limit << ", waypoint " << k;
+        raised += want > base[k] + 1e-9 ? 1 : 0;
+      }
+      EXPECT_EQ(m.uavs[0].raised_for_climb, raised);
+      ASSERT_TRUE(m.uavs[0].steepest_leg_deg);
+      EXPECT_LE(std::abs(*m.uavs[0].steepest_leg_deg), limit + 1e-6);
+    }
+  }
+  // 90 degrees: no limit, every waypoint h above the highest ground of its legs.
+  json mission = handMadeMission({path});
+  mission["scenario"]["max_climb_deg"] = 90;
+  for (auto& p : mission["uavs"][0]["waypoints"]) p["ground_m"] = 500.0;
+  mission["uavs"][0]["waypoints"][5]["ground_m"] = 900.0;
+  const cli::ExportMission m = cli::prepareMission(mission, handMadeMap(), nullptr, "hand", {});
+  EXPECT_EQ(m.uavs[0].raised_for_climb, 0);
+  EXPECT_DOUBLE_EQ(*m.uavs[0].waypoints[4].altitude_amsl_m, 620.0);
+  EXPECT_DOUBLE_EQ(*m.uavs[0].waypoints[5].altitude_amsl_m, 1020.0);
+  mission["scenario"]["max_climb_deg"] = 0;
+  expectRefused(mission, {}, {"scenario.max_climb_deg", "(0, 90]"});
 }
 
 TEST(ExportCheck, NoFlyPolygonsAreExportedCounterClockwiseInWgs84) {

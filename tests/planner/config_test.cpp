@@ -153,6 +153,8 @@ TEST(PlannerConfig, BadValuesNameTheKey) {
   expectBad("sensor: {radius_m: 100, half_angle_deg: 30}\n", {"sensor.half_angle_deg", "radius_m"});
   expectBad("sensor: {half_angle_deg: 60, tilt_deg: 40}\n", {"sensor.tilt_deg", "90"});
   expectBad("fleet: {start_heading_deg: 30}\n", {"fleet.start_heading_deg", "45"});
+  expectBad("fleet: {max_climb_deg: 0}\n", {"fleet.max_climb_deg", "> 0 and <= 90"});
+  expectBad("fleet: {max_climb_deg: 95}\n", {"fleet.max_climb_deg", "found 95"});
   expectBad("fleet: {count: 2, starts: [[1, 1]]}\n", {"fleet.starts", "fleet.count"});
   expectBad("fleet: {starts: [[1, 1], [2]]}\n", {"fleet.starts[1]"});
   expectBad("faults: {mode: sometimes}\n", {"faults.mode", "sometimes"});

@@ -146,6 +146,27 @@ std::optional<double> highest(std::initializer_list<std::optional<double>> value
   return top;
 }
 
+/// Raises altitudes (never lowers them) so that no leg climbs or descends more steeply than
+/// `gradient` (rise over run): the least such envelope, max over j of z_j − gradient·|s_j − s_k|
+/// along the path, found by one pass each way. Returns how many waypoints were raised.
+int limitClimb(std::vector<ExportWaypoint>& w, double gradient) {
+  const std::size_t n = w.size();
+  std::vector<double> before(n);
+  for (std::size_t k = 0; k < n; ++k) before[k] = w[k].altitude_amsl_m.value_or(0.0);
+  auto relax = [&](std::size_t k, std::size_t from) {
+    if (!w[k].altitude_amsl_m || !w[from].altitude_amsl_m) return;
+    const double run = (w[k].xy - w[from].xy).norm();
+    w[k].altitude_amsl_m = std::max(*w[k].altitude_amsl_m, *w[from].altitude_amsl_m - gradient * run);
+  };
+  for (std::size_t k = 1; k < n; ++k) relax(k, k - 1);
+  for (std::size_t k = n - 1; k-- > 0;) relax(k, k + 1);
+  int raised = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    raised += w[k].altitude_amsl_m && *w[k].altitude_amsl_m > before[k] + 1e-9 ? 1 : 0;
+  }
+  return raised;
+}
+
 /// The altitudes one UAV flies (see loadMissionDir) and its clearance over the ground. Leaves
 /// an altitude empty when it cannot be known; the autopilot writers refuse those
 /// (requireAutopilotAltitudes), the others leave them out.
@@ -154,6 +175,7 @@ void resolveAltitudes(const ExportMission& m, ExportUav& u, const ExportOptions&
   u.home_amsl_m = options.home_altitude_amsl_m ? options.home_altitude_amsl_m
                                                : u.waypoints.front().ground_m;
   const std::size_t n = u.waypoints.size();
+  std::vector<bool> has_ground(n, false);
   for (std::size_t k = 0; k < n; ++k) {
     ExportWaypoint& w = u.waypoints[k];
     // h above the highest ground of both legs meeting here: straight legs between such
@@ -165,18 +187,34 @@ void resolveAltitudes(const ExportMission& m, ExportUav& u, const ExportOptions&
       w.altitude_amsl_m = m.altitude_m;
     } else if (ground) {
       w.altitude_amsl_m = *ground + m.altitude_m;
+      has_ground[k] = true;
     } else if (u.home_amsl_m) {
       w.altitude_amsl_m = *u.home_amsl_m + m.altitude_m;  // no DEM here: flat at h above home
     }
+  }
+  if (m.max_climb_deg < 90.0) {
+    u.raised_for_climb = limitClimb(u.waypoints, std::tan(m.max_climb_deg * M_PI / 180.0));
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    ExportWaypoint& w = u.waypoints[k];
     if (w.altitude_amsl_m && u.home_amsl_m) {
       w.altitude_above_home_m = *w.altitude_amsl_m - *u.home_amsl_m;
-    } else if (!m.altitude_is_amsl && !ground) {
+    } else if (!m.altitude_is_amsl && !has_ground[k]) {
       w.altitude_above_home_m = m.altitude_m;
     }
   }
   for (std::size_t k = 0; k + 1 < n; ++k) {
     const ExportWaypoint& a = u.waypoints[k];
     const ExportWaypoint& b = u.waypoints[k + 1];
+    if (a.altitude_amsl_m && b.altitude_amsl_m) {
+      const double run = (b.xy - a.xy).norm();
+      const double deg =
+          std::atan2(*b.altitude_amsl_m - *a.altitude_amsl_m, run) * 180.0 / M_PI;
+      if (!u.steepest_leg_deg || std::abs(deg) > std::abs(*u.steepest_leg_deg)) {
+        u.steepest_leg_deg = deg;
+        u.steepest_leg = static_cast<int>(k) + 1;
+      }
+    }
     if (!a.leg_max_ground_m || !a.altitude_amsl_m || !b.altitude_amsl_m) continue;
     const double clearance =
         std::min(*a.altitude_amsl_m, *b.altitude_amsl_m) - *a.leg_max_ground_m;
@@ -525,6 +563,13 @@ ExportMission prepareMission(const json& mission,
     }
     out.altitude_is_amsl = ref == "amsl";
   }
+  if (const auto climb = optionalNumber(scenario, "max_climb_deg", mission_file, "scenario.")) {
+    if (!(*climb > 0.0 && *climb <= 90.0)) {
+      throw InputError(mission_file, "key 'scenario.max_climb_deg' must lie in (0, 90], found " +
+                                         metresText(*climb));
+    }
+    out.max_climb_deg = *climb;
+  }
   out.speed_mps = number(scenario, "speed_mps", mission_file, "scenario.");
   out.duration_s = number(scenario, "duration_s", mission_file, "scenario.");
   const json& seed = member(scenario, "seed", mission_file, "scenario.");
@@ -706,6 +751,13 @@ std::string clearanceSummary(const ExportMission& mission) {
       if (u.max_height_above_ground_m) {
         s << ", highest at most " << metresText(*u.max_height_above_ground_m) << " m";
       }
+    }
+    if (u.steepest_leg_deg && std::abs(*u.steepest_leg_deg) > 0.05) {
+      s << "; steepest leg " << std::abs(*u.steepest_leg_deg) << " deg "
+        << (*u.steepest_leg_deg > 0 ? "climbing" : "descending") << " (leg " << u.steepest_leg
+        << "; limit " << mission.max_climb_deg << " deg, fleet.max_climb_deg";
+      if (u.raised_for_climb > 0) s << ", " << u.raised_for_climb << " waypoints raised for it";
+      s << ")";
     }
     s << "\n";
   }

@@ -72,6 +72,11 @@ struct ExportUav {
   /// Most the straight legs can be above the ground they cross: the higher end of each leg over
   /// its lowest ground [m]; empty without a DEM (or from a mission.json without leg minima).
   std::optional<double> max_height_above_ground_m;
+  /// Steepest leg of the flown altitudes [deg from the horizontal, > 0 climbing] and its
+  /// number (1-based); empty with fewer than two waypoints or unknown altitudes.
+  std::optional<double> steepest_leg_deg;
+  int steepest_leg = 0;
+  int raised_for_climb = 0;  ///< waypoints flown higher to keep legs within max_climb_deg
 };
 
 /// A polygon in WGS 84 (x = longitude, y = latitude) [deg]: closed-free rings, exterior
@@ -89,6 +94,7 @@ struct ExportMission {
   bool altitude_is_amsl = false;  ///< h above mean sea level (else above the ground below)
   AltitudeFrame altitude_frame = AltitudeFrame::RelativeToHome;  ///< of the autopilot files
   bool home_from_option = false;  ///< take-off altitude given by the user, not the DEM
+  double max_climb_deg = 12.0;    /// steepest climb or descent of a leg [deg], 90 = no limit
   double speed_mps = 0.0;   ///< cruise speed [m/s]
   double duration_s = 0.0;
   std::uint64_t seed = 0;

@@ -78,6 +78,9 @@ struct MissionConfig {
   /// AGL missions over a DEM: extra height above the ground the exported legs may fly
   /// (followTerrain); unset → altitude_m / 5, 0 → legs as planned (no waypoints added).
   std::optional<double> terrain_following_m;
+  /// Steepest climb or descent the vehicle flies [deg from the horizontal]: the export raises
+  /// waypoints so that no leg between them is steeper (90 = no limit).
+  double max_climb_deg = 12.0;
   double endurance_s = 5.0 * 3600.0;       ///< maximum flight time [s] (5 h)
   // --- sensor ---
   std::optional<double> sensor_radius_m;  ///< given directly: circular footprint R [m]
