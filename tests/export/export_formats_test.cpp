@@ -57,7 +57,10 @@ class ExportFormats : public ::testing::Test {
     ASSERT_GE(waypoints.size(), 2u);
     ASSERT_EQ(mission["scenario"]["altitude_reference"], "agl");
     // The reference rule, written out: each waypoint flies h above the highest ground of the
-    // legs meeting there; home is the ground at the first waypoint.
+    // legs meeting there, raised to the least envelope whose legs stay within the climb limit
+    // (z'_k = max_j z_j - tan(limit) * |s_j - s_k|); home is the ground at the first waypoint.
+    const double slope =
+        std::tan(mission["scenario"]["max_climb_deg"].get<double>() * M_PI / 180.0);
     for (const auto& u : mission["uavs"]) {
       const auto& w = u["waypoints"];
       ASSERT_TRUE(w[0].contains("ground_m")) << "the Andorra sample has a DEM";
@@ -68,7 +71,18 @@ class ExportFormats : public ::testing::Test {
         if (k > 0) g = std::max(g, w[k - 1]["leg_max_ground_m"].get<double>());
         a.push_back(g + altitude);
       }
-      amsl.push_back(a);
+      std::vector<double> s(w.size(), 0.0);
+      for (std::size_t k = 1; k < w.size(); ++k) {
+        s[k] = s[k - 1] + std::hypot(w[k]["x"].get<double>() - w[k - 1]["x"].get<double>(),
+                                     w[k]["y"].get<double>() - w[k - 1]["y"].get<double>());
+      }
+      std::vector<double> raised = a;
+      for (std::size_t k = 0; k < w.size(); ++k) {
+        for (std::size_t j = 0; j < w.size(); ++j) {
+          raised[k] = std::max(raised[k], a[j] - slope * std::abs(s[j] - s[k]));
+        }
+      }
+      amsl.push_back(raised);
       home.push_back(w[0]["ground_m"].get<double>());
     }
   }
@@ -458,18 +472,24 @@ TEST_F(ExportFormats, TerrainFollowingKeepsTheLegsCloserToThePlannedHeight) {
   const std::string yaml = readFile(samples / "mission.yaml");
   const auto at = yaml.find("  endurance_h:");
   ASSERT_NE(at, std::string::npos);
-  writeFile(scratch / "off.yaml", yaml.substr(0, at) + "  terrain_following_m: 0\n" + yaml.substr(at));
-  const RunResult plan = deroa(scratch, {"--quiet", "plan", "--map", bundle.string(), "--mission",
-                                         (scratch / "off.yaml").string(), "--out",
-                                         (scratch / "off").string()});
-  ASSERT_EQ(plan.exit_code, 0) << describe(plan);
-  const RunResult off = deroa(scratch, {"export", (scratch / "off").string(), "--format", "csv",
-                                        "--out", (scratch / "off-csv").string()});
-  ASSERT_EQ(off.exit_code, 0) << describe(off);
-  exportTo("csv");
-  const double with = highestAboveGround(last.out), without = highestAboveGround(off.out);
+  // Without the climb limit, which keeps the UAVs higher over the valleys either way.
+  auto planAndExport = [&](const std::string& name, const std::string& keys) {
+    writeFile(scratch / (name + ".yaml"),
+              yaml.substr(0, at) + keys + "  max_climb_deg: 90\n" + yaml.substr(at));
+    const RunResult plan = deroa(scratch, {"--quiet", "plan", "--map", bundle.string(),
+                                           "--mission", (scratch / (name + ".yaml")).string(),
+                                           "--out", (scratch / name).string()});
+    EXPECT_EQ(plan.exit_code, 0) << describe(plan);
+    const RunResult r = deroa(scratch, {"export", (scratch / name).string(), "--format", "csv",
+                                        "--out", (scratch / (name + "-csv")).string()});
+    EXPECT_EQ(r.exit_code, 0) << describe(r);
+    return r;
+  };
+  const RunResult off = planAndExport("off", "  terrain_following_m: 0\n");
+  const RunResult on = planAndExport("on", "");
+  const double with = highestAboveGround(on.out), without = highestAboveGround(off.out);
   EXPECT_GT(without, 3.0 * altitude) << off.out;
-  EXPECT_LT(with, 0.5 * without) << last.out;
+  EXPECT_LT(with, 0.5 * without) << on.out;
   EXPECT_GE(with, altitude);
   // Same planned tracks: only waypoints were added.
   EXPECT_EQ(readJsonFile(scratch / "off" / "mission.json")["uavs"][0]["track"],
