@@ -3,6 +3,7 @@
 
 #include <fcntl.h>
 #include <pthread.h>
+#include <sys/file.h>
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <sys/stat.h>
@@ -195,6 +196,96 @@ void writeAtomically(const fs::path& target, const std::function<void(const fs::
     cleanUp();
     throw;
   }
+}
+
+OutputLock::OutputLock(OutputLock&& other) noexcept
+    : fd_(other.fd_), slot_(other.slot_), lock_(std::move(other.lock_)),
+      created_(std::move(other.created_)) {
+  other.fd_ = -1;
+  other.slot_ = -1;
+}
+
+OutputLock& OutputLock::operator=(OutputLock&& other) noexcept {
+  if (this != &other) {
+    release();
+    std::swap(fd_, other.fd_);
+    std::swap(slot_, other.slot_);
+    std::swap(lock_, other.lock_);
+    std::swap(created_, other.created_);
+  }
+  return *this;
+}
+
+OutputLock::~OutputLock() { release(); }
+
+void OutputLock::release() noexcept {
+  if (fd_ >= 0) {
+    // Unlinked while still locked: a run that opened the file meanwhile finds it stale.
+    ::unlink(lock_.c_str());
+    ::close(fd_);
+    releaseSlot(slot_);
+    fd_ = -1;
+    slot_ = -1;
+  }
+  // Folders made for an output that was never written (a failed run) go again, when empty.
+  std::error_code ec;
+  for (fs::path p = lock_.parent_path(); !created_.empty() && fs::is_empty(p, ec) && !ec;
+       p = p.parent_path()) {
+    if (!fs::remove(p, ec) || p == created_) break;
+  }
+  created_.clear();
+}
+
+OutputLock lockOutput(const fs::path& target) {
+  std::error_code ec;
+  fs::path t = fs::weakly_canonical(fs::absolute(target, ec), ec);
+  if (ec) {
+    throw InputError(target.string(), "cannot resolve the output path (" + ec.message() + ")");
+  }
+  if (!t.has_filename()) t = t.parent_path();
+  OutputLock lock;
+  lock.lock_ = t.parent_path() / (t.filename().string() + ".lock");
+  for (fs::path p = t.parent_path(); !fs::exists(p, ec) && p != p.parent_path();
+       p = p.parent_path()) {
+    lock.created_ = p;
+  }
+  fs::create_directories(t.parent_path(), ec);
+  if (ec) {
+    lock.created_.clear();
+    throw InputError(target.string(),
+                     "cannot create the folder it goes in (" + ec.message() + ")");
+  }
+  for (;;) {
+    lock.fd_ = ::open(lock.lock_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (lock.fd_ < 0) {
+      const int err = errno;
+      lock.release();
+      throw InputError(target.string(), "cannot write there (" + std::string(std::strerror(err)) + ")");
+    }
+    if (::flock(lock.fd_, LOCK_EX | LOCK_NB) != 0) {
+      char pid[32] = {};
+      const ssize_t n = ::pread(lock.fd_, pid, sizeof pid - 1, 0);
+      ::close(lock.fd_);
+      lock.fd_ = -1;
+      lock.release();
+      const std::string owner = n > 0 ? " (pid " + std::string(pid, static_cast<std::size_t>(n)) + ")" : "";
+      throw InputError(target.string(), "another deroa run" + owner + " is writing this output; "
+                                        "wait for it to finish or choose another --out");
+    }
+    struct stat held {}, named {};
+    if (::fstat(lock.fd_, &held) == 0 && ::stat(lock.lock_.c_str(), &named) == 0 &&
+        held.st_ino == named.st_ino && held.st_dev == named.st_dev) {
+      break;
+    }
+    ::close(lock.fd_);  // the owner removed it after we opened it: take a fresh one
+    lock.fd_ = -1;
+  }
+  // The pid only words the message of a run that is refused: the lock holds without it.
+  const std::string pid = std::to_string(::getpid());
+  [[maybe_unused]] const bool pid_written =
+      ::ftruncate(lock.fd_, 0) == 0 && ::pwrite(lock.fd_, pid.data(), pid.size(), 0) > 0;
+  lock.slot_ = claimSlot(lock.lock_);
+  return lock;
 }
 
 std::string writeFailureReason(const fs::path& file) {

@@ -65,6 +65,7 @@ TEST(InterruptCli, SigtermWhileWritingKeepsThePreviousBundleAndLeavesNoTemporary
   EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM)
       << "expected death by SIGTERM, status " << status;
   EXPECT_TRUE(tmpSiblings(out).empty()) << "a temporary was left beside " << out;
+  EXPECT_FALSE(fs::exists(out.string() + ".lock")) << "the output's lock file was left";
   EXPECT_EQ(readFile(out / "manifest.json"), previous_manifest) << "the previous bundle changed";
 }
 

@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <fcntl.h>
 #include <gdal.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <string>
@@ -197,6 +200,34 @@ TEST_F(PlanCli, UnwritableOutputLeavesNothing) {
   EXPECT_EQ(r.exit_code, 1) << describe(r);
   EXPECT_EQ(splitLines(r.err).size(), 1u) << describe(r);
   EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(PlanCli, AnOutputAnotherRunIsWritingIsRefusedAndKept) {
+  // Another run's claim, made here by hand: the flocked "<out>.lock" holding its pid.
+  TempDir dir;
+  const fs::path out = dir.path() / "m";
+  fs::create_directory(out);
+  writeFile(out / "mission.json", "{}\n");
+  const int fd = ::open((dir.path() / "m.lock").c_str(), O_RDWR | O_CREAT, 0644);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX), 0);
+  ASSERT_EQ(::write(fd, "4242", 4), 4);
+  const std::string mission = missionWith(dir, kSmallMission).string();
+  const RunResult r =
+      deroa(dir, {"plan", "--map", bundle_.string(), "--mission", mission, "--out", out.string()});
+  EXPECT_EQ(r.exit_code, 1) << describe(r);
+  EXPECT_EQ(splitLines(r.err).size(), 1u) << describe(r);
+  EXPECT_NE(r.err.find(out.string() + ": another deroa run (pid 4242) is writing this output"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(readFile(out / "mission.json"), "{}\n") << "the other run's output was touched";
+  const RunResult exported = deroa(dir, {"export", out.string(), "--format", "kml"});
+  EXPECT_EQ(exported.exit_code, 1) << "export into a folder being written: " << describe(exported);
+  ::close(fd);  // the other run ends (it would remove its lock file; a stale one does no harm)
+  const RunResult again =
+      deroa(dir, {"plan", "--map", bundle_.string(), "--mission", mission, "--out", out.string()});
+  EXPECT_EQ(again.exit_code, 0) << describe(again);
+  EXPECT_FALSE(fs::exists(dir.path() / "m.lock")) << "a run removes its lock file";
 }
 
 }  // namespace

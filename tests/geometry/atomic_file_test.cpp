@@ -173,5 +173,56 @@ TEST(AtomicFile, WriteTextFileReportsTheSystemReasonAndLeavesNothing) {
   EXPECT_TRUE(test::entriesStartingWith(dir.path(), "").empty());
 }
 
+TEST(OutputLock, ASecondClaimIsRefusedNamingTheOwnerUntilTheFirstEnds) {
+  test::TempDir dir;
+  const fs::path out = dir / "mission";
+  {
+    const OutputLock first = lockOutput(out);
+    EXPECT_TRUE(fs::exists(dir / "mission.lock"));
+    try {
+      lockOutput(out);
+      FAIL() << "a second claim of the same output was granted";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(out.string() + ": another deroa run (pid " + std::to_string(::getpid()) +
+                          ") is writing this output"),
+                std::string::npos)
+          << what;
+    }
+    // The same folder spelt differently is the same output.
+    EXPECT_THROW(lockOutput(dir / "." / "mission/"), InputError);
+    EXPECT_NO_THROW(lockOutput(dir / "other")) << "other outputs beside it are free";
+  }
+  EXPECT_FALSE(fs::exists(dir / "mission.lock")) << "the lock file goes with the claim";
+  EXPECT_NO_THROW(lockOutput(out));
+}
+
+TEST(OutputLock, MakesTheFoldersItGoesInAndRemovesThemWhenNothingWasWritten) {
+  test::TempDir dir;
+  {
+    const OutputLock lock = lockOutput(dir / "a" / "b" / "out");
+    EXPECT_TRUE(fs::is_directory(dir / "a" / "b"));
+  }
+  EXPECT_FALSE(fs::exists(dir / "a")) << "a failed run leaves no empty folders behind";
+  {
+    const OutputLock lock = lockOutput(dir / "a" / "b" / "out");
+    fs::create_directory(dir / "a" / "b" / "out");
+  }
+  EXPECT_TRUE(fs::is_directory(dir / "a" / "b" / "out")) << "a written output stays";
+  EXPECT_FALSE(fs::exists(dir / "a" / "b" / "out.lock"));
+}
+
+TEST(OutputLock, APathUnderAFileIsRefusedWithTheSystemsReason) {
+  test::TempDir dir;
+  test::writeFile(dir / "a-file", "x");
+  try {
+    lockOutput(dir / "a-file" / "out");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("Not a directory"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(test::readFile(dir / "a-file"), "x");
+}
+
 }  // namespace
 }  // namespace deroa::geometry

@@ -48,6 +48,12 @@ CLI::Validator decimalIn(std::uint64_t lo, std::uint64_t hi) {
       "INTEGER in " + range);
 }
 
+CLI::Validator nonEmptyPath() {
+  return CLI::Validator(
+      [](std::string& v) { return v.empty() ? std::string("expected a path, found ''") : std::string(); },
+      "PATH");
+}
+
 std::optional<int> parseCount(const std::string& text) {
   if (text.empty() || text.size() > 8 || text.find_first_not_of("0123456789") != std::string::npos) {
     return std::nullopt;

@@ -32,6 +32,9 @@ CLI::Validator finiteIn(double lo, double hi);
 /// `transform()` (`check()` would not pass the rewritten value on).
 CLI::Validator decimalIn(std::uint64_t lo, std::uint64_t hi);
 
+/// A path that is not the empty string ("--out ''" would otherwise mean the current folder).
+CLI::Validator nonEmptyPath();
+
 /// `text` as a count of 1 to 8 decimal digits (no sign, no spaces); nullopt otherwise. For
 /// options with several numbers in one value (--shard i/n, --show-visibility N:S).
 std::optional<int> parseCount(const std::string& text);

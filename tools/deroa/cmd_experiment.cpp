@@ -241,7 +241,7 @@ int experiment(const Dispatch& d, const ExperimentOptions& o) {
   if (o.runs) cfg.runs = *o.runs;
   if (!o.times.empty()) cfg.times_min = o.times;
   if (o.runs || !o.times.empty()) planner::validateExperimentConfig(cfg, "--runs/--times");
-  checkOutputFolder(o.out, "runs.csv", "deroa experiment folder",
+  const auto output_lock = claimOutputFolder(o.out, "runs.csv", "deroa experiment folder",
                     {o.map, o.config, cfg.mission_path});
   const mapbuild::MapBundle bundle = mapbuild::readBundle(o.map);
   planner::PlanningMap map = planningMap(bundle);
@@ -323,7 +323,7 @@ int experiment(const Dispatch& d, const ExperimentOptions& o) {
 }
 
 int merge(const Dispatch&, const MergeOptions& o) {
-  checkOutputFolder(o.out, "runs.csv", "deroa experiment folder",
+  const auto output_lock = claimOutputFolder(o.out, "runs.csv", "deroa experiment folder",
                     std::vector<fs::path>(o.dirs.begin(), o.dirs.end()));
   std::vector<std::vector<planner::RunRecord>> parts;
   for (const auto& dir : o.dirs) {
@@ -386,7 +386,7 @@ void addExperimentCommand(CLI::App& app, Dispatch& d) {
     CLI::App* sub = cmd->add_subcommand(k, std::string("Run the ") + k + " experiment");
     sub->add_option("--map", o->map, "Map bundle folder")->required();
     sub->add_option("--config", o->config, "experiment.yaml (base mission, planners, times, runs)")->required();
-    sub->add_option("-o,--out", o->out, "Output folder: table.md, runs.csv, *.png, the configuration used")->required();
+    sub->add_option("-o,--out", o->out, "Output folder: table.md, runs.csv, *.png, the configuration used")->required()->check(nonEmptyPath());
     sub->add_option("-j,--jobs", o->jobs, "Parallel runs (0 = all cores); results do not depend on it")
         ->transform(decimalIn(0, static_cast<std::uint64_t>(std::numeric_limits<int>::max())));
     sub->add_option("--shard", o->shard, "Run only slice i of n (0-based, runs with index % n == i); join with 'merge'")
@@ -403,7 +403,7 @@ void addExperimentCommand(CLI::App& app, Dispatch& d) {
   auto m = std::make_shared<MergeOptions>();
   CLI::App* sub = cmd->add_subcommand("merge", "Join shard folders and re-make the tables and plots");
   sub->add_option("dirs", m->dirs, "Shard output folders")->required()->check(CLI::ExistingDirectory);
-  sub->add_option("-o,--out", m->out, "Output folder")->required();
+  sub->add_option("-o,--out", m->out, "Output folder")->required()->check(nonEmptyPath());
   sub->callback([&d, m] { d.run = [&d, m] { return merge(d, *m); }; });
 }
 

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli.hpp"
+#include "output_folder.hpp"
 #include "export/mission_export.hpp"
 
 namespace deroa::cli {
@@ -25,11 +26,12 @@ int exportMission(ExportCommandOptions o) {
   o.exporter.vehicle = o.vehicle == "multirotor" ? VehicleKind::Multirotor : VehicleKind::FixedWing;
   o.exporter.altitude_frame =
       o.altitude_frame == "amsl" ? AltitudeFrame::Amsl : AltitudeFrame::RelativeToHome;
+  const std::filesystem::path out =
+      std::filesystem::path(o.out.empty() ? o.mission_dir : o.out);
+  const auto output_lock = claimOutputFolder(out);
   const ExportMission mission = loadMissionDir(o.mission_dir, o.exporter);
   const std::vector<ExportFile> files =
       renderFormat(mission, exportFormatFromName(o.format), o.exporter);
-  const std::filesystem::path out =
-      std::filesystem::path(o.out.empty() ? o.mission_dir : o.out);
   writeAllOrNothing(out, files);
   std::cout << clearanceSummary(mission);
   for (const auto& f : files) std::cout << "wrote " << (out / f.name).string() << "\n";
@@ -50,7 +52,8 @@ void addExportCommand(CLI::App& app, Dispatch& d) {
       ->required()
       ->check(CLI::IsMember(exportFormatNames()));
   cmd->add_option("-o,--out", o->out,
-                  "Output folder (created if missing); default: the mission folder");
+                  "Output folder (created if missing); default: the mission folder")
+      ->check(nonEmptyPath());
   cmd->add_option("--margin-m", o->exporter.margin_m,
                   "Safety margin [m]: obstacles (already grown by the map's no_fly buffer_m) are "
                   "grown by this much more before every leg is checked")

@@ -89,7 +89,7 @@ int mapBuild(const Dispatch& d, const std::string& config_path, const std::strin
   if (cfg.landcover) inputs.push_back(cfg.landcover->path);
   if (cfg.no_fly) inputs.push_back(cfg.no_fly->vector.path);
   if (cfg.terrain.buildings) inputs.push_back(cfg.terrain.buildings->vector.path);
-  checkOutputFolder(out_dir, "manifest.json", "deroa map bundle", inputs);
+  const auto output_lock = claimOutputFolder(out_dir, "manifest.json", "deroa map bundle", inputs);
   const auto built = mapbuild::buildMap(cfg, [&](const std::string& s) { progress(d, "map build: " + s); });
   progress(d, "map build: writing " + out_dir);
   const auto& spec = built.bundle.layers.spec();
@@ -119,7 +119,7 @@ int mapInfo(const std::string& dir) {
 int mapImport(const std::string& prior_path, const std::string& obstacles_path, double buffer_m,
               const std::string& out_dir) {
   if (!fs::exists(prior_path)) throw InputError(prior_path, "file not found");
-  checkOutputFolder(out_dir, "manifest.json", "deroa map bundle", {prior_path, obstacles_path});
+  const auto output_lock = claimOutputFolder(out_dir, "manifest.json", "deroa map bundle", {prior_path, obstacles_path});
   geometry::LayeredGrid source = geometry::readGeoTiff(prior_path);
   geometry::GridSpec spec = source.spec();
   if (spec.crs_wkt.empty()) throw InputError(prior_path, "raster has no CRS; assign one (e.g. gdal_edit.py -a_srs)");
@@ -191,7 +191,7 @@ void addMapCommands(CLI::App& app, Dispatch& d) {
   auto b = std::make_shared<BuildOpts>();
   CLI::App* build = map->add_subcommand("build", "Build a map bundle from the layers named in region.yaml");
   build->add_option("config", b->config, "region.yaml")->required();
-  build->add_option("-o,--out", b->out, "Output bundle folder, e.g. out/region.map")->required();
+  build->add_option("-o,--out", b->out, "Output bundle folder, e.g. out/region.map")->required()->check(nonEmptyPath());
   build->callback([&d, b] { d.run = [&d, b] { return mapBuild(d, b->config, b->out); }; });
 
   auto info_dir = std::make_shared<std::string>();
@@ -205,19 +205,20 @@ void addMapCommands(CLI::App& app, Dispatch& d) {
   imp->add_option("prior", i->prior, "Probability raster (GeoTIFF or any GDAL raster)")->required();
   imp->add_option("--obstacles", i->obstacles, "No-fly polygons (any OGR vector format)");
   imp->add_option("--buffer-m", i->buffer_m, "Safety buffer around the obstacles [m]")->capture_default_str()->check(CLI::NonNegativeNumber);
-  imp->add_option("-o,--out", i->out, "Output bundle folder")->required();
+  imp->add_option("-o,--out", i->out, "Output bundle folder")->required()->check(nonEmptyPath());
   imp->callback([&d, i] { d.run = [i] { return mapImport(i->prior, i->obstacles, i->buffer_m, i->out); }; });
 
   struct SynthOpts { std::string out; std::uint64_t seed = 1; double width_km = 118, height_km = 121, cell_m = 1000; };
   auto s = std::make_shared<SynthOpts>();
   CLI::App* synth = map->add_subcommand("synth", "Write a seeded synthetic region (roads GeoPackage, DEM and land-cover GeoTIFF, no-fly GeoJSON, region.yaml) in UTM 49N, paper-sized by default");
-  synth->add_option("-o,--out", s->out, "Output folder")->required();
+  synth->add_option("-o,--out", s->out, "Output folder")->required()->check(nonEmptyPath());
   synth->add_option("--seed", s->seed, "Random seed")->capture_default_str();
   synth->add_option("--width-km", s->width_km, "East-west size [km]")->capture_default_str()->check(finiteIn(1.0, 2000.0));
   synth->add_option("--height-km", s->height_km, "North-south size [km]")->capture_default_str()->check(finiteIn(1.0, 2000.0));
   synth->add_option("--cell-m", s->cell_m, "Cell size written into region.yaml [m]")->capture_default_str()->check(CLI::PositiveNumber);
   synth->callback([&d, s] {
     d.run = [s] {
+      const auto output_lock = claimOutputFolder(s->out);
       const auto files = mapbuild::synthesizeRegion({s->out, s->seed, s->width_km * 1000, s->height_km * 1000, s->cell_m});
       for (const auto& f : files) std::cout << "wrote " << f.string() << "\n";
       return kOk;

@@ -50,7 +50,7 @@ std::optional<VisibilityView> parseVisibilityView(const std::string& text) {
 }
 
 int plan(const Dispatch& d, const PlanOptions& o) {
-  checkOutputFolder(o.out, "mission.json", "deroa mission folder", {o.map, o.mission});
+  const auto output_lock = claimOutputFolder(o.out, "mission.json", "deroa mission folder", {o.map, o.mission});
   const mapbuild::MapBundle bundle = mapbuild::readBundle(o.map);
   planner::PlanningMap map = planningMap(bundle);
   planner::MissionConfig config = planner::loadMissionConfig(o.mission);
@@ -129,7 +129,7 @@ void addPlanCommand(CLI::App& app, Dispatch& d) {
   CLI::App* cmd = app.add_subcommand("plan", "Plan a cooperative multi-UAV search on a map bundle with DEROA");
   cmd->add_option("--map", o->map, "Map bundle folder (deroa map build / import)")->required();
   cmd->add_option("--mission", o->mission, "mission.yaml (fleet, sensor, duration, planner, faults, seed)")->required();
-  cmd->add_option("-o,--out", o->out, "Output folder: mission.json, metrics.json, map.json, paths.png, posterior.tif, mission.geojson, uav-<id>.plan")->required();
+  cmd->add_option("-o,--out", o->out, "Output folder: mission.json, metrics.json, map.json, paths.png, posterior.tif, mission.geojson, uav-<id>.plan")->required()->check(nonEmptyPath());
   cmd->add_option("--seed", o->seed, "Override the seed of mission.yaml")
       ->transform(decimalIn(0, std::numeric_limits<std::uint64_t>::max()));
   cmd->add_option("--planner", o->planner, "Override planner.kind: deroa (default), pso, greedy, lawnmower")

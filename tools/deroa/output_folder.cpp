@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "output_folder.hpp"
 
-#include <algorithm>
-
 #include "deroa/geometry/error.hpp"
 
 namespace deroa::cli {
@@ -11,36 +9,62 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// Whether `path` is `folder` or lies below it (symbolic links and ".." resolved).
-bool isWithin(const fs::path& path, const fs::path& folder) {
+/// `path` made absolute with symbolic links and ".." resolved; empty when it cannot be (a
+/// link loop, a component that is not a folder).
+fs::path resolved(const fs::path& path) {
   std::error_code ec;
   const fs::path p = fs::weakly_canonical(fs::absolute(path, ec), ec);
-  const fs::path f = fs::weakly_canonical(fs::absolute(folder, ec), ec);
+  return ec ? fs::path() : p;
+}
+
+/// Whether resolved `p` is resolved `folder` or lies below it.
+bool isWithin(const fs::path& p, const fs::path& folder) {
   auto pi = p.begin();
-  for (auto fi = f.begin(); fi != f.end(); ++fi, ++pi) {
+  for (auto fi = folder.begin(); fi != folder.end(); ++fi, ++pi) {
     if (fi->empty()) continue;  // a trailing separator
     if (pi == p.end() || *pi != *fi) return false;
   }
   return true;
 }
 
+void requireFolderOrNothing(const fs::path& out) {
+  std::error_code ec;
+  const fs::file_status s = fs::status(out, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory) {
+    throw InputError(out.string(), "cannot use this output path (" + ec.message() + ")");
+  }
+  if (fs::exists(s) && !fs::is_directory(s)) {
+    throw InputError(out.string(), "exists and is not a folder; choose a folder for --out");
+  }
+}
+
 }  // namespace
 
-void checkOutputFolder(const fs::path& out, const std::string& marker, const std::string& kind,
-                       const std::vector<fs::path>& inputs) {
+geometry::OutputLock claimOutputFolder(const fs::path& out, const std::string& marker,
+                                       const std::string& kind,
+                                       const std::vector<fs::path>& inputs) {
+  requireFolderOrNothing(out);
+  const fs::path folder = resolved(out);
+  if (folder.empty()) throw InputError(out.string(), "cannot resolve the output path");
   for (const fs::path& input : inputs) {
-    if (!input.empty() && isWithin(input, out)) {
+    const fs::path p = input.empty() ? fs::path() : resolved(input);
+    if (!p.empty() && isWithin(p, folder)) {
       throw InputError(out.string(), "the output folder would replace " + input.string() +
                                          ", an input of this run; choose another --out");
     }
   }
   std::error_code ec;
-  if (!fs::is_directory(out, ec) || fs::is_empty(out, ec)) return;
-  if (!fs::exists(out / marker, ec)) {
+  if (fs::is_directory(out, ec) && !fs::is_empty(out, ec) && !fs::exists(out / marker, ec)) {
     throw InputError(out.string(),
                      "exists and is not a " + kind + " (no " + marker + " in it); deroa replaces "
                      "its output folder whole, so choose a new folder or remove this one first");
   }
+  return geometry::lockOutput(out);
+}
+
+geometry::OutputLock claimOutputFolder(const fs::path& out) {
+  requireFolderOrNothing(out);
+  return geometry::lockOutput(out);
 }
 
 }  // namespace deroa::cli

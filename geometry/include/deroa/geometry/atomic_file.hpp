@@ -10,6 +10,35 @@ namespace deroa::geometry {
 /// A sibling path to write before renaming onto `target`: "<target>.tmp-<pid>".
 std::filesystem::path temporarySibling(const std::filesystem::path& target);
 
+/// An exclusive claim on an output path for the life of a run: a second deroa run that asks
+/// for the same output while this one holds it is refused at once, so two runs never write
+/// the same folder and neither loses its result without a word. The claim is a `flock`ed file
+/// "<target>.lock" beside the target (holding the owner's pid), removed when the claim ends,
+/// and by the interrupt handler (removeTemporariesOnInterrupt) when the run is stopped.
+class OutputLock {
+ public:
+  OutputLock() = default;
+  OutputLock(OutputLock&& other) noexcept;
+  OutputLock& operator=(OutputLock&& other) noexcept;
+  OutputLock(const OutputLock&) = delete;
+  OutputLock& operator=(const OutputLock&) = delete;
+  ~OutputLock();
+
+ private:
+  friend OutputLock lockOutput(const std::filesystem::path& target);
+  void release() noexcept;
+
+  int fd_ = -1;
+  int slot_ = -1;
+  std::filesystem::path lock_;
+  std::filesystem::path created_;  ///< topmost folder made for the target; removed if left empty
+};
+
+/// Claims `target` (see OutputLock), creating the folders it goes in.
+/// @throws InputError naming `target` when another run holds it (with that run's pid) or when
+///         the lock cannot be made there (the system's reason, e.g. "Not a directory").
+OutputLock lockOutput(const std::filesystem::path& target);
+
 /// Calls `write(tmp)` for a temporary sibling of `target`, then renames it onto `target`.
 /// On any exception the temporary is removed and the previous `target` stays intact.
 /// Works for files and for directories (a directory target is replaced whole).
