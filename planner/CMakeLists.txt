@@ -1,4 +1,5 @@
 add_library(deroa_planner
+  src/deroa_planner.cpp
   src/dmpc.cpp
   src/experiment.cpp
   src/faults.cpp
@@ -7,14 +8,15 @@ add_library(deroa_planner
   src/metrics.cpp
   src/memory_budget.cpp
   src/mission_config.cpp
+  src/plan_cache.cpp
   src/planner.cpp
+  src/planner_registry.cpp
   src/pso.cpp
   src/reward.cpp
   src/sensor.cpp
   src/simplify.cpp
   src/statistics.cpp
   src/trajectory.cpp
-  src/turn_planner.cpp
   src/visibility.cpp
   src/world_model.cpp
 )

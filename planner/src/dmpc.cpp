@@ -13,6 +13,7 @@
 #include "deroa/planner/kinematics.hpp"
 #include "deroa/planner/memory_budget.hpp"
 #include "deroa/planner/metrics.hpp"
+#include "deroa/planner/planner_registry.hpp"
 #include "deroa/planner/reward.hpp"
 #include "deroa/planner/rng.hpp"
 #include "deroa/planner/simplify.hpp"
@@ -128,7 +129,7 @@ void validateMission(const MissionConfig& config,
     }
   }
   const double margin =
-      config.separation_m + 2.0 * std::sqrt(2.0) * config.steps_per_cycle * spec.cell_size;
+      config.separation_m + 2.0 * std::sqrt(2.0) * config.planner.steps_per_cycle * spec.cell_size;
   if (config.uav_count > 1 && config.comm_range_m < margin) {  // one UAV meets nobody
     throw InputError(source, "key 'mission.comm_range_m' (d_2 = " + num(config.comm_range_m) +
                                  " m) must be at least separation_m + 2*sqrt(2)*steps_per_cycle*"
@@ -453,7 +454,7 @@ struct DmpcCoordinator::Impl {
     const std::vector<geometry::Cell> starts = startCells(config, map, "mission");
 
     const int n = config.uav_count;
-    const int L = config.horizon;
+    const int L = config.planner.horizon;
     uavs.resize(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i) {
       Uav& u = uavs[static_cast<std::size_t>(i)];
@@ -481,8 +482,8 @@ struct DmpcCoordinator::Impl {
     rp.speed_mps = config.speed_mps;
     rp.end_time_s = duration_s;
     rp.horizon = L;
-    rp.inside = config.weights_inside;
-    rp.outside = config.weights_outside;
+    rp.inside = config.planner.weights_inside;
+    rp.outside = config.planner.weights_outside;
     rp.visibility = visibility.get();
     RewardEvaluator evaluator(world, tables, rp);
     PlannerSetup setup;
@@ -493,7 +494,7 @@ struct DmpcCoordinator::Impl {
     setup.reward = rp;
     setup.starts = starts;
     setup.duration_s = duration_s;
-    const std::unique_ptr<TurnPlanner> turn_planner = makeTurnPlanner(setup);
+    const std::unique_ptr<TurnPlanner> turn_planner = plannerEntry(config.planner.kind).make(setup);
 
     std::vector<NeighbourPlan> scratch(static_cast<std::size_t>(n));
     std::vector<const NeighbourPlan*> neighbours;
@@ -584,7 +585,7 @@ struct DmpcCoordinator::Impl {
         appendPose(u, next);
         return true;
       };
-      for (int k = 0; k < config.steps_per_cycle && k < L; ++k) {
+      for (int k = 0; k < config.planner.steps_per_cycle && k < L; ++k) {
         if (!tryStep(chosen[static_cast<std::size_t>(k)])) {
           break;
         }

@@ -18,6 +18,7 @@
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/yaml_checks.hpp"
 #include "deroa/planner/planner.hpp"
+#include "deroa/planner/planner_registry.hpp"
 #include "deroa/planner/statistics.hpp"
 
 namespace deroa::planner {
@@ -125,22 +126,19 @@ void checkDistinct(const std::vector<T>& values,
   }
 }
 
-std::vector<PlannerKind> plannersOf(const YAML::Node& n,
+std::vector<std::string> plannersOf(const YAML::Node& n,
                                     const std::string& key,
                                     const std::string& source) {
-  std::vector<PlannerKind> out;
   const auto names = listAs<std::string>(n, key, source, "planner names");
   for (std::size_t i = 0; i < names.size(); ++i) {
-    const auto k = parsePlannerKind(names[i]);
-    if (!k) {
+    if (findPlanner(names[i]) == nullptr) {
       fail(source, n[i],
-           "key '" + key + "[" + std::to_string(i) +
-               "]' must be one of deroa, pso, greedy, lawnmower, found '" + names[i] + "'");
+           "key '" + key + "[" + std::to_string(i) + "]' must be one of " + plannerNameList() +
+               ", found '" + names[i] + "'");
     }
-    out.push_back(*k);
   }
-  checkDistinct(out, n, key, source);
-  return out;
+  checkDistinct(names, n, key, source);
+  return names;
 }
 
 std::string num(double v) {
@@ -177,7 +175,7 @@ ExperimentConfig parseExperiment(const YAML::Node& root,
     }
     c.base_seed = scalarAs<std::uint64_t>(n, "base_seed", source, "a non-negative integer");
   }
-  c.planners = {PlannerKind::Deroa, PlannerKind::Pso, PlannerKind::Greedy, PlannerKind::Lawnmower};
+  c.planners = plannerNames();
   if (root["planners"]) {
     c.planners = plannersOf(root["planners"], "planners", source);
   }
@@ -355,7 +353,7 @@ std::vector<RunSpec> experimentRuns(const ExperimentConfig& c) {
   for (const int n : c.fleet_sizes) {
     for (const double t : c.times_min) {
       for (int r = 0; r < c.runs; ++r) {
-        for (const PlannerKind k : c.planners) {
+        for (const std::string& k : c.planners) {
           RunSpec s;
           s.index = static_cast<int>(out.size());
           s.planner = k;
@@ -383,7 +381,7 @@ std::vector<RunSpec> shardRuns(const std::vector<RunSpec>& runs, int shard, int 
 
 MissionConfig runMission(const ExperimentConfig& c, const RunSpec& run) {
   MissionConfig m = c.mission;
-  m.planner_kind = run.planner;
+  m.planner.kind = run.planner;
   m.seed = run.seed;
   m.duration_s = run.time_min * 60.0;
   m.duration_steps.reset();
@@ -512,7 +510,7 @@ std::string recordsToCsv(const std::vector<RunRecord>& records) {
   std::ostringstream s;
   s << kCsvHeader << "\n";
   for (const RunRecord& r : records) {
-    s << r.spec.index << ',' << plannerKindName(r.spec.planner) << ',' << r.spec.uav_count << ','
+    s << r.spec.index << ',' << r.spec.planner << ',' << r.spec.uav_count << ','
       << g17(r.spec.time_min) << ',' << r.spec.run << ',' << r.spec.seed << ',' << g17(r.coverage)
       << ',' << g17(r.coverage_working) << ',' << g17(r.high_prob_coverage) << ','
       << g17(r.high_prob_coverage_working) << ',' << g17(r.discovery_probability) << ','
@@ -553,12 +551,10 @@ std::vector<RunRecord> recordsFromCsv(const std::string& text, const std::string
       RunRecord r;
       std::size_t i = 0;
       r.spec.index = std::stoi(f[i++]);
-      const auto k = parsePlannerKind(f[i]);
-      if (!k) {
+      if (findPlanner(f[i]) == nullptr) {
         throw InputError(where, "unknown planner '" + f[i] + "'");
       }
-      ++i;
-      r.spec.planner = *k;
+      r.spec.planner = f[i++];
       r.spec.uav_count = std::stoi(f[i++]);
       r.spec.time_min = std::stod(f[i++]);
       r.spec.run = std::stoi(f[i++]);
@@ -635,18 +631,8 @@ const std::vector<PaperRow> kTable3{
     {200, 4.17, 0, 4.56, 0, 5.24, 0},   {230, 5.75, 0, 7.76, 0, 9.12, 0},
     {260, 6.99, 0, 9.78, 0, 10.63, 0},  {290, 7.88, 0, 10.89, 0, 12.81, 0}};
 
-const char* title(PlannerKind k) {
-  switch (k) {
-    case PlannerKind::Deroa:
-      return "DEROA";
-    case PlannerKind::Pso:
-      return "PSO";
-    case PlannerKind::Greedy:
-      return "GS";
-    case PlannerKind::Lawnmower:
-      return "Lawnmower";
-  }
-  return "?";
+const std::string& title(const std::string& planner) {
+  return plannerEntry(planner).title;
 }
 
 std::string fmt(const char* f, double v) {
@@ -710,17 +696,17 @@ std::string comparisonTable(const ExperimentConfig& c,
                             std::vector<std::string>& honesty) {
   std::ostringstream s;
   s << "### " << t.heading << "\n\n| UAVs | Time [min] |";
-  for (const PlannerKind k : c.planners) {
+  for (const std::string& k : c.planners) {
     s << ' ' << title(k) << " (ours) |";
   }
   if (t.bound != nullptr) {
     s << ' ' << t.bound_title << " |";
   }
   const bool has_deroa =
-      std::find(c.planners.begin(), c.planners.end(), PlannerKind::Deroa) != c.planners.end();
+      std::find(c.planners.begin(), c.planners.end(), defaultPlannerName()) != c.planners.end();
   if (has_deroa) {
-    for (const PlannerKind k : c.planners) {
-      if (k != PlannerKind::Deroa) {
+    for (const std::string& k : c.planners) {
+      if (k != defaultPlannerName()) {
         s << " p DEROA vs " << title(k) << " |";
       }
     }
@@ -737,7 +723,7 @@ std::string comparisonTable(const ExperimentConfig& c,
   s << "\n";
   for (const int n : c.fleet_sizes) {
     for (const double time : c.times_min) {
-      std::map<PlannerKind, std::vector<double>> values;
+      std::map<std::string, std::vector<double>> values;
       std::optional<double> limit;
       for (const RunRecord& r : records) {
         if (r.spec.uav_count == n && std::abs(r.spec.time_min - time) < 1e-9) {
@@ -746,7 +732,7 @@ std::string comparisonTable(const ExperimentConfig& c,
         }
       }
       s << "| " << n << " | " << fmt("%g", time) << " |";
-      for (const PlannerKind k : c.planners) {
+      for (const std::string& k : c.planners) {
         const auto& v = values[k];
         s << ' ' << (t.with_variance ? meanVar(v) : (v.empty() ? "–" : fmt("%.3f", mean(v))))
           << " |";
@@ -755,9 +741,9 @@ std::string comparisonTable(const ExperimentConfig& c,
         s << ' ' << (limit ? fmt("%.3f", *limit) : "–") << " |";
       }
       if (has_deroa) {
-        const auto& d = values[PlannerKind::Deroa];
-        for (const PlannerKind k : c.planners) {
-          if (k == PlannerKind::Deroa) {
+        const auto& d = values[defaultPlannerName()];
+        for (const std::string& k : c.planners) {
+          if (k == defaultPlannerName()) {
             continue;
           }
           const WelchResult w = welchTTest(d, values[k]);
@@ -824,9 +810,9 @@ std::string experimentMarkdown(const ExperimentConfig& c, const std::vector<RunR
     << (c.fault_rate_per_hour ? "random, " + fmt("%g", *c.fault_rate_per_hour) + " per UAV-hour"
                               : std::string(m.fault_mode == FaultMode::None ? "none"
                                                                             : "from the mission"))
-    << ". DE population " << m.population << " × (generations " << m.generations
-    << " + 1) fitness calls per UAV per cycle; PSO swarm " << m.population << " × (iterations "
-    << m.generations << " + 1): the same fitness calls (each optimizer's plan cache answers "
+    << ". DE population " << m.planner.de.population << " × (generations " << m.planner.de.generations
+    << " + 1) fitness calls per UAV per cycle; PSO swarm " << m.planner.de.population << " × (iterations "
+    << m.planner.de.generations << " + 1): the same fitness calls (each optimizer's plan cache answers "
     << "repeats, so runs.csv's reward_evaluations differ). GS scores 3 one-step turns; the "
     << "lawnmower makes none.\n\n"
     << "Cells: ours as mean ± (sample variance, n − 1); p = two-sided Welch t-test of DEROA vs "

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include <algorithm>
 
-#include "deroa/planner/baselines.hpp"
+#include "deroa/planner/greedy_planner.hpp"
 
 namespace deroa::planner {
 
@@ -13,8 +13,12 @@ RewardParams oneStep(RewardParams p) {
 }  // namespace
 
 GreedyPlanner::GreedyPlanner(const PlannerSetup& setup)
-    : horizon_(setup.config->horizon),
+    : horizon_(setup.config->planner.horizon),
       one_step_(*setup.world, *setup.tables, oneStep(setup.reward)) {}
+
+nlohmann::json GreedyPlanner::budget(const MissionConfig& /*config*/) {
+  return {{"fitness_calls_per_cycle", 3}, {"note", "GS: the 3 turns scored with the 1-step reward"}};
+}
 
 PlanChoice GreedyPlanner::plan(const PlanRequest& request, Rng& /*rng*/) {
   const auto t0 = std::chrono::steady_clock::now();

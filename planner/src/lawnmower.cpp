@@ -6,7 +6,7 @@
 #include <limits>
 #include <numeric>
 
-#include "deroa/planner/baselines.hpp"
+#include "deroa/planner/lawnmower_planner.hpp"
 
 namespace deroa::planner {
 
@@ -19,8 +19,12 @@ int chebyshev(geometry::Cell a, geometry::Cell b) {
 }
 }  // namespace
 
+nlohmann::json LawnmowerPlanner::budget(const MissionConfig& /*config*/) {
+  return {{"fitness_calls_per_cycle", 0}, {"note", "boustrophedon strips; no reward evaluations"}};
+}
+
 LawnmowerPlanner::LawnmowerPlanner(const PlannerSetup& setup)
-    : setup_(setup), horizon_(setup.config->horizon) {
+    : setup_(setup), horizon_(setup.config->planner.horizon) {
   const geometry::GridSpec& spec = setup.map->prior.spec();
   const auto& obstacle = setup.map->obstacle;
   const int rows = spec.rows;

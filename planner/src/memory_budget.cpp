@@ -27,8 +27,8 @@ std::string gb(double bytes) {
 double optimizerMemoryBytes(const MissionConfig& config) {
   // PSO keeps positions, velocities and personal bests as doubles (3 × 8 bytes per gene), DE
   // its population and trial as Turns; both a fitness value per individual. The larger counts.
-  const double individuals = std::max(1, config.population);
-  const double genes = individuals * std::max(1, config.horizon);
+  const double individuals = std::max(1, config.planner.de.population);
+  const double genes = individuals * std::max(1, config.planner.horizon);
   return genes * (3.0 * sizeof(double)) + individuals * 2.0 * sizeof(double);
 }
 

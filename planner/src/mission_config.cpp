@@ -15,6 +15,7 @@
 #include "deroa/geometry/yaml_checks.hpp"
 #include "deroa/planner/memory_budget.hpp"
 #include "deroa/planner/mission_result.hpp"
+#include "deroa/planner/planner_registry.hpp"
 
 namespace deroa::planner {
 
@@ -72,18 +73,18 @@ class Section {
   }
 
   template <typename T>
-  std::optional<T> scalar(const std::string& key, const char* type_name) {
+  std::optional<T> scalar(const std::string& key, const std::string& type_name) {
     const YAML::Node n = get(key);
     if (!n || n.IsNull()) {
       return std::nullopt;
     }
     if (!n.IsScalar()) {
-      failKey(n, key, std::string("must be ") + type_name);
+      failKey(n, key, "must be " + type_name);
     }
     try {
       return n.as<T>();
     } catch (const YAML::Exception&) {
-      failKey(n, key, std::string("must be ") + type_name + ", found '" + n.Scalar() + "'");
+      failKey(n, key, "must be " + type_name + ", found '" + n.Scalar() + "'");
     }
   }
 
@@ -291,31 +292,30 @@ MissionConfig parseNode(const YAML::Node& root, const std::string& source) {
 
   {
     Section planner = top.child("planner");
-    if (auto kind = planner.scalar<std::string>("kind", "one of deroa, pso, greedy, lawnmower")) {
-      const std::optional<PlannerKind> k = parsePlannerKind(*kind);
-      if (!k) {
+    if (auto kind = planner.scalar<std::string>("kind", "one of " + plannerNameList())) {
+      if (findPlanner(*kind) == nullptr) {
         planner.failKey(planner.get("kind"), "kind",
-                        "must be one of deroa, pso, greedy, lawnmower, found '" + *kind + "'");
+                        "must be one of " + plannerNameList() + ", found '" + *kind + "'");
       }
-      cfg.planner_kind = *k;
+      cfg.planner.kind = *kind;
     }
     {
       Section pso = planner.child("pso");
-      pso.readNumber("inertia", cfg.pso.inertia, 0.0, 2.0, false);
-      pso.readNumber("cognitive", cfg.pso.cognitive, 0.0, 4.0, false);
-      pso.readNumber("social", cfg.pso.social, 0.0, 4.0, false);
+      pso.readNumber("inertia", cfg.planner.pso.inertia, 0.0, 2.0, false);
+      pso.readNumber("cognitive", cfg.planner.pso.cognitive, 0.0, 4.0, false);
+      pso.readNumber("social", cfg.planner.pso.social, 0.0, 4.0, false);
       pso.finish();
     }
-    planner.readInt("horizon", cfg.horizon, 1);
-    planner.readInt("population", cfg.population, 1);
-    planner.readInt("generations", cfg.generations, 0);
-    planner.readNumber("mutation_factor", cfg.mutation_factor, 0.0, 2.0, false);
-    planner.readNumber("crossover_rate", cfg.crossover_rate, 0.0, 1.0, false);
-    planner.readNumber("reset_rate", cfg.reset_rate, 0.0, 1.0, false);
-    planner.readInt("steps_per_cycle", cfg.steps_per_cycle, 1);
+    planner.readInt("horizon", cfg.planner.horizon, 1);
+    planner.readInt("population", cfg.planner.de.population, 1);
+    planner.readInt("generations", cfg.planner.de.generations, 0);
+    planner.readNumber("mutation_factor", cfg.planner.de.mutation_factor, 0.0, 2.0, false);
+    planner.readNumber("crossover_rate", cfg.planner.de.crossover_rate, 0.0, 1.0, false);
+    planner.readNumber("reset_rate", cfg.planner.de.reset_rate, 0.0, 1.0, false);
+    planner.readInt("steps_per_cycle", cfg.planner.steps_per_cycle, 1);
     Section weights = planner.child("weights");
-    readWeights(weights, "inside", cfg.weights_inside);
-    readWeights(weights, "outside", cfg.weights_outside);
+    readWeights(weights, "inside", cfg.planner.weights_inside);
+    readWeights(weights, "outside", cfg.planner.weights_outside);
     weights.finish();
     planner.finish();
   }
@@ -453,8 +453,8 @@ void validateConfig(const MissionConfig& c, const std::string& source) {
   for (auto [key, v] : {std::pair<const char*, double>{"sensor.p_d", c.detection.p_d},
                         {"sensor.p_fa", c.detection.p_fa},
                         {"mission.high_probability_threshold", c.high_probability_threshold},
-                        {"planner.crossover_rate", c.crossover_rate},
-                        {"planner.reset_rate", c.reset_rate}}) {
+                        {"planner.crossover_rate", c.planner.de.crossover_rate},
+                        {"planner.reset_rate", c.planner.de.reset_rate}}) {
     if (!(v >= 0.0 && v <= 1.0)) {
       bad(key, "must lie in [0, 1], found " + formatNumber(v));
     }
@@ -491,16 +491,16 @@ void validateConfig(const MissionConfig& c, const std::string& source) {
   if (c.target_count < 0) {
     bad("mission.targets", "must be >= 0");
   }
-  if (c.horizon < 1) {
-    bad("planner.horizon", "(L) must be >= 1, found " + std::to_string(c.horizon));
+  if (c.planner.horizon < 1) {
+    bad("planner.horizon", "(L) must be >= 1, found " + std::to_string(c.planner.horizon));
   }
-  if (c.horizon > 64) {
-    bad("planner.horizon", "(L) must be <= 64, found " + std::to_string(c.horizon));
+  if (c.planner.horizon > 64) {
+    bad("planner.horizon", "(L) must be <= 64, found " + std::to_string(c.planner.horizon));
   }
-  if (c.population < 1) {
-    bad("planner.population", "must be >= 1, found " + std::to_string(c.population));
+  if (c.planner.de.population < 1) {
+    bad("planner.population", "must be >= 1, found " + std::to_string(c.planner.de.population));
   }
-  if (c.generations < 0) {
+  if (c.planner.de.generations < 0) {
     bad("planner.generations", "must be >= 0");
   }
   if (!(c.limits.max_memory_gb > 0.0 && std::isfinite(c.limits.max_memory_gb))) {
@@ -509,22 +509,22 @@ void validateConfig(const MissionConfig& c, const std::string& source) {
   }
   if (const double bytes = optimizerMemoryBytes(c); bytes > c.limits.max_memory_gb * 1e9) {
     bad("planner.population",
-        "x 'planner.horizon' (" + std::to_string(c.population) + " x " +
-            std::to_string(c.horizon) + " genes) needs an estimated " + formatNumber(bytes / 1e9) +
+        "x 'planner.horizon' (" + std::to_string(c.planner.de.population) + " x " +
+            std::to_string(c.planner.horizon) + " genes) needs an estimated " + formatNumber(bytes / 1e9) +
             " GB for the optimizer, over the memory budget of " +
             formatNumber(c.limits.max_memory_gb) + " GB (limits.max_memory_gb)");
   }
-  if (!(c.mutation_factor >= 0.0 && c.mutation_factor <= 2.0)) {
+  if (!(c.planner.de.mutation_factor >= 0.0 && c.planner.de.mutation_factor <= 2.0)) {
     bad("planner.mutation_factor", "must lie in [0, 2]");
   }
-  if (c.steps_per_cycle < 1 || c.steps_per_cycle > c.horizon) {
+  if (c.planner.steps_per_cycle < 1 || c.planner.steps_per_cycle > c.planner.horizon) {
     bad("planner.steps_per_cycle",
-        "must lie in [1, planner.horizon = " + std::to_string(c.horizon) + "], found " +
-            std::to_string(c.steps_per_cycle));
+        "must lie in [1, planner.horizon = " + std::to_string(c.planner.horizon) + "], found " +
+            std::to_string(c.planner.steps_per_cycle));
   }
   for (auto [key, w] :
-       {std::pair<const char*, RewardWeights>{"planner.weights.inside", c.weights_inside},
-        {"planner.weights.outside", c.weights_outside}}) {
+       {std::pair<const char*, RewardWeights>{"planner.weights.inside", c.planner.weights_inside},
+        {"planner.weights.outside", c.planner.weights_outside}}) {
     if (!(w.beta2 >= 0 && w.beta3 >= 0 && w.beta4 >= 0 && w.beta2 + w.beta3 + w.beta4 > 0)) {
       bad(key, "must be non-negative and not all 0");
     }
@@ -608,30 +608,6 @@ double missionDurationS(const MissionConfig& config, const geometry::GridSpec& s
     return *config.duration_steps * straightStepS(config, spec);
   }
   return config.duration_s.value_or(0.0);
-}
-
-const char* plannerKindName(PlannerKind kind) {
-  switch (kind) {
-    case PlannerKind::Deroa:
-      return "deroa";
-    case PlannerKind::Pso:
-      return "pso";
-    case PlannerKind::Greedy:
-      return "greedy";
-    case PlannerKind::Lawnmower:
-      return "lawnmower";
-  }
-  return "deroa";
-}
-
-std::optional<PlannerKind> parsePlannerKind(const std::string& name) {
-  for (const PlannerKind k :
-       {PlannerKind::Deroa, PlannerKind::Pso, PlannerKind::Greedy, PlannerKind::Lawnmower}) {
-    if (name == plannerKindName(k)) {
-      return k;
-    }
-  }
-  return std::nullopt;
 }
 
 }  // namespace deroa::planner

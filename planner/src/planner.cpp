@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "deroa/planner/planner.hpp"
 
+#include "deroa/planner/planner_registry.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,20 +14,6 @@ namespace {
 
 const char* statusName(UavStatus s) {
   return s == UavStatus::Working ? "Working" : "Faulty";
-}
-
-const char* plannerTitle(PlannerKind k) {
-  switch (k) {
-    case PlannerKind::Deroa:
-      return "DEROA";
-    case PlannerKind::Pso:
-      return "PSO";
-    case PlannerKind::Greedy:
-      return "Greedy (GS)";
-    case PlannerKind::Lawnmower:
-      return "Lawnmower";
-  }
-  return "DEROA";
 }
 
 const char* faultModeName(FaultMode m) {
@@ -47,18 +35,14 @@ double round3(double v) {
 }
 
 /// `always_name_planner`: metrics.json always names the planner; mission.json only when it is
-/// not DEROA, so DEROA's mission.json stays what it was before the baselines existed.
+/// not the default one.
 nlohmann::json scenarioJson(const MissionResult& r, bool always_name_planner) {
   const MissionConfig& c = r.config;
   nlohmann::json s;
-  if (always_name_planner || c.planner_kind != PlannerKind::Deroa) {
-    s["planner"] = plannerKindName(c.planner_kind);
+  if (always_name_planner || c.planner.kind != defaultPlannerName()) {
+    s["planner"] = c.planner.kind;
   }
-  if (c.planner_kind == PlannerKind::Pso) {
-    s["pso_inertia"] = c.pso.inertia;
-    s["pso_cognitive"] = c.pso.cognitive;
-    s["pso_social"] = c.pso.social;
-  }
+  s.update(plannerEntry(c.planner.kind).settings(c));
   s["uav_count"] = c.uav_count;
   s["duration_s"] = round3(r.duration_s);
   s["speed_mps"] = c.speed_mps;
@@ -77,16 +61,16 @@ nlohmann::json scenarioJson(const MissionResult& r, bool always_name_planner) {
   s["separation_m"] = c.separation_m;
   s["comm_range_m"] = c.comm_range_m;
   s["high_probability_threshold"] = c.high_probability_threshold;
-  s["horizon"] = c.horizon;
-  s["population"] = c.population;
-  s["generations"] = c.generations;
-  s["mutation_factor"] = c.mutation_factor;
-  s["crossover_rate"] = c.crossover_rate;
-  s["reset_rate"] = c.reset_rate;
-  s["steps_per_cycle"] = c.steps_per_cycle;
-  s["weights_inside"] = {c.weights_inside.beta2, c.weights_inside.beta3, c.weights_inside.beta4};
-  s["weights_outside"] = {c.weights_outside.beta2, c.weights_outside.beta3,
-                          c.weights_outside.beta4};
+  s["horizon"] = c.planner.horizon;
+  s["population"] = c.planner.de.population;
+  s["generations"] = c.planner.de.generations;
+  s["mutation_factor"] = c.planner.de.mutation_factor;
+  s["crossover_rate"] = c.planner.de.crossover_rate;
+  s["reset_rate"] = c.planner.de.reset_rate;
+  s["steps_per_cycle"] = c.planner.steps_per_cycle;
+  s["weights_inside"] = {c.planner.weights_inside.beta2, c.planner.weights_inside.beta3, c.planner.weights_inside.beta4};
+  s["weights_outside"] = {c.planner.weights_outside.beta2, c.planner.weights_outside.beta3,
+                          c.planner.weights_outside.beta4};
   s["faults"] = faultModeName(c.fault_mode);
   s["fault_rate_per_hour"] = c.fault_rate_per_hour;
   s["targets"] = c.target_count;
@@ -97,30 +81,8 @@ nlohmann::json scenarioJson(const MissionResult& r, bool always_name_planner) {
 }  // namespace
 
 nlohmann::json plannerJson(const MissionConfig& c) {
-  nlohmann::json j;
-  j["kind"] = plannerKindName(c.planner_kind);
-  const long long budget = static_cast<long long>(std::max(1, c.population)) * (c.generations + 1);
-  switch (c.planner_kind) {
-    case PlannerKind::Deroa:
-      j["fitness_calls_per_cycle"] = budget;
-      j["note"] = "DE: population x (generations + 1) fitness calls per UAV per cycle";
-      break;
-    case PlannerKind::Pso:
-      j["fitness_calls_per_cycle"] = budget;
-      j["note"] =
-          "PSO: swarm = DE population, iterations = DE generations: the same population x "
-          "(generations + 1) fitness calls per UAV per cycle as DEROA (repeated plans are answered by "
-          "each optimizer's cache: timing_ms.reward_evaluations counts the rest)";
-      break;
-    case PlannerKind::Greedy:
-      j["fitness_calls_per_cycle"] = 3;
-      j["note"] = "GS: the 3 turns scored with the 1-step reward";
-      break;
-    case PlannerKind::Lawnmower:
-      j["fitness_calls_per_cycle"] = 0;
-      j["note"] = "boustrophedon strips; no reward evaluations";
-      break;
-  }
+  nlohmann::json j = plannerEntry(c.planner.kind).budget(c);
+  j["kind"] = c.planner.kind;
   return j;
 }
 
@@ -279,7 +241,7 @@ std::string summaryText(const MissionResult& r) {
       "  total path length:                                    %.1f km\n"
       "  planning time per UAV per cycle: median %.3f ms, max %.3f ms over %d cycles\n"
       "  time split: DE %.1f ms, reward %.1f ms, map update %.1f ms; whole mission %.1f ms\n",
-      plannerTitle(r.config.planner_kind), m.uav_count, m.faulty_count, r.duration_s / 60.0, r.spec.rows, r.spec.cols, r.spec.cell_size,
+      plannerEntry(r.config.planner.kind).title.c_str(), m.uav_count, m.faulty_count, r.duration_s / 60.0, r.spec.rows, r.spec.cols, r.spec.cell_size,
       static_cast<unsigned long long>(r.config.seed), r.footprint.semi_major_m,
       r.footprint.semi_minor_m, r.config.detection.p_d, r.config.detection.p_fa,
       r.config.separation_m, r.config.comm_range_m, 100.0 * m.coverage, m.covered_cells,

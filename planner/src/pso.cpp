@@ -2,7 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "deroa/planner/baselines.hpp"
+#include "deroa/planner/pso_planner.hpp"
 
 namespace deroa::planner {
 
@@ -17,17 +17,33 @@ Turn decode(double x) {
 }  // namespace
 
 PsoPlanner::PsoPlanner(const PlannerSetup& setup)
-    : horizon_(setup.config->horizon),
-      particles_(std::max(1, setup.config->population)),
-      iterations_(setup.config->generations),
-      params_(setup.config->pso),
-      cache_(setup.config->horizon) {
+    : horizon_(setup.config->planner.horizon),
+      particles_(std::max(1, setup.config->planner.de.population)),
+      iterations_(setup.config->planner.de.generations),
+      params_(setup.config->planner.pso),
+      cache_(setup.config->planner.horizon) {
   const std::size_t n = static_cast<std::size_t>(particles_) * horizon_;
   x_.assign(n, 0.0);
   v_.assign(n, 0.0);
   pbest_x_.assign(n, 0.0);
   pbest_f_.assign(static_cast<std::size_t>(particles_), 0.0);
   decoded_.assign(static_cast<std::size_t>(horizon_), 0);
+}
+
+nlohmann::json PsoPlanner::budget(const MissionConfig& c) {
+  const DeParams& de = c.planner.de;
+  return {{"fitness_calls_per_cycle",
+           static_cast<long long>(std::max(1, de.population)) * (de.generations + 1)},
+          {"note",
+           "PSO: swarm = DE population, iterations = DE generations: the same population x "
+           "(generations + 1) fitness calls per UAV per cycle as DEROA (repeated plans are "
+           "answered by each optimizer's cache: timing_ms.reward_evaluations counts the rest)"}};
+}
+
+nlohmann::json PsoPlanner::settings(const MissionConfig& c) {
+  return {{"pso_inertia", c.planner.pso.inertia},
+          {"pso_cognitive", c.planner.pso.cognitive},
+          {"pso_social", c.planner.pso.social}};
 }
 
 PlanChoice PsoPlanner::plan(const PlanRequest& request, Rng& rng) {

@@ -11,7 +11,8 @@
 
 #include "deroa/mapbuild/config.hpp"
 #include "deroa/mapbuild/map_builder.hpp"
-#include "deroa/planner/baselines.hpp"
+#include "deroa/planner/lawnmower_planner.hpp"
+#include "deroa/planner/planner_registry.hpp"
 #include "deroa/planner/de_optimizer.hpp"
 #include "deroa/planner/dmpc.hpp"
 #include "deroa/planner/planner.hpp"
@@ -66,9 +67,9 @@ struct CycleScene {
     params.threshold = config.high_probability_threshold;
     params.speed_mps = config.speed_mps;
     params.end_time_s = missionDurationS(config, spec);
-    params.horizon = config.horizon;
-    params.inside = config.weights_inside;
-    params.outside = config.weights_outside;
+    params.horizon = config.planner.horizon;
+    params.inside = config.planner.weights_inside;
+    params.outside = config.planner.weights_outside;
     plans.resize(starts.size() - 1);
     for (std::size_t u = 1; u < starts.size(); ++u) {
       NeighbourPlan& n = plans[u - 1];
@@ -76,7 +77,7 @@ struct CycleScene {
       Pose p{starts[u], config.start_heading, 0.0};
       const auto xy = deroa::geometry::cellCenter(spec, p.cell);
       n.path.push_back({0.0, xy.x(), xy.y()});
-      for (int k = 0; k < config.horizon; ++k) {
+      for (int k = 0; k < config.planner.horizon; ++k) {
         p = stepPose(p, 0, spec.cell_size, config.speed_mps);
         const auto q = deroa::geometry::cellCenter(spec, p.cell);
         n.path.push_back({p.time_s, q.x(), q.y()});
@@ -105,15 +106,15 @@ std::vector<std::vector<Turn>> randomPlans(int count, int horizon) {
 // optimizer's own bookkeeping (mutation, crossover, selection, base-3 cache) per cycle.
 void BM_DeOptimizerAlone(benchmark::State& state) {
   const MissionConfig& c = paperMission();
-  DeOptimizer de(c.horizon, deParams(c));
-  const std::vector<std::vector<Turn>> seeds(2, std::vector<Turn>(c.horizon, 0));
-  const std::vector<Turn> goal = randomPlans(1, c.horizon).front();
+  DeOptimizer de(c.planner.horizon, c.planner.de);
+  const std::vector<std::vector<Turn>> seeds(2, std::vector<Turn>(c.planner.horizon, 0));
+  const std::vector<Turn> goal = randomPlans(1, c.planner.horizon).front();
   Rng rng(3);
   long calls = 0;
   for (auto _ : state) {
     const DeResult r = de.optimize(seeds, rng, [&](const Turn* x) {
       int match = 0;
-      for (int j = 0; j < c.horizon; ++j) {
+      for (int j = 0; j < c.planner.horizon; ++j) {
         match += x[j] == goal[static_cast<std::size_t>(j)] ? 1 : 0;
       }
       return static_cast<double>(match);
@@ -187,8 +188,8 @@ BENCHMARK(BM_FootprintTables)->Unit(benchmark::kMicrosecond);
 void BM_PlanningCycle(benchmark::State& state) {
   CycleScene scene;
   MissionConfig config = scene.config;
-  config.planner_kind = static_cast<PlannerKind>(state.range(0));
-  state.SetLabel(plannerKindName(config.planner_kind));
+  config.planner.kind = plannerRegistry()[static_cast<std::size_t>(state.range(0))].name;
+  state.SetLabel(config.planner.kind);
   RewardEvaluator evaluator(scene.world, scene.tables, scene.params);
   PlannerSetup setup;
   setup.map = &paperMap();
@@ -198,8 +199,8 @@ void BM_PlanningCycle(benchmark::State& state) {
   setup.reward = scene.params;
   setup.starts = scene.starts;
   setup.duration_s = scene.params.end_time_s;
-  const auto planner = makeTurnPlanner(setup);
-  const std::vector<Turn> previous(static_cast<std::size_t>(config.horizon), 0);
+  const auto planner = plannerEntry(config.planner.kind).make(setup);
+  const std::vector<Turn> previous(static_cast<std::size_t>(config.planner.horizon), 0);
   Rng rng(11);
   long evaluations = 0;
   for (auto _ : state) {
@@ -220,10 +221,7 @@ void BM_PlanningCycle(benchmark::State& state) {
                                                      benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_PlanningCycle)
-    ->Arg(static_cast<int>(PlannerKind::Deroa))
-    ->Arg(static_cast<int>(PlannerKind::Pso))
-    ->Arg(static_cast<int>(PlannerKind::Greedy))
-    ->Arg(static_cast<int>(PlannerKind::Lawnmower))
+    ->DenseRange(0, static_cast<int>(plannerRegistry().size()) - 1)
     ->Unit(benchmark::kMicrosecond);
 
 // The whole paper-sized mission (mission.yaml: 10 UAVs, 150 min, UAV 3 fails at minute 20),
@@ -231,8 +229,8 @@ BENCHMARK(BM_PlanningCycle)
 void BM_Mission(benchmark::State& state) {
   const PlanningMap& map = paperMap();
   MissionConfig config = paperMission();
-  config.planner_kind = static_cast<PlannerKind>(state.range(0));
-  state.SetLabel(plannerKindName(config.planner_kind));
+  config.planner.kind = plannerRegistry()[static_cast<std::size_t>(state.range(0))].name;
+  state.SetLabel(config.planner.kind);
   MissionResult result;
   for (auto _ : state) {
     result = planMission(map, config);
@@ -249,10 +247,7 @@ void BM_Mission(benchmark::State& state) {
   state.counters["cycles"] = static_cast<double>(m.timing.planning_calls);
 }
 BENCHMARK(BM_Mission)
-    ->Arg(static_cast<int>(PlannerKind::Deroa))
-    ->Arg(static_cast<int>(PlannerKind::Pso))
-    ->Arg(static_cast<int>(PlannerKind::Greedy))
-    ->Arg(static_cast<int>(PlannerKind::Lawnmower))
+    ->DenseRange(0, static_cast<int>(plannerRegistry().size()) - 1)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -26,7 +26,7 @@ ExperimentConfig smallExperiment() {
   c.mission = test::smallConfig(3, 1);
   c.mission_path = "mission.yaml";
   c.base_seed = 40;
-  c.planners = {PlannerKind::Deroa, PlannerKind::Pso, PlannerKind::Greedy, PlannerKind::Lawnmower};
+  c.planners = {"deroa", "pso", "greedy", "lawnmower"};
   c.fleet_sizes = {3};
   c.times_min = {20, 30};
   c.runs = 3;
@@ -87,7 +87,7 @@ TEST(ExperimentRunner, MergedShardsEqualTheUnshardedRunWhateverTheJobs) {
 TEST(ExperimentRunner, CsvRoundTripsExactlyAndTableAgreesWithIt) {
   const PlanningMap map = test::randomMap(25, 25, 3, 3, 0);
   ExperimentConfig c = smallExperiment();
-  c.planners = {PlannerKind::Deroa, PlannerKind::Greedy};
+  c.planners = {"deroa", "greedy"};
   c.times_min = {20};
   const auto records = runExperiment(map, c, experimentRuns(c), 2);
   const std::string csv = recordsToCsv(records);
@@ -95,7 +95,7 @@ TEST(ExperimentRunner, CsvRoundTripsExactlyAndTableAgreesWithIt) {
   // The table's DEROA coverage cell is the mean ± sample variance of the CSV's rows.
   std::vector<double> cov;
   for (const auto& r : recordsFromCsv(csv, "x.csv")) {
-    if (r.spec.planner == PlannerKind::Deroa) {
+    if (r.spec.planner == "deroa") {
       cov.push_back(r.coverage);
     }
   }
@@ -108,17 +108,17 @@ TEST(ExperimentRunner, CsvRoundTripsExactlyAndTableAgreesWithIt) {
 TEST(ExperimentRunner, TiesAreListedWhereDeroaDoesNotComeOutAhead) {
   const PlanningMap map = test::randomMap(25, 25, 3, 3, 0);
   ExperimentConfig c = smallExperiment();
-  c.planners = {PlannerKind::Deroa};
+  c.planners = {"deroa"};
   c.times_min = {20};
   auto records = runExperiment(map, c, experimentRuns(c), 2);
   // GS runs identical to DEROA's: every cell of every table is a tie.
   const std::size_t n = records.size();
   for (std::size_t i = 0; i < n; ++i) {
     RunRecord r = records[i];
-    r.spec.planner = PlannerKind::Greedy;
+    r.spec.planner = "greedy";
     records.push_back(r);
   }
-  c.planners = {PlannerKind::Deroa, PlannerKind::Greedy};
+  c.planners = {"deroa", "greedy"};
   const std::string md = experimentMarkdown(c, records);
   const std::string section = md.substr(md.find("## Where DEROA does not come out ahead"));
   EXPECT_EQ(section.find("Nowhere in these tables."), std::string::npos) << section;
@@ -156,9 +156,9 @@ TEST(ExperimentRunner, EveryRunStaysWithinItsLimitsAndTheTableShowsTheirMaximum)
   double disc_limit = 0.0;
   for (const auto& r : records) {
     EXPECT_GT(r.coverage_swath_bound, 0.0);
-    EXPECT_LE(r.coverage, r.coverage_swath_bound + 1e-12) << plannerKindName(r.spec.planner);
+    EXPECT_LE(r.coverage, r.coverage_swath_bound + 1e-12) << r.spec.planner;
     EXPECT_LE(r.discovery_probability, r.discovery_best_cells_bound + 1e-12)
-        << plannerKindName(r.spec.planner);
+        << r.spec.planner;
     cov_limit = std::max(cov_limit, r.coverage_swath_bound);
     disc_limit = std::max(disc_limit, r.discovery_best_cells_bound);
   }
@@ -409,7 +409,7 @@ TEST(ExperimentConfigCheck, OverridesAfterLoadingAreCheckedLikeTheFile) {
   c.fleet_sizes = {5, 5};
   expectBad(c, "twice");
   c = good;
-  c.planners = {PlannerKind::Deroa, PlannerKind::Deroa};
+  c.planners = {"deroa", "deroa"};
   expectBad(c, "'planners' lists entry 0 twice");
   c.planners.clear();
   expectBad(c, "at least one planner");

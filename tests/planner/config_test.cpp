@@ -35,8 +35,8 @@ TEST(PlannerConfig, DefaultsFollowThePaper) {
   EXPECT_DOUBLE_EQ(c.detection.p_d, 0.9);
   EXPECT_DOUBLE_EQ(c.detection.p_fa, 0.05);
   EXPECT_DOUBLE_EQ(c.high_probability_threshold, 0.6);
-  EXPECT_DOUBLE_EQ(c.weights_inside.beta3, 0.3);
-  EXPECT_DOUBLE_EQ(c.weights_outside.beta4, 0.7);
+  EXPECT_DOUBLE_EQ(c.planner.weights_inside.beta3, 0.3);
+  EXPECT_DOUBLE_EQ(c.planner.weights_outside.beta4, 0.7);
   EXPECT_EQ(c.fault_mode, FaultMode::None);
 }
 
@@ -87,9 +87,9 @@ faults:
   EXPECT_DOUBLE_EQ(c.tilt_deg, 15.0);
   EXPECT_FALSE(c.duration_s.has_value());
   EXPECT_EQ(c.duration_steps.value_or(0), 120);
-  EXPECT_EQ(c.horizon, 10);
-  EXPECT_EQ(c.steps_per_cycle, 2);
-  EXPECT_DOUBLE_EQ(c.weights_outside.beta2, 0.3);
+  EXPECT_EQ(c.planner.horizon, 10);
+  EXPECT_EQ(c.planner.steps_per_cycle, 2);
+  EXPECT_DOUBLE_EQ(c.planner.weights_outside.beta2, 0.3);
   EXPECT_EQ(c.fault_mode, FaultMode::Scheduled);
   ASSERT_EQ(c.scheduled_faults.size(), 2U);
   EXPECT_EQ(c.scheduled_faults[0].uav, 3);

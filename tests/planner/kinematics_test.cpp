@@ -118,7 +118,7 @@ TEST(PlannerKinematics, TiltedSensorStepsPerCycleAndDurationInSteps) {
   cfg.altitude_m = 2000.0;
   cfg.half_angle_deg = 30.0;
   cfg.tilt_deg = 20.0;
-  cfg.steps_per_cycle = 2;
+  cfg.planner.steps_per_cycle = 2;
   cfg.duration_s.reset();
   cfg.duration_steps = 80;
   cfg.comm_range_m = 25000.0;

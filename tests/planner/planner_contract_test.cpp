@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // One contract, every planner (manif-style): the same constraints hold whichever per-UAV
 // optimizer runs inside the DMPC loop.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -8,7 +9,8 @@
 #include <gtest/gtest.h>
 
 #include "deroa/geometry/error.hpp"
-#include "deroa/planner/baselines.hpp"
+#include "deroa/planner/lawnmower_planner.hpp"
+#include "deroa/planner/planner_registry.hpp"
 #include "deroa/planner/planner.hpp"
 #include "deroa/planner/trajectory.hpp"
 
@@ -25,7 +27,7 @@ TimedPath pathOf(const UavResult& u) {
   return p;
 }
 
-class PlannerContract : public ::testing::TestWithParam<PlannerKind> {};
+class PlannerContract : public ::testing::TestWithParam<std::string> {};
 
 void checkContract(const PlanningMap& map, const MissionConfig& cfg, const MissionResult& r) {
   const auto& spec = map.prior.spec();
@@ -61,24 +63,24 @@ TEST_P(PlannerContract, ConstraintsHoldOverRandomSeeds) {
   for (std::uint64_t seed = 11; seed <= 15; ++seed) {
     const PlanningMap map = test::randomMap(40, 45, seed, 6, 5);
     MissionConfig cfg = test::smallConfig(5, seed);
-    cfg.planner_kind = GetParam();
+    cfg.planner.kind = GetParam();
     cfg.start_heading = static_cast<int>(seed % 8);
     cfg.separation_m = 2500.0;
     if (seed % 2 == 0) {
       cfg.fault_mode = FaultMode::Random;
       cfg.fault_rate_per_hour = 0.5;
     }
-    SCOPED_TRACE(std::string(plannerKindName(GetParam())) + " seed " + std::to_string(seed));
+    SCOPED_TRACE(GetParam() + " seed " + std::to_string(seed));
     const MissionResult r = planMission(map, cfg);
     checkContract(map, cfg, r);
-    EXPECT_EQ(r.config.planner_kind, GetParam());
+    EXPECT_EQ(r.config.planner.kind, GetParam());
   }
 }
 
 TEST_P(PlannerContract, CrowdedStartKeepsSeparation) {
   const PlanningMap map = test::randomMap(30, 30, 9, 3, 2);
   MissionConfig cfg = test::smallConfig(8, 4);
-  cfg.planner_kind = GetParam();
+  cfg.planner.kind = GetParam();
   cfg.separation_m = 3000.0;
   cfg.comm_range_m = 12000.0;
   cfg.duration_s = 45.0 * 60.0;
@@ -88,21 +90,21 @@ TEST_P(PlannerContract, CrowdedStartKeepsSeparation) {
 TEST_P(PlannerContract, SameSeedSameResult) {
   const PlanningMap map = test::randomMap(35, 35, 5, 5, 3);
   MissionConfig cfg = test::smallConfig(4, 77);
-  cfg.planner_kind = GetParam();
+  cfg.planner.kind = GetParam();
   const MissionResult a = planMission(map, cfg);
   const MissionResult b = planMission(map, cfg);
   EXPECT_EQ(missionToJson(a, map.prior.spec()).dump(), missionToJson(b, map.prior.spec()).dump());
   EXPECT_EQ(missionToJson(a, map.prior.spec())["scenario"].value("planner", std::string("deroa")),
-            plannerKindName(GetParam()));
+            GetParam());
 }
 
 TEST_P(PlannerContract, CoversSomethingAndLookaheadPlannersFlyTheWholeMission) {
   const PlanningMap map = test::randomMap(40, 40, 3, 5, 2);
   MissionConfig cfg = test::smallConfig(3, 5);
-  cfg.planner_kind = GetParam();
+  cfg.planner.kind = GetParam();
   const MissionResult r = planMission(map, cfg);
   EXPECT_GT(r.metrics.coverage, 0.05);
-  if (GetParam() == PlannerKind::Greedy) {
+  if (GetParam() == "greedy") {
     return;  // GS looks one step ahead only and may box itself in at the map edge (by design)
   }
   for (const auto& u : r.uavs) {
@@ -112,12 +114,11 @@ TEST_P(PlannerContract, CoversSomethingAndLookaheadPlannersFlyTheWholeMission) {
 
 INSTANTIATE_TEST_SUITE_P(AllPlanners,
                          PlannerContract,
-                         ::testing::Values(PlannerKind::Deroa,
-                                           PlannerKind::Pso,
-                                           PlannerKind::Greedy,
-                                           PlannerKind::Lawnmower),
-                         [](const ::testing::TestParamInfo<PlannerKind>& param_info) {
-                           return std::string(plannerKindName(param_info.param));
+                         ::testing::ValuesIn(plannerNames()),
+                         [](const ::testing::TestParamInfo<std::string>& param_info) {
+                           std::string name = param_info.param;
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
                          });
 
 // --- planner-specific behaviour -------------------------------------------------------------
@@ -125,13 +126,13 @@ INSTANTIATE_TEST_SUITE_P(AllPlanners,
 TEST(PlannerBaselines, PsoSpendsTheSameFitnessCallsAsDe) {
   const PlanningMap map = test::randomMap(40, 40, 8, 5, 0);
   MissionConfig cfg = test::smallConfig(1, 3);
-  cfg.horizon = 14;  // 3^14 > 2^20: no cache, so every call is an evaluation
+  cfg.planner.horizon = 14;  // 3^14 > 2^20: no cache, so every call is an evaluation
   cfg.duration_s = 20.0 * 60.0;
-  cfg.planner_kind = PlannerKind::Deroa;
+  cfg.planner.kind = "deroa";
   const MissionResult de = planMission(map, cfg);
-  cfg.planner_kind = PlannerKind::Pso;
+  cfg.planner.kind = "pso";
   const MissionResult pso = planMission(map, cfg);
-  const std::int64_t per_cycle = static_cast<std::int64_t>(cfg.population) * (cfg.generations + 1);
+  const std::int64_t per_cycle = static_cast<std::int64_t>(cfg.planner.de.population) * (cfg.planner.de.generations + 1);
   EXPECT_EQ(de.metrics.timing.reward_evaluations,
             per_cycle * de.metrics.timing.planning_calls);
   EXPECT_EQ(pso.metrics.timing.reward_evaluations,
@@ -177,7 +178,7 @@ TEST(PlannerBaselines, LawnmowerStripsPartitionTheColumnsAndSweepsAreSwathApart)
 TEST(PlannerBaselines, GreedyOnlyScoresThreeTurnsPerCycle) {
   const PlanningMap map = test::randomMap(30, 30, 4, 4, 0);
   MissionConfig cfg = test::smallConfig(2, 9);
-  cfg.planner_kind = PlannerKind::Greedy;
+  cfg.planner.kind = "greedy";
   const MissionResult r = planMission(map, cfg);
   EXPECT_EQ(r.metrics.timing.reward_evaluations, 3 * r.metrics.timing.planning_calls);
 }
@@ -185,10 +186,10 @@ TEST(PlannerBaselines, GreedyOnlyScoresThreeTurnsPerCycle) {
 TEST(PlannerConfig, PlannerKindAndPsoParametersParse) {
   const MissionConfig c = parseMissionConfig(
       "planner: {kind: pso, pso: {inertia: 0.5, cognitive: 1.2, social: 1.8}}\n", "t.yaml");
-  EXPECT_EQ(c.planner_kind, PlannerKind::Pso);
-  EXPECT_DOUBLE_EQ(c.pso.inertia, 0.5);
-  EXPECT_DOUBLE_EQ(c.pso.cognitive, 1.2);
-  EXPECT_DOUBLE_EQ(c.pso.social, 1.8);
+  EXPECT_EQ(c.planner.kind, "pso");
+  EXPECT_DOUBLE_EQ(c.planner.pso.inertia, 0.5);
+  EXPECT_DOUBLE_EQ(c.planner.pso.cognitive, 1.2);
+  EXPECT_DOUBLE_EQ(c.planner.pso.social, 1.8);
   EXPECT_THROW(parseMissionConfig("planner: {kind: astar}\n", "t.yaml"), InputError);
   EXPECT_THROW(parseMissionConfig("planner: {pso: {speed: 1}}\n", "t.yaml"), InputError);
 }

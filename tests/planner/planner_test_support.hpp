@@ -86,9 +86,9 @@ inline MissionConfig smallConfig(int uavs = 4, std::uint64_t seed = 1) {
   c.separation_m = 1500.0;
   c.comm_range_m = 20000.0;
   c.target_count = 5;
-  c.horizon = 6;
-  c.population = 10;
-  c.generations = 8;
+  c.planner.horizon = 6;
+  c.planner.de.population = 10;
+  c.planner.de.generations = 8;
   c.seed = seed;
   return c;
 }

@@ -42,9 +42,9 @@ MissionConfig fastConfig(int uavs) {
   c.separation_m = 300.0;
   c.comm_range_m = 3000.0;
   c.target_count = 3;
-  c.horizon = 6;
-  c.population = 10;
-  c.generations = 6;
+  c.planner.horizon = 6;
+  c.planner.de.population = 10;
+  c.planner.de.generations = 6;
   return c;
 }
 
@@ -141,12 +141,12 @@ TEST(PlannerStartPlacement, PackedFleetBehindAWallTakesItsFirstSteps) {
   // faced the block and every row behind was held by the row in front (13 of 20 never moved).
   PlanningMap map = openMap(30, 30);
   block(map, 9, 15, 9, 18);
-  for (const PlannerKind kind : {PlannerKind::Deroa, PlannerKind::Greedy}) {
+  for (const std::string kind : {"deroa", "greedy"}) {
     MissionConfig c = fastConfig(12);
-    c.planner_kind = kind;
+    c.planner.kind = kind;
     const MissionResult r = planMission(map, c);
     for (const UavResult& u : r.uavs) {
-      EXPECT_GT(u.track.size(), 1U) << plannerKindName(kind) << " UAV " << u.id;
+      EXPECT_GT(u.track.size(), 1U) << kind << " UAV " << u.id;
     }
   }
 }

@@ -63,9 +63,9 @@ MissionConfig smallMission(int uavs, double minutes, double altitude_m) {
   c.separation_m = 150.0;
   c.comm_range_m = 5000.0;
   c.target_count = 5;
-  c.horizon = 6;
-  c.population = 12;
-  c.generations = 10;
+  c.planner.horizon = 6;
+  c.planner.de.population = 12;
+  c.planner.de.generations = 10;
   c.seed = 3;
   return c;
 }

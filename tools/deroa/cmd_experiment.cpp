@@ -27,6 +27,7 @@
 #include "deroa/mapbuild/layer_reader.hpp"
 #include "deroa/mapbuild/preview.hpp"
 #include "deroa/planner/experiment.hpp"
+#include "deroa/planner/planner_registry.hpp"
 #include "deroa/planner/planner.hpp"
 #include "deroa/planner/statistics.hpp"
 #include "render_paths.hpp"
@@ -70,7 +71,7 @@ std::string resolvedYaml(const planner::ExperimentConfig& c) {
   s << "# The exact configuration of this run (after command-line overrides).\n";
   s << "mission: mission.yaml\nbase_seed: " << c.base_seed << "\nplanners: [";
   for (std::size_t i = 0; i < c.planners.size(); ++i) {
-    s << (i ? ", " : "") << planner::plannerKindName(c.planners[i]);
+    s << (i ? ", " : "") << c.planners[i];
   }
   s << "]\n" << planner::experimentKindName(c.kind) << ":\n  runs: " << c.runs
     << "\n  times_min: [";
@@ -88,18 +89,10 @@ std::string resolvedYaml(const planner::ExperimentConfig& c) {
   return s.str();
 }
 
-cv::Scalar plannerColor(planner::PlannerKind k) {
-  switch (k) {
-    case planner::PlannerKind::Deroa:
-      return {40, 40, 220};
-    case planner::PlannerKind::Pso:
-      return {200, 120, 20};
-    case planner::PlannerKind::Greedy:
-      return {40, 160, 40};
-    case planner::PlannerKind::Lawnmower:
-      return {120, 120, 120};
-  }
-  return {0, 0, 0};
+cv::Scalar plannerColor(const std::string& planner) {
+  const std::uint32_t rgb = planner::plannerEntry(planner).colour;
+  return {static_cast<double>(rgb & 0xFF), static_cast<double>((rgb >> 8) & 0xFF),
+          static_cast<double>((rgb >> 16) & 0xFF)};
 }
 
 /// Metric vs mission time, one line per planner, error bars ±1 standard deviation.
@@ -118,10 +111,10 @@ std::vector<unsigned char> linePlot(const planner::ExperimentConfig& c,
   struct Pt {
     double x, m, sd;
   };
-  std::map<planner::PlannerKind, std::vector<Pt>> series;
+  std::map<std::string, std::vector<Pt>> series;
   double lo = 1e300;
   double hi = -1e300;
-  for (const auto k : c.planners) {
+  for (const std::string& k : c.planners) {
     for (const double tm : c.times_min) {
       std::vector<double> v;
       for (const auto& rec : records) {
@@ -167,7 +160,10 @@ std::vector<unsigned char> linePlot(const planner::ExperimentConfig& c,
   cv::putText(img, label + " (" + std::to_string(fleet) + " UAVs, mean +- sd)", {l, 25},
               cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1);
   int legend = 0;
-  for (const auto& [k, pts] : series) {
+  for (const planner::PlannerEntry& e : planner::plannerRegistry()) {  // legend in registry order
+    if (series.count(e.name) == 0) continue;
+    const std::string& k = e.name;
+    const std::vector<Pt>& pts = series[k];
     const cv::Scalar col = plannerColor(k);
     for (std::size_t i = 0; i < pts.size(); ++i) {
       const cv::Point p{px(pts[i].x), py(pts[i].m)};
@@ -181,7 +177,7 @@ std::vector<unsigned char> linePlot(const planner::ExperimentConfig& c,
     }
     const int y = t + 20 + 22 * legend++;
     cv::line(img, {w - r + 15, y}, {w - r + 45, y}, col, 2);
-    cv::putText(img, planner::plannerKindName(k), {w - r + 52, y + 5}, cv::FONT_HERSHEY_SIMPLEX,
+    cv::putText(img, k, {w - r + 52, y + 5}, cv::FONT_HERSHEY_SIMPLEX,
                 0.5, {0, 0, 0}, 1);
   }
   return mapbuild::encodePng(img);
@@ -297,7 +293,7 @@ int experiment(const Dispatch& d, const ExperimentOptions& o) {
     if (kind == planner::ExperimentKind::Feasibility) {
       for (const int n : cfg.fleet_sizes) {  // Figures 3–5: DEROA, run 0
         planner::RunSpec s;
-        s.planner = planner::PlannerKind::Deroa;
+        s.planner = planner::defaultPlannerName();
         s.uav_count = n;
         s.time_min = cfg.times_min.front();
         s.seed = cfg.base_seed;

@@ -15,6 +15,7 @@
 #include "deroa/geometry/geotiff.hpp"
 #include "deroa/mapbuild/bundle.hpp"
 #include "deroa/planner/planner.hpp"
+#include "deroa/planner/planner_registry.hpp"
 #include "export/mission_export.hpp"
 #include "render_paths.hpp"
 #include "terrain_visibility.hpp"
@@ -55,7 +56,7 @@ int plan(const Dispatch& d, const PlanOptions& o) {
   planner::PlanningMap map = planningMap(bundle);
   planner::MissionConfig config = planner::loadMissionConfig(o.mission);
   if (o.seed) config.seed = *o.seed;
-  if (!o.planner.empty()) config.planner_kind = *planner::parsePlannerKind(o.planner);
+  if (!o.planner.empty()) config.planner.kind = o.planner;
   const auto terrain = attachTerrain(map, bundle, o.map, config);  // occlusion (issue 6)
   planner::validateMission(config, map, o.mission);
   const std::string start_note = planner::startPlacementNote(config, map);
@@ -132,8 +133,10 @@ void addPlanCommand(CLI::App& app, Dispatch& d) {
   cmd->add_option("-o,--out", o->out, "Output folder: mission.json, metrics.json, map.json, paths.png, posterior.tif, mission.geojson, uav-<id>.plan")->required()->check(nonEmptyPath());
   cmd->add_option("--seed", o->seed, "Override the seed of mission.yaml")
       ->transform(decimalIn(0, std::numeric_limits<std::uint64_t>::max()));
-  cmd->add_option("--planner", o->planner, "Override planner.kind: deroa (default), pso, greedy, lawnmower")
-      ->check(CLI::IsMember({"deroa", "pso", "greedy", "lawnmower"}));
+  cmd->add_option("--planner", o->planner,
+                  "Override planner.kind: " + planner::plannerNameList() + " (default " +
+                      planner::defaultPlannerName() + ")")
+      ->check(CLI::IsMember(planner::plannerNames()));
   cmd->add_option("--show-visibility", o->show_visibility,
                   "paths.png shows the footprint cells seen and hidden by terrain for UAV N at "
                   "track step S (N:S, steps count from 0 at the start), or where terrain hides "

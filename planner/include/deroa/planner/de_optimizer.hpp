@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "deroa/planner/kinematics.hpp"
+#include "deroa/planner/plan_cache.hpp"
 #include "deroa/planner/rng.hpp"
 
 namespace deroa::planner {
@@ -46,15 +47,8 @@ struct DeResult {
 /// discrete space cost nothing. Deterministic for a given rng state.
 class DeOptimizer {
  public:
-  DeOptimizer(int horizon, DeParams params) : horizon_(horizon), params_(params) {
-    std::int64_t space = 1;
-    for (int i = 0; i < horizon_ && space <= (1 << 20); ++i) {
-      space *= 3;
-    }
-    if (space <= (1 << 20)) {
-      cache_stamp_.assign(static_cast<std::size_t>(space), 0U);
-      cache_value_.assign(static_cast<std::size_t>(space), 0.0);
-    }
+  DeOptimizer(int horizon, DeParams params)
+      : horizon_(horizon), params_(params), cache_(horizon) {
     const int p = std::max(1, params_.population);
     population_.assign(static_cast<std::size_t>(p) * horizon_, 0);
     fitness_.assign(static_cast<std::size_t>(p), 0.0);
@@ -69,30 +63,19 @@ class DeOptimizer {
   DeResult optimize(const std::vector<std::vector<Turn>>& seeds, Rng& rng, Fitness&& fitness) {
     const int L = horizon_;
     const int P = std::max(1, params_.population);
-    ++epoch_;
-    if (epoch_ == 0) {
-      std::fill(cache_stamp_.begin(), cache_stamp_.end(), 0U);
-      epoch_ = 1;
-    }
+    cache_.nextCall();
     DeResult result;
     auto eval = [&](const Turn* x) -> double {
-      if (!cache_stamp_.empty()) {
-        std::size_t code = 0;
-        for (int j = 0; j < L; ++j) {
-          code = code * 3 + static_cast<std::size_t>(x[j] + 1);
-        }
-        if (cache_stamp_[code] == epoch_) {
-          ++result.cache_hits;
-          return cache_value_[code];
-        }
-        const double v = static_cast<double>(fitness(x));
-        ++result.evaluations;
-        cache_stamp_[code] = epoch_;
-        cache_value_[code] = v;
+      const std::size_t code = cache_.enabled() ? cache_.code(x) : 0;
+      double v = 0.0;
+      if (cache_.enabled() && cache_.lookup(code, v)) {
+        ++result.cache_hits;
         return v;
       }
+      v = static_cast<double>(fitness(x));
       ++result.evaluations;
-      return static_cast<double>(fitness(x));
+      cache_.store(code, v);
+      return v;
     };
     for (int i = 0; i < P; ++i) {
       Turn* x = &population_[static_cast<std::size_t>(i) * L];
@@ -170,12 +153,10 @@ class DeOptimizer {
  private:
   int horizon_;
   DeParams params_;
+  PlanCache cache_;
   std::vector<Turn> population_;
   std::vector<double> fitness_;
   std::vector<Turn> trial_;
-  std::vector<std::uint32_t> cache_stamp_;
-  std::vector<double> cache_value_;
-  std::uint32_t epoch_ = 0;
 };
 
 }  // namespace deroa::planner

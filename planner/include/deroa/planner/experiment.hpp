@@ -25,7 +25,7 @@ struct ExperimentConfig {
   MissionConfig mission;                 ///< the base scenario (experiment.yaml `mission:`)
   std::filesystem::path mission_path;    ///< where it was read from
   std::uint64_t base_seed = 1000;        ///< run r uses seed base_seed + r (same for all planners)
-  std::vector<PlannerKind> planners;
+  std::vector<std::string> planners;  ///< names of plannerRegistry()
   std::vector<int> fleet_sizes;          ///< one entry except for feasibility
   std::vector<double> times_min;         ///< mission times [min]
   int runs = 25;
@@ -46,7 +46,7 @@ void validateExperimentConfig(const ExperimentConfig& config, const std::string&
 /// One run of an experiment.
 struct RunSpec {
   int index = 0;  ///< position in the full run list
-  PlannerKind planner = PlannerKind::Deroa;
+  std::string planner;  ///< a name of plannerRegistry()
   int uav_count = 0;
   double time_min = 0.0;
   int run = 0;  ///< 0 .. runs − 1

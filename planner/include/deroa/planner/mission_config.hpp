@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "deroa/geometry/grid_spec.hpp"
+#include "deroa/planner/de_optimizer.hpp"
 #include "deroa/planner/sensor.hpp"
 #include "deroa/planner/world_model.hpp"
 
@@ -29,22 +30,26 @@ enum class FaultMode { None, Scheduled, Random };
 /// Reference of fleet.altitude_m: above ground level under the UAV, or above mean sea level.
 enum class AltitudeReference { Agl, Amsl };
 
-/// The per-UAV optimizer inside the shared DMPC loop (planner/README.md, "Planners").
-/// DEROA = DE (the paper); Pso = particle swarm over the same L-step plans and reward;
-/// Greedy = best 1-step reward (the paper's GS); Lawnmower = boustrophedon strips.
-enum class PlannerKind { Deroa, Pso, Greedy, Lawnmower };
-
-/// "deroa", "pso", "greedy", "lawnmower".
-const char* plannerKindName(PlannerKind kind);
-/// Inverse of plannerKindName; std::nullopt for an unknown name.
-std::optional<PlannerKind> parsePlannerKind(const std::string& name);
-
 /// PSO settings (planner.pso). Defaults: Clerc–Kennedy constriction (w = 0.7298,
 /// c1 = c2 = 1.49618), a standard choice, not tuned on any experiment.
 struct PsoParams {
   double inertia = 0.7298;    ///< w
   double cognitive = 1.49618; ///< c1, pull towards the particle's best
   double social = 1.49618;    ///< c2, pull towards the swarm's best
+};
+
+/// mission.yaml `planner:` — the per-UAV optimizer inside the shared DMPC loop and its settings
+/// (planner/README.md, "Planners").
+struct PlannerSettings {
+  std::string kind = "deroa";  ///< planner.kind: a name of plannerRegistry()
+  int horizon = 8;             ///< L, steps per plan (individual dimension)
+  int steps_per_cycle = 1;     ///< steps executed before re-planning
+  /// DE population, generations, F, CR, reset rate; PSO takes its swarm size and iterations
+  /// from the population and generations, so both make the same fitness calls.
+  DeParams de;
+  PsoParams pso;                                 ///< planner.pso (kind pso only)
+  RewardWeights weights_inside{0.2, 0.3, 0.5};   ///< UAV in a cell with prior p > τ (Eq. 6)
+  RewardWeights weights_outside{0.2, 0.1, 0.7};  ///< otherwise (Eq. 7)
 };
 
 /// "UAV `uav` fails at `time_s`" (UAV ids are 1-based, as in the paper's figures).
@@ -96,18 +101,7 @@ struct MissionConfig {
   double comm_range_m = 50000.0;            ///< d_2 (d_c), communication range [m]
   int target_count = 10;                    ///< M simulated ground-truth targets
   double high_probability_threshold = 0.6;  ///< τ: "high-probability" cells have p > τ
-  // --- planner (DE + DMPC) ---
-  PlannerKind planner_kind = PlannerKind::Deroa;  ///< planner.kind
-  PsoParams pso;                                 ///< planner.pso (Pso only)
-  int horizon = 8;                               ///< L, steps per plan (individual dimension)
-  int population = 24;                           ///< DE population size
-  int generations = 24;                          ///< DE generations per planning cycle
-  double mutation_factor = 0.8;                  ///< DE F
-  double crossover_rate = 0.7;                   ///< DE CR
-  double reset_rate = 0.1;                       ///< DE random-reset probability per crossed gene
-  int steps_per_cycle = 1;                       ///< steps executed before re-planning
-  RewardWeights weights_inside{0.2, 0.3, 0.5};   ///< UAV in a cell with prior p > τ (Eq. 6)
-  RewardWeights weights_outside{0.2, 0.1, 0.7};  ///< otherwise (Eq. 7)
+  PlannerSettings planner;
   // --- faults ---
   FaultMode fault_mode = FaultMode::None;
   std::vector<ScheduledFault> scheduled_faults;

@@ -12,7 +12,7 @@
 namespace deroa::planner {
 
 /// Validates (validateMission with source "mission") and plans a whole mission with the planner
-/// of config.planner_kind (DEROA by default) inside the shared DMPC loop.
+/// of config.planner.kind (DEROA by default) inside the shared DMPC loop.
 /// Deterministic given config.seed: the same inputs give a byte-identical missionToJson dump.
 MissionResult planMission(const PlanningMap& map,
                           const MissionConfig& config,

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <nlohmann/json.hpp>
+
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -73,14 +75,16 @@ struct PlannerSetup {
 /// constraint S1, execution with per-step re-checks, sensing, Bayes updates and metrics — so
 /// planners differ only in how they pick turns. Implementations are deterministic given the
 /// rng state; they may keep per-UAV state between calls (the lawnmower does).
+///
+/// A planner also states, as static members the registry (planner_registry.hpp) collects:
+/// `budget(config)`, its reward evaluations per UAV per planning cycle for metrics.json, and
+/// `settings(config)`, its own parameters as scenario keys (none by default).
 class TurnPlanner {
  public:
   virtual ~TurnPlanner() = default;
-  virtual PlannerKind kind() const = 0;
   virtual PlanChoice plan(const PlanRequest& request, Rng& rng) = 0;
-};
 
-/// The planner of `setup.config->planner_kind`.
-std::unique_ptr<TurnPlanner> makeTurnPlanner(const PlannerSetup& setup);
+  static nlohmann::json settings(const MissionConfig& /*config*/) { return nlohmann::json::object(); }
+};
 
 }  // namespace deroa::planner

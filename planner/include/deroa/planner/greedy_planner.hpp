@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "deroa/planner/reward.hpp"
+#include "deroa/planner/turn_planner.hpp"
+
+namespace deroa::planner {
+
+/// The greedy strategy (GS): each step, the admissible turn with the best immediate reward —
+/// the same reward (S1–S4, weights of Eq. 6–7) evaluated with horizon L = 1. Ties prefer
+/// straight, then left. The shared intent is that turn followed by straight flight.
+class GreedyPlanner final : public TurnPlanner {
+ public:
+  explicit GreedyPlanner(const PlannerSetup& setup);
+  static nlohmann::json budget(const MissionConfig& config);
+  PlanChoice plan(const PlanRequest& request, Rng& rng) override;
+
+ private:
+  int horizon_;
+  RewardEvaluator one_step_;
+};
+
+
+}  // namespace deroa::planner

@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: MIT
+#include "deroa/planner/planner_registry.hpp"
+
+#include <stdexcept>
+
+#include "deroa/planner/deroa_planner.hpp"
+#include "deroa/planner/greedy_planner.hpp"
+#include "deroa/planner/lawnmower_planner.hpp"
+#include "deroa/planner/pso_planner.hpp"
+
+namespace deroa::planner {
+
+namespace {
+
+template <class Planner>
+PlannerEntry entry(std::string name, std::string title, std::uint32_t colour) {
+  return {std::move(name), std::move(title), colour,
+          [](const PlannerSetup& setup) { return std::make_unique<Planner>(setup); },
+          &Planner::budget, &Planner::settings};
+}
+
+}  // namespace
+
+const std::vector<PlannerEntry>& plannerRegistry() {
+  static const std::vector<PlannerEntry> planners = {
+      entry<DeroaPlanner>("deroa", "DEROA", 0xDC2828),
+      entry<PsoPlanner>("pso", "PSO", 0x1478C8),
+      entry<GreedyPlanner>("greedy", "GS", 0x28A028),
+      entry<LawnmowerPlanner>("lawnmower", "Lawnmower", 0x787878),
+  };
+  return planners;
+}
+
+const std::string& defaultPlannerName() {
+  return plannerRegistry().front().name;
+}
+
+const PlannerEntry* findPlanner(const std::string& name) {
+  for (const PlannerEntry& e : plannerRegistry()) {
+    if (e.name == name) return &e;
+  }
+  return nullptr;
+}
+
+const PlannerEntry& plannerEntry(const std::string& name) {
+  if (const PlannerEntry* e = findPlanner(name)) return *e;
+  throw std::out_of_range("no planner named '" + name + "'");
+}
+
+std::vector<std::string> plannerNames() {
+  std::vector<std::string> names;
+  for (const PlannerEntry& e : plannerRegistry()) names.push_back(e.name);
+  return names;
+}
+
+std::string plannerNameList() {
+  std::string list;
+  for (const PlannerEntry& e : plannerRegistry()) list += (list.empty() ? "" : ", ") + e.name;
+  return list;
+}
+
+}  // namespace deroa::planner
