@@ -8,11 +8,13 @@ add_library(deroa_planner
   src/metrics.cpp
   src/memory_budget.cpp
   src/mission_config.cpp
+  src/mission_setup.cpp
   src/plan_cache.cpp
   src/planner.cpp
   src/planner_registry.cpp
   src/pso.cpp
   src/reward.cpp
+  src/search_simulation.cpp
   src/sensor.cpp
   src/simplify.cpp
   src/statistics.cpp

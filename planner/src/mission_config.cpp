@@ -364,10 +364,6 @@ MissionConfig parseNode(const YAML::Node& root, const std::string& source) {
       }
     }
     faults.readNumber("rate_per_hour", cfg.fault_rate_per_hour, 0.0, kInf, false);
-    if (cfg.fault_mode == FaultMode::Random && !(cfg.fault_rate_per_hour > 0.0)) {
-      faults.failKey(faults.get("mode"), "rate_per_hour",
-                     "must be > 0 when 'faults.mode' is random");
-    }
     if (cfg.fault_mode != FaultMode::Scheduled && !cfg.scheduled_faults.empty()) {
       faults.failKey(list, "scheduled", "is given but 'faults.mode' is not scheduled");
     }
@@ -382,7 +378,6 @@ MissionConfig parseNode(const YAML::Node& root, const std::string& source) {
 
   top.finish();
   cfg.source = source;
-  validateConfig(cfg, source);
   return cfg;
 }
 
@@ -591,7 +586,7 @@ FootprintShape footprintShape(const MissionConfig& config, const PlanningMap& ma
   if (!ground) {
     return footprintShape(config);
   }
-  // Below the mean ground only when validateMission was skipped; the cell below then.
+  // Below the mean ground only when setUpMission was skipped; the cell below then.
   const double h = std::max(0.0, config.altitude_m - ground->mean_m);
   FootprintShape shape = footprintFromOptics(h, config.half_angle_deg, config.tilt_deg);
   shape.height_is_mean_above_ground = true;

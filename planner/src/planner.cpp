@@ -86,11 +86,18 @@ nlohmann::json plannerJson(const MissionConfig& c) {
   return j;
 }
 
+MissionResult planMission(const MissionSetup& setup, const ProgressCallback& progress) {
+  SimulatedSearch truth(*setup.map, setup.config);
+  DmpcCoordinator coordinator(setup, truth);
+  return coordinator.run(progress);
+}
+
 MissionResult planMission(const PlanningMap& map,
                           const MissionConfig& config,
-                          ProgressCallback progress) {
-  DmpcCoordinator coordinator(map, config);
-  return coordinator.run(progress);
+                          const ProgressCallback& progress) {
+  return planMission(
+      setUpMission(config, map, config.source.empty() ? std::string("mission") : config.source),
+      progress);
 }
 
 nlohmann::json missionToJson(const MissionResult& r, const geometry::GridSpec& spec) {

@@ -10,6 +10,21 @@
 
 namespace deroa::planner {
 
+RewardParams rewardParams(const MissionConfig& config, double end_time_s,
+                          const LineOfSight* visibility) {
+  RewardParams rp;
+  rp.separation_m = config.separation_m;
+  rp.comm_range_m = config.comm_range_m;
+  rp.threshold = config.high_probability_threshold;
+  rp.speed_mps = config.speed_mps;
+  rp.end_time_s = end_time_s;
+  rp.horizon = config.planner.horizon;
+  rp.inside = config.planner.weights_inside;
+  rp.outside = config.planner.weights_outside;
+  rp.visibility = visibility;
+  return rp;
+}
+
 namespace {
 
 TimedPoint pointOf(const geometry::GridSpec& spec, const Pose& pose) {

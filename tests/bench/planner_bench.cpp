@@ -56,7 +56,7 @@ struct CycleScene {
   FootprintTables tables{footprintShape(config), spec.cell_size};
   WorldModel world{paperMap().prior, paperMap().obstacle, config.detection};
   RewardParams params;
-  std::vector<deroa::geometry::Cell> starts = startCells(config, paperMap(), "bench");
+  std::vector<deroa::geometry::Cell> starts = setUpMission(config, paperMap(), "bench").starts;
   std::vector<NeighbourPlan> plans;
   std::vector<const NeighbourPlan*> neighbours;
   Pose start{starts.front(), config.start_heading, 0.0};

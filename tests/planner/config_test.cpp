@@ -14,7 +14,7 @@ namespace {
 /// Expects parseMissionConfig to throw InputError whose message contains every `needle`.
 void expectBad(const std::string& yaml, const std::vector<std::string>& needles) {
   try {
-    parseMissionConfig(yaml, "mission.yaml");
+    validateConfig(parseMissionConfig(yaml, "mission.yaml"), "mission.yaml");
     ADD_FAILURE() << "no InputError for:\n" << yaml;
   } catch (const InputError& e) {
     const std::string msg = e.what();
@@ -219,7 +219,7 @@ TEST(PlannerConfig, ValidateMissionChecksTheMap) {
   MissionConfig c = test::smallConfig(2);
   auto expectInvalid = [&](const MissionConfig& cfg, const std::string& needle) {
     try {
-      validateMission(cfg, map, "m.yaml");
+      setUpMission(cfg, map, "m.yaml");
       ADD_FAILURE() << "accepted; expected " << needle;
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
@@ -235,7 +235,7 @@ TEST(PlannerConfig, ValidateMissionChecksTheMap) {
   c.starts = {{1, 1}, {1, 2}};  // 1 km apart, d_1 = 1.5 km
   expectInvalid(c, "mission.separation_m");
   c.starts = {{1, 1}, {6, 6}};
-  EXPECT_NO_THROW(validateMission(c, map, "m.yaml"));
+  EXPECT_NO_THROW(setUpMission(c, map, "m.yaml"));
   c.starts.clear();
   c.base_xy = Eigen::Vector2d(0.0, 0.0);
   expectInvalid(c, "fleet.base_xy");
@@ -247,7 +247,7 @@ TEST(PlannerConfig, ValidateMissionChecksTheMap) {
   expectInvalid(c, "mission.comm_range_m");
   c.uav_count = 1;  // ... which a single UAV never needs
   c.starts = {{6, 6}};
-  EXPECT_NO_THROW(validateMission(c, map, "m.yaml"));
+  EXPECT_NO_THROW(setUpMission(c, map, "m.yaml"));
   c.uav_count = 2;
   c.starts.clear();
   c.comm_range_m = 20000.0;
@@ -255,7 +255,7 @@ TEST(PlannerConfig, ValidateMissionChecksTheMap) {
   c.duration_steps = 1000;  // 1000 · 45 s > 5 h
   expectInvalid(c, "mission.duration_steps");
   c.duration_steps = 100;
-  EXPECT_NO_THROW(validateMission(c, map, "m.yaml"));
+  EXPECT_NO_THROW(setUpMission(c, map, "m.yaml"));
   map.prior(3, 3) = std::numeric_limits<float>::quiet_NaN();
   expectInvalid(c, "[3, 3]");
 }
@@ -269,7 +269,7 @@ TEST(PlannerConfig, StartsSpreadFromBaseOnFreeCells) {
   }
   MissionConfig c = test::smallConfig(5);
   c.separation_m = 2000.0;
-  const auto starts = startCells(c, map, "m.yaml");
+  const auto starts = setUpMission(c, map, "m.yaml").starts;
   ASSERT_EQ(starts.size(), 5U);
   for (std::size_t i = 0; i < starts.size(); ++i) {
     EXPECT_EQ(map.obstacle(starts[i]), 0);

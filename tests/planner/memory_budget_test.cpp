@@ -32,10 +32,10 @@ TEST(PlannerMemoryBudget, LimitsSectionIsReadAndChecked) {
   }
 }
 
-TEST(PlannerMemoryBudget, HugePopulationIsRefusedAtLoadWithTheEstimate) {
+TEST(PlannerMemoryBudget, HugePopulationIsRefusedBeforePlanningWithTheEstimate) {
   const std::string yaml = "planner: {population: 100000000, horizon: 64}\n";
   try {
-    parseMissionConfig(yaml, "m.yaml");
+    validateConfig(parseMissionConfig(yaml, "m.yaml"), "m.yaml");
     ADD_FAILURE() << "a 10^8 × 64 population was accepted";
   } catch (const InputError& e) {
     const std::string msg = e.what();
@@ -44,7 +44,8 @@ TEST(PlannerMemoryBudget, HugePopulationIsRefusedAtLoadWithTheEstimate) {
     }
   }
   // The same population fits a budget raised above its estimate (≈ 155 GB).
-  EXPECT_NO_THROW(parseMissionConfig(yaml + "limits: {max_memory_gb: 200}\n", "m.yaml"));
+  EXPECT_NO_THROW(
+      validateConfig(parseMissionConfig(yaml + "limits: {max_memory_gb: 200}\n", "m.yaml"), "m.yaml"));
   // The default population is far below the default budget.
   EXPECT_LT(optimizerMemoryBytes(MissionConfig{}), 1e6);
 }

@@ -151,7 +151,7 @@ TEST(PlannerBaselines, LawnmowerStripsPartitionTheColumnsAndSweepsAreSwathApart)
   setup.world = &world;
   setup.tables = &tables;
   setup.config = &cfg;
-  setup.starts = startCells(cfg, map, "test");
+  setup.starts = setUpMission(cfg, map, "test").starts;
   LawnmowerPlanner mower(setup);
   int next = 0;
   std::vector<std::pair<int, int>> strips;

@@ -93,10 +93,10 @@ inline MissionConfig smallConfig(int uavs = 4, std::uint64_t seed = 1) {
   return c;
 }
 
-/// validateMission's message for `c` on `map` (source "m.yaml"), or "" when it accepts.
+/// setUpMission's message for `c` on `map` (source "m.yaml"), or "" when it accepts.
 inline std::string validationError(const MissionConfig& c, const PlanningMap& map) {
   try {
-    validateMission(c, map, "m.yaml");
+    setUpMission(c, map, "m.yaml");
   } catch (const InputError& e) {
     return e.what();
   }

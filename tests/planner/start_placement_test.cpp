@@ -91,14 +91,14 @@ TEST(PlannerStartPlacement, AutomaticStartHasFreeCellsStraightAhead) {
   PlanningMap map = openMap(30, 30);
   block(map, 9, 15, 9, 18);
   MissionConfig c = fastConfig(1);
-  const auto starts = startCells(c, map, "m.yaml");
+  const auto starts = setUpMission(c, map, "m.yaml").starts;
   ASSERT_EQ(starts.size(), 1U);
   EXPECT_GE(freeRunAhead(map, starts[0], c.start_heading), 3);
   const MissionResult r = planMission(map, c);
   EXPECT_FALSE(r.uavs[0].stopped_early);
   EXPECT_GT(r.uavs[0].track.size(), 10U);
   // The base is in the block: the CLI gets a note saying how far the UAV starts from it.
-  const std::string note = startPlacementNote(c, map);
+  const std::string note = setUpMission(c, map, "m.yaml").start_note;
   EXPECT_NE(note.find("map centre"), std::string::npos) << note;
   EXPECT_NE(note.find("obstacle"), std::string::npos) << note;
   EXPECT_NE(note.find(" km from it"), std::string::npos) << note;
@@ -106,10 +106,10 @@ TEST(PlannerStartPlacement, AutomaticStartHasFreeCellsStraightAhead) {
 
 TEST(PlannerStartPlacement, NoNoteWhenTheBaseIsFree) {
   const PlanningMap map = openMap(30, 30);
-  EXPECT_EQ(startPlacementNote(fastConfig(4), map), "");
+  EXPECT_EQ(setUpMission(fastConfig(4), map, "m.yaml").start_note, "");
   MissionConfig c = fastConfig(4);
   c.starts = {{5, 5}, {5, 10}, {10, 5}, {10, 10}};
-  EXPECT_EQ(startPlacementNote(c, map), "");
+  EXPECT_EQ(setUpMission(c, map, "m.yaml").start_note, "");
 }
 
 TEST(PlannerStartPlacement, NoteNamesBaseXyInANoFlyZone) {
@@ -117,7 +117,7 @@ TEST(PlannerStartPlacement, NoteNamesBaseXyInANoFlyZone) {
   block(map, 0, 12, 0, 12);
   MissionConfig c = fastConfig(3);
   c.base_xy = geometry::cellCenter(map.prior.spec(), {4, 4});
-  const std::string note = startPlacementNote(c, map);
+  const std::string note = setUpMission(c, map, "m.yaml").start_note;
   EXPECT_NE(note.find("'fleet.base_xy' [500900, 4005100]"), std::string::npos) << note;
   EXPECT_NE(note.find("obstacle"), std::string::npos) << note;
 }
@@ -126,12 +126,12 @@ TEST(PlannerStartPlacement, StartsOnTheTopRowHeadingNorthAreNotChosen) {
   const PlanningMap map = openMap(20, 20);
   MissionConfig c = fastConfig(4);
   c.base_xy = geometry::cellCenter(map.prior.spec(), {0, 10});
-  for (const geometry::Cell s : startCells(c, map, "m.yaml")) {
+  for (const geometry::Cell s : setUpMission(c, map, "m.yaml").starts) {
     EXPECT_GE(s.row, 3) << s.row << "," << s.col;
   }
   c.start_heading = 6;  // west: the top row is fine, the left edge is not
   c.base_xy = geometry::cellCenter(map.prior.spec(), {10, 0});
-  for (const geometry::Cell s : startCells(c, map, "m.yaml")) {
+  for (const geometry::Cell s : setUpMission(c, map, "m.yaml").starts) {
     EXPECT_GE(s.col, 3) << s.row << "," << s.col;
   }
 }

@@ -259,7 +259,7 @@ int experiment(const Dispatch& d, const ExperimentOptions& o) {
     planner::RunSpec s;
     s.uav_count = n;
     s.time_min = *std::max_element(cfg.times_min.begin(), cfg.times_min.end());
-    planner::validateMission(planner::runMission(cfg, s), map, cfg.mission_path.string(), at_once);
+    planner::setUpMission(planner::runMission(cfg, s), map, cfg.mission_path.string(), at_once);
   }
   const bool tty = !d.quiet && ::isatty(STDERR_FILENO);
   const auto records = planner::runExperiment(map, cfg, runs, jobs, [&](int k, int n) {

@@ -58,9 +58,10 @@ int plan(const Dispatch& d, const PlanOptions& o) {
   if (o.seed) config.seed = *o.seed;
   if (!o.planner.empty()) config.planner.kind = o.planner;
   const auto terrain = attachTerrain(map, bundle, o.map, config);  // occlusion (issue 6)
-  planner::validateMission(config, map, o.mission);
-  const std::string start_note = planner::startPlacementNote(config, map);
-  if (!start_note.empty()) std::cerr << "deroa: note: " << o.mission << ": " << start_note << "\n";
+  const planner::MissionSetup setup = planner::setUpMission(config, map, o.mission);
+  if (!setup.start_note.empty()) {
+    std::cerr << "deroa: note: " << o.mission << ": " << setup.start_note << "\n";
+  }
   // Checked by the option's validator; the default is UAV 1 where terrain hides most.
   const VisibilityView view =
       o.show_visibility.empty() ? VisibilityView{} : *parseVisibilityView(o.show_visibility);
@@ -75,7 +76,7 @@ int plan(const Dispatch& d, const PlanOptions& o) {
                                           "sensor.occlusion: false");
   }
 
-  const planner::MissionResult result = planner::planMission(map, config, [&](const planner::Progress& p) {
+  const planner::MissionResult result = planner::planMission(setup, [&](const planner::Progress& p) {
     std::ostringstream s;
     s << "plan: minute " << std::fixed << std::setprecision(0) << p.time_s / 60 << " of "
       << p.duration_s / 60 << ", " << p.working_uavs << " UAVs working";

@@ -8,6 +8,8 @@
 
 #include "deroa/planner/mission_config.hpp"
 #include "deroa/planner/mission_result.hpp"
+#include "deroa/planner/mission_setup.hpp"
+#include "deroa/planner/search_simulation.hpp"
 
 namespace deroa::planner {
 
@@ -19,44 +21,24 @@ struct Progress {
 };
 using ProgressCallback = std::function<void(const Progress&)>;
 
-/// Checks a config against a map: the map itself (equal specs, p ∈ [0,1] without NaN), start
-/// cells on the map, not in obstacles, at least d_1 apart and with a feasible first step, the
-/// base position on the map, duration (minutes or steps) within the endurance, an AMSL altitude
-/// above the highest enterable ground + terrain_margin_m, and, with more than one UAV,
-/// d_2 ≥ d_1 + 2·√2·steps_per_cycle·cell (so two UAVs out of communication range cannot close
-/// to d_1 within one executed cycle), and
-/// the memory budget of `parallel_runs` such missions at once (checkPlanningMemory; the map's
-/// line of sight must be attached first, its memo counts). Throws InputError naming `source`
-/// and the key.
-void validateMission(const MissionConfig& config,
-                     const PlanningMap& map,
-                     const std::string& source,
-                     int parallel_runs = 1);
-
-/// The start cells: `fleet.starts` as given (validateMission checks them), or spread from the
-/// base position (map centre when unset): free cells with 3 free on-map cells straight ahead
-/// along the start heading, in order of distance from the base (ties: row, then col), each at
-/// least d_1 from the cells already chosen. Throws InputError when not enough cells exist.
-std::vector<geometry::Cell> startCells(const MissionConfig& config,
-                                       const PlanningMap& map,
-                                       const std::string& source);
-
-/// The DMPC rolling-horizon coordinator (section 3.2) with the simulated sensing loop.
+/// The DMPC rolling-horizon coordinator (section 3.2) and its sensing loop.
 ///
 /// Each UAV keeps its own clock (diagonal steps take √2 longer). The UAV with the earliest
 /// clock plans next (ties: lower id) — an event-driven form of the control cycle in which every
 /// working UAV optimizes its L-step plan by DE given the latest shared plans of the UAVs
 /// within d_2 of it, flies `steps_per_cycle` steps of it, observes a frame at every cell it
 /// reaches (Bayes updates of the shared map), and shares the rest of its plan. See
-/// planner/README.md for why this guarantees d_1 at equal times.
+/// planner/README.md for why this guarantees d_1 at equal times. The reports of every frame come
+/// from `observations` (a simulated ground truth, or what was reported).
 class DmpcCoordinator {
  public:
-  DmpcCoordinator(const PlanningMap& map, const MissionConfig& config);
+  /// Both must outlive the coordinator.
+  DmpcCoordinator(const MissionSetup& setup, ObservationSource& observations);
   ~DmpcCoordinator();
   DmpcCoordinator(const DmpcCoordinator&) = delete;
   DmpcCoordinator& operator=(const DmpcCoordinator&) = delete;
 
-  /// Runs the whole mission. Deterministic given config.seed.
+  /// Runs the whole mission. Deterministic given config.seed and the observations.
   MissionResult run(const ProgressCallback& progress = {});
 
  private:

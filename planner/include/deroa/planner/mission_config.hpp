@@ -116,16 +116,15 @@ struct MissionConfig {
 
 /// Reads mission.yaml strictly: an unknown key, a wrong type or a value out of range throws
 /// InputError "<file>:<line>:<col>: key '<section.key>' …". A missing file throws InputError
-/// naming it. Map-independent cross checks (d_1 < d_2, …) run too; map-dependent ones are in
-/// validateMission.
+/// naming it. Checks across keys (d_1 < d_2, …) and against the map are setUpMission's.
 MissionConfig loadMissionConfig(const std::filesystem::path& yaml);
 
 /// The same from YAML text; `source` names it in messages.
 MissionConfig parseMissionConfig(const std::string& yaml_text, const std::string& source);
 
-/// Map-independent checks of a config built in code (ranges, d_1 < d_2, duration ≤ endurance
-/// when given in minutes, scheduled faults naming existing UAVs, the optimizer population
-/// within limits.max_memory_gb). Throws InputError naming the key and `source`.
+/// The map-independent checks of setUpMission (ranges, d_1 < d_2, duration ≤ endurance when
+/// given in minutes, scheduled faults naming existing UAVs, the optimizer population within
+/// limits.max_memory_gb). Throws InputError naming the key and `source`.
 void validateConfig(const MissionConfig& config, const std::string& source);
 
 /// The footprint shape of the config's sensor, with h = fleet.altitude_m (AGL missions, and
@@ -146,20 +145,13 @@ std::optional<EnterableGround> enterableGround(const PlanningMap& map);
 
 /// The footprint shape on `map`. An AMSL mission over an elevation band uses one constant
 /// height for the whole mission: h = altitude_m − mean ground of the enterable cells with data
-/// (the mean height above the ground; validateMission guarantees altitude_m clears the highest
+/// (the mean height above the ground; setUpMission guarantees altitude_m clears the highest
 /// ground). Otherwise as footprintShape(config).
 FootprintShape footprintShape(const MissionConfig& config, const PlanningMap& map);
 
 /// The terrain-following tolerance of the exported legs [m]: fleet.terrain_following_m, by
 /// default altitude_m / 5; 0 for AMSL missions (they fly level).
 double terrainFollowingM(const MissionConfig& config);
-
-/// A note on the automatic start placement (fleet.starts empty), for the CLI to print: the
-/// base (fleet.base_xy, or the map centre) lies in an obstacle cell, or the first UAV starts
-/// more than max(d_1, 2 cells) from it because no nearer cell has free cells straight ahead
-/// (startCells); says how far [km] and where. "" otherwise. Defined next to startCells
-/// (dmpc.cpp); throws InputError like startCells.
-std::string startPlacementNote(const MissionConfig& config, const PlanningMap& map);
 
 /// Mission time T [s] on a grid (duration_steps needs the cell size).
 double missionDurationS(const MissionConfig& config, const geometry::GridSpec& spec);

@@ -11,12 +11,16 @@
 
 namespace deroa::planner {
 
-/// Validates (validateMission with source "mission") and plans a whole mission with the planner
-/// of config.planner.kind (DEROA by default) inside the shared DMPC loop.
-/// Deterministic given config.seed: the same inputs give a byte-identical missionToJson dump.
+/// Plans a whole mission with the planner of config.planner.kind inside the shared DMPC loop,
+/// against the simulated ground truth (SimulatedSearch). Deterministic given config.seed: the
+/// same inputs give a byte-identical missionToJson dump.
+MissionResult planMission(const MissionSetup& setup, const ProgressCallback& progress = {});
+
+/// The same for a config built in code: setUpMission (source config.source, or "mission"),
+/// then planMission.
 MissionResult planMission(const PlanningMap& map,
                           const MissionConfig& config,
-                          ProgressCallback progress = {});
+                          const ProgressCallback& progress = {});
 
 /// mission.json: grid, per UAV status, failure time, track (cells, headings, times, world x,y),
 /// simplified waypoints, turn counts, path length; ground-truth targets. No wall-clock times.

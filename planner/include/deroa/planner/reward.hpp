@@ -40,6 +40,11 @@ struct RewardParams {
   bool memoize_prefixes = true;
 };
 
+/// The reward parameters of a mission: d_1, d_2, τ, speed, L and the β weights of the config,
+/// steps ending after `end_time_s` not flown, terrain occlusion from `visibility` (may be null).
+RewardParams rewardParams(const MissionConfig& config, double end_time_s,
+                          const LineOfSight* visibility);
+
 /// The parts of one plan's reward.
 struct RewardBreakdown {
   bool feasible = false;   ///< S1: no obstacle, no map edge, no neighbour closer than d_1

@@ -22,6 +22,13 @@ inline int uniformIndex(Rng& rng, int n) {
   return static_cast<int>((r * static_cast<std::uint64_t>(n)) >> 32);
 }
 
+/// Stream ids for mixSeed: each random process of a mission has its own engine, so changing
+/// one (e.g. the number of targets) does not shift the others.
+constexpr std::uint64_t kTargetStream = 1;     ///< simulated target positions
+constexpr std::uint64_t kSensorStream = 2;     ///< simulated sensor reports
+constexpr std::uint64_t kFaultStream = 3;      ///< random failure times
+constexpr std::uint64_t kUavStreamBase = 100;  ///< + UAV index: each UAV's optimizer
+
 /// SplitMix64 finalizer: derives independent stream seeds from (seed, stream id).
 inline std::uint64_t mixSeed(std::uint64_t seed, std::uint64_t stream) {
   std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (stream + 1);

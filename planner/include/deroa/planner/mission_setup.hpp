@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "deroa/geometry/grid_spec.hpp"
+#include "deroa/planner/mission_config.hpp"
+#include "deroa/planner/mission_result.hpp"
+#include "deroa/planner/sensor.hpp"
+
+namespace deroa::planner {
+
+/// A mission checked against its map, once, with what follows from the pair. The coordinator
+/// and the experiment runner take it as given; nothing downstream checks the config again.
+struct MissionSetup {
+  MissionConfig config;
+  const PlanningMap* map = nullptr;  ///< outlives the setup
+  std::string source;                ///< names the mission in messages (its mission.yaml)
+  /// Start cell of each UAV (index = id − 1): `fleet.starts` as given, or spread from the base
+  /// position (map centre when unset): free cells with 3 free on-map cells straight ahead
+  /// along the start heading, in order of distance from the base (ties: row, then col), each
+  /// at least d_1 from the cells already chosen.
+  std::vector<geometry::Cell> starts;
+  /// For the CLI to print, "" when all is as expected: with automatic starts, the base lies in
+  /// an obstacle cell, or the first UAV starts more than max(d_1, 2 cells) from it because no
+  /// nearer cell has free cells straight ahead (how far [km] and where).
+  std::string start_note;
+  double duration_s = 0.0;    ///< mission time T [s]
+  FootprintShape footprint;   ///< the sensor footprint on this map (footprintShape(config, map))
+};
+
+/// Checks `config` (validateConfig) and the mission against `map` — the map itself (equal
+/// specs, p ∈ [0,1] without NaN, an enterable cell), start cells on the map, not in
+/// obstacles, at least d_1 apart and with a feasible first step, the base position on the
+/// map, duration (minutes or steps) within the endurance, an AMSL altitude above the highest
+/// enterable ground + terrain_margin_m, with more than one UAV d_2 ≥ d_1 + 2·√2·steps_per_cycle
+/// ·cell (so two UAVs out of communication range cannot close to d_1 within one executed
+/// cycle), enough start cells, and the memory budget of `parallel_runs` such missions at once
+/// (checkPlanningMemory; the map's line of sight must be attached first, its memo counts).
+/// @throws InputError naming `source` and the key.
+MissionSetup setUpMission(const MissionConfig& config,
+                          const PlanningMap& map,
+                          const std::string& source,
+                          int parallel_runs = 1);
+
+}  // namespace deroa::planner

@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <vector>
+
+#include "deroa/planner/mission_config.hpp"
+#include "deroa/planner/mission_result.hpp"
+#include "deroa/planner/rng.hpp"
+
+namespace deroa::planner {
+
+/// What a search found: the targets with their first detections, and the reports.
+struct SearchOutcome {
+  std::vector<TargetResult> targets;
+  int true_detections = 0;
+  int false_alarms = 0;
+};
+
+/// Where the reports of a search come from. The coordinator asks for one report per footprint
+/// cell a UAV sees (enterable, in line of sight) and applies its Bayes update (Eq. 3).
+class ObservationSource {
+ public:
+  virtual ~ObservationSource() = default;
+  /// Whether UAV `uav_id` at `time_s` [s] reports a target in cell `cell` (row·cols + col).
+  virtual bool report(geometry::Cell cell, int cell_index, int uav_id, double time_s) = 0;
+  /// What the search has found so far.
+  virtual SearchOutcome outcome() const = 0;
+};
+
+/// The Monte-Carlo ground truth of the paper's section 4: `mission.targets` targets drawn from
+/// the prior over the enterable cells (at most one per cell; fewer when fewer cells have
+/// p > 0), and every report drawn with P_d where a target is and P_fa elsewhere. Its random
+/// streams derive from the mission seed (kTargetStream, kSensorStream).
+class SimulatedSearch final : public ObservationSource {
+ public:
+  SimulatedSearch(const PlanningMap& map, const MissionConfig& config);
+  bool report(geometry::Cell cell, int cell_index, int uav_id, double time_s) override;
+  SearchOutcome outcome() const override { return outcome_; }
+
+ private:
+  DetectionModel model_;
+  Rng sensor_rng_;
+  std::vector<int> target_at_;  ///< per cell: index into outcome_.targets + 1, 0 = none
+  SearchOutcome outcome_;
+};
+
+}  // namespace deroa::planner

@@ -1,0 +1,269 @@
+// SPDX-License-Identifier: MIT
+#include "deroa/planner/mission_setup.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "deroa/geometry/error.hpp"
+#include "deroa/planner/kinematics.hpp"
+#include "deroa/planner/memory_budget.hpp"
+
+namespace deroa::planner {
+
+namespace {
+
+std::string cellText(geometry::Cell c) {
+  return "[" + std::to_string(c.row) + ", " + std::to_string(c.col) + "]";
+}
+
+std::string num(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// Automatic start placement: a start cell needs this many free, on-map cells straight ahead
+// along fleet.start_heading_deg. The whole fleet shares that heading and speed, so flying
+// straight keeps the starting distances (all >= d_1): no UAV's start can block another's first
+// steps, and a UAV cannot start facing the map edge, a wall or a one-cell dead end.
+constexpr int kStartRunSteps = 3;
+
+bool freeCell(const PlanningMap& map, geometry::Cell c) {
+  return map.prior.spec().contains(c) && map.obstacle(c) == 0;
+}
+
+geometry::Cell stepCell(geometry::Cell c, int heading) {
+  return {c.row + kHeadingDRow[heading], c.col + kHeadingDCol[heading]};
+}
+
+/// Free on-map cells straight ahead of `c` along `heading`, counted up to `max_steps`.
+int clearRun(const PlanningMap& map, geometry::Cell c, int heading, int max_steps) {
+  int n = 0;
+  while (n < max_steps) {
+    c = stepCell(c, heading);
+    if (!freeCell(map, c)) {
+      break;
+    }
+    ++n;
+  }
+  return n;
+}
+
+/// "" when a first step (turn −1, 0 or +1 into a free on-map cell) exists from `c`, else why
+/// not: each of the three cells and what is wrong with it.
+std::string firstStepProblem(const PlanningMap& map, geometry::Cell c, int heading) {
+  std::string why;
+  for (const Turn t : {-1, 0, 1}) {
+    const geometry::Cell n = stepCell(c, turnedHeading(heading, t));
+    if (freeCell(map, n)) {
+      return "";
+    }
+    why += (why.empty() ? "" : ", ") + cellText(n) +
+           (map.prior.spec().contains(n) ? " is an obstacle" : " is off the map");
+  }
+  return why;
+}
+
+
+/// The map-dependent checks of setUpMission (see mission_setup.hpp), before the starts.
+void checkAgainstMap(const MissionConfig& config, const PlanningMap& map,
+                     const std::string& source) {
+  const geometry::GridSpec& spec = map.prior.spec();
+  if (spec.rows <= 0 || spec.cols <= 0 || !(spec.cell_size > 0.0)) {
+    throw InputError(source, "the planning map is empty or has no cell size");
+  }
+  if (map.obstacle.spec().rows != spec.rows || map.obstacle.spec().cols != spec.cols) {
+    throw InputError(source, "the planning map's obstacle band differs in size from its prior");
+  }
+  int enterable = 0;
+  for (int r = 0; r < spec.rows; ++r) {
+    for (int c = 0; c < spec.cols; ++c) {
+      const float p = map.prior(r, c);
+      if (!(p >= 0.0F && p <= 1.0F)) {
+        throw InputError(source, "the planning map's prior at cell " + cellText({r, c}) + " is " +
+                                     num(p) + ", outside [0, 1]");
+      }
+      enterable += map.obstacle(r, c) == 0 ? 1 : 0;
+    }
+  }
+  if (enterable == 0) {
+    throw InputError(source, "the planning map has no enterable (non-obstacle) cell");
+  }
+  if (config.duration_steps) {
+    const double t = missionDurationS(config, spec);
+    if (t > config.endurance_s) {
+      throw InputError(source,
+                       "key 'mission.duration_steps' (" + std::to_string(*config.duration_steps) +
+                           " steps = " + num(t / 60.0) + " min) exceeds the endurance " +
+                           "'fleet.endurance_h' (" + num(config.endurance_s / 3600.0) + " h)");
+    }
+  }
+  const double margin =
+      config.separation_m + 2.0 * std::sqrt(2.0) * config.planner.steps_per_cycle * spec.cell_size;
+  if (config.uav_count > 1 && config.comm_range_m < margin) {  // one UAV meets nobody
+    throw InputError(source, "key 'mission.comm_range_m' (d_2 = " + num(config.comm_range_m) +
+                                 " m) must be at least separation_m + 2*sqrt(2)*steps_per_cycle*"
+                                 "cell_size = " +
+                                 num(margin) +
+                                 " m, so UAVs out of range cannot close to d_1 within a cycle");
+  }
+  for (std::size_t i = 0; i < config.starts.size(); ++i) {
+    const geometry::Cell c = config.starts[i];
+    const std::string key = "fleet.starts[" + std::to_string(i) + "]";
+    if (!spec.contains(c)) {
+      throw InputError(source, "key '" + key + "' = " + cellText(c) + " is off the map (rows 0.." +
+                                   std::to_string(spec.rows - 1) + ", cols 0.." +
+                                   std::to_string(spec.cols - 1) + ")");
+    }
+    if (map.obstacle(c) != 0) {
+      throw InputError(source, "key '" + key + "' = " + cellText(c) + " is inside an obstacle");
+    }
+    const std::string stuck = firstStepProblem(map, c, config.start_heading);
+    if (!stuck.empty()) {
+      throw InputError(source, "key '" + key + "' = " + cellText(c) +
+                                   " has no feasible first step with 'fleet.start_heading_deg' = " +
+                                   std::to_string(45 * config.start_heading) + " (a step turns " +
+                                   "-45, 0 or +45 deg): " + stuck +
+                                   "; choose another cell or heading");
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      const double d =
+          (geometry::cellCenter(spec, c) - geometry::cellCenter(spec, config.starts[j])).norm();
+      if (d < config.separation_m) {
+        throw InputError(source, "key '" + key + "' = " + cellText(c) + " is " + num(d) +
+                                     " m from fleet.starts[" + std::to_string(j) +
+                                     "], closer than 'mission.separation_m' (" +
+                                     num(config.separation_m) + " m)");
+      }
+    }
+  }
+  if (config.altitude_reference == AltitudeReference::Amsl) {
+    // The planner does not steer around terrain: an AMSL mission has to clear the highest
+    // ground it may fly over, i.e. of every enterable cell.
+    if (const std::optional<EnterableGround> ground = enterableGround(map)) {
+      const double need = ground->highest_m + config.terrain_margin_m;
+      if (config.altitude_m < need) {
+        std::ostringstream s;
+        s << std::fixed << std::setprecision(1) << "key 'fleet.altitude_m' (" << config.altitude_m
+          << " m AMSL) is below the highest ground of the enterable cells ("
+          << ground->highest_m << " m at cell " << cellText(ground->highest_cell)
+          << ") + 'fleet.terrain_margin_m' (" << config.terrain_margin_m << " m) = " << need
+          << " m; the planner does not steer around terrain, so raise the altitude or use "
+             "'fleet.altitude_reference: agl'";
+        throw InputError(source, s.str());
+      }
+    }
+  }
+  if (config.base_xy && !geometry::cellAt(spec, *config.base_xy)) {
+    throw InputError(source, "key 'fleet.base_xy' = [" + num(config.base_xy->x()) + ", " +
+                                 num(config.base_xy->y()) + "] is off the map (x " +
+                                 num(spec.minX()) + ".." + num(spec.maxX()) + ", y " +
+                                 num(spec.minY()) + ".." + num(spec.maxY()) + ")");
+  }
+}
+
+/// fleet.starts as given (checkAgainstMap checks them), or cells spread from the base (see
+/// MissionSetup::starts).
+std::vector<geometry::Cell> startCells(const MissionConfig& config,
+                                       const PlanningMap& map,
+                                       const std::string& source) {
+  if (!config.starts.empty()) {
+    return config.starts;
+  }
+  const geometry::GridSpec& spec = map.prior.spec();
+  const Eigen::Vector2d base = config.base_xy.value_or(
+      Eigen::Vector2d(0.5 * (spec.minX() + spec.maxX()), 0.5 * (spec.minY() + spec.maxY())));
+  struct Candidate {
+    double d2;
+    geometry::Cell cell;
+  };
+  std::vector<Candidate> candidates;
+  for (int r = 0; r < spec.rows; ++r) {
+    for (int c = 0; c < spec.cols; ++c) {
+      if (map.obstacle(r, c) == 0 &&
+          clearRun(map, {r, c}, config.start_heading, kStartRunSteps) == kStartRunSteps) {
+        candidates.push_back({(geometry::cellCenter(spec, {r, c}) - base).squaredNorm(), {r, c}});
+      }
+    }
+  }
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+    if (a.d2 != b.d2) {
+      return a.d2 < b.d2;
+    }
+    return a.cell.row != b.cell.row ? a.cell.row < b.cell.row : a.cell.col < b.cell.col;
+  });
+  std::vector<geometry::Cell> chosen;
+  for (const auto& cand : candidates) {
+    const Eigen::Vector2d p = geometry::cellCenter(spec, cand.cell);
+    bool ok = true;
+    for (const auto& c : chosen) {
+      if ((geometry::cellCenter(spec, c) - p).norm() < config.separation_m) {
+        ok = false;
+        break;
+      }
+    }
+    if (ok) {
+      chosen.push_back(cand.cell);
+      if (static_cast<int>(chosen.size()) == config.uav_count) {
+        return chosen;
+      }
+    }
+  }
+  throw InputError(source, "key 'fleet.base_xy': cannot place " + std::to_string(config.uav_count) +
+                               " UAVs on free cells at least 'mission.separation_m' apart with " +
+                               std::to_string(kStartRunSteps) + " free cells straight ahead " +
+                               "along 'fleet.start_heading_deg'");
+}
+
+/// MissionSetup::start_note for `first`, the first UAV's start.
+std::string startPlacementNote(const MissionConfig& config, const PlanningMap& map,
+                               geometry::Cell first) {
+  if (!config.starts.empty() || config.uav_count < 1) {
+    return "";
+  }
+  const geometry::GridSpec& spec = map.prior.spec();
+  const Eigen::Vector2d base = config.base_xy.value_or(
+      Eigen::Vector2d(0.5 * (spec.minX() + spec.maxX()), 0.5 * (spec.minY() + spec.maxY())));
+  const double d = (geometry::cellCenter(spec, first) - base).norm();
+  const auto base_cell = geometry::cellAt(spec, base);
+  const bool in_obstacle = base_cell && map.obstacle(*base_cell) != 0;
+  const double far_m = std::max(config.separation_m, 2.0 * spec.cell_size);
+  if (!in_obstacle && d <= far_m) {
+    return "";
+  }
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(0);
+  if (config.base_xy) {
+    s << "'fleet.base_xy' [" << base.x() << ", " << base.y() << "]";
+  } else {
+    s << "the map centre (fleet.base_xy unset)";
+  }
+  s << (in_obstacle ? " lies in an obstacle / no-fly cell"
+                    : " has no start cell near it with " + std::to_string(kStartRunSteps) +
+                          " free cells straight ahead")
+    << "; the first UAV starts " << std::setprecision(2) << d / 1000.0 << " km from it, at cell "
+    << cellText(first);
+  return s.str();
+}
+
+}  // namespace
+
+MissionSetup setUpMission(const MissionConfig& config, const PlanningMap& map,
+                          const std::string& source, int parallel_runs) {
+  validateConfig(config, source);
+  checkAgainstMap(config, map, source);
+  MissionSetup setup;
+  setup.config = config;
+  setup.map = &map;
+  setup.source = source;
+  setup.starts = startCells(config, map, source);
+  setup.start_note = startPlacementNote(config, map, setup.starts.front());
+  setup.duration_s = missionDurationS(config, map.prior.spec());
+  setup.footprint = footprintShape(config, map);
+  checkPlanningMemory(config, map, source, parallel_runs);
+  return setup;
+}
+
+}  // namespace deroa::planner

@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: MIT
+#include "deroa/planner/search_simulation.hpp"
+
+namespace deroa::planner {
+
+SimulatedSearch::SimulatedSearch(const PlanningMap& map, const MissionConfig& config)
+    : model_(config.detection), sensor_rng_(mixSeed(config.seed, kSensorStream)) {
+  const geometry::GridSpec& spec = map.prior.spec();
+  Rng rng(mixSeed(config.seed, kTargetStream));
+  const int n = static_cast<int>(spec.cellCount());
+  std::vector<double> w(static_cast<std::size_t>(n), 0.0);
+  for (int i = 0; i < n; ++i) {
+    const geometry::Cell c{i / spec.cols, i % spec.cols};
+    w[static_cast<std::size_t>(i)] = map.obstacle(c) == 0 ? map.prior(c) : 0.0;
+  }
+  target_at_.assign(static_cast<std::size_t>(n), 0);
+  for (int k = 0; k < config.target_count; ++k) {
+    double total = 0.0;
+    for (const double v : w) {
+      total += v;
+    }
+    if (!(total > 0.0)) {
+      break;  // fewer cells with p > 0 than targets: the rest cannot be placed
+    }
+    const double u = uniform01(rng) * total;
+    double acc = 0.0;
+    int pick = -1;
+    for (int i = 0; i < n; ++i) {
+      if (w[static_cast<std::size_t>(i)] <= 0.0) {
+        continue;
+      }
+      acc += w[static_cast<std::size_t>(i)];
+      pick = i;
+      if (u < acc) {
+        break;
+      }
+    }
+    w[static_cast<std::size_t>(pick)] = 0.0;
+    TargetResult t;
+    t.cell = {pick / spec.cols, pick % spec.cols};
+    t.xy = geometry::cellCenter(spec, t.cell);
+    outcome_.targets.push_back(t);
+    target_at_[static_cast<std::size_t>(pick)] = static_cast<int>(outcome_.targets.size());
+  }
+}
+
+bool SimulatedSearch::report(geometry::Cell /*cell*/, int cell_index, int uav_id,
+                             double time_s) {
+  const int target = target_at_[static_cast<std::size_t>(cell_index)];
+  const double draw = uniform01(sensor_rng_);
+  const bool detected = target > 0 ? draw < model_.p_d : draw < model_.p_fa;
+  if (detected && target > 0) {
+    ++outcome_.true_detections;
+    TargetResult& t = outcome_.targets[static_cast<std::size_t>(target - 1)];
+    if (!t.found) {
+      t.found = true;
+      t.first_detection_s = time_s;
+      t.found_by = uav_id;
+    }
+  } else if (detected) {
+    ++outcome_.false_alarms;
+  }
+  return detected;
+}
+
+}  // namespace deroa::planner
