@@ -31,6 +31,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(octomap REQUIRED)
+find_package(OpenSSL REQUIRED)
 
 # OctoMap 1.9 exports plain variables; wrap them once.
 add_library(deroa_octomap INTERFACE)

@@ -5,6 +5,7 @@ add_library(deroa_geometry
   src/gdal_scope.cpp
   src/geotiff.cpp
   src/grid_spec.cpp
+  src/input_file.cpp
   src/layered_grid.cpp
   src/memory.cpp
   src/polygon.cpp

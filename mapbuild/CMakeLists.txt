@@ -17,5 +17,5 @@ add_library(deroa::mapbuild ALIAS deroa_mapbuild)
 target_include_directories(deroa_mapbuild PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(deroa_mapbuild
   PUBLIC deroa::geometry nlohmann_json::nlohmann_json opencv_core
-  PRIVATE GDAL::GDAL opencv_imgproc opencv_imgcodecs yaml-cpp)
+  PRIVATE GDAL::GDAL OpenSSL::Crypto opencv_imgproc opencv_imgcodecs yaml-cpp)
 deroa_target_defaults(deroa_mapbuild)

@@ -12,6 +12,7 @@ packages=(
   libyaml-cpp-dev
   libcli11-dev
   nlohmann-json3-dev
+  libssl-dev                      # SHA-256 of inputs and bundle files (libcrypto)
   libgtest-dev libgmock-dev libbenchmark-dev
   libtbb-dev
   clang libclang-rt-14-dev        # sanitizer build and libFuzzer targets

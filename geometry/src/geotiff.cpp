@@ -13,6 +13,7 @@
 #include "deroa/geometry/atomic_file.hpp"
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/gdal_scope.hpp"
+#include "deroa/geometry/input_file.hpp"
 
 namespace deroa::geometry {
 
@@ -75,6 +76,7 @@ void writeGeoTiff(const std::filesystem::path& path, const LayeredGrid& grid) {
 LayeredGrid readGeoTiff(const std::filesystem::path& path, double max_bytes) {
   GdalScope gdal;
   const std::string name = path.string();
+  requireRegularFile(path, "a GeoTIFF raster");
   DatasetPtr ds(GDALDataset::FromHandle(
       GDALOpenEx(name.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr)));
   if (!ds) throw InputError(name, "cannot open as a raster" + gdal.lastError());

@@ -1,10 +1,14 @@
 // SPDX-License-Identifier: MIT
 #include "deroa/geometry/yaml_checks.hpp"
 
+#include <algorithm>
 #include <map>
+#include <optional>
 #include <set>
+#include <utility>
 
 #include "deroa/geometry/error.hpp"
+#include "deroa/geometry/input_file.hpp"
 
 namespace deroa::geometry {
 
@@ -38,13 +42,41 @@ void walk(const YAML::Node& node, const std::string& source, const std::string& 
   }
 }
 
+std::string position(const std::string& source, int line, int column) {
+  return source + ":" + std::to_string(line + 1) + ":" + std::to_string(column + 1);
+}
+
+// The tab in the indentation of the last line up to `last_line` (0-based) that has one.
+std::optional<std::pair<int, int>> indentingTab(const std::string& text, int last_line) {
+  std::optional<std::pair<int, int>> found;
+  int line = 0;
+  for (std::size_t start = 0; start <= text.size() && line <= last_line; ++line) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    const std::size_t indent_end = text.find_first_not_of(" \t", start);
+    const std::size_t tab = text.find('\t', start);
+    if (tab < std::min(end, indent_end)) found = {{line, static_cast<int>(tab - start)}};
+    start = end + 1;
+  }
+  return found;
+}
+
 }  // namespace
 
-void rejectYamlDirectory(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw InputError(path.string(), "is a directory, expected a YAML file");
+YAML::Node parseYaml(const std::string& text, const std::string& source) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    if (const auto tab = indentingTab(text, e.mark.line)) {
+      throw InputError(position(source, tab->first, tab->second),
+                       "a tab indents this line; YAML allows only spaces for indentation "
+                       "(replace the tabs with spaces)");
+    }
+    throw InputError(position(source, e.mark.line, e.mark.column), "YAML syntax error: " + e.msg);
   }
+}
+
+YAML::Node loadYamlFile(const std::filesystem::path& path) {
+  return parseYaml(readInputFile(path, "a YAML file"), path.string());
 }
 
 void rejectDuplicateYamlKeys(const YAML::Node& root, const std::string& source) {

@@ -2,11 +2,11 @@
 #include "deroa/mapbuild/bundle.hpp"
 
 #include <cmath>
-#include <fstream>
 
 #include "deroa/geometry/atomic_file.hpp"
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/geotiff.hpp"
+#include "deroa/geometry/input_file.hpp"
 #include "deroa/mapbuild/layer_reader.hpp"
 
 namespace deroa::mapbuild {
@@ -44,9 +44,11 @@ void writeBundle(const fs::path& dir, const MapBundle& bundle,
 
 MapBundle readBundle(const fs::path& dir) {
   const std::string name = dir.string();
-  if (!fs::is_directory(dir)) throw InputError(name, "map bundle not found (expected a folder made by 'deroa map build' or 'deroa map import')");
+  geometry::requireFolder(dir, "a map bundle folder (made by 'deroa map build' or 'deroa map import')",
+                          "map bundle not found (expected a folder made by 'deroa map build' or "
+                          "'deroa map import')");
   const fs::path tif = dir / "layers.tif";
-  if (!fs::exists(tif)) throw InputError(tif.string(), "missing: the bundle has no layers.tif");
+  geometry::requireRegularFile(tif, "a GeoTIFF raster", "missing: the bundle has no layers.tif");
   MapBundle bundle;
   bundle.layers = geometry::readGeoTiff(tif);
   for (const char* band : {"prior", "obstacle"}) {
@@ -76,14 +78,11 @@ MapBundle readBundle(const fs::path& dir) {
   const fs::path polys = dir / "obstacles.geojson";
   const fs::path manifest = dir / "manifest.json";
   for (const fs::path& part : {polys, manifest}) {
-    if (!fs::exists(part)) {
-      throw InputError(part.string(), "missing: the bundle is incomplete (rebuild it with "
-                                      "'deroa map build' or 'deroa map import')");
-    }
+    geometry::requireRegularFile(part, "a file", "missing: the bundle is incomplete (rebuild it "
+                                                 "with 'deroa map build' or 'deroa map import')");
   }
   {
-    std::ifstream in(manifest);
-    bundle.manifest = nlohmann::json::parse(in, nullptr, false);
+    bundle.manifest = nlohmann::json::parse(geometry::readInputFile(manifest, "a JSON file"), nullptr, false);
     if (bundle.manifest.is_discarded()) throw InputError(manifest.string(), "is not valid JSON");
     const auto t = bundle.manifest.find("terrain");
     if (t != bundle.manifest.end() && t->is_object()) {
@@ -92,7 +91,7 @@ MapBundle readBundle(const fs::path& dir) {
         throw InputError(manifest.string(), "key 'terrain.file' must be a string");
       }
       const fs::path bt = dir / (file != t->end() ? file->get<std::string>() : "terrain.bt");
-      if (!fs::exists(bt)) throw InputError(bt.string(), "missing: manifest.json lists a terrain model");
+      geometry::requireRegularFile(bt, "an OctoMap file", "missing: manifest.json lists a terrain model");
       bundle.terrain_bt = bt;
     }
   }

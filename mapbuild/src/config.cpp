@@ -60,7 +60,6 @@ RegionConfig regionConfigFrom(const YamlNode& root, const fs::path& yaml);
 }  // namespace
 
 RegionConfig loadRegionConfig(const fs::path& yaml) {
-  geometry::rejectYamlDirectory(yaml);
   // yaml-cpp throws from lookups in unusual documents (e.g. a mapping used as a key); those
   // are still the user's file to fix, so they become InputErrors with the position.
   try {

@@ -14,6 +14,7 @@
 #include "deroa/geometry/atomic_file.hpp"
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/gdal_scope.hpp"
+#include "deroa/geometry/input_file.hpp"
 #include "deroa/mapbuild/layer_reader.hpp"
 
 namespace deroa::mapbuild {
@@ -38,13 +39,9 @@ struct TransformDeleter {
 };
 using TransformPtr = std::unique_ptr<OGRCoordinateTransformation, TransformDeleter>;
 
-void checkExists(const fs::path& path) {
-  if (!fs::exists(path)) throw InputError(path.string(), "file not found");
-}
-
 DatasetPtr openDataset(const fs::path& path, unsigned flags, const GdalScope& gdal,
                        const char* what) {
-  checkExists(path);
+  geometry::requireRegularFile(path, std::string("a ") + what);
   DatasetPtr ds(GDALDataset::FromHandle(
       GDALOpenEx(path.c_str(), flags | GDAL_OF_READONLY, nullptr, nullptr, nullptr)));
   if (!ds) {

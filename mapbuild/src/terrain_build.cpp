@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "deroa/geometry/error.hpp"
+#include "deroa/geometry/input_file.hpp"
 #include "deroa/mapbuild/layer_reader.hpp"
 
 namespace deroa::mapbuild {
@@ -161,7 +162,7 @@ geometry::TerrainModel readBundleTerrain(const fs::path& dir, const json& manife
   }
   const json& t = manifest["terrain"];
   const fs::path bt = dir / t.value("file", std::string("terrain.bt"));
-  if (!fs::exists(bt)) throw InputError(bt.string(), "missing: the manifest lists a terrain model");
+  geometry::requireRegularFile(bt, "an OctoMap file", "missing: the manifest lists a terrain model");
   if (t.contains("sha256") && t["sha256"].is_string() && sha256File(bt) != t["sha256"].get<std::string>()) {
     throw InputError(bt.string(), "does not match the SHA-256 in manifest.json (damaged or replaced)");
   }

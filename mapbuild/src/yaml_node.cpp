@@ -6,21 +6,14 @@
 #include <set>
 
 #include "deroa/geometry/error.hpp"
+#include "deroa/geometry/yaml_checks.hpp"
 
 namespace deroa::mapbuild::detail {
 
 YamlNode YamlNode::load(const std::filesystem::path& file) {
-  const std::string name = file.string();
-  if (!std::filesystem::exists(file)) throw InputError(name, "file not found");
-  try {
-    YAML::Node root = YAML::LoadFile(name);
-    if (!root.IsMap()) throw InputError(name, "expected a YAML mapping at the top level");
-    return YamlNode(root, name, "");
-  } catch (const YAML::Exception& e) {
-    throw InputError(name + ":" + std::to_string(e.mark.line + 1) + ":" +
-                         std::to_string(e.mark.column + 1),
-                     "YAML syntax error: " + e.msg);
-  }
+  const YAML::Node root = geometry::loadYamlFile(file);
+  if (!root.IsMap()) throw InputError(file.string(), "expected a YAML mapping at the top level");
+  return YamlNode(root, file.string(), "");
 }
 
 YamlNode YamlNode::child(const std::string& key) const {

@@ -268,17 +268,7 @@ ExperimentConfig parseExperiment(const YAML::Node& root,
 
 ExperimentConfig loadExperimentConfig(const std::filesystem::path& yaml, ExperimentKind kind) {
   const std::string source = yaml.string();
-  geometry::rejectYamlDirectory(yaml);
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(source);
-  } catch (const YAML::BadFile&) {
-    throw InputError(source, "cannot read the experiment configuration (missing or unreadable)");
-  } catch (const YAML::Exception& e) {
-    throw InputError(source + ":" + std::to_string(e.mark.line + 1) + ":" +
-                         std::to_string(e.mark.column + 1),
-                     "YAML syntax error: " + e.msg);
-  }
+  const YAML::Node root = geometry::loadYamlFile(yaml);
   if (!root.IsMap()) {
     throw InputError(source, "the experiment file must be a YAML mapping (mission, planners, "
                              "one section per experiment)");

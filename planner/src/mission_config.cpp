@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <set>
@@ -12,6 +11,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "deroa/geometry/error.hpp"
+#include "deroa/geometry/input_file.hpp"
 #include "deroa/geometry/yaml_checks.hpp"
 #include "deroa/planner/memory_budget.hpp"
 #include "deroa/planner/mission_result.hpp"
@@ -388,14 +388,7 @@ MissionConfig parseNode(const YAML::Node& root, const std::string& source) {
 }  // namespace
 
 MissionConfig parseMissionConfig(const std::string& yaml_text, const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::ParserException& e) {
-    throw InputError(
-        source + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1),
-        "YAML syntax error: " + e.msg);
-  }
+  const YAML::Node root = geometry::parseYaml(yaml_text, source);
   if (root && !root.IsNull() && !root.IsMap()) {
     throw InputError(source, "mission file must be a YAML mapping of sections");
   }
@@ -412,14 +405,7 @@ MissionConfig parseMissionConfig(const std::string& yaml_text, const std::string
 }
 
 MissionConfig loadMissionConfig(const std::filesystem::path& yaml) {
-  geometry::rejectYamlDirectory(yaml);
-  std::ifstream in(yaml, std::ios::binary);
-  if (!in) {
-    throw InputError(yaml.string(), "cannot open the mission file");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseMissionConfig(text.str(), yaml.string());
+  return parseMissionConfig(geometry::readInputFile(yaml, "a YAML file"), yaml.string());
 }
 
 void validateConfig(const MissionConfig& c, const std::string& source) {

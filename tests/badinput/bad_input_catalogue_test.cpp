@@ -18,6 +18,11 @@
 //     read_only_output: true    # {out} lies in a folder nobody may write to
 //     file_size_limit_kb: 64    # RLIMIT_FSIZE in the child (SIGXFSZ ignored: writes get EFBIG)
 //     tmpfs_kb: 64              # {out} lies on a tmpfs of that size (root only, else skipped)
+//     symlinks: {name: target}  # symbolic links made in the case copy (after copying, since git
+//                               # cannot hold a link loop): "loop.yaml: loop.yaml", "dem.tif:
+//                               # /dev/zero"; the target is taken as written
+//     fifos: [name]             # named pipes made in the case copy (a reader would block)
+//     folders: [name]           # empty folders made in the case copy (git holds no empty folder)
 // Placeholders: {deroa} the binary, {case} the case copy (also the working folder), {out} the
 // output path, {samples} samples/, {bundle} the Andorra sample map bundle (built once per
 // binary), {mission} the Andorra sample mission folder planned on it.
@@ -56,6 +61,9 @@ struct CaseSetup {
   bool read_only_output = false;
   std::optional<long> file_size_limit_kb;
   std::optional<long> tmpfs_kb;
+  std::map<std::string, std::string> symlinks;
+  std::vector<std::string> fifos;
+  std::vector<std::string> folders;
 };
 
 struct BadCase {
@@ -82,6 +90,9 @@ BadCase loadCase(const fs::path& dir) {
     c.setup.read_only_output = s["read_only_output"].as<bool>(false);
     if (s["file_size_limit_kb"]) c.setup.file_size_limit_kb = s["file_size_limit_kb"].as<long>();
     if (s["tmpfs_kb"]) c.setup.tmpfs_kb = s["tmpfs_kb"].as<long>();
+    c.setup.symlinks = s["symlinks"].as<std::map<std::string, std::string>>(c.setup.symlinks);
+    c.setup.fifos = s["fifos"].as<std::vector<std::string>>(c.setup.fifos);
+    c.setup.folders = s["folders"].as<std::vector<std::string>>(c.setup.folders);
   }
   return c;
 }
@@ -137,15 +148,29 @@ fs::path sampleOutput(const std::string& what) {
   return result;
 }
 
-/// Every entry under `root` (relative path → file bytes, or "<dir>").
+/// Every entry under `root` (relative path → file bytes, "<dir>", "<fifo>" or "<link to
+/// target>"); links are not followed (they may loop or lead to /dev/zero).
 std::map<std::string, std::string> snapshot(const fs::path& root) {
   std::map<std::string, std::string> entries;
   for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator();
        ++it) {
-    const std::string rel = fs::relative(it->path(), root).string();
-    entries[rel] = it->is_directory() ? std::string("<dir>") : readFile(it->path());
+    const std::string rel = it->path().lexically_relative(root).string();
+    const fs::file_type type = it->symlink_status().type();
+    entries[rel] = type == fs::file_type::symlink ? "<link to " + fs::read_symlink(it->path()).string() + ">"
+                   : type == fs::file_type::directory ? std::string("<dir>")
+                   : type == fs::file_type::fifo      ? std::string("<fifo>")
+                                                      : readFile(it->path());
   }
   return entries;
+}
+
+/// The setup's links, FIFOs and empty folders, made in the case copy.
+void makeSpecialFiles(const CaseSetup& setup, const fs::path& work) {
+  for (const auto& [name, target] : setup.symlinks) fs::create_symlink(target, work / name);
+  for (const auto& name : setup.fifos) {
+    ASSERT_EQ(::mkfifo((work / name).c_str(), 0644), 0) << name << ": " << std::strerror(errno);
+  }
+  for (const auto& name : setup.folders) fs::create_directory(work / name);
 }
 
 /// True when a file can be created in `dir` (then removed again).
@@ -191,6 +216,7 @@ TEST_P(BadInputCatalogue, FailsCleanly) {
   const fs::path work = scratch / "case";
   fs::copy(kCatalogue / c.name, work, fs::copy_options::recursive);
   fs::remove(work / "case.yaml");
+  ASSERT_NO_FATAL_FAILURE(makeSpecialFiles(c.setup, work));
 
   fs::path out_parent = scratch.path();
   TmpfsMount mounted;  // declared after scratch: unmounted before scratch is removed

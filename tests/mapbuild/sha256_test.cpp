@@ -24,15 +24,19 @@ TEST(Sha256File, FipsTestVectors) {
             "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
 }
 
-TEST(Sha256File, MissingFileIsAnInputErrorNamingIt) {
+TEST(Sha256File, MissingFileIsAnInputErrorNamingItAndTheReason) {
   test::TempDir dir;
   const auto path = dir / "absent.bin";
   try {
     sha256File(path);
     FAIL() << "no exception";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos);
+    EXPECT_EQ(std::string(e.what()), path.string() + ": not found (No such file or directory)");
   }
+}
+
+TEST(Sha256File, ADeviceIsRefusedInsteadOfReadForEver) {
+  EXPECT_THROW(sha256File("/dev/zero"), InputError);
 }
 
 }  // namespace

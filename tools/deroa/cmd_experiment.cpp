@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <limits>
@@ -23,6 +22,7 @@
 #include "planning_map.hpp"
 #include "deroa/geometry/atomic_file.hpp"
 #include "deroa/geometry/error.hpp"
+#include "deroa/geometry/input_file.hpp"
 #include "deroa/mapbuild/bundle.hpp"
 #include "deroa/mapbuild/layer_reader.hpp"
 #include "deroa/mapbuild/preview.hpp"
@@ -54,15 +54,7 @@ struct MergeOptions {
   std::string out;
 };
 
-std::string readText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) {
-    throw InputError(p.string(), "cannot read the file");
-  }
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string readText(const fs::path& p) { return geometry::readInputFile(p, "a file"); }
 
 /// The resolved experiment as YAML (what `merge` reloads), beside a copy of the mission.
 std::string resolvedYaml(const planner::ExperimentConfig& c) {
@@ -221,8 +213,9 @@ void writeReport(const fs::path& tmp,
 /// terrain model's presence is part of it too. No path: shards of a cluster see other paths.
 std::string mapIdentity(const std::string& bundle) {
   const fs::path dir(bundle);
+  std::error_code ec;
   return "manifest.json sha256: " + mapbuild::sha256File(dir / "manifest.json") +
-         "\nterrain.bt: " + (fs::exists(dir / "terrain.bt") ? "yes" : "no") + "\n";
+         "\nterrain.bt: " + (fs::exists(dir / "terrain.bt", ec) ? "yes" : "no") + "\n";
 }
 
 /// "i/n" with 0 <= i < n, digits only; nullopt otherwise.

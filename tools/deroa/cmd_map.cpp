@@ -11,6 +11,7 @@
 #include "output_folder.hpp"
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/geotiff.hpp"
+#include "deroa/geometry/input_file.hpp"
 #include "deroa/mapbuild/bundle.hpp"
 #include "deroa/mapbuild/layer_reader.hpp"
 #include "deroa/mapbuild/map_builder.hpp"
@@ -118,7 +119,7 @@ int mapInfo(const std::string& dir) {
 
 int mapImport(const std::string& prior_path, const std::string& obstacles_path, double buffer_m,
               const std::string& out_dir) {
-  if (!fs::exists(prior_path)) throw InputError(prior_path, "file not found");
+  geometry::requireRegularFile(prior_path, "a raster");
   checkOutputFolder(out_dir, "manifest.json", "deroa map bundle", {prior_path, obstacles_path});
   geometry::LayeredGrid source = geometry::readGeoTiff(prior_path);
   geometry::GridSpec spec = source.spec();

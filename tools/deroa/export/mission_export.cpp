@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <initializer_list>
 #include <limits>
 #include <sstream>
@@ -12,6 +11,7 @@
 #include "deroa/geometry/atomic_file.hpp"
 #include "deroa/geometry/crs_transform.hpp"
 #include "deroa/geometry/error.hpp"
+#include "deroa/geometry/input_file.hpp"
 
 namespace deroa::cli {
 
@@ -79,10 +79,9 @@ geometry::Ring ring(const json& v, const std::string& file, const std::string& w
 }
 
 json readJson(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string(), "cannot open the file");
+  const std::string text = geometry::readInputFile(file, "a JSON file");
   try {
-    return json::parse(in);
+    return json::parse(text);
   } catch (const json::exception& e) {
     throw InputError(file.string(), std::string("not valid JSON (") + e.what() + ")");
   }
@@ -445,21 +444,15 @@ ExportMission prepareMission(const json& mission,
 }
 
 ExportMission loadMissionDir(const fs::path& dir, const ExportOptions& options) {
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) {
-    throw InputError(dir.string(), fs::exists(dir, ec) ? "is not a folder (expected the output "
-                                                         "folder of deroa plan)"
-                                                       : "mission folder not found");
-  }
+  geometry::requireFolder(dir, "the output folder of deroa plan", "mission folder not found");
   const fs::path mission_file = dir / "mission.json";
   const fs::path map_file = dir / "map.json";
-  if (!fs::exists(mission_file, ec)) {
-    throw InputError(mission_file.string(), "not found (is this the output folder of deroa plan?)");
-  }
-  if (!fs::exists(map_file, ec)) {
-    throw InputError(map_file.string(), "not found: the mission was planned by a deroa without "
-                                        "export support; run deroa plan again");
-  }
+  geometry::requireRegularFile(mission_file, "a JSON file",
+                               "not found (is this the output folder of deroa plan?)");
+  geometry::requireRegularFile(map_file, "a JSON file",
+                               "not found: the mission was planned by a deroa without export "
+                               "support; run deroa plan again");
+  std::error_code ec;
   const json mission = readJson(mission_file);
   const json map = readJson(map_file);
   json metrics;

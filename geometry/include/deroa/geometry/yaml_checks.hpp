@@ -8,9 +8,15 @@
 
 namespace deroa::geometry {
 
-/// Throws InputError when `path` is a directory: it opens as a stream that reads nothing, which
-/// a loader would take for an empty file (every default).
-void rejectYamlDirectory(const std::filesystem::path& path);
+/// Parses a YAML document. A syntax error throws InputError "<source>:line:col: YAML syntax
+/// error: ..."; when a tab indents the failing line or one above it, the message names that tab
+/// instead (YAML allows only spaces in indentation; yaml-cpp calls it "illegal map value").
+YAML::Node parseYaml(const std::string& text, const std::string& source);
+
+/// Reads and parses a YAML file. Throws InputError when it is not a regular file (a folder would
+/// open as a stream that reads nothing, which a loader would take for an empty file: every
+/// default), cannot be read, or does not parse (as parseYaml).
+YAML::Node loadYamlFile(const std::filesystem::path& path);
 
 /// Throws InputError ("<source>:line:col", naming the key path and the first line) when a
 /// mapping anywhere under `root` gives the same key twice: yaml-cpp keeps both entries and a

@@ -1,0 +1,3 @@
+mission: mission.yaml
+robustness:
+	times_min: [30]

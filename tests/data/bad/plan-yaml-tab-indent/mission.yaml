@@ -1,0 +1,3 @@
+fleet:
+  count: 2
+	speed_kmh: 54
