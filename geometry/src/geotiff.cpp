@@ -79,7 +79,7 @@ LayeredGrid readGeoTiff(const std::filesystem::path& path, double max_bytes) {
   requireRegularFile(path, "a GeoTIFF raster");
   DatasetPtr ds(GDALDataset::FromHandle(
       GDALOpenEx(name.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr)));
-  if (!ds) throw InputError(name, "cannot open as a raster" + gdal.lastError());
+  if (!ds) throw InputError(name, gdal.openFailure(path, GDAL_OF_RASTER, "raster"));
   double gt[6];
   if (ds->GetGeoTransform(gt) != CE_None) throw InputError(name, "raster has no georeference" + gdal.lastError());
   if (!std::all_of(gt, gt + 6, [](double v) { return std::isfinite(v); }) || !(gt[1] > 0.0)) {

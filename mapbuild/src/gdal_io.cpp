@@ -44,11 +44,7 @@ DatasetPtr openDataset(const fs::path& path, unsigned flags, const GdalScope& gd
   geometry::requireRegularFile(path, std::string("a ") + what);
   DatasetPtr ds(GDALDataset::FromHandle(
       GDALOpenEx(path.c_str(), flags | GDAL_OF_READONLY, nullptr, nullptr, nullptr)));
-  if (!ds) {
-    throw InputError(path.string(), std::string("cannot open as a ") + what +
-                                        " (unreadable, corrupt or unsupported format)" +
-                                        gdal.lastError());
-  }
+  if (!ds) throw InputError(path.string(), gdal.openFailure(path, flags, what));
   return ds;
 }
 
@@ -271,6 +267,8 @@ LinesRead readLines(const VectorSource& src, const std::string& grid_wkt,
     layer->SetSpatialFilterRect(window[0], window[1], window[2], window[3]);
   }
   layer->ResetReading();
+  long in_window = 0;
+  std::string first_type;  // of the first feature in the window that gave no line
   for (auto& feature : *layer) {
     OGRGeometry* g = feature->GetGeometryRef();
     if (g == nullptr || g->IsEmpty()) continue;
@@ -281,9 +279,20 @@ LinesRead readLines(const VectorSource& src, const std::string& grid_wkt,
     OGREnvelope env;
     g->getEnvelope(&env);
     if (!boxesMeet({env.MinX, env.MinY, env.MaxX, env.MaxY}, window)) continue;
+    ++in_window;
     const std::size_t before = out.lines.size();
     collectLines(g, out.lines);
-    if (out.lines.size() > before) ++out.features_used;
+    if (out.lines.size() > before) {
+      ++out.features_used;
+    } else if (first_type.empty()) {
+      first_type = OGRGeometryTypeToName(g->getGeometryType());
+    }
+  }
+  if (out.lines.empty() && in_window > 0) {
+    throw InputError(name, "none of the layer's " + std::to_string(in_window) +
+                               " features within reach of the region has a line geometry (the "
+                               "first is a " + first_type + "); roads need LineString or "
+                               "MultiLineString features (polygons count by their rings)");
   }
   if (out.lines.empty()) {
     throw InputError(name, "none of the layer's " + std::to_string(out.features_in_layer) +

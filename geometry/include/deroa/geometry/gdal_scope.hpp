@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <filesystem>
 #include <string>
 
 namespace deroa::geometry {
@@ -16,6 +17,13 @@ class GdalScope {
 
   /// The last error GDAL reported inside this scope ("" if none), prefixed with "; GDAL: ".
   std::string lastError() const;
+
+  /// Why GDALOpenEx(path, `open_flags`) has just failed, for an InputError on `path`: the file is
+  /// the other kind of dataset ("is a vector file (GeoJSON), expected a raster"), a format GDAL
+  /// knows that holds no layer (a GeoPackage without tables), or unreadable with GDAL's message.
+  /// `what` names what was expected, e.g. "raster".
+  std::string openFailure(const std::filesystem::path& path, unsigned open_flags,
+                          const std::string& what) const;
 };
 
 }  // namespace deroa::geometry
