@@ -1,6 +1,7 @@
 add_library(deroa_mapbuild
   src/bundle.cpp
   src/config.cpp
+  src/dem_checks.cpp
   src/factors.cpp
   src/fusion.cpp
   src/gdal_io.cpp

@@ -110,4 +110,34 @@ std::pair<double, double> finiteRange(const Raster<float>& raster) {
   return {lo, hi};
 }
 
+MissingCells missingCells(const Raster<float>& raster, const std::array<double, 4>& footprint) {
+  const geometry::GridSpec& spec = raster.spec();
+  const double tolerance = 1e-6 * spec.cell_size;
+  MissingCells out;
+  for (int r = 0; r < raster.rows(); ++r) {
+    const double top = spec.maxY() - r * spec.cell_size;
+    const bool rows_inside = top - spec.cell_size >= footprint[1] - tolerance && top <= footprint[3] + tolerance;
+    for (int c = 0; c < raster.cols(); ++c) {
+      if (!std::isnan(raster(r, c))) continue;
+      const double left = spec.minX() + c * spec.cell_size;
+      const bool inside = rows_inside && left >= footprint[0] - tolerance &&
+                          left + spec.cell_size <= footprint[2] + tolerance;
+      ++(inside ? out.voids : out.outside);
+    }
+  }
+  return out;
+}
+
+std::string describeMissing(const MissingCells& missing, const std::string& layer_name) {
+  const auto cells = [](long n) { return std::to_string(n) + (n == 1 ? " cell" : " cells"); };
+  std::string text;
+  if (missing.voids > 0) text = cells(missing.voids) + " on voids of " + layer_name;
+  if (missing.outside > 0) {
+    text += (text.empty() ? cells(missing.outside) + " outside " + layer_name
+                          : " and " + cells(missing.outside) + " outside it") +
+            " (the grid reaches past it)";
+  }
+  return text;
+}
+
 }  // namespace deroa::mapbuild

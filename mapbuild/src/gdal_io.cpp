@@ -365,18 +365,51 @@ std::vector<geometry::Building> readBuildings(const BuildingSource& src, const s
   return out;
 }
 
+namespace {
+
+// A raster's dataset, its band, georeference and CRS, checked as every raster reader checks them.
+struct OpenRaster {
+  DatasetPtr ds;
+  GDALRasterBand* band = nullptr;
+  double gt[6] = {};
+};
+
+OpenRaster openRaster(const fs::path& path, int band, const GdalScope& gdal) {
+  const std::string name = path.string();
+  OpenRaster r{openDataset(path, GDAL_OF_RASTER, gdal, "raster")};
+  if (band < 1 || band > r.ds->GetRasterCount()) {
+    throw InputError(name, "has no band " + std::to_string(band) + " (it has " +
+                               std::to_string(r.ds->GetRasterCount()) + ")");
+  }
+  if (r.ds->GetGeoTransform(r.gt) != CE_None) throw InputError(name, "raster has no georeference" + gdal.lastError());
+  if (r.ds->GetSpatialRef() == nullptr) throw InputError(name, "raster has no CRS" + gdal.lastError());
+  r.band = r.ds->GetRasterBand(band);
+  return r;
+}
+
+double cellSizeIn(const OpenRaster& r, const std::string& grid_wkt, const std::string& name) {
+  const double* gt = r.gt;
+  const double x1 = gt[0] + gt[1] * r.ds->GetRasterXSize();
+  const double y1 = gt[3] + gt[5] * r.ds->GetRasterYSize();
+  TransformPtr ct = transformTo(*r.ds->GetSpatialRef(), grid_wkt, name);
+  const auto box = transformBox(
+      {std::min(gt[0], x1), std::min(gt[3], y1), std::max(gt[0], x1), std::max(gt[3], y1)},
+      ct.get(), name);
+  const double area = (box[2] - box[0]) * (box[3] - box[1]);
+  return std::sqrt(area / (static_cast<double>(r.ds->GetRasterXSize()) * r.ds->GetRasterYSize()));
+}
+
+// Strips of about this many cells.
+constexpr double kStripCells = 4e6;
+
+}  // namespace
+
 Raster<float> readRasterOnGrid(const fs::path& path, int band, const GridSpec& spec,
                                Resampling resampling) {
   GdalScope gdal;
   const std::string name = path.string();
-  DatasetPtr ds = openDataset(path, GDAL_OF_RASTER, gdal, "raster");
-  if (band < 1 || band > ds->GetRasterCount()) {
-    throw InputError(name, "has no band " + std::to_string(band) + " (it has " +
-                               std::to_string(ds->GetRasterCount()) + ")");
-  }
-  double gt[6];
-  if (ds->GetGeoTransform(gt) != CE_None) throw InputError(name, "raster has no georeference" + gdal.lastError());
-  if (ds->GetSpatialRef() == nullptr) throw InputError(name, "raster has no CRS" + gdal.lastError());
+  const OpenRaster raster = openRaster(path, band, gdal);
+  GDALDataset* ds = raster.ds.get();
 
   // Select the band (in-memory VRT), then warp it onto the grid.
   CPLStringList translate_args;
@@ -387,7 +420,7 @@ Raster<float> readRasterOnGrid(const fs::path& path, int band, const GridSpec& s
   std::unique_ptr<GDALTranslateOptions, decltype(&GDALTranslateOptionsFree)> topts(
       GDALTranslateOptionsNew(translate_args.List(), nullptr), GDALTranslateOptionsFree);
   DatasetPtr vrt(GDALDataset::FromHandle(
-      GDALTranslate("", GDALDataset::ToHandle(ds.get()), topts.get(), nullptr)));
+      GDALTranslate("", GDALDataset::ToHandle(ds), topts.get(), nullptr)));
   if (!vrt) throw InputError(name, "cannot read band " + std::to_string(band) + gdal.lastError());
 
   CPLStringList args;
@@ -428,19 +461,73 @@ Raster<float> readRasterOnGrid(const fs::path& path, int band, const GridSpec& s
 
 double nativeCellSizeIn(const fs::path& path, const std::string& grid_wkt) {
   GdalScope gdal;
-  DatasetPtr ds = openDataset(path, GDAL_OF_RASTER, gdal, "raster");
+  return cellSizeIn(openRaster(path, 1, gdal), grid_wkt, path.string());
+}
+
+void forEachNativeStrip(const fs::path& path, int band, const GridSpec& spec,
+                        const std::function<void(const NativeStrip&)>& visit) {
+  GdalScope gdal;
   const std::string name = path.string();
-  double gt[6];
-  if (ds->GetGeoTransform(gt) != CE_None) throw InputError(name, "raster has no georeference" + gdal.lastError());
-  if (ds->GetSpatialRef() == nullptr) throw InputError(name, "raster has no CRS" + gdal.lastError());
-  const double x1 = gt[0] + gt[1] * ds->GetRasterXSize();
-  const double y1 = gt[3] + gt[5] * ds->GetRasterYSize();
-  TransformPtr ct = transformTo(*ds->GetSpatialRef(), grid_wkt, name);
-  const auto box = transformBox(
-      {std::min(gt[0], x1), std::min(gt[3], y1), std::max(gt[0], x1), std::max(gt[3], y1)},
-      ct.get(), name);
-  const double area = (box[2] - box[0]) * (box[3] - box[1]);
-  return std::sqrt(area / (static_cast<double>(ds->GetRasterXSize()) * ds->GetRasterYSize()));
+  const OpenRaster r = openRaster(path, band, gdal);
+  double inverse[6];
+  if (!GDALInvGeoTransform(const_cast<double*>(r.gt), inverse)) {
+    throw InputError(name, "raster georeference cannot be inverted");
+  }
+  // The grid's extent in raster rows and columns, one cell more on every side.
+  const std::string raster_wkt = toWkt(*r.ds->GetSpatialRef());
+  TransformPtr to_raster = transformTo(srsFromWkt(spec.crs_wkt), raster_wkt, name);
+  const auto box = transformBox({spec.minX(), spec.minY(), spec.maxX(), spec.maxY()}, to_raster.get(), name);
+  double col_lo = HUGE_VAL, col_hi = -HUGE_VAL, row_lo = HUGE_VAL, row_hi = -HUGE_VAL;
+  for (const double x : {box[0], box[2]}) {
+    for (const double y : {box[1], box[3]}) {
+      double col = 0.0, row = 0.0;
+      GDALApplyGeoTransform(inverse, x, y, &col, &row);
+      col_lo = std::min(col_lo, col);
+      col_hi = std::max(col_hi, col);
+      row_lo = std::min(row_lo, row);
+      row_hi = std::max(row_hi, row);
+    }
+  }
+  const int width = r.ds->GetRasterXSize(), height = r.ds->GetRasterYSize();
+  const auto clamped = [](double v, int hi) { return static_cast<int>(std::clamp(v, 0.0, double(hi))); };
+  const int col0 = clamped(std::floor(col_lo) - 1, width), col1 = clamped(std::ceil(col_hi) + 1, width);
+  const int row0 = clamped(std::floor(row_lo) - 1, height), row1 = clamped(std::ceil(row_hi) + 1, height);
+  if (col0 >= col1 || row0 >= row1) return;
+
+  TransformPtr to_grid = transformTo(*r.ds->GetSpatialRef(), spec.crs_wkt, name);
+  NativeStrip strip;
+  strip.first_col = col0;
+  strip.cell_m = cellSizeIn(r, spec.crs_wkt, name);
+  strip.centre = [&](int row, int col) -> std::optional<Eigen::Vector2d> {
+    double x = 0.0, y = 0.0;
+    GDALApplyGeoTransform(const_cast<double*>(r.gt), col + 0.5, row + 0.5, &x, &y);
+    if (to_grid && !to_grid->Transform(1, &x, &y)) return std::nullopt;
+    return Eigen::Vector2d(x, y);
+  };
+  int has_nodata = 0;
+  const double nodata = r.band->GetNoDataValue(&has_nodata);
+  const int cols = col1 - col0;
+  const int step = std::max(1, static_cast<int>(kStripCells / cols));
+  for (int own = row0; own < row1; own += step) {
+    const int own_end = std::min(own + step, row1);
+    const int top = std::max(own - 1, 0), bottom = std::min(own_end + 1, height);
+    strip.values.create(bottom - top, cols);
+    if (r.band->RasterIO(GF_Read, col0, top, cols, bottom - top, strip.values.ptr<float>(), cols,
+                         bottom - top, GDT_Float32, 0, 0) != CE_None) {
+      throw InputError(name, "cannot read rows " + std::to_string(top) + " to " +
+                                 std::to_string(bottom - 1) + gdal.lastError());
+    }
+    if (has_nodata) {
+      const auto nd = static_cast<float>(nodata);
+      strip.values.forEach([nd](float& v, const int*) {
+        if (v == nd) v = std::numeric_limits<float>::quiet_NaN();
+      });
+    }
+    strip.first_row = top;
+    strip.own_begin = own - top;
+    strip.own_end = own_end - top;
+    visit(strip);
+  }
 }
 
 void writePolygonsGeoJson(const fs::path& path, const std::vector<Polygon>& polygons,

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -96,6 +97,62 @@ json describe(const Raster<float>& r) {
   return {{"min", lo}, {"max", hi}, {"mean", cv::mean(r.mat())[0]}};
 }
 
+// Vegetation and shelter per cell of `classes` (land-cover codes, NaN where there is no data)
+// through the class table. Codes that are not whole numbers or not in the table are errors.
+std::pair<Raster<float>, Raster<float>> coverFromClasses(const Raster<float>& classes,
+                                                         const LandcoverSource& lc,
+                                                         const std::string& source) {
+  const GridSpec& fine = classes.spec();
+  Raster<float> veg(fine), shel(fine);
+  std::map<int, long> unknown;
+  long fractional = 0;
+  float first_fractional = 0.0f;
+  float last_code = std::numeric_limits<float>::quiet_NaN();  // land cover comes in long runs
+  CoverValues last_values;
+  bool last_known = false;
+  for (int r = 0; r < fine.rows; ++r) {
+    for (int c = 0; c < fine.cols; ++c) {
+      const float v = classes(r, c);
+      if (std::isnan(v)) {
+        veg(r, c) = shel(r, c) = v;
+        continue;
+      }
+      if (v != std::floor(v) || std::abs(v) > 2e9f) {
+        if (fractional++ == 0) first_fractional = v;
+        continue;
+      }
+      if (v != last_code) {
+        const auto it = lc.classes.find(static_cast<int>(v));
+        last_code = v;
+        last_known = it != lc.classes.end();
+        if (last_known) last_values = it->second;
+      }
+      if (!last_known) {
+        ++unknown[static_cast<int>(v)];
+        continue;
+      }
+      veg(r, c) = static_cast<float>(last_values.vegetation);
+      shel(r, c) = static_cast<float>(last_values.shelter);
+    }
+  }
+  if (fractional > 0) {
+    throw InputError(lc.path.string(),
+                     std::to_string(fractional) + " of its cells sampled in the region (" +
+                         fmt(fine.cell_size) + " m) hold values that are not whole class codes "
+                         "(the first " + fmt(first_fractional) + "); layers.landcover takes a "
+                         "categorical raster of integer codes: give a continuous cover raster "
+                         "as layers.vegetation or layers.shelter instead");
+  }
+  if (!unknown.empty()) {
+    std::string list;
+    for (const auto& [code, n] : unknown) list += (list.empty() ? "" : ", ") + std::to_string(code) + " (" + std::to_string(n) + " cells)";
+    throw InputError(lc.path.string(), "class code(s) " + list +
+                                           " occur in the region but are not listed under "
+                                           "layers.landcover.classes in " + source);
+  }
+  return {std::move(veg), std::move(shel)};
+}
+
 }  // namespace
 
 double estimatedBuildBytes(const GridSpec& spec, int halo_cells) {
@@ -103,23 +160,36 @@ double estimatedBuildBytes(const GridSpec& spec, int halo_cells) {
   return 40.0 * static_cast<double>(spec.cellCount()) + 10.0 * static_cast<double>(grown.cellCount());
 }
 
-GridSpec regionGrid(const RegionConfig& cfg) {
+namespace {
+
+// The area region.yaml asks for, before it is snapped to whole cells.
+struct RegionBox {
+  std::array<double, 4> box{};  // xmin, ymin, xmax, ymax in crs_wkt [m]
+  std::string crs_wkt;
+  std::string what;             // "the extent" or "the extent of dem.tif (extent_of: dem)"
+};
+
+RegionBox regionBox(const RegionConfig& cfg) {
   const std::string source = cfg.file.string();
-  GridSpec spec;
-  std::array<double, 4> box{};
-  if (cfg.extent) {
-    spec.crs_wkt = projectedMetricCrsWkt(cfg.crs, source + ": region.crs");
-    box = *cfg.extent;
-  } else {
-    const fs::path* path = layerPath(cfg, cfg.extent_of);
-    if (path == nullptr) {
-      throw InputError(source, "region.extent_of names '" + cfg.extent_of +
-                                   "', which is not a layer of this config");
-    }
-    const std::string wkt = cfg.crs.empty() ? layerExtent(*path, "").crs_wkt : cfg.crs;
-    spec.crs_wkt = projectedMetricCrsWkt(wkt, cfg.crs.empty() ? path->string() : source + ": region.crs");
-    box = layerExtent(*path, spec.crs_wkt).box;
+  if (cfg.extent) return {*cfg.extent, projectedMetricCrsWkt(cfg.crs, source + ": region.crs"), "the extent"};
+  const fs::path* path = layerPath(cfg, cfg.extent_of);
+  if (path == nullptr) {
+    throw InputError(source, "region.extent_of names '" + cfg.extent_of +
+                                 "', which is not a layer of this config");
   }
+  const std::string wkt = cfg.crs.empty() ? layerExtent(*path, "").crs_wkt : cfg.crs;
+  RegionBox b;
+  b.crs_wkt = projectedMetricCrsWkt(wkt, cfg.crs.empty() ? path->string() : source + ": region.crs");
+  b.box = layerExtent(*path, b.crs_wkt).box;
+  b.what = "the extent of " + path->filename().string() + " (extent_of: " + cfg.extent_of + ")";
+  return b;
+}
+
+GridSpec gridOver(const RegionBox& region, const RegionConfig& cfg) {
+  const std::string source = cfg.file.string();
+  const std::array<double, 4>& box = region.box;
+  GridSpec spec;
+  spec.crs_wkt = region.crs_wkt;
   spec.cell_size = cfg.cell_size_m;
   spec.origin = {box[0], box[3]};
   const double cols = std::ceil((box[2] - box[0]) / cfg.cell_size_m - 1e-9);
@@ -140,6 +210,20 @@ GridSpec regionGrid(const RegionConfig& cfg) {
   spec.rows = static_cast<int>(rows);
   return spec;
 }
+
+// The grid grows east and south to whole cells: past the data when the box is a layer's.
+std::optional<std::string> growthNote(const RegionBox& region, const GridSpec& spec) {
+  const double east = spec.maxX() - region.box[2];
+  const double south = region.box[1] - spec.minY();
+  if (east <= 1e-6 * spec.cell_size && south <= 1e-6 * spec.cell_size) return std::nullopt;
+  return "region: " + region.what + " is not a whole number of " + fmt(spec.cell_size) +
+         " m cells; the grid reaches " + fmt(east) + " m further east and " + fmt(south) +
+         " m further south" + (region.what == "the extent" ? "" : ", past the layer");
+}
+
+}  // namespace
+
+GridSpec regionGrid(const RegionConfig& cfg) { return gridOver(regionBox(cfg), cfg); }
 
 BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress) {
   const std::string source = cfg.file.string();
@@ -185,17 +269,10 @@ BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress) {
   }
 
   stage("grid");
-  const GridSpec spec = regionGrid(cfg);
+  const RegionBox asked = regionBox(cfg);
+  const GridSpec spec = gridOver(asked, cfg);
   const std::array<double, 4> region_box = {spec.minX(), spec.minY(), spec.maxX(), spec.maxY()};
-  if (cfg.extent) {
-    const double east = spec.maxX() - (*cfg.extent)[2];
-    const double south = (*cfg.extent)[1] - spec.minY();
-    if (east > 1e-6 * spec.cell_size || south > 1e-6 * spec.cell_size) {
-      out.notes.push_back("region: the extent is not a whole number of " + fmt(spec.cell_size) +
-                          " m cells; the grid reaches " + fmt(east) + " m further east and " +
-                          fmt(south) + " m further south");
-    }
-  }
+  if (auto note = growthNote(asked, spec)) out.notes.push_back(std::move(*note));
   {
     const int halo = cfg.roads ? static_cast<int>(std::ceil(cfg.halo_sigmas * cfg.sigma_m / spec.cell_size)) : 0;
     const double need = estimatedBuildBytes(spec, halo);
@@ -267,6 +344,15 @@ BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress) {
     for (const auto& line : lines.lines) out.roads.push_back(line);
   }
 
+  // Elevation band and terrain voxel model (terrain occlusion), from the DEM; its values are checked
+  // there, before the slope below reads it too.
+  BuiltTerrain terrain;
+  if (cfg.dem) {
+    stage("terrain");
+    terrain = buildTerrain(cfg, spec);
+    out.notes.insert(out.notes.end(), terrain.notes.begin(), terrain.notes.end());
+  }
+
   // Terrain flatness from a DEM (Horn slope on a grid at about the DEM's resolution, then
   // averaged per cell) or from a slope raster.
   if ((cfg.dem || cfg.slope) && w.flatness > 0.0) {
@@ -290,11 +376,17 @@ BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress) {
       params["flatness"]["slope_from"] = cfg.slope->percent ? "slope raster [percent]" : "slope raster [degrees]";
     }
     factors.flatness = flatnessFromSlope(slope, cfg.max_slope_deg);
-    const long filled = fillNaN(factors.flatness, 0.0f);
+    const fs::path& layer = cfg.dem ? cfg.dem->path : cfg.slope->path;
+    const MissingCells missing = missingCells(factors.flatness, layerExtent(layer, spec.crs_wkt).box);
+    fillNaN(factors.flatness, 0.0f);
     params["flatness"]["max_slope_deg"] = cfg.max_slope_deg;
     params["flatness"]["formula"] = "p_s = clamp(1 - slope / max_slope_deg, 0, 1)";
-    params["flatness"]["nodata_cells_set_to_0"] = filled;
-    if (filled > 0) out.notes.push_back("flatness: " + std::to_string(filled) + " cells without slope (DEM voids) set to 0");
+    params["flatness"]["void_cells_set_to_0"] = missing.voids;
+    params["flatness"]["cells_outside_layer_set_to_0"] = missing.outside;
+    if (missing.total() > 0) {
+      out.notes.push_back("flatness: " + describeMissing(missing, layer.filename().string()) +
+                          " have no slope: set to 0");
+    }
   }
 
   // Vegetation and shelter: continuous rasters, or land cover through a class table.
@@ -323,39 +415,7 @@ BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress) {
     const WorkGrid wg = workGridFor(spec, nativeCellSizeIn(lc.path, spec.crs_wkt));
     const GridSpec& fine = wg.spec;
     const Raster<float> classes = readRasterOnGrid(lc.path, lc.band, fine, Resampling::Nearest);
-    Raster<float> veg(fine), shel(fine);
-    std::map<int, long> unknown;
-    float last_code = std::numeric_limits<float>::quiet_NaN();  // land cover comes in long runs
-    CoverValues last_values;
-    bool last_known = false;
-    for (int r = 0; r < fine.rows; ++r) {
-      for (int c = 0; c < fine.cols; ++c) {
-        const float v = classes(r, c);
-        if (std::isnan(v)) {
-          veg(r, c) = shel(r, c) = v;
-          continue;
-        }
-        if (v != last_code) {
-          const auto it = lc.classes.find(static_cast<int>(v));
-          last_code = v;
-          last_known = it != lc.classes.end();
-          if (last_known) last_values = it->second;
-        }
-        if (!last_known) {
-          ++unknown[static_cast<int>(v)];
-          continue;
-        }
-        veg(r, c) = static_cast<float>(last_values.vegetation);
-        shel(r, c) = static_cast<float>(last_values.shelter);
-      }
-    }
-    if (!unknown.empty()) {
-      std::string list;
-      for (const auto& [code, n] : unknown) list += (list.empty() ? "" : ", ") + std::to_string(code) + " (" + std::to_string(n) + " cells)";
-      throw InputError(lc.path.string(), "class code(s) " + list +
-                                             " occur in the region but are not listed under "
-                                             "layers.landcover.classes in " + source);
-    }
+    const auto [veg, shel] = coverFromClasses(classes, lc, source);
     factors.vegetation = onMapGrid(veg, wg, spec, false);
     factors.shelter = onMapGrid(shel, wg, spec, false);
     const long filled = fillNaN(factors.vegetation, 0.0f);
@@ -384,14 +444,6 @@ BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress) {
   const Raster<std::uint8_t> obstacle = geometry::rasterizePolygons(spec, obstacles);
   if (cv::countNonZero(obstacle.mat()) == spec.cellCount()) {
     throw InputError(cfg.no_fly->vector.path.string(), "no-fly zones cover every cell of the region");
-  }
-
-  // Elevation band and terrain voxel model (terrain occlusion), from the DEM.
-  BuiltTerrain terrain;
-  if (cfg.dem) {
-    stage("terrain");
-    terrain = buildTerrain(cfg, spec);
-    out.notes.insert(out.notes.end(), terrain.notes.begin(), terrain.notes.end());
   }
 
   stage("fusion");
@@ -428,6 +480,7 @@ BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress) {
                               "vegetation*vegetation (Eq. 2, weights_used), 0 in obstacle cells"},
                    {"statistics", bundleStatistics(layers)}};
   if (terrain.model) manifest["terrain"] = terrain.manifest;
+  if (cfg.dem) manifest["parameters"]["elevation"] = terrain.parameters;
   out.bundle.layers = std::move(layers);
   out.bundle.obstacles = std::move(obstacles);
   out.bundle.manifest = std::move(manifest);

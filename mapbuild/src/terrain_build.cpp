@@ -7,7 +7,9 @@
 
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/input_file.hpp"
+#include "deroa/mapbuild/factors.hpp"
 #include "deroa/mapbuild/layer_reader.hpp"
+#include "dem_checks.hpp"
 
 namespace deroa::mapbuild {
 
@@ -27,29 +29,23 @@ std::string fmt(double v) {
   return s.str();
 }
 
-// The elevation band (see buildTerrain).
-Raster<float> elevationBand(const DemSource& dem, const GridSpec& spec, long& filled, float& hi) {
+// The elevation band (see buildTerrain), with its cells that had no DEM data.
+struct ElevationBand {
+  Raster<float> band;
+  MissingCells missing;
+  double highest = 0.0;
+};
+
+ElevationBand elevationBand(const DemSource& dem, const GridSpec& spec) {
   // The highest DEM value in each cell, and the region's highest where the DEM has no data:
   // exporters keep legs above this ground, so it must never be lower than the real one.
-  Raster<float> e = readRasterOnGrid(dem.path, dem.band, spec, Resampling::Max);
-  hi = -std::numeric_limits<float>::infinity();
-  for (int r = 0; r < e.rows(); ++r) {
-    for (int c = 0; c < e.cols(); ++c) {
-      if (std::isfinite(e(r, c))) hi = std::max(hi, e(r, c));
-    }
-  }
-  if (!std::isfinite(hi)) {
+  ElevationBand e{readRasterOnGrid(dem.path, dem.band, spec, Resampling::Max), {}, 0.0};
+  e.highest = finiteRange(e.band).second;
+  if (std::isnan(e.highest)) {
     throw InputError(dem.path.string(), "has no elevation data inside the region");
   }
-  filled = 0;
-  for (int r = 0; r < e.rows(); ++r) {
-    for (int c = 0; c < e.cols(); ++c) {
-      if (!std::isfinite(e(r, c))) {
-        e(r, c) = hi;
-        ++filled;
-      }
-    }
-  }
+  e.missing = missingCells(e.band, layerExtent(dem.path, spec.crs_wkt).box);
+  fillNaN(e.band, static_cast<float>(e.highest));
   return e;
 }
 
@@ -61,17 +57,22 @@ BuiltTerrain buildTerrain(const RegionConfig& cfg, const GridSpec& map_spec) {
     return out;
   }
   const std::string source = cfg.file.string();
-  long filled = 0;
-  float highest = 0.0f;
-  out.elevation = elevationBand(*cfg.dem, map_spec, filled, highest);
-  if (filled > 0) {
+  const detail::DemCheck check = detail::checkDemValues(*cfg.dem, map_spec);
+  if (!check.note.empty()) out.notes.push_back(check.note);
+  ElevationBand e = elevationBand(*cfg.dem, map_spec);
+  out.elevation = std::move(e.band);
+  out.parameters = {{"single_cell_spikes", check.spikes},
+                    {"void_cells", e.missing.voids},
+                    {"cells_outside_dem", e.missing.outside},
+                    {"cells_without_data_set_to_m", e.highest}};
+  if (e.missing.total() > 0) {
+    const long filled = e.missing.total();
     out.notes.push_back(
-        "elevation: " + std::to_string(filled) + " of " + std::to_string(map_spec.cellCount()) +
-        " cells (" + fmt(100.0 * filled / static_cast<double>(map_spec.cellCount())) +
-        " %) have no DEM data (voids or outside " + cfg.dem->path.filename().string() +
-        "): set to the region's highest elevation, " + fmt(highest) +
-        " m, so that exported legs stay above the real ground; fill voids "
-        "(gdal_fillnodata.py) or use a DEM that covers the region");
+        "elevation: " + describeMissing(e.missing, cfg.dem->path.filename().string()) + " (" +
+        fmt(100.0 * filled / static_cast<double>(map_spec.cellCount())) + " % of " +
+        std::to_string(map_spec.cellCount()) + ") have no DEM data: set to the region's highest "
+        "elevation, " + fmt(e.highest) + " m, so that exported legs stay above the real ground; "
+        "fill voids (gdal_fillnodata.py) or use a DEM that covers the region");
   }
   const TerrainConfig& tc = cfg.terrain;
   if (!tc.enabled) {

@@ -1,6 +1,7 @@
 deroa_add_test_suite(deroa_terrain_tests
   terrain_model_test.cpp
   terrain_bundle_test.cpp
+  dem_checks_test.cpp
   occlusion_test.cpp
   terrain_cli_test.cpp
 )

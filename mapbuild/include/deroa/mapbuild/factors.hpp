@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <array>
+#include <string>
+
 #include "deroa/geometry/raster.hpp"
 
 namespace deroa::mapbuild {
@@ -28,5 +31,20 @@ long fillNaN(geometry::Raster<float>& raster, float fill);
 
 /// Minimum and maximum over non-NaN cells (NaN, NaN when there are none).
 std::pair<double, double> finiteRange(const geometry::Raster<float>& raster);
+
+/// The NaN cells of a raster read from a layer, by where they lie.
+struct MissingCells {
+  long voids = 0;    ///< wholly inside the layer's footprint: the layer has no data there
+  long outside = 0;  ///< reaching past the footprint: the grid is larger than the layer
+  long total() const { return voids + outside; }
+};
+
+/// Counts the NaN cells of `raster`; `footprint` is the layer's extent [xmin, ymin, xmax, ymax]
+/// in the raster's CRS.
+MissingCells missingCells(const geometry::Raster<float>& raster,
+                          const std::array<double, 4>& footprint);
+
+/// "3 cells on voids of dem.tif and 4 cells outside it", for the notes of a build.
+std::string describeMissing(const MissingCells& missing, const std::string& layer_name);
 
 }  // namespace deroa::mapbuild

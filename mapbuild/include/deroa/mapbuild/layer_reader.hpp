@@ -3,6 +3,7 @@
 
 #include <array>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -61,6 +62,26 @@ geometry::Raster<float> readRasterOnGrid(const std::filesystem::path& path, int 
 
 /// The size [m] of the raster's cells measured in the grid CRS (geometric mean of both axes).
 double nativeCellSizeIn(const std::filesystem::path& path, const std::string& grid_wkt);
+
+/// Rows of a raster's own cells, as forEachNativeStrip hands them out.
+struct NativeStrip {
+  cv::Mat_<float> values;  ///< the cells read, nodata as NaN
+  int first_row = 0;       ///< raster row of values row 0
+  int first_col = 0;       ///< raster column of values column 0
+  int own_begin = 0;       ///< values rows [own_begin, own_end) are this strip's; the row
+  int own_end = 0;         ///< above and below them (when the raster has one) are neighbours
+  double cell_m = 0.0;     ///< cell size measured in the grid CRS [m], as nativeCellSizeIn
+  /// The centre of raster cell (row, col) in the grid CRS; nullopt when it cannot be projected.
+  std::function<std::optional<Eigen::Vector2d>(int row, int col)> centre;
+};
+
+/// Visits one band of a raster at its own resolution, without resampling: the cells whose
+/// window covers `spec`'s extent, plus one cell on every side, in strips of rows (memory stays
+/// bounded on any DEM). Each cell of the window is in exactly one strip's own rows, with its
+/// 8 neighbours in the same strip. Throws InputError as readRasterOnGrid does.
+void forEachNativeStrip(const std::filesystem::path& path, int band,
+                        const geometry::GridSpec& spec,
+                        const std::function<void(const NativeStrip&)>& visit);
 
 /// Polygons as a GeoJSON file in `crs_wkt` (written atomically), and read back.
 void writePolygonsGeoJson(const std::filesystem::path& path,

@@ -17,12 +17,14 @@ struct BuiltTerrain {
   std::shared_ptr<const geometry::TerrainModel> model;  ///< null when terrain is off
   geometry::Raster<float> elevation;  ///< highest ground elevation per map cell [m AMSL], no NaN
   nlohmann::json manifest;            ///< the manifest's "terrain" section (null when off)
-  std::vector<std::string> notes;     ///< things the user should know (voids filled)
+  nlohmann::json parameters;          ///< the manifest's parameters.elevation: DEM checks, fills
+  std::vector<std::string> notes;     ///< things the user should know (spikes, voids filled)
 };
 
-/// Builds the elevation band from `cfg.dem` on the map grid (the highest DEM value per cell;
-/// voids and cells outside the DEM take the region's highest, so clearances are never
-/// overstated) and, unless `cfg.terrain.enabled` is false, the terrain voxel model on a grid of `terrain.resolution_m` cells (default: the DEM's own
+/// Checks the DEM's values inside the region (values outside Earth's range of elevations are
+/// an InputError, single-cell spikes a note) and builds the elevation band from `cfg.dem` on
+/// the map grid (the highest DEM value per cell; voids and cells outside the DEM take the
+/// region's highest, so clearances are never overstated) and, unless `cfg.terrain.enabled` is false, the terrain voxel model on a grid of `terrain.resolution_m` cells (default: the DEM's own
 /// cell size) aligned with the map grid, with `terrain.buildings` extruded on top.
 /// Bad input throws InputError naming the file and key: a DEM without CRS or with only
 /// nodata, buildings without a positive height, or a model whose estimated memory exceeds

@@ -1,0 +1,14 @@
+name: tiny
+region:
+  crs: EPSG:32631
+  extent: [380000, 4700000, 381000, 4701000]
+  cell_size_m: 100
+layers:
+  roads: {path: roads.geojson}
+  landcover:
+    path: landcover.tif
+    classes:
+      1: {vegetation: 1.0, shelter: 0.5}
+      2: {vegetation: 0.2, shelter: 0.0}
+road_buffer: {sigma_m: 200}
+weights: {road: 0.8, flatness: 0, shelter: 0.1, vegetation: 0.1}
