@@ -164,9 +164,6 @@ geometry::TerrainModel readBundleTerrain(const fs::path& dir, const json& manife
   const json& t = manifest["terrain"];
   const fs::path bt = dir / t.value("file", std::string("terrain.bt"));
   geometry::requireRegularFile(bt, "an OctoMap file", "missing: the manifest lists a terrain model");
-  if (t.contains("sha256") && t["sha256"].is_string() && sha256File(bt) != t["sha256"].get<std::string>()) {
-    throw InputError(bt.string(), "does not match the SHA-256 in manifest.json (damaged or replaced)");
-  }
   return geometry::TerrainModel::load(bt, terrainGeoref(t, crs_wkt, mf.string()));
 }
 

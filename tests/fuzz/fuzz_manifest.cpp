@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Map-bundle reader with a fuzzed manifest.json (and a valid tiny layers.tif).
+// Map-bundle reader with a fuzzed manifest.json (and a valid tiny layers.tif; corpus/manifest/
+// tiny.json states its grid, so mutations reach the checks after the grid check).
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/geotiff.hpp"
 #include "deroa/mapbuild/bundle.hpp"

@@ -7,6 +7,7 @@
 
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/geotiff.hpp"
+#include "deroa/mapbuild/layer_reader.hpp"
 #include "test_gdal.hpp"
 #include "test_geometry.hpp"
 #include "test_support.hpp"
@@ -113,7 +114,13 @@ TEST(Bundle, WrittenAndReadBackGivesTheSameValuesGeoreferenceObstaclesAndManifes
       expectSameRings(back.obstacles[i].holes[h], bundle.obstacles[i].holes[h]);
     }
   }
-  EXPECT_EQ(back.manifest, bundle.manifest);
+  nlohmann::json recorded = back.manifest;
+  EXPECT_EQ(recorded["grid"], gridRecord(bundle.layers.spec()));
+  EXPECT_EQ(recorded["layers"]["sha256"], sha256File(out / "layers.tif"));
+  EXPECT_EQ(recorded["layers"]["size_bytes"], fs::file_size(out / "layers.tif"));
+  recorded.erase("grid");
+  recorded.erase("layers");
+  EXPECT_EQ(recorded, bundle.manifest);
 }
 
 TEST(Bundle, WritingAgainReplacesTheOldBundle) {
@@ -176,6 +183,71 @@ TEST(Bundle, ReadingAPriorOutsideUnitIntervalOrNaNIsAnInputError) {
     SCOPED_TRACE(testing::Message() << "prior cell value " << bad);
     expectReadError(folder, (folder / "layers.tif").string());
   }
+}
+
+// Two bundles of different grids, and a bundle whose layers.tif was replaced by the other's.
+class MixedBundle : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    writeBundle(a_, handMadeBundle(1), {});
+    MapBundle other = handMadeBundle(2);
+    GridSpec moved = other.layers.spec();
+    moved.origin = {500000.0, 3900000.0};
+    geometry::LayeredGrid layers(moved);
+    for (const auto& name : other.layers.names()) layers.add(name, Raster<float>(moved, other.layers.at(name).mat()));
+    other.layers = std::move(layers);
+    writeBundle(b_, other, {});
+  }
+  std::string errorReading(const fs::path& dir) {
+    try {
+      readBundle(dir);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "(no InputError)";
+  }
+  test::TempDir dir_;
+  const fs::path a_ = dir_ / "a.map";
+  const fs::path b_ = dir_ / "b.map";
+};
+
+TEST_F(MixedBundle, LayersOfAnotherGridAreRefusedNamingBothFiles) {
+  fs::copy_file(b_ / "layers.tif", a_ / "layers.tif", fs::copy_options::overwrite_existing);
+  EXPECT_EQ(errorReading(a_),
+            (a_ / "manifest.json").string() +
+                ": states a grid of 23 x 31 cells of 100 m from (371000, 4716000), WGS 84 / UTM "
+                "zone 31N (EPSG:32631), but " + (a_ / "layers.tif").string() +
+                " has 23 x 31 cells of 100 m from (500000, 3900000), WGS 84 / UTM zone 31N "
+                "(EPSG:32631): the files come from different bundles; rebuild the bundle with "
+                "'deroa map build' or 'deroa map import'");
+}
+
+TEST_F(MixedBundle, LayersOfTheSameGridButOtherValuesFailTheChecksum) {
+  MapBundle rebuilt = handMadeBundle(3);  // same grid as a.map, other values
+  writeBundle(dir_ / "c.map", rebuilt, {});
+  fs::copy_file(dir_ / "c.map" / "layers.tif", a_ / "layers.tif", fs::copy_options::overwrite_existing);
+  const std::string e = errorReading(a_);
+  EXPECT_NE(e.find((a_ / "layers.tif").string() + ": "), std::string::npos) << e;
+  EXPECT_NE(e.find((a_ / "manifest.json").string()), std::string::npos) << e;
+  EXPECT_NE(e.find("(damaged, or from another bundle)"), std::string::npos) << e;
+}
+
+TEST_F(MixedBundle, ABundleWrittenBeforeTheChecksumWasRecordedIsReadOnTheGridCheck) {
+  nlohmann::json m = nlohmann::json::parse(test::readFile(a_ / "manifest.json"));
+  m.erase("layers");
+  test::writeFile(a_ / "manifest.json", m.dump());
+  EXPECT_NO_THROW(readBundle(a_));
+  fs::copy_file(b_ / "layers.tif", a_ / "layers.tif", fs::copy_options::overwrite_existing);
+  EXPECT_NE(errorReading(a_).find("the files come from different bundles"), std::string::npos);
+}
+
+TEST_F(MixedBundle, AManifestWithoutAGridIsRefused) {
+  nlohmann::json m = nlohmann::json::parse(test::readFile(a_ / "manifest.json"));
+  m.erase("grid");
+  test::writeFile(a_ / "manifest.json", m.dump());
+  EXPECT_EQ(errorReading(a_), (a_ / "manifest.json").string() +
+                                  ": has no 'grid' section; rebuild the bundle with 'deroa map "
+                                  "build' or 'deroa map import'");
 }
 
 }  // namespace

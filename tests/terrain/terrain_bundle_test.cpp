@@ -211,16 +211,42 @@ TEST(TerrainBundle, DamagedTerrainFileIsRejectedNamingIt) {
   const BuiltMap built = buildMap(loadRegionConfig(writeRegion(dir.path(), "")));
   const fs::path out = dir.path() / "x.map";
   writeBundle(out, built.bundle, {});
-  const MapBundle back = readBundle(out);
-  {
-    std::ofstream f(out / "terrain.bt", std::ios::binary | std::ios::app);
-    f << "tail";
-  }
-  const std::string m = errorOf([&] { readBundleTerrain(out, back.manifest, back.layers.spec().crs_wkt); });
-  EXPECT_NE(m.find("terrain.bt"), std::string::npos) << m;
+  const std::string bt = test::readFile(out / "terrain.bt");
+  test::writeFile(out / "terrain.bt", bt + "tail");
+  const std::string m = errorOf([&] { readBundle(out); });
+  EXPECT_NE(m.find((out / "terrain.bt").string() + ": is " + std::to_string(bt.size() + 4) +
+                   " bytes, but " + (out / "manifest.json").string() + " records " +
+                   std::to_string(bt.size())),
+            std::string::npos)
+      << m;
+  std::string flipped = bt;
+  flipped[bt.size() / 2] ^= 1;
+  test::writeFile(out / "terrain.bt", flipped);
+  const std::string m1 = errorOf([&] { readBundle(out); });
+  EXPECT_NE(m1.find("terrain.bt: does not match the SHA-256 in"), std::string::npos) << m1;
   fs::remove(out / "terrain.bt");
   const std::string m2 = errorOf([&] { readBundle(out); });
   EXPECT_NE(m2.find("terrain.bt"), std::string::npos) << m2;
+}
+
+TEST(TerrainBundle, ATerrainGeoreferenceOffTheGridIsRefused) {
+  const test::TempDir dir;
+  writeDem(dir.path() / "dem.tif");
+  const BuiltMap built = buildMap(loadRegionConfig(writeRegion(dir.path(), "")));
+  const fs::path out = dir.path() / "x.map";
+  writeBundle(out, built.bundle, {});
+  nlohmann::json m = nlohmann::json::parse(test::readFile(out / "manifest.json"));
+  auto& t = m["terrain"];
+  t["origin"][0] = t["origin"][0].get<double>() + 1e6;
+  t["extent"][0] = t["extent"][0].get<double>() + 1e6;
+  t["extent"][2] = t["extent"][2].get<double>() + 1e6;
+  test::writeFile(out / "manifest.json", m.dump());
+  const std::string e = errorOf([&] { readBundle(out); });
+  EXPECT_NE(e.find((out / "manifest.json").string() + ": its terrain model covers x 1400000 .. "
+                   "1403000, y 4697000 .. 4700000, not the grid of layers.tif (x 400000 .. "
+                   "403000, y 4697000 .. 4700000)"),
+            std::string::npos)
+      << e;
 }
 
 }  // namespace

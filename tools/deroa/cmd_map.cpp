@@ -169,9 +169,6 @@ int mapImport(const std::string& prior_path, const std::string& obstacles_path, 
   layers.add("obstacle", obstacle);
   mapbuild::MapBundle bundle{layers, obstacles, {}};
   bundle.manifest = {{"format", "deroa-map-bundle"}, {"format_version", 1}, {"kind", "imported"},
-                     {"grid", {{"crs", mapbuild::crsName(spec.crs_wkt)}, {"origin_x", spec.origin.x()},
-                               {"origin_y", spec.origin.y()}, {"cell_size_m", spec.cell_size},
-                               {"rows", spec.rows}, {"cols", spec.cols}}},
                      {"bands", layers.names()}, {"inputs", inputs},
                      {"parameters", {{"no_fly_buffer_m", buffer_m},
                                      {"nodata_cells_as_obstacles", cv::countNonZero(nodata.mat())}}},

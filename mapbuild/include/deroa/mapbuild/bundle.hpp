@@ -23,7 +23,8 @@ inline const std::string kElevationBand = "elevation";
 ///
 ///   X.map/layers.tif        Float32 GeoTIFF, one named band per layer (prior, ..., obstacle)
 ///   X.map/obstacles.geojson obstacle polygons (no-fly zones after buffering), in the map CRS
-///   X.map/manifest.json     inputs with checksums, parameters, statistics
+///   X.map/manifest.json     inputs with checksums, parameters, statistics; the grid, and
+///                           the size and SHA-256 of layers.tif and terrain.bt
 ///   X.map/preview.png       the prior, colour-mapped, with roads and obstacles drawn
 ///   X.map/terrain.bt        optional terrain voxel model (OctoMap), georeferenced by the
 ///                           manifest's "terrain" section (see terrain_build.hpp)
@@ -39,14 +40,23 @@ struct MapBundle {
   std::optional<std::filesystem::path> terrain_bt = std::nullopt;
 };
 
-/// Writes the bundle directory atomically (temporary sibling, then rename over `dir`).
+/// The manifest's "grid" section: CRS name, origin, cell size, rows, cols, extent.
+nlohmann::json gridRecord(const geometry::GridSpec& spec);
+
+/// Writes the bundle directory atomically (temporary sibling, then rename over `dir`). The
+/// manifest written is `bundle.manifest` with "grid" (gridRecord) and "layers" (size and
+/// SHA-256 of layers.tif) set, and the size and SHA-256 of terrain.bt in "terrain".
 /// `preview_png` is the encoded preview image; empty writes none.
 void writeBundle(const std::filesystem::path& dir,
                  const MapBundle& bundle,
                  const std::vector<unsigned char>& preview_png);
 
 /// Reads and validates a bundle: the "prior" and "obstacle" bands must exist, contain no NaN,
-/// and hold values in [0,1] and {0,1}. Throws InputError naming the file and the problem.
+/// and hold values in [0,1] and {0,1}; the manifest's grid must be layers.tif's (size,
+/// geotransform, CRS); layers.tif and terrain.bt must have the size and SHA-256 the manifest
+/// records (bundles from before it recorded them for layers.tif pass on the other checks); the
+/// terrain model's georeference must cover the grid. Throws InputError naming the file and the
+/// problem.
 MapBundle readBundle(const std::filesystem::path& dir);
 
 }  // namespace deroa::mapbuild

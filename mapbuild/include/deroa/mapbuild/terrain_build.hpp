@@ -37,8 +37,10 @@ geometry::TerrainGeoref terrainGeoref(const nlohmann::json& terrain_section,
                                       const std::string& crs_wkt,
                                       const std::string& manifest_source);
 
-/// Loads `<bundle>/terrain.bt` with the georeference of the bundle's manifest. Throws
-/// InputError when the manifest lacks the "terrain" section or the file is bad.
+/// Loads `<bundle>/terrain.bt` with the georeference of the bundle's manifest, for a bundle
+/// that readBundle accepted (it checks the file's SHA-256 and georeference against the
+/// manifest and the grid). Throws InputError when the manifest lacks the "terrain" section or
+/// the file does not load.
 geometry::TerrainModel readBundleTerrain(const std::filesystem::path& bundle_dir,
                                          const nlohmann::json& manifest,
                                          const std::string& crs_wkt);
