@@ -183,6 +183,41 @@ const char* resamplingName(Resampling r) {
   return "near";
 }
 
+// A raster's dataset, its band, georeference and CRS, checked as every raster reader checks them.
+struct OpenRaster {
+  DatasetPtr ds;
+  GDALRasterBand* band = nullptr;
+  double gt[6] = {};
+};
+
+OpenRaster openRaster(const fs::path& path, int band, const GdalScope& gdal) {
+  const std::string name = path.string();
+  OpenRaster r{openDataset(path, GDAL_OF_RASTER, gdal, "raster")};
+  if (band < 1 || band > r.ds->GetRasterCount()) {
+    throw InputError(name, "has no band " + std::to_string(band) + " (it has " +
+                               std::to_string(r.ds->GetRasterCount()) + ")");
+  }
+  if (r.ds->GetGeoTransform(r.gt) != CE_None) throw InputError(name, "raster has no georeference" + gdal.lastError());
+  if (r.ds->GetSpatialRef() == nullptr) throw InputError(name, "raster has no CRS" + gdal.lastError());
+  r.band = r.ds->GetRasterBand(band);
+  return r;
+}
+
+double cellSizeIn(const OpenRaster& r, const std::string& grid_wkt, const std::string& name) {
+  const double* gt = r.gt;
+  const double x1 = gt[0] + gt[1] * r.ds->GetRasterXSize();
+  const double y1 = gt[3] + gt[5] * r.ds->GetRasterYSize();
+  TransformPtr ct = transformTo(*r.ds->GetSpatialRef(), grid_wkt, name);
+  const auto box = transformBox(
+      {std::min(gt[0], x1), std::min(gt[3], y1), std::max(gt[0], x1), std::max(gt[3], y1)},
+      ct.get(), name);
+  const double area = (box[2] - box[0]) * (box[3] - box[1]);
+  return std::sqrt(area / (static_cast<double>(r.ds->GetRasterXSize()) * r.ds->GetRasterYSize()));
+}
+
+// Strips of about this many cells.
+constexpr double kStripCells = 4e6;
+
 }  // namespace
 
 std::string projectedMetricCrsWkt(const std::string& crs, const std::string& source) {
@@ -364,45 +399,6 @@ std::vector<geometry::Building> readBuildings(const BuildingSource& src, const s
   }
   return out;
 }
-
-namespace {
-
-// A raster's dataset, its band, georeference and CRS, checked as every raster reader checks them.
-struct OpenRaster {
-  DatasetPtr ds;
-  GDALRasterBand* band = nullptr;
-  double gt[6] = {};
-};
-
-OpenRaster openRaster(const fs::path& path, int band, const GdalScope& gdal) {
-  const std::string name = path.string();
-  OpenRaster r{openDataset(path, GDAL_OF_RASTER, gdal, "raster")};
-  if (band < 1 || band > r.ds->GetRasterCount()) {
-    throw InputError(name, "has no band " + std::to_string(band) + " (it has " +
-                               std::to_string(r.ds->GetRasterCount()) + ")");
-  }
-  if (r.ds->GetGeoTransform(r.gt) != CE_None) throw InputError(name, "raster has no georeference" + gdal.lastError());
-  if (r.ds->GetSpatialRef() == nullptr) throw InputError(name, "raster has no CRS" + gdal.lastError());
-  r.band = r.ds->GetRasterBand(band);
-  return r;
-}
-
-double cellSizeIn(const OpenRaster& r, const std::string& grid_wkt, const std::string& name) {
-  const double* gt = r.gt;
-  const double x1 = gt[0] + gt[1] * r.ds->GetRasterXSize();
-  const double y1 = gt[3] + gt[5] * r.ds->GetRasterYSize();
-  TransformPtr ct = transformTo(*r.ds->GetSpatialRef(), grid_wkt, name);
-  const auto box = transformBox(
-      {std::min(gt[0], x1), std::min(gt[3], y1), std::max(gt[0], x1), std::max(gt[3], y1)},
-      ct.get(), name);
-  const double area = (box[2] - box[0]) * (box[3] - box[1]);
-  return std::sqrt(area / (static_cast<double>(r.ds->GetRasterXSize()) * r.ds->GetRasterYSize()));
-}
-
-// Strips of about this many cells.
-constexpr double kStripCells = 4e6;
-
-}  // namespace
 
 Raster<float> readRasterOnGrid(const fs::path& path, int band, const GridSpec& spec,
                                Resampling resampling) {

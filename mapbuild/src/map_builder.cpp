@@ -153,15 +153,6 @@ std::pair<Raster<float>, Raster<float>> coverFromClasses(const Raster<float>& cl
   return {std::move(veg), std::move(shel)};
 }
 
-}  // namespace
-
-double estimatedBuildBytes(const GridSpec& spec, int halo_cells) {
-  const GridSpec grown = geometry::grownBy(spec, halo_cells);
-  return 40.0 * static_cast<double>(spec.cellCount()) + 10.0 * static_cast<double>(grown.cellCount());
-}
-
-namespace {
-
 // The area region.yaml asks for, before it is snapped to whole cells.
 struct RegionBox {
   std::array<double, 4> box{};  // xmin, ymin, xmax, ymax in crs_wkt [m]
@@ -222,6 +213,11 @@ std::optional<std::string> growthNote(const RegionBox& region, const GridSpec& s
 }
 
 }  // namespace
+
+double estimatedBuildBytes(const GridSpec& spec, int halo_cells) {
+  const GridSpec grown = geometry::grownBy(spec, halo_cells);
+  return 40.0 * static_cast<double>(spec.cellCount()) + 10.0 * static_cast<double>(grown.cellCount());
+}
 
 GridSpec regionGrid(const RegionConfig& cfg) { return gridOver(regionBox(cfg), cfg); }
 
@@ -344,8 +340,8 @@ BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress) {
     for (const auto& line : lines.lines) out.roads.push_back(line);
   }
 
-  // Elevation band and terrain voxel model (terrain occlusion), from the DEM; its values are checked
-  // there, before the slope below reads it too.
+  // Elevation band and terrain voxel model (terrain occlusion), from the DEM; its values are
+  // checked there, before the slope below reads it too.
   BuiltTerrain terrain;
   if (cfg.dem) {
     stage("terrain");
