@@ -13,6 +13,7 @@
 #include "deroa/geometry/atomic_file.hpp"
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/gdal_scope.hpp"
+#include "deroa/geometry/input_file.hpp"
 
 namespace deroa::geometry {
 
@@ -75,9 +76,10 @@ void writeGeoTiff(const std::filesystem::path& path, const LayeredGrid& grid) {
 LayeredGrid readGeoTiff(const std::filesystem::path& path, double max_bytes) {
   GdalScope gdal;
   const std::string name = path.string();
+  requireRegularFile(path, "a GeoTIFF raster");
   DatasetPtr ds(GDALDataset::FromHandle(
       GDALOpenEx(name.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr)));
-  if (!ds) throw InputError(name, "cannot open as a raster" + gdal.lastError());
+  if (!ds) throw InputError(name, gdal.openFailure(path, GDAL_OF_RASTER, "raster"));
   double gt[6];
   if (ds->GetGeoTransform(gt) != CE_None) throw InputError(name, "raster has no georeference" + gdal.lastError());
   if (!std::all_of(gt, gt + 6, [](double v) { return std::isfinite(v); }) || !(gt[1] > 0.0)) {
