@@ -2,6 +2,7 @@ add_library(deroa_geometry
   src/atomic_file.cpp
   src/cell_iterators.cpp
   src/crs_transform.cpp
+  src/format.cpp
   src/gdal_scope.cpp
   src/geotiff.cpp
   src/grid_spec.cpp

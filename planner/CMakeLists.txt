@@ -8,6 +8,7 @@ add_library(deroa_planner
   src/metrics.cpp
   src/memory_budget.cpp
   src/mission_config.cpp
+  src/mission_document.cpp
   src/mission_setup.cpp
   src/plan_cache.cpp
   src/planner.cpp
@@ -24,7 +25,7 @@ add_library(deroa_planner
 )
 add_library(deroa::planner ALIAS deroa_planner)
 target_include_directories(deroa_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-# nlohmann_json is PUBLIC: missionToJson/metricsToJson return nlohmann::json.
+# nlohmann_json is PUBLIC: the mission document and metrics.json are nlohmann::json.
 target_link_libraries(deroa_planner
   PUBLIC deroa::geometry nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp)

@@ -12,10 +12,6 @@ namespace deroa::planner {
 
 namespace {
 
-const char* statusName(UavStatus s) {
-  return s == UavStatus::Working ? "Working" : "Faulty";
-}
-
 const char* faultModeName(FaultMode m) {
   switch (m) {
     case FaultMode::None:
@@ -28,14 +24,12 @@ const char* faultModeName(FaultMode m) {
   return "none";
 }
 
-/// Rounds to a fixed number of decimals so the JSON text does not depend on last-bit noise
-/// in the printed doubles (times to 1 ms, coordinates to 1 mm).
 double round3(double v) {
   return std::round(v * 1000.0) / 1000.0;
 }
 
-/// `always_name_planner`: metrics.json always names the planner; mission.json only when it is
-/// not the default one.
+}  // namespace
+
 nlohmann::json scenarioJson(const MissionResult& r, bool always_name_planner) {
   const MissionConfig& c = r.config;
   nlohmann::json s;
@@ -78,7 +72,6 @@ nlohmann::json scenarioJson(const MissionResult& r, bool always_name_planner) {
   return s;
 }
 
-}  // namespace
 
 nlohmann::json plannerJson(const MissionConfig& c) {
   nlohmann::json j = plannerEntry(c.planner.kind).budget(c);
@@ -98,81 +91,6 @@ MissionResult planMission(const PlanningMap& map,
   return planMission(
       setUpMission(config, map, config.source.empty() ? std::string("mission") : config.source),
       progress);
-}
-
-nlohmann::json missionToJson(const MissionResult& r, const geometry::GridSpec& spec) {
-  nlohmann::json j;
-  j["format"] = "deroa-mission/1";
-  j["grid"] = {{"rows", spec.rows},
-               {"cols", spec.cols},
-               {"cell_size_m", spec.cell_size},
-               {"origin_xy", {spec.origin.x(), spec.origin.y()}}};
-  j["conventions"] = {{"cell", "[row, col], row 0 = north edge, col 0 = west edge"},
-                      {"heading", "0 = north, clockwise in 45 degree steps (1 = NE ... 7 = NW)"},
-                      {"xy", "position in the grid CRS [m]: the cell centre, or for a "
-                             "terrain_following waypoint a point on the leg"},
-                      {"t_s", "mission time [s]"},
-                      {"ground_m", "waypoint cell's value of the map's elevation band [m AMSL]; "
-                                   "leg_max_ground_m / leg_min_ground_m: highest / lowest value "
-                                   "under the leg to the next waypoint (all only with a DEM)"},
-                      {"terrain_following", "true on a waypoint added along a leg so that an "
-                                            "AGL mission flies between altitude_m and altitude_m "
-                                            "+ scenario.terrain_following_m above the ground; "
-                                            "its track_index is that of the leg's first waypoint"}};
-  j["scenario"] = scenarioJson(r, false);
-  nlohmann::json uavs = nlohmann::json::array();
-  for (const auto& u : r.uavs) {
-    nlohmann::json ju;
-    ju["id"] = u.id;
-    ju["status"] = statusName(u.status);
-    ju["failure_time_s"] =
-        u.failure_time_s ? nlohmann::json(round3(*u.failure_time_s)) : nlohmann::json(nullptr);
-    ju["stopped_early"] = u.stopped_early;
-    ju["turns_before_simplification"] = u.turns_before;
-    ju["turns_after_simplification"] = u.turns_after;
-    ju["path_length_m"] = round3(u.path_length_m);
-    nlohmann::json track = nlohmann::json::array();
-    for (const auto& p : u.track) {
-      track.push_back({{"t_s", round3(p.time_s)},
-                       {"row", p.cell.row},
-                       {"col", p.cell.col},
-                       {"heading", p.heading},
-                       {"x", round3(p.xy.x())},
-                       {"y", round3(p.xy.y())}});
-    }
-    ju["track"] = std::move(track);
-    nlohmann::json wps = nlohmann::json::array();
-    for (const auto& w : u.waypoints) {
-      nlohmann::json jw = {{"t_s", round3(w.time_s)},
-                           {"row", w.cell.row},
-                           {"col", w.cell.col},
-                           {"x", round3(w.xy.x())},
-                           {"y", round3(w.xy.y())},
-                           {"track_index", w.track_index}};
-      if (w.ground_m) jw["ground_m"] = round3(*w.ground_m);
-      if (w.leg_max_ground_m) jw["leg_max_ground_m"] = round3(*w.leg_max_ground_m);
-      if (w.leg_min_ground_m) jw["leg_min_ground_m"] = round3(*w.leg_min_ground_m);
-      if (w.terrain_following) jw["terrain_following"] = true;
-      wps.push_back(std::move(jw));
-    }
-    ju["waypoints"] = std::move(wps);
-    uavs.push_back(std::move(ju));
-  }
-  j["uavs"] = std::move(uavs);
-  nlohmann::json targets = nlohmann::json::array();
-  for (const auto& t : r.targets) {
-    targets.push_back(
-        {{"row", t.cell.row},
-         {"col", t.cell.col},
-         {"x", round3(t.xy.x())},
-         {"y", round3(t.xy.y())},
-         {"found", t.found},
-         {"first_detection_s", t.first_detection_s ? nlohmann::json(round3(*t.first_detection_s))
-                                                   : nlohmann::json(nullptr)},
-         {"found_by", t.found_by ? nlohmann::json(*t.found_by) : nlohmann::json(nullptr)}});
-  }
-  j["targets"] = std::move(targets);
-  return j;
 }
 
 nlohmann::json metricsToJson(const MissionResult& r) {

@@ -3,5 +3,5 @@ deroa_add_test_suite(deroa_export_tests
   export_bad_input_test.cpp
   export_formats_test.cpp
 )
-target_link_libraries(deroa_export_tests PRIVATE deroa_cli GDAL::GDAL Eigen3::Eigen)
+target_link_libraries(deroa_export_tests PRIVATE deroa::export GDAL::GDAL Eigen3::Eigen)
 add_dependencies(deroa_export_tests deroa)

@@ -11,7 +11,9 @@
 #include <random>
 
 #include "deroa/geometry/error.hpp"
-#include "export/mission_export.hpp"
+#include "deroa/export/formats.hpp"
+#include "deroa/export/mission_export.hpp"
+#include "deroa/planner/mission_document.hpp"
 #include "export_test_support.hpp"
 
 namespace deroa::test {
@@ -171,10 +173,14 @@ json handMadeMission(const std::vector<std::vector<std::array<double, 2>>>& path
     double t = 0.0;
     int row = 0, col = 0;
     auto stepTo = [&](int r, int c) {
-      if (!track.empty()) t += std::hypot(r - row, c - col) * kCell / kSpeed;
+      int heading = 0;  // of the step arriving here: 0 = north, clockwise in 45 deg steps
+      if (!track.empty()) {
+        t += std::hypot(r - row, c - col) * kCell / kSpeed;
+        heading = static_cast<int>(std::lround(std::atan2(c - col, row - r) / (M_PI / 4) + 8)) % 8;
+      }
       row = r;
       col = c;
-      track.push_back({{"t_s", t}, {"row", r}, {"col", c}, {"heading", 0},
+      track.push_back({{"t_s", t}, {"row", r}, {"col", c}, {"heading", heading},
                        {"x", 370950.0 + (c + 0.5) * kCell}, {"y", 4716050.0 - (r + 0.5) * kCell}});
     };
     for (const auto& q : p) {
@@ -193,6 +199,11 @@ json handMadeMission(const std::vector<std::vector<std::array<double, 2>>>& path
   return m;
 }
 
+/// The export of a hand-made mission on handMadeMap(), as `deroa export` prepares it.
+exporter::ExportMission prepare(const json& mission, const exporter::ExportOptions& o) {
+  return exporter::prepareExport(planner::readMissionDocument(mission, handMadeMap(), nullptr, "hand"), o);
+}
+
 TEST(ExportCheck, CrossingLegThrowsNamingUavAndLeg) {
   const double x = kX, y = kY;
   const json mission = handMadeMission({
@@ -200,7 +211,7 @@ TEST(ExportCheck, CrossingLegThrowsNamingUavAndLeg) {
       {{x + 500, y + 500}, {x + 800, y + 1100}, {x + 1500, y + 1100}}  // leg 2 crosses it
   });
   try {
-    cli::prepareMission(mission, handMadeMap(), nullptr, "hand", {});
+    prepare(mission, {});
     FAIL() << "no exception";
   } catch (const InputError& e) {
     const std::string what = e.what();
@@ -215,19 +226,19 @@ TEST(ExportCheck, MinimumClearanceIsTheDistanceToTheNearestObstacle) {
       {{x + 500, y + 500}, {x + 500, y + 2500}},  // 500 m west of the square
       {{x + 900, y + 1500}, {x + 1100, y + 1500}, {x + 1100, y + 2500}},  // 300 m north
   });
-  const cli::ExportMission m = cli::prepareMission(mission, handMadeMap(), nullptr, "hand", {});
+  const exporter::ExportMission m = prepare(mission, {});
   ASSERT_EQ(m.uavs.size(), 2u);
   EXPECT_NEAR(m.uavs[0].min_clearance_m, 500.0, 1e-6);
   EXPECT_NEAR(m.uavs[1].min_clearance_m, 300.0, 1e-6);
-  EXPECT_NE(cli::clearanceSummary(m).find("UAV 2 (Working): 3 waypoints, 2 legs, minimum "
+  EXPECT_NE(exporter::clearanceSummary(m).find("UAV 2 (Working): 3 waypoints, 2 legs, minimum "
                                           "clearance to the nearest obstacle 300.0 m"),
             std::string::npos)
-      << cli::clearanceSummary(m);
+      << exporter::clearanceSummary(m);
   // A margin of 400 m refuses UAV 2 (300 m away) but would pass UAV 1 (500 m away).
-  cli::ExportOptions o;
+  exporter::ExportOptions o;
   o.margin_m = 400.0;
   try {
-    cli::prepareMission(mission, handMadeMap(), nullptr, "hand", o);
+    prepare(mission, o);
     FAIL() << "no exception";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("UAV 2"), std::string::npos) << e.what();
@@ -236,11 +247,11 @@ TEST(ExportCheck, MinimumClearanceIsTheDistanceToTheNearestObstacle) {
 
 // Expects preparing `mission` and rendering it as a .plan to throw an InputError containing
 // every one of `words`.
-void expectRefused(const json& mission, const cli::ExportOptions& o,
+void expectRefused(const json& mission, const exporter::ExportOptions& o,
                    const std::vector<std::string>& words) {
   try {
-    const cli::ExportMission m = cli::prepareMission(mission, handMadeMap(), nullptr, "hand", o);
-    cli::renderFormat(m, cli::ExportFormat::Plan, o);
+    const exporter::ExportMission m = prepare(mission, o);
+    exporter::renderFormat(m, exporter::ExportFormat::Plan, o);
     ADD_FAILURE() << "no exception";
   } catch (const InputError& e) {
     for (const auto& w : words) EXPECT_NE(std::string(e.what()).find(w), std::string::npos) << e.what();
@@ -250,18 +261,18 @@ void expectRefused(const json& mission, const cli::ExportOptions& o,
 TEST(ExportAltitude, AglWithoutDemFliesAboveHomeAndNeedsHomeForAmsl) {
   const double x = kX, y = kY;
   const json mission = handMadeMission({{{x + 500, y + 500}, {x + 500, y + 2500}}});
-  const cli::ExportMission rel = cli::prepareMission(mission, handMadeMap(), nullptr, "hand", {});
+  const exporter::ExportMission rel = prepare(mission, {});
   for (const auto& w : rel.uavs[0].waypoints) {
     ASSERT_TRUE(w.altitude_above_home_m);
     EXPECT_DOUBLE_EQ(*w.altitude_above_home_m, 120.0);
     EXPECT_FALSE(w.altitude_amsl_m) << "no DEM and no home altitude: AMSL unknown";
   }
-  EXPECT_NE(cli::clearanceSummary(rel).find("terrain assumed flat"), std::string::npos);
-  cli::ExportOptions amsl;
-  amsl.altitude_frame = cli::AltitudeFrame::Amsl;
+  EXPECT_NE(exporter::clearanceSummary(rel).find("terrain assumed flat"), std::string::npos);
+  exporter::ExportOptions amsl;
+  amsl.altitude_frame = exporter::AltitudeFrame::Amsl;
   expectRefused(mission, amsl, {"UAV 1", "--altitude-frame amsl", "--home-alt-m"});
   amsl.home_altitude_amsl_m = 500.0;
-  const cli::ExportMission a = cli::prepareMission(mission, handMadeMap(), nullptr, "hand", amsl);
+  const exporter::ExportMission a = prepare(mission, amsl);
   for (const auto& w : a.uavs[0].waypoints) EXPECT_DOUBLE_EQ(*w.altitude_amsl_m, 620.0);
 }
 
@@ -276,7 +287,7 @@ TEST(ExportAltitude, AmslMissionFliesConstantAndIsRefusedBelowTheGround) {
   w[1]["ground_m"] = 700.0;
   w[1]["leg_max_ground_m"] = 900.0;
   w[2]["ground_m"] = 650.0;
-  const cli::ExportMission m = cli::prepareMission(mission, handMadeMap(), nullptr, "hand", {});
+  const exporter::ExportMission m = prepare(mission, {});
   const auto& u = m.uavs[0];
   ASSERT_TRUE(u.home_amsl_m);
   EXPECT_DOUBLE_EQ(*u.home_amsl_m, 400.0) << "home = DEM at the first waypoint";
@@ -298,7 +309,7 @@ TEST(ExportAltitude, AWaypointOnNodataFliesAboveTheGroundOfItsLegs) {
   w[0]["leg_max_ground_m"] = 800.0;
   w[1]["leg_max_ground_m"] = 700.0;  // waypoint 2 sits on a DEM void: no ground_m
   w[2]["ground_m"] = 650.0;
-  const cli::ExportMission m = cli::prepareMission(mission, handMadeMap(), nullptr, "hand", {});
+  const exporter::ExportMission m = prepare(mission, {});
   const auto& p = m.uavs[0].waypoints;
   EXPECT_DOUBLE_EQ(*p[1].altitude_amsl_m, 800.0 + 120.0) << "h above the higher of its legs";
   EXPECT_DOUBLE_EQ(*p[1].altitude_above_home_m, 800.0 + 120.0 - 400.0);
@@ -311,7 +322,7 @@ TEST(ExportAltitude, AmslMissionWithoutDemNeedsTheHomeAltitudeForRelativeFrames)
   mission["scenario"]["altitude_reference"] = "amsl";
   expectRefused(mission, {}, {"UAV 1", "take-off point", "--home-alt-m"});
   // What deroa plan writes by default: the GeoJSON (2-D) stays, the .plan files are left out.
-  const cli::DefaultExports d = cli::defaultPlanExports(mission, handMadeMap(), json::object(), "hand");
+  const exporter::DefaultExports d = exporter::defaultPlanExports(planner::readMissionDocument(mission, handMadeMap(), nullptr, "hand"));
   ASSERT_EQ(d.files.size(), 1u);
   EXPECT_EQ(d.files[0].name, "mission.geojson");
   EXPECT_NE(d.problem.find("--home-alt-m"), std::string::npos) << d.problem;
@@ -349,7 +360,7 @@ TEST(ExportAltitude, LegsStayWithinTheClimbLimitAtTheLeastRaise) {
           s[k] = s[k - 1] + std::hypot(path[k][0] - path[k - 1][0], path[k][1] - path[k - 1][1]);
         }
       }
-      const cli::ExportMission m = cli::prepareMission(mission, handMadeMap(), nullptr, "hand", {});
+      const exporter::ExportMission m = prepare(mission, {});
       const auto& got = m.uavs[0].waypoints;
       const double slope = std::tan(limit * M_PI / 180.0);
       int raised = 0;
@@ -369,7 +380,7 @@ TEST(ExportAltitude, LegsStayWithinTheClimbLimitAtTheLeastRaise) {
   mission["scenario"]["max_climb_deg"] = 90;
   for (auto& p : mission["uavs"][0]["waypoints"]) p["ground_m"] = 500.0;
   mission["uavs"][0]["waypoints"][5]["ground_m"] = 900.0;
-  const cli::ExportMission m = cli::prepareMission(mission, handMadeMap(), nullptr, "hand", {});
+  const exporter::ExportMission m = prepare(mission, {});
   EXPECT_EQ(m.uavs[0].raised_for_climb, 0);
   EXPECT_DOUBLE_EQ(*m.uavs[0].waypoints[4].altitude_amsl_m, 620.0);
   EXPECT_DOUBLE_EQ(*m.uavs[0].waypoints[5].altitude_amsl_m, 1020.0);
@@ -379,9 +390,8 @@ TEST(ExportAltitude, LegsStayWithinTheClimbLimitAtTheLeastRaise) {
 
 TEST(ExportCheck, NoFlyPolygonsAreExportedCounterClockwiseInWgs84) {
   const double x = kX, y = kY;
-  const cli::ExportMission m = cli::prepareMission(
-      handMadeMission({{{x + 500, y + 500}, {x + 500, y + 2500}}}), handMadeMap(), nullptr,
-      "hand", {});
+  const exporter::ExportMission m =
+      prepare(handMadeMission({{{x + 500, y + 500}, {x + 500, y + 2500}}}), {});
   ASSERT_EQ(m.no_fly.size(), 1u);
   double a = 0;
   const auto& r = m.no_fly[0].outer;
@@ -410,10 +420,10 @@ TEST_P(ExportPathCheck, InconsistentPathIsRefusedNamingUavAndPoint) {
   json mission = handMadeMission({{{kX + 500, kY + 500}, {kX + 500, kY + 2500}},
                                   {{kX + 300, kY + 300}, {kX + 300, kY + 800},
                                    {kX + 800, kY + 800}, {kX + 800, kY + 2000}}});
-  ASSERT_NO_THROW(cli::prepareMission(mission, handMadeMap(), nullptr, "hand", {}));
+  ASSERT_NO_THROW(prepare(mission, {}));
   GetParam().edit(mission["uavs"][1]);
   try {
-    cli::prepareMission(mission, handMadeMap(), nullptr, "hand", {});
+    prepare(mission, {});
     FAIL() << "accepted";
   } catch (const InputError& e) {
     for (const auto& w : GetParam().words) {
@@ -469,6 +479,8 @@ INSTANTIATE_TEST_SUITE_P(
                    u["track"][3]["x"] = u["track"][3]["x"].get<double>() + 200.0;
                  },
                  {"UAV 2, track point 3", "not a neighbour"}},
+        PathEdit{"TrackHeadingNotItsStep", [](json& u) { u["track"][2]["heading"] = 6; },
+                 {"UAV 2, track point 2", "heading 6 is not the direction of the step"}},
         PathEdit{"TrackTimeBackwards", [](json& u) { u["track"][4]["t_s"] = 0.5; },
                  {"UAV 2, track point 4", "not after the previous point"}},
         PathEdit{"TrackAfterTheMissionEnd",
@@ -486,7 +498,7 @@ TEST(ExportPathCheck, FollowingWaypointOnItsLegIsAccepted) {
   json mission = handMadeMission({{{kX + 300, kY + 300}, {kX + 300, kY + 800},
                                    {kX + 800, kY + 800}, {kX + 800, kY + 2000}}});
   addFollowingWaypoint(mission["uavs"][0], 0.0, 5);
-  const cli::ExportMission m = cli::prepareMission(mission, handMadeMap(), nullptr, "hand", {});
+  const exporter::ExportMission m = prepare(mission, {});
   EXPECT_EQ(m.uavs[0].waypoints.size(), 5u);
 }
 

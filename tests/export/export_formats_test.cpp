@@ -10,7 +10,8 @@
 #include <map>
 
 #include "export_test_support.hpp"
-#include "render_paths.hpp"
+#include "deroa/export/palette.hpp"
+#include "deroa/planner/mission_document.hpp"
 
 namespace deroa::test {
 namespace {
@@ -139,6 +140,13 @@ TEST_F(ExportFormats, PlanWritesGeoJsonAndOnePlanPerUavByDefault) {
   EXPECT_FALSE(map["obstacles"].empty()) << "the Andorra sample has no-fly zones";
 }
 
+TEST_F(ExportFormats, TheSampleFolderReadsBackAndWritesTheSameBytes) {
+  const planner::MissionDocument doc = planner::loadMissionFolder(mission_dir);
+  for (const auto& [name, text] : planner::missionFiles(doc)) {
+    EXPECT_EQ(text, readFile(mission_dir / name)) << name;
+  }
+}
+
 TEST_F(ExportFormats, GeoJsonReadBackByOgrMatchesWaypointsInWgs84) {
   const fs::path out = exportTo("geojson");
   Dataset ds(out / "mission.geojson");
@@ -255,10 +263,9 @@ TEST_F(ExportFormats, KmlReadBackByOgrMatchesWaypointsWithExplicitAltitudeMode) 
 TEST_F(ExportFormats, KmlColoursMatchPathsPng) {
   const std::string text = readFile(exportTo("kml") / "mission.kml");
   for (const auto& [id, w] : waypoints) {
-    const cv::Scalar bgr = cli::uavColor(id);  // paths.png, BGR
+    const exporter::Rgb c = exporter::uavColour(id);  // as paths.png draws it
     char aabbggrr[9];
-    std::snprintf(aabbggrr, sizeof aabbggrr, "ff%02x%02x%02x", static_cast<int>(bgr[0]),
-                  static_cast<int>(bgr[1]), static_cast<int>(bgr[2]));
+    std::snprintf(aabbggrr, sizeof aabbggrr, "ff%02x%02x%02x", c.b, c.g, c.r);
     const std::string style = "<Style id=\"uav-" + std::to_string(id) +
                               "\"><LineStyle><color>" + aabbggrr + "</color>";
     EXPECT_NE(text.find(style), std::string::npos) << style;

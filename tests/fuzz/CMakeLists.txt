@@ -7,5 +7,5 @@ foreach(target region_yaml mission_yaml manifest geojson geotiff mission_json)
   target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
-# The export reader lives in the CLI library (tools/deroa/export).
-target_link_libraries(fuzz_mission_json PRIVATE deroa_cli)
+# The mission reader (planner) and the export library.
+target_link_libraries(fuzz_mission_json PRIVATE deroa::export)

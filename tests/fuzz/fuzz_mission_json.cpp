@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The mission.json reader of `deroa export` (prepareMission) with a fixed valid map.json, and
-// every format writer on what it accepts. InputError is the way to refuse; anything else
+// The mission.json reader (planner::readMissionDocument) with a fixed valid map.json, the export's
+// preparation and every format writer on what it accepts. InputError is the way to refuse; anything else
 // escaping (another exception, a crash, UB) is a bug.
 #include <nlohmann/json.hpp>
 
@@ -9,7 +9,9 @@
 
 #include "deroa/geometry/error.hpp"
 #include "deroa/mapbuild/layer_reader.hpp"
-#include "export/mission_export.hpp"
+#include "deroa/export/formats.hpp"
+#include "deroa/export/mission_export.hpp"
+#include "deroa/planner/mission_document.hpp"
 
 namespace {
 
@@ -27,7 +29,11 @@ const nlohmann::json& mapJson() {
                     {380000.0, 4706000.0},
                     {380000.0, 4707000.0},
                     {379000.0, 4707000.0}};
-    return deroa::cli::mapSidecarJson(spec, {square}, "fuzz.map");
+    deroa::planner::MissionDocument doc;
+    doc.spec = spec;
+    doc.obstacles = {square};
+    doc.bundle = "fuzz.map";
+    return deroa::planner::mapJson(doc);
   }();
   return map;
 }
@@ -36,14 +42,14 @@ const nlohmann::json& mapJson() {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const nlohmann::json mission = nlohmann::json::parse(data, data + size, nullptr, false);
-  if (mission.is_discarded()) return 0;  // not JSON: readJson reports that, not prepareMission
+  if (mission.is_discarded()) return 0;  // not JSON: the folder reader reports that
   const nlohmann::json metrics = {{"discovery_probability_eq9", {{"fleet", 0.5}}}};
-  const deroa::cli::ExportOptions options;
+  const deroa::exporter::ExportOptions options;
   try {
-    const deroa::cli::ExportMission m =
-        deroa::cli::prepareMission(mission, mapJson(), &metrics, "fuzz-mission", options);
-    for (std::size_t f = 0; f < deroa::cli::exportFormatNames().size(); ++f) {
-      deroa::cli::renderFormat(m, static_cast<deroa::cli::ExportFormat>(f), options);
+    const deroa::exporter::ExportMission m = deroa::exporter::prepareExport(
+        deroa::planner::readMissionDocument(mission, mapJson(), &metrics, "fuzz-mission"), options);
+    for (std::size_t f = 0; f < deroa::exporter::exportFormatNames().size(); ++f) {
+      deroa::exporter::renderFormat(m, static_cast<deroa::exporter::ExportFormat>(f), options);
     }
   } catch (const deroa::InputError&) {
   }

@@ -111,7 +111,7 @@ TEST(PlannerAmslFootprint, MissionSummaryAndScenarioNameTheHeight) {
             std::string::npos)
       << summary;
   EXPECT_DOUBLE_EQ(
-      missionToJson(r, map.prior.spec())["scenario"]["footprint_mean_height_above_ground_m"],
+      test::missionJsonOf(r)["scenario"]["footprint_mean_height_above_ground_m"],
       1500.0);
   EXPECT_DOUBLE_EQ(metricsToJson(r)["scenario"]["footprint_mean_height_above_ground_m"], 1500.0);
   MissionConfig agl = amslConfig(1500.0);
@@ -119,7 +119,7 @@ TEST(PlannerAmslFootprint, MissionSummaryAndScenarioNameTheHeight) {
   const MissionResult ra = planMission(map, agl);
   EXPECT_NEAR(ra.footprint.semi_minor_m, r.footprint.semi_minor_m, 1e-9);  // same height
   EXPECT_EQ(summaryText(ra).find("footprint from"), std::string::npos);
-  EXPECT_FALSE(missionToJson(ra, map.prior.spec())["scenario"].contains(
+  EXPECT_FALSE(test::missionJsonOf(ra)["scenario"].contains(
       "footprint_mean_height_above_ground_m"));
 }
 

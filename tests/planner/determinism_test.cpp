@@ -15,8 +15,8 @@ TEST(PlannerDeterminism, SameSeedGivesByteIdenticalMissionJson) {
   cfg.fault_rate_per_hour = 0.5;
   const MissionResult a = planMission(map, cfg);
   const MissionResult b = planMission(map, cfg);
-  const std::string ja = missionToJson(a, map.prior.spec()).dump(1);
-  const std::string jb = missionToJson(b, map.prior.spec()).dump(1);
+  const std::string ja = test::missionJsonOf(a).dump(1);
+  const std::string jb = test::missionJsonOf(b).dump(1);
   EXPECT_EQ(ja, jb);
   EXPECT_GT(ja.size(), 1000U);
   // Same posterior and look counts, cell for cell.
@@ -27,7 +27,7 @@ TEST(PlannerDeterminism, SameSeedGivesByteIdenticalMissionJson) {
 
   MissionConfig other = cfg;
   other.seed = 18;
-  EXPECT_NE(missionToJson(planMission(map, other), map.prior.spec()).dump(1), ja);
+  EXPECT_NE(test::missionJsonOf(planMission(map, other)).dump(1), ja);
 }
 
 }  // namespace

@@ -57,7 +57,7 @@ TEST(PlannerFaults, ScheduledFailureStopsTheTrackAndOthersContinue) {
   EXPECT_DOUBLE_EQ(j["coverage_eq8"]["working_uavs"].get<double>(), m.coverage_working);
   EXPECT_DOUBLE_EQ(j["coverage_eq8"]["fleet"].get<double>(), m.coverage);
   EXPECT_NE(summaryText(r).find("non-faulty"), std::string::npos);
-  const auto mj = missionToJson(r, map.prior.spec());
+  const auto mj = test::missionJsonOf(r);
   EXPECT_EQ(mj["uavs"][1]["status"], "Faulty");
   EXPECT_EQ(mj["uavs"][0]["status"], "Working");
 }

@@ -93,8 +93,8 @@ TEST_P(PlannerContract, SameSeedSameResult) {
   cfg.planner.kind = GetParam();
   const MissionResult a = planMission(map, cfg);
   const MissionResult b = planMission(map, cfg);
-  EXPECT_EQ(missionToJson(a, map.prior.spec()).dump(), missionToJson(b, map.prior.spec()).dump());
-  EXPECT_EQ(missionToJson(a, map.prior.spec())["scenario"].value("planner", std::string("deroa")),
+  EXPECT_EQ(test::missionJsonOf(a).dump(), test::missionJsonOf(b).dump());
+  EXPECT_EQ(test::missionJsonOf(a)["scenario"].value("planner", std::string("deroa")),
             GetParam());
 }
 

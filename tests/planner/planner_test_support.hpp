@@ -13,6 +13,7 @@
 #include "deroa/geometry/raster.hpp"
 #include "deroa/planner/dmpc.hpp"
 #include "deroa/planner/mission_config.hpp"
+#include "deroa/planner/mission_document.hpp"
 #include "deroa/planner/mission_result.hpp"
 #include "deroa/planner/rng.hpp"
 
@@ -101,6 +102,11 @@ inline std::string validationError(const MissionConfig& c, const PlanningMap& ma
     return e.what();
   }
   return "";
+}
+
+/// mission.json of a planned result (no obstacles, no bundle).
+inline nlohmann::json missionJsonOf(const MissionResult& r) {
+  return missionJson(missionDocument(r, {}, "", ""));
 }
 
 }  // namespace deroa::planner::test

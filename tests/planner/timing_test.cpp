@@ -80,7 +80,7 @@ TEST(PlannerTiming, PaperScaleTenUavs150Minutes) {
   const MissionResult r = planMission(map, cfg);
   const double total_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  const auto j = missionToJson(r, map.prior.spec()).dump();
+  const auto j = test::missionJsonOf(r).dump();
   std::cout << summaryText(r);
   std::cout << "  planMission wall time: " << total_ms << " ms; mission.json " << j.size()
             << " bytes; reward evaluations " << r.metrics.timing.reward_evaluations

@@ -6,13 +6,11 @@ add_library(deroa_cli STATIC
   cmd_plan.cpp
   output_folder.cpp
   planning_map.cpp
-  export/export_formats.cpp
-  export/mission_export.cpp
   render_paths.cpp
   terrain_visibility.cpp
 )
 target_include_directories(deroa_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(deroa_cli PUBLIC deroa::mapbuild deroa::planner CLI11::CLI11 PRIVATE opencv_imgproc)
+target_link_libraries(deroa_cli PUBLIC deroa::mapbuild deroa::planner deroa::export CLI11::CLI11 PRIVATE opencv_imgproc)
 deroa_target_defaults(deroa_cli)
 
 add_executable(deroa main.cpp)

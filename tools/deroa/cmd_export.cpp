@@ -5,11 +5,15 @@
 
 #include "cli.hpp"
 #include "output_folder.hpp"
-#include "export/mission_export.hpp"
+#include "deroa/export/formats.hpp"
+#include "deroa/export/mission_export.hpp"
+#include "deroa/planner/mission_document.hpp"
 
 namespace deroa::cli {
 
 namespace {
+
+using namespace exporter;  // NOLINT: the command is the export library's front end
 
 struct ExportCommandOptions {
   std::string mission_dir;
@@ -29,7 +33,8 @@ int exportMission(ExportCommandOptions o) {
   const std::filesystem::path out =
       std::filesystem::path(o.out.empty() ? o.mission_dir : o.out);
   const auto output_lock = claimOutputFolder(out);
-  const ExportMission mission = loadMissionDir(o.mission_dir, o.exporter);
+  const ExportMission mission =
+      prepareExport(planner::loadMissionFolder(o.mission_dir), o.exporter);
   const std::vector<ExportFile> files =
       renderFormat(mission, exportFormatFromName(o.format), o.exporter);
   writeAllOrNothing(out, files);

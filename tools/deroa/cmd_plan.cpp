@@ -16,7 +16,8 @@
 #include "deroa/mapbuild/bundle.hpp"
 #include "deroa/planner/planner.hpp"
 #include "deroa/planner/planner_registry.hpp"
-#include "export/mission_export.hpp"
+#include "deroa/export/formats.hpp"
+#include "deroa/planner/mission_document.hpp"
 #include "render_paths.hpp"
 #include "terrain_visibility.hpp"
 
@@ -94,12 +95,11 @@ int plan(const Dispatch& d, const PlanOptions& o) {
         << result.duration_s / 60 << " min, seed " << config.seed << ": paths on the prior p";
   const auto png = renderPathsPng(map, result, title.str(), view);
 
-  // Default exports (issue 4): GeoJSON and one QGroundControl .plan per UAV, from the same
-  // documents `deroa export` reads; a mission that cannot be exported still keeps its results.
-  const nlohmann::json mission_json = planner::missionToJson(result, spec);
-  const nlohmann::json metrics_json = planner::metricsToJson(result);
-  const nlohmann::json map_json = mapSidecarJson(spec, map.obstacles, o.map);
-  const DefaultExports exports = defaultPlanExports(mission_json, map_json, metrics_json, o.out);
+  // The mission folder's document, and from it the default exports (GeoJSON and one
+  // QGroundControl .plan per UAV); a mission that cannot be exported still keeps its results.
+  const planner::MissionDocument doc =
+      planner::missionDocument(result, map.obstacles, o.map, o.out);
+  const exporter::DefaultExports exports = exporter::defaultPlanExports(doc);
 
   const fs::path out(o.out);
   std::error_code ec;
@@ -108,17 +108,18 @@ int plan(const Dispatch& d, const PlanOptions& o) {
     if (!fs::create_directory(tmp, ec) || ec) {
       throw InputError(o.out, "output location is not writable (" + ec.message() + ")");
     }
-    geometry::writeTextFile(tmp / "mission.json", mission_json.dump(1) + "\n");
-    geometry::writeTextFile(tmp / "metrics.json", metrics_json.dump(2) + "\n");
-    geometry::writeTextFile(tmp / "map.json", map_json.dump(1) + "\n");
-    for (const ExportFile& f : exports.files) geometry::writeTextFile(tmp / f.name, f.text);
+    for (const auto& [name, text] : planner::missionFiles(doc)) {
+      geometry::writeTextFile(tmp / name, text);
+    }
+    geometry::writeTextFile(tmp / "metrics.json", planner::metricsToJson(result).dump(2) + "\n");
+    for (const auto& f : exports.files) geometry::writeTextFile(tmp / f.name, f.text);
     geometry::writeTextFile(tmp / "paths.png", std::string(png.begin(), png.end()));
     geometry::writeGeoTiff(tmp / "posterior.tif", posterior);
   });
   std::cout << planner::summaryText(result);
   std::cerr << terrainClearanceWarning(result, map, terrain.get());
   std::cout << "wrote " << (out / "mission.json").string() << ", metrics.json, map.json, paths.png, posterior.tif";
-  for (const ExportFile& f : exports.files) std::cout << ", " << f.name;
+  for (const auto& f : exports.files) std::cout << ", " << f.name;
   std::cout << "\n";
   if (!exports.problem.empty()) std::cerr << "deroa: warning: not exported: " << exports.problem << "\n";
   return kOk;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "render_paths.hpp"
 
+#include "deroa/export/palette.hpp"
+
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -14,11 +16,8 @@
 namespace deroa::cli {
 
 cv::Scalar uavColor(int id) {
-  // Tableau-like qualitative palette, distinct on the yellow-red prior ramp.
-  static const cv::Scalar palette[] = {
-      {180, 119, 31}, {44, 160, 44},  {189, 103, 148}, {0, 0, 0},     {207, 190, 23},
-      {194, 119, 227}, {75, 86, 140}, {255, 0, 0},     {34, 189, 188}, {127, 127, 127}};
-  return palette[((id - 1) % 10 + 10) % 10];  // any int id, also ≤ 0
+  const exporter::Rgb c = exporter::uavColour(id);
+  return {static_cast<double>(c.b), static_cast<double>(c.g), static_cast<double>(c.r)};
 }
 
 namespace {

@@ -25,7 +25,7 @@ std::vector<unsigned char> renderPathsPng(const planner::PlanningMap& map,
                                           const std::string& title,
                                           const VisibilityView& view = {});
 
-/// The colour of UAV `id` (1-based) in paths.png, BGR.
+/// The colour of UAV `id` (exporter::uavColour) as OpenCV draws it (BGR).
 cv::Scalar uavColor(int id);
 
 }  // namespace deroa::cli

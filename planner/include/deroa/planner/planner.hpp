@@ -13,7 +13,7 @@ namespace deroa::planner {
 
 /// Plans a whole mission with the planner of config.planner.kind inside the shared DMPC loop,
 /// against the simulated ground truth (SimulatedSearch). Deterministic given config.seed: the
-/// same inputs give a byte-identical missionToJson dump.
+/// same inputs give a byte-identical mission.json.
 MissionResult planMission(const MissionSetup& setup, const ProgressCallback& progress = {});
 
 /// The same for a config built in code: setUpMission (source config.source, or "mission"),
@@ -22,9 +22,10 @@ MissionResult planMission(const PlanningMap& map,
                           const MissionConfig& config,
                           const ProgressCallback& progress = {});
 
-/// mission.json: grid, per UAV status, failure time, track (cells, headings, times, world x,y),
-/// simplified waypoints, turn counts, path length; ground-truth targets. No wall-clock times.
-nlohmann::json missionToJson(const MissionResult& result, const geometry::GridSpec& spec);
+/// The scenario of a mission (fleet, sensor, mission, planner settings, seed) as mission.json
+/// and metrics.json hold it; metrics.json always names the planner (`always_name_planner`),
+/// mission.json only when it is not the default one.
+nlohmann::json scenarioJson(const MissionResult& result, bool always_name_planner);
 
 /// metrics.json: every metric with its bound, the scenario and the timings.
 nlohmann::json metricsToJson(const MissionResult& result);

@@ -1,27 +1,18 @@
 // SPDX-License-Identifier: MIT
-// Mission export (issue 4): a planned mission directory → files that ground stations, Google
-// Earth, QGIS and search teams load. Reading and checking here; the format writers are in
-// export_formats.cpp.
 #pragma once
 
 #include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "deroa/geometry/grid_spec.hpp"
 #include "deroa/geometry/polygon.hpp"
+#include "deroa/planner/mission_document.hpp"
 
-namespace deroa::cli {
-
-enum class ExportFormat { Plan, Wpl, Kml, GeoJson, Gpx, Csv };
-
-/// "plan", "wpl", ... (the --format values), in ExportFormat order.
-const std::vector<std::string>& exportFormatNames();
-ExportFormat exportFormatFromName(const std::string& name);  ///< throws std::out_of_range
+namespace deroa::exporter {
 
 enum class Firmware { Px4, ArduPilot };
 enum class VehicleKind { FixedWing, Multirotor };
@@ -106,63 +97,19 @@ struct ExportMission {
   LonLatPolygon search_area;          ///< the map extent, in WGS 84
 };
 
-/// One output file: name inside the output directory and its bytes.
-struct ExportFile {
-  std::string name;
-  std::string text;
-};
+/// A planned mission ready for the format writers (formats.hpp): every simplified leg checked
+/// against the obstacles buffered by options.margin_m (CGAL), the flown altitudes fixed — an
+/// AMSL mission flies h everywhere; an AGL mission over a DEM flies each waypoint at h above
+/// the highest ground of the legs that meet there, so every straight leg stays at least h above
+/// the ground it crosses, raised where needed so that no leg is steeper than the scenario's
+/// max_climb_deg; an AGL mission without a DEM flies h above the take-off point — and every
+/// position converted to WGS 84 (PROJ).
+/// @throws InputError naming mission.json, the UAV and the leg when a leg crosses a buffered
+///         obstacle or passes below the ground, or map.json for a map without CRS.
+ExportMission prepareExport(const planner::MissionDocument& doc, const ExportOptions& options);
 
-/// map.json of a mission directory: the map CRS (WKT), the grid and the obstacle polygons in
-/// the map CRS, so that `deroa export` does not need the map bundle.
-nlohmann::json mapSidecarJson(const geometry::GridSpec& spec,
-                              const std::vector<geometry::Polygon>& obstacles,
-                              const std::string& bundle_path);
-
-/// Reads mission.json, map.json and (optional) metrics.json of a `deroa plan` output folder,
-/// checks every simplified leg against the obstacles buffered by options.margin_m (CGAL),
-/// converts every position to WGS 84 (PROJ) and fixes the flown altitudes: an AMSL mission
-/// flies h everywhere; an AGL mission over a DEM flies each waypoint at h above the highest
-/// ground of the legs that meet there, so every straight leg stays at least h above the ground
-/// it crosses; an AGL mission without a DEM flies h above the take-off point.
-/// @throws InputError naming the file and key for a missing or corrupt directory, a map without
-///         CRS, or naming the UAV and leg when a leg crosses a buffered obstacle or passes
-///         below the ground.
-ExportMission loadMissionDir(const std::filesystem::path& dir, const ExportOptions& options);
-
-/// The same from the parsed documents; `metrics` may be null. `source` names the directory.
-ExportMission prepareMission(const nlohmann::json& mission,
-                             const nlohmann::json& map,
-                             const nlohmann::json* metrics,
-                             const std::string& source,
-                             const ExportOptions& options);
-
-/// Renders one format: one file per UAV for plan (uav-<id>.plan) and wpl
-/// (uav-<id>.waypoints), one file for the whole fleet otherwise (mission.kml, mission.geojson,
-/// mission.gpx, mission.csv).
-/// @throws InputError for plan and wpl when an altitude in options.altitude_frame is unknown
-///         (no DEM value and no --home-alt-m), naming the UAV and the option to give.
-std::vector<ExportFile> renderFormat(const ExportMission& mission,
-                                     ExportFormat format,
-                                     const ExportOptions& options);
-
-/// Writes all files into `dir` (created if missing) or none: every file goes to a temporary
-/// sibling first, and only when all are complete are they renamed into place.
-/// @throws InputError naming `dir` when it cannot be created or written.
-void writeAllOrNothing(const std::filesystem::path& dir, const std::vector<ExportFile>& files);
-
-/// Per-UAV lines for stdout: waypoints, legs and the minimum clearance to the nearest obstacle.
+/// Per-UAV lines for stdout: waypoints, legs, the minimum clearance to the nearest obstacle,
+/// the heights above the ground crossed and the steepest leg; how the altitudes were chosen.
 std::string clearanceSummary(const ExportMission& mission);
 
-/// What `deroa plan` writes by default besides its own outputs: mission.geojson and one .plan
-/// per UAV, or nothing plus a one-line reason when the mission cannot be exported (no CRS, a
-/// leg crossing an obstacle).
-struct DefaultExports {
-  std::vector<ExportFile> files;
-  std::string problem;  ///< empty when `files` holds the exports
-};
-DefaultExports defaultPlanExports(const nlohmann::json& mission,
-                                  const nlohmann::json& map,
-                                  const nlohmann::json& metrics,
-                                  const std::string& source);
-
-}  // namespace deroa::cli
+}  // namespace deroa::exporter

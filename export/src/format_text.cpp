@@ -1,0 +1,126 @@
+// SPDX-License-Identifier: MIT
+#include "format_text.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+
+#include "deroa/export/palette.hpp"
+#include "deroa/geometry/error.hpp"
+#include "deroa/geometry/format.hpp"
+
+namespace deroa::exporter::detail {
+
+std::string deg(double v) {
+  return geometry::formatFixed(v, kDegreeDecimals);
+}
+
+std::string metres(double v) {
+  return geometry::formatFixed(v, 3);
+}
+
+double rounded(double v, int decimals) {
+  const double f = std::pow(10.0, decimals);
+  return std::round(v * f) / f;
+}
+
+std::string xmlEscape(const std::string& s) {
+  std::string out;
+  out.reserve(s.size());
+  for (const char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (const char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+namespace {
+
+std::string hex2(std::uint8_t v) {
+  static const char* digits = "0123456789abcdef";
+  return {digits[v / 16], digits[v % 16]};
+}
+
+}  // namespace
+
+std::string kmlColor(int id) {
+  const Rgb c = uavColour(id);
+  return "ff" + hex2(c.b) + hex2(c.g) + hex2(c.r);
+}
+
+std::string webColor(int id) {
+  const Rgb c = uavColour(id);
+  return "#" + hex2(c.r) + hex2(c.g) + hex2(c.b);
+}
+
+std::string title(const ExportMission& m) {
+  return "deroa mission (seed " + std::to_string(m.seed) + ")";
+}
+
+std::vector<ExportWaypoint> linePoints(const ExportUav& u) {
+  std::vector<ExportWaypoint> p = u.waypoints;
+  if (p.size() == 1) p.push_back(p.front());
+  return p;
+}
+
+double acceptanceRadiusM(const ExportMission& m) { return 0.5 * m.spec.cell_size; }
+
+double autopilotAltitude(const ExportWaypoint& w, const ExportOptions& o) {
+  return o.altitude_frame == AltitudeFrame::Amsl ? w.altitude_amsl_m.value_or(kNaN)
+                                                 : w.altitude_above_home_m.value_or(kNaN);
+}
+
+int autopilotFrame(const ExportOptions& o) {
+  return o.altitude_frame == AltitudeFrame::Amsl ? kFrameGlobal : kFrameGlobalRelativeAlt;
+}
+
+void requireAutopilotAltitudes(const ExportMission& m, const ExportOptions& o) {
+  const std::string mission_file = (std::filesystem::path(m.source) / "mission.json").string();
+  for (const ExportUav& u : m.uavs) {
+    for (const ExportWaypoint& w : u.waypoints) {
+      if (o.altitude_frame == AltitudeFrame::RelativeToHome && !w.altitude_above_home_m) {
+        throw InputError(mission_file, "UAV " + std::to_string(u.id) +
+                                           ": altitudes above the take-off point need its "
+                                           "altitude, unknown without a DEM value there: give "
+                                           "--home-alt-m");
+      }
+      if (o.altitude_frame == AltitudeFrame::Amsl && !w.altitude_amsl_m) {
+        throw InputError(mission_file, "UAV " + std::to_string(u.id) +
+                                           ": --altitude-frame amsl needs the ground altitude, "
+                                           "unknown without a DEM: give --home-alt-m");
+      }
+    }
+  }
+}
+
+bool allAmslKnown(const ExportMission& m) {
+  return std::all_of(m.uavs.begin(), m.uavs.end(), [](const ExportUav& u) {
+    return std::all_of(u.waypoints.begin(), u.waypoints.end(),
+                       [](const ExportWaypoint& w) { return w.altitude_amsl_m.has_value(); });
+  });
+}
+
+std::string plannedAltitudeText(const ExportMission& m) {
+  return metres(m.altitude_m) + (m.altitude_is_amsl ? " m above mean sea level"
+                                                    : " m above ground level");
+}
+
+nlohmann::json optionalJson(const std::optional<double>& v) {
+  return v ? nlohmann::json(rounded(*v, 3)) : nlohmann::json(nullptr);
+}
+
+}  // namespace deroa::exporter::detail

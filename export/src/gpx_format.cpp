@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: MIT
+// GPX 1.1 for the fleet.
+#include <sstream>
+
+#include "format_text.hpp"
+
+namespace deroa::exporter::detail {
+
+using nlohmann::json;
+
+std::string gpxFile(const ExportMission& m) {
+  std::ostringstream s;
+  s << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+    << "<gpx version=\"1.1\" creator=\"deroa\" xmlns=\"http://www.topografix.com/GPX/1/1\" "
+       "xmlns:xsi=\"http://www.w3.org/2001/XMLSchema-instance\" "
+       "xsi:schemaLocation=\"http://www.topografix.com/GPX/1/1 "
+       "http://www.topografix.com/GPX/1/1/gpx.xsd\">\n"
+    << "<metadata><name>" << xmlEscape(title(m)) << "</name><desc>"
+    << xmlEscape("UAV search paths; planned altitude " + plannedAltitudeText(m) +
+                 "; ele = flown altitude above mean sea level, left out where unknown")
+    << "</desc></metadata>\n";
+  for (const ExportUav& u : m.uavs) {
+    s << "<trk><name>UAV " << u.id << "</name><desc>" << xmlEscape(u.status) << "</desc>"
+      << "<type>uav path</type>\n<trkseg>\n";
+    for (const ExportWaypoint& w : u.waypoints) {
+      s << "<trkpt lat=\"" << deg(w.lon_lat.y()) << "\" lon=\"" << deg(w.lon_lat.x()) << "\">";
+      if (w.altitude_amsl_m) s << "<ele>" << metres(*w.altitude_amsl_m) << "</ele>";
+      s << "</trkpt>\n";
+    }
+    s << "</trkseg>\n</trk>\n";
+  }
+  s << "</gpx>\n";
+  return s.str();
+}
+
+}  // namespace deroa::exporter::detail

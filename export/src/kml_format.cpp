@@ -1,0 +1,82 @@
+// SPDX-License-Identifier: MIT
+// KML 2.2 for the fleet.
+#include <sstream>
+
+#include "deroa/geometry/format.hpp"
+#include "format_text.hpp"
+
+namespace deroa::exporter::detail {
+
+using nlohmann::json;
+
+namespace {
+
+std::string kmlCoords(const geometry::Ring& r, bool close) {
+  std::string s;
+  for (const auto& p : r) s += deg(p.x()) + "," + deg(p.y()) + ",0 ";
+  if (close && !r.empty()) s += deg(r.front().x()) + "," + deg(r.front().y()) + ",0";
+  return s;
+}
+
+}  // namespace
+
+std::string kmlFile(const ExportMission& m) {
+  // Absolute altitudes when they are known; else the planned height over the ground.
+  const bool absolute = allAmslKnown(m);
+  std::ostringstream s;
+  s << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+    << "<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n<Document>\n"
+    << "<name>" << xmlEscape(title(m)) << "</name>\n";
+  for (const ExportUav& u : m.uavs) {
+    s << "<Style id=\"uav-" << u.id << "\"><LineStyle><color>" << kmlColor(u.id)
+      << "</color><width>3</width></LineStyle></Style>\n";
+  }
+  s << "<Style id=\"no-fly\"><LineStyle><color>ff000000</color><width>1.5</width></LineStyle>"
+       "<PolyStyle><color>80808080</color></PolyStyle></Style>\n"
+    << "<Style id=\"search-area\"><LineStyle><color>ff0000ff</color><width>2</width></LineStyle>"
+       "<PolyStyle><fill>0</fill></PolyStyle></Style>\n";
+  s << "<Folder><name>UAV paths</name>\n";
+  for (const ExportUav& u : m.uavs) {
+    const std::string failed =
+        u.failure_time_s ? ", failed at " + geometry::formatFixed(*u.failure_time_s, 1) + " s" : std::string();
+    s << "<Placemark><name>UAV " << u.id << "</name>\n<description>"
+      << xmlEscape(u.status + failed + "; " + std::to_string(u.waypoints.size()) +
+                   " waypoints, " + std::to_string(u.turns) + " turns; planned altitude " +
+                   plannedAltitudeText(m))
+      << "</description>\n<styleUrl>#uav-" << u.id << "</styleUrl>\n<ExtendedData>"
+      << "<Data name=\"uav\"><value>" << u.id << "</value></Data>"
+      << "<Data name=\"status\"><value>" << xmlEscape(u.status) << "</value></Data>"
+      << "<Data name=\"altitude_m\"><value>" << metres(m.altitude_m) << "</value></Data>"
+      << "<Data name=\"turns\"><value>" << u.turns << "</value></Data>"
+      << "</ExtendedData>\n<LineString><tessellate>0</tessellate>"
+      << "<altitudeMode>" << (absolute ? "absolute" : "relativeToGround")
+      << "</altitudeMode>\n<coordinates>";
+    for (const ExportWaypoint& w : linePoints(u)) {
+      s << deg(w.lon_lat.x()) << "," << deg(w.lon_lat.y()) << ","
+        << metres(absolute ? *w.altitude_amsl_m : m.altitude_m) << " ";
+    }
+    s << "</coordinates>\n</LineString></Placemark>\n";
+  }
+  s << "</Folder>\n<Folder><name>No-fly zones</name>\n";
+  for (std::size_t i = 0; i < m.no_fly.size(); ++i) {
+    const LonLatPolygon& p = m.no_fly[i];
+    s << "<Placemark><name>No-fly " << i + 1 << "</name><styleUrl>#no-fly</styleUrl>\n"
+      << "<Polygon><tessellate>1</tessellate><altitudeMode>clampToGround</altitudeMode>\n"
+      << "<outerBoundaryIs><LinearRing><coordinates>" << kmlCoords(p.outer, true)
+      << "</coordinates></LinearRing></outerBoundaryIs>\n";
+    for (const auto& h : p.holes) {
+      s << "<innerBoundaryIs><LinearRing><coordinates>" << kmlCoords(h, true)
+        << "</coordinates></LinearRing></innerBoundaryIs>\n";
+    }
+    s << "</Polygon></Placemark>\n";
+  }
+  s << "</Folder>\n<Folder><name>Search area</name>\n"
+    << "<Placemark><name>Search area</name><styleUrl>#search-area</styleUrl>\n"
+    << "<Polygon><tessellate>1</tessellate><altitudeMode>clampToGround</altitudeMode>\n"
+    << "<outerBoundaryIs><LinearRing><coordinates>" << kmlCoords(m.search_area.outer, true)
+    << "</coordinates></LinearRing></outerBoundaryIs>\n</Polygon></Placemark>\n</Folder>\n"
+    << "</Document>\n</kml>\n";
+  return s.str();
+}
+
+}  // namespace deroa::exporter::detail
