@@ -1,7 +1,9 @@
 add_library(deroa_planner
   src/deroa_planner.cpp
   src/dmpc.cpp
-  src/experiment.cpp
+  src/experiment_config.cpp
+  src/experiment_report.cpp
+  src/experiment_runner.cpp
   src/faults.cpp
   src/greedy.cpp
   src/lawnmower.cpp
@@ -15,6 +17,7 @@ add_library(deroa_planner
   src/planner_registry.cpp
   src/pso.cpp
   src/reward.cpp
+  src/run_records.cpp
   src/search_simulation.cpp
   src/sensor.cpp
   src/simplify.cpp

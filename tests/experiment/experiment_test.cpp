@@ -11,6 +11,7 @@
 
 #include "deroa/geometry/error.hpp"
 #include "deroa/planner/experiment.hpp"
+#include "deroa/planner/experiment_report.hpp"
 #include "deroa/planner/statistics.hpp"
 
 #include "../planner/planner_test_support.hpp"
@@ -244,6 +245,35 @@ TEST_F(ExperimentYaml, SampleFileLoadsWithItsValuesForEveryKind) {
   EXPECT_EQ(r.mission.fault_mode, FaultMode::Scheduled);
   EXPECT_EQ(loadExperimentConfig(sample, ExperimentKind::Runtime).times_min.back(), 290.0);
   EXPECT_EQ(loadExperimentConfig(sample, ExperimentKind::Quality).times_min.front(), 50.0);
+}
+
+TEST_F(ExperimentYaml, TheResolvedFileNamesItsKindAndReadsBackTheSame) {
+  const fs::path sample = fs::path(DEROA_SAMPLES) / "synth-zhengzhou" / "experiment.yaml";
+  for (const ExperimentKind kind : {kFeas, kRob, ExperimentKind::Quality, ExperimentKind::Runtime}) {
+    ExperimentConfig c = loadExperimentConfig(sample, kind);
+    c.runs = 3;
+    const std::string yaml = resolvedExperimentYaml(c);
+    fs::copy_file(c.mission_path, dir_ / "mission.yaml", fs::copy_options::overwrite_existing);
+    const ExperimentConfig back = loadExperimentConfig(write(yaml), std::nullopt);
+    EXPECT_EQ(back.kind, kind);
+    EXPECT_EQ(back.runs, 3);
+    EXPECT_EQ(back.times_min, c.times_min);
+    EXPECT_EQ(back.fleet_sizes, c.fleet_sizes);
+    EXPECT_EQ(back.planners, c.planners);
+    EXPECT_EQ(back.base_seed, c.base_seed);
+    EXPECT_EQ(back.fault_rate_per_hour, c.fault_rate_per_hour);
+    EXPECT_EQ(resolvedExperimentYaml(back), yaml);
+  }
+  expectBad("kind: quality\nmission: mission.yaml\nrobustness: {times_min: [30]}\n", kRob, ":1:7:",
+            {"key 'kind' is 'quality', but the command runs robustness"});
+  expectBad("kind: fast\nmission: mission.yaml\n", kRob, ":1:7:", {"key 'kind'", "'fast'"});
+  try {
+    (void)loadExperimentConfig(write("mission: mission.yaml\nrobustness: {times_min: [30]}\n"),
+                               std::nullopt);
+    ADD_FAILURE() << "a file without kind loaded without one asked for";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("key 'kind' is missing"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(ExperimentYaml, UnknownKeysAreErrorsInEverySection) {

@@ -27,6 +27,7 @@
 #include "deroa/mapbuild/layer_reader.hpp"
 #include "deroa/mapbuild/preview.hpp"
 #include "deroa/planner/experiment.hpp"
+#include "deroa/planner/experiment_report.hpp"
 #include "deroa/planner/planner_registry.hpp"
 #include "deroa/planner/planner.hpp"
 #include "deroa/planner/statistics.hpp"
@@ -56,30 +57,6 @@ struct MergeOptions {
 };
 
 std::string readText(const fs::path& p) { return geometry::readInputFile(p, "a file"); }
-
-/// The resolved experiment as YAML (what `merge` reloads), beside a copy of the mission.
-std::string resolvedYaml(const planner::ExperimentConfig& c) {
-  std::ostringstream s;
-  s << "# The exact configuration of this run (after command-line overrides).\n";
-  s << "mission: mission.yaml\nbase_seed: " << c.base_seed << "\nplanners: [";
-  for (std::size_t i = 0; i < c.planners.size(); ++i) {
-    s << (i ? ", " : "") << c.planners[i];
-  }
-  s << "]\n" << planner::experimentKindName(c.kind) << ":\n  runs: " << c.runs
-    << "\n  times_min: [";
-  for (std::size_t i = 0; i < c.times_min.size(); ++i) {
-    s << (i ? ", " : "") << c.times_min[i];
-  }
-  s << "]\n  fleet_sizes: [";
-  for (std::size_t i = 0; i < c.fleet_sizes.size(); ++i) {
-    s << (i ? ", " : "") << c.fleet_sizes[i];
-  }
-  s << "]\n";
-  if (c.fault_rate_per_hour) {
-    s << "  fault_rate_per_hour: " << std::setprecision(17) << *c.fault_rate_per_hour << "\n";
-  }
-  return s.str();
-}
 
 cv::Scalar plannerColor(const std::string& planner) {
   const std::uint32_t rgb = planner::plannerEntry(planner).colour;
@@ -271,7 +248,7 @@ int experiment(const Dispatch& d, const ExperimentOptions& o) {
     if (!fs::create_directory(tmp, ec) || ec) {
       throw InputError(o.out, "output location is not writable (" + ec.message() + ")");
     }
-    geometry::writeTextFile(tmp / "experiment.yaml", resolvedYaml(cfg));
+    geometry::writeTextFile(tmp / "experiment.yaml", planner::resolvedExperimentYaml(cfg));
     geometry::writeTextFile(tmp / "experiment.orig.yaml", readText(o.config));
     geometry::writeTextFile(tmp / "mission.yaml", readText(cfg.mission_path));
     geometry::writeTextFile(tmp / "map.txt", mapIdentity(o.map));
@@ -321,12 +298,8 @@ int merge(const Dispatch&, const MergeOptions& o) {
   }
   const fs::path first(o.dirs.front());
   const std::string yaml = readText(first / "experiment.yaml");
-  std::optional<planner::ExperimentKind> kind;
-  for (const char* k : {"feasibility", "robustness", "quality", "runtime"}) {
-    if (yaml.find(std::string("\n") + k + ":") != std::string::npos) kind = planner::parseExperimentKind(k);
-  }
-  if (!kind) throw InputError((first / "experiment.yaml").string(), "names no experiment section");
-  const planner::ExperimentConfig cfg = planner::loadExperimentConfig(first / "experiment.yaml", *kind);
+  const planner::ExperimentConfig cfg =
+      planner::loadExperimentConfig(first / "experiment.yaml", std::nullopt);
   const std::string mission = readText(first / "mission.yaml");
   const std::string map = readText(first / "map.txt");
   for (const auto& dir : o.dirs) {
