@@ -12,6 +12,7 @@ add_library(deroa_geometry
   src/polygon.cpp
   src/terrain.cpp
   src/yaml_checks.cpp
+  src/yaml_section.cpp
 )
 add_library(deroa::geometry ALIAS deroa_geometry)
 target_include_directories(deroa_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -12,7 +12,6 @@ add_library(deroa_mapbuild
   src/synth.cpp
   src/terrain_build.cpp
   src/terrain_config.cpp
-  src/yaml_node.cpp
 )
 add_library(deroa::mapbuild ALIAS deroa_mapbuild)
 target_include_directories(deroa_mapbuild PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

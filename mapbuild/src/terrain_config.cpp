@@ -1,41 +1,36 @@
 // SPDX-License-Identifier: MIT
 #include "terrain_config.hpp"
 
+#include <limits>
 #include <string>
 
 namespace deroa::mapbuild::detail {
 
-TerrainConfig terrainConfig(const YamlNode& node, const std::filesystem::path& base) {
+TerrainConfig terrainConfig(const geometry::YamlSection& root, const std::filesystem::path& base) {
   TerrainConfig t;
-  if (node.isScalar()) {
-    const std::string v = node.asText();
-    if (v != "false" && v != "true") {
-      node.fail("expected true, false or a map {enabled, resolution_m, max_memory_mb, buildings}");
-    }
-    t.enabled = v == "true";
+  if (root.get("terrain").IsScalar()) {
+    if (const auto on = root.flag("terrain")) t.enabled = *on;
     return t;
   }
-  node.allowOnly({"enabled", "resolution_m", "max_memory_mb", "buildings"});
-  t.enabled = node.boolean("enabled", true);
-  if (node.has("resolution_m")) {
-    const double r = node.number("resolution_m", 0.0);
-    if (!(r > 0.0)) node.child("resolution_m").fail("must be > 0, found " + std::to_string(r));
-    t.resolution_m = r;
-  }
-  t.max_memory_mb = node.number("max_memory_mb", t.max_memory_mb);
-  if (!(t.max_memory_mb > 0.0)) node.child("max_memory_mb").fail("must be > 0");
+  const geometry::YamlSection node = root.child("terrain");
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  node.read("enabled", t.enabled);
+  if (const auto r = node.number("resolution_m", {0.0, kInf, true})) t.resolution_m = *r;
+  node.read("max_memory_mb", t.max_memory_mb, {0.0, kInf, true});
   if (node.has("buildings")) {
-    const YamlNode b = node.child("buildings");
-    b.allowOnly({"path", "layer", "where", "height_field"});
-    const std::string text = b.text("path", "");
-    if (text.empty()) b.fail("missing 'path'");
+    const geometry::YamlSection b = node.child("buildings");
+    const std::string text = b.text("path").value_or("");
+    if (text.empty()) b.fail("needs a 'path'");
     const std::filesystem::path p(text);
     BuildingSource src;
-    src.vector = {p.is_absolute() ? p : base / p, b.text("layer", ""), b.text("where", "")};
-    src.height_field = b.text("height_field", src.height_field);
-    if (src.height_field.empty()) b.child("height_field").fail("must name a numeric attribute");
+    src.vector = {p.is_absolute() ? p : base / p, b.text("layer").value_or(""),
+                  b.text("where").value_or("")};
+    b.read("height_field", src.height_field);
+    if (src.height_field.empty()) b.failKey("height_field", "must name a numeric attribute");
+    b.finish();
     t.buildings = std::move(src);
   }
+  node.finish();
   return t;
 }
 

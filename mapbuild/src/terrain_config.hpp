@@ -4,13 +4,14 @@
 
 #include <filesystem>
 
+#include "deroa/geometry/yaml_section.hpp"
 #include "deroa/mapbuild/config.hpp"
-#include "yaml_node.hpp"
 
 namespace deroa::mapbuild::detail {
 
-/// `terrain: false`, `terrain: true` or `terrain: {enabled, resolution_m, max_memory_mb,
-/// buildings: {path, layer, where, height_field}}`. Throws InputError naming file:line and key.
-TerrainConfig terrainConfig(const YamlNode& node, const std::filesystem::path& base);
+/// The `terrain:` key of region.yaml's top level `root`: `false`, `true` or `{enabled,
+/// resolution_m, max_memory_mb, buildings: {path, layer, where, height_field}}`. Throws
+/// InputError naming file:line and key.
+TerrainConfig terrainConfig(const geometry::YamlSection& root, const std::filesystem::path& base);
 
 }  // namespace deroa::mapbuild::detail

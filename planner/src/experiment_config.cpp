@@ -2,12 +2,12 @@
 #include <cmath>
 #include <iomanip>
 #include <sstream>
-#include <set>
 
 #include <yaml-cpp/yaml.h>
 
 #include "deroa/geometry/error.hpp"
-#include "deroa/geometry/yaml_checks.hpp"
+#include "deroa/geometry/format.hpp"
+#include "deroa/geometry/yaml_section.hpp"
 #include "deroa/planner/experiment.hpp"
 #include "deroa/planner/planner_registry.hpp"
 
@@ -39,236 +39,139 @@ std::optional<ExperimentKind> parseExperimentKind(const std::string& name) {
 
 namespace {
 
-[[noreturn]] void fail(const std::string& source, const YAML::Node& n, const std::string& msg) {
-  std::string where = source;
-  if (n && n.Mark().line >= 0) {
-    where += ":" + std::to_string(n.Mark().line + 1) + ":" + std::to_string(n.Mark().column + 1);
-  }
-  throw InputError(where, msg);
-}
+using geometry::formatNumber;
+using geometry::YamlSection;
 
-void checkKeys(const YAML::Node& n,
-               const std::set<std::string>& known,
-               const std::string& path,
-               const std::string& source) {
-  if (!n) {
-    return;
-  }
-  if (!n.IsMap()) {
-    fail(source, n, "key '" + path + "' must be a mapping");
-  }
-  for (auto it = n.begin(); it != n.end(); ++it) {
-    const std::string k = it->first.as<std::string>();
-    if (known.count(k) == 0) {
-      std::string expected;
-      for (const auto& s : known) {
-        expected += (expected.empty() ? "" : ", ") + s;
-      }
-      fail(source, it->first,
-           "key '" + (path.empty() ? k : path + "." + k) + "' is unknown (expected one of: " +
-               expected + ")");
-    }
-  }
-}
+const char* const kSections[] = {"feasibility", "robustness", "quality", "runtime"};
 
+/// A list of distinct values: a repeated entry would put the same seeds twice into one table
+/// cell (or one column twice); refused, naming both positions.
 template <typename T>
-T scalarAs(const YAML::Node& n, const std::string& key, const std::string& source, const char* what) {
-  try {
-    return n.as<T>();
-  } catch (const YAML::Exception&) {
-    fail(source, n, "key '" + key + "' must be " + what);
-  }
-}
-
-template <typename T>
-std::vector<T> listAs(const YAML::Node& n,
-                      const std::string& key,
-                      const std::string& source,
-                      const char* what) {
-  if (!n.IsSequence() || n.size() == 0) {
-    fail(source, n, "key '" + key + "' must be a non-empty list of " + what);
-  }
-  std::vector<T> out;
-  for (std::size_t i = 0; i < n.size(); ++i) {
-    out.push_back(scalarAs<T>(n[i], key + "[" + std::to_string(i) + "]", source, what));
-  }
-  return out;
-}
-
-/// A repeated entry would put the same seeds twice into one table cell (or one column twice):
-/// refused, naming both positions.
-template <typename T>
-void checkDistinct(const std::vector<T>& values,
-                   const YAML::Node& list,
-                   const std::string& key,
-                   const std::string& source) {
+void checkDistinct(const std::vector<T>& values, const std::vector<YAML::Node>& nodes,
+                   const YamlSection& s, const std::string& key) {
   for (std::size_t i = 0; i < values.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
       if (values[i] == values[j]) {
-        fail(source, list[i],
-             "key '" + key + "[" + std::to_string(i) + "]' repeats '" + key + "[" +
-                 std::to_string(j) + "]'; list each value once");
+        s.failAt(nodes[i], s.keyPath(key) + "[" + std::to_string(i) + "]",
+                 "repeats '" + s.keyPath(key) + "[" + std::to_string(j) + "]'; list each value once");
       }
     }
   }
 }
 
-std::vector<std::string> plannersOf(const YAML::Node& n,
-                                    const std::string& key,
-                                    const std::string& source) {
-  const auto names = listAs<std::string>(n, key, source, "planner names");
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if (findPlanner(names[i]) == nullptr) {
-      fail(source, n[i],
-           "key '" + key + "[" + std::to_string(i) + "]' must be one of " + plannerNameList() +
-               ", found '" + names[i] + "'");
+std::vector<std::string> plannersOf(const YamlSection& s, const std::string& key) {
+  const std::vector<YAML::Node> nodes = s.list(key, "planner names");
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const std::string at = s.keyPath(key) + "[" + std::to_string(i) + "]";
+    names.push_back(s.textAt(nodes[i], at));
+    if (findPlanner(names.back()) == nullptr) {
+      s.failAt(nodes[i], at, "must be one of " + plannerNameList() + ", found '" + names.back() + "'");
     }
   }
-  checkDistinct(names, n, key, source);
+  checkDistinct(names, nodes, s, key);
   return names;
 }
 
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 /// The experiment of the file: `asked`, or its `kind:` key.
-ExperimentKind kindOf(const YAML::Node& root, std::optional<ExperimentKind> asked,
-                      const std::string& source) {
-  const YAML::Node k = root["kind"];
-  if (!k) {
+ExperimentKind kindOf(const YamlSection& root, std::optional<ExperimentKind> asked) {
+  const auto name = root.text("kind");
+  if (!name) {
     if (asked) return *asked;
-    throw InputError(source, "key 'kind' is missing: name the experiment (feasibility, "
-                             "robustness, quality or runtime)");
+    throw InputError(root.source(), "key 'kind' is missing: name the experiment (feasibility, "
+                                    "robustness, quality or runtime)");
   }
-  const auto name = scalarAs<std::string>(k, "kind", source, "an experiment name");
-  const std::optional<ExperimentKind> kind = parseExperimentKind(name);
+  const std::optional<ExperimentKind> kind = parseExperimentKind(*name);
   if (!kind) {
-    fail(source, k, "key 'kind' must be feasibility, robustness, quality or runtime, found '" +
-                        name + "'");
+    root.failKey("kind", "must be feasibility, robustness, quality or runtime, found '" + *name + "'");
   }
   if (asked && *asked != *kind) {
-    fail(source, k, "key 'kind' is '" + name + "', but the command runs " +
-                        experimentKindName(*asked));
+    root.failKey("kind", "is '" + *name + "', but the command runs " + experimentKindName(*asked));
   }
   return *kind;
 }
 
-ExperimentConfig parseExperiment(const YAML::Node& root,
-                                 const std::filesystem::path& yaml,
-                                 std::optional<ExperimentKind> asked,
-                                 const std::string& source) {
-  checkKeys(root, {"kind", "mission", "base_seed", "planners", "fleet_size", "feasibility",
-                   "robustness", "quality", "runtime"},
-            "", source);
-  ExperimentConfig c;
-  const ExperimentKind kind = kindOf(root, asked, source);
-  c.kind = kind;
-  if (!root["mission"]) {
-    throw InputError(source, "key 'mission' (path of the base mission.yaml) is required");
+/// The mission times of a section: `times_min: [..]` or `time_min: t`, each > 0 and within the
+/// mission's endurance.
+std::vector<double> timesOf(const YamlSection& e, double endurance_min) {
+  if (e.has("times_min") && e.has("time_min")) {
+    e.failKey("time_min", "and '" + e.keyPath("times_min") + "': give one, not both");
   }
-  const auto mission = scalarAs<std::string>(root["mission"], "mission", source, "a path");
-  c.mission_path = yaml.parent_path() / mission;
+  if (!e.has("times_min") && !e.has("time_min")) e.failKey("times_min", "is required");
+  const bool single = e.has("time_min");
+  const std::string key = single ? "time_min" : "times_min";
+  const std::vector<YAML::Node> nodes =
+      single ? std::vector<YAML::Node>{e.get(key)} : e.list(key, "minutes");
+  std::vector<double> times;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const std::string at = e.keyPath(key) + (single ? "" : "[" + std::to_string(i) + "]");
+    times.push_back(e.numberAt(nodes[i], at));
+    if (!(times.back() > 0.0) || !(times.back() <= endurance_min)) {
+      e.failAt(nodes[i], at, "must be > 0 and at most the mission's endurance 'fleet.endurance_h' (" +
+                                 formatNumber(endurance_min) + " min), found " +
+                                 formatNumber(times.back()));
+    }
+  }
+  checkDistinct(times, nodes, e, key);
+  return times;
+}
+
+ExperimentConfig parseExperiment(const YamlSection& root, const std::filesystem::path& yaml,
+                                 std::optional<ExperimentKind> asked) {
+  ExperimentConfig c;
+  c.kind = kindOf(root, asked);
+  const auto mission = root.text("mission");
+  if (!mission) {
+    throw InputError(root.source(), "key 'mission' (path of the base mission.yaml) is required");
+  }
+  c.mission_path = yaml.parent_path() / *mission;
   std::error_code ec;
-  if (mission.empty() || !std::filesystem::is_regular_file(c.mission_path, ec)) {
-    fail(source, root["mission"],
-         "key 'mission' = '" + mission + "': no mission file at " + c.mission_path.string());
+  if (mission->empty() || !std::filesystem::is_regular_file(c.mission_path, ec)) {
+    root.failKey("mission", "= '" + *mission + "': no mission file at " + c.mission_path.string());
   }
   c.mission = loadMissionConfig(c.mission_path);
-  if (root["base_seed"]) {
-    const YAML::Node n = root["base_seed"];
-    // yaml-cpp reads "-1" as 2^64 − 1 for unsigned types; a seed is never negative.
-    if (!n.IsScalar() || n.Scalar().empty() || n.Scalar().front() == '-') {
-      fail(source, n, "key 'base_seed' must be a non-negative integer");
-    }
-    c.base_seed = scalarAs<std::uint64_t>(n, "base_seed", source, "a non-negative integer");
-  }
-  c.planners = plannerNames();
-  if (root["planners"]) {
-    c.planners = plannersOf(root["planners"], "planners", source);
-  }
+  if (const auto seed = root.unsignedInteger("base_seed")) c.base_seed = *seed;
+  c.planners = root.has("planners") ? plannersOf(root, "planners") : plannerNames();
   int fleet = c.mission.uav_count;
-  if (root["fleet_size"]) {
-    fleet = scalarAs<int>(root["fleet_size"], "fleet_size", source, "an integer");
-    if (fleet < 1) {
-      fail(source, root["fleet_size"],
-           "key 'fleet_size' must be >= 1, found " + std::to_string(fleet));
-    }
-  }
+  root.read("fleet_size", fleet, 1);
   c.fleet_sizes = {fleet};
-  const std::string section = experimentKindName(kind);
-  for (const char* s : {"feasibility", "robustness", "quality", "runtime"}) {
-    checkKeys(root[s], {"times_min", "time_min", "runs", "fleet_sizes", "fault_rate_per_hour",
-                        "planners"},
-              s, source);
-  }
-  const YAML::Node e = root[section];
-  if (!e) {
-    throw InputError(source, "section '" + section + "' is missing");
-  }
-  if (e["times_min"] && e["time_min"]) {
-    fail(source, e["time_min"],
-         "keys '" + section + ".times_min' and '" + section + ".time_min': give one, not both");
-  }
-  if (!e["times_min"] && !e["time_min"]) {
-    throw InputError(source, "key '" + section + ".times_min' is required");
-  }
-  // (No Node reassignment: yaml-cpp's Node::operator= writes through to the referenced node.)
-  const bool single = !e["times_min"];
-  const std::string times_key = section + (single ? ".time_min" : ".times_min");
-  const YAML::Node times_node = single ? e["time_min"] : e["times_min"];
-  if (single) {
-    c.times_min = {scalarAs<double>(times_node, times_key, source, "minutes")};
-  } else {
-    c.times_min = listAs<double>(times_node, times_key, source, "minutes");
-    checkDistinct(c.times_min, times_node, times_key, source);
-  }
-  const double endurance_min = c.mission.endurance_s / 60.0;
-  for (std::size_t i = 0; i < c.times_min.size(); ++i) {
-    const double t = c.times_min[i];
-    if (!(t > 0.0) || !(t <= endurance_min)) {
-      const bool list = times_node.IsSequence();
-      fail(source, list ? times_node[i] : times_node,
-           "key '" + times_key + (list ? "[" + std::to_string(i) + "]" : "") +
-               "' must be > 0 and at most the mission's endurance 'fleet.endurance_h' (" +
-               num(endurance_min) + " min), found " + num(t));
-    }
-  }
-  if (e["runs"]) {
-    c.runs = scalarAs<int>(e["runs"], section + ".runs", source, "an integer");
-    if (c.runs < 1) {
-      fail(source, e["runs"],
-           "key '" + section + ".runs' must be >= 1, found " + std::to_string(c.runs));
-    }
-  }
-  if (e["fleet_sizes"]) {
-    const YAML::Node n = e["fleet_sizes"];
-    const std::string key = section + ".fleet_sizes";
-    c.fleet_sizes = listAs<int>(n, key, source, "integers");
-    for (std::size_t i = 0; i < c.fleet_sizes.size(); ++i) {
-      if (c.fleet_sizes[i] < 1) {
-        fail(source, n[i],
-             "key '" + key + "[" + std::to_string(i) + "]' must be >= 1, found " +
-                 std::to_string(c.fleet_sizes[i]));
+  for (const char* name : kSections) {
+    const YamlSection e = root.child(name);
+    if (name != std::string(experimentKindName(c.kind))) {
+      for (const char* k : {"times_min", "time_min", "runs", "fleet_sizes", "fault_rate_per_hour",
+                            "planners"}) {
+        e.get(k);
       }
+      e.finish();
+      continue;
     }
-    checkDistinct(c.fleet_sizes, n, key, source);
-  }
-  if (e["planners"]) {
-    c.planners = plannersOf(e["planners"], section + ".planners", source);
-  }
-  if (e["fault_rate_per_hour"]) {
-    const std::string key = section + ".fault_rate_per_hour";
-    const double rate = scalarAs<double>(e["fault_rate_per_hour"], key, source, "a number");
-    if (!(rate > 0.0) || !std::isfinite(rate)) {
-      fail(source, e["fault_rate_per_hour"],
-           "key '" + key + "' must be a finite rate > 0 [1/h] (leave it out for the mission's "
-           "own faults), found " + num(rate));
+    if (!root.has(name)) throw InputError(root.source(), "section '" + std::string(name) + "' is missing");
+    c.times_min = timesOf(e, c.mission.endurance_s / 60.0);
+    e.read("runs", c.runs, 1);
+    const std::vector<YAML::Node> sizes = e.list("fleet_sizes", "integers");
+    if (!sizes.empty()) {
+      c.fleet_sizes.clear();
+      for (std::size_t i = 0; i < sizes.size(); ++i) {
+        const std::string at = e.keyPath("fleet_sizes") + "[" + std::to_string(i) + "]";
+        const long long n = e.integerAt(sizes[i], at);
+        if (n < 1 || n > 1000000) {
+          e.failAt(sizes[i], at, "must be >= 1, found " + std::to_string(n));
+        }
+        c.fleet_sizes.push_back(static_cast<int>(n));
+      }
+      checkDistinct(c.fleet_sizes, sizes, e, "fleet_sizes");
     }
-    c.fault_rate_per_hour = rate;
+    if (e.has("planners")) c.planners = plannersOf(e, "planners");
+    if (const auto rate = e.number("fault_rate_per_hour")) {
+      if (!(*rate > 0.0)) {
+        e.failKey("fault_rate_per_hour", "must be a finite rate > 0 [1/h] (leave it out for the "
+                                         "mission's own faults), found " + formatNumber(*rate));
+      }
+      c.fault_rate_per_hour = *rate;
+    }
+    e.finish();
   }
+  root.finish();
   return c;
 }
 
@@ -276,18 +179,12 @@ ExperimentConfig parseExperiment(const YAML::Node& root,
 
 ExperimentConfig loadExperimentConfig(const std::filesystem::path& yaml,
                                       std::optional<ExperimentKind> kind) {
-  const std::string source = yaml.string();
-  const YAML::Node root = geometry::loadYamlFile(yaml);
-  if (!root.IsMap()) {
-    throw InputError(source, "the experiment file must be a YAML mapping (mission, planners, "
-                             "one section per experiment)");
-  }
   // yaml-cpp throws from conversions in unusual documents (e.g. a mapping used as a key);
   // those are still the user's file to fix.
   try {
-    geometry::rejectDuplicateYamlKeys(root, source);
-    return parseExperiment(root, yaml, kind, source);
+    return parseExperiment(YamlSection::load(yaml), yaml, kind);
   } catch (const YAML::Exception& e) {
+    const std::string source = yaml.string();
     const std::string where = e.mark.is_null() ? source
                                                : source + ":" + std::to_string(e.mark.line + 1) +
                                                      ":" + std::to_string(e.mark.column + 1);
@@ -334,14 +231,14 @@ void validateExperimentConfig(const ExperimentConfig& c, const std::string& sour
     if (!(t > 0.0) || !(t <= endurance_min)) {
       bad(section + ".times_min",
           "must be > 0 and at most the mission's endurance 'fleet.endurance_h' (" +
-              num(endurance_min) + " min), found " + num(t));
+              formatNumber(endurance_min) + " min), found " + formatNumber(t));
     }
   }
   distinct(c.times_min, section + ".times_min");
   if (c.fault_rate_per_hour &&
       (!(*c.fault_rate_per_hour > 0.0) || !std::isfinite(*c.fault_rate_per_hour))) {
     bad(section + ".fault_rate_per_hour",
-        "must be a finite rate > 0 [1/h], found " + num(*c.fault_rate_per_hour));
+        "must be a finite rate > 0 [1/h], found " + formatNumber(*c.fault_rate_per_hour));
   }
 }
 

@@ -317,7 +317,7 @@ TEST_F(ExperimentYaml, WrongTypesNameTheKeyAndPosition) {
   expectBad(head + "robustness: {times_min: 30}\n", kRob, ":2:25: ",
             {"key 'robustness.times_min'", "non-empty list"});
   expectBad(head + "robustness: {times_min: [30, x]}\n", kRob, ":2:30: ",
-            {"key 'robustness.times_min[1]'", "minutes"});
+            {"key 'robustness.times_min[1]'", "must be a number"});
   expectBad(head + "robustness: {times_min: [30], runs: three}\n", kRob, ":2:37: ",
             {"key 'robustness.runs'", "integer"});
   expectBad(head + "robustness: {times_min: [30], runs: 2.5}\n", kRob, ":2:37: ",
@@ -331,7 +331,7 @@ TEST_F(ExperimentYaml, WrongTypesNameTheKeyAndPosition) {
   expectBad("- mission.yaml\n- 30\n", kRob, ": ", {"must be a YAML mapping"});
   expectBad("", kRob, ": ", {"is empty"});
   // A mapping used as a key makes yaml-cpp throw from inside the loader: still an InputError.
-  expectBad(head + "? [a, b]\n: 1\nrobustness: {times_min: [30]}\n", kRob, ":", {"YAML"});
+  expectBad(head + "? [a, b]\n: 1\nrobustness: {times_min: [30]}\n", kRob, ":", {"is unknown"});
   expectBad(head + "robustness: {times_min: [30]\n", kRob, ":", {"YAML syntax error"});
 }
 
@@ -352,9 +352,9 @@ TEST_F(ExperimentYaml, PlannerListsMustNameDistinctKnownPlanners) {
 TEST_F(ExperimentYaml, RunsTimesFleetSizesAndFaultRatesMustBePositive) {
   const std::string head = "mission: mission.yaml\n";
   expectBad(head + "robustness: {times_min: [30], runs: 0}\n", kRob, ":2:37: ",
-            {"key 'robustness.runs' must be >= 1, found 0"});
+            {"key 'robustness.runs' must be an integer >= 1, found 0"});
   expectBad(head + "robustness: {times_min: [30], runs: -2}\n", kRob, ":2:37: ",
-            {"key 'robustness.runs' must be >= 1, found -2"});
+            {"key 'robustness.runs' must be an integer >= 1, found -2"});
   expectBad(head + "robustness: {times_min: [30, 0]}\n", kRob, ":2:30: ",
             {"key 'robustness.times_min[1]' must be > 0", "found 0"});
   expectBad(head + "robustness: {times_min: [-10]}\n", kRob, ":2:26: ",
@@ -369,9 +369,9 @@ TEST_F(ExperimentYaml, RunsTimesFleetSizesAndFaultRatesMustBePositive) {
   expectBad(head + "robustness: {times_min: [30, 40, 30]}\n", kRob, ":2:34: ",
             {"key 'robustness.times_min[2]' repeats 'robustness.times_min[0]'"});
   expectBad(head + "feasibility: {time_min: 50, times_min: [50]}\n", kFeas, ":2:25: ",
-            {"'feasibility.times_min' and 'feasibility.time_min'", "not both"});
+            {"'feasibility.time_min' and 'feasibility.times_min'", "not both"});
   expectBad(head + "fleet_size: 0\nrobustness: {times_min: [30]}\n", kRob, ":2:13: ",
-            {"key 'fleet_size' must be >= 1, found 0"});
+            {"key 'fleet_size' must be an integer >= 1, found 0"});
   expectBad(head + "feasibility: {time_min: 50, fleet_sizes: [2, 0]}\n", kFeas, ":2:46: ",
             {"key 'feasibility.fleet_sizes[1]' must be >= 1, found 0"});
   expectBad(head + "feasibility: {time_min: 50, fleet_sizes: [2, 5, 2]}\n", kFeas, ":2:49: ",

@@ -190,7 +190,7 @@ TEST(RegionConfig, AKeyGivenTwiceNamesTheSecondAndTheFirstLine) {
   expectConfigError(dir,
                     std::string(kRegion) + "layers:\n  landcover:\n    path: lc.tif\n    classes:\n"
                                            "      1: {vegetation: 1.0}\n      01: {vegetation: 0.5}\n",
-                    {":11:", "class 1 is given twice"});
+                    {":11:", "key 'layers.landcover.classes.1' is given twice"});
 }
 
 TEST(RegionConfig, DroppedFactorsWithoutAWeightGetNone) {
