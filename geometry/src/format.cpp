@@ -19,6 +19,12 @@ std::string formatFixed(double v, int decimals) {
   return std::string(buf, r.ptr);
 }
 
+std::string formatScientific(double v, int decimals) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific, decimals);
+  return std::string(buf, r.ptr);
+}
+
 std::string formatCoordinate(double v) {
   return std::abs(v) < 1e12 ? formatFixed(v, 1) : formatNumber(v);
 }

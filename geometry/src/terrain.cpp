@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The only translation unit that sees OctoMap (STYLE.md §7).
+#include "deroa/geometry/format.hpp"
 #include "deroa/geometry/terrain.hpp"
 
 #include <octomap/OcTree.h>
@@ -46,12 +47,6 @@ class SilencedCerr {
   std::streambuf* old_;
   std::streambuf* old_out_;
 };
-
-std::string fmtNumber(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 std::string fmtBytes(double b) {
   std::ostringstream s;
@@ -148,7 +143,7 @@ cv::Mat_<float> withBuildings(const Raster<float>& heights, const std::vector<Bu
     const Building& bld = buildings[b];
     if (!(std::isfinite(bld.height_m) && bld.height_m > 0.0)) {
       throw InputError(source, "building " + std::to_string(b) + " has height " +
-                                   fmtNumber(bld.height_m) + " m; heights must be > 0");
+                                   formatNumber(bld.height_m) + " m; heights must be > 0");
     }
     double x0 = std::numeric_limits<double>::infinity();
     double x1 = -x0;
@@ -314,7 +309,7 @@ TerrainModel TerrainModel::build(const Raster<float>& heights,
   }
   const std::int64_t bytes = memoryFor(columns.voxels);
   if (bytes > max_memory_bytes) {
-    throw InputError(source, "the terrain model at resolution_m " + fmtNumber(s) + " would hold " +
+    throw InputError(source, "the terrain model at resolution_m " + formatNumber(s) + " would hold " +
                                  std::to_string(columns.voxels) + " voxels, about " +
                                  fmtBytes(static_cast<double>(bytes)) + ", over the budget of " +
                                  fmtBytes(static_cast<double>(max_memory_bytes)) +
@@ -465,8 +460,8 @@ TerrainModel TerrainModel::load(const std::filesystem::path& bt, const TerrainGe
   }
   const double res = m.tree->getResolution();
   if (std::abs(res - georef.resolution_m) > 1e-9 * georef.resolution_m) {
-    throw InputError(name, "has resolution " + fmtNumber(res) + " m but the manifest says " +
-                               fmtNumber(georef.resolution_m) + " m");
+    throw InputError(name, "has resolution " + formatNumber(res) + " m but the manifest says " +
+                               formatNumber(georef.resolution_m) + " m");
   }
   m.georef = georef;
   if (m.tree->size() > 0) {

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "deroa/geometry/atomic_file.hpp"
+#include "deroa/geometry/format.hpp"
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/geotiff.hpp"
 #include "deroa/geometry/input_file.hpp"
@@ -22,17 +23,10 @@ namespace {
 
 const char* kRebuild = "rebuild the bundle with 'deroa map build' or 'deroa map import'";
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
-
 // "180 x 180 cells of 100 m from (371000, 4716000), WGS 84 / UTM zone 31N (EPSG:32631)"
 std::string describeGrid(int rows, int cols, double cell, double x0, double y0, const std::string& crs) {
-  return std::to_string(rows) + " x " + std::to_string(cols) + " cells of " + fmt(cell) +
-         " m from (" + fmt(x0) + ", " + fmt(y0) + "), " + crs;
+  return std::to_string(rows) + " x " + std::to_string(cols) + " cells of " + geometry::formatNumber(cell, 10) +
+         " m from (" + geometry::formatNumber(x0, 10) + ", " + geometry::formatNumber(y0, 10) + "), " + crs;
 }
 
 // The bands read from layers.tif: "prior" and "obstacle" present, no NaN, in range.
@@ -136,10 +130,10 @@ fs::path checkTerrain(const json& t, const fs::path& dir, const GridSpec& spec, 
                          e[1] <= spec.minY() + tol && e[1] > spec.minY() - g.resolution_m - tol;
   if (!over_grid) {
     throw InputError(manifest_path.string(),
-                     "its terrain model covers x " + fmt(e[0]) + " .. " + fmt(e[2]) + ", y " + fmt(e[1]) +
-                         " .. " + fmt(e[3]) + ", not the grid of layers.tif (x " + fmt(spec.minX()) +
-                         " .. " + fmt(spec.maxX()) + ", y " + fmt(spec.minY()) + " .. " +
-                         fmt(spec.maxY()) + "); " + kRebuild);
+                     "its terrain model covers x " + geometry::formatNumber(e[0], 10) + " .. " + geometry::formatNumber(e[2], 10) + ", y " + geometry::formatNumber(e[1], 10) +
+                         " .. " + geometry::formatNumber(e[3], 10) + ", not the grid of layers.tif (x " + geometry::formatNumber(spec.minX(), 10) +
+                         " .. " + geometry::formatNumber(spec.maxX(), 10) + ", y " + geometry::formatNumber(spec.minY(), 10) + " .. " +
+                         geometry::formatNumber(spec.maxY(), 10) + "); " + kRebuild);
   }
   return bt;
 }

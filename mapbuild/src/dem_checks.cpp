@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "deroa/geometry/error.hpp"
+#include "deroa/geometry/format.hpp"
 #include "deroa/mapbuild/layer_reader.hpp"
 
 namespace deroa::mapbuild::detail {
@@ -22,13 +23,6 @@ struct Finding {
   float rise = 0.0f;     // above the highest neighbour (spikes) [m]
   std::string place;     // of the first
 };
-
-std::string fmt(double v, int precision = 6) {
-  std::ostringstream s;
-  s.precision(precision);
-  s << v;
-  return s.str();
-}
 
 // "x 380550, y 4700950 (map row 0, col 5)", or nothing when the cell's centre lies outside the
 // region (the strips reach one cell beyond it) or cannot be projected.
@@ -73,10 +67,10 @@ float riseAboveNeighbours(const cv::Mat_<float>& v, int r, int c) {
 
 std::string spikeNote(const Finding& spikes, const DemSource& dem, double min_rise, double cell_m) {
   return "elevation: " + std::to_string(spikes.count) + " cell(s) of " +
-         dem.path.filename().string() + " stand more than " + fmt(min_rise, 4) +
-         " m above all their neighbours, steeper than " + fmt(kSpikeSlopeDeg) +
-         " degrees all round at its " + fmt(cell_m, 4) + " m cells (no real terrain does); the "
-         "first, " + fmt(spikes.value) + " m, is " + fmt(spikes.rise, 5) + " m above them at " +
+         dem.path.filename().string() + " stand more than " + geometry::formatNumber(min_rise, 4) +
+         " m above all their neighbours, steeper than " + geometry::formatNumber(kSpikeSlopeDeg) +
+         " degrees all round at its " + geometry::formatNumber(cell_m, 4) + " m cells (no real terrain does); the "
+         "first, " + geometry::formatNumber(spikes.value) + " m, is " + geometry::formatNumber(spikes.rise, 5) + " m above them at " +
          spikes.place + ". The terrain model and the exported altitudes keep them: check the "
          "DEM there and mask or fill bad cells (gdal_calc.py, gdal_fillnodata.py)";
 }
@@ -107,8 +101,8 @@ DemCheck checkDemValues(const DemSource& dem, const GridSpec& spec) {
   if (implausible.count > 0) {
     throw InputError(dem.path.string(),
                      std::to_string(implausible.count) + " cell(s) inside the region hold values "
-                     "outside the range of Earth's surface (" + fmt(kLowestGroundM) + " to " +
-                     fmt(kHighestGroundM) + " m); the first, " + fmt(implausible.value) +
+                     "outside the range of Earth's surface (" + geometry::formatNumber(kLowestGroundM) + " to " +
+                     geometry::formatNumber(kHighestGroundM) + " m); the first, " + geometry::formatNumber(implausible.value) +
                      " m, at " + implausible.place + ". If they mark voids, declare that value "
                      "as nodata (gdal_edit.py -a_nodata VALUE); otherwise fix the DEM");
   }

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "deroa/geometry/error.hpp"
+#include "deroa/geometry/format.hpp"
 #include "deroa/geometry/memory.hpp"
 #include "deroa/mapbuild/factors.hpp"
 #include "deroa/mapbuild/fusion.hpp"
@@ -28,12 +29,6 @@ namespace {
 
 // Fine grids for DEM slope and land-cover fractions stay under this many cells.
 constexpr std::int64_t kMaxFineCells = 64'000'000;
-
-std::string fmt(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 const fs::path* layerPath(const RegionConfig& cfg, const std::string& key) {
   if (key == "roads" && cfg.roads) return &cfg.roads->path;
@@ -138,8 +133,8 @@ std::pair<Raster<float>, Raster<float>> coverFromClasses(const Raster<float>& cl
   if (fractional > 0) {
     throw InputError(lc.path.string(),
                      std::to_string(fractional) + " of its cells sampled in the region (" +
-                         fmt(fine.cell_size) + " m) hold values that are not whole class codes "
-                         "(the first " + fmt(first_fractional) + "); layers.landcover takes a "
+                         geometry::formatNumber(fine.cell_size) + " m) hold values that are not whole class codes "
+                         "(the first " + geometry::formatNumber(first_fractional) + "); layers.landcover takes a "
                          "categorical raster of integer codes: give a continuous cover raster "
                          "as layers.vegetation or layers.shelter instead");
   }
@@ -187,14 +182,14 @@ GridSpec gridOver(const RegionBox& region, const RegionConfig& cfg) {
   const double rows = std::ceil((box[3] - box[1]) / cfg.cell_size_m - 1e-9);
   if (!(cols >= 1 && rows >= 1)) throw InputError(source, "region extent is empty");
   if (box[2] - box[0] < cfg.cell_size_m || box[3] - box[1] < cfg.cell_size_m) {
-    throw InputError(source, "region.cell_size_m (" + fmt(cfg.cell_size_m) + " m) is larger than "
-                             "the region (" + fmt(box[2] - box[0]) + " x " + fmt(box[3] - box[1]) +
+    throw InputError(source, "region.cell_size_m (" + geometry::formatNumber(cfg.cell_size_m) + " m) is larger than "
+                             "the region (" + geometry::formatNumber(box[2] - box[0]) + " x " + geometry::formatNumber(box[3] - box[1]) +
                              " m)");
   }
   if (rows * cols > static_cast<double>(cfg.max_cells) || rows > 2e9 || cols > 2e9) {
-    throw InputError(source, "the grid would have " + fmt(rows) + " × " + fmt(cols) + " = " +
-                                 fmt(rows * cols) + " cells, over the limit of " +
-                                 fmt(static_cast<double>(cfg.max_cells)) +
+    throw InputError(source, "the grid would have " + geometry::formatNumber(rows) + " × " + geometry::formatNumber(cols) + " = " +
+                                 geometry::formatNumber(rows * cols) + " cells, over the limit of " +
+                                 geometry::formatNumber(static_cast<double>(cfg.max_cells)) +
                                  " (limits.max_cells); use a larger region.cell_size_m");
   }
   spec.cols = static_cast<int>(cols);
@@ -207,8 +202,8 @@ std::optional<std::string> growthNote(const RegionBox& region, const GridSpec& s
   const double east = spec.maxX() - region.box[2];
   const double south = region.box[1] - spec.minY();
   if (east <= 1e-6 * spec.cell_size && south <= 1e-6 * spec.cell_size) return std::nullopt;
-  return "region: " + region.what + " is not a whole number of " + fmt(spec.cell_size) +
-         " m cells; the grid reaches " + fmt(east) + " m further east and " + fmt(south) +
+  return "region: " + region.what + " is not a whole number of " + geometry::formatNumber(spec.cell_size) +
+         " m cells; the grid reaches " + geometry::formatNumber(east) + " m further east and " + geometry::formatNumber(south) +
          " m further south" + (region.what == "the extent" ? "" : ", past the layer");
 }
 
@@ -248,7 +243,7 @@ BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress) {
       weight_of(factor) = 0.0;
     } else if (!has_layer && weight_of(factor) > 0.0) {
       throw InputError(source, std::string("weights.") + factor + " is " +
-                                   fmt(weight_of(factor)) +
+                                   geometry::formatNumber(weight_of(factor)) +
                                    " but no layer feeds that factor; add the layer or list '" +
                                    factor + "' under drop_factors");
     }
@@ -260,8 +255,8 @@ BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress) {
     std::string names;
     for (const auto& f : drop) names += (names.empty() ? "" : ", ") + f;
     out.notes.push_back("dropped factor(s) " + names + "; weights renormalized to road " +
-                        fmt(w.road) + ", flatness " + fmt(w.flatness) + ", shelter " +
-                        fmt(w.shelter) + ", vegetation " + fmt(w.vegetation));
+                        geometry::formatNumber(w.road) + ", flatness " + geometry::formatNumber(w.flatness) + ", shelter " +
+                        geometry::formatNumber(w.shelter) + ", vegetation " + geometry::formatNumber(w.vegetation));
   }
 
   stage("grid");
@@ -359,7 +354,7 @@ BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress) {
       const WorkGrid wg = workGridFor(spec, nativeCellSizeIn(cfg.dem->path, spec.crs_wkt));
       const Raster<float> dem = readRasterOnGrid(cfg.dem->path, cfg.dem->band, wg.spec, Resampling::Bilinear);
       slope = onMapGrid(slopeDegrees(dem), wg, spec, true);
-      params["flatness"]["slope_from"] = "DEM, Horn's method on " + fmt(wg.spec.cell_size) + " m cells, " +
+      params["flatness"]["slope_from"] = "DEM, Horn's method on " + geometry::formatNumber(wg.spec.cell_size) + " m cells, " +
                                          (wg.finer ? "averaged per map cell" : "interpolated (bilinear) to map cells");
     } else {
       inputs.push_back(inputRecord("slope", cfg.slope->path));

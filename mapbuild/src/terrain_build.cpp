@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "deroa/geometry/error.hpp"
+#include "deroa/geometry/format.hpp"
 #include "deroa/geometry/input_file.hpp"
 #include "deroa/mapbuild/factors.hpp"
 #include "deroa/mapbuild/layer_reader.hpp"
@@ -21,13 +22,6 @@ using nlohmann::json;
 namespace {
 
 constexpr double kMiB = 1024.0 * 1024.0;
-
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(4);
-  s << v;
-  return s.str();
-}
 
 // The elevation band (see buildTerrain), with its cells that had no DEM data.
 struct ElevationBand {
@@ -69,9 +63,9 @@ BuiltTerrain buildTerrain(const RegionConfig& cfg, const GridSpec& map_spec) {
     const long filled = e.missing.total();
     out.notes.push_back(
         "elevation: " + describeMissing(e.missing, cfg.dem->path.filename().string()) + " (" +
-        fmt(100.0 * filled / static_cast<double>(map_spec.cellCount())) + " % of " +
+        geometry::formatNumber(100.0 * filled / static_cast<double>(map_spec.cellCount()), 4) + " % of " +
         std::to_string(map_spec.cellCount()) + ") have no DEM data: set to the region's highest "
-        "elevation, " + fmt(e.highest) + " m, so that exported legs stay above the real ground; "
+        "elevation, " + geometry::formatNumber(e.highest, 4) + " m, so that exported legs stay above the real ground; "
         "fill voids (gdal_fillnodata.py) or use a DEM that covers the region");
   }
   const TerrainConfig& tc = cfg.terrain;
@@ -91,10 +85,10 @@ BuiltTerrain buildTerrain(const RegionConfig& cfg, const GridSpec& map_spec) {
                                       : static_cast<double>(geometry::TerrainModel::memoryForVoxels(
                                             static_cast<std::int64_t>(columns)));
   if (lower > static_cast<double>(budget) || rows >= 65536 || cols >= 65536) {
-    throw InputError(source, "terrain.resolution_m " + fmt(res) + " m gives " + fmt(rows) + " x " +
-                                 fmt(cols) + " voxel columns, at least " + fmt(lower / kMiB) +
+    throw InputError(source, "terrain.resolution_m " + geometry::formatNumber(res, 4) + " m gives " + geometry::formatNumber(rows, 4) + " x " +
+                                 geometry::formatNumber(cols, 4) + " voxel columns, at least " + geometry::formatNumber(lower / kMiB, 4) +
                                  " MiB of terrain model (over terrain.max_memory_mb = " +
-                                 fmt(tc.max_memory_mb) +
+                                 geometry::formatNumber(tc.max_memory_mb, 4) +
                                  ", or over OctoMap's 65535 voxels per axis); use a coarser "
                                  "terrain.resolution_m");
   }

@@ -8,6 +8,7 @@
 #include <optional>
 #include <sstream>
 
+#include "deroa/geometry/format.hpp"
 #include "deroa/planner/planner_registry.hpp"
 #include "deroa/planner/statistics.hpp"
 
@@ -44,17 +45,11 @@ const std::string& title(const std::string& planner) {
   return plannerEntry(planner).title;
 }
 
-std::string fmt(const char* f, double v) {
-  char b[64];
-  std::snprintf(b, sizeof(b), f, v);
-  return b;
-}
-
 std::string meanVar(const std::vector<double>& x) {
   if (x.empty()) {
     return "–";
   }
-  return fmt("%.3f", mean(x)) + " ± (" + fmt("%.2e", sampleVariance(x)) + ")";
+  return geometry::formatFixed(mean(x), 3) + " ± (" + geometry::formatScientific(sampleVariance(x), 2) + ")";
 }
 
 using Metric = double (*)(const RunRecord&);
@@ -140,14 +135,14 @@ std::string comparisonTable(const ExperimentConfig& c,
           if (t.bound != nullptr) limit = std::max(limit.value_or(0.0), t.bound(r));
         }
       }
-      s << "| " << n << " | " << fmt("%g", time) << " |";
+      s << "| " << n << " | " << geometry::formatNumber(time) << " |";
       for (const std::string& k : c.planners) {
         const auto& v = values[k];
-        s << ' ' << (t.with_variance ? meanVar(v) : (v.empty() ? "–" : fmt("%.3f", mean(v))))
+        s << ' ' << (t.with_variance ? meanVar(v) : (v.empty() ? "–" : geometry::formatFixed(mean(v), 3)))
           << " |";
       }
       if (t.bound != nullptr) {
-        s << ' ' << (limit ? fmt("%.3f", *limit) : "–") << " |";
+        s << ' ' << (limit ? geometry::formatFixed(*limit, 3) : "–") << " |";
       }
       if (has_deroa) {
         const auto& d = values[defaultPlannerName()];
@@ -164,22 +159,22 @@ std::string comparisonTable(const ExperimentConfig& c,
           const bool sig = !w.no_variance && w.p_value < 0.05;
           const double diff = mean(d) - mean(values[k]);
           const bool deroa_better = t.higher_is_better ? diff > 0 : diff < 0;
-          std::string cell = w.no_variance ? "n/a (no variance)" : fmt("%.3g", w.p_value);
+          std::string cell = w.no_variance ? "n/a (no variance)" : geometry::formatNumber(w.p_value, 3);
           if (sig) {
             cell = "**" + cell + "** " + (deroa_better ? "(DEROA better)" : "(DEROA worse)");
           }
           s << ' ' << cell << " |";
           // Ties are listed too: "not ahead" includes level (e.g. identical runs).
           if (diff == 0.0) {
-            honesty.push_back(t.heading + ", " + std::to_string(n) + " UAVs, " + fmt("%g", time) +
-                              " min: DEROA " + fmt("%.4g", mean(d)) + " = " + title(k) + " " +
-                              fmt("%.4g", mean(values[k])) + " (tie)");
+            honesty.push_back(t.heading + ", " + std::to_string(n) + " UAVs, " + geometry::formatNumber(time) +
+                              " min: DEROA " + geometry::formatNumber(mean(d), 4) + " = " + title(k) + " " +
+                              geometry::formatNumber(mean(values[k]), 4) + " (tie)");
           } else if (!deroa_better) {
-            honesty.push_back(t.heading + ", " + std::to_string(n) + " UAVs, " + fmt("%g", time) +
-                              " min: DEROA " + fmt("%.4g", mean(d)) + " vs " + title(k) + " " +
-                              fmt("%.4g", mean(values[k])) +
+            honesty.push_back(t.heading + ", " + std::to_string(n) + " UAVs, " + geometry::formatNumber(time) +
+                              " min: DEROA " + geometry::formatNumber(mean(d), 4) + " vs " + title(k) + " " +
+                              geometry::formatNumber(mean(values[k]), 4) +
                               (w.no_variance ? " (every run the same: no variance)"
-                               : sig ? " (significant, p = " + fmt("%.3g", w.p_value) + ")"
+                               : sig ? " (significant, p = " + geometry::formatNumber(w.p_value, 3) + ")"
                                      : " (not significant)"));
           }
         }
@@ -187,7 +182,7 @@ std::string comparisonTable(const ExperimentConfig& c,
       if (t.paper != nullptr) {
         const PaperRow* p = paperRow(t.paper, time);
         auto cell = [&](double m, double v) {
-          return t.with_variance ? fmt("%.2f", m) + " ± (" + fmt("%.2e", v) + ")" : fmt("%.2f", m);
+          return t.with_variance ? geometry::formatFixed(m, 2) + " ± (" + geometry::formatScientific(v, 2) + ")" : geometry::formatFixed(m, 2);
         };
         if (p != nullptr) {
           s << ' ' << cell(p->gs_mean, p->gs_var) << " | " << cell(p->pso_mean, p->pso_var)
@@ -216,7 +211,7 @@ std::string experimentMarkdown(const ExperimentConfig& c, const std::vector<RunR
   s << " UAVs, " << c.runs << " runs per cell (seeds " << c.base_seed << ".."
     << c.base_seed + static_cast<std::uint64_t>(c.runs) - 1
     << ", the same seeds — targets and faults — for every planner), faults: "
-    << (c.fault_rate_per_hour ? "random, " + fmt("%g", *c.fault_rate_per_hour) + " per UAV-hour"
+    << (c.fault_rate_per_hour ? "random, " + geometry::formatNumber(*c.fault_rate_per_hour) + " per UAV-hour"
                               : std::string(m.fault_mode == FaultMode::None ? "none"
                                                                             : "from the mission"))
     << ". DE population " << m.planner.de.population << " × (generations " << m.planner.de.generations

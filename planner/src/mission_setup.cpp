@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "deroa/geometry/error.hpp"
+#include "deroa/geometry/format.hpp"
 #include "deroa/planner/kinematics.hpp"
 #include "deroa/planner/memory_budget.hpp"
 
@@ -16,12 +17,6 @@ namespace {
 
 std::string cellText(geometry::Cell c) {
   return "[" + std::to_string(c.row) + ", " + std::to_string(c.col) + "]";
-}
-
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
 }
 
 // Automatic start placement: a start cell needs this many free, on-map cells straight ahead
@@ -83,7 +78,7 @@ void checkAgainstMap(const MissionConfig& config, const PlanningMap& map,
       const float p = map.prior(r, c);
       if (!(p >= 0.0F && p <= 1.0F)) {
         throw InputError(source, "the planning map's prior at cell " + cellText({r, c}) + " is " +
-                                     num(p) + ", outside [0, 1]");
+                                     geometry::formatNumber(p) + ", outside [0, 1]");
       }
       enterable += map.obstacle(r, c) == 0 ? 1 : 0;
     }
@@ -96,17 +91,17 @@ void checkAgainstMap(const MissionConfig& config, const PlanningMap& map,
     if (t > config.endurance_s) {
       throw InputError(source,
                        "key 'mission.duration_steps' (" + std::to_string(*config.duration_steps) +
-                           " steps = " + num(t / 60.0) + " min) exceeds the endurance " +
-                           "'fleet.endurance_h' (" + num(config.endurance_s / 3600.0) + " h)");
+                           " steps = " + geometry::formatNumber(t / 60.0) + " min) exceeds the endurance " +
+                           "'fleet.endurance_h' (" + geometry::formatNumber(config.endurance_s / 3600.0) + " h)");
     }
   }
   const double margin =
       config.separation_m + 2.0 * std::sqrt(2.0) * config.planner.steps_per_cycle * spec.cell_size;
   if (config.uav_count > 1 && config.comm_range_m < margin) {  // one UAV meets nobody
-    throw InputError(source, "key 'mission.comm_range_m' (d_2 = " + num(config.comm_range_m) +
+    throw InputError(source, "key 'mission.comm_range_m' (d_2 = " + geometry::formatNumber(config.comm_range_m) +
                                  " m) must be at least separation_m + 2*sqrt(2)*steps_per_cycle*"
                                  "cell_size = " +
-                                 num(margin) +
+                                 geometry::formatNumber(margin) +
                                  " m, so UAVs out of range cannot close to d_1 within a cycle");
   }
   for (std::size_t i = 0; i < config.starts.size(); ++i) {
@@ -132,10 +127,10 @@ void checkAgainstMap(const MissionConfig& config, const PlanningMap& map,
       const double d =
           (geometry::cellCenter(spec, c) - geometry::cellCenter(spec, config.starts[j])).norm();
       if (d < config.separation_m) {
-        throw InputError(source, "key '" + key + "' = " + cellText(c) + " is " + num(d) +
+        throw InputError(source, "key '" + key + "' = " + cellText(c) + " is " + geometry::formatNumber(d) +
                                      " m from fleet.starts[" + std::to_string(j) +
                                      "], closer than 'mission.separation_m' (" +
-                                     num(config.separation_m) + " m)");
+                                     geometry::formatNumber(config.separation_m) + " m)");
       }
     }
   }
@@ -157,10 +152,10 @@ void checkAgainstMap(const MissionConfig& config, const PlanningMap& map,
     }
   }
   if (config.base_xy && !geometry::cellAt(spec, *config.base_xy)) {
-    throw InputError(source, "key 'fleet.base_xy' = [" + num(config.base_xy->x()) + ", " +
-                                 num(config.base_xy->y()) + "] is off the map (x " +
-                                 num(spec.minX()) + ".." + num(spec.maxX()) + ", y " +
-                                 num(spec.minY()) + ".." + num(spec.maxY()) + ")");
+    throw InputError(source, "key 'fleet.base_xy' = [" + geometry::formatNumber(config.base_xy->x()) + ", " +
+                                 geometry::formatNumber(config.base_xy->y()) + "] is off the map (x " +
+                                 geometry::formatNumber(spec.minX()) + ".." + geometry::formatNumber(spec.maxX()) + ", y " +
+                                 geometry::formatNumber(spec.minY()) + ".." + geometry::formatNumber(spec.maxY()) + ")");
   }
 }
 

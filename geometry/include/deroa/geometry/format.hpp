@@ -14,6 +14,9 @@ std::string formatNumber(double v, int significant = 6);
 /// `v` with `decimals` digits after the point (printf's %.Nf); −0 prints as 0.
 std::string formatFixed(double v, int decimals);
 
+/// `v` in exponent form with `decimals` after the point (printf's %.Ne): 4.42e-03.
+std::string formatScientific(double v, int decimals);
+
 /// A map coordinate [m] for messages: one decimal, or %g past 10¹² (no 300-digit numbers).
 std::string formatCoordinate(double v);
 
