@@ -216,14 +216,12 @@ double estimatedBuildBytes(const GridSpec& spec, int halo_cells) {
 
 GridSpec regionGrid(const RegionConfig& cfg) { return gridOver(regionBox(cfg), cfg); }
 
-BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress) {
-  const std::string source = cfg.file.string();
-  auto stage = [&](const char* name) {
-    if (progress) progress(name);
-  };
-  BuiltMap out;
+namespace {
 
-  // Weights first: they are the cheapest thing to get wrong.
+/// The weights Eq. 2 fuses with: region.yaml's, a dropped factor at 0 and the rest
+/// renormalized (with a note). Weights first: they are the cheapest thing to get wrong.
+FusionWeights usedWeights(const RegionConfig& cfg, std::vector<std::string>& notes) {
+  const std::string source = cfg.file.string();
   validateWeights(cfg.weights, source);
   FusionWeights w = cfg.weights;
   const std::set<std::string> drop(cfg.drop_factors.begin(), cfg.drop_factors.end());
@@ -254,62 +252,99 @@ BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress) {
     w = {w.road / kept, w.flatness / kept, w.shelter / kept, w.vegetation / kept};
     std::string names;
     for (const auto& f : drop) names += (names.empty() ? "" : ", ") + f;
-    out.notes.push_back("dropped factor(s) " + names + "; weights renormalized to road " +
-                        geometry::formatNumber(w.road) + ", flatness " + geometry::formatNumber(w.flatness) + ", shelter " +
-                        geometry::formatNumber(w.shelter) + ", vegetation " + geometry::formatNumber(w.vegetation));
+    notes.push_back("dropped factor(s) " + names + "; weights renormalized to road " +
+                    geometry::formatNumber(w.road) + ", flatness " +
+                    geometry::formatNumber(w.flatness) + ", shelter " +
+                    geometry::formatNumber(w.shelter) + ", vegetation " +
+                    geometry::formatNumber(w.vegetation));
   }
+  return w;
+}
 
-  stage("grid");
-  const RegionBox asked = regionBox(cfg);
-  const GridSpec spec = gridOver(asked, cfg);
-  const std::array<double, 4> region_box = {spec.minX(), spec.minY(), spec.maxX(), spec.maxY()};
-  if (auto note = growthNote(asked, spec)) out.notes.push_back(std::move(*note));
-  {
-    const int halo = cfg.roads ? static_cast<int>(std::ceil(cfg.halo_sigmas * cfg.sigma_m / spec.cell_size)) : 0;
-    const double need = estimatedBuildBytes(spec, halo);
-    const double budget =
-        cfg.max_memory_gb > 0 ? cfg.max_memory_gb * 1e9 : geometry::defaultMemoryBudgetBytes();
-    if (need > budget) {
-      std::ostringstream msg;
-      msg.precision(3);
-      msg << "building " << spec.rows << " x " << spec.cols << " cells";
-      if (halo > 0) msg << " with a road halo of " << halo << " cells (halo_sigmas x sigma_m)";
-      msg << " needs about " << need / 1e9 << " GB of memory, over the budget of " << budget / 1e9
-          << " GB (limits.max_memory_gb; default 80 % of this machine's memory); use a larger "
-             "region.cell_size_m, a smaller region"
-          << (halo > 0 ? " or a smaller road_buffer.sigma_m" : "");
-      throw InputError(source, msg.str());
+/// Refuses a build whose estimated peak memory is over limits.max_memory_gb (or 80 % of this
+/// machine's), before any layer is read.
+void checkBuildMemory(const RegionConfig& cfg, const GridSpec& spec) {
+  const int halo =
+      cfg.roads ? static_cast<int>(std::ceil(cfg.halo_sigmas * cfg.sigma_m / spec.cell_size)) : 0;
+  const double need = estimatedBuildBytes(spec, halo);
+  const double budget =
+      cfg.max_memory_gb > 0 ? cfg.max_memory_gb * 1e9 : geometry::defaultMemoryBudgetBytes();
+  if (need <= budget) return;
+  std::ostringstream msg;
+  msg.precision(3);
+  msg << "building " << spec.rows << " x " << spec.cols << " cells";
+  if (halo > 0) msg << " with a road halo of " << halo << " cells (halo_sigmas x sigma_m)";
+  msg << " needs about " << need / 1e9 << " GB of memory, over the budget of " << budget / 1e9
+      << " GB (limits.max_memory_gb; default 80 % of this machine's memory); use a larger "
+         "region.cell_size_m, a smaller region"
+      << (halo > 0 ? " or a smaller road_buffer.sigma_m" : "");
+  throw InputError(cfg.file.string(), msg.str());
+}
+
+/// One `deroa map build`: each stage reads its layers onto the grid, fills its factor and
+/// records its inputs and parameters for the manifest.
+class MapBuild {
+ public:
+  MapBuild(const RegionConfig& cfg, const ProgressCallback& progress)
+      : cfg_(cfg), progress_(progress) {}
+
+  BuiltMap run() {
+    w_ = usedWeights(cfg_, out_.notes);
+    stage("grid");
+    const RegionBox asked = regionBox(cfg_);
+    spec_ = gridOver(asked, cfg_);
+    if (auto note = growthNote(asked, spec_)) out_.notes.push_back(std::move(*note));
+    checkBuildMemory(cfg_, spec_);
+    params_ = {{"cell_size_m", spec_.cell_size},
+               {"weights_given", weightsJson(cfg_.weights)},
+               {"weights_used", weightsJson(w_)},
+               {"drop_factors", cfg_.drop_factors}};
+    if (cfg_.roads && w_.road > 0.0) roads();
+    // The terrain stage checks the DEM's values, before the slope reads it too.
+    if (cfg_.dem) terrain();
+    if ((cfg_.dem || cfg_.slope) && w_.flatness > 0.0) flatness();
+    if (cfg_.vegetation && w_.vegetation > 0.0) {
+      coverRaster(*cfg_.vegetation, "vegetation", factors_.vegetation);
     }
+    if (cfg_.shelter && w_.shelter > 0.0) coverRaster(*cfg_.shelter, "shelter", factors_.shelter);
+    if (cfg_.landcover && (w_.vegetation > 0.0 || w_.shelter > 0.0)) landcover();
+    const Raster<std::uint8_t> obstacle = obstacles();
+    stage("fusion");
+    fuseIntoBundle(obstacle);
+    return std::move(out_);
   }
-  json inputs = json::array();
-  json params = {{"cell_size_m", spec.cell_size},
-                 {"weights_given", {{"road", cfg.weights.road}, {"flatness", cfg.weights.flatness},
-                                    {"shelter", cfg.weights.shelter}, {"vegetation", cfg.weights.vegetation}}},
-                 {"weights_used", {{"road", w.road}, {"flatness", w.flatness},
-                                   {"shelter", w.shelter}, {"vegetation", w.vegetation}}},
-                 {"drop_factors", cfg.drop_factors}};
 
-  Factors factors;  // filled below; a factor without a layer (weight 0) stays 0 everywhere
+ private:
+  void stage(const char* name) const {
+    if (progress_) progress_(name);
+  }
 
-  // Roads and the Gaussian buffer (Eq. 1), burnt on a grid grown by a halo so roads just
-  // outside the region still raise the buffer inside it.
-  if (cfg.roads && w.road > 0.0) {
+  static json weightsJson(const FusionWeights& w) {
+    return {{"road", w.road}, {"flatness", w.flatness}, {"shelter", w.shelter},
+            {"vegetation", w.vegetation}};
+  }
+
+  /// Roads and the Gaussian buffer (Eq. 1), burnt on a grid grown by a halo so roads just
+  /// outside the region still raise the buffer inside it.
+  void roads() {
     stage("roads");
-    const double sigma_cells = cfg.sigma_m / spec.cell_size;
+    const RegionConfig& cfg = cfg_;
+    const double sigma_cells = cfg.sigma_m / spec_.cell_size;
     const int halo = static_cast<int>(std::ceil(cfg.halo_sigmas * sigma_cells));
-    const GridSpec halo_spec = geometry::grownBy(spec, halo);
-    const LinesRead lines = readLines(*cfg.roads, spec.crs_wkt,
-                                      {halo_spec.minX(), halo_spec.minY(), halo_spec.maxX(), halo_spec.maxY()});
-    inputs.push_back(inputRecord("roads", cfg.roads->path));
-    inputs.back()["layer"] = cfg.roads->layer;
-    inputs.back()["where"] = cfg.roads->where;
-    inputs.back()["features_in_layer"] = lines.features_in_layer;
-    inputs.back()["features_used"] = lines.features_used;
+    const GridSpec halo_spec = geometry::grownBy(spec_, halo);
+    const LinesRead lines = readLines(*cfg.roads, spec_.crs_wkt,
+                                      {halo_spec.minX(), halo_spec.minY(), halo_spec.maxX(),
+                                       halo_spec.maxY()});
+    inputs_.push_back(inputRecord("roads", cfg.roads->path));
+    inputs_.back()["layer"] = cfg.roads->layer;
+    inputs_.back()["where"] = cfg.roads->where;
+    inputs_.back()["features_in_layer"] = lines.features_in_layer;
+    inputs_.back()["features_used"] = lines.features_used;
     const auto mask = burnRoads(halo_spec, lines.lines);
     stage("buffer");
     const BufferMethod method = autoBufferMethod(sigma_cells, halo_spec.rows, halo_spec.cols);
     cv::Mat p_rb = gaussianBuffer(mask.mat(), sigma_cells, method,
-                                  cv::Rect(halo, halo, spec.cols, spec.rows));
+                                  cv::Rect(halo, halo, spec_.cols, spec_.rows));
     double max_value = 0.0;
     cv::minMaxLoc(p_rb, nullptr, &max_value);
     if (!(max_value > 0.0)) {
@@ -317,10 +352,10 @@ BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress) {
     }
     const bool by_line = cfg.normalize == "line";
     const double scale = by_line ? std::sqrt(2.0 * M_PI) * sigma_cells : 1.0 / max_value;
-    factors.road_buffer = Raster<float>(spec);
-    p_rb.convertTo(factors.road_buffer.mat(), CV_32F, scale);
-    if (by_line) cv::min(factors.road_buffer.mat(), 1.0f, factors.road_buffer.mat());
-    params["road_buffer"] = {
+    factors_.road_buffer = Raster<float>(spec_);
+    p_rb.convertTo(factors_.road_buffer.mat(), CV_32F, scale);
+    if (by_line) cv::min(factors_.road_buffer.mat(), 1.0f, factors_.road_buffer.mat());
+    params_["road_buffer"] = {
         {"sigma_m", cfg.sigma_m},
         {"radius_m", cfg.radius_m ? json(*cfg.radius_m) : json(nullptr)},
         {"radius_to_sigma", "sigma = radius / 2"},
@@ -330,62 +365,65 @@ BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress) {
         {"road_cells_in_halo_grid", cv::countNonZero(mask.mat())},
         {"eq1_max_in_region", max_value},
         {"normalize", cfg.normalize},
-        {"normalization", by_line ? "min(1, Eq. 1 * sqrt(2 pi) * sigma_cells): 1 on an isolated straight road"
+        {"normalization", by_line ? "min(1, Eq. 1 * sqrt(2 pi) * sigma_cells): 1 on an isolated "
+                                    "straight road"
                                   : "Eq. 1 divided by its maximum over the region"}};
-    for (const auto& line : lines.lines) out.roads.push_back(line);
+    for (const auto& line : lines.lines) out_.roads.push_back(line);
   }
 
-  // Elevation band and terrain voxel model (terrain occlusion), from the DEM; its values are
-  // checked there, before the slope below reads it too.
-  BuiltTerrain terrain;
-  if (cfg.dem) {
+  /// Elevation band and terrain voxel model (terrain occlusion), from the DEM.
+  void terrain() {
     stage("terrain");
-    terrain = buildTerrain(cfg, spec);
-    out.notes.insert(out.notes.end(), terrain.notes.begin(), terrain.notes.end());
+    terrain_ = buildTerrain(cfg_, spec_);
+    out_.notes.insert(out_.notes.end(), terrain_.notes.begin(), terrain_.notes.end());
   }
 
-  // Terrain flatness from a DEM (Horn slope on a grid at about the DEM's resolution, then
-  // averaged per cell) or from a slope raster.
-  if ((cfg.dem || cfg.slope) && w.flatness > 0.0) {
+  /// Terrain flatness from a DEM (Horn slope on a grid at about the DEM's resolution, then
+  /// averaged per cell) or from a slope raster.
+  void flatness() {
     stage("slope");
+    const RegionConfig& cfg = cfg_;
     Raster<float> slope;
     if (cfg.dem) {
-      inputs.push_back(inputRecord("dem", cfg.dem->path));
-      const WorkGrid wg = workGridFor(spec, nativeCellSizeIn(cfg.dem->path, spec.crs_wkt));
-      const Raster<float> dem = readRasterOnGrid(cfg.dem->path, cfg.dem->band, wg.spec, Resampling::Bilinear);
-      slope = onMapGrid(slopeDegrees(dem), wg, spec, true);
-      params["flatness"]["slope_from"] = "DEM, Horn's method on " + geometry::formatNumber(wg.spec.cell_size) + " m cells, " +
-                                         (wg.finer ? "averaged per map cell" : "interpolated (bilinear) to map cells");
+      inputs_.push_back(inputRecord("dem", cfg.dem->path));
+      const WorkGrid wg = workGridFor(spec_, nativeCellSizeIn(cfg.dem->path, spec_.crs_wkt));
+      const Raster<float> dem =
+          readRasterOnGrid(cfg.dem->path, cfg.dem->band, wg.spec, Resampling::Bilinear);
+      slope = onMapGrid(slopeDegrees(dem), wg, spec_, true);
+      params_["flatness"]["slope_from"] =
+          "DEM, Horn's method on " + geometry::formatNumber(wg.spec.cell_size) + " m cells, " +
+          (wg.finer ? "averaged per map cell" : "interpolated (bilinear) to map cells");
     } else {
-      inputs.push_back(inputRecord("slope", cfg.slope->path));
-      slope = readRasterOnGrid(cfg.slope->path, cfg.slope->band, spec, Resampling::Average);
+      inputs_.push_back(inputRecord("slope", cfg.slope->path));
+      slope = readRasterOnGrid(cfg.slope->path, cfg.slope->band, spec_, Resampling::Average);
       if (cfg.slope->percent) {
         slope.mat().forEach([](float& v, const int*) {
           v = static_cast<float>(std::atan(v / 100.0) * 180.0 / M_PI);
         });
       }
-      params["flatness"]["slope_from"] = cfg.slope->percent ? "slope raster [percent]" : "slope raster [degrees]";
+      params_["flatness"]["slope_from"] =
+          cfg.slope->percent ? "slope raster [percent]" : "slope raster [degrees]";
     }
-    factors.flatness = flatnessFromSlope(slope, cfg.max_slope_deg);
+    factors_.flatness = flatnessFromSlope(slope, cfg.max_slope_deg);
     const fs::path& layer = cfg.dem ? cfg.dem->path : cfg.slope->path;
-    const MissingCells missing = missingCells(factors.flatness, layerExtent(layer, spec.crs_wkt).box);
-    fillNaN(factors.flatness, 0.0f);
-    params["flatness"]["max_slope_deg"] = cfg.max_slope_deg;
-    params["flatness"]["formula"] = "p_s = clamp(1 - slope / max_slope_deg, 0, 1)";
-    params["flatness"]["void_cells_set_to_0"] = missing.voids;
-    params["flatness"]["cells_outside_layer_set_to_0"] = missing.outside;
+    const MissingCells missing =
+        missingCells(factors_.flatness, layerExtent(layer, spec_.crs_wkt).box);
+    fillNaN(factors_.flatness, 0.0f);
+    params_["flatness"]["max_slope_deg"] = cfg.max_slope_deg;
+    params_["flatness"]["formula"] = "p_s = clamp(1 - slope / max_slope_deg, 0, 1)";
+    params_["flatness"]["void_cells_set_to_0"] = missing.voids;
+    params_["flatness"]["cells_outside_layer_set_to_0"] = missing.outside;
     if (missing.total() > 0) {
-      out.notes.push_back("flatness: " + describeMissing(missing, layer.filename().string()) +
-                          " have no slope: set to 0");
+      out_.notes.push_back("flatness: " + describeMissing(missing, layer.filename().string()) +
+                           " have no slope: set to 0");
     }
   }
 
-  // Vegetation and shelter: continuous rasters, or land cover through a class table.
-  auto cover_raster = [&](const RasterSource& src, const char* role, Raster<float>& factor) {
+  /// A continuous vegetation or shelter raster, normalized to [0, 1].
+  void coverRaster(const RasterSource& src, const char* role, Raster<float>& factor) {
     stage(role);
-    inputs.push_back(inputRecord(role, src.path));
-    const Raster<float> raw = readRasterOnGrid(src.path, src.band, spec, Resampling::Average);
-    factor = Raster<float>(spec);
+    inputs_.push_back(inputRecord(role, src.path));
+    const Raster<float> raw = readRasterOnGrid(src.path, src.band, spec_, Resampling::Average);
     std::array<double, 2> range{};
     if (src.range) {
       range = *src.range;
@@ -395,84 +433,110 @@ BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress) {
     }
     factor = normalizedToUnit(raw, range[0], range[1]);
     const long filled = fillNaN(factor, static_cast<float>(src.nodata_fill));
-    params[role] = {{"range", range}, {"nodata_fill", src.nodata_fill}, {"nodata_cells", filled}};
-  };
-  if (cfg.vegetation && w.vegetation > 0.0) cover_raster(*cfg.vegetation, "vegetation", factors.vegetation);
-  if (cfg.shelter && w.shelter > 0.0) cover_raster(*cfg.shelter, "shelter", factors.shelter);
-  if (cfg.landcover && (w.vegetation > 0.0 || w.shelter > 0.0)) {
+    params_[role] = {{"range", range}, {"nodata_fill", src.nodata_fill}, {"nodata_cells", filled}};
+  }
+
+  /// Vegetation and shelter from land cover through region.yaml's class table.
+  void landcover() {
     stage("landcover");
-    const LandcoverSource& lc = *cfg.landcover;
-    inputs.push_back(inputRecord("landcover", lc.path));
-    const WorkGrid wg = workGridFor(spec, nativeCellSizeIn(lc.path, spec.crs_wkt));
+    const LandcoverSource& lc = *cfg_.landcover;
+    inputs_.push_back(inputRecord("landcover", lc.path));
+    const WorkGrid wg = workGridFor(spec_, nativeCellSizeIn(lc.path, spec_.crs_wkt));
     const GridSpec& fine = wg.spec;
     const Raster<float> classes = readRasterOnGrid(lc.path, lc.band, fine, Resampling::Nearest);
-    const auto [veg, shel] = coverFromClasses(classes, lc, source);
-    factors.vegetation = onMapGrid(veg, wg, spec, false);
-    factors.shelter = onMapGrid(shel, wg, spec, false);
-    const long filled = fillNaN(factors.vegetation, 0.0f);
-    fillNaN(factors.shelter, 0.0f);
+    const auto [veg, shel] = coverFromClasses(classes, lc, cfg_.file.string());
+    factors_.vegetation = onMapGrid(veg, wg, spec_, false);
+    factors_.shelter = onMapGrid(shel, wg, spec_, false);
+    const long filled = fillNaN(factors_.vegetation, 0.0f);
+    fillNaN(factors_.shelter, 0.0f);
     json table = json::object();
-    for (const auto& [code, v] : lc.classes) table[std::to_string(code)] = {{"vegetation", v.vegetation}, {"shelter", v.shelter}};
-    params["landcover"] = {{"classes", table}, {"sampled_at_m", fine.cell_size},
-                           {"aggregation", wg.finer ? "mean of class values per map cell" : "class value at the map cell"},
-                           {"nodata_cells_set_to_0", filled}};
+    for (const auto& [code, v] : lc.classes) {
+      table[std::to_string(code)] = {{"vegetation", v.vegetation}, {"shelter", v.shelter}};
+    }
+    params_["landcover"] = {
+        {"classes", table},
+        {"sampled_at_m", fine.cell_size},
+        {"aggregation",
+         wg.finer ? "mean of class values per map cell" : "class value at the map cell"},
+        {"nodata_cells_set_to_0", filled}};
   }
 
-  // Obstacles: no-fly polygons grown by the safety buffer; every cell they touch.
-  std::vector<geometry::Polygon> obstacles;
-  if (cfg.no_fly) {
-    stage("no-fly");
-    inputs.push_back(inputRecord("no_fly", cfg.no_fly->vector.path));
-    const double b = cfg.no_fly->buffer_m;
-    const auto polys = readPolygons(cfg.no_fly->vector, spec.crs_wkt,
-                                    std::array<double, 4>{region_box[0] - b, region_box[1] - b,
-                                                          region_box[2] + b, region_box[3] + b});
-    obstacles = geometry::bufferedUnion(polys, b);
-    params["no_fly"] = {{"buffer_m", b}, {"polygons_read", polys.size()}, {"polygons_after_buffer_union", obstacles.size()},
-                        {"rasterization", "every cell the buffered polygon touches"}};
-    if (polys.empty()) out.notes.push_back("no-fly layer has no polygon inside the region");
-  }
-  const Raster<std::uint8_t> obstacle = geometry::rasterizePolygons(spec, obstacles);
-  if (cv::countNonZero(obstacle.mat()) == spec.cellCount()) {
-    throw InputError(cfg.no_fly->vector.path.string(), "no-fly zones cover every cell of the region");
+  /// No-fly polygons grown by the safety buffer; every cell they touch is an obstacle.
+  Raster<std::uint8_t> obstacles() {
+    if (cfg_.no_fly) {
+      stage("no-fly");
+      inputs_.push_back(inputRecord("no_fly", cfg_.no_fly->vector.path));
+      const double b = cfg_.no_fly->buffer_m;
+      const auto polys = readPolygons(cfg_.no_fly->vector, spec_.crs_wkt,
+                                      std::array<double, 4>{spec_.minX() - b, spec_.minY() - b,
+                                                            spec_.maxX() + b, spec_.maxY() + b});
+      out_.bundle.obstacles = geometry::bufferedUnion(polys, b);
+      params_["no_fly"] = {{"buffer_m", b},
+                           {"polygons_read", polys.size()},
+                           {"polygons_after_buffer_union", out_.bundle.obstacles.size()},
+                           {"rasterization", "every cell the buffered polygon touches"}};
+      if (polys.empty()) out_.notes.push_back("no-fly layer has no polygon inside the region");
+    }
+    Raster<std::uint8_t> obstacle = geometry::rasterizePolygons(spec_, out_.bundle.obstacles);
+    if (cv::countNonZero(obstacle.mat()) == spec_.cellCount()) {
+      throw InputError(cfg_.no_fly->vector.path.string(),
+                       "no-fly zones cover every cell of the region");
+    }
+    return obstacle;
   }
 
-  stage("fusion");
-  for (Raster<float>* f : {&factors.road_buffer, &factors.flatness, &factors.shelter, &factors.vegetation}) {
-    if (f->mat().empty()) *f = Raster<float>(spec, 0.0f);
+  /// The prior (Eq. 2) and the bundle's bands and manifest.
+  void fuseIntoBundle(const Raster<std::uint8_t>& obstacle) {
+    for (Raster<float>* f : {&factors_.road_buffer, &factors_.flatness, &factors_.shelter,
+                             &factors_.vegetation}) {
+      if (f->mat().empty()) *f = Raster<float>(spec_, 0.0f);
+    }
+    const Raster<float> prior = fuse(factors_, w_, obstacle);
+    Raster<float> obstacle_f(spec_);
+    obstacle.mat().convertTo(obstacle_f.mat(), CV_32F);
+    geometry::LayeredGrid layers(spec_);
+    layers.add("prior", prior);
+    layers.add("road_buffer", factors_.road_buffer);
+    layers.add("flatness", factors_.flatness);
+    layers.add("shelter", factors_.shelter);
+    layers.add("vegetation", factors_.vegetation);
+    layers.add("obstacle", obstacle_f);
+    if (cfg_.dem) layers.add(kElevationBand, terrain_.elevation);
+    json manifest = {{"format", "deroa-map-bundle"},
+                     {"format_version", 1},
+                     {"kind", "built"},
+                     {"name", cfg_.name},
+                     {"config", cfg_.file.string()},
+                     {"config_sha256", sha256File(cfg_.file)},
+                     {"bands", layers.names()},
+                     {"inputs", inputs_},
+                     {"parameters", params_},
+                     {"fusion", "prior = road*road_buffer + flatness*flatness + shelter*shelter "
+                                "+ vegetation*vegetation (Eq. 2, weights_used), 0 in obstacle "
+                                "cells"},
+                     {"statistics", bundleStatistics(layers)}};
+    if (terrain_.model) manifest["terrain"] = terrain_.manifest;
+    if (cfg_.dem) manifest["parameters"]["elevation"] = terrain_.parameters;
+    out_.bundle.layers = std::move(layers);
+    out_.bundle.manifest = std::move(manifest);
+    out_.bundle.terrain = terrain_.model;
   }
-  const Raster<float> prior = fuse(factors, w, obstacle);
-  Raster<float> obstacle_f(spec);
-  obstacle.mat().convertTo(obstacle_f.mat(), CV_32F);
 
-  geometry::LayeredGrid layers(spec);
-  layers.add("prior", prior);
-  layers.add("road_buffer", factors.road_buffer);
-  layers.add("flatness", factors.flatness);
-  layers.add("shelter", factors.shelter);
-  layers.add("vegetation", factors.vegetation);
-  layers.add("obstacle", obstacle_f);
-  if (cfg.dem) layers.add(kElevationBand, terrain.elevation);
+  const RegionConfig& cfg_;
+  const ProgressCallback& progress_;
+  FusionWeights w_;
+  GridSpec spec_;
+  json inputs_ = json::array();
+  json params_;
+  Factors factors_;  // a factor without a layer (weight 0) stays 0 everywhere
+  BuiltTerrain terrain_;
+  BuiltMap out_;
+};
 
-  json manifest = {{"format", "deroa-map-bundle"},
-                   {"format_version", 1},
-                   {"kind", "built"},
-                   {"name", cfg.name},
-                   {"config", cfg.file.string()},
-                   {"config_sha256", sha256File(cfg.file)},
-                   {"bands", layers.names()},
-                   {"inputs", inputs},
-                   {"parameters", params},
-                   {"fusion", "prior = road*road_buffer + flatness*flatness + shelter*shelter + "
-                              "vegetation*vegetation (Eq. 2, weights_used), 0 in obstacle cells"},
-                   {"statistics", bundleStatistics(layers)}};
-  if (terrain.model) manifest["terrain"] = terrain.manifest;
-  if (cfg.dem) manifest["parameters"]["elevation"] = terrain.parameters;
-  out.bundle.layers = std::move(layers);
-  out.bundle.obstacles = std::move(obstacles);
-  out.bundle.manifest = std::move(manifest);
-  out.bundle.terrain = terrain.model;
-  return out;
+}  // namespace
+
+BuiltMap buildMap(const RegionConfig& cfg, const ProgressCallback& progress) {
+  return MapBuild(cfg, progress).run();
 }
 
 json bundleStatistics(const geometry::LayeredGrid& layers) {
