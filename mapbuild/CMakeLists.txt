@@ -7,6 +7,7 @@ add_library(deroa_mapbuild
   src/gdal_io.cpp
   src/map_builder.cpp
   src/preview.cpp
+  src/prior_import.cpp
   src/road_buffer.cpp
   src/sha256.cpp
   src/synth.cpp

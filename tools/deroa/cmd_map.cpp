@@ -16,6 +16,7 @@
 #include "deroa/mapbuild/layer_reader.hpp"
 #include "deroa/mapbuild/map_builder.hpp"
 #include "deroa/mapbuild/preview.hpp"
+#include "deroa/mapbuild/prior_import.hpp"
 #include "deroa/mapbuild/synth.hpp"
 
 namespace deroa::cli {
@@ -117,64 +118,14 @@ int mapInfo(const std::string& dir) {
   return kOk;
 }
 
-int mapImport(const std::string& prior_path, const std::string& obstacles_path, double buffer_m,
-              const std::string& out_dir) {
-  geometry::requireRegularFile(prior_path, "a raster");
-  const auto output_lock = claimOutputFolder(out_dir, "manifest.json", "deroa map bundle", {prior_path, obstacles_path});
-  geometry::LayeredGrid source = geometry::readGeoTiff(prior_path);
-  geometry::GridSpec spec = source.spec();
-  if (spec.crs_wkt.empty()) throw InputError(prior_path, "raster has no CRS; assign one (e.g. gdal_edit.py -a_srs)");
-  spec.crs_wkt = mapbuild::projectedMetricCrsWkt(spec.crs_wkt, prior_path);
-  const geometry::Raster<float>& band = source.at(source.names().front());
-  geometry::Raster<float> prior(spec);
-  geometry::Raster<std::uint8_t> nodata(spec, 0);
-  long outside = 0;
-  for (int r = 0; r < spec.rows; ++r) {
-    for (int c = 0; c < spec.cols; ++c) {
-      const float v = band(r, c);
-      if (std::isnan(v)) {
-        nodata(r, c) = 1;
-        prior(r, c) = 0.0f;
-      } else if (v < 0.0f || v > 1.0f) {
-        ++outside;
-      } else {
-        prior(r, c) = v;
-      }
-    }
-  }
-  if (outside > 0) {
-    throw InputError(prior_path, std::to_string(outside) +
-                                     " cells hold values outside [0,1]; a prior is a probability "
-                                     "per cell (rescale it first)");
-  }
-  if (cv::countNonZero(nodata.mat()) == spec.cellCount()) throw InputError(prior_path, "raster holds only nodata");
-  std::vector<geometry::Polygon> obstacles;
-  json inputs = json::array({{{"role", "prior"}, {"path", prior_path}, {"sha256", mapbuild::sha256File(prior_path)}}});
-  if (!obstacles_path.empty()) {
-    const auto polys = mapbuild::readPolygons({obstacles_path, "", ""}, spec.crs_wkt, std::nullopt);
-    obstacles = geometry::bufferedUnion(polys, buffer_m);
-    inputs.push_back({{"role", "no_fly"}, {"path", obstacles_path}, {"sha256", mapbuild::sha256File(obstacles_path)}});
-  }
-  const auto mask = geometry::rasterizePolygons(spec, obstacles);
-  geometry::Raster<float> obstacle(spec);
-  for (int r = 0; r < spec.rows; ++r) {
-    for (int c = 0; c < spec.cols; ++c) {
-      const bool blocked = mask(r, c) || nodata(r, c);
-      obstacle(r, c) = blocked ? 1.0f : 0.0f;
-      if (blocked) prior(r, c) = 0.0f;
-    }
-  }
-  geometry::LayeredGrid layers(spec);
-  layers.add("prior", prior);
-  layers.add("obstacle", obstacle);
-  mapbuild::MapBundle bundle{layers, obstacles, {}};
-  bundle.manifest = {{"format", "deroa-map-bundle"}, {"format_version", 1}, {"kind", "imported"},
-                     {"bands", layers.names()}, {"inputs", inputs},
-                     {"parameters", {{"no_fly_buffer_m", buffer_m},
-                                     {"nodata_cells_as_obstacles", cv::countNonZero(nodata.mat())}}},
-                     {"statistics", mapbuild::bundleStatistics(layers)}};
+int mapImport(const mapbuild::PriorImport& in, const std::string& out_dir) {
+  geometry::requireRegularFile(in.prior, "a raster");
+  const auto output_lock = claimOutputFolder(out_dir, "manifest.json", "deroa map bundle",
+                                             {in.prior, in.obstacles});
+  const mapbuild::MapBundle bundle = mapbuild::importPrior(in);
   mapbuild::writeBundle(out_dir, bundle,
-                        mapbuild::previewPng(layers, {}, obstacles, "imported prior p: " + fs::path(prior_path).filename().string()));
+                        mapbuild::previewPng(bundle.layers, {}, bundle.obstacles,
+                                             "imported prior p: " + in.prior.filename().string()));
   printSummary(out_dir, bundle);
   return kOk;
 }
@@ -204,7 +155,7 @@ void addMapCommands(CLI::App& app, Dispatch& d) {
   imp->add_option("--obstacles", i->obstacles, "No-fly polygons (any OGR vector format)");
   imp->add_option("--buffer-m", i->buffer_m, "Safety buffer around the obstacles [m]")->capture_default_str()->check(CLI::NonNegativeNumber);
   imp->add_option("-o,--out", i->out, "Output bundle folder")->required()->check(nonEmptyPath());
-  imp->callback([&d, i] { d.run = [i] { return mapImport(i->prior, i->obstacles, i->buffer_m, i->out); }; });
+  imp->callback([&d, i] { d.run = [i] { return mapImport({i->prior, i->obstacles, i->buffer_m}, i->out); }; });
 
   struct SynthOpts { std::string out; std::uint64_t seed = 1; double width_km = 118, height_km = 121, cell_m = 1000; };
   auto s = std::make_shared<SynthOpts>();
