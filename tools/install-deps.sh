@@ -16,6 +16,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libtbb-dev
   clang libclang-rt-14-dev        # sanitizer build and libFuzzer targets
+  clang-format                    # tools/format.sh --check, run by tools/test.sh
   python3
 )
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The whole test suite: a Release build with warnings as errors, then the same suite built with
+# The whole test suite: the format check, a Release build with warnings as errors, then the same suite built with
 # clang under AddressSanitizer + UndefinedBehaviorSanitizer, then every fuzz target for
 # DEROA_FUZZ_SECONDS (default 20) seconds with a fixed seed (DEROA_FUZZ_SEED, default 1).
 # Tests that need ../shared/data skip when it is absent.
@@ -7,6 +7,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir=${DEROA_BUILD_DIR:-build}
 asan_dir=${DEROA_ASAN_BUILD_DIR:-build-asan}
+
+echo "== Format (clang-format 14, .clang-format)"
+bash tools/format.sh --check
 
 echo "== Release build and tests"
 DEROA_BUILD_DIR=$build_dir bash tools/build.sh -DDEROA_BUILD_TESTS=ON -DDEROA_WERROR=ON

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The bad-input catalogue (issue 7, STYLE.md §9): every folder of tests/data/bad/ holds broken
+// The bad-input catalogue (STYLE.md §9): every folder of tests/data/bad/ holds broken
 // inputs and a case.yaml with the deroa command line, the expected exit code and the words the
 // stderr message must contain. Each case runs the built binary on a scratch copy of its folder
 // and checks: the exit code; for exit 1, exactly one stderr line "deroa: error: ..." holding

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Bad input through the CLI (issue 2 "Bad input", STYLE.md §9): each case exits 1 with exactly
+// Bad input through the CLI (STYLE.md §9): each case exits 1 with exactly
 // one "deroa: error: " stderr line naming the offending file (and key), and leaves no bundle.
 #include <gtest/gtest.h>
 

@@ -33,7 +33,7 @@ TEST(MapBuildCli, SampleRegionProducesABundleThatGdalOpens) {
 
   const auto info = readTiff(out / "layers.tif");
   ASSERT_TRUE(info.has_value()) << "GDAL cannot open layers.tif";
-  EXPECT_EQ(info->bands, 7);  // the region has a DEM: "elevation" follows the six (issue 6)
+  EXPECT_EQ(info->bands, 7);  // the region has a DEM: "elevation" follows the six
   EXPECT_EQ(info->descriptions, (std::vector<std::string>{"prior", "road_buffer", "flatness",
                                                           "shelter", "vegetation", "obstacle",
                                                           "elevation"}));

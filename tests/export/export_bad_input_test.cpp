@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Issue 4 "Obstacle-aware, and checked" and "Bad input": a leg crossing an obstacle, a missing or
+// Checked before anything is exported: a leg crossing an obstacle, a missing or
 // corrupt mission folder, an unknown format, a map without CRS and an unwritable output all end
 // with one clear line and a non-zero exit, and leave no file behind (STYLE.md §9).
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Issue 4 "Tests that must exist": every format written for the Andorra sample mission is read
+// Every format written for the Andorra sample mission is read
 // back by an independent reader — GDAL/OGR's C API for GeoJSON, KML and GPX (feature counts,
 // vertex counts, coordinates to 1e-7 degrees against the mission's waypoints converted by OSR),
 // nlohmann::json for the .plan (field by field), plain text for WPL and CSV.

@@ -176,7 +176,7 @@ TEST(RegionConfig, ADirectoryIsRefusedNamingIt) {
 
 TEST(RegionConfig, AKeyGivenTwiceNamesTheSecondAndTheFirstLine) {
   test::TempDir dir;
-  // Top level: two region blocks (the first used to win without a word).
+  // Top level: two region blocks.
   expectConfigError(dir, std::string(kRegion) + "region:\n  crs: EPSG:32631\n",
                     {":6:1:", "key 'region' is given twice (first at line 2)"});
   // Nested, block style.

@@ -85,13 +85,11 @@ TEST(VectorFilter, AFailingFilterOnAGeoPackageNamesFileKeyAndGdalsReason) {
   test::TempDir dir;
   const fs::path gpkg = writeGpkg(dir);
   const std::string wkt = test::epsgWkt(32631);
-  // no_fly: used to give zero polygons and exit 0.
   expectAll(inputErrorOf([&] {
               readPolygons({gpkg, "", "landuze = 'residential'", "layers.no_fly"}, wkt, kWindow);
             }),
             {gpkg.string(), "key 'layers.no_fly.where'", "invalid attribute filter",
              "landuze = 'residential'", "GDAL:", "landuze"});
-  // roads: used to say "none of the layer's -1 features has line work inside the region".
   const std::string roads = inputErrorOf(
       [&] { readLines({gpkg, "", "hihgway = 'primary'", "layers.roads"}, wkt, kWindow); });
   expectAll(roads, {gpkg.string(), "key 'layers.roads.where'", "invalid attribute filter", "hihgway"});

@@ -204,7 +204,6 @@ TEST(PlannerConfig, AnEmptyFileIsRefusedNotPlannedWithDefaults) {
 }
 
 TEST(PlannerConfig, AKeyGivenTwiceNamesTheSecondAndTheFirstLine) {
-  // The first used to win: fleet.count 2 planned 2 UAVs.
   expectBad("fleet: {count: 2}\nfleet: {count: 3}\n",
             {"mission.yaml:2:1:", "key 'fleet' is given twice (first at line 1)"});
   expectBad("seed: 1\nfleet:\n  count: 2\n  speed_kmh: 80\n  count: 3\n",

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The planner's memory budget (mission.yaml `limits:`, issue 7): estimates that grow with what
+// The planner's memory budget (mission.yaml `limits:`): estimates that grow with what
 // they claim to count, and refusals naming the key, the estimate and limits.max_memory_gb.
 #include <gtest/gtest.h>
 

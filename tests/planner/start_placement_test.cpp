@@ -137,7 +137,7 @@ TEST(PlannerStartPlacement, StartsOnTheTopRowHeadingNorthAreNotChosen) {
 }
 
 TEST(PlannerStartPlacement, PackedFleetBehindAWallTakesItsFirstSteps) {
-  // 12 UAVs packed d_1 apart south of a block around the centre: before the fix the front row
+  // 12 UAVs packed d_1 apart south of a block around the centre: without the free-run rule the front row
   // faced the block and every row behind was held by the row in front (13 of 20 never moved).
   PlanningMap map = openMap(30, 30);
   block(map, 9, 15, 9, 18);

@@ -58,7 +58,7 @@ int plan(const Dispatch& d, const PlanOptions& o) {
   planner::MissionConfig config = planner::loadMissionConfig(o.mission);
   if (o.seed) config.seed = *o.seed;
   if (!o.planner.empty()) config.planner.kind = o.planner;
-  const auto terrain = attachTerrain(map, bundle, o.map, config);  // occlusion (issue 6)
+  const auto terrain = attachTerrain(map, bundle, o.map, config);  // terrain occlusion
   const planner::MissionSetup setup = planner::setUpMission(config, map, o.mission);
   if (!setup.start_note.empty()) {
     std::cerr << "deroa: note: " << o.mission << ": " << setup.start_note << "\n";
