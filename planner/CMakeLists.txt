@@ -1,4 +1,5 @@
 add_library(deroa_planner
+  src/allocation.cpp
   src/deroa_planner.cpp
   src/dmpc.cpp
   src/experiment_config.cpp

@@ -59,6 +59,10 @@ struct DmpcCoordinator::Impl {
   Timing timing;
   std::vector<double> cycle_ms;
   std::unique_ptr<VisibilityCache> visibility;  // terrain occlusion; null = all cells seen
+  std::unique_ptr<SearchAllocation> allocation;  // cooperative planners only
+  double next_allocation_s = 0.0;
+  bool fleet_changed = false;                    // a UAV failed since the last allocation
+  std::vector<int> calls_since_refresh;
   std::int64_t frame_cells = 0;
   std::int64_t hidden_frame_cells = 0;
 
@@ -202,11 +206,44 @@ struct DmpcCoordinator::Impl {
     return others_working;
   }
 
+  // --- cooperative allocation ---------------------------------------------------------------
+
+  /// The shares of the flying UAVs; `keep` grows each UAV's share from its previous one.
+  void allocate(bool keep) {
+    std::vector<AllocatedUav> fleet;
+    for (const Uav& o : uavs) {
+      if (!o.flying) continue;
+      fleet.push_back({o.id - 1, o.track.back().xy,
+                       config.speed_mps * std::max(0.0, setup.duration_s - o.pose.time_s)});
+    }
+    allocation->allocate(fleet, keep);
+    std::fill(calls_since_refresh.begin(), calls_since_refresh.end(), 0);
+    fleet_changed = false;
+  }
+
+  /// Before `u` plans: a new allocation when the period is over or the fleet changed, and its
+  /// share's values re-read now and then.
+  AllocationView shareOf(const Uav& u) {
+    if (!allocation) return {};
+    constexpr int kRefreshEvery = 5;  // planning calls
+    if (fleet_changed) {
+      allocate(false);
+    } else if (u.pose.time_s >= next_allocation_s) {
+      allocate(true);
+      next_allocation_s = u.pose.time_s + config.planner.allocation.period_min * 60.0;
+    } else if (++calls_since_refresh[static_cast<std::size_t>(u.id - 1)] >= kRefreshEvery) {
+      allocation->refresh(u.id - 1);
+      calls_since_refresh[static_cast<std::size_t>(u.id - 1)] = 0;
+    }
+    return {allocation.get(), u.id - 1};
+  }
+
   /// The planner's choice for `u` (its L turns), timed into `timing`.
   PlanChoice choose(Uav& u, TurnPlanner& planner, RewardEvaluator& evaluator,
                     const std::vector<const NeighbourPlan*>& neighbours, bool others_working) {
     const auto t_plan = Clock::now();
-    evaluator.begin(u.pose, neighbours, others_working);
+    const AllocationView share = shareOf(u);
+    evaluator.begin(u.pose, neighbours, others_working, share);
     TimedReward reward(evaluator);
     PlanRequest request;
     request.uav_index = u.id - 1;
@@ -215,6 +252,7 @@ struct DmpcCoordinator::Impl {
     request.neighbours = &neighbours;
     request.others_working = others_working;
     request.reward = &reward;
+    request.share = share;
     PlanChoice best = planner.plan(request, u.rng);
     const double plan_ms = msSince(t_plan);
     cycle_ms.push_back(plan_ms);
@@ -242,6 +280,7 @@ struct DmpcCoordinator::Impl {
       if (next.time_s > u.fail_t) {
         u.flying = false;
         u.faulty = true;
+        fleet_changed = true;
         ended = true;
         return false;
       }
@@ -297,17 +336,24 @@ struct DmpcCoordinator::Impl {
 
   /// The DMPC loop: the UAV with the earliest clock plans and flies next until none flies.
   void fly(const ProgressCallback& progress) {
-    RewardEvaluator evaluator(world, tables,
-                              rewardParams(config, setup.duration_s, visibility.get()));
+    const PlannerEntry& entry = plannerEntry(config.planner.kind);
+    RewardParams reward = rewardParams(config, setup.duration_s, visibility.get());
+    if (entry.cooperative) {
+      allocation = std::make_unique<SearchAllocation>(world, config.planner.allocation,
+                                                      config.planner.horizon, config.seed);
+      reward.attraction_weight = config.planner.allocation.weight;
+      calls_since_refresh.assign(uavs.size(), 0);
+    }
+    RewardEvaluator evaluator(world, tables, reward);
     PlannerSetup planner_setup;
     planner_setup.map = &map;
     planner_setup.world = &world;
     planner_setup.tables = &tables;
     planner_setup.config = &config;
-    planner_setup.reward = rewardParams(config, setup.duration_s, visibility.get());
+    planner_setup.reward = reward;
     planner_setup.starts = setup.starts;
     planner_setup.duration_s = setup.duration_s;
-    const std::unique_ptr<TurnPlanner> planner = plannerEntry(config.planner.kind).make(planner_setup);
+    const std::unique_ptr<TurnPlanner> planner = entry.make(planner_setup);
 
     std::vector<NeighbourPlan> scratch(uavs.size());
     std::vector<const NeighbourPlan*> neighbours;
@@ -318,6 +364,7 @@ struct DmpcCoordinator::Impl {
       if (u.fail_t <= u.pose.time_s) {
         u.flying = false;
         u.faulty = true;
+        fleet_changed = true;
         continue;
       }
       if (u.pose.time_s + straight_s > setup.duration_s * (1.0 + 1e-12)) {

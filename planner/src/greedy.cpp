@@ -14,6 +14,8 @@ RewardParams oneStep(RewardParams p) {
 
 GreedyPlanner::GreedyPlanner(const PlannerSetup& setup)
     : horizon_(setup.config->planner.horizon),
+      cell_size_m_(setup.world->spec().cell_size),
+      speed_mps_(setup.config->speed_mps),
       one_step_(*setup.world, *setup.tables, oneStep(setup.reward)) {}
 
 nlohmann::json GreedyPlanner::budget(const MissionConfig& /*config*/) {
@@ -22,15 +24,22 @@ nlohmann::json GreedyPlanner::budget(const MissionConfig& /*config*/) {
 
 PlanChoice GreedyPlanner::plan(const PlanRequest& request, Rng& /*rng*/) {
   const auto t0 = std::chrono::steady_clock::now();
-  one_step_.begin(request.pose, *request.neighbours, request.others_working);
+  one_step_.begin(request.pose, *request.neighbours, request.others_working, request.share);
   PlanChoice out;
   out.turns.assign(static_cast<std::size_t>(horizon_), 0);
+  // A step after which no step is feasible would box the UAV in: it is taken only when every
+  // step is one (ties prefer straight, then left).
   double best = -1e300;
+  bool best_opens = false;
   for (const Turn t : {0, -1, 1}) {
     const double v = one_step_.value(&t);
     ++out.evaluations;
-    if (v > best) {
+    const Pose next = stepPose(request.pose, t, cell_size_m_, speed_mps_);
+    const bool opens = one_step_.stepFeasible(next, 0) || one_step_.stepFeasible(next, -1) ||
+                       one_step_.stepFeasible(next, 1);
+    if ((opens && !best_opens) || (opens == best_opens && v > best)) {
       best = v;
+      best_opens = opens;
       out.turns[0] = t;
     }
   }

@@ -138,6 +138,12 @@ void readPlanner(const YamlSection& planner, MissionConfig& cfg) {
   pso.read("cognitive", p.pso.cognitive, {0.0, 4.0});
   pso.read("social", p.pso.social, {0.0, 4.0});
   pso.finish();
+  const YamlSection allocation = planner.child("allocation");
+  allocation.read("period_min", p.allocation.period_min, kPositive);
+  allocation.read("attraction_km", p.allocation.attraction_km, kNonNegative);
+  allocation.read("weight", p.allocation.weight, {0.0, 10.0});
+  allocation.read("mass_weight", p.allocation.mass_weight, {0.0, 100.0});
+  allocation.finish();
   planner.read("horizon", p.horizon, 1);
   planner.read("population", p.de.population, 1);
   planner.read("generations", p.de.generations, 0);

@@ -12,20 +12,28 @@ namespace deroa::planner {
 
 namespace {
 
+enum class Allocation { Off, On };
+
 template <class Planner>
-PlannerEntry entry(std::string name, std::string title, std::uint32_t colour) {
-  return {std::move(name), std::move(title), colour,
+PlannerEntry entry(std::string name, std::string title, std::uint32_t colour,
+                   Allocation allocation = Allocation::Off) {
+  return {std::move(name),
+          std::move(title),
+          colour,
+          allocation == Allocation::On,
           [](const PlannerSetup& setup) { return std::make_unique<Planner>(setup); },
-          &Planner::budget, &Planner::settings};
+          &Planner::budget,
+          &Planner::settings};
 }
 
 }  // namespace
 
 const std::vector<PlannerEntry>& plannerRegistry() {
   static const std::vector<PlannerEntry> planners = {
-      entry<DeroaPlanner>("deroa", "DEROA", 0xDC2828),
-      entry<PsoPlanner>("pso", "PSO", 0x1478C8),
-      entry<GreedyPlanner>("greedy", "GS", 0x28A028),
+      entry<DeroaPlanner>("deroa", "DEROA", 0xDC2828, Allocation::On),
+      entry<DeroaPlanner>("deroa-paper", "DEROA (paper)", 0x8C1E8C),
+      entry<PsoPlanner>("pso", "PSO", 0x1478C8, Allocation::On),
+      entry<GreedyPlanner>("greedy", "GS", 0x28A028, Allocation::On),
       entry<LawnmowerPlanner>("lawnmower", "Lawnmower", 0x787878),
   };
   return planners;

@@ -58,10 +58,21 @@ RewardEvaluator::RewardEvaluator(const WorldModel& world,
 
 void RewardEvaluator::begin(const Pose& start,
                             const std::vector<const NeighbourPlan*>& neighbours,
-                            bool others_working) {
+                            bool others_working,
+                            AllocationView share) {
   start_ = start;
   neighbours_ = neighbours;
   others_working_ = others_working;
+  share_ = share;
+  phi_scale_ = 0.0;
+  if (share_.allocation != nullptr && params_.attraction_weight > 0.0) {
+    const double phi = share_.allocation->attraction(share_.uav_index, start.cell);
+    if (phi > 0.0) {
+      phi_start_ = std::log(phi);
+      phi_scale_ =
+          params_.horizon * world_.spec().cell_size / share_.allocation->attractionLength();
+    }
+  }
   if (eval_epoch_ >= std::numeric_limits<std::uint32_t>::max() - 1000000U) {
     std::fill(seen_.begin(), seen_.end(), 0U);
     for (PrefixState& m : memo_) {
@@ -303,6 +314,12 @@ RewardBreakdown RewardEvaluator::evaluate(const Turn* plan) {
     return out;
   }
   out.value = w.beta2 * out.s2 + w.beta3 * out.s3 + w.beta4 * out.s4;
+  if (phi_scale_ > 0.0) {
+    const double phi = share_.allocation->attraction(share_.uav_index, pose.cell);
+    const double climb = phi > 0.0 ? std::log(phi) - phi_start_ : -phi_scale_;
+    out.s5 = 0.5 + 0.5 * std::clamp(climb / phi_scale_, -1.0, 1.0);
+    out.value += params_.attraction_weight * out.s5;
+  }
   return out;
 }
 

@@ -12,6 +12,7 @@
 #include "deroa/geometry/error.hpp"
 #include "deroa/planner/experiment.hpp"
 #include "deroa/planner/experiment_report.hpp"
+#include "deroa/planner/planner_registry.hpp"
 #include "deroa/planner/statistics.hpp"
 
 #include "../planner/planner_test_support.hpp"
@@ -340,7 +341,7 @@ TEST_F(ExperimentYaml, PlannerListsMustNameDistinctKnownPlanners) {
   expectBad("mission: mission.yaml\nplanners: []\n" + tail, kRob, ":2:11: ",
             {"key 'planners'", "non-empty list"});
   expectBad("mission: mission.yaml\nplanners: [deroa, rrt]\n" + tail, kRob, ":2:19: ",
-            {"key 'planners[1]'", "found 'rrt'", "deroa, pso, greedy, lawnmower"});
+            {"key 'planners[1]'", "found 'rrt'", plannerNameList()});
   expectBad("mission: mission.yaml\nplanners: [deroa, pso, deroa]\n" + tail, kRob, ":2:24: ",
             {"key 'planners[2]' repeats 'planners[0]'"});
   expectBad("mission: mission.yaml\nrobustness: {times_min: [30], planners: []}\n", kRob,

@@ -13,6 +13,7 @@ deroa_add_test_suite(deroa_planner_tests
   rng_test.cpp
   simplify_test.cpp
   start_placement_test.cpp
+  allocation_test.cpp
   amsl_footprint_test.cpp
   planner_contract_test.cpp
   statistics_test.cpp

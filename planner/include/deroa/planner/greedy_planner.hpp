@@ -8,7 +8,9 @@ namespace deroa::planner {
 
 /// The greedy strategy (GS): each step, the admissible turn with the best immediate reward —
 /// the same reward (S1–S4, weights of Eq. 6–7) evaluated with horizon L = 1. Ties prefer
-/// straight, then left. The shared intent is that turn followed by straight flight.
+/// straight, then left. A turn after which no step is feasible (a dead end at the map edge, an
+/// obstacle or a neighbour) is taken only when every turn is one, so GS does not box itself
+/// in. The shared intent is that turn followed by straight flight.
 class GreedyPlanner final : public TurnPlanner {
  public:
   explicit GreedyPlanner(const PlannerSetup& setup);
@@ -17,6 +19,8 @@ class GreedyPlanner final : public TurnPlanner {
 
  private:
   int horizon_;
+  double cell_size_m_;
+  double speed_mps_;
   RewardEvaluator one_step_;
 };
 

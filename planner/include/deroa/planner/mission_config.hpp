@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "deroa/geometry/grid_spec.hpp"
+#include "deroa/planner/allocation.hpp"
 #include "deroa/planner/de_optimizer.hpp"
 #include "deroa/planner/sensor.hpp"
 #include "deroa/planner/world_model.hpp"
@@ -48,6 +49,7 @@ struct PlannerSettings {
   /// from the population and generations, so both make the same fitness calls.
   DeParams de;
   PsoParams pso;                                 ///< planner.pso (kind pso only)
+  AllocationSettings allocation;                 ///< planner.allocation (cooperative kinds)
   RewardWeights weights_inside{0.2, 0.3, 0.5};   ///< UAV in a cell with prior p > τ (Eq. 6)
   RewardWeights weights_outside{0.2, 0.1, 0.7};  ///< otherwise (Eq. 7)
 };

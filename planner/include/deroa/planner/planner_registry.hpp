@@ -19,6 +19,8 @@ struct PlannerEntry {
   std::string name;          ///< planner.kind, --planner, runs.csv: "deroa", "pso", ...
   std::string title;         ///< summaries, tables, plot legends: "DEROA", "PSO", "GS", ...
   std::uint32_t colour = 0;  ///< in plots, 0xRRGGBB
+  /// Plans inside the cooperative allocation (allocation.hpp): its reward gains S5.
+  bool cooperative = false;
   std::function<std::unique_ptr<TurnPlanner>(const PlannerSetup&)> make;
   /// metrics.json "planner": reward evaluations per UAV per planning cycle, and why.
   std::function<nlohmann::json(const MissionConfig&)> budget;

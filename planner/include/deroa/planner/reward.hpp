@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "deroa/planner/allocation.hpp"
 #include "deroa/planner/kinematics.hpp"
 #include "deroa/planner/mission_config.hpp"
 #include "deroa/planner/sensor.hpp"
@@ -38,6 +39,14 @@ struct RewardParams {
   /// Resume plans from the memoized state after their first turns (same results, faster);
   /// off only to check that claim.
   bool memoize_prefixes = true;
+  /// β5, the weight of S5 (the pull of the UAV's share, cooperative planners only; 0 = none).
+  double attraction_weight = 0.0;
+};
+
+/// The share of one UAV in the cooperative allocation: the reward's S5 is read from it.
+struct AllocationView {
+  SearchAllocation* allocation = nullptr;
+  int uav_index = 0;
 };
 
 /// The reward parameters of a mission: d_1, d_2, τ, speed, L and the β weights of the config,
@@ -54,10 +63,14 @@ struct RewardBreakdown {
   double s2 = 0.0;         ///< communication ∈ [0, 1]
   double s3 = 0.0;         ///< energy, Eq. 4: 1 − turns / L
   double s4 = 0.0;         ///< high-probability coverage, Eq. 5, ∈ [0, 1]
+  /// Progress up the share's attraction Φ: 0.5 + 0.5·clamp((ln Φ(end) − ln Φ(start)) / Δ, −1,
+  /// 1), Δ = L·cell/λ, the most L steps straight toward a lone block of value can gain (the
+  /// relative climb pulls as hard from afar as near); 0.5 without an allocation.
+  double s5 = 0.5;
   double hc = 0.0;         ///< HC(t): soft count of high-probability cells newly observed
   double dc = 0.0;         ///< ΔC(t): never-observed cells newly observed
   bool inside = false;     ///< UAV's cell has prior p > τ (Eq. 6 weights) or not (Eq. 7)
-  /// Feasible: β2·S2 + β3·S3 + β4·S4 ∈ [0, 1]. Infeasible: −2 + feasible_steps / L ∈ [−2, −1),
+  /// Feasible: β2·S2 + β3·S3 + β4·S4 (+ β5·S5 with an allocation) ≥ 0. Infeasible: −2 + feasible_steps / L ∈ [−2, −1),
   /// below every feasible plan, and higher for plans that stay feasible longer.
   double value = 0.0;
 };
@@ -86,7 +99,8 @@ class RewardEvaluator {
   /// working UAV exists at all (for S2).
   void begin(const Pose& start,
              const std::vector<const NeighbourPlan*>& neighbours,
-             bool others_working);
+             bool others_working,
+             AllocationView share = {});
 
   /// Reward of `plan` (params.horizon turns in {−1, 0, +1}).
   RewardBreakdown evaluate(const Turn* plan);
@@ -112,6 +126,9 @@ class RewardEvaluator {
   std::vector<std::uint8_t> never_connected_;
   bool always_connected_ = false;  ///< some neighbour stays within d_2 whatever the plan
   bool others_working_ = false;
+  AllocationView share_;
+  double phi_start_ = 0.0;  ///< ln Φ at the start pose
+  double phi_scale_ = 0.0;  ///< Δ of S5; 0 = no S5 this call
   std::vector<std::uint32_t> seen_;  ///< epoch stamps: cell counted in this evaluation
   std::uint32_t call_epoch_ = 0;     ///< stamp of the start/neighbour footprints this call
   std::uint32_t eval_epoch_ = 0;

@@ -27,6 +27,7 @@ inline int uniformIndex(Rng& rng, int n) {
 constexpr std::uint64_t kTargetStream = 1;     ///< simulated target positions
 constexpr std::uint64_t kSensorStream = 2;     ///< simulated sensor reports
 constexpr std::uint64_t kFaultStream = 3;      ///< random failure times
+constexpr std::uint64_t kAllocationStream = 4;  ///< k-means++ seeds of the area allocation
 constexpr std::uint64_t kUavStreamBase = 100;  ///< + UAV index: each UAV's optimizer
 
 /// SplitMix64 finalizer: derives independent stream seeds from (seed, stream id).

@@ -47,6 +47,7 @@ struct PlanRequest {
   const std::vector<const NeighbourPlan*>* neighbours = nullptr;
   bool others_working = false;
   TimedReward* reward = nullptr;
+  AllocationView share;  ///< the UAV's share, when the planner is cooperative
 };
 
 /// What a planner chose: L turns (only the first steps_per_cycle are flown; the rest is shared
