@@ -53,13 +53,33 @@ std::vector<geometry::Cell> readStarts(const YamlSection& fleet) {
   return starts;
 }
 
+/// fleet.bases: a count (bases spread over the map) or a list of [x, y].
+void readBases(const YamlSection& fleet, MissionConfig& cfg) {
+  const YAML::Node n = fleet.get("bases");
+  if (!n || n.IsNull()) return;
+  for (const char* other : {"base_xy", "starts"}) {
+    if (fleet.has(other)) fleet.failKey("bases", std::string("cannot be given together with 'fleet.") + other + "'");
+  }
+  if (n.IsScalar()) {
+    fleet.read("bases", cfg.spread_bases, 1, 10000);
+    return;
+  }
+  const std::vector<YAML::Node> items = fleet.list("bases", "[x, y] positions");
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const std::string at = fleet.keyPath("bases[" + std::to_string(i) + "]");
+    if (!items[i].IsSequence() || items[i].size() != 2) fleet.failAt(items[i], at, "must be [x, y] in map metres");
+    cfg.bases.push_back({fleet.numberAt(items[i][0], at + "[0]"), fleet.numberAt(items[i][1], at + "[1]")});
+  }
+}
+
 void readFleet(const YamlSection& fleet, MissionConfig& cfg) {
   fleet.read("count", cfg.uav_count, 1);
   cfg.starts = readStarts(fleet);
   if (const auto base = fleet.numbers<2>("base_xy")) {
     if (!cfg.starts.empty()) fleet.failKey("base_xy", "cannot be given together with 'fleet.starts'");
-    cfg.base_xy = Eigen::Vector2d((*base)[0], (*base)[1]);
+    cfg.bases = {Eigen::Vector2d((*base)[0], (*base)[1])};
   }
+  readBases(fleet, cfg);
   if (const auto deg = fleet.number("start_heading_deg", {0.0, 360.0})) {
     const double steps = *deg / 45.0;
     if (std::abs(steps - std::round(steps)) > 1e-9) {

@@ -62,6 +62,30 @@ std::string firstStepProblem(const PlanningMap& map, geometry::Cell c, int headi
 }
 
 
+/// The key a base came from, for messages.
+std::string baseKey(const MissionConfig& config, std::size_t i) {
+  if (config.spread_bases > 0) return "fleet.bases";
+  return config.bases.size() == 1 ? "fleet.base_xy" : "fleet.bases[" + std::to_string(i) + "]";
+}
+
+/// Where the UAVs take off: the config's bases, the centres of `spread_bases` near-square parts
+/// of the map, or the map centre.
+std::vector<Eigen::Vector2d> basesOf(const MissionConfig& config, const geometry::GridSpec& spec) {
+  if (!config.bases.empty()) return config.bases;
+  const int n = std::max(1, config.spread_bases);
+  const int rows = std::max(1, static_cast<int>(std::floor(std::sqrt(n))));
+  const int cols = (n + rows - 1) / rows;
+  std::vector<Eigen::Vector2d> out;
+  for (int k = 0; k < n; ++k) {
+    const int r = k / cols;
+    const int c = k % cols;
+    const int in_row = r + 1 < rows ? cols : n - r * cols;  // the last row may hold fewer
+    out.push_back({spec.minX() + (c + 0.5) * spec.width() / in_row,
+                   spec.maxY() - (r + 0.5) * spec.height() / rows});
+  }
+  return out;
+}
+
 /// The map-dependent checks of setUpMission (see mission_setup.hpp), before the starts.
 void checkAgainstMap(const MissionConfig& config, const PlanningMap& map,
                      const std::string& source) {
@@ -151,11 +175,15 @@ void checkAgainstMap(const MissionConfig& config, const PlanningMap& map,
       }
     }
   }
-  if (config.base_xy && !geometry::cellAt(spec, *config.base_xy)) {
-    throw InputError(source, "key 'fleet.base_xy' = [" + geometry::formatNumber(config.base_xy->x()) + ", " +
-                                 geometry::formatNumber(config.base_xy->y()) + "] is off the map (x " +
-                                 geometry::formatNumber(spec.minX()) + ".." + geometry::formatNumber(spec.maxX()) + ", y " +
-                                 geometry::formatNumber(spec.minY()) + ".." + geometry::formatNumber(spec.maxY()) + ")");
+  for (std::size_t i = 0; i < config.bases.size(); ++i) {
+    const Eigen::Vector2d& b = config.bases[i];
+    if (!geometry::cellAt(spec, b)) {
+      throw InputError(source, "key '" + baseKey(config, i) + "' = [" + geometry::formatNumber(b.x()) +
+                                   ", " + geometry::formatNumber(b.y()) + "] is off the map (x " +
+                                   geometry::formatNumber(spec.minX()) + ".." + geometry::formatNumber(spec.maxX()) +
+                                   ", y " + geometry::formatNumber(spec.minY()) + ".." +
+                                   geometry::formatNumber(spec.maxY()) + ")");
+    }
   }
 }
 
@@ -168,79 +196,89 @@ std::vector<geometry::Cell> startCells(const MissionConfig& config,
     return config.starts;
   }
   const geometry::GridSpec& spec = map.prior.spec();
-  const Eigen::Vector2d base = config.base_xy.value_or(
-      Eigen::Vector2d(0.5 * (spec.minX() + spec.maxX()), 0.5 * (spec.minY() + spec.maxY())));
   struct Candidate {
     double d2;
     geometry::Cell cell;
   };
-  std::vector<Candidate> candidates;
+  std::vector<geometry::Cell> free;
   for (int r = 0; r < spec.rows; ++r) {
     for (int c = 0; c < spec.cols; ++c) {
       if (map.obstacle(r, c) == 0 &&
           clearRun(map, {r, c}, config.start_heading, kStartRunSteps) == kStartRunSteps) {
-        candidates.push_back({(geometry::cellCenter(spec, {r, c}) - base).squaredNorm(), {r, c}});
+        free.push_back({r, c});
       }
     }
   }
-  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
-    if (a.d2 != b.d2) {
-      return a.d2 < b.d2;
+  // Per base, the free cells by distance from it (ties: row, then col).
+  const std::vector<Eigen::Vector2d> bases = basesOf(config, spec);
+  std::vector<std::vector<Candidate>> by_base(bases.size());
+  for (std::size_t b = 0; b < bases.size(); ++b) {
+    for (const geometry::Cell c : free) {
+      by_base[b].push_back({(geometry::cellCenter(spec, c) - bases[b]).squaredNorm(), c});
     }
-    return a.cell.row != b.cell.row ? a.cell.row < b.cell.row : a.cell.col < b.cell.col;
-  });
+    std::sort(by_base[b].begin(), by_base[b].end(), [](const Candidate& x, const Candidate& y) {
+      if (x.d2 != y.d2) {
+        return x.d2 < y.d2;
+      }
+      return x.cell.row != y.cell.row ? x.cell.row < y.cell.row : x.cell.col < y.cell.col;
+    });
+  }
   std::vector<geometry::Cell> chosen;
-  for (const auto& cand : candidates) {
-    const Eigen::Vector2d p = geometry::cellCenter(spec, cand.cell);
-    bool ok = true;
-    for (const auto& c : chosen) {
-      if ((geometry::cellCenter(spec, c) - p).norm() < config.separation_m) {
-        ok = false;
-        break;
-      }
+  std::vector<std::size_t> next(bases.size(), 0);
+  for (int i = 0; i < config.uav_count; ++i) {
+    const std::size_t b = static_cast<std::size_t>(i) % bases.size();
+    bool placed = false;
+    for (; next[b] < by_base[b].size() && !placed; ++next[b]) {
+      const Eigen::Vector2d p = geometry::cellCenter(spec, by_base[b][next[b]].cell);
+      placed = std::all_of(chosen.begin(), chosen.end(), [&](geometry::Cell c) {
+        return (geometry::cellCenter(spec, c) - p).norm() >= config.separation_m;
+      });
+      if (placed) chosen.push_back(by_base[b][next[b]].cell);
     }
-    if (ok) {
-      chosen.push_back(cand.cell);
-      if (static_cast<int>(chosen.size()) == config.uav_count) {
-        return chosen;
-      }
+    if (!placed) {
+      throw InputError(source, "key '" + baseKey(config, b) + "': cannot place " +
+                                   std::to_string(config.uav_count) +
+                                   " UAVs on free cells at least 'mission.separation_m' apart "
+                                   "with " + std::to_string(kStartRunSteps) +
+                                   " free cells straight ahead along 'fleet.start_heading_deg'");
     }
   }
-  throw InputError(source, "key 'fleet.base_xy': cannot place " + std::to_string(config.uav_count) +
-                               " UAVs on free cells at least 'mission.separation_m' apart with " +
-                               std::to_string(kStartRunSteps) + " free cells straight ahead " +
-                               "along 'fleet.start_heading_deg'");
+  return chosen;
 }
 
-/// MissionSetup::start_note for `first`, the first UAV's start.
+/// MissionSetup::start_note: the first base where something is off.
 std::string startPlacementNote(const MissionConfig& config, const PlanningMap& map,
-                               geometry::Cell first) {
+                               const std::vector<geometry::Cell>& starts) {
   if (!config.starts.empty() || config.uav_count < 1) {
     return "";
   }
   const geometry::GridSpec& spec = map.prior.spec();
-  const Eigen::Vector2d base = config.base_xy.value_or(
-      Eigen::Vector2d(0.5 * (spec.minX() + spec.maxX()), 0.5 * (spec.minY() + spec.maxY())));
-  const double d = (geometry::cellCenter(spec, first) - base).norm();
-  const auto base_cell = geometry::cellAt(spec, base);
-  const bool in_obstacle = base_cell && map.obstacle(*base_cell) != 0;
-  const double far_m = std::max(config.separation_m, 2.0 * spec.cell_size);
-  if (!in_obstacle && d <= far_m) {
-    return "";
+  const std::vector<Eigen::Vector2d> bases = basesOf(config, spec);
+  for (std::size_t b = 0; b < bases.size() && b < starts.size(); ++b) {
+    const Eigen::Vector2d& base = bases[b];
+    const geometry::Cell first = starts[b];  // UAV b is the first from base b
+    const double d = (geometry::cellCenter(spec, first) - base).norm();
+    const auto base_cell = geometry::cellAt(spec, base);
+    const bool in_obstacle = base_cell && map.obstacle(*base_cell) != 0;
+    const double far_m = std::max(config.separation_m, 2.0 * spec.cell_size);
+    if (!in_obstacle && d <= far_m) {
+      continue;
+    }
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(0);
+    if (!config.bases.empty() || config.spread_bases > 0) {
+      s << "'" << baseKey(config, b) << "' [" << base.x() << ", " << base.y() << "]";
+    } else {
+      s << "the map centre (fleet.base_xy unset)";
+    }
+    s << (in_obstacle ? " lies in an obstacle / no-fly cell"
+                      : " has no start cell near it with " + std::to_string(kStartRunSteps) +
+                            " free cells straight ahead")
+      << "; the first UAV from it starts " << std::setprecision(2) << d / 1000.0
+      << " km from it, at cell " << cellText(first);
+    return s.str();
   }
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(0);
-  if (config.base_xy) {
-    s << "'fleet.base_xy' [" << base.x() << ", " << base.y() << "]";
-  } else {
-    s << "the map centre (fleet.base_xy unset)";
-  }
-  s << (in_obstacle ? " lies in an obstacle / no-fly cell"
-                    : " has no start cell near it with " + std::to_string(kStartRunSteps) +
-                          " free cells straight ahead")
-    << "; the first UAV starts " << std::setprecision(2) << d / 1000.0 << " km from it, at cell "
-    << cellText(first);
-  return s.str();
+  return "";
 }
 
 }  // namespace
@@ -254,7 +292,7 @@ MissionSetup setUpMission(const MissionConfig& config, const PlanningMap& map,
   setup.map = &map;
   setup.source = source;
   setup.starts = startCells(config, map, source);
-  setup.start_note = startPlacementNote(config, map, setup.starts.front());
+  setup.start_note = startPlacementNote(config, map, setup.starts);
   setup.duration_s = missionDurationS(config, map.prior.spec());
   setup.footprint = footprintShape(config, map);
   checkPlanningMemory(config, map, source, parallel_runs);

@@ -236,9 +236,9 @@ TEST(PlannerConfig, ValidateMissionChecksTheMap) {
   c.starts = {{1, 1}, {6, 6}};
   EXPECT_NO_THROW(setUpMission(c, map, "m.yaml"));
   c.starts.clear();
-  c.base_xy = Eigen::Vector2d(0.0, 0.0);
+  c.bases = {Eigen::Vector2d(0.0, 0.0)};
   expectInvalid(c, "fleet.base_xy");
-  c.base_xy.reset();
+  c.bases.clear();
   c.uav_count = 0;
   expectInvalid(c, "fleet.count");
   c.uav_count = 2;

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "deroa/geometry/error.hpp"
 #include "deroa/planner/dmpc.hpp"
 #include "deroa/planner/kinematics.hpp"
@@ -116,7 +118,7 @@ TEST(PlannerStartPlacement, NoteNamesBaseXyInANoFlyZone) {
   PlanningMap map = openMap(30, 30);
   block(map, 0, 12, 0, 12);
   MissionConfig c = fastConfig(3);
-  c.base_xy = geometry::cellCenter(map.prior.spec(), {4, 4});
+  c.bases = {geometry::cellCenter(map.prior.spec(), {4, 4})};
   const std::string note = setUpMission(c, map, "m.yaml").start_note;
   EXPECT_NE(note.find("'fleet.base_xy' [500900, 4005100]"), std::string::npos) << note;
   EXPECT_NE(note.find("obstacle"), std::string::npos) << note;
@@ -125,12 +127,12 @@ TEST(PlannerStartPlacement, NoteNamesBaseXyInANoFlyZone) {
 TEST(PlannerStartPlacement, StartsOnTheTopRowHeadingNorthAreNotChosen) {
   const PlanningMap map = openMap(20, 20);
   MissionConfig c = fastConfig(4);
-  c.base_xy = geometry::cellCenter(map.prior.spec(), {0, 10});
+  c.bases = {geometry::cellCenter(map.prior.spec(), {0, 10})};
   for (const geometry::Cell s : setUpMission(c, map, "m.yaml").starts) {
     EXPECT_GE(s.row, 3) << s.row << "," << s.col;
   }
   c.start_heading = 6;  // west: the top row is fine, the left edge is not
-  c.base_xy = geometry::cellCenter(map.prior.spec(), {10, 0});
+  c.bases = {geometry::cellCenter(map.prior.spec(), {10, 0})};
   for (const geometry::Cell s : setUpMission(c, map, "m.yaml").starts) {
     EXPECT_GE(s.col, 3) << s.row << "," << s.col;
   }
@@ -166,6 +168,37 @@ TEST(PlannerStartPlacement, BoxedInLaterIsAllowed) {
   const MissionResult r = planMission(map, c);
   EXPECT_TRUE(r.uavs[0].stopped_early);
   EXPECT_EQ(r.uavs[0].track.size(), 3U);
+}
+
+TEST(PlannerStartPlacement, SeveralBasesEachSendTheirUavs) {
+  const PlanningMap map = openMap(40, 40);
+  const geometry::GridSpec& spec = map.prior.spec();
+  MissionConfig c = fastConfig(8);
+  c.bases = {geometry::cellCenter(spec, {8, 8}), geometry::cellCenter(spec, {30, 30})};
+  const MissionSetup setup = setUpMission(c, map, "m.yaml");
+  for (int i = 0; i < c.uav_count; ++i) {
+    const Eigen::Vector2d base = c.bases[static_cast<std::size_t>(i % 2)];
+    const Eigen::Vector2d other = c.bases[static_cast<std::size_t>(1 - i % 2)];
+    const Eigen::Vector2d at = geometry::cellCenter(spec, setup.starts[static_cast<std::size_t>(i)]);
+    EXPECT_LT((at - base).norm(), (at - other).norm()) << "UAV " << i + 1 << " not from its base";
+  }
+  EXPECT_EQ(setup.start_note, "");
+  // bases: 4 — the centres of the map's quadrants.
+  MissionConfig q = fastConfig(4);
+  q.spread_bases = 4;
+  const MissionSetup spread = setUpMission(q, map, "m.yaml");
+  std::set<std::pair<int, int>> quadrants;
+  for (const geometry::Cell s : spread.starts) quadrants.insert({s.row / 20, s.col / 20});
+  EXPECT_EQ(quadrants.size(), 4U) << "one UAV per quadrant";
+  const MissionConfig parsed = parseMissionConfig("fleet: {count: 4, bases: 4}\n", "m.yaml");
+  EXPECT_EQ(parsed.spread_bases, 4);
+  const MissionConfig listed =
+      parseMissionConfig("fleet: {count: 2, bases: [[1, 2], [3, 4]]}\n", "m.yaml");
+  ASSERT_EQ(listed.bases.size(), 2U);
+  EXPECT_EQ(listed.bases[1], Eigen::Vector2d(3, 4));
+  EXPECT_THROW(parseMissionConfig("fleet: {bases: 2, base_xy: [1, 2]}\n", "m.yaml"), InputError);
+  EXPECT_THROW(parseMissionConfig("fleet: {bases: [[1]]}\n", "m.yaml"), InputError);
+  EXPECT_THROW(parseMissionConfig("fleet: {bases: 0}\n", "m.yaml"), InputError);
 }
 
 }  // namespace

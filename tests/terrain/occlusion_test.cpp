@@ -159,7 +159,7 @@ TEST(OcclusionRealDem, CoverageWithOcclusionIsNeverAboveWithoutForTheSamePlan) {
 
   for (const double altitude : {120.0, 400.0}) {
     MissionConfig cfg = smallMission(3, 30, altitude);
-    cfg.base_xy = Eigen::Vector2d(380500, 4707000);
+    cfg.bases = {Eigen::Vector2d(380500, 4707000)};
     const auto los = std::make_shared<cli::TerrainLineOfSight>(terrain, spec, map.elevation,
                                                                cfg.altitude_m, cfg.altitude_reference);
     // The same plan (no occlusion while planning), replayed with and without line of sight.

@@ -73,7 +73,11 @@ struct MissionConfig {
   // --- fleet ---
   int uav_count = 10;
   std::vector<geometry::Cell> starts;      ///< explicit start cells; empty → spread from base
-  std::optional<Eigen::Vector2d> base_xy;  ///< base position [m, grid CRS]; unset → map centre
+  /// Bases the UAVs take off from, UAV i from base i mod their number [m, grid CRS]
+  /// (fleet.base_xy for one, fleet.bases for several); none → spread_bases, or the map centre.
+  std::vector<Eigen::Vector2d> bases;
+  /// fleet.bases: N — N bases at the centres of a near-square grid of N parts of the map.
+  int spread_bases = 0;
   int start_heading = 0;                   ///< 0 = north, clockwise in 45° steps (0..7)
   double speed_mps = 80.0 / 3.6;           ///< cruise speed [m/s] (80 km/h)
   double altitude_m = 5000.0;              ///< flight altitude h [m]
