@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The experiment runner: shards, jobs, CSV round trip, tables; and `deroa experiment` end to end.
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -509,6 +510,45 @@ int shOut(const std::string& cmd, std::string& output) {
   output = readFile(log);
   fs::remove(log);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(ExperimentCli, ThePaperPlannerReproducesTheCommittedDeroaRuns) {
+  // samples/synth-zhengzhou/results/robustness was made with the paper's DEROA when it was the
+  // default planner: deroa-paper must give those runs again, every metric to the last digit.
+  const fs::path dir = fs::temp_directory_path() / "deroa-experiment-paper-test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string deroa = DEROA_BINARY;
+  const fs::path sample = fs::path(DEROA_SAMPLES) / "synth-zhengzhou";
+  const std::string map = (dir / "s.map").string();
+  ASSERT_EQ(sh(deroa + " --quiet map build " + (sample / "region.yaml").string() + " --out " + map), 0);
+  std::string yaml = readFile(sample / "experiment.yaml");
+  const auto at = yaml.find("planners: [");
+  ASSERT_NE(at, std::string::npos);
+  yaml.replace(at, yaml.find(']', at) - at + 1, "planners: [deroa-paper]");
+  std::ofstream(dir / "experiment.yaml") << yaml;
+  fs::copy_file(sample / "mission.yaml", dir / "mission.yaml");
+  ASSERT_EQ(sh(deroa + " --quiet experiment robustness --map " + map + " --config " +
+               (dir / "experiment.yaml").string() + " --runs 2 --times 30,40 --jobs 2 --out " +
+               (dir / "paper").string()),
+            0);
+  const auto committed = recordsFromCsv(readFile(sample / "results/robustness/runs.csv"), "committed");
+  const auto now = recordsFromCsv(readFile(dir / "paper/runs.csv"), "now");
+  ASSERT_EQ(now.size(), 4U);
+  for (RunRecord r : now) {
+    const auto same = std::find_if(committed.begin(), committed.end(), [&](const RunRecord& c) {
+      return c.spec.planner == "deroa" && c.spec.uav_count == r.spec.uav_count &&
+             c.spec.time_min == r.spec.time_min && c.spec.run == r.spec.run;
+    });
+    ASSERT_NE(same, committed.end());
+    RunRecord expected = *same;
+    expected.spec.index = r.spec.index;
+    expected.spec.planner = r.spec.planner;
+    expected.wall_s = r.wall_s = 0.0;
+    EXPECT_EQ(recordsToCsv({r}), recordsToCsv({expected})) << "run " << r.spec.run << " at "
+                                                          << r.spec.time_min << " min";
+  }
+  fs::remove_all(dir);
 }
 
 TEST(ExperimentCli, BadShardSpecsAndShardsOfDifferentConfigurationsAreRefused) {
