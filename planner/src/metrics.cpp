@@ -24,6 +24,35 @@ double enterableMass(const geometry::Raster<float>& prior,
   return total;
 }
 
+/// Enterable cells within (path flown + `reach`) of some UAV's start.
+double reachBound(const MissionResult& result, const geometry::Raster<std::uint8_t>& obstacle,
+                  double reach_m) {
+  struct Disc {
+    Eigen::Vector2d centre;
+    double radius2;
+  };
+  std::vector<Disc> discs;
+  for (const auto& u : result.uavs) {
+    if (u.track.empty()) continue;
+    const double r = u.path_length_m + reach_m + 0.5 * std::sqrt(2.0) * obstacle.spec().cell_size;
+    discs.push_back({u.track.front().xy, r * r});
+  }
+  double cells = 0.0;
+  for (int r = 0; r < obstacle.rows(); ++r) {
+    for (int c = 0; c < obstacle.cols(); ++c) {
+      if (obstacle(r, c) != 0) continue;
+      const Eigen::Vector2d x = geometry::cellCenter(obstacle.spec(), {r, c});
+      for (const Disc& d : discs) {
+        if ((x - d.centre).squaredNorm() <= d.radius2) {
+          cells += 1.0;
+          break;
+        }
+      }
+    }
+  }
+  return cells;
+}
+
 }  // namespace
 
 double discoveryProbability(const geometry::Raster<float>& prior,
@@ -225,6 +254,7 @@ void computeMetrics(MissionResult& result,
       bestCellsMass(prior, obstacle, std::min<std::int64_t>(cells_bound, m.enterable_cells));
   const double cell_area = prior.spec().cell_size * prior.spec().cell_size;
   m.swath_area_ratio = swept_area / (nt * cell_area);
+  m.reach_bound = reachBound(result, obstacle, tables.maxReach()) / nt;
 
   m.targets_total = static_cast<int>(result.targets.size());
   m.targets_found = 0;

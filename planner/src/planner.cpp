@@ -108,7 +108,8 @@ nlohmann::json metricsToJson(const MissionResult& r) {
                        {"working_uavs", m.coverage_working},
                        {"bound_fleet", m.coverage_bound},
                        {"bound_working_uavs", m.coverage_bound_working},
-                       {"continuous_swath_area_ratio", m.swath_area_ratio}};
+                       {"continuous_swath_area_ratio", m.swath_area_ratio},
+                       {"bound_reach_from_the_starts", m.reach_bound}};
   j["high_probability_coverage"] = {{"fleet", m.high_prob_coverage},
                                     {"working_uavs", m.high_prob_coverage_working}};
   j["discovery_probability_eq9"] = {{"fleet", m.discovery_probability},
@@ -153,7 +154,7 @@ std::string summaryText(const MissionResult& r) {
       "  footprint: semi-major %.0f m, semi-minor %.0f m; P_d %.3g, P_fa %.3g; d_1 %.0f m, "
       "d_2 %.0f m\n"
       "  grid coverage rate C = N_c/N_t (Eq. 8), fleet:        %6.2f %%  (%d of %d enterable "
-      "cells; swath bound %6.2f %%)\n"
+      "cells; swath bound %6.2f %%, reach bound %6.2f %%)\n"
       "  grid coverage rate, non-faulty UAVs only:             %6.2f %%  (swath bound %6.2f "
       "%%)\n"
       "  high-probability coverage (prior p > %.2f), fleet:    %6.2f %%  (of %d such cells; "
@@ -170,7 +171,7 @@ std::string summaryText(const MissionResult& r) {
       static_cast<unsigned long long>(r.config.seed), r.footprint.semi_major_m,
       r.footprint.semi_minor_m, r.config.detection.p_d, r.config.detection.p_fa,
       r.config.separation_m, r.config.comm_range_m, 100.0 * m.coverage, m.covered_cells,
-      m.enterable_cells, 100.0 * m.coverage_bound, 100.0 * m.coverage_working,
+      m.enterable_cells, 100.0 * m.coverage_bound, 100.0 * m.reach_bound, 100.0 * m.coverage_working,
       100.0 * m.coverage_bound_working, r.config.high_probability_threshold,
       100.0 * m.high_prob_coverage, m.high_prob_cells, 100.0 * m.high_prob_coverage_working,
       m.discovery_probability, m.discovery_bound, m.discovery_probability_working, m.targets_found,

@@ -96,7 +96,8 @@ TEST(PlannerDiscovery, MetricsStayWithinPhysicalBounds) {
     EXPECT_LE(m.coverage, m.coverage_bound + 1e-12);
     EXPECT_LE(m.coverage_working, m.coverage_bound_working + 1e-12);
     EXPECT_LE(m.discovery_probability, m.discovery_bound + 1e-12);
-    EXPECT_LE(m.discovery_probability, m.coverage_bound >= 1.0 ? 1.0 : 1.0);
+    EXPECT_LE(m.coverage, m.reach_bound + 1e-12);
+    EXPECT_GT(m.reach_bound, 0.0);
     EXPECT_LE(m.high_prob_coverage, 1.0);
     EXPECT_LE(m.targets_found, m.targets_total);
     // Naive recount of covered cells and the best-cells bound.

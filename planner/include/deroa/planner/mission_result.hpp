@@ -112,6 +112,10 @@ struct Metrics {
   double coverage_bound_working = 0.0;
   double discovery_bound = 0.0;   ///< best-cells prior-mass bound on Eq. 9
   double swath_area_ratio = 0.0;  ///< N·(πab + 2b·v·T)/area_enterable, continuous form
+  /// Reach bound on `coverage`: the share of enterable cells within (path flown + footprint
+  /// reach) of some UAV's start — what the fleet could see at all from where it took off. Far
+  /// below the swath bound when a short mission starts from one base.
+  double reach_bound = 0.0;
   int targets_total = 0;
   int targets_found = 0;
   int true_detections = 0;
