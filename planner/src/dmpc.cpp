@@ -45,6 +45,11 @@ struct DmpcCoordinator::Impl {
     TimedPath track_path;    // track as timed points (for neighbours)
     std::vector<Turn> plan;  // remaining planned turns after the executed steps
     std::vector<Pose> future;
+    // What `future` will observe, made when a neighbour first needs it (so that line of sight
+    // is asked for the same cells as when every neighbour computed it) and reused until the
+    // UAV plans again.
+    PlannedFootprints future_footprints;
+    bool footprints_ready = false;
     Rng rng;
   };
 
@@ -97,9 +102,15 @@ struct DmpcCoordinator::Impl {
     }
     for (auto& u : uavs) {
       if (u.flying) {
-        u.future = rollout(u.pose, u.plan);
+        share(u, rollout(u.pose, u.plan));
       }
     }
+  }
+
+  /// `future` becomes the plan `u` shares with its neighbours.
+  static void share(Uav& u, std::vector<Pose> future) {
+    u.future = std::move(future);
+    u.footprints_ready = false;
   }
 
   // --- sensing ------------------------------------------------------------------------------
@@ -151,10 +162,9 @@ struct DmpcCoordinator::Impl {
     return out;
   }
 
-  void fillNeighbour(const Uav& other, double t_now, NeighbourPlan& out) const {
+  void fillNeighbour(Uav& other, double t_now, NeighbourPlan& out) const {
     out.uav_id = other.id;
     out.path.clear();
-    out.planned_poses.clear();
     const TimedPath& tp = other.track_path;
     auto it = std::upper_bound(tp.begin(), tp.end(), t_now,
                                [](double v, const TimedPoint& p) { return v < p.t; });
@@ -165,7 +175,13 @@ struct DmpcCoordinator::Impl {
         const Eigen::Vector2d xy = geometry::cellCenter(spec, p.cell);
         out.path.push_back({p.time_s, xy.x(), xy.y()});
       }
-      out.planned_poses = other.future;
+      if (!other.footprints_ready) {
+        other.future_footprints = plannedFootprints(other.future, tables, spec, visibility.get());
+        other.footprints_ready = true;
+      }
+      out.planned = other.future_footprints;
+    } else {
+      out.planned = PlannedFootprints{};
     }
   }
 
@@ -183,13 +199,13 @@ struct DmpcCoordinator::Impl {
   /// The other non-faulty UAVs within d_2 of `u` now (their clocks are ≥ now), into `scratch`;
   /// whether any other UAV still flies.
   bool neighboursOf(const Uav& u, std::vector<NeighbourPlan>& scratch,
-                    std::vector<const NeighbourPlan*>& neighbours) const {
+                    std::vector<const NeighbourPlan*>& neighbours) {
     neighbours.clear();
     bool others_working = false;
     const double now = u.pose.time_s;
     const Eigen::Vector2d here = u.track.back().xy;
     for (std::size_t j = 0; j < uavs.size(); ++j) {
-      const Uav& o = uavs[j];
+      Uav& o = uavs[j];
       if (&o == &u || o.faulty || o.track.empty()) {
         continue;
       }
@@ -279,7 +295,7 @@ struct DmpcCoordinator::Impl {
     }
     u.plan.assign(static_cast<std::size_t>(L), 0);
     std::copy(chosen.begin() + executed, chosen.end(), u.plan.begin());
-    u.future = u.flying ? rollout(u.pose, u.plan) : std::vector<Pose>{};
+    share(u, u.flying ? rollout(u.pose, u.plan) : std::vector<Pose>{});
   }
 
   void reportProgress(const ProgressCallback& progress) const {

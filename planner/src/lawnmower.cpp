@@ -2,7 +2,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <deque>
 #include <limits>
 #include <numeric>
 
@@ -24,7 +23,9 @@ nlohmann::json LawnmowerPlanner::budget(const MissionConfig& /*config*/) {
 }
 
 LawnmowerPlanner::LawnmowerPlanner(const PlannerSetup& setup)
-    : setup_(setup), horizon_(setup.config->planner.horizon) {
+    : setup_(setup),
+      horizon_(setup.config->planner.horizon),
+      field_capacity_(std::max<std::size_t>(65, 2 * static_cast<std::size_t>(setup.config->uav_count))) {
   const geometry::GridSpec& spec = setup.map->prior.spec();
   const auto& obstacle = setup.map->obstacle;
   const int rows = spec.rows;
@@ -119,21 +120,25 @@ LawnmowerPlanner::LawnmowerPlanner(const PlannerSetup& setup)
 const std::vector<int>& LawnmowerPlanner::distanceTo(geometry::Cell goal) {
   const geometry::GridSpec& spec = setup_.map->prior.spec();
   const int key = goal.row * spec.cols + goal.col;
-  for (const auto& f : fields_) {
-    if (f.first == key) {
-      return f.second;
-    }
+  ++field_uses_;
+  const auto cached = fields_.find(key);
+  if (cached != fields_.end()) {
+    cached->second.last_use = field_uses_;
+    return cached->second.distance;
   }
-  if (fields_.size() > 64) {
-    fields_.erase(fields_.begin());
+  if (fields_.size() >= field_capacity_) {
+    const auto oldest = std::min_element(fields_.begin(), fields_.end(), [](const auto& a, const auto& b) {
+      return a.second.last_use < b.second.last_use;
+    });
+    fields_.erase(oldest);
   }
   std::vector<int> d(static_cast<std::size_t>(spec.cellCount()), kUnreachable);
-  std::deque<int> queue;
+  std::vector<int> queue;  // breadth-first order; the front is queue[head]
+  queue.reserve(d.size());
   d[static_cast<std::size_t>(key)] = 0;
   queue.push_back(key);
-  while (!queue.empty()) {
-    const int i = queue.front();
-    queue.pop_front();
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const int i = queue[head];
     const int r = i / spec.cols;
     const int c = i % spec.cols;
     for (int h = 0; h < kHeadingCount; ++h) {
@@ -148,8 +153,10 @@ const std::vector<int>& LawnmowerPlanner::distanceTo(geometry::Cell goal) {
       }
     }
   }
-  fields_.emplace_back(key, std::move(d));
-  return fields_.back().second;
+  DistanceField& field = fields_[key];
+  field.distance = std::move(d);
+  field.last_use = field_uses_;
+  return field.distance;
 }
 
 SweepSegment LawnmowerPlanner::segmentOf(const UavState& u, const Guide& g) {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 
 #include "deroa/geometry/grid_spec.hpp"
@@ -34,7 +35,56 @@ TimedPoint pointOf(const geometry::GridSpec& spec, const Pose& pose) {
 
 constexpr int kMaxMemoDepth = 7;
 
+/// Distance checks skipped on a bound [m] keep this much room above d_1: far beyond the
+/// rounding of coordinates in metres, so a skipped exact check could not have found d < d_1.
+constexpr double kSeparationMargin = 1e-3;
+
+int chebyshev(geometry::Cell a, geometry::Cell b) {
+  return std::max(std::abs(a.row - b.row), std::abs(a.col - b.col));
+}
+
+/// Calls f(grid index) for each cell of the footprint at `pose` on the map and, with
+/// `visibility`, in line of sight from the pose's cell.
+template <typename F>
+void forEachFootprintCell(const FootprintTables& tables, const geometry::GridSpec& spec,
+                          const LineOfSight* visibility, const Pose& pose, F&& f) {
+  for (const Offset o : tables.footprint(pose.heading)) {
+    const int r = pose.cell.row + o.drow;
+    const int c = pose.cell.col + o.dcol;
+    if (r >= 0 && r < spec.rows && c >= 0 && c < spec.cols &&
+        (visibility == nullptr || visibility->visible(pose.cell, {r, c}))) {
+      f(r * spec.cols + c);
+    }
+  }
+}
+
+/// Fastest motion along `path` [m/s] (+inf for a jump at one instant; 0 for a path that holds).
+double maxSpeed(const TimedPath& path) {
+  double v = 0.0;
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    const double d = std::hypot(path[k].x - path[k - 1].x, path[k].y - path[k - 1].y);
+    const double dt = path[k].t - path[k - 1].t;
+    if (d > 0.0) {
+      v = std::max(v, dt > 0.0 ? d / dt : std::numeric_limits<double>::infinity());
+    }
+  }
+  return v;
+}
+
 }  // namespace
+
+PlannedFootprints plannedFootprints(const std::vector<Pose>& poses,
+                                    const FootprintTables& tables,
+                                    const geometry::GridSpec& spec,
+                                    const LineOfSight* visibility) {
+  PlannedFootprints out;
+  for (const Pose& p : poses) {
+    out.poses.push_back(p.cell);
+    forEachFootprintCell(tables, spec, visibility, p, [&](int i) { out.cells.push_back(i); });
+    out.ends.push_back(static_cast<int>(out.cells.size()));
+  }
+  return out;
+}
 
 RewardEvaluator::RewardEvaluator(const WorldModel& world,
                                  const FootprintTables& tables,
@@ -42,6 +92,13 @@ RewardEvaluator::RewardEvaluator(const WorldModel& world,
     : world_(world), tables_(tables), params_(params) {
   seen_.assign(static_cast<std::size_t>(world_.spec().cellCount()), 0U);
   s4_norm_ = 2.0 * params_.horizon * std::max(1, tables_.maxLeadingEdge());
+  int footprint_reach = 0;
+  for (int h = 0; h < kHeadingCount; ++h) {
+    for (const Offset o : tables_.footprint(h)) {
+      footprint_reach = std::max({footprint_reach, std::abs(o.drow), std::abs(o.dcol)});
+    }
+  }
+  stamp_reach_ = params_.horizon + 2 * footprint_reach;
   // Prefixes of up to L − 1 turns (the full plan is the optimizers' own cache), at most
   // 3^7 = 2187 nodes on the deepest level.
   memo_depth_ = params_.memoize_prefixes ? std::clamp(params_.horizon - 1, 0, kMaxMemoDepth) : 0;
@@ -71,24 +128,9 @@ void RewardEvaluator::begin(const Pose& start,
   }
   call_epoch_ = ++eval_epoch_;
   memo_cells_.clear();
-  const int rows = world_.rows();
-  const int cols = world_.cols();
-  auto stamp = [&](const Pose& pose) {
-    for (const Offset o : tables_.footprint(pose.heading)) {
-      const int r = pose.cell.row + o.drow;
-      const int c = pose.cell.col + o.dcol;
-      if (r >= 0 && r < rows && c >= 0 && c < cols &&
-          (params_.visibility == nullptr || params_.visibility->visible(pose.cell, {r, c}))) {
-        seen_[static_cast<std::size_t>(r * cols + c)] = call_epoch_;
-      }
-    }
-  };
-  stamp(start);
+  stampFootprints();
   base_cursor_.assign(neighbours_.size(), 0);
   for (std::size_t n = 0; n < neighbours_.size(); ++n) {
-    for (const Pose& p : neighbours_[n]->planned_poses) {
-      stamp(p);
-    }
     const TimedPath& path = neighbours_[n]->path;
     int k = 0;
     while (k + 1 < static_cast<int>(path.size()) && path[k + 1].t <= start.time_s) {
@@ -97,23 +139,50 @@ void RewardEvaluator::begin(const Pose& start,
     base_cursor_[n] = k;
   }
   cursor_ = base_cursor_;
+  classifyNeighbours();
+}
 
-  // Any plan stays within reach = L·√2·cell of the start (plus the UAV's own cell centre).
-  // Neighbours whose whole path is farther than d_1 + reach cannot violate S1, and those
-  // whose whole path lies within d_2 − reach keep S2 connected: skip their per-step checks.
+/// Marks the cells seen already for this call: the footprint at the start and the cells the
+/// neighbours' plans will observe. Planned poses too far from the start for any plan of this
+/// call to reach their cells are left out (evaluate never reads those cells).
+void RewardEvaluator::stampFootprints() {
+  forEachFootprintCell(tables_, world_.spec(), params_.visibility, start_,
+                       [&](int i) { seen_[static_cast<std::size_t>(i)] = call_epoch_; });
+  for (const NeighbourPlan* nb : neighbours_) {
+    const PlannedFootprints& f = nb->planned;
+    int first = 0;
+    for (std::size_t k = 0; k < f.poses.size(); ++k) {
+      const int last = f.ends[k];
+      if (chebyshev(f.poses[k], start_.cell) <= stamp_reach_) {
+        for (int c = first; c < last; ++c) {
+          seen_[static_cast<std::size_t>(f.cells[static_cast<std::size_t>(c)])] = call_epoch_;
+        }
+      }
+      first = last;
+    }
+  }
+}
+
+/// Decides per neighbour, from the distance of its path to the start, which per-step checks
+/// evaluate() needs. Any plan stays within reach = L·√2·cell of the start (plus the UAV's own
+/// cell centre). Neighbours whose whole path is farther than d_1 + reach cannot violate S1, and
+/// those whose whole path lies within d_2 − reach keep S2 connected: skip their per-step checks.
+void RewardEvaluator::classifyNeighbours() {
   const double reach = params_.horizon * std::sqrt(2.0) * world_.spec().cell_size;
-  const Eigen::Vector2d s0 = geometry::cellCenter(world_.spec(), start.cell);
-  check_.assign(neighbours_.size(), 1);
+  const Eigen::Vector2d s0 = geometry::cellCenter(world_.spec(), start_.cell);
+  const std::size_t count = neighbours_.size();
+  check_.assign(count, 1);
+  sep_needed_.assign(count, 1);
+  separation_.assign(count, 1);
+  never_connected_.assign(count, 0);
+  max_speed_.assign(count, 0.0);
   always_connected_ = false;
-  std::vector<std::uint8_t>& sep_needed = sep_needed_;
-  std::vector<std::uint8_t>& never = never_connected_;
-  sep_needed.assign(neighbours_.size(), 1);
-  never.assign(neighbours_.size(), 0);
-  for (std::size_t n = 0; n < neighbours_.size(); ++n) {
+  for (std::size_t n = 0; n < count; ++n) {
     const TimedPath& path = neighbours_[n]->path;
     if (path.empty()) {
-      sep_needed[n] = 0;
-      never[n] = 1;
+      sep_needed_[n] = 0;
+      separation_[n] = 0;
+      never_connected_[n] = 1;
       continue;
     }
     double dmin = std::numeric_limits<double>::infinity();
@@ -131,14 +200,52 @@ void RewardEvaluator::begin(const Pose& start,
         dmin = std::min(dmin, (p - s0).norm());
       }
     }
-    sep_needed[n] = dmin > params_.separation_m + reach ? 0 : 1;
-    never[n] = dmin > params_.comm_range_m + reach ? 1 : 0;
+    max_speed_[n] = maxSpeed(path);
+    sep_needed_[n] = dmin > params_.separation_m + reach ? 0 : 1;
+    separation_[n] = dmin > params_.separation_m + reach + kSeparationMargin ? 0 : 1;
+    never_connected_[n] = dmin > params_.comm_range_m + reach ? 1 : 0;
     always_connected_ = always_connected_ || dmax + reach <= params_.comm_range_m;
   }
-  for (std::size_t n = 0; n < neighbours_.size(); ++n) {
-    const bool s2_needed = !always_connected_ && never[n] == 0;
-    check_[n] = (sep_needed[n] != 0 || s2_needed) ? 1 : 0;
+  for (std::size_t n = 0; n < count; ++n) {
+    const bool s2_needed = !always_connected_ && never_connected_[n] == 0;
+    check_[n] = (sep_needed_[n] != 0 || s2_needed) ? 1 : 0;
   }
+}
+
+/// Whether neighbour n comes closer than d_1 to the motion a0 → a1 (`step_m` long), given
+/// `end_d`, their distance at a1's time. Over the step neither can close the gap by more than
+/// its own motion (the step; the neighbour's fastest speed × the step's time), so the exact
+/// minimum is computed only when that could bring them below d_1.
+bool RewardEvaluator::tooClose(std::size_t n, const TimedPoint& a0, const TimedPoint& a1,
+                               double step_m, double end_d, int& cursor) const {
+  const double closing = step_m + max_speed_[n] * (a1.t - a0.t);
+  if (end_d - closing >= params_.separation_m + kSeparationMargin) {
+    return false;
+  }
+  return segmentMinDistance(a0, a1, neighbours_[n]->path, cursor) < params_.separation_m;
+}
+
+/// S1 and S2 of one step a0 → a1 (`step_m` long): false when a neighbour comes closer than
+/// d_1; `connected` when one is within d_2 at a1's time (or always_connected_). A neighbour
+/// that cannot come within d_1 + 1 mm anyway (separation_ = 0) is skipped once S2 holds.
+bool RewardEvaluator::stepClear(const TimedPoint& a0, const TimedPoint& a1, double step_m,
+                                bool& connected) {
+  connected = always_connected_;
+  for (std::size_t n = 0; n < neighbours_.size(); ++n) {
+    if (check_[n] == 0) {
+      continue;
+    }
+    const bool separation = separation_[n] != 0;
+    if (!separation && connected) {
+      continue;
+    }
+    const double end_d = segmentEndDistance(a0, a1, neighbours_[n]->path, cursor_[n]);
+    if (separation && tooClose(n, a0, a1, step_m, end_d, cursor_[n])) {
+      return false;
+    }
+    connected = connected || end_d <= params_.comm_range_m;
+  }
+  return true;
 }
 
 bool RewardEvaluator::stepFeasible(const Pose& pose, Turn turn) {
@@ -149,12 +256,14 @@ bool RewardEvaluator::stepFeasible(const Pose& pose, Turn turn) {
   }
   const TimedPoint a0 = pointOf(spec, pose);
   const TimedPoint a1 = pointOf(spec, next);
+  const double step_m = stepLength(next.heading, spec.cell_size);
   for (std::size_t n = 0; n < neighbours_.size(); ++n) {
     if (sep_needed_[n] == 0) {
       continue;  // provably farther than d_1 + reach
     }
     int cursor = 0;
-    if (segmentMinDistance(a0, a1, neighbours_[n]->path, cursor) < params_.separation_m) {
+    const double end_d = segmentEndDistance(a0, a1, neighbours_[n]->path, cursor);
+    if (tooClose(n, a0, a1, step_m, end_d, cursor)) {
       return false;
     }
   }
@@ -226,20 +335,9 @@ RewardBreakdown RewardEvaluator::evaluate(const Turn* plan) {
       break;
     }
     const TimedPoint cur = pointOf(spec, next);
-    bool connected = always_connected_;
-    for (std::size_t n = 0; n < n_neighbours; ++n) {
-      if (check_[n] == 0) {
-        continue;
-      }
-      double end_d = 0.0;
-      const double d = segmentMinDistance(prev, cur, neighbours_[n]->path, cursor_[n], &end_d);
-      if (d < params_.separation_m) {
-        feasible = false;
-        break;
-      }
-      connected = connected || end_d <= params_.comm_range_m;
-    }
-    if (!feasible) {
+    bool connected = false;
+    if (!stepClear(prev, cur, stepLength(next.heading, spec.cell_size), connected)) {
+      feasible = false;
       break;
     }
     if (connected) {

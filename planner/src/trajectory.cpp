@@ -38,6 +38,19 @@ Eigen::Vector2d positionFrom(const TimedPath& b, int k, double t) {
   return lerp(b[k], b[k + 1], t);
 }
 
+/// Moves `cursor` to the last index of b with t ≤ t0 (0 when t0 precedes b; any start value
+/// works, a valid one saves the walk) and returns the first index with t > t0.
+int seekAfter(const TimedPath& b, double t0, int& cursor) {
+  const int n = static_cast<int>(b.size());
+  if (cursor < 0 || cursor >= n || b[cursor].t > t0) {
+    cursor = 0;
+  }
+  while (cursor + 1 < n && b[cursor + 1].t <= t0) {
+    ++cursor;
+  }
+  return b[cursor].t <= t0 ? cursor + 1 : cursor;
+}
+
 }  // namespace
 
 Eigen::Vector2d positionAt(const TimedPath& path, double t) {
@@ -62,14 +75,7 @@ double segmentMinDistance(const TimedPoint& a0,
     }
     return std::numeric_limits<double>::infinity();
   }
-  // Cursor = last b index with t <= a0.t (0 when a0 precedes b).
-  if (cursor < 0 || cursor >= n || b[cursor].t > a0.t) {
-    cursor = 0;
-  }
-  while (cursor + 1 < n && b[cursor + 1].t <= a0.t) {
-    ++cursor;
-  }
-  int j = b[cursor].t <= a0.t ? cursor + 1 : cursor;  // first b index with t > a0.t
+  int j = seekAfter(b, a0.t, cursor);  // first b index with t > a0.t
   Eigen::Vector2d pa(a0.x, a0.y);
   Eigen::Vector2d pb = positionFrom(b, cursor, a0.t);
   double best = std::numeric_limits<double>::infinity();
@@ -94,6 +100,24 @@ double segmentMinDistance(const TimedPoint& a0,
     pb = pbn;
   }
   return best;
+}
+
+double segmentEndDistance(const TimedPoint& a0,
+                          const TimedPoint& a1,
+                          const TimedPath& b,
+                          int& cursor) {
+  const int n = static_cast<int>(b.size());
+  if (n == 0) {
+    return std::numeric_limits<double>::infinity();
+  }
+  // The last step of segmentMinDistance's walk, reached without its distance computations.
+  int j = seekAfter(b, a0.t, cursor);
+  while (j < n && b[j].t < a1.t) {
+    ++j;
+  }
+  const Eigen::Vector2d pan = lerp(a0, a1, a1.t);
+  const Eigen::Vector2d pbn = positionFrom(b, std::max(0, j - 1), a1.t);
+  return (pan - pbn).norm();
 }
 
 double pathMinDistance(const TimedPath& a, const TimedPath& b) {

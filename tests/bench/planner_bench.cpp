@@ -77,12 +77,14 @@ struct CycleScene {
       Pose p{starts[u], config.start_heading, 0.0};
       const auto xy = deroa::geometry::cellCenter(spec, p.cell);
       n.path.push_back({0.0, xy.x(), xy.y()});
+      std::vector<Pose> poses;
       for (int k = 0; k < config.planner.horizon; ++k) {
         p = stepPose(p, 0, spec.cell_size, config.speed_mps);
         const auto q = deroa::geometry::cellCenter(spec, p.cell);
         n.path.push_back({p.time_s, q.x(), q.y()});
-        n.planned_poses.push_back(p);
+        poses.push_back(p);
       }
+      n.planned = plannedFootprints(poses, tables, spec, nullptr);
     }
     for (const auto& n : plans) {
       neighbours.push_back(&n);

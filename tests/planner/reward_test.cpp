@@ -28,6 +28,7 @@ RewardBreakdown naiveReward(const WorldModel& world,
                             const Pose& start,
                             const std::vector<Turn>& plan,
                             const std::vector<NeighbourPlan>& nbrs,
+                            const std::vector<std::vector<Pose>>& planned_poses,
                             bool others_working) {
   const auto& spec = world.spec();
   auto cellsOf = [&](const Pose& p) {
@@ -44,8 +45,8 @@ RewardBreakdown naiveReward(const WorldModel& world,
   for (int i : cellsOf(start)) {
     pre.insert(i);
   }
-  for (const auto& n : nbrs) {
-    for (const Pose& p : n.planned_poses) {
+  for (const auto& poses : planned_poses) {
+    for (const Pose& p : poses) {
       for (int i : cellsOf(p)) {
         pre.insert(i);
       }
@@ -151,11 +152,16 @@ TEST(PlannerReward, FastPathEqualsNaiveReferenceOnRandomInputs) {
       start.heading = uniformIndex(rng, 8);
       start.time_s = 30.0 * uniform01(rng);
       std::vector<NeighbourPlan> nbrs(static_cast<std::size_t>(uniformIndex(rng, 4)));
-      for (auto& n : nbrs) {
-        Pose p{
-            {start.cell.row + uniformIndex(rng, 9) - 4, start.cell.col + uniformIndex(rng, 9) - 4},
-            uniformIndex(rng, 8),
-            start.time_s + 40.0 * uniform01(rng)};
+      std::vector<std::vector<Pose>> planned(nbrs.size());
+      for (std::size_t j = 0; j < nbrs.size(); ++j) {
+        NeighbourPlan& n = nbrs[j];
+        // Mostly close by (S1 live); sometimes far enough for only S2, or for the reward to
+        // skip the neighbour's planned footprints.
+        const int spread = uniform01(rng) < 0.7 ? 4 : 20;
+        Pose p{{start.cell.row + uniformIndex(rng, 2 * spread + 1) - spread,
+                start.cell.col + uniformIndex(rng, 2 * spread + 1) - spread},
+               uniformIndex(rng, 8),
+               start.time_s + 40.0 * uniform01(rng)};
         const auto xy = geometry::cellCenter(world.spec(), p.cell);
         n.path.push_back({p.time_s - 45.0, xy.x() + 500, xy.y()});
         n.path.push_back({p.time_s, xy.x(), xy.y()});
@@ -163,8 +169,9 @@ TEST(PlannerReward, FastPathEqualsNaiveReferenceOnRandomInputs) {
           p = stepPose(p, uniformIndex(rng, 3) - 1, 1000.0, rp.speed_mps);
           const auto q = geometry::cellCenter(world.spec(), p.cell);
           n.path.push_back({p.time_s, q.x(), q.y()});
-          n.planned_poses.push_back(p);
+          planned[j].push_back(p);
         }
+        n.planned = plannedFootprints(planned[j], tables, world.spec(), nullptr);
       }
       std::vector<const NeighbourPlan*> ptrs;
       for (const auto& n : nbrs) {
@@ -175,7 +182,7 @@ TEST(PlannerReward, FastPathEqualsNaiveReferenceOnRandomInputs) {
       for (int k = 0; k < 30; ++k) {
         const auto plan = randomPlan(rng, rp.horizon);
         const RewardBreakdown fast = ev.evaluate(plan.data());
-        const RewardBreakdown ref = naiveReward(world, tables, rp, start, plan, nbrs, others);
+        const RewardBreakdown ref = naiveReward(world, tables, rp, start, plan, nbrs, planned, others);
         ASSERT_EQ(fast.feasible, ref.feasible) << "seed " << seed << " call " << call;
         ASSERT_EQ(fast.steps, ref.steps);
         ASSERT_EQ(fast.turns, ref.turns);

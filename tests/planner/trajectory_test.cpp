@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "deroa/planner/trajectory.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include <gtest/gtest.h>
@@ -62,6 +64,29 @@ TEST(PlannerTrajectory, SegmentMinDistanceMatchesDenseSampling) {
     int far_cursor = static_cast<int>(b.size()) - 1;
     EXPECT_NEAR(segmentMinDistance(a0, a1, b, far_cursor), d, 1e-9);
   }
+}
+
+// The reward asks for the distance at a step's end alone and trusts it to be the walk's own
+// end distance to the last bit (S2 compares it with d_2), also when the step ends exactly on a
+// breakpoint of b or outside b's times.
+TEST(PlannerTrajectory, SegmentEndDistanceIsTheWalksEndDistanceBitForBit) {
+  Rng rng(17);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const TimedPath b = randomPath(rng, 100 * uniform01(rng), 1 + uniformIndex(rng, 8));
+    const TimedPoint& knot = b[static_cast<std::size_t>(uniformIndex(rng, static_cast<int>(b.size())))];
+    const double ta = trial % 3 == 0 ? knot.t - 20 * uniform01(rng) : 400 * uniform01(rng);
+    const double tb = trial % 4 == 0 ? knot.t : ta + 1 + 80 * uniform01(rng);
+    const TimedPoint a0{ta, 5000 * uniform01(rng), 5000 * uniform01(rng)};
+    const TimedPoint a1{std::max(tb, ta + 0.5), a0.x + 1000, a0.y - 700};
+    int walk_cursor = uniformIndex(rng, static_cast<int>(b.size()));
+    int end_cursor = walk_cursor;
+    double walk_end = 0;
+    segmentMinDistance(a0, a1, b, walk_cursor, &walk_end);
+    EXPECT_EQ(segmentEndDistance(a0, a1, b, end_cursor), walk_end) << "trial " << trial;
+    EXPECT_EQ(end_cursor, walk_cursor);
+  }
+  int cursor = 0;
+  EXPECT_TRUE(std::isinf(segmentEndDistance({0, 0, 0}, {1, 1, 1}, {}, cursor)));
 }
 
 TEST(PlannerTrajectory, PathMinDistanceMatchesSampling) {

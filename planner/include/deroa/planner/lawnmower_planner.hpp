@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <cstdint>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -72,8 +74,17 @@ class LawnmowerPlanner final : public TurnPlanner {
   int horizon_;
   int lookahead_ = 3;
   std::vector<UavState> uavs_;
-  // Distance fields (8-connected BFS over enterable cells), cached per target cell.
-  std::vector<std::pair<int, std::vector<int>>> fields_;
+  // Distance fields (8-connected BFS over enterable cells), cached per target cell (grid
+  // index). Every UAV in transit uses the field of its own goal on every planning call, so the
+  // cache holds two per UAV (its goal and the next one its look-ahead reaches), at least 65;
+  // beyond that the least recently used field is dropped.
+  struct DistanceField {
+    std::vector<int> distance;
+    std::int64_t last_use = 0;
+  };
+  std::unordered_map<int, DistanceField> fields_;
+  std::size_t field_capacity_ = 65;
+  std::int64_t field_uses_ = 0;
 };
 
 

@@ -13,12 +13,28 @@
 
 namespace deroa::planner {
 
+/// The cells a shared plan will observe, pose by pose: the cell of each planned pose and the
+/// grid indices (row·cols + col) of its footprint cells on the map, in line of sight from it.
+struct PlannedFootprints {
+  std::vector<geometry::Cell> poses;
+  std::vector<int> ends;   ///< pose k's cells are cells[k == 0 ? 0 : ends[k − 1], ends[k])
+  std::vector<int> cells;  ///< all poses' cells, pose after pose
+};
+
+/// The footprints of `poses` on a grid of `spec`: every cell of footprint(pose.heading) on the
+/// map, and with `visibility` only those in line of sight from the pose's cell (each asked of
+/// `visibility` once per pose).
+PlannedFootprints plannedFootprints(const std::vector<Pose>& poses,
+                                    const FootprintTables& tables,
+                                    const geometry::GridSpec& spec,
+                                    const LineOfSight* visibility);
+
 /// What a neighbour shared: its motion around now (recent track + the rest of its plan) and
-/// the poses of its plan (used so two UAVs do not both claim the same unseen cells).
+/// what its plan will observe (used so two UAVs do not both claim the same unseen cells).
 struct NeighbourPlan {
   int uav_id = 0;
   TimedPath path;
-  std::vector<Pose> planned_poses;
+  PlannedFootprints planned;  ///< plannedFootprints of the poses of its plan
 };
 
 /// Fixed inputs of the reward (section 3.4).
@@ -98,9 +114,18 @@ class RewardEvaluator {
   const RewardParams& params() const { return params_; }
 
  private:
+  void stampFootprints();
+  void classifyNeighbours();
+  bool tooClose(std::size_t n, const TimedPoint& a0, const TimedPoint& a1, double step_m,
+                double end_d, int& cursor) const;
+  bool stepClear(const TimedPoint& a0, const TimedPoint& a1, double step_m, bool& connected);
+
   const WorldModel& world_;
   const FootprintTables& tables_;
   RewardParams params_;
+  /// Chebyshev distance [cells] from the start beyond which a neighbour's planned pose cannot
+  /// share a footprint cell with any plan of this call (L steps + two footprint reaches).
+  int stamp_reach_ = 0;
   Pose start_;
   std::vector<const NeighbourPlan*> neighbours_;
   std::vector<int> base_cursor_;
@@ -110,6 +135,9 @@ class RewardEvaluator {
   std::vector<std::uint8_t> check_;
   std::vector<std::uint8_t> sep_needed_;
   std::vector<std::uint8_t> never_connected_;
+  /// Like sep_needed_ with 1 mm of room: 0 = S1 is skipped even when S2 needs the neighbour.
+  std::vector<std::uint8_t> separation_;
+  std::vector<double> max_speed_;  ///< per neighbour: fastest motion along its path [m/s]
   bool always_connected_ = false;  ///< some neighbour stays within d_2 whatever the plan
   bool others_working_ = false;
   std::vector<std::uint32_t> seen_;  ///< epoch stamps: cell counted in this evaluation
