@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "deroa/planner/faults.hpp"
 #include "deroa/planner/kinematics.hpp"
@@ -119,6 +120,10 @@ struct DmpcCoordinator::Impl {
   /// from the observation source and the Bayes update of that report.
   void observeFrame(const Uav& u, const Pose& pose) {
     const auto t0 = Clock::now();
+    std::optional<VisibilityCache::From> sight;
+    if (visibility) {
+      sight = visibility->from(pose.cell);
+    }
     for (const Offset o : tables.footprint(pose.heading)) {
       const geometry::Cell c{pose.cell.row + o.drow, pose.cell.col + o.dcol};
       if (!spec.contains(c)) {
@@ -129,7 +134,7 @@ struct DmpcCoordinator::Impl {
         continue;
       }
       ++frame_cells;
-      if (visibility && !visibility->visible(pose.cell, c)) {
+      if (sight && !sight->visible(c)) {
         ++hidden_frame_cells;  // in the footprint but hidden by terrain: not observed
         continue;
       }
@@ -219,11 +224,10 @@ struct DmpcCoordinator::Impl {
   }
 
   /// The planner's choice for `u` (its L turns), timed into `timing`.
-  PlanChoice choose(Uav& u, TurnPlanner& planner, RewardEvaluator& evaluator,
+  PlanChoice choose(Uav& u, TurnPlanner& planner, TimedReward& reward,
                     const std::vector<const NeighbourPlan*>& neighbours, bool others_working) {
     const auto t_plan = Clock::now();
-    evaluator.begin(u.pose, neighbours, others_working);
-    TimedReward reward(evaluator);
+    reward.evaluator().begin(u.pose, neighbours, others_working);
     PlanRequest request;
     request.uav_index = u.id - 1;
     request.pose = u.pose;
@@ -315,6 +319,7 @@ struct DmpcCoordinator::Impl {
   void fly(const ProgressCallback& progress) {
     RewardEvaluator evaluator(world, tables,
                               rewardParams(config, setup.duration_s, visibility.get()));
+    TimedReward reward(evaluator);
     PlannerSetup planner_setup;
     planner_setup.map = &map;
     planner_setup.world = &world;
@@ -341,7 +346,7 @@ struct DmpcCoordinator::Impl {
         continue;
       }
       const bool others_working = neighboursOf(u, scratch, neighbours);
-      const PlanChoice best = choose(u, *planner, evaluator, neighbours, others_working);
+      const PlanChoice best = choose(u, *planner, reward, neighbours, others_working);
       execute(u, best.turns, evaluator);
       if (progress && ++calls_since_progress >= 200) {
         calls_since_progress = 0;

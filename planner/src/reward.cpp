@@ -6,13 +6,14 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <optional>
 
 #include "deroa/geometry/grid_spec.hpp"
 
 namespace deroa::planner {
 
 RewardParams rewardParams(const MissionConfig& config, double end_time_s,
-                          const LineOfSight* visibility) {
+                          const VisibilityCache* visibility) {
   RewardParams rp;
   rp.separation_m = config.separation_m;
   rp.comm_range_m = config.comm_range_m;
@@ -47,12 +48,15 @@ int chebyshev(geometry::Cell a, geometry::Cell b) {
 /// `visibility`, in line of sight from the pose's cell.
 template <typename F>
 void forEachFootprintCell(const FootprintTables& tables, const geometry::GridSpec& spec,
-                          const LineOfSight* visibility, const Pose& pose, F&& f) {
+                          const VisibilityCache* visibility, const Pose& pose, F&& f) {
+  std::optional<VisibilityCache::From> sight;
+  if (visibility != nullptr) {
+    sight = visibility->from(pose.cell);
+  }
   for (const Offset o : tables.footprint(pose.heading)) {
     const int r = pose.cell.row + o.drow;
     const int c = pose.cell.col + o.dcol;
-    if (r >= 0 && r < spec.rows && c >= 0 && c < spec.cols &&
-        (visibility == nullptr || visibility->visible(pose.cell, {r, c}))) {
+    if (r >= 0 && r < spec.rows && c >= 0 && c < spec.cols && (!sight || sight->visible({r, c}))) {
       f(r * spec.cols + c);
     }
   }
@@ -76,7 +80,7 @@ double maxSpeed(const TimedPath& path) {
 PlannedFootprints plannedFootprints(const std::vector<Pose>& poses,
                                     const FootprintTables& tables,
                                     const geometry::GridSpec& spec,
-                                    const LineOfSight* visibility) {
+                                    const VisibilityCache* visibility) {
   PlannedFootprints out;
   for (const Pose& p : poses) {
     out.poses.push_back(p.cell);
@@ -92,6 +96,9 @@ RewardEvaluator::RewardEvaluator(const WorldModel& world,
     : world_(world), tables_(tables), params_(params) {
   seen_.assign(static_cast<std::size_t>(world_.spec().cellCount()), 0U);
   s4_norm_ = 2.0 * params_.horizon * std::max(1, tables_.maxLeadingEdge());
+  const double comm_sq = params_.comm_range_m * params_.comm_range_m;
+  comm_sq_below_ = comm_sq * (1.0 - 1e-9);
+  comm_sq_above_ = comm_sq * (1.0 + 1e-9);
   int footprint_reach = 0;
   for (int h = 0; h < kHeadingCount; ++h) {
     for (const Offset o : tables_.footprint(h)) {
@@ -164,28 +171,24 @@ void RewardEvaluator::stampFootprints() {
 }
 
 /// Decides per neighbour, from the distance of its path to the start, which per-step checks
-/// evaluate() needs. Any plan stays within reach = L·√2·cell of the start (plus the UAV's own
-/// cell centre). Neighbours whose whole path is farther than d_1 + reach cannot violate S1, and
-/// those whose whole path lies within d_2 − reach keep S2 connected: skip their per-step checks.
+/// evaluate() needs. During step k of a plan the UAV is within k·√2·cell of the start (reach =
+/// L·√2·cell for the whole plan). Neighbours whose whole path is farther than d_1 + reach cannot
+/// violate S1, and those whose whole path lies within d_2 − reach keep S2 connected: no per-step
+/// checks for them. A neighbour's S1 check starts at the first step that could bring the UAV
+/// within d_1 of its path (1 mm of room, see kSeparationMargin).
 void RewardEvaluator::classifyNeighbours() {
-  const double reach = params_.horizon * std::sqrt(2.0) * world_.spec().cell_size;
+  const double step_reach = std::sqrt(2.0) * world_.spec().cell_size;
+  const double reach = params_.horizon * step_reach;
   const Eigen::Vector2d s0 = geometry::cellCenter(world_.spec(), start_.cell);
   const std::size_t count = neighbours_.size();
-  check_.assign(count, 1);
   sep_needed_.assign(count, 1);
-  separation_.assign(count, 1);
-  never_connected_.assign(count, 0);
   max_speed_.assign(count, 0.0);
+  separation_watch_.clear();
+  connection_watch_.clear();
+  std::vector<double> dmin(count, std::numeric_limits<double>::infinity());
   always_connected_ = false;
   for (std::size_t n = 0; n < count; ++n) {
     const TimedPath& path = neighbours_[n]->path;
-    if (path.empty()) {
-      sep_needed_[n] = 0;
-      separation_[n] = 0;
-      never_connected_[n] = 1;
-      continue;
-    }
-    double dmin = std::numeric_limits<double>::infinity();
     double dmax = 0.0;
     for (std::size_t k = 0; k < path.size(); ++k) {
       const Eigen::Vector2d p(path[k].x, path[k].y);
@@ -195,55 +198,87 @@ void RewardEvaluator::classifyNeighbours() {
         const Eigen::Vector2d d = q - p;
         const double dd = d.squaredNorm();
         const double tau = dd > 0.0 ? std::clamp((s0 - p).dot(d) / dd, 0.0, 1.0) : 0.0;
-        dmin = std::min(dmin, (p + tau * d - s0).norm());
+        dmin[n] = std::min(dmin[n], (p + tau * d - s0).norm());
       } else {
-        dmin = std::min(dmin, (p - s0).norm());
+        dmin[n] = std::min(dmin[n], (p - s0).norm());
       }
     }
     max_speed_[n] = maxSpeed(path);
-    sep_needed_[n] = dmin > params_.separation_m + reach ? 0 : 1;
-    separation_[n] = dmin > params_.separation_m + reach + kSeparationMargin ? 0 : 1;
-    never_connected_[n] = dmin > params_.comm_range_m + reach ? 1 : 0;
-    always_connected_ = always_connected_ || dmax + reach <= params_.comm_range_m;
+    sep_needed_[n] = path.empty() || dmin[n] > params_.separation_m + reach ? 0 : 1;
+    always_connected_ = always_connected_ || (!path.empty() && dmax + reach <= params_.comm_range_m);
   }
   for (std::size_t n = 0; n < count; ++n) {
-    const bool s2_needed = !always_connected_ && never_connected_[n] == 0;
-    check_[n] = (sep_needed_[n] != 0 || s2_needed) ? 1 : 0;
+    if (neighbours_[n]->path.empty()) {
+      continue;
+    }
+    const bool never_connected = dmin[n] > params_.comm_range_m + reach;
+    const bool s2_needed = !always_connected_ && !never_connected;
+    if (sep_needed_[n] == 0 && !s2_needed) {
+      continue;
+    }
+    const double room = dmin[n] - params_.separation_m - kSeparationMargin;
+    if (room < reach) {
+      const int first_step = std::max(1, static_cast<int>(std::floor(room / step_reach)) + 1);
+      separation_watch_.push_back({n, first_step});
+    } else {
+      connection_watch_.push_back({n, params_.horizon + 1});
+    }
   }
+  std::stable_sort(separation_watch_.begin(), separation_watch_.end(),
+                   [](const Watch& a, const Watch& b) { return a.first_step < b.first_step; });
 }
 
 /// Whether neighbour n comes closer than d_1 to the motion a0 → a1 (`step_m` long), given
-/// `end_d`, their distance at a1's time. Over the step neither can close the gap by more than
-/// its own motion (the step; the neighbour's fastest speed × the step's time), so the exact
-/// minimum is computed only when that could bring them below d_1.
+/// `end_sq`, their squared distance at a1's time. Over the step neither can close the gap by
+/// more than its own motion (the step; the neighbour's fastest speed × the step's time), so the
+/// exact minimum is computed only when that could bring them below d_1.
 bool RewardEvaluator::tooClose(std::size_t n, const TimedPoint& a0, const TimedPoint& a1,
-                               double step_m, double end_d, int& cursor) const {
-  const double closing = step_m + max_speed_[n] * (a1.t - a0.t);
-  if (end_d - closing >= params_.separation_m + kSeparationMargin) {
+                               double step_m, double end_sq, int& cursor) const {
+  const double apart = params_.separation_m + kSeparationMargin + step_m + max_speed_[n] * (a1.t - a0.t);
+  if (end_sq >= apart * apart) {
     return false;
   }
   return segmentMinDistance(a0, a1, neighbours_[n]->path, cursor) < params_.separation_m;
 }
 
-/// S1 and S2 of one step a0 → a1 (`step_m` long): false when a neighbour comes closer than
-/// d_1; `connected` when one is within d_2 at a1's time (or always_connected_). A neighbour
-/// that cannot come within d_1 + 1 mm anyway (separation_ = 0) is skipped once S2 holds.
-bool RewardEvaluator::stepClear(const TimedPoint& a0, const TimedPoint& a1, double step_m,
-                                bool& connected) {
+/// S2 at a step's end from the squared distance `end_sq`: the same answer as comparing its
+/// square root with d_2, which is only taken near the threshold.
+bool RewardEvaluator::withinCommRange(double end_sq) const {
+  if (end_sq < comm_sq_below_) {
+    return true;
+  }
+  if (end_sq > comm_sq_above_) {
+    return false;
+  }
+  return std::sqrt(end_sq) <= params_.comm_range_m;
+}
+
+/// S1 and S2 of step `step` (1-based) a0 → a1, `step_m` long: false when a neighbour comes
+/// closer than d_1; `connected` when one is within d_2 at a1's time (or always_connected_).
+/// Only the neighbours that can reach d_1 by this step get the S1 check; the others are asked
+/// for S2 only, and only until one of them connects. (The order does not matter: S1 fails if
+/// any neighbour fails it, S2 holds if any connects, and each neighbour keeps its own cursor.)
+bool RewardEvaluator::stepClear(int step, const TimedPoint& a0, const TimedPoint& a1,
+                                double step_m, bool& connected) {
   connected = always_connected_;
-  for (std::size_t n = 0; n < neighbours_.size(); ++n) {
-    if (check_[n] == 0) {
-      continue;
-    }
-    const bool separation = separation_[n] != 0;
-    if (!separation && connected) {
-      continue;
-    }
-    const double end_d = segmentEndDistance(a0, a1, neighbours_[n]->path, cursor_[n]);
-    if (separation && tooClose(n, a0, a1, step_m, end_d, cursor_[n])) {
+  std::size_t i = 0;
+  for (; i < separation_watch_.size() && separation_watch_[i].first_step <= step; ++i) {
+    const std::size_t n = separation_watch_[i].neighbour;
+    const double end_sq = segmentEndDistanceSquared(a0, a1, neighbours_[n]->path, cursor_[n]);
+    if (tooClose(n, a0, a1, step_m, end_sq, cursor_[n])) {
       return false;
     }
-    connected = connected || end_d <= params_.comm_range_m;
+    connected = connected || withinCommRange(end_sq);
+  }
+  auto connects = [&](const Watch& w) {
+    const std::size_t n = w.neighbour;
+    return withinCommRange(segmentEndDistanceSquared(a0, a1, neighbours_[n]->path, cursor_[n]));
+  };
+  for (; i < separation_watch_.size() && !connected; ++i) {
+    connected = connects(separation_watch_[i]);
+  }
+  for (std::size_t j = 0; j < connection_watch_.size() && !connected; ++j) {
+    connected = connects(connection_watch_[j]);
   }
   return true;
 }
@@ -262,8 +297,8 @@ bool RewardEvaluator::stepFeasible(const Pose& pose, Turn turn) {
       continue;  // provably farther than d_1 + reach
     }
     int cursor = 0;
-    const double end_d = segmentEndDistance(a0, a1, neighbours_[n]->path, cursor);
-    if (tooClose(n, a0, a1, step_m, end_d, cursor)) {
+    const double end_sq = segmentEndDistanceSquared(a0, a1, neighbours_[n]->path, cursor);
+    if (tooClose(n, a0, a1, step_m, end_sq, cursor)) {
       return false;
     }
   }
@@ -336,7 +371,7 @@ RewardBreakdown RewardEvaluator::evaluate(const Turn* plan) {
     }
     const TimedPoint cur = pointOf(spec, next);
     bool connected = false;
-    if (!stepClear(prev, cur, stepLength(next.heading, spec.cell_size), connected)) {
+    if (!stepClear(k + 1, prev, cur, stepLength(next.heading, spec.cell_size), connected)) {
       feasible = false;
       break;
     }
@@ -345,6 +380,10 @@ RewardBreakdown RewardEvaluator::evaluate(const Turn* plan) {
     }
     if (turn != 0) {
       ++out.turns;
+    }
+    std::optional<VisibilityCache::From> sight;
+    if (params_.visibility != nullptr) {
+      sight = params_.visibility->from(next.cell);
     }
     for (const Offset o : tables_.leadingEdge(pose.heading, turn)) {
       const int r = next.cell.row + o.drow;
@@ -357,7 +396,7 @@ RewardBreakdown RewardEvaluator::evaluate(const Turn* plan) {
       if (s == epoch || s == pre || !world_.enterableIndex(i)) {
         continue;
       }
-      if (params_.visibility != nullptr && !params_.visibility->visible(next.cell, {r, c})) {
+      if (sight && !sight->visible({r, c})) {
         continue;  // hidden by terrain from this pose
       }
       s = epoch;

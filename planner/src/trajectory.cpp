@@ -102,10 +102,10 @@ double segmentMinDistance(const TimedPoint& a0,
   return best;
 }
 
-double segmentEndDistance(const TimedPoint& a0,
-                          const TimedPoint& a1,
-                          const TimedPath& b,
-                          int& cursor) {
+double segmentEndDistanceSquared(const TimedPoint& a0,
+                                 const TimedPoint& a1,
+                                 const TimedPath& b,
+                                 int& cursor) {
   const int n = static_cast<int>(b.size());
   if (n == 0) {
     return std::numeric_limits<double>::infinity();
@@ -115,9 +115,12 @@ double segmentEndDistance(const TimedPoint& a0,
   while (j < n && b[j].t < a1.t) {
     ++j;
   }
-  const Eigen::Vector2d pan = lerp(a0, a1, a1.t);
+  // lerp(a0, a1, a1.t) without its division: the weight is dt / dt, exactly 1.
+  const Eigen::Vector2d pan =
+      a1.t - a0.t > 0.0 ? Eigen::Vector2d(a0.x + (a1.x - a0.x), a0.y + (a1.y - a0.y))
+                        : Eigen::Vector2d(a0.x, a0.y);
   const Eigen::Vector2d pbn = positionFrom(b, std::max(0, j - 1), a1.t);
-  return (pan - pbn).norm();
+  return (pan - pbn).squaredNorm();
 }
 
 double pathMinDistance(const TimedPath& a, const TimedPath& b) {

@@ -2,15 +2,8 @@
 #include "deroa/planner/visibility.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 
 namespace deroa::planner {
-
-namespace {
-constexpr std::uint8_t kUnknown = 0;
-constexpr std::uint8_t kVisible = 1;
-constexpr std::uint8_t kHidden = 2;
-}  // namespace
 
 VisibilityCache::VisibilityCache(std::shared_ptr<const LineOfSight> source,
                                  const geometry::GridSpec& spec,
@@ -40,30 +33,7 @@ std::uint8_t* VisibilityCache::blockOf(geometry::Cell uav) const {
 }
 
 bool VisibilityCache::visible(geometry::Cell uav, geometry::Cell target) const {
-  ++queries_;
-  const int dr = target.row - uav.row;
-  const int dc = target.col - uav.col;
-  if (!source_) {
-    return true;
-  }
-  if (std::abs(dr) > reach_ || std::abs(dc) > reach_ || uav.row < 0 || uav.row >= rows_ ||
-      uav.col < 0 || uav.col >= cols_) {
-    ++ray_casts_;
-    return source_->visible(uav, target);
-  }
-  std::uint8_t* block = blockOf(uav);
-  const std::size_t k = static_cast<std::size_t>(dr + reach_) * static_cast<std::size_t>(side_) +
-                        static_cast<std::size_t>(dc + reach_);
-  std::uint8_t& byte = block[k / 4];
-  const int shift = static_cast<int>(k % 4) * 2;
-  const auto state = static_cast<std::uint8_t>((byte >> shift) & 3U);
-  if (state != kUnknown) {
-    return state == kVisible;
-  }
-  ++ray_casts_;
-  const bool v = source_->visible(uav, target);
-  byte = static_cast<std::uint8_t>(byte | ((v ? kVisible : kHidden) << shift));
-  return v;
+  return from(uav).visible(target);
 }
 
 }  // namespace deroa::planner

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "deroa/planner/rng.hpp"
 
+#include <random>
+
 #include <gtest/gtest.h>
 
 namespace deroa::planner {
@@ -43,6 +45,30 @@ TEST(PlannerRng, Uniform01InUnitIntervalWithMeanHalf) {
     sum += u;
   }
   EXPECT_NEAR(sum / 100000.0, 0.5, 0.005);
+}
+
+// Rng is MT19937-64 written out: the same numbers as std::mt19937_64 for any seed, through
+// several state refreshes, and the standard's check value (the 10 000th draw of seed 5489).
+TEST(PlannerRng, EngineIsStdMt19937_64) {
+  const std::uint64_t seeds[] = {0, 1, 5489, 42, 0x9E3779B97F4A7C15ULL, ~0ULL,
+                                 mixSeed(1, kUavStreamBase), mixSeed(7, kSensorStream)};
+  for (const std::uint64_t seed : seeds) {
+    Rng ours(seed);
+    std::mt19937_64 reference(seed);
+    for (int i = 0; i < 2000; ++i) {
+      ASSERT_EQ(ours(), reference()) << "seed " << seed << " draw " << i;
+    }
+  }
+  Rng standard;
+  for (int i = 1; i < 10000; ++i) {
+    standard();
+  }
+  EXPECT_EQ(standard(), 9981545732273789042ULL);
+  Rng a(3);
+  Rng b = a;  // copies continue identically (the coordinator stores engines by value)
+  a();
+  b();
+  EXPECT_EQ(a(), b());
 }
 
 TEST(PlannerRng, MixSeedSeparatesStreams) {

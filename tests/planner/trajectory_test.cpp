@@ -66,9 +66,9 @@ TEST(PlannerTrajectory, SegmentMinDistanceMatchesDenseSampling) {
   }
 }
 
-// The reward asks for the distance at a step's end alone and trusts it to be the walk's own
-// end distance to the last bit (S2 compares it with d_2), also when the step ends exactly on a
-// breakpoint of b or outside b's times.
+// The reward asks for the (squared) distance at a step's end alone and trusts it to be the
+// walk's own end distance to the last bit (S2 compares it with d_2), also when the step ends
+// exactly on a breakpoint of b or outside b's times.
 TEST(PlannerTrajectory, SegmentEndDistanceIsTheWalksEndDistanceBitForBit) {
   Rng rng(17);
   for (int trial = 0; trial < 2000; ++trial) {
@@ -82,11 +82,12 @@ TEST(PlannerTrajectory, SegmentEndDistanceIsTheWalksEndDistanceBitForBit) {
     int end_cursor = walk_cursor;
     double walk_end = 0;
     segmentMinDistance(a0, a1, b, walk_cursor, &walk_end);
-    EXPECT_EQ(segmentEndDistance(a0, a1, b, end_cursor), walk_end) << "trial " << trial;
+    EXPECT_EQ(std::sqrt(segmentEndDistanceSquared(a0, a1, b, end_cursor)), walk_end)
+        << "trial " << trial;
     EXPECT_EQ(end_cursor, walk_cursor);
   }
   int cursor = 0;
-  EXPECT_TRUE(std::isinf(segmentEndDistance({0, 0, 0}, {1, 1, 1}, {}, cursor)));
+  EXPECT_TRUE(std::isinf(segmentEndDistanceSquared({0, 0, 0}, {1, 1, 1}, {}, cursor)));
 }
 
 TEST(PlannerTrajectory, PathMinDistanceMatchesSampling) {

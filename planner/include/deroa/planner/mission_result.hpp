@@ -87,7 +87,7 @@ struct Timing {
   double cycle_max_ms = 0.0;
   double planning_total_ms = 0.0;
   double de_ms = 0.0;          ///< DE bookkeeping (planning minus reward)
-  double reward_ms = 0.0;      ///< inside reward evaluations
+  double reward_ms = 0.0;      ///< inside reward evaluations (sampled, see TimedReward)
   double map_update_ms = 0.0;  ///< sensing simulation + Bayes updates
   double mission_ms = 0.0;     ///< whole planMission
   std::int64_t reward_evaluations = 0;

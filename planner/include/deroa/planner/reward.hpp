@@ -27,7 +27,7 @@ struct PlannedFootprints {
 PlannedFootprints plannedFootprints(const std::vector<Pose>& poses,
                                     const FootprintTables& tables,
                                     const geometry::GridSpec& spec,
-                                    const LineOfSight* visibility);
+                                    const VisibilityCache* visibility);
 
 /// What a neighbour shared: its motion around now (recent track + the rest of its plan) and
 /// what its plan will observe (used so two UAVs do not both claim the same unseen cells).
@@ -50,7 +50,7 @@ struct RewardParams {
   /// Terrain occlusion: leading-edge cells count only when visible from the new pose (null =
   /// all). Cells hidden before and visible now that are not on the leading edge are not counted
   /// (an approximation that keeps the leading-edge fast path).
-  const LineOfSight* visibility = nullptr;
+  const VisibilityCache* visibility = nullptr;
   /// Resume plans from the memoized state after their first turns (same results, faster);
   /// off only to check that claim.
   bool memoize_prefixes = true;
@@ -59,7 +59,7 @@ struct RewardParams {
 /// The reward parameters of a mission: d_1, d_2, τ, speed, L and the β weights of the config,
 /// steps ending after `end_time_s` not flown, terrain occlusion from `visibility` (may be null).
 RewardParams rewardParams(const MissionConfig& config, double end_time_s,
-                          const LineOfSight* visibility);
+                          const VisibilityCache* visibility);
 
 /// The parts of one plan's reward.
 struct RewardBreakdown {
@@ -117,8 +117,10 @@ class RewardEvaluator {
   void stampFootprints();
   void classifyNeighbours();
   bool tooClose(std::size_t n, const TimedPoint& a0, const TimedPoint& a1, double step_m,
-                double end_d, int& cursor) const;
-  bool stepClear(const TimedPoint& a0, const TimedPoint& a1, double step_m, bool& connected);
+                double end_sq, int& cursor) const;
+  bool withinCommRange(double end_sq) const;
+  bool stepClear(int step, const TimedPoint& a0, const TimedPoint& a1, double step_m,
+                 bool& connected);
 
   const WorldModel& world_;
   const FootprintTables& tables_;
@@ -131,19 +133,27 @@ class RewardEvaluator {
   std::vector<int> base_cursor_;
   std::vector<int> cursor_;
   /// Per neighbour, decided once per call from the distance of its path to the start (a plan
-  /// stays within L·√2·cell of it): 1 = needs the per-step check, 0 = provably irrelevant.
-  std::vector<std::uint8_t> check_;
+  /// stays within L·√2·cell of it): 1 = a single step may come within d_1 (stepFeasible).
   std::vector<std::uint8_t> sep_needed_;
-  std::vector<std::uint8_t> never_connected_;
-  /// Like sep_needed_ with 1 mm of room: 0 = S1 is skipped even when S2 needs the neighbour.
-  std::vector<std::uint8_t> separation_;
   std::vector<double> max_speed_;  ///< per neighbour: fastest motion along its path [m/s]
+  /// The neighbours evaluate() checks per step (classifyNeighbours): S1 from `first_step` on,
+  /// sorted by it; the rest for S2 only.
+  struct Watch {
+    std::size_t neighbour = 0;
+    int first_step = 1;
+  };
+  std::vector<Watch> separation_watch_;
+  std::vector<Watch> connection_watch_;
   bool always_connected_ = false;  ///< some neighbour stays within d_2 whatever the plan
   bool others_working_ = false;
   std::vector<std::uint32_t> seen_;  ///< epoch stamps: cell counted in this evaluation
   std::uint32_t call_epoch_ = 0;     ///< stamp of the start/neighbour footprints this call
   std::uint32_t eval_epoch_ = 0;
   double s4_norm_ = 1.0;
+  /// d_2² with a relative 10⁻⁹ of room each way: squared end distances outside decide S2
+  /// without a square root (rounding is ~10⁻¹⁶).
+  double comm_sq_below_ = 0.0;
+  double comm_sq_above_ = 0.0;
 
   /// Prefix memo, valid for one planning call (stamped with call_epoch_): the state after the
   /// first k turns of a plan (k = 1 .. memo depth), so a plan that shares its first turns with

@@ -1,14 +1,66 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <array>
 #include <cstdint>
-#include <random>
 
 namespace deroa::planner {
 
-/// The planner's only random engine. Its output sequence is fixed by the C++ standard, so the
-/// same seed gives the same numbers on every platform.
-using Rng = std::mt19937_64;
+/// The planner's only random engine: MT19937-64, the engine the C++ standard fixes as
+/// std::mt19937_64, so the same seed gives the same numbers on every platform (a test checks
+/// them against std::mt19937_64). Written out because libstdc++'s state refresh branches on a
+/// random bit of every word, which on x86-64 without -march costs a misprediction per draw
+/// (about 5× the draw); here the bit selects the constant by a mask.
+class Rng {
+ public:
+  using result_type = std::uint64_t;
+
+  explicit Rng(std::uint64_t seed = 5489U) {
+    state_[0] = seed;
+    for (int i = 1; i < kN; ++i) {
+      const std::uint64_t x = state_[static_cast<std::size_t>(i - 1)];
+      state_[static_cast<std::size_t>(i)] = 6364136223846793005ULL * (x ^ (x >> 62)) + static_cast<std::uint64_t>(i);
+    }
+  }
+
+  result_type operator()() {
+    if (index_ >= kN) {
+      refill();
+    }
+    std::uint64_t y = state_[static_cast<std::size_t>(index_++)];
+    y ^= (y >> 29) & 0x5555555555555555ULL;
+    y ^= (y << 17) & 0x71D67FFFEDA60000ULL;
+    y ^= (y << 37) & 0xFFF7EEE000000000ULL;
+    return y ^ (y >> 43);
+  }
+
+  static constexpr result_type min() { return 0; }
+  static constexpr result_type max() { return ~0ULL; }
+
+ private:
+  static constexpr int kN = 312;
+  static constexpr int kM = 156;
+
+  /// The next kN words of state (the standard's generation step, kN times).
+  void refill() {
+    auto twist = [](std::uint64_t upper, std::uint64_t lower, std::uint64_t far) {
+      const std::uint64_t y = (upper & ~0x7FFFFFFFULL) | (lower & 0x7FFFFFFFULL);
+      return far ^ (y >> 1) ^ ((0ULL - (y & 1ULL)) & 0xB5026F5AA96619E9ULL);
+    };
+    std::array<std::uint64_t, kN>& x = state_;
+    for (int k = 0; k < kN - kM; ++k) {
+      x[k] = twist(x[k], x[k + 1], x[k + kM]);
+    }
+    for (int k = kN - kM; k < kN - 1; ++k) {
+      x[k] = twist(x[k], x[k + 1], x[k + kM - kN]);
+    }
+    x[kN - 1] = twist(x[kN - 1], x[0], x[kM - 1]);
+    index_ = 0;
+  }
+
+  std::array<std::uint64_t, kN> state_{};
+  int index_ = kN;
+};
 
 /// A uniform double in [0, 1) from the top 53 bits of one engine draw. Written by hand because
 /// std::uniform_real_distribution is implementation-defined across standard libraries.

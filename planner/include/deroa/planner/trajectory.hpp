@@ -34,12 +34,13 @@ double segmentMinDistance(const TimedPoint& a0,
                           int& cursor,
                           double* end_distance = nullptr);
 
-/// The distance at a1.t of the same two motions, bit-identical to segmentMinDistance's
-/// `end_distance` and much cheaper (no search over the interval). Same `cursor` convention.
-double segmentEndDistance(const TimedPoint& a0,
-                          const TimedPoint& a1,
-                          const TimedPath& b,
-                          int& cursor);
+/// The squared distance at a1.t of the same two motions: its std::sqrt is segmentMinDistance's
+/// `end_distance` bit for bit, and it is much cheaper (no search over the interval, no square
+/// root). Same `cursor` convention.
+double segmentEndDistanceSquared(const TimedPoint& a0,
+                                 const TimedPoint& a1,
+                                 const TimedPath& b,
+                                 int& cursor);
 
 /// Smallest distance between two paths over the times both exist [m] (+inf when their time
 /// spans do not overlap). Naive reference used by tests and checks.

@@ -20,14 +20,24 @@ namespace deroa::planner {
 
 /// The reward of section 3.4 as the optimizers see it: RewardEvaluator::value, timed and
 /// counted. Every call is one reward evaluation (cache hits are counted by the caller).
+///
+/// The time is sampled: every kTimedEvery-th call is timed and counts kTimedEvery times, because
+/// two clock reads cost about a tenth of an evaluation. ms() is thus an estimate whose error
+/// averages out over the thousands of calls of a mission; keep one TimedReward for the whole
+/// mission so that planners with few calls per cycle are sampled too.
 class TimedReward {
  public:
+  static constexpr int kTimedEvery = 16;
+
   explicit TimedReward(RewardEvaluator& evaluator) : evaluator_(evaluator) {}
   double operator()(const Turn* plan) {
+    if (++calls_ % kTimedEvery != 0) {
+      return evaluator_.value(plan);
+    }
     const auto t0 = std::chrono::steady_clock::now();
     const double v = evaluator_.value(plan);
-    ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
-               .count();
+    ms_ += kTimedEvery *
+           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return v;
   }
   RewardEvaluator& evaluator() { return evaluator_; }
@@ -35,6 +45,7 @@ class TimedReward {
 
  private:
   RewardEvaluator& evaluator_;
+  std::int64_t calls_ = 0;
   double ms_ = 0.0;
 };
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdlib>
 #include <memory>
 #include <unordered_map>
 #include <vector>
@@ -21,6 +22,11 @@ class LineOfSight {
   virtual bool visible(geometry::Cell uav, geometry::Cell target) const = 0;
 };
 
+/// Memo states of a (UAV cell, target offset) pair, two bits each.
+inline constexpr std::uint8_t kUnknownSight = 0;
+inline constexpr std::uint8_t kVisibleSight = 1;
+inline constexpr std::uint8_t kHiddenSight = 2;
+
 /// Memoized line of sight: each (UAV cell, target offset) pair is asked of `source` once.
 ///
 /// Per UAV cell a block of (2·reach + 1)² two-bit states (unknown / visible / hidden) is
@@ -35,6 +41,22 @@ class VisibilityCache final : public LineOfSight {
                   int reach_cells);
 
   bool visible(geometry::Cell uav, geometry::Cell target) const override;
+
+  /// The line of sight from one UAV cell, for loops over the cells around it (a footprint):
+  /// the same answers and counts as visible(uav, target), without a virtual call per cell and
+  /// with the UAV cell's memo block found once.
+  class From {
+   public:
+    bool visible(geometry::Cell target);
+
+   private:
+    friend class VisibilityCache;
+    From(const VisibilityCache& cache, geometry::Cell uav) : cache_(&cache), uav_(uav) {}
+    const VisibilityCache* cache_;
+    geometry::Cell uav_;
+    std::uint8_t* block_ = nullptr;  // found on the first query that uses the memo
+  };
+  From from(geometry::Cell uav) const { return From(*this, uav); }
 
   std::int64_t queries() const { return queries_; }      ///< calls to visible()
   std::int64_t rayCasts() const { return ray_casts_; }   ///< calls passed on to the source
@@ -56,5 +78,35 @@ class VisibilityCache final : public LineOfSight {
   mutable std::int64_t ray_casts_ = 0;
   mutable std::int64_t cached_cells_ = 0;
 };
+
+inline bool VisibilityCache::From::visible(geometry::Cell target) {
+  const VisibilityCache& c = *cache_;
+  ++c.queries_;
+  const int dr = target.row - uav_.row;
+  const int dc = target.col - uav_.col;
+  if (!c.source_) {
+    return true;
+  }
+  if (std::abs(dr) > c.reach_ || std::abs(dc) > c.reach_ || uav_.row < 0 || uav_.row >= c.rows_ ||
+      uav_.col < 0 || uav_.col >= c.cols_) {
+    ++c.ray_casts_;
+    return c.source_->visible(uav_, target);
+  }
+  if (block_ == nullptr) {
+    block_ = c.blockOf(uav_);
+  }
+  const std::size_t k = static_cast<std::size_t>(dr + c.reach_) * static_cast<std::size_t>(c.side_) +
+                        static_cast<std::size_t>(dc + c.reach_);
+  std::uint8_t& byte = block_[k / 4];
+  const int shift = static_cast<int>(k % 4) * 2;
+  const auto state = static_cast<std::uint8_t>((byte >> shift) & 3U);
+  if (state != kUnknownSight) {
+    return state == kVisibleSight;
+  }
+  ++c.ray_casts_;
+  const bool v = c.source_->visible(uav_, target);
+  byte = static_cast<std::uint8_t>(byte | ((v ? kVisibleSight : kHiddenSight) << shift));
+  return v;
+}
 
 }  // namespace deroa::planner
