@@ -47,10 +47,9 @@ struct DmpcCoordinator::Impl {
     std::vector<Turn> plan;  // remaining planned turns after the executed steps
     std::vector<Pose> future;
     // What `future` will observe, made when a neighbour first needs it (so that line of sight
-    // is asked for the same cells as when every neighbour computed it) and reused until the
-    // UAV plans again.
-    PlannedFootprints future_footprints;
-    bool footprints_ready = false;
+    // is asked for the same cells as when every neighbour computed it) and shared until the
+    // UAV plans again; null until then.
+    std::shared_ptr<const PlannedFootprints> future_footprints;
     Rng rng;
   };
 
@@ -111,7 +110,7 @@ struct DmpcCoordinator::Impl {
   /// `future` becomes the plan `u` shares with its neighbours.
   static void share(Uav& u, std::vector<Pose> future) {
     u.future = std::move(future);
-    u.footprints_ready = false;
+    u.future_footprints.reset();
   }
 
   // --- sensing ------------------------------------------------------------------------------
@@ -180,13 +179,13 @@ struct DmpcCoordinator::Impl {
         const Eigen::Vector2d xy = geometry::cellCenter(spec, p.cell);
         out.path.push_back({p.time_s, xy.x(), xy.y()});
       }
-      if (!other.footprints_ready) {
-        other.future_footprints = plannedFootprints(other.future, tables, spec, visibility.get());
-        other.footprints_ready = true;
+      if (!other.future_footprints) {
+        other.future_footprints = std::make_shared<const PlannedFootprints>(
+            plannedFootprints(other.future, tables, spec, visibility.get()));
       }
       out.planned = other.future_footprints;
     } else {
-      out.planned = PlannedFootprints{};
+      out.planned.reset();
     }
   }
 

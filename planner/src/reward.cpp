@@ -156,7 +156,10 @@ void RewardEvaluator::stampFootprints() {
   forEachFootprintCell(tables_, world_.spec(), params_.visibility, start_,
                        [&](int i) { seen_[static_cast<std::size_t>(i)] = call_epoch_; });
   for (const NeighbourPlan* nb : neighbours_) {
-    const PlannedFootprints& f = nb->planned;
+    if (!nb->planned) {
+      continue;
+    }
+    const PlannedFootprints& f = *nb->planned;
     int first = 0;
     for (std::size_t k = 0; k < f.poses.size(); ++k) {
       const int last = f.ends[k];

@@ -84,7 +84,8 @@ struct CycleScene {
         n.path.push_back({p.time_s, q.x(), q.y()});
         poses.push_back(p);
       }
-      n.planned = plannedFootprints(poses, tables, spec, nullptr);
+      n.planned =
+          std::make_shared<const PlannedFootprints>(plannedFootprints(poses, tables, spec, nullptr));
     }
     for (const auto& n : plans) {
       neighbours.push_back(&n);

@@ -171,7 +171,8 @@ TEST(PlannerReward, FastPathEqualsNaiveReferenceOnRandomInputs) {
           n.path.push_back({p.time_s, q.x(), q.y()});
           planned[j].push_back(p);
         }
-        n.planned = plannedFootprints(planned[j], tables, world.spec(), nullptr);
+        n.planned = std::make_shared<const PlannedFootprints>(
+            plannedFootprints(planned[j], tables, world.spec(), nullptr));
       }
       std::vector<const NeighbourPlan*> ptrs;
       for (const auto& n : nbrs) {

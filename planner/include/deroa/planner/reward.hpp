@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "deroa/planner/kinematics.hpp"
@@ -34,7 +35,9 @@ PlannedFootprints plannedFootprints(const std::vector<Pose>& poses,
 struct NeighbourPlan {
   int uav_id = 0;
   TimedPath path;
-  PlannedFootprints planned;  ///< plannedFootprints of the poses of its plan
+  /// plannedFootprints of the poses of its plan (null: none), shared rather than copied into
+  /// every planning call that has this neighbour.
+  std::shared_ptr<const PlannedFootprints> planned;
 };
 
 /// Fixed inputs of the reward (section 3.4).
