@@ -15,7 +15,7 @@ run() { "$deroa" --quiet "$@" > /dev/null; }
 
 for region in andorra synth-zhengzhou; do
   run map build "samples/$region/region.yaml" --out "$out/$region.map"
-  for planner in deroa pso greedy lawnmower; do
+  for planner in deroa deroa-paper pso greedy lawnmower; do
     run plan --map "$out/$region.map" --mission "samples/$region/mission.yaml" --planner "$planner" \
       --out "$out/$region-$planner"
   done

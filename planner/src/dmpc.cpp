@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "deroa/planner/faults.hpp"
 #include "deroa/planner/kinematics.hpp"
@@ -45,6 +46,10 @@ struct DmpcCoordinator::Impl {
     TimedPath track_path;    // track as timed points (for neighbours)
     std::vector<Turn> plan;  // remaining planned turns after the executed steps
     std::vector<Pose> future;
+    // What `future` will observe, made when a neighbour first needs it (so that line of sight
+    // is asked for the same cells as when every neighbour computed it) and shared until the
+    // UAV plans again; null until then.
+    std::shared_ptr<const PlannedFootprints> future_footprints;
     Rng rng;
   };
 
@@ -101,9 +106,15 @@ struct DmpcCoordinator::Impl {
     }
     for (auto& u : uavs) {
       if (u.flying) {
-        u.future = rollout(u.pose, u.plan);
+        share(u, rollout(u.pose, u.plan));
       }
     }
+  }
+
+  /// `future` becomes the plan `u` shares with its neighbours.
+  static void share(Uav& u, std::vector<Pose> future) {
+    u.future = std::move(future);
+    u.future_footprints.reset();
   }
 
   // --- sensing ------------------------------------------------------------------------------
@@ -112,6 +123,10 @@ struct DmpcCoordinator::Impl {
   /// from the observation source and the Bayes update of that report.
   void observeFrame(const Uav& u, const Pose& pose) {
     const auto t0 = Clock::now();
+    std::optional<VisibilityCache::From> sight;
+    if (visibility) {
+      sight = visibility->from(pose.cell);
+    }
     for (const Offset o : tables.footprint(pose.heading)) {
       const geometry::Cell c{pose.cell.row + o.drow, pose.cell.col + o.dcol};
       if (!spec.contains(c)) {
@@ -122,7 +137,7 @@ struct DmpcCoordinator::Impl {
         continue;
       }
       ++frame_cells;
-      if (visibility && !visibility->visible(pose.cell, c)) {
+      if (sight && !sight->visible(c)) {
         ++hidden_frame_cells;  // in the footprint but hidden by terrain: not observed
         continue;
       }
@@ -155,10 +170,9 @@ struct DmpcCoordinator::Impl {
     return out;
   }
 
-  void fillNeighbour(const Uav& other, double t_now, NeighbourPlan& out) const {
+  void fillNeighbour(Uav& other, double t_now, NeighbourPlan& out) const {
     out.uav_id = other.id;
     out.path.clear();
-    out.planned_poses.clear();
     const TimedPath& tp = other.track_path;
     auto it = std::upper_bound(tp.begin(), tp.end(), t_now,
                                [](double v, const TimedPoint& p) { return v < p.t; });
@@ -169,7 +183,13 @@ struct DmpcCoordinator::Impl {
         const Eigen::Vector2d xy = geometry::cellCenter(spec, p.cell);
         out.path.push_back({p.time_s, xy.x(), xy.y()});
       }
-      out.planned_poses = other.future;
+      if (!other.future_footprints) {
+        other.future_footprints = std::make_shared<const PlannedFootprints>(
+            plannedFootprints(other.future, tables, spec, visibility.get()));
+      }
+      out.planned = other.future_footprints;
+    } else {
+      out.planned.reset();
     }
   }
 
@@ -187,13 +207,13 @@ struct DmpcCoordinator::Impl {
   /// The other non-faulty UAVs within d_2 of `u` now (their clocks are ≥ now), into `scratch`;
   /// whether any other UAV still flies.
   bool neighboursOf(const Uav& u, std::vector<NeighbourPlan>& scratch,
-                    std::vector<const NeighbourPlan*>& neighbours) const {
+                    std::vector<const NeighbourPlan*>& neighbours) {
     neighbours.clear();
     bool others_working = false;
     const double now = u.pose.time_s;
     const Eigen::Vector2d here = u.track.back().xy;
     for (std::size_t j = 0; j < uavs.size(); ++j) {
-      const Uav& o = uavs[j];
+      Uav& o = uavs[j];
       if (&o == &u || o.faulty || o.track.empty()) {
         continue;
       }
@@ -239,12 +259,11 @@ struct DmpcCoordinator::Impl {
   }
 
   /// The planner's choice for `u` (its L turns), timed into `timing`.
-  PlanChoice choose(Uav& u, TurnPlanner& planner, RewardEvaluator& evaluator,
+  PlanChoice choose(Uav& u, TurnPlanner& planner, TimedReward& reward,
                     const std::vector<const NeighbourPlan*>& neighbours, bool others_working) {
     const auto t_plan = Clock::now();
     const AllocationView share = shareOf(u);
-    evaluator.begin(u.pose, neighbours, others_working, share);
-    TimedReward reward(evaluator);
+    reward.evaluator().begin(u.pose, neighbours, others_working, share);
     PlanRequest request;
     request.uav_index = u.id - 1;
     request.pose = u.pose;
@@ -318,7 +337,7 @@ struct DmpcCoordinator::Impl {
     }
     u.plan.assign(static_cast<std::size_t>(L), 0);
     std::copy(chosen.begin() + executed, chosen.end(), u.plan.begin());
-    u.future = u.flying ? rollout(u.pose, u.plan) : std::vector<Pose>{};
+    share(u, u.flying ? rollout(u.pose, u.plan) : std::vector<Pose>{});
   }
 
   void reportProgress(const ProgressCallback& progress) const {
@@ -337,20 +356,21 @@ struct DmpcCoordinator::Impl {
   /// The DMPC loop: the UAV with the earliest clock plans and flies next until none flies.
   void fly(const ProgressCallback& progress) {
     const PlannerEntry& entry = plannerEntry(config.planner.kind);
-    RewardParams reward = rewardParams(config, setup.duration_s, visibility.get());
+    RewardParams params = rewardParams(config, setup.duration_s, visibility.get());
     if (entry.cooperative) {
       allocation = std::make_unique<SearchAllocation>(world, config.planner.allocation,
                                                       config.planner.horizon, config.seed);
-      reward.attraction_weight = config.planner.allocation.weight;
+      params.attraction_weight = config.planner.allocation.weight;
       calls_since_refresh.assign(uavs.size(), 0);
     }
-    RewardEvaluator evaluator(world, tables, reward);
+    RewardEvaluator evaluator(world, tables, params);
+    TimedReward reward(evaluator);
     PlannerSetup planner_setup;
     planner_setup.map = &map;
     planner_setup.world = &world;
     planner_setup.tables = &tables;
     planner_setup.config = &config;
-    planner_setup.reward = reward;
+    planner_setup.reward = params;
     planner_setup.starts = setup.starts;
     planner_setup.duration_s = setup.duration_s;
     const std::unique_ptr<TurnPlanner> planner = entry.make(planner_setup);
@@ -372,7 +392,7 @@ struct DmpcCoordinator::Impl {
         continue;
       }
       const bool others_working = neighboursOf(u, scratch, neighbours);
-      const PlanChoice best = choose(u, *planner, evaluator, neighbours, others_working);
+      const PlanChoice best = choose(u, *planner, reward, neighbours, others_working);
       execute(u, best.turns, evaluator);
       if (progress && ++calls_since_progress >= 200) {
         calls_since_progress = 0;

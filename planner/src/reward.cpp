@@ -4,14 +4,16 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
+#include <optional>
 
 #include "deroa/geometry/grid_spec.hpp"
 
 namespace deroa::planner {
 
 RewardParams rewardParams(const MissionConfig& config, double end_time_s,
-                          const LineOfSight* visibility) {
+                          const VisibilityCache* visibility) {
   RewardParams rp;
   rp.separation_m = config.separation_m;
   rp.comm_range_m = config.comm_range_m;
@@ -34,7 +36,59 @@ TimedPoint pointOf(const geometry::GridSpec& spec, const Pose& pose) {
 
 constexpr int kMaxMemoDepth = 7;
 
+/// Distance checks skipped on a bound [m] keep this much room above d_1: far beyond the
+/// rounding of coordinates in metres, so a skipped exact check could not have found d < d_1.
+constexpr double kSeparationMargin = 1e-3;
+
+int chebyshev(geometry::Cell a, geometry::Cell b) {
+  return std::max(std::abs(a.row - b.row), std::abs(a.col - b.col));
+}
+
+/// Calls f(grid index) for each cell of the footprint at `pose` on the map and, with
+/// `visibility`, in line of sight from the pose's cell.
+template <typename F>
+void forEachFootprintCell(const FootprintTables& tables, const geometry::GridSpec& spec,
+                          const VisibilityCache* visibility, const Pose& pose, F&& f) {
+  std::optional<VisibilityCache::From> sight;
+  if (visibility != nullptr) {
+    sight = visibility->from(pose.cell);
+  }
+  for (const Offset o : tables.footprint(pose.heading)) {
+    const int r = pose.cell.row + o.drow;
+    const int c = pose.cell.col + o.dcol;
+    if (r >= 0 && r < spec.rows && c >= 0 && c < spec.cols && (!sight || sight->visible({r, c}))) {
+      f(r * spec.cols + c);
+    }
+  }
+}
+
+/// Fastest motion along `path` [m/s] (+inf for a jump at one instant; 0 for a path that holds).
+double maxSpeed(const TimedPath& path) {
+  double v = 0.0;
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    const double d = std::hypot(path[k].x - path[k - 1].x, path[k].y - path[k - 1].y);
+    const double dt = path[k].t - path[k - 1].t;
+    if (d > 0.0) {
+      v = std::max(v, dt > 0.0 ? d / dt : std::numeric_limits<double>::infinity());
+    }
+  }
+  return v;
+}
+
 }  // namespace
+
+PlannedFootprints plannedFootprints(const std::vector<Pose>& poses,
+                                    const FootprintTables& tables,
+                                    const geometry::GridSpec& spec,
+                                    const VisibilityCache* visibility) {
+  PlannedFootprints out;
+  for (const Pose& p : poses) {
+    out.poses.push_back(p.cell);
+    forEachFootprintCell(tables, spec, visibility, p, [&](int i) { out.cells.push_back(i); });
+    out.ends.push_back(static_cast<int>(out.cells.size()));
+  }
+  return out;
+}
 
 RewardEvaluator::RewardEvaluator(const WorldModel& world,
                                  const FootprintTables& tables,
@@ -42,6 +96,16 @@ RewardEvaluator::RewardEvaluator(const WorldModel& world,
     : world_(world), tables_(tables), params_(params) {
   seen_.assign(static_cast<std::size_t>(world_.spec().cellCount()), 0U);
   s4_norm_ = 2.0 * params_.horizon * std::max(1, tables_.maxLeadingEdge());
+  const double comm_sq = params_.comm_range_m * params_.comm_range_m;
+  comm_sq_below_ = comm_sq * (1.0 - 1e-9);
+  comm_sq_above_ = comm_sq * (1.0 + 1e-9);
+  int footprint_reach = 0;
+  for (int h = 0; h < kHeadingCount; ++h) {
+    for (const Offset o : tables_.footprint(h)) {
+      footprint_reach = std::max({footprint_reach, std::abs(o.drow), std::abs(o.dcol)});
+    }
+  }
+  stamp_reach_ = params_.horizon + 2 * footprint_reach;
   // Prefixes of up to L − 1 turns (the full plan is the optimizers' own cache), at most
   // 3^7 = 2187 nodes on the deepest level.
   memo_depth_ = params_.memoize_prefixes ? std::clamp(params_.horizon - 1, 0, kMaxMemoDepth) : 0;
@@ -82,24 +146,9 @@ void RewardEvaluator::begin(const Pose& start,
   }
   call_epoch_ = ++eval_epoch_;
   memo_cells_.clear();
-  const int rows = world_.rows();
-  const int cols = world_.cols();
-  auto stamp = [&](const Pose& pose) {
-    for (const Offset o : tables_.footprint(pose.heading)) {
-      const int r = pose.cell.row + o.drow;
-      const int c = pose.cell.col + o.dcol;
-      if (r >= 0 && r < rows && c >= 0 && c < cols &&
-          (params_.visibility == nullptr || params_.visibility->visible(pose.cell, {r, c}))) {
-        seen_[static_cast<std::size_t>(r * cols + c)] = call_epoch_;
-      }
-    }
-  };
-  stamp(start);
+  stampFootprints();
   base_cursor_.assign(neighbours_.size(), 0);
   for (std::size_t n = 0; n < neighbours_.size(); ++n) {
-    for (const Pose& p : neighbours_[n]->planned_poses) {
-      stamp(p);
-    }
     const TimedPath& path = neighbours_[n]->path;
     int k = 0;
     while (k + 1 < static_cast<int>(path.size()) && path[k + 1].t <= start.time_s) {
@@ -108,26 +157,52 @@ void RewardEvaluator::begin(const Pose& start,
     base_cursor_[n] = k;
   }
   cursor_ = base_cursor_;
+  classifyNeighbours();
+}
 
-  // Any plan stays within reach = L·√2·cell of the start (plus the UAV's own cell centre).
-  // Neighbours whose whole path is farther than d_1 + reach cannot violate S1, and those
-  // whose whole path lies within d_2 − reach keep S2 connected: skip their per-step checks.
-  const double reach = params_.horizon * std::sqrt(2.0) * world_.spec().cell_size;
-  const Eigen::Vector2d s0 = geometry::cellCenter(world_.spec(), start.cell);
-  check_.assign(neighbours_.size(), 1);
-  always_connected_ = false;
-  std::vector<std::uint8_t>& sep_needed = sep_needed_;
-  std::vector<std::uint8_t>& never = never_connected_;
-  sep_needed.assign(neighbours_.size(), 1);
-  never.assign(neighbours_.size(), 0);
-  for (std::size_t n = 0; n < neighbours_.size(); ++n) {
-    const TimedPath& path = neighbours_[n]->path;
-    if (path.empty()) {
-      sep_needed[n] = 0;
-      never[n] = 1;
+/// Marks the cells seen already for this call: the footprint at the start and the cells the
+/// neighbours' plans will observe. Planned poses too far from the start for any plan of this
+/// call to reach their cells are left out (evaluate never reads those cells).
+void RewardEvaluator::stampFootprints() {
+  forEachFootprintCell(tables_, world_.spec(), params_.visibility, start_,
+                       [&](int i) { seen_[static_cast<std::size_t>(i)] = call_epoch_; });
+  for (const NeighbourPlan* nb : neighbours_) {
+    if (!nb->planned) {
       continue;
     }
-    double dmin = std::numeric_limits<double>::infinity();
+    const PlannedFootprints& f = *nb->planned;
+    int first = 0;
+    for (std::size_t k = 0; k < f.poses.size(); ++k) {
+      const int last = f.ends[k];
+      if (chebyshev(f.poses[k], start_.cell) <= stamp_reach_) {
+        for (int c = first; c < last; ++c) {
+          seen_[static_cast<std::size_t>(f.cells[static_cast<std::size_t>(c)])] = call_epoch_;
+        }
+      }
+      first = last;
+    }
+  }
+}
+
+/// Decides per neighbour, from the distance of its path to the start, which per-step checks
+/// evaluate() needs. During step k of a plan the UAV is within k·√2·cell of the start (reach =
+/// L·√2·cell for the whole plan). Neighbours whose whole path is farther than d_1 + reach cannot
+/// violate S1, and those whose whole path lies within d_2 − reach keep S2 connected: no per-step
+/// checks for them. A neighbour's S1 check starts at the first step that could bring the UAV
+/// within d_1 of its path (1 mm of room, see kSeparationMargin).
+void RewardEvaluator::classifyNeighbours() {
+  const double step_reach = std::sqrt(2.0) * world_.spec().cell_size;
+  const double reach = params_.horizon * step_reach;
+  const Eigen::Vector2d s0 = geometry::cellCenter(world_.spec(), start_.cell);
+  const std::size_t count = neighbours_.size();
+  sep_needed_.assign(count, 1);
+  max_speed_.assign(count, 0.0);
+  separation_watch_.clear();
+  connection_watch_.clear();
+  std::vector<double> dmin(count, std::numeric_limits<double>::infinity());
+  always_connected_ = false;
+  for (std::size_t n = 0; n < count; ++n) {
+    const TimedPath& path = neighbours_[n]->path;
     double dmax = 0.0;
     for (std::size_t k = 0; k < path.size(); ++k) {
       const Eigen::Vector2d p(path[k].x, path[k].y);
@@ -137,19 +212,89 @@ void RewardEvaluator::begin(const Pose& start,
         const Eigen::Vector2d d = q - p;
         const double dd = d.squaredNorm();
         const double tau = dd > 0.0 ? std::clamp((s0 - p).dot(d) / dd, 0.0, 1.0) : 0.0;
-        dmin = std::min(dmin, (p + tau * d - s0).norm());
+        dmin[n] = std::min(dmin[n], (p + tau * d - s0).norm());
       } else {
-        dmin = std::min(dmin, (p - s0).norm());
+        dmin[n] = std::min(dmin[n], (p - s0).norm());
       }
     }
-    sep_needed[n] = dmin > params_.separation_m + reach ? 0 : 1;
-    never[n] = dmin > params_.comm_range_m + reach ? 1 : 0;
-    always_connected_ = always_connected_ || dmax + reach <= params_.comm_range_m;
+    max_speed_[n] = maxSpeed(path);
+    sep_needed_[n] = path.empty() || dmin[n] > params_.separation_m + reach ? 0 : 1;
+    always_connected_ = always_connected_ || (!path.empty() && dmax + reach <= params_.comm_range_m);
   }
-  for (std::size_t n = 0; n < neighbours_.size(); ++n) {
-    const bool s2_needed = !always_connected_ && never[n] == 0;
-    check_[n] = (sep_needed[n] != 0 || s2_needed) ? 1 : 0;
+  for (std::size_t n = 0; n < count; ++n) {
+    if (neighbours_[n]->path.empty()) {
+      continue;
+    }
+    const bool never_connected = dmin[n] > params_.comm_range_m + reach;
+    const bool s2_needed = !always_connected_ && !never_connected;
+    if (sep_needed_[n] == 0 && !s2_needed) {
+      continue;
+    }
+    const double room = dmin[n] - params_.separation_m - kSeparationMargin;
+    if (room < reach) {
+      const int first_step = std::max(1, static_cast<int>(std::floor(room / step_reach)) + 1);
+      separation_watch_.push_back({n, first_step});
+    } else {
+      connection_watch_.push_back({n, params_.horizon + 1});
+    }
   }
+  std::stable_sort(separation_watch_.begin(), separation_watch_.end(),
+                   [](const Watch& a, const Watch& b) { return a.first_step < b.first_step; });
+}
+
+/// Whether neighbour n comes closer than d_1 to the motion a0 → a1 (`step_m` long), given
+/// `end_sq`, their squared distance at a1's time. Over the step neither can close the gap by
+/// more than its own motion (the step; the neighbour's fastest speed × the step's time), so the
+/// exact minimum is computed only when that could bring them below d_1.
+bool RewardEvaluator::tooClose(std::size_t n, const TimedPoint& a0, const TimedPoint& a1,
+                               double step_m, double end_sq, int& cursor) const {
+  const double apart = params_.separation_m + kSeparationMargin + step_m + max_speed_[n] * (a1.t - a0.t);
+  if (end_sq >= apart * apart) {
+    return false;
+  }
+  return segmentMinDistance(a0, a1, neighbours_[n]->path, cursor) < params_.separation_m;
+}
+
+/// S2 at a step's end from the squared distance `end_sq`: the same answer as comparing its
+/// square root with d_2, which is only taken near the threshold.
+bool RewardEvaluator::withinCommRange(double end_sq) const {
+  if (end_sq < comm_sq_below_) {
+    return true;
+  }
+  if (end_sq > comm_sq_above_) {
+    return false;
+  }
+  return std::sqrt(end_sq) <= params_.comm_range_m;
+}
+
+/// S1 and S2 of step `step` (1-based) a0 → a1, `step_m` long: false when a neighbour comes
+/// closer than d_1; `connected` when one is within d_2 at a1's time (or always_connected_).
+/// Only the neighbours that can reach d_1 by this step get the S1 check; the others are asked
+/// for S2 only, and only until one of them connects. (The order does not matter: S1 fails if
+/// any neighbour fails it, S2 holds if any connects, and each neighbour keeps its own cursor.)
+bool RewardEvaluator::stepClear(int step, const TimedPoint& a0, const TimedPoint& a1,
+                                double step_m, bool& connected) {
+  connected = always_connected_;
+  std::size_t i = 0;
+  for (; i < separation_watch_.size() && separation_watch_[i].first_step <= step; ++i) {
+    const std::size_t n = separation_watch_[i].neighbour;
+    const double end_sq = segmentEndDistanceSquared(a0, a1, neighbours_[n]->path, cursor_[n]);
+    if (tooClose(n, a0, a1, step_m, end_sq, cursor_[n])) {
+      return false;
+    }
+    connected = connected || withinCommRange(end_sq);
+  }
+  auto connects = [&](const Watch& w) {
+    const std::size_t n = w.neighbour;
+    return withinCommRange(segmentEndDistanceSquared(a0, a1, neighbours_[n]->path, cursor_[n]));
+  };
+  for (; i < separation_watch_.size() && !connected; ++i) {
+    connected = connects(separation_watch_[i]);
+  }
+  for (std::size_t j = 0; j < connection_watch_.size() && !connected; ++j) {
+    connected = connects(connection_watch_[j]);
+  }
+  return true;
 }
 
 bool RewardEvaluator::stepFeasible(const Pose& pose, Turn turn) {
@@ -160,12 +305,14 @@ bool RewardEvaluator::stepFeasible(const Pose& pose, Turn turn) {
   }
   const TimedPoint a0 = pointOf(spec, pose);
   const TimedPoint a1 = pointOf(spec, next);
+  const double step_m = stepLength(next.heading, spec.cell_size);
   for (std::size_t n = 0; n < neighbours_.size(); ++n) {
     if (sep_needed_[n] == 0) {
       continue;  // provably farther than d_1 + reach
     }
     int cursor = 0;
-    if (segmentMinDistance(a0, a1, neighbours_[n]->path, cursor) < params_.separation_m) {
+    const double end_sq = segmentEndDistanceSquared(a0, a1, neighbours_[n]->path, cursor);
+    if (tooClose(n, a0, a1, step_m, end_sq, cursor)) {
       return false;
     }
   }
@@ -237,20 +384,9 @@ RewardBreakdown RewardEvaluator::evaluate(const Turn* plan) {
       break;
     }
     const TimedPoint cur = pointOf(spec, next);
-    bool connected = always_connected_;
-    for (std::size_t n = 0; n < n_neighbours; ++n) {
-      if (check_[n] == 0) {
-        continue;
-      }
-      double end_d = 0.0;
-      const double d = segmentMinDistance(prev, cur, neighbours_[n]->path, cursor_[n], &end_d);
-      if (d < params_.separation_m) {
-        feasible = false;
-        break;
-      }
-      connected = connected || end_d <= params_.comm_range_m;
-    }
-    if (!feasible) {
+    bool connected = false;
+    if (!stepClear(k + 1, prev, cur, stepLength(next.heading, spec.cell_size), connected)) {
+      feasible = false;
       break;
     }
     if (connected) {
@@ -258,6 +394,10 @@ RewardBreakdown RewardEvaluator::evaluate(const Turn* plan) {
     }
     if (turn != 0) {
       ++out.turns;
+    }
+    std::optional<VisibilityCache::From> sight;
+    if (params_.visibility != nullptr) {
+      sight = params_.visibility->from(next.cell);
     }
     for (const Offset o : tables_.leadingEdge(pose.heading, turn)) {
       const int r = next.cell.row + o.drow;
@@ -270,7 +410,7 @@ RewardBreakdown RewardEvaluator::evaluate(const Turn* plan) {
       if (s == epoch || s == pre || !world_.enterableIndex(i)) {
         continue;
       }
-      if (params_.visibility != nullptr && !params_.visibility->visible(next.cell, {r, c})) {
+      if (sight && !sight->visible({r, c})) {
         continue;  // hidden by terrain from this pose
       }
       s = epoch;

@@ -34,6 +34,14 @@ double segmentMinDistance(const TimedPoint& a0,
                           int& cursor,
                           double* end_distance = nullptr);
 
+/// The squared distance at a1.t of the same two motions: its std::sqrt is segmentMinDistance's
+/// `end_distance` bit for bit, and it is much cheaper (no search over the interval, no square
+/// root). Same `cursor` convention.
+double segmentEndDistanceSquared(const TimedPoint& a0,
+                                 const TimedPoint& a1,
+                                 const TimedPath& b,
+                                 int& cursor);
+
 /// Smallest distance between two paths over the times both exist [m] (+inf when their time
 /// spans do not overlap). Naive reference used by tests and checks.
 double pathMinDistance(const TimedPath& a, const TimedPath& b);
