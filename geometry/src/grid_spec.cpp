@@ -10,11 +10,6 @@ bool operator==(const GridSpec& a, const GridSpec& b) {
          a.cols == b.cols && a.crs_wkt == b.crs_wkt;
 }
 
-Eigen::Vector2d cellCenter(const GridSpec& spec, Cell c) {
-  return {spec.origin.x() + (c.col + 0.5) * spec.cell_size,
-          spec.origin.y() - (c.row + 0.5) * spec.cell_size};
-}
-
 Eigen::Vector2d worldToGrid(const GridSpec& spec, const Eigen::Vector2d& world) {
   return {(world.x() - spec.origin.x()) / spec.cell_size,
           (spec.origin.y() - world.y()) / spec.cell_size};

@@ -106,6 +106,16 @@ RewardEvaluator::RewardEvaluator(const WorldModel& world,
     }
   }
   stamp_reach_ = params_.horizon + 2 * footprint_reach;
+  for (int h = 0; h < kHeadingCount; ++h) {
+    for (Turn turn = -1; turn <= 1; ++turn) {
+      Edge& e = edges_[static_cast<std::size_t>(h * 3 + turn + 1)];
+      for (const Offset o : tables_.leadingEdge(h, turn)) {
+        const int memo = params_.visibility != nullptr ? params_.visibility->memoIndex(o.drow, o.dcol) : -1;
+        e.cells.push_back({o, o.drow * world_.cols() + o.dcol, memo});
+        e.reach = std::max({e.reach, std::abs(o.drow), std::abs(o.dcol)});
+      }
+    }
+  }
   // Prefixes of up to L − 1 turns (the full plan is the optimizers' own cache), at most
   // 3^7 = 2187 nodes on the deepest level.
   memo_depth_ = params_.memoize_prefixes ? std::clamp(params_.horizon - 1, 0, kMaxMemoDepth) : 0;
@@ -199,6 +209,8 @@ void RewardEvaluator::classifyNeighbours() {
   max_speed_.assign(count, 0.0);
   separation_watch_.clear();
   connection_watch_.clear();
+  gaps_.assign(count, Gap{});
+  start_gap_.assign(count, 0.0);
   std::vector<double> dmin(count, std::numeric_limits<double>::infinity());
   always_connected_ = false;
   for (std::size_t n = 0; n < count; ++n) {
@@ -218,6 +230,9 @@ void RewardEvaluator::classifyNeighbours() {
       }
     }
     max_speed_[n] = maxSpeed(path);
+    if (!path.empty()) {
+      start_gap_[n] = (positionAt(path, start_.time_s) - s0).norm();
+    }
     sep_needed_[n] = path.empty() || dmin[n] > params_.separation_m + reach ? 0 : 1;
     always_connected_ = always_connected_ || (!path.empty() && dmax + reach <= params_.comm_range_m);
   }
@@ -242,14 +257,20 @@ void RewardEvaluator::classifyNeighbours() {
                    [](const Watch& a, const Watch& b) { return a.first_step < b.first_step; });
 }
 
-/// Whether neighbour n comes closer than d_1 to the motion a0 → a1 (`step_m` long), given
-/// `end_sq`, their squared distance at a1's time. Over the step neither can close the gap by
-/// more than its own motion (the step; the neighbour's fastest speed × the step's time), so the
-/// exact minimum is computed only when that could bring them below d_1.
+/// Whether neighbour n comes closer than d_1 to the motion a0 → a1 during the step, given
+/// `end_sq`, their squared distance at a1's time, `gap`, a lower bound of their distance at
+/// a0's time (−inf if unknown), and `closing`, the most the step can change their distance
+/// (the step's length plus the neighbour's fastest speed × the step's time). Along the step the
+/// distance stays ≥ end − closing, and ≥ (gap + end − closing) / 2 (a point closer than that
+/// could not be reached from both ends), so the exact minimum is only computed when neither
+/// bound keeps them d_1 + 1 mm apart.
 bool RewardEvaluator::tooClose(std::size_t n, const TimedPoint& a0, const TimedPoint& a1,
-                               double step_m, double end_sq, int& cursor) const {
-  const double apart = params_.separation_m + kSeparationMargin + step_m + max_speed_[n] * (a1.t - a0.t);
-  if (end_sq >= apart * apart) {
+                               double closing, double gap, double end_sq, int& cursor) const {
+  const double apart = params_.separation_m + kSeparationMargin;
+  if (end_sq >= (apart + closing) * (apart + closing)) {
+    return false;
+  }
+  if (gap + std::sqrt(end_sq) - closing >= 2.0 * apart) {
     return false;
   }
   return segmentMinDistance(a0, a1, neighbours_[n]->path, cursor) < params_.separation_m;
@@ -267,32 +288,57 @@ bool RewardEvaluator::withinCommRange(double end_sq) const {
   return std::sqrt(end_sq) <= params_.comm_range_m;
 }
 
-/// S1 and S2 of step `step` (1-based) a0 → a1, `step_m` long: false when a neighbour comes
-/// closer than d_1; `connected` when one is within d_2 at a1's time (or always_connected_).
-/// Only the neighbours that can reach d_1 by this step get the S1 check; the others are asked
-/// for S2 only, and only until one of them connects. (The order does not matter: S1 fails if
-/// any neighbour fails it, S2 holds if any connects, and each neighbour keeps its own cursor.)
+/// S1 and S2 of step `step` (1-based) a0 → a1, `step_m` long, after `travelled` metres of the
+/// plan: false when a neighbour comes closer than d_1; `connected` when one is within d_2 at
+/// a1's time (or always_connected_). Only the neighbours that can reach d_1 by this step get
+/// the S1 check, and of those only the ones a lower bound of their distance at a0 does not keep
+/// apart for the whole step: the distance at the call's start less what both flew since, or
+/// their distance at the end of the previous step when this evaluation computed it. The others
+/// are asked for S2 only, and only until one of them connects. (The order does not matter: S1
+/// fails if any neighbour fails it, S2 holds if any connects, each neighbour has its cursor.)
 bool RewardEvaluator::stepClear(int step, const TimedPoint& a0, const TimedPoint& a1,
-                                double step_m, bool& connected) {
+                                double step_m, double travelled, bool& connected) {
   connected = always_connected_;
+  const std::uint64_t serial = ++step_serial_;
+  const double apart = params_.separation_m + kSeparationMargin;
+  const double elapsed = a0.t - start_.time_s;
+  auto endSq = [&](std::size_t n) {
+    Gap& g = gaps_[n];
+    g.end_sq = segmentEndDistanceSquared(a0, a1, neighbours_[n]->path, cursor_[n]);
+    g.serial = serial;
+    return g.end_sq;
+  };
   std::size_t i = 0;
   for (; i < separation_watch_.size() && separation_watch_[i].first_step <= step; ++i) {
     const std::size_t n = separation_watch_[i].neighbour;
-    const double end_sq = segmentEndDistanceSquared(a0, a1, neighbours_[n]->path, cursor_[n]);
-    if (tooClose(n, a0, a1, step_m, end_sq, cursor_[n])) {
+    const double closing = step_m + max_speed_[n] * (a1.t - a0.t);
+    const double need = apart + closing;  // a distance at a0 this large keeps them apart
+    double gap = start_gap_[n] - travelled - max_speed_[n] * elapsed;
+    const Gap& before = gaps_[n];
+    const bool known = before.serial == serial - 1;  // the distance at a0 itself, squared
+    if (gap >= need || (known && before.end_sq >= need * need)) {
+      continue;  // cannot come within d_1 during this step; S2 below if needed
+    }
+    if (known) {
+      gap = std::max(gap, std::sqrt(before.end_sq));
+    }
+    const double end_sq = endSq(n);
+    if (tooClose(n, a0, a1, closing, gap, end_sq, cursor_[n])) {
       return false;
     }
     connected = connected || withinCommRange(end_sq);
   }
-  auto connects = [&](const Watch& w) {
-    const std::size_t n = w.neighbour;
-    return withinCommRange(segmentEndDistanceSquared(a0, a1, neighbours_[n]->path, cursor_[n]));
-  };
+  for (std::size_t j = 0; j < i && !connected; ++j) {
+    const std::size_t n = separation_watch_[j].neighbour;
+    if (gaps_[n].serial != serial) {
+      connected = withinCommRange(endSq(n));
+    }
+  }
   for (; i < separation_watch_.size() && !connected; ++i) {
-    connected = connects(separation_watch_[i]);
+    connected = withinCommRange(endSq(separation_watch_[i].neighbour));
   }
   for (std::size_t j = 0; j < connection_watch_.size() && !connected; ++j) {
-    connected = connects(connection_watch_[j]);
+    connected = withinCommRange(endSq(connection_watch_[j].neighbour));
   }
   return true;
 }
@@ -312,26 +358,78 @@ bool RewardEvaluator::stepFeasible(const Pose& pose, Turn turn) {
     }
     int cursor = 0;
     const double end_sq = segmentEndDistanceSquared(a0, a1, neighbours_[n]->path, cursor);
-    if (tooClose(n, a0, a1, step_m, end_sq, cursor)) {
+    const double closing = step_m + max_speed_[n] * (a1.t - a0.t);
+    if (tooClose(n, a0, a1, closing, -std::numeric_limits<double>::infinity(), end_sq, cursor)) {
       return false;
     }
   }
   return true;
 }
 
+/// HC and ΔC of one step (Eq. 5): the cells of `edge` (the step's leading edge) around `cell`
+/// that are on the map, enterable, not seen before this evaluation (start footprint, the
+/// neighbours' plans; stamp call_epoch_), not counted by it yet (stamp `epoch`) and in line of
+/// sight, in the edge's order. They are stamped `epoch`, and recorded for the prefix memo when
+/// `record`. The hot loop of the reward: offsets come as grid-index differences, and only an
+/// edge that may leave the map is checked cell by cell.
+void RewardEvaluator::countLeadingEdge(const Edge& edge, geometry::Cell cell, std::uint32_t epoch,
+                                       bool record, double& hc, double& dc) {
+  const int rows = world_.rows();
+  const int cols = world_.cols();
+  const std::uint32_t pre = call_epoch_;
+  const double inv_tau = params_.threshold > 0.0 ? 1.0 / params_.threshold : 0.0;
+  // Raw arrays: the stores to seen_ would otherwise make the compiler reload every vector.
+  std::uint32_t* seen = seen_.data();
+  const std::uint8_t* blocked = world_.blockedData();
+  const float* probability = world_.probabilityData();
+  const std::int32_t* looks = world_.looksData();
+  std::optional<VisibilityCache::From> sight;
+  if (params_.visibility != nullptr) {
+    sight = params_.visibility->from(cell);
+  }
+  const bool on_map = cell.row >= edge.reach && cell.row + edge.reach < rows &&
+                      cell.col >= edge.reach && cell.col + edge.reach < cols;
+  const int base = cell.row * cols + cell.col;
+  double high = hc;  // the same sums, in the same order, kept in registers
+  double unseen = dc;
+  for (const EdgeCell& e : edge.cells) {
+    const int r = cell.row + e.offset.drow;
+    const int c = cell.col + e.offset.dcol;
+    if (!on_map && (r < 0 || r >= rows || c < 0 || c >= cols)) {
+      continue;
+    }
+    const int i = base + e.linear;
+    if (seen[i] == epoch || seen[i] == pre || blocked[i] != 0) {
+      continue;
+    }
+    if (sight && !sight->visible({r, c}, e.memo)) {
+      continue;  // hidden by terrain from this pose
+    }
+    seen[i] = epoch;
+    if (record) {
+      memo_cells_.push_back(i);
+    }
+    const double p = probability[i];
+    high += inv_tau > 0.0 ? std::min(1.0, p * inv_tau) : (p > 0.0 ? 1.0 : 0.0);
+    if (looks[i] == 0) {
+      unseen += 1.0;
+    }
+  }
+  hc = high;
+  dc = unseen;
+}
+
 RewardBreakdown RewardEvaluator::evaluate(const Turn* plan) {
   RewardBreakdown out;
   const geometry::GridSpec& spec = world_.spec();
-  const int rows = spec.rows;
-  const int cols = spec.cols;
   const int horizon = params_.horizon;
   const std::uint32_t epoch = ++eval_epoch_;
   const std::uint32_t pre = call_epoch_;
   std::copy(base_cursor_.begin(), base_cursor_.end(), cursor_.begin());
+  ++step_serial_;  // no step of an earlier evaluation is this one's previous step
 
   out.inside = world_.prior(start_.cell) > params_.threshold;
   const RewardWeights& w = out.inside ? params_.inside : params_.outside;
-  const double inv_tau = params_.threshold > 0.0 ? 1.0 / params_.threshold : 0.0;
   const std::size_t n_neighbours = neighbours_.size();
 
   Pose pose = start_;
@@ -339,6 +437,7 @@ RewardBreakdown RewardEvaluator::evaluate(const Turn* plan) {
   bool feasible = true;
   double hc = 0.0;
   double dc = 0.0;
+  double travelled = 0.0;  // length of the steps flown so far [m]
   // Resume after the longest prefix of `plan` memoized in this call (see PrefixState): its
   // state, and its counted cells stamped again for this evaluation.
   std::array<std::size_t, kMaxMemoDepth + 1> node{};
@@ -357,10 +456,13 @@ RewardBreakdown RewardEvaluator::evaluate(const Turn* plan) {
     }
   }
   if (k0 > 0) {
+    std::uint32_t* seen = seen_.data();
+    const int* cells = memo_cells_.data();
     for (int k = 1; k <= k0; ++k) {
       const PrefixState& m = memo_[node[static_cast<std::size_t>(k)]];
-      for (int c = m.cells_begin; c < m.cells_end; ++c) {
-        seen_[static_cast<std::size_t>(memo_cells_[static_cast<std::size_t>(c)])] = epoch;
+      const int end = m.cells_end;
+      for (int c = m.cells_begin; c < end; ++c) {
+        seen[cells[c]] = epoch;
       }
     }
     const PrefixState& m = memo_[node[static_cast<std::size_t>(k0)]];
@@ -368,6 +470,7 @@ RewardBreakdown RewardEvaluator::evaluate(const Turn* plan) {
     hc = m.hc;
     dc = m.dc;
     connected_steps = m.connected_steps;
+    travelled = m.travelled;
     out.turns = m.turns;
     out.steps = k0;
   }
@@ -384,45 +487,20 @@ RewardBreakdown RewardEvaluator::evaluate(const Turn* plan) {
       break;
     }
     const TimedPoint cur = pointOf(spec, next);
+    const double step_m = stepLength(next.heading, spec.cell_size);
     bool connected = false;
-    if (!stepClear(k + 1, prev, cur, stepLength(next.heading, spec.cell_size), connected)) {
+    if (!stepClear(k + 1, prev, cur, step_m, travelled, connected)) {
       feasible = false;
       break;
     }
+    travelled += step_m;
     if (connected) {
       ++connected_steps;
     }
     if (turn != 0) {
       ++out.turns;
     }
-    std::optional<VisibilityCache::From> sight;
-    if (params_.visibility != nullptr) {
-      sight = params_.visibility->from(next.cell);
-    }
-    for (const Offset o : tables_.leadingEdge(pose.heading, turn)) {
-      const int r = next.cell.row + o.drow;
-      const int c = next.cell.col + o.dcol;
-      if (r < 0 || r >= rows || c < 0 || c >= cols) {
-        continue;
-      }
-      const int i = r * cols + c;
-      std::uint32_t& s = seen_[static_cast<std::size_t>(i)];
-      if (s == epoch || s == pre || !world_.enterableIndex(i)) {
-        continue;
-      }
-      if (sight && !sight->visible({r, c})) {
-        continue;  // hidden by terrain from this pose
-      }
-      s = epoch;
-      if (k < memo_depth_) {
-        memo_cells_.push_back(i);
-      }
-      const double p = world_.probabilityAt(i);
-      hc += inv_tau > 0.0 ? std::min(1.0, p * inv_tau) : (p > 0.0 ? 1.0 : 0.0);
-      if (world_.looksAt(i) == 0) {
-        dc += 1.0;
-      }
-    }
+    countLeadingEdge(edge(pose.heading, turn), next.cell, epoch, k < memo_depth_, hc, dc);
     ++out.steps;
     pose = next;
     prev = cur;
@@ -433,6 +511,7 @@ RewardBreakdown RewardEvaluator::evaluate(const Turn* plan) {
       m.hc = hc;
       m.dc = dc;
       m.connected_steps = connected_steps;
+      m.travelled = travelled;
       m.turns = out.turns;
       m.cells_begin = cells_begin;
       m.cells_end = static_cast<int>(memo_cells_.size());

@@ -32,6 +32,16 @@ std::uint8_t* VisibilityCache::blockOf(geometry::Cell uav) const {
   return block.get();
 }
 
+/// No source: everything is visible. Otherwise a UAV off the grid or a target beyond reach:
+/// asked of the source every time.
+bool VisibilityCache::From::uncached(geometry::Cell target) const {
+  if (!cache_->source_) {
+    return true;
+  }
+  ++cache_->ray_casts_;
+  return cache_->source_->visible(uav_, target);
+}
+
 bool VisibilityCache::visible(geometry::Cell uav, geometry::Cell target) const {
   return from(uav).visible(target);
 }

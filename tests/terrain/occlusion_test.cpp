@@ -45,11 +45,39 @@ TEST(OcclusionCache, AsksEachPairOnceAndAnswersLikeItsSource) {
     const Cell u{test::uniformInt(rng, 0, 29), test::uniformInt(rng, 0, 29)};
     const Cell t{u.row + test::uniformInt(rng, -4, 4), u.col + test::uniformInt(rng, -4, 4)};
     const CountingSight plain;
-    ASSERT_EQ(cache.visible(u, t), plain.visible(u, t));
+    if (k % 2 == 0) {
+      ASSERT_EQ(cache.visible(u, t), plain.visible(u, t));
+    } else {  // the footprint loops' way: one view per UAV cell, memo index given
+      VisibilityCache::From sight = cache.from(u);
+      ASSERT_EQ(sight.visible(t, cache.memoIndex(t.row - u.row, t.col - u.col)), plain.visible(u, t));
+      ASSERT_EQ(sight.visible(t), plain.visible(u, t));
+    }
   }
   for (const auto& [pair, n] : source->calls) ASSERT_EQ(n, 1);
   EXPECT_EQ(cache.rayCasts(), static_cast<std::int64_t>(source->calls.size()));
   EXPECT_LT(cache.rayCasts(), cache.queries());
+}
+
+// Targets beyond the memo's reach and UAV cells off the grid are asked of the source each time.
+TEST(OcclusionCache, BeyondReachAndOffTheGridGoToTheSourceEveryTime) {
+  GridSpec spec;
+  spec.rows = 10;
+  spec.cols = 10;
+  spec.cell_size = 100;
+  auto source = std::make_shared<CountingSight>();
+  source->cols = spec.cols;
+  VisibilityCache cache(source, spec, 2);
+  EXPECT_EQ(cache.memoIndex(3, 0), -1);
+  EXPECT_EQ(cache.memoIndex(-2, 2), 4);
+  const CountingSight plain;
+  for (int k = 0; k < 3; ++k) {
+    VisibilityCache::From sight = cache.from({5, 5});
+    EXPECT_EQ(sight.visible({9, 5}), plain.visible({5, 5}, {9, 5}));
+    VisibilityCache::From outside = cache.from({-1, 5});
+    EXPECT_EQ(outside.visible({0, 5}), plain.visible({-1, 5}, {0, 5}));
+  }
+  EXPECT_EQ(cache.rayCasts(), 6);
+  EXPECT_EQ(cache.queries(), 6);
 }
 
 MissionConfig smallMission(int uavs, double minutes, double altitude_m) {

@@ -46,7 +46,11 @@ struct GridSpec {
 };
 
 /// World centre of a cell [m, grid CRS]. Defined for any cell, inside the grid or not.
-Eigen::Vector2d cellCenter(const GridSpec& spec, Cell c);
+/// Inline: the planner asks for it in its innermost loops.
+inline Eigen::Vector2d cellCenter(const GridSpec& spec, Cell c) {
+  return {spec.origin.x() + (c.col + 0.5) * spec.cell_size,
+          spec.origin.y() - (c.row + 0.5) * spec.cell_size};
+}
 
 /// The cell holding a world point, or nullopt when the point lies outside the grid.
 std::optional<Cell> cellAt(const GridSpec& spec, const Eigen::Vector2d& world);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -133,11 +134,26 @@ class RewardEvaluator {
  private:
   void stampFootprints();
   void classifyNeighbours();
-  bool tooClose(std::size_t n, const TimedPoint& a0, const TimedPoint& a1, double step_m,
-                double end_sq, int& cursor) const;
+  bool tooClose(std::size_t n, const TimedPoint& a0, const TimedPoint& a1, double closing,
+                double gap, double end_sq, int& cursor) const;
   bool withinCommRange(double end_sq) const;
+  /// A leading edge prepared for this map and memo (see countLeadingEdge).
+  struct EdgeCell {
+    Offset offset;
+    int linear = 0;  ///< the offset as a grid index difference (drow·cols + dcol)
+    int memo = -1;   ///< VisibilityCache::memoIndex of the offset (−1 without a cache)
+  };
+  struct Edge {
+    std::vector<EdgeCell> cells;  ///< FootprintTables::leadingEdge, in its order
+    int reach = 0;                ///< largest |drow|, |dcol|
+  };
+  const Edge& edge(int heading_before, Turn turn) const {
+    return edges_[static_cast<std::size_t>(heading_before * 3 + turn + 1)];
+  }
+  void countLeadingEdge(const Edge& edge, geometry::Cell cell, std::uint32_t epoch, bool record,
+                        double& hc, double& dc);
   bool stepClear(int step, const TimedPoint& a0, const TimedPoint& a1, double step_m,
-                 bool& connected);
+                 double travelled, bool& connected);
 
   const WorldModel& world_;
   const FootprintTables& tables_;
@@ -145,6 +161,7 @@ class RewardEvaluator {
   /// Chebyshev distance [cells] from the start beyond which a neighbour's planned pose cannot
   /// share a footprint cell with any plan of this call (L steps + two footprint reaches).
   int stamp_reach_ = 0;
+  std::array<Edge, kHeadingCount * 3> edges_;
   Pose start_;
   std::vector<const NeighbourPlan*> neighbours_;
   std::vector<int> base_cursor_;
@@ -161,6 +178,16 @@ class RewardEvaluator {
   };
   std::vector<Watch> separation_watch_;
   std::vector<Watch> connection_watch_;
+  std::vector<double> start_gap_;  ///< per neighbour: its distance to the start at the start [m]
+  /// Per neighbour, during one evaluation: its squared distance at the end of the step with
+  /// serial number `serial` (step_serial_ counts the steps of all evaluations; an evaluation
+  /// skips one number, so its first step has no previous one).
+  struct Gap {
+    std::uint64_t serial = 0;
+    double end_sq = 0.0;
+  };
+  std::vector<Gap> gaps_;
+  std::uint64_t step_serial_ = 0;
   bool always_connected_ = false;  ///< some neighbour stays within d_2 whatever the plan
   bool others_working_ = false;
   AllocationView share_;
@@ -187,6 +214,7 @@ class RewardEvaluator {
     double hc = 0.0;
     double dc = 0.0;
     int connected_steps = 0;
+    double travelled = 0.0;  ///< length of the k steps [m]
     int turns = 0;
     int cells_begin = 0;  ///< this step's counted cells: memo_cells_[cells_begin, cells_end)
     int cells_end = 0;

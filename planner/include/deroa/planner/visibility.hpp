@@ -47,16 +47,35 @@ class VisibilityCache final : public LineOfSight {
   /// with the UAV cell's memo block found once.
   class From {
    public:
-    bool visible(geometry::Cell target);
+    bool visible(geometry::Cell target) {
+      return visible(target, cache_->memoIndex(target.row - uav_.row, target.col - uav_.col));
+    }
+    /// The same, with `memo_index` = memoIndex(target − UAV cell) computed by the caller.
+    bool visible(geometry::Cell target, int memo_index);
 
    private:
     friend class VisibilityCache;
-    From(const VisibilityCache& cache, geometry::Cell uav) : cache_(&cache), uav_(uav) {}
+    From(const VisibilityCache& cache, geometry::Cell uav)
+        : cache_(&cache),
+          uav_(uav),
+          memo_(cache.source_ && uav.row >= 0 && uav.row < cache.rows_ && uav.col >= 0 &&
+                uav.col < cache.cols_) {}
+    bool uncached(geometry::Cell target) const;
     const VisibilityCache* cache_;
     geometry::Cell uav_;
+    bool memo_;                      // a source, and the UAV cell on the grid
     std::uint8_t* block_ = nullptr;  // found on the first query that uses the memo
   };
   From from(geometry::Cell uav) const { return From(*this, uav); }
+
+  /// Where the pair (UAV cell, UAV cell + (drow, dcol)) sits in a UAV cell's memo block, or −1
+  /// for targets beyond reach (never memoized).
+  int memoIndex(int drow, int dcol) const {
+    if (std::abs(drow) > reach_ || std::abs(dcol) > reach_) {
+      return -1;
+    }
+    return (drow + reach_) * side_ + (dcol + reach_);
+  }
 
   std::int64_t queries() const { return queries_; }      ///< calls to visible()
   std::int64_t rayCasts() const { return ray_casts_; }   ///< calls passed on to the source
@@ -79,32 +98,23 @@ class VisibilityCache final : public LineOfSight {
   mutable std::int64_t cached_cells_ = 0;
 };
 
-inline bool VisibilityCache::From::visible(geometry::Cell target) {
-  const VisibilityCache& c = *cache_;
-  ++c.queries_;
-  const int dr = target.row - uav_.row;
-  const int dc = target.col - uav_.col;
-  if (!c.source_) {
-    return true;
-  }
-  if (std::abs(dr) > c.reach_ || std::abs(dc) > c.reach_ || uav_.row < 0 || uav_.row >= c.rows_ ||
-      uav_.col < 0 || uav_.col >= c.cols_) {
-    ++c.ray_casts_;
-    return c.source_->visible(uav_, target);
+inline bool VisibilityCache::From::visible(geometry::Cell target, int memo_index) {
+  ++cache_->queries_;
+  if (!memo_ || memo_index < 0) {
+    return uncached(target);
   }
   if (block_ == nullptr) {
-    block_ = c.blockOf(uav_);
+    block_ = cache_->blockOf(uav_);
   }
-  const std::size_t k = static_cast<std::size_t>(dr + c.reach_) * static_cast<std::size_t>(c.side_) +
-                        static_cast<std::size_t>(dc + c.reach_);
+  const auto k = static_cast<std::size_t>(memo_index);
   std::uint8_t& byte = block_[k / 4];
   const int shift = static_cast<int>(k % 4) * 2;
   const auto state = static_cast<std::uint8_t>((byte >> shift) & 3U);
   if (state != kUnknownSight) {
     return state == kVisibleSight;
   }
-  ++c.ray_casts_;
-  const bool v = c.source_->visible(uav_, target);
+  ++cache_->ray_casts_;
+  const bool v = cache_->source_->visible(uav_, target);
   byte = static_cast<std::uint8_t>(byte | ((v ? kVisibleSight : kHiddenSight) << shift));
   return v;
 }

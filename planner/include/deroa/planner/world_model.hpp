@@ -53,6 +53,12 @@ class WorldModel {
   /// One observation of cell `c` (must be enterable): Bayes update Eq. 3 and look count + 1.
   void observe(geometry::Cell c, bool detected);
 
+  /// The per-cell arrays behind probabilityAt, looksAt and enterableIndex (row-major), for
+  /// loops that must not reload them after every store (the reward's inner loop).
+  const float* probabilityData() const { return probability_.data(); }
+  const std::int32_t* looksData() const { return looks_.data(); }
+  const std::uint8_t* blockedData() const { return blocked_.data(); }
+
   const DetectionModel& detectionModel() const { return model_; }
 
   /// The current map (after all updates so far) and the look counts as rasters.
