@@ -18,6 +18,7 @@ packages=(
   clang libclang-rt-14-dev        # sanitizer build and libFuzzer targets
   clang-format                    # tools/format.sh --check, run by tools/test.sh
   python3
+  parallel                        # GNU parallel: tools/cluster/scaling-parallel.sh and its CI test
 )
 
 missing=()

@@ -23,13 +23,16 @@ const char* experimentKindName(ExperimentKind kind) {
       return "quality";
     case ExperimentKind::Runtime:
       return "runtime";
+    case ExperimentKind::Scaling:
+      return "scaling";
   }
   return "robustness";
 }
 
 std::optional<ExperimentKind> parseExperimentKind(const std::string& name) {
   for (const ExperimentKind k : {ExperimentKind::Feasibility, ExperimentKind::Robustness,
-                                 ExperimentKind::Quality, ExperimentKind::Runtime}) {
+                                 ExperimentKind::Quality, ExperimentKind::Runtime,
+                                 ExperimentKind::Scaling}) {
     if (name == experimentKindName(k)) {
       return k;
     }
@@ -42,7 +45,8 @@ namespace {
 using geometry::formatNumber;
 using geometry::YamlSection;
 
-const char* const kSections[] = {"feasibility", "robustness", "quality", "runtime"};
+const char* const kSections[] = {"feasibility", "robustness", "quality", "runtime", "scaling"};
+const char* const kKindList = "feasibility, robustness, quality, runtime or scaling";
 
 /// A list of distinct values: a repeated entry would put the same seeds twice into one table
 /// cell (or one column twice); refused, naming both positions.
@@ -57,6 +61,32 @@ void checkDistinct(const std::vector<T>& values, const std::vector<YAML::Node>& 
       }
     }
   }
+}
+
+/// "file:line:col" of `n` (the file alone when the node has no position).
+std::string positionOf(const YamlSection& s, const YAML::Node& n) {
+  const YAML::Mark m = n.IsDefined() ? n.Mark() : YAML::Mark::null_mark();
+  if (m.line < 0) return s.source();
+  return s.source() + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+}
+
+/// A list of whole numbers in [1, max], each remembered with its position in `positions`.
+std::vector<int> countsOf(const YamlSection& e, const std::string& key, long long max,
+                          std::map<std::string, std::string>& positions) {
+  const std::vector<YAML::Node> nodes = e.list(key, "integers");
+  std::vector<int> out;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const std::string at = e.keyPath(key) + "[" + std::to_string(i) + "]";
+    const long long n = e.integerAt(nodes[i], at);
+    if (n < 1 || n > max) {
+      e.failAt(nodes[i], at, "must be >= 1" + (max < 1000000 ? " and <= " + std::to_string(max) : std::string()) +
+                                 ", found " + std::to_string(n));
+    }
+    out.push_back(static_cast<int>(n));
+    positions[at] = positionOf(e, nodes[i]);
+  }
+  checkDistinct(out, nodes, e, key);
+  return out;
 }
 
 std::vector<std::string> plannersOf(const YamlSection& s, const std::string& key) {
@@ -78,12 +108,12 @@ ExperimentKind kindOf(const YamlSection& root, std::optional<ExperimentKind> ask
   const auto name = root.text("kind");
   if (!name) {
     if (asked) return *asked;
-    throw InputError(root.source(), "key 'kind' is missing: name the experiment (feasibility, "
-                                    "robustness, quality or runtime)");
+    throw InputError(root.source(), std::string("key 'kind' is missing: name the experiment (") +
+                                        kKindList + ")");
   }
   const std::optional<ExperimentKind> kind = parseExperimentKind(*name);
   if (!kind) {
-    root.failKey("kind", "must be feasibility, robustness, quality or runtime, found '" + *name + "'");
+    root.failKey("kind", std::string("must be ") + kKindList + ", found '" + *name + "'");
   }
   if (asked && *asked != *kind) {
     root.failKey("kind", "is '" + *name + "', but the command runs " + experimentKindName(*asked));
@@ -134,33 +164,29 @@ ExperimentConfig parseExperiment(const YamlSection& root, const std::filesystem:
   c.planners = root.has("planners") ? plannersOf(root, "planners") : plannerNames();
   int fleet = c.mission.uav_count;
   root.read("fleet_size", fleet, 1);
+  if (root.has("fleet_size")) c.positions["fleet_size"] = positionOf(root, root.get("fleet_size"));
   c.fleet_sizes = {fleet};
   for (const char* name : kSections) {
     const YamlSection e = root.child(name);
+    const bool scaling = name == std::string("scaling");
     if (name != std::string(experimentKindName(c.kind))) {
       for (const char* k : {"times_min", "time_min", "runs", "fleet_sizes", "fault_rate_per_hour",
                             "planners"}) {
         e.get(k);
       }
+      if (scaling) e.get("bases");
       e.finish();
       continue;
     }
     if (!root.has(name)) throw InputError(root.source(), "section '" + std::string(name) + "' is missing");
     c.times_min = timesOf(e, c.mission.endurance_s / 60.0);
     e.read("runs", c.runs, 1);
-    const std::vector<YAML::Node> sizes = e.list("fleet_sizes", "integers");
-    if (!sizes.empty()) {
-      c.fleet_sizes.clear();
-      for (std::size_t i = 0; i < sizes.size(); ++i) {
-        const std::string at = e.keyPath("fleet_sizes") + "[" + std::to_string(i) + "]";
-        const long long n = e.integerAt(sizes[i], at);
-        if (n < 1 || n > 1000000) {
-          e.failAt(sizes[i], at, "must be >= 1, found " + std::to_string(n));
-        }
-        c.fleet_sizes.push_back(static_cast<int>(n));
-      }
-      checkDistinct(c.fleet_sizes, sizes, e, "fleet_sizes");
+    if (scaling && !e.has("fleet_sizes")) {
+      e.failKey("fleet_sizes", "is required: the fleet sizes to sweep, e.g. [2, 10, 30, 100]");
     }
+    if (e.has("fleet_sizes")) c.fleet_sizes = countsOf(e, "fleet_sizes", 1000000, c.positions);
+    // 10000: the most bases mission.yaml's `fleet.bases: N` takes.
+    if (scaling && e.has("bases")) c.bases = countsOf(e, "bases", 10000, c.positions);
     if (e.has("planners")) c.planners = plannersOf(e, "planners");
     if (const auto rate = e.number("fault_rate_per_hour")) {
       if (!(*rate > 0.0)) {
@@ -235,6 +261,19 @@ void validateExperimentConfig(const ExperimentConfig& c, const std::string& sour
     }
   }
   distinct(c.times_min, section + ".times_min");
+  if (c.bases.empty()) {
+    bad(section + ".bases", "must list at least one number of bases");
+  }
+  for (const int b : c.bases) {
+    if (b < 1 || b > 10000) {
+      bad(section + ".bases", "must be >= 1 and <= 10000, found " + std::to_string(b));
+    }
+  }
+  distinct(c.bases, section + ".bases");
+  if (c.kind != ExperimentKind::Scaling && c.bases != std::vector<int>{1}) {
+    bad(section + ".bases", "is a dimension of the scaling experiment only (the others fly the "
+                            "mission's own bases)");
+  }
   if (c.fault_rate_per_hour &&
       (!(*c.fault_rate_per_hour > 0.0) || !std::isfinite(*c.fault_rate_per_hour))) {
     bad(section + ".fault_rate_per_hour",
@@ -260,6 +299,13 @@ std::string resolvedExperimentYaml(const ExperimentConfig& c) {
     s << (i ? ", " : "") << c.fleet_sizes[i];
   }
   s << "]\n";
+  if (c.kind == ExperimentKind::Scaling) {
+    s << "  bases: [";
+    for (std::size_t i = 0; i < c.bases.size(); ++i) {
+      s << (i ? ", " : "") << c.bases[i];
+    }
+    s << "]\n";
+  }
   if (c.fault_rate_per_hour) {
     s << "  fault_rate_per_hour: " << std::setprecision(17) << *c.fault_rate_per_hour << "\n";
   }

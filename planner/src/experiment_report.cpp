@@ -93,13 +93,21 @@ struct TableSpec {
   std::string bound_title;
 };
 
-/// One table: rows = (fleet, time), ours per planner, the limit, p-values vs DEROA, paper columns.
+/// How many bases the runs of RunSpec::bases `b` take off from: b, or for 1 the mission's own.
+int basesFlown(const MissionConfig& m, int b) {
+  if (b > 1) return b;
+  return std::max({1, m.spread_bases, static_cast<int>(m.bases.size())});
+}
+
+/// One table: rows = ([bases,] fleet, time), ours per planner, the limit, p-values vs DEROA,
+/// paper columns. The bases column only for scaling: the other experiments fly the mission's.
 std::string comparisonTable(const ExperimentConfig& c,
                             const std::vector<RunRecord>& records,
                             const TableSpec& t,
                             std::vector<std::string>& honesty) {
+  const bool by_bases = c.kind == ExperimentKind::Scaling;
   std::ostringstream s;
-  s << "### " << t.heading << "\n\n| UAVs | Time [min] |";
+  s << "### " << t.heading << "\n\n|" << (by_bases ? " Bases |" : "") << " UAVs | Time [min] |";
   for (const std::string& k : c.planners) {
     s << ' ' << title(k) << " (ours) |";
   }
@@ -118,80 +126,84 @@ std::string comparisonTable(const ExperimentConfig& c,
   if (t.paper != nullptr) {
     s << " GS (paper) | PSO (paper) | DEROA (paper) |";
   }
-  s << "\n|---|---|";
+  s << "\n|" << (by_bases ? "---|" : "") << "---|---|";
   const std::size_t cols = c.planners.size() * (has_deroa ? 2 : 1) - (has_deroa ? 1 : 0) +
                            (t.bound != nullptr ? 1 : 0) + (t.paper != nullptr ? 3 : 0);
   for (std::size_t i = 0; i < cols; ++i) {
     s << "---|";
   }
   s << "\n";
-  for (const int n : c.fleet_sizes) {
-    for (const double time : c.times_min) {
-      std::map<std::string, std::vector<double>> values;
-      std::optional<double> limit;
-      for (const RunRecord& r : records) {
-        if (r.spec.uav_count == n && std::abs(r.spec.time_min - time) < 1e-9) {
-          values[r.spec.planner].push_back(t.metric(r));
-          if (t.bound != nullptr) limit = std::max(limit.value_or(0.0), t.bound(r));
+  for (const int b : c.bases) {
+    for (const int n : c.fleet_sizes) {
+      for (const double time : c.times_min) {
+        std::map<std::string, std::vector<double>> values;
+        std::optional<double> limit;
+        for (const RunRecord& r : records) {
+          if (r.spec.uav_count == n && std::abs(r.spec.time_min - time) < 1e-9 && r.spec.bases == b) {
+            values[r.spec.planner].push_back(t.metric(r));
+            if (t.bound != nullptr) limit = std::max(limit.value_or(0.0), t.bound(r));
+          }
         }
-      }
-      s << "| " << n << " | " << geometry::formatNumber(time) << " |";
-      for (const std::string& k : c.planners) {
-        const auto& v = values[k];
-        s << ' ' << (t.with_variance ? meanVar(v) : (v.empty() ? "–" : geometry::formatFixed(mean(v), 3)))
-          << " |";
-      }
-      if (t.bound != nullptr) {
-        s << ' ' << (limit ? geometry::formatFixed(*limit, 3) : "–") << " |";
-      }
-      if (has_deroa) {
-        const auto& d = values[defaultPlannerName()];
+        const std::string where = (by_bases ? std::to_string(basesFlown(c.mission, b)) + " bases, " : "") +
+                                  std::to_string(n) + " UAVs, " + geometry::formatNumber(time) + " min";
+        s << '|' << (by_bases ? " " + std::to_string(basesFlown(c.mission, b)) + " |" : "") << ' ' << n
+          << " | " << geometry::formatNumber(time) << " |";
         for (const std::string& k : c.planners) {
-          if (k == defaultPlannerName()) {
-            continue;
-          }
-          const WelchResult w = welchTTest(d, values[k]);
-          if (!w.valid) {
-            s << " – |";
-            continue;
-          }
-          // Welch's test is undefined without spread: no p-value and no significance claimed.
-          const bool sig = !w.no_variance && w.p_value < 0.05;
-          const double diff = mean(d) - mean(values[k]);
-          const bool deroa_better = t.higher_is_better ? diff > 0 : diff < 0;
-          std::string cell = w.no_variance ? "n/a (no variance)" : geometry::formatNumber(w.p_value, 3);
-          if (sig) {
-            cell = "**" + cell + "** " + (deroa_better ? "(DEROA better)" : "(DEROA worse)");
-          }
-          s << ' ' << cell << " |";
-          // Ties are listed too: "not ahead" includes level (e.g. identical runs).
-          if (diff == 0.0) {
-            honesty.push_back(t.heading + ", " + std::to_string(n) + " UAVs, " + geometry::formatNumber(time) +
-                              " min: DEROA " + geometry::formatNumber(mean(d), 4) + " = " + title(k) + " " +
-                              geometry::formatNumber(mean(values[k]), 4) + " (tie)");
-          } else if (!deroa_better) {
-            honesty.push_back(t.heading + ", " + std::to_string(n) + " UAVs, " + geometry::formatNumber(time) +
-                              " min: DEROA " + geometry::formatNumber(mean(d), 4) + " vs " + title(k) + " " +
-                              geometry::formatNumber(mean(values[k]), 4) +
-                              (w.no_variance ? " (every run the same: no variance)"
-                               : sig ? " (significant, p = " + geometry::formatNumber(w.p_value, 3) + ")"
-                                     : " (not significant)"));
+          const auto& v = values[k];
+          s << ' ' << (t.with_variance ? meanVar(v) : (v.empty() ? "–" : geometry::formatFixed(mean(v), 3)))
+            << " |";
+        }
+        if (t.bound != nullptr) {
+          s << ' ' << (limit ? geometry::formatFixed(*limit, 3) : "–") << " |";
+        }
+        if (has_deroa) {
+          const auto& d = values[defaultPlannerName()];
+          for (const std::string& k : c.planners) {
+            if (k == defaultPlannerName()) {
+              continue;
+            }
+            const WelchResult w = welchTTest(d, values[k]);
+            if (!w.valid) {
+              s << " – |";
+              continue;
+            }
+            // Welch's test is undefined without spread: no p-value and no significance claimed.
+            const bool sig = !w.no_variance && w.p_value < 0.05;
+            const double diff = mean(d) - mean(values[k]);
+            const bool deroa_better = t.higher_is_better ? diff > 0 : diff < 0;
+            std::string cell = w.no_variance ? "n/a (no variance)" : geometry::formatNumber(w.p_value, 3);
+            if (sig) {
+              cell = "**" + cell + "** " + (deroa_better ? "(DEROA better)" : "(DEROA worse)");
+            }
+            s << ' ' << cell << " |";
+            // Ties are listed too: "not ahead" includes level (e.g. identical runs).
+            if (diff == 0.0) {
+              honesty.push_back(t.heading + ", " + where + ": DEROA " + geometry::formatNumber(mean(d), 4) +
+                                " = " + title(k) + " " + geometry::formatNumber(mean(values[k]), 4) + " (tie)");
+            } else if (!deroa_better) {
+              honesty.push_back(t.heading + ", " + where + ": DEROA " + geometry::formatNumber(mean(d), 4) +
+                                " vs " + title(k) + " " +
+                                geometry::formatNumber(mean(values[k]), 4) +
+                                (w.no_variance ? " (every run the same: no variance)"
+                                 : sig ? " (significant, p = " + geometry::formatNumber(w.p_value, 3) + ")"
+                                       : " (not significant)"));
+            }
           }
         }
-      }
-      if (t.paper != nullptr) {
-        const PaperRow* p = paperRow(t.paper, time);
-        auto cell = [&](double m, double v) {
-          return t.with_variance ? geometry::formatFixed(m, 2) + " ± (" + geometry::formatScientific(v, 2) + ")" : geometry::formatFixed(m, 2);
-        };
-        if (p != nullptr) {
-          s << ' ' << cell(p->gs_mean, p->gs_var) << " | " << cell(p->pso_mean, p->pso_var)
-            << " | " << cell(p->deroa_mean, p->deroa_var) << " |";
-        } else {
-          s << " – | – | – |";
+        if (t.paper != nullptr) {
+          const PaperRow* p = paperRow(t.paper, time);
+          auto cell = [&](double m, double v) {
+            return t.with_variance ? geometry::formatFixed(m, 2) + " ± (" + geometry::formatScientific(v, 2) + ")" : geometry::formatFixed(m, 2);
+          };
+          if (p != nullptr) {
+            s << ' ' << cell(p->gs_mean, p->gs_var) << " | " << cell(p->pso_mean, p->pso_var)
+              << " | " << cell(p->deroa_mean, p->deroa_var) << " |";
+          } else {
+            s << " – | – | – |";
+          }
         }
+        s << "\n";
       }
-      s << "\n";
     }
   }
   s << "\n";
@@ -208,7 +220,16 @@ std::string experimentMarkdown(const ExperimentConfig& c, const std::vector<RunR
   for (std::size_t i = 0; i < c.fleet_sizes.size(); ++i) {
     s << (i ? ", " : "") << c.fleet_sizes[i];
   }
-  s << " UAVs, " << c.runs << " runs per cell (seeds " << c.base_seed << ".."
+  s << " UAVs, ";
+  if (c.kind == ExperimentKind::Scaling) {
+    s << "bases ";
+    for (std::size_t i = 0; i < c.bases.size(); ++i) {
+      s << (i ? ", " : "") << basesFlown(m, c.bases[i]);
+    }
+    s << " (1: the mission's base, fleet.base_xy or the map centre; k: fleet.bases: k, the "
+         "centres of k near-square parts of the map; UAV i takes off from base i mod k), ";
+  }
+  s << c.runs << " runs per cell (seeds " << c.base_seed << ".."
     << c.base_seed + static_cast<std::uint64_t>(c.runs) - 1
     << ", the same seeds — targets and faults — for every planner), faults: "
     << (c.fault_rate_per_hour ? "random, " + geometry::formatNumber(*c.fault_rate_per_hour) + " per UAV-hour"
@@ -256,6 +277,13 @@ std::string experimentMarkdown(const ExperimentConfig& c, const std::vector<RunR
     case ExperimentKind::Runtime:
       tables.push_back(
           TableSpec("Table 3: mean wall time per mission [s]", wall, false, false).withPaper(kTable3));
+      break;
+    case ExperimentKind::Scaling:
+      tables.push_back(TableSpec("Grid coverage rate (Eq. 8, fleet)", cov).withLimit(cov_bound, kSwath));
+      tables.push_back(TableSpec("Maximum target discovery probability (Eq. 9)", disc)
+                           .withLimit(disc_bound, "Best-cells limit (max over runs)"));
+      tables.emplace_back("High-probability coverage (prior p > 0.6)", hp);
+      tables.emplace_back("Mean wall time per mission [s]", wall, false, false);
       break;
     case ExperimentKind::Feasibility:
       tables.push_back(

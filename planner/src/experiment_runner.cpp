@@ -5,7 +5,10 @@
 #include <mutex>
 #include <thread>
 
+#include "deroa/geometry/error.hpp"
+#include "deroa/geometry/format.hpp"
 #include "deroa/planner/experiment.hpp"
+#include "deroa/planner/mission_setup.hpp"
 #include "deroa/planner/planner.hpp"
 
 namespace deroa::planner {
@@ -14,16 +17,19 @@ std::vector<RunSpec> experimentRuns(const ExperimentConfig& c) {
   std::vector<RunSpec> out;
   for (const int n : c.fleet_sizes) {
     for (const double t : c.times_min) {
-      for (int r = 0; r < c.runs; ++r) {
-        for (const std::string& k : c.planners) {
-          RunSpec s;
-          s.index = static_cast<int>(out.size());
-          s.planner = k;
-          s.uav_count = n;
-          s.time_min = t;
-          s.run = r;
-          s.seed = c.base_seed + static_cast<std::uint64_t>(r);
-          out.push_back(s);
+      for (const int b : c.bases) {
+        for (int r = 0; r < c.runs; ++r) {
+          for (const std::string& k : c.planners) {
+            RunSpec s;
+            s.index = static_cast<int>(out.size());
+            s.planner = k;
+            s.uav_count = n;
+            s.time_min = t;
+            s.run = r;
+            s.seed = c.base_seed + static_cast<std::uint64_t>(r);
+            s.bases = b;
+            out.push_back(s);
+          }
         }
       }
     }
@@ -51,6 +57,11 @@ MissionConfig runMission(const ExperimentConfig& c, const RunSpec& run) {
     m.uav_count = run.uav_count;
     m.starts.clear();  // spread from the base instead
   }
+  if (run.bases > 1) {
+    m.starts.clear();
+    m.bases.clear();
+    m.spread_bases = run.bases;
+  }
   if (c.fault_rate_per_hour) {
     m.fault_mode = FaultMode::Random;
     m.fault_rate_per_hour = *c.fault_rate_per_hour;
@@ -66,6 +77,38 @@ MissionConfig runMission(const ExperimentConfig& c, const RunSpec& run) {
     m.scheduled_faults = kept;
   }
   return m;
+}
+
+void checkExperimentMissions(const ExperimentConfig& c, const PlanningMap& map,
+                             int parallel_runs) {
+  if (c.times_min.empty()) return;
+  const double longest = *std::max_element(c.times_min.begin(), c.times_min.end());
+  const std::string section = experimentKindName(c.kind);
+  for (std::size_t i = 0; i < c.fleet_sizes.size(); ++i) {
+    for (const int b : c.bases) {
+      RunSpec s;
+      s.planner = c.planners.empty() ? c.mission.planner.kind : c.planners.front();
+      s.uav_count = c.fleet_sizes[i];
+      s.time_min = longest;
+      s.bases = b;
+      try {
+        (void)setUpMission(runMission(c, s), map, c.mission_path.string(), parallel_runs);
+      } catch (const InputError& e) {
+        // The entry of experiment.yaml that asked for this fleet, when it came from the file.
+        std::string key = section + ".fleet_sizes[" + std::to_string(i) + "]";
+        if (c.positions.count(key) == 0) key = "fleet_size";
+        const auto at = c.positions.find(key);
+        const std::string where = at == c.positions.end() ? "" : at->second;
+        const std::string named = at == c.positions.end() ? "" : "key '" + key + "', ";
+        const std::string bases = c.kind != ExperimentKind::Scaling ? ""
+                                  : b == 1 ? "the mission's bases, "
+                                           : std::to_string(b) + " spread bases, ";
+        throw InputError(where, "fleet size " + std::to_string(s.uav_count) + " (" + named +
+                                    bases + geometry::formatNumber(longest) +
+                                    " min) cannot fly on this map: " + e.what());
+      }
+    }
+  }
 }
 
 std::vector<RunRecord> runExperiment(const PlanningMap& map,

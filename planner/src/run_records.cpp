@@ -46,6 +46,8 @@ using Field = std::variant<int*, std::int64_t*, std::uint64_t*, double*, std::st
 struct Column {
   const char* name;
   Field (*field)(RunRecord&);
+  /// Older files end before this column; the field then keeps RunRecord's default.
+  bool optional = false;
 };
 
 const std::vector<Column>& columns() {
@@ -76,14 +78,27 @@ const std::vector<Column>& columns() {
       {"path_length_km", [](RunRecord& r) -> Field { return &r.path_length_km; }},
       {"reward_evaluations", [](RunRecord& r) -> Field { return &r.reward_evaluations; }},
       {"wall_s", [](RunRecord& r) -> Field { return &r.wall_s; }},
+      // Added after wall_s so that every earlier column keeps its position.
+      {"bases", [](RunRecord& r) -> Field { return &r.spec.bases; }, true},
   };
   return list;
 }
 
-std::string header() {
+/// The header of the first `count` columns.
+std::string header(std::size_t count) {
   std::string h;
-  for (const Column& c : columns()) h += (h.empty() ? "" : ",") + std::string(c.name);
+  for (std::size_t i = 0; i < count; ++i) h += (h.empty() ? "" : ",") + std::string(columns()[i].name);
   return h;
+}
+
+/// How many columns a file with this header line has: all of them, or all but optional
+/// trailing ones (a file of an older deroa); 0 when it is no runs.csv header.
+std::size_t columnsOfHeader(const std::string& line) {
+  for (std::size_t n = columns().size(); n > 0; --n) {
+    if (line == header(n)) return n;
+    if (!columns()[n - 1].optional) break;
+  }
+  return 0;
 }
 
 /// Numbers with 17 significant digits: they read back exactly.
@@ -119,7 +134,7 @@ void parse(const Field& f, const std::string& cell) {
 }  // namespace
 
 std::string recordsToCsv(const std::vector<RunRecord>& records) {
-  std::string s = header() + "\n";
+  std::string s = header(columns().size()) + "\n";
   for (RunRecord r : records) {
     std::string line;
     for (const Column& c : columns()) line += (line.empty() ? "" : ",") + text(c.field(r));
@@ -131,7 +146,8 @@ std::string recordsToCsv(const std::vector<RunRecord>& records) {
 std::vector<RunRecord> recordsFromCsv(const std::string& text, const std::string& source) {
   std::istringstream in(text);
   std::string line;
-  if (!std::getline(in, line) || line != header()) {
+  std::size_t count = 0;
+  if (!std::getline(in, line) || (count = columnsOfHeader(line)) == 0) {
     throw InputError(source, "not a deroa experiment CSV (unexpected header line)");
   }
   std::vector<RunRecord> out;
@@ -148,8 +164,8 @@ std::vector<RunRecord> recordsFromCsv(const std::string& text, const std::string
       f.push_back(cell);
     }
     const std::string where = source + ":" + std::to_string(line_no);
-    if (f.size() != columns().size()) {
-      throw InputError(where, "expected " + std::to_string(columns().size()) +
+    if (f.size() != count) {
+      throw InputError(where, "expected " + std::to_string(count) +
                                   " comma-separated fields, found " + std::to_string(f.size()));
     }
     RunRecord r;
@@ -157,6 +173,9 @@ std::vector<RunRecord> recordsFromCsv(const std::string& text, const std::string
       for (std::size_t i = 0; i < f.size(); ++i) parse(columns()[i].field(r), f[i]);
     } catch (const std::logic_error&) {
       throw InputError(where, "a field is not a number");
+    }
+    if (r.spec.bases < 1) {
+      throw InputError(where, "bases must be >= 1, found " + std::to_string(r.spec.bases));
     }
     if (findPlanner(r.spec.planner) == nullptr) {
       throw InputError(where, "unknown planner '" + r.spec.planner + "'");

@@ -179,6 +179,107 @@ TEST(ExperimentRunner, EveryRunStaysWithinItsLimitsAndTheTableShowsTheirMaximum)
   EXPECT_EQ(row2[2 + c.planners.size()], expected);
 }
 
+ExperimentConfig smallScaling() {
+  ExperimentConfig c = smallExperiment();
+  c.kind = ExperimentKind::Scaling;
+  c.planners = {"deroa", "lawnmower"};
+  c.fleet_sizes = {2, 3};
+  c.times_min = {20};
+  c.bases = {1, 4};
+  c.runs = 2;
+  return c;
+}
+
+TEST(ExperimentScaling, RunsSweepTheBasesAndTheirMissionsSpreadThem) {
+  const ExperimentConfig c = smallScaling();
+  const auto runs = experimentRuns(c);
+  ASSERT_EQ(runs.size(), 2U * 1U * 2U * 2U * 2U);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const RunSpec& r = runs[i];
+    EXPECT_EQ(r.index, static_cast<int>(i));
+    // Fleet size, time, bases, run, planner (innermost): bases change every runs x planners.
+    EXPECT_EQ(r.bases, c.bases[(i / 4) % 2]) << i;
+    EXPECT_EQ(r.uav_count, c.fleet_sizes[i / 8]) << i;
+    const MissionConfig m = runMission(c, r);
+    EXPECT_EQ(m.uav_count, r.uav_count);
+    EXPECT_EQ(m.spread_bases, r.bases > 1 ? r.bases : c.mission.spread_bases);
+    if (r.bases > 1) {
+      EXPECT_TRUE(m.starts.empty());
+      EXPECT_TRUE(m.bases.empty());
+    }
+  }
+  // Bases are a dimension of the scaling experiment alone.
+  ExperimentConfig rob = smallExperiment();
+  rob.bases = {1, 4};
+  EXPECT_THROW(validateExperimentConfig(rob, "--bases"), InputError);
+  ExperimentConfig bad = c;
+  bad.bases = {4, 4};
+  EXPECT_THROW(validateExperimentConfig(bad, "--bases"), InputError);
+  bad.bases = {0};
+  EXPECT_THROW(validateExperimentConfig(bad, "--bases"), InputError);
+  bad.bases.clear();
+  EXPECT_THROW(validateExperimentConfig(bad, "--bases"), InputError);
+  EXPECT_NO_THROW(validateExperimentConfig(c, "--bases"));
+}
+
+TEST(ExperimentScaling, TheCsvKeepsTheBasesAndReadsFilesWithoutTheColumn) {
+  const PlanningMap map = test::randomMap(30, 30, 6, 4, 2);
+  const ExperimentConfig c = smallScaling();
+  const auto records = runExperiment(map, c, experimentRuns(c), 2);
+  const std::string csv = recordsToCsv(records);
+  const auto back = recordsFromCsv(csv, "x.csv");
+  ASSERT_EQ(back.size(), records.size());
+  for (std::size_t i = 0; i < back.size(); ++i) {
+    EXPECT_EQ(back[i].spec.bases, records[i].spec.bases);
+  }
+  EXPECT_EQ(recordsToCsv(back), csv);
+  // A runs.csv of an older deroa: the same columns without the trailing bases.
+  std::istringstream in(csv);
+  std::string line;
+  std::string old;
+  while (std::getline(in, line)) {
+    old += line.substr(0, line.rfind(',')) + "\n";
+  }
+  for (const RunRecord& r : recordsFromCsv(old, "old.csv")) {
+    EXPECT_EQ(r.spec.bases, 1);
+  }
+  std::string zero = csv;
+  zero.replace(zero.rfind(',') + 1, std::string::npos, "0\n");
+  EXPECT_THROW(recordsFromCsv(zero, "zero.csv"), InputError);
+  // The tables have a bases column, one row per (bases, fleet, time).
+  const std::string md = experimentMarkdown(c, records);
+  EXPECT_NE(md.find("| Bases | UAVs | Time [min] |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 4 | 3 | 20 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 1 | 2 | 20 |"), std::string::npos) << md;
+  // Different bases give different missions: not every run the same as its one-base twin.
+  int differ = 0;
+  for (std::size_t i = 0; i + 4 < records.size(); ++i) {
+    if (records[i].spec.bases == 1 && records[i + 4].spec.bases == 4 &&
+        records[i].coverage != records[i + 4].coverage) {
+      ++differ;
+    }
+  }
+  EXPECT_GT(differ, 0);
+}
+
+TEST(ExperimentScaling, AFleetTheMapCannotFlyIsRefusedBeforeAnyRunNamingItsEntry) {
+  const PlanningMap map = test::randomMap(30, 30, 6, 4, 2);
+  ExperimentConfig c = smallScaling();
+  c.fleet_sizes = {2, 100000};
+  c.positions["scaling.fleet_sizes[1]"] = "e.yaml:4:20";
+  try {
+    checkExperimentMissions(c, map, 1);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.rfind("e.yaml:4:20: ", 0), 0U) << msg;
+    EXPECT_NE(msg.find("fleet size 100000"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("scaling.fleet_sizes[1]"), std::string::npos) << msg;
+  }
+  c.fleet_sizes = {2, 3};
+  EXPECT_NO_THROW(checkExperimentMissions(c, map, 1));
+}
+
 // ---------------------------------------------------------------------------------------------
 // experiment.yaml: every bad file ends with one InputError naming the file, the position and
 // the key (strict like mission.yaml).
@@ -384,6 +485,27 @@ TEST_F(ExperimentYaml, RunsTimesFleetSizesAndFaultRatesMustBePositive) {
             {"key 'feasibility.fault_rate_per_hour'", "found 0"});
 }
 
+TEST_F(ExperimentYaml, ScalingNeedsFleetSizesAndOnlyItTakesBases) {
+  const std::string head = "mission: mission.yaml\n";
+  const ExperimentConfig c = loadExperimentConfig(
+      write(head + "scaling: {fleet_sizes: [2, 10], times_min: [30], bases: [1, 4], runs: 3}\n"),
+      ExperimentKind::Scaling);
+  EXPECT_EQ(c.fleet_sizes, (std::vector<int>{2, 10}));
+  EXPECT_EQ(c.bases, (std::vector<int>{1, 4}));
+  EXPECT_EQ(c.runs, 3);
+  EXPECT_EQ(loadExperimentConfig(write(head + "scaling: {fleet_sizes: [2], times_min: [30]}\n"),
+                                 ExperimentKind::Scaling)
+                .bases,
+            (std::vector<int>{1}));
+  expectBad(head + "scaling: {times_min: [30]}\n", ExperimentKind::Scaling, ":2:",
+            {"'scaling.fleet_sizes'", "required"});
+  expectBad(head + "scaling: {fleet_sizes: [2], times_min: [30], bases: [1, 0]}\n",
+            ExperimentKind::Scaling, ":2:", {"'scaling.bases[1]'", "found 0"});
+  expectBad(head + "scaling: {fleet_sizes: [2], times_min: [30], bases: [4, 4]}\n",
+            ExperimentKind::Scaling, ":2:", {"'scaling.bases[1]' repeats"});
+  expectBad(head + "robustness: {times_min: [30], bases: [4]}\n", kRob, ":2:", {"bases"});
+}
+
 TEST_F(ExperimentYaml, MissionFileMustExist) {
   expectBad("mission: nope.yaml\nrobustness: {times_min: [30]}\n", kRob, ":1:10: ",
             {"key 'mission' = 'nope.yaml'", (dir_ / "nope.yaml").string()});
@@ -548,6 +670,54 @@ TEST(ExperimentCli, ThePaperPlannerReproducesTheCommittedDeroaRuns) {
     EXPECT_EQ(recordsToCsv({r}), recordsToCsv({expected})) << "run " << r.spec.run << " at "
                                                           << r.spec.time_min << " min";
   }
+  fs::remove_all(dir);
+}
+
+TEST(ExperimentCli, ScalingShardsRunByGnuParallelMergeIntoTheWholeExperiment) {
+  if (sh("command -v parallel") != 0) {
+    GTEST_SKIP() << "GNU parallel is not installed (tools/install-deps.sh installs it)";
+  }
+  const fs::path dir = fs::temp_directory_path() / "deroa-experiment-scaling-cli";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string deroa = DEROA_BINARY;
+  const fs::path sample = fs::path(DEROA_SAMPLES) / "synth-zhengzhou";
+  const std::string map = (dir / "s.map").string();
+  ASSERT_EQ(sh(deroa + " --quiet map build " + (sample / "region.yaml").string() + " --out " + map), 0);
+  const std::string cfg = (sample / "scaling.yaml").string();
+  const std::string small = " --runs 2 --times 20 --fleet-sizes 2,4 --bases 1,4";
+  ASSERT_EQ(sh(deroa + " --quiet experiment scaling --map " + map + " --config " + cfg + small +
+               " --jobs 2 --out " + (dir / "whole").string()),
+            0);
+  const std::string script =
+      (fs::path(DEROA_SAMPLES).parent_path() / "tools" / "cluster" / "scaling-parallel.sh").string();
+  ASSERT_EQ(sh("DEROA=" + deroa + " JOBS=2 bash " + script + " " + map + " " + cfg + " " +
+               (dir / "sharded").string() + " 3" + small),
+            0);
+  auto records = [&](const fs::path& p) {
+    auto r = recordsFromCsv(readFile(p / "runs.csv"), p.string());
+    for (auto& x : r) {
+      x.wall_s = 0.0;
+    }
+    return r;
+  };
+  const auto whole = records(dir / "whole");
+  ASSERT_EQ(whole.size(), 5U * 2U * 2U * 2U);  // planners x fleet sizes x bases x runs
+  EXPECT_EQ(recordsToCsv(whole), recordsToCsv(records(dir / "sharded")));
+  const std::string table = readFile(dir / "whole" / "table.md");
+  EXPECT_NE(table.find("| Bases | UAVs |"), std::string::npos) << table;
+  for (const char* f : {"coverage-20min-1base.png", "coverage-20min-4bases.png",
+                        "wall_time-20min-4bases.png"}) {
+    EXPECT_TRUE(fs::exists(dir / "whole" / f)) << f;
+  }
+  std::string out;
+  EXPECT_EQ(shOut(deroa + " experiment robustness --map " + map + " --config " +
+                      (sample / "experiment.yaml").string() +
+                      " --runs 1 --times 5 --bases 4 --out " + (dir / "bad").string(),
+                  out),
+            2)
+      << "--bases is an option of scaling only: " << out;
+  EXPECT_FALSE(fs::exists(dir / "sharded.shards"));
   fs::remove_all(dir);
 }
 

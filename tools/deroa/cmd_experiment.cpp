@@ -1,15 +1,18 @@
 // SPDX-License-Identifier: MIT
-// deroa experiment feasibility|robustness|quality|runtime --map X.map --config experiment.yaml
-//   --out DIR [--jobs N] [--shard i/n] [--runs N] [--times 30,40]
+// deroa experiment feasibility|robustness|quality|runtime|scaling --map X.map
+//   --config experiment.yaml --out DIR [--jobs N] [--shard i/n] [--runs N] [--times 30,40]
+//   [--fleet-sizes 2,10] [--bases 1,4 (scaling)]
 // deroa experiment merge --out DIR SHARD_DIR...
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <limits>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -22,6 +25,7 @@
 #include "planning_map.hpp"
 #include "deroa/geometry/atomic_file.hpp"
 #include "deroa/geometry/error.hpp"
+#include "deroa/geometry/format.hpp"
 #include "deroa/geometry/input_file.hpp"
 #include "deroa/mapbuild/bundle.hpp"
 #include "deroa/mapbuild/layer_reader.hpp"
@@ -49,6 +53,8 @@ struct ExperimentOptions {
   std::string shard;  // "i/n"
   std::optional<int> runs;
   std::vector<double> times;
+  std::vector<int> fleet_sizes;
+  std::vector<int> bases;
 };
 
 struct MergeOptions {
@@ -64,11 +70,20 @@ cv::Scalar plannerColor(const std::string& planner) {
           static_cast<double>((rgb >> 16) & 0xFF)};
 }
 
-/// Metric vs mission time, one line per planner, error bars ±1 standard deviation.
+/// The x axis of a line plot: its values, its label, and which runs it shows where.
+struct PlotAxis {
+  std::vector<double> xs;  ///< in increasing order
+  std::string label;       ///< "mission time [min]"
+  bool log = false;        ///< log10 scale
+  /// The x of a run of this plot; nullopt for runs of other plots.
+  std::function<std::optional<double>(const planner::RunRecord&)> x;
+};
+
+/// Metric vs `axis`, one line per planner, error bars ±1 standard deviation.
 std::vector<unsigned char> linePlot(const planner::ExperimentConfig& c,
                                     const std::vector<planner::RunRecord>& records,
-                                    int fleet,
-                                    const std::string& label,
+                                    const PlotAxis& axis,
+                                    const std::string& title,
                                     double (*metric)(const planner::RunRecord&)) {
   const int w = 760;
   const int h = 480;
@@ -84,11 +99,11 @@ std::vector<unsigned char> linePlot(const planner::ExperimentConfig& c,
   double lo = 1e300;
   double hi = -1e300;
   for (const std::string& k : c.planners) {
-    for (const double tm : c.times_min) {
+    for (const double xv : axis.xs) {
       std::vector<double> v;
       for (const auto& rec : records) {
-        if (rec.spec.planner == k && rec.spec.uav_count == fleet &&
-            std::abs(rec.spec.time_min - tm) < 1e-9) {
+        const std::optional<double> at = rec.spec.planner == k ? axis.x(rec) : std::nullopt;
+        if (at && std::abs(*at - xv) < 1e-9) {
           v.push_back(metric(rec));
         }
       }
@@ -97,7 +112,7 @@ std::vector<unsigned char> linePlot(const planner::ExperimentConfig& c,
       }
       const double m = planner::mean(v);
       const double sd = std::sqrt(planner::sampleVariance(v));
-      series[k].push_back({tm, m, sd});
+      series[k].push_back({xv, m, sd});
       lo = std::min(lo, m - sd);
       hi = std::max(hi, m + sd);
     }
@@ -106,9 +121,12 @@ std::vector<unsigned char> linePlot(const planner::ExperimentConfig& c,
     hi = lo + 1.0;
   }
   lo = std::min(lo, 0.0);
-  const double x0 = c.times_min.front();
-  const double x1 = c.times_min.size() > 1 ? c.times_min.back() : x0 + 1.0;
-  auto px = [&](double x) { return l + static_cast<int>((x - x0) / (x1 - x0) * (w - l - r)); };
+  auto scaled = [&](double x) { return axis.log ? std::log10(x) : x; };
+  const double x0 = scaled(axis.xs.front());
+  const double x1 = axis.xs.size() > 1 ? scaled(axis.xs.back()) : x0 + 1.0;
+  auto px = [&](double x) {
+    return l + static_cast<int>((scaled(x) - x0) / (x1 - x0) * (w - l - r));
+  };
   auto py = [&](double y) { return h - b - static_cast<int>((y - lo) / (hi - lo) * (h - t - b)); };
   cv::rectangle(img, {l, t}, {w - r, h - b}, {0, 0, 0}, 1);
   for (int i = 0; i <= 4; ++i) {
@@ -118,16 +136,15 @@ std::vector<unsigned char> linePlot(const planner::ExperimentConfig& c,
     cv::putText(img, s.str(), {5, py(y) + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 0, 0}, 1);
     cv::line(img, {l, py(y)}, {w - r, py(y)}, {230, 230, 230}, 1);
   }
-  for (const double tm : c.times_min) {
+  for (const double xv : axis.xs) {
     std::ostringstream s;
-    s << tm;
-    cv::putText(img, s.str(), {px(tm) - 10, h - b + 18}, cv::FONT_HERSHEY_SIMPLEX, 0.4,
+    s << xv;
+    cv::putText(img, s.str(), {px(xv) - 10, h - b + 18}, cv::FONT_HERSHEY_SIMPLEX, 0.4,
                 {0, 0, 0}, 1);
   }
-  cv::putText(img, "mission time [min]", {w / 2 - 80, h - 15}, cv::FONT_HERSHEY_SIMPLEX, 0.5,
+  cv::putText(img, axis.label, {w / 2 - 80, h - 15}, cv::FONT_HERSHEY_SIMPLEX, 0.5,
               {0, 0, 0}, 1);
-  cv::putText(img, label + " (" + std::to_string(fleet) + " UAVs, mean +- sd)", {l, 25},
-              cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1);
+  cv::putText(img, title, {l, 25}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1);
   int legend = 0;
   for (const planner::PlannerEntry& e : planner::plannerRegistry()) {  // legend in registry order
     if (series.count(e.name) == 0) continue;
@@ -172,11 +189,41 @@ void writeReport(const fs::path& tmp,
       {"wall_time", "wall time per mission [s]", [](const planner::RunRecord& r) { return r.wall_s; }},
       {"turns", "turns before simplification",
        [](const planner::RunRecord& r) { return static_cast<double>(r.turns_before); }}};
+  auto write = [&](const std::string& name, const std::vector<unsigned char>& png) {
+    geometry::writeTextFile(tmp / name, std::string(png.begin(), png.end()));
+  };
+  if (c.kind == planner::ExperimentKind::Scaling) {
+    // Against fleet size (log scale), one plot per (time, bases).
+    std::vector<double> sizes(c.fleet_sizes.begin(), c.fleet_sizes.end());
+    std::sort(sizes.begin(), sizes.end());
+    for (const double t : c.times_min) {
+      for (const int b : c.bases) {
+        PlotAxis axis{sizes, "UAVs (log scale)", true,
+                      [t, b](const planner::RunRecord& r) -> std::optional<double> {
+                        if (r.spec.bases != b || std::abs(r.spec.time_min - t) >= 1e-9) return std::nullopt;
+                        return r.spec.uav_count;
+                      }};
+        const std::string what = geometry::formatNumber(t) + " min, " + std::to_string(b) +
+                                 (b == 1 ? " base" : " bases");
+        const std::string suffix = "-" + geometry::formatNumber(t) + "min-" + std::to_string(b) +
+                                   (b == 1 ? "base" : "bases") + ".png";
+        for (const Plot& p : plots) {
+          if (std::string(p.file) == "turns") continue;  // a fleet total: it grows with the fleet
+          write(p.file + suffix, linePlot(c, records, axis, std::string(p.label) + " (" + what + ", mean +- sd)", p.metric));
+        }
+      }
+    }
+    return;
+  }
   for (const int n : c.fleet_sizes) {
+    const PlotAxis axis{c.times_min, "mission time [min]", false,
+                        [n](const planner::RunRecord& r) -> std::optional<double> {
+                          if (r.spec.uav_count != n) return std::nullopt;
+                          return r.spec.time_min;
+                        }};
     for (const Plot& p : plots) {
-      const auto png = linePlot(c, records, n, p.label, p.metric);
-      geometry::writeTextFile(tmp / (std::string(p.file) + "-" + std::to_string(n) + "uav.png"),
-                              std::string(png.begin(), png.end()));
+      write(std::string(p.file) + "-" + std::to_string(n) + "uav.png",
+            linePlot(c, records, axis, std::string(p.label) + " (" + std::to_string(n) + " UAVs, mean +- sd)", p.metric));
     }
   }
 }
@@ -204,9 +251,26 @@ std::optional<std::pair<int, int>> parseShard(const std::string& s) {
 int experiment(const Dispatch& d, const ExperimentOptions& o) {
   const auto kind = *planner::parseExperimentKind(o.kind);
   planner::ExperimentConfig cfg = planner::loadExperimentConfig(o.config, kind);
-  if (o.runs) cfg.runs = *o.runs;
-  if (!o.times.empty()) cfg.times_min = o.times;
-  if (o.runs || !o.times.empty()) planner::validateExperimentConfig(cfg, "--runs/--times");
+  std::string overrides;  // the options given, for messages: "--runs/--times"
+  auto given = [&](const char* name) { overrides += (overrides.empty() ? "" : "/") + std::string(name); };
+  if (o.runs) {
+    cfg.runs = *o.runs;
+    given("--runs");
+  }
+  if (!o.times.empty()) {
+    cfg.times_min = o.times;
+    given("--times");
+  }
+  if (!o.fleet_sizes.empty()) {
+    cfg.fleet_sizes = o.fleet_sizes;
+    cfg.positions.clear();  // they were the file's entries
+    given("--fleet-sizes");
+  }
+  if (!o.bases.empty()) {
+    cfg.bases = o.bases;
+    given("--bases");
+  }
+  if (!overrides.empty()) planner::validateExperimentConfig(cfg, overrides);
   const auto output_lock = claimOutputFolder(o.out, "runs.csv", "deroa experiment folder",
                     {o.map, o.config, cfg.mission_path});
   const mapbuild::MapBundle bundle = mapbuild::readBundle(o.map);
@@ -221,16 +285,11 @@ int experiment(const Dispatch& d, const ExperimentOptions& o) {
     runs = planner::shardRuns(runs, shard->first, shard->second);
   }
   const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
-  // A bad scenario fails before hours of runs: every fleet size at the longest time, with the
-  // memory of as many missions at once as will run.
+  // A bad scenario fails before hours of runs, with the memory of as many missions at once as
+  // will run.
   const int at_once = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(jobs),
                                                              std::max<std::size_t>(1, runs.size())));
-  for (const int n : cfg.fleet_sizes) {
-    planner::RunSpec s;
-    s.uav_count = n;
-    s.time_min = *std::max_element(cfg.times_min.begin(), cfg.times_min.end());
-    planner::setUpMission(planner::runMission(cfg, s), map, cfg.mission_path.string(), at_once);
-  }
+  planner::checkExperimentMissions(cfg, map, at_once);
   const bool tty = !d.quiet && ::isatty(STDERR_FILENO);
   const auto records = planner::runExperiment(map, cfg, runs, jobs, [&](int k, int n) {
     if (!tty) return;
@@ -340,12 +399,17 @@ int merge(const Dispatch&, const MergeOptions& o) {
 
 void addExperimentCommand(CLI::App& app, Dispatch& d) {
   CLI::App* cmd = app.add_subcommand(
-      "experiment", "Reproduce the paper's section 4: seeded runs of DEROA, PSO, GS and lawnmower");
+      "experiment", "Seeded runs of every planner: the paper's section 4 (feasibility, robustness, "
+                    "quality, runtime) and a scaling sweep (fleet size x time x bases)");
   cmd->require_subcommand(1);
-  for (const char* k : {"feasibility", "robustness", "quality", "runtime"}) {
+  for (const char* k : {"feasibility", "robustness", "quality", "runtime", "scaling"}) {
     auto o = std::make_shared<ExperimentOptions>();
     o->kind = k;
-    CLI::App* sub = cmd->add_subcommand(k, std::string("Run the ") + k + " experiment");
+    const bool scaling = std::string(k) == "scaling";
+    CLI::App* sub = cmd->add_subcommand(
+        k, scaling ? std::string("Run the scaling experiment on one map bundle (run it again with "
+                                 "--map for another map)")
+                   : std::string("Run the ") + k + " experiment");
     sub->add_option("--map", o->map, "Map bundle folder")->required();
     sub->add_option("--config", o->config, "experiment.yaml (base mission, planners, times, runs)")->required();
     sub->add_option("-o,--out", o->out, "Output folder: table.md, runs.csv, *.png, the configuration used")->required()->check(nonEmptyPath());
@@ -360,6 +424,14 @@ void addExperimentCommand(CLI::App& app, Dispatch& d) {
             "i/n"));
     sub->add_option("--runs", o->runs, "Override the runs per cell")->transform(decimalIn(1, 1000000));
     sub->add_option("--times", o->times, "Override the mission times [min], e.g. --times 30,40")->delimiter(',');
+    sub->add_option("--fleet-sizes", o->fleet_sizes, "Override the fleet sizes, e.g. --fleet-sizes 2,10")
+        ->delimiter(',')
+        ->transform(decimalIn(1, 1000000));
+    if (scaling) {
+      sub->add_option("--bases", o->bases, "Override the bases (1 = the mission's, k = k spread over the map), e.g. --bases 1,4")
+          ->delimiter(',')
+          ->transform(decimalIn(1, 10000));
+    }
     sub->callback([&d, o] { d.run = [&d, o] { return experiment(d, *o); }; });
   }
   auto m = std::make_shared<MergeOptions>();

@@ -18,6 +18,9 @@ struct RunSpec {
   double time_min = 0.0;
   int run = 0;  ///< 0 .. runs − 1
   std::uint64_t seed = 0;
+  /// Where the fleet takes off: 1 = the mission's own base(s) (fleet.base_xy, fleet.bases or
+  /// the map centre), k > 1 = `fleet.bases: k`, k bases spread over the map.
+  int bases = 1;
 };
 
 /// What one run measured (a CSV row).
@@ -44,11 +47,11 @@ struct RunRecord {
 
 RunRecord recordOf(const RunSpec& spec, const MissionResult& result);
 
-RunRecord recordOf(const RunSpec& spec, const MissionResult& result);
-
-/// CSV with a header row; numbers printed with 17 significant digits (exact round trip).
+/// CSV with a header row; numbers printed with 17 significant digits (exact round trip). The
+/// columns: index, planner, uav_count, mission_min, run, seed, the metrics, wall_s, bases.
 std::string recordsToCsv(const std::vector<RunRecord>& records);
-/// Parses recordsToCsv output; throws InputError naming `source` on a malformed line.
+/// Parses recordsToCsv output; throws InputError naming `source` on a malformed line. Files
+/// written before the `bases` column existed (the same header without it) read with bases 1.
 std::vector<RunRecord> recordsFromCsv(const std::string& text, const std::string& source);
 /// Sorted by index, duplicates (same index) rejected with InputError.
 std::vector<RunRecord> mergeRecords(std::vector<std::vector<RunRecord>> parts,
