@@ -33,7 +33,8 @@ int limitClimb(std::vector<ExportWaypoint>& w, double gradient) {
   auto relax = [&](std::size_t k, std::size_t from) {
     if (!w[k].altitude_amsl_m || !w[from].altitude_amsl_m) return;
     const double run = (w[k].xy - w[from].xy).norm();
-    w[k].altitude_amsl_m = std::max(*w[k].altitude_amsl_m, *w[from].altitude_amsl_m - gradient * run);
+    w[k].altitude_amsl_m =
+        std::max(*w[k].altitude_amsl_m, *w[from].altitude_amsl_m - gradient * run);
   };
   for (std::size_t k = 1; k < n; ++k) relax(k, k - 1);
   for (std::size_t k = n - 1; k-- > 0;) relax(k, k + 1);
@@ -48,8 +49,8 @@ int limitClimb(std::vector<ExportWaypoint>& w, double gradient) {
 
 void resolveAltitudes(const ExportMission& m, ExportUav& u, const ExportOptions& options,
                       const std::string& mission_file) {
-  u.home_amsl_m = options.home_altitude_amsl_m ? options.home_altitude_amsl_m
-                                               : u.waypoints.front().ground_m;
+  u.home_amsl_m =
+      options.home_altitude_amsl_m ? options.home_altitude_amsl_m : u.waypoints.front().ground_m;
   const std::size_t n = u.waypoints.size();
   std::vector<bool> has_ground(n, false);
   for (std::size_t k = 0; k < n; ++k) {
@@ -84,23 +85,23 @@ void resolveAltitudes(const ExportMission& m, ExportUav& u, const ExportOptions&
     const ExportWaypoint& b = u.waypoints[k + 1];
     if (a.altitude_amsl_m && b.altitude_amsl_m) {
       const double run = (b.xy - a.xy).norm();
-      const double deg =
-          std::atan2(*b.altitude_amsl_m - *a.altitude_amsl_m, run) * 180.0 / M_PI;
+      const double deg = std::atan2(*b.altitude_amsl_m - *a.altitude_amsl_m, run) * 180.0 / M_PI;
       if (!u.steepest_leg_deg || std::abs(deg) > std::abs(*u.steepest_leg_deg)) {
         u.steepest_leg_deg = deg;
         u.steepest_leg = static_cast<int>(k) + 1;
       }
     }
     if (!a.leg_max_ground_m || !a.altitude_amsl_m || !b.altitude_amsl_m) continue;
-    const double clearance =
-        std::min(*a.altitude_amsl_m, *b.altitude_amsl_m) - *a.leg_max_ground_m;
+    const double clearance = std::min(*a.altitude_amsl_m, *b.altitude_amsl_m) - *a.leg_max_ground_m;
     if (clearance < 0.0) {
       throw InputError(mission_file,
                        "UAV " + std::to_string(u.id) + ": leg " + std::to_string(k + 1) +
                            " flies " + geometry::formatFixed(-clearance, 1) +
                            " m below the highest ground it crosses (" +
-                           geometry::formatFixed(*a.leg_max_ground_m, 1) + " m AMSL in the map's elevation "
-                           "band) at " + geometry::formatFixed(m.altitude_m, 1) +
+                           geometry::formatFixed(*a.leg_max_ground_m, 1) +
+                           " m AMSL in the map's elevation "
+                           "band) at " +
+                           geometry::formatFixed(m.altitude_m, 1) +
                            (m.altitude_is_amsl ? " m AMSL" : " m above the take-off point") +
                            "; nothing exported");
     }
@@ -108,8 +109,7 @@ void resolveAltitudes(const ExportMission& m, ExportUav& u, const ExportOptions&
       u.min_ground_clearance_m = clearance;
     }
     if (a.leg_min_ground_m) {
-      const double height =
-          std::max(*a.altitude_amsl_m, *b.altitude_amsl_m) - *a.leg_min_ground_m;
+      const double height = std::max(*a.altitude_amsl_m, *b.altitude_amsl_m) - *a.leg_min_ground_m;
       u.max_height_above_ground_m = std::max(u.max_height_above_ground_m.value_or(height), height);
     }
   }
@@ -133,9 +133,10 @@ std::string altitudeSummary(const ExportMission& m) {
                                                  "take-off point (MAV_FRAME_GLOBAL_RELATIVE_ALT)";
   const ExportUav& first = m.uavs.front();
   if (first.home_amsl_m) {
-    s += m.home_from_option ? "; take-off altitude " + geometry::formatFixed(*first.home_amsl_m, 1) +
-                                  " m AMSL (--home-alt-m)"
-                            : "; take-off altitude from the DEM at each UAV's start";
+    s += m.home_from_option
+             ? "; take-off altitude " + geometry::formatFixed(*first.home_amsl_m, 1) +
+                   " m AMSL (--home-alt-m)"
+             : "; take-off altitude from the DEM at each UAV's start";
   }
   return s + "\n";
 }

@@ -30,12 +30,23 @@ std::string xmlEscape(const std::string& s) {
   out.reserve(s.size());
   for (const char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -77,7 +88,9 @@ std::vector<ExportWaypoint> linePoints(const ExportUav& u) {
   return p;
 }
 
-double acceptanceRadiusM(const ExportMission& m) { return 0.5 * m.spec.cell_size; }
+double acceptanceRadiusM(const ExportMission& m) {
+  return 0.5 * m.spec.cell_size;
+}
 
 double autopilotAltitude(const ExportWaypoint& w, const ExportOptions& o) {
   return o.altitude_frame == AltitudeFrame::Amsl ? w.altitude_amsl_m.value_or(kNaN)
@@ -115,8 +128,8 @@ bool allAmslKnown(const ExportMission& m) {
 }
 
 std::string plannedAltitudeText(const ExportMission& m) {
-  return metres(m.altitude_m) + (m.altitude_is_amsl ? " m above mean sea level"
-                                                    : " m above ground level");
+  return metres(m.altitude_m) +
+         (m.altitude_is_amsl ? " m above mean sea level" : " m above ground level");
 }
 
 nlohmann::json optionalJson(const std::optional<double>& v) {

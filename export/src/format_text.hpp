@@ -2,12 +2,12 @@
 // What the format writers share (inside the export library only).
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <limits>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "deroa/export/mission_export.hpp"
 
@@ -20,14 +20,14 @@ inline constexpr int kDegreeDecimals = 9;  // 1e-9 deg ≈ 0.1 mm: far below the
 inline constexpr int kCmdNavWaypoint = 16;
 inline constexpr int kCmdNavReturnToLaunch = 20;
 inline constexpr int kCmdNavTakeoff = 22;
-inline constexpr int kFrameGlobal = 0;              // MAV_FRAME_GLOBAL: altitude AMSL
-inline constexpr int kFrameGlobalRelativeAlt = 3;   // MAV_FRAME_GLOBAL_RELATIVE_ALT: above home
-inline constexpr int kAutopilotArduPilot = 3;       // MAV_AUTOPILOT_ARDUPILOTMEGA
-inline constexpr int kAutopilotPx4 = 12;            // MAV_AUTOPILOT_PX4
-inline constexpr int kTypeFixedWing = 1;            // MAV_TYPE_FIXED_WING
-inline constexpr int kTypeQuadrotor = 2;            // MAV_TYPE_QUADROTOR
+inline constexpr int kFrameGlobal = 0;             // MAV_FRAME_GLOBAL: altitude AMSL
+inline constexpr int kFrameGlobalRelativeAlt = 3;  // MAV_FRAME_GLOBAL_RELATIVE_ALT: above home
+inline constexpr int kAutopilotArduPilot = 3;      // MAV_AUTOPILOT_ARDUPILOTMEGA
+inline constexpr int kAutopilotPx4 = 12;           // MAV_AUTOPILOT_PX4
+inline constexpr int kTypeFixedWing = 1;           // MAV_TYPE_FIXED_WING
+inline constexpr int kTypeQuadrotor = 2;           // MAV_TYPE_QUADROTOR
 inline constexpr double kFixedWingTakeoffPitchDeg = 15.0;  // QGC's default minimum take-off pitch
-inline constexpr int kQgcFenceActionHold = 2;       // QGCFencePolygon's default fenceAction
+inline constexpr int kQgcFenceActionHold = 2;              // QGCFencePolygon's default fenceAction
 
 /// Fixed-point text without locale (geometry::formatFixed); 9 decimals of a degree, mm.
 std::string deg(double v);

@@ -6,6 +6,7 @@
 
 #include "deroa/geometry/atomic_file.hpp"
 #include "deroa/geometry/error.hpp"
+
 #include "format_text.hpp"
 
 namespace deroa::exporter {
@@ -25,8 +26,7 @@ ExportFormat exportFormatFromName(const std::string& name) {
   throw std::out_of_range("unknown export format '" + name + "'");
 }
 
-std::vector<ExportFile> renderFormat(const ExportMission& mission,
-                                     ExportFormat format,
+std::vector<ExportFile> renderFormat(const ExportMission& mission, ExportFormat format,
                                      const ExportOptions& options) {
   if (format == ExportFormat::Plan || format == ExportFormat::Wpl) {
     detail::requireAutopilotAltitudes(mission, options);
@@ -35,7 +35,8 @@ std::vector<ExportFile> renderFormat(const ExportMission& mission,
   switch (format) {
     case ExportFormat::Plan:
       for (const auto& u : mission.uavs) {
-        files.push_back({"uav-" + std::to_string(u.id) + ".plan", detail::planFile(mission, u, options)});
+        files.push_back(
+            {"uav-" + std::to_string(u.id) + ".plan", detail::planFile(mission, u, options)});
       }
       break;
     case ExportFormat::Wpl:

@@ -45,8 +45,8 @@ std::string geoJsonFile(const ExportMission& m) {
     props["status"] = u.status;
     props["failure_time_s"] = u.failure_time_s ? json(*u.failure_time_s) : json(nullptr);
     props["altitude_m"] = m.altitude_m;
-    props["altitude_reference"] = m.altitude_is_amsl ? "above mean sea level"
-                                                     : "above ground level";
+    props["altitude_reference"] =
+        m.altitude_is_amsl ? "above mean sea level" : "above ground level";
     props["z"] = with_z ? json("flown altitude above mean sea level [m]") : json(nullptr);
     props["home_altitude_amsl_m"] = optionalJson(u.home_amsl_m);
     props["min_ground_clearance_m"] = optionalJson(u.min_ground_clearance_m);
@@ -68,10 +68,11 @@ std::string geoJsonFile(const ExportMission& m) {
   for (std::size_t i = 0; i < m.no_fly.size(); ++i) {
     features.push_back({{"type", "Feature"},
                         {"geometry", polygonGeometry(m.no_fly[i])},
-                        {"properties", {{"kind", "no_fly"},
-                                        {"index", i + 1},
-                                        {"safety_margin_m", m.margin_m},
-                                        {"fill", "#808080"}}}});
+                        {"properties",
+                         {{"kind", "no_fly"},
+                          {"index", i + 1},
+                          {"safety_margin_m", m.margin_m},
+                          {"fill", "#808080"}}}});
   }
   features.push_back({{"type", "Feature"},
                       {"geometry", polygonGeometry(m.search_area)},

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "deroa/geometry/format.hpp"
+
 #include "format_text.hpp"
 
 namespace deroa::exporter::detail {
@@ -38,11 +39,11 @@ std::string kmlFile(const ExportMission& m) {
   s << "<Folder><name>UAV paths</name>\n";
   for (const ExportUav& u : m.uavs) {
     const std::string failed =
-        u.failure_time_s ? ", failed at " + geometry::formatFixed(*u.failure_time_s, 1) + " s" : std::string();
+        u.failure_time_s ? ", failed at " + geometry::formatFixed(*u.failure_time_s, 1) + " s"
+                         : std::string();
     s << "<Placemark><name>UAV " << u.id << "</name>\n<description>"
-      << xmlEscape(u.status + failed + "; " + std::to_string(u.waypoints.size()) +
-                   " waypoints, " + std::to_string(u.turns) + " turns; planned altitude " +
-                   plannedAltitudeText(m))
+      << xmlEscape(u.status + failed + "; " + std::to_string(u.waypoints.size()) + " waypoints, " +
+                   std::to_string(u.turns) + " turns; planned altitude " + plannedAltitudeText(m))
       << "</description>\n<styleUrl>#uav-" << u.id << "</styleUrl>\n<ExtendedData>"
       << "<Data name=\"uav\"><value>" << u.id << "</value></Data>"
       << "<Data name=\"status\"><value>" << xmlEscape(u.status) << "</value></Data>"

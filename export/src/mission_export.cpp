@@ -6,10 +6,11 @@
 #include <limits>
 #include <sstream>
 
-#include "altitudes.hpp"
 #include "deroa/geometry/crs_transform.hpp"
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/format.hpp"
+
+#include "altitudes.hpp"
 
 namespace deroa::exporter {
 
@@ -85,11 +86,11 @@ void checkLegs(ExportMission& m, const std::vector<geometry::Polygon>& no_fly,
       const Eigen::Vector2d& a = u.waypoints[k].xy;
       const Eigen::Vector2d& b = u.waypoints[std::min(k + 1, n - 1)].xy;
       if (!no_fly.empty() && !geometry::segmentIsClear(no_fly, a, b)) {
-        const std::string leg = n == 1 ? "waypoint 1 " + xyText(a)
-                                       : "leg " + std::to_string(k + 1) + " (waypoint " +
-                                             std::to_string(k + 1) + " " + xyText(a) +
-                                             " to waypoint " + std::to_string(k + 2) + " " +
-                                             xyText(b) + ")";
+        const std::string leg =
+            n == 1
+                ? "waypoint 1 " + xyText(a)
+                : "leg " + std::to_string(k + 1) + " (waypoint " + std::to_string(k + 1) + " " +
+                      xyText(a) + " to waypoint " + std::to_string(k + 2) + " " + xyText(b) + ")";
         throw InputError(mission_file, "UAV " + std::to_string(u.id) + ": " + leg +
                                            " crosses an obstacle grown by the safety margin of " +
                                            geometry::formatNumber(m.margin_m) +
@@ -174,12 +175,12 @@ std::string clearanceSummary(const ExportMission& mission) {
   std::ostringstream s;
   s << std::fixed;
   s.precision(1);
-  s << "obstacle check: every leg clear of the obstacles grown by " << mission.margin_m
-    << " m (" << mission.obstacles.size() << " obstacle polygons)\n";
+  s << "obstacle check: every leg clear of the obstacles grown by " << mission.margin_m << " m ("
+    << mission.obstacles.size() << " obstacle polygons)\n";
   for (const auto& u : mission.uavs) {
     const std::size_t n = u.waypoints.size();
-    s << "  UAV " << u.id << " (" << u.status << "): " << n << " waypoints, "
-      << (n > 0 ? n - 1 : 0) << " legs, minimum clearance to the nearest obstacle ";
+    s << "  UAV " << u.id << " (" << u.status << "): " << n << " waypoints, " << (n > 0 ? n - 1 : 0)
+      << " legs, minimum clearance to the nearest obstacle ";
     if (std::isinf(u.min_clearance_m)) {
       s << "n/a (no obstacles)";
     } else {

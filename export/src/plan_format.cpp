@@ -18,7 +18,7 @@ json params(const std::array<double, 7>& p) {
 }
 
 json simpleItem(int jump_id, int command, const std::array<double, 7>& p, bool has_altitude,
-               const ExportOptions& o) {
+                const ExportOptions& o) {
   json item;
   item["type"] = "SimpleItem";
   item["command"] = command;
@@ -40,7 +40,9 @@ json fencePolygon(const geometry::Ring& ring, bool inclusion) {
   for (const auto& p : ring) {
     poly.push_back({rounded(p.y(), kDegreeDecimals), rounded(p.x(), kDegreeDecimals)});
   }
-  return {{"inclusion", inclusion}, {"polygon", std::move(poly)}, {"version", 1},
+  return {{"inclusion", inclusion},
+          {"polygon", std::move(poly)},
+          {"version", 1},
           {"fenceAction", kQgcFenceActionHold}};
 }
 
@@ -57,12 +59,11 @@ std::string planFile(const ExportMission& m, const ExportUav& u, const ExportOpt
                               lon0, rounded(autopilotAltitude(u.waypoints.front(), o), 3)},
                              true, o));
   for (const ExportWaypoint& w : u.waypoints) {
-    items.push_back(simpleItem(jump++, kCmdNavWaypoint,
-                               {0.0, acceptanceRadiusM(m), 0.0, kNaN,
-                                rounded(w.lon_lat.y(), kDegreeDecimals),
-                                rounded(w.lon_lat.x(), kDegreeDecimals),
-                                rounded(autopilotAltitude(w, o), 3)},
-                               true, o));
+    items.push_back(
+        simpleItem(jump++, kCmdNavWaypoint,
+                   {0.0, acceptanceRadiusM(m), 0.0, kNaN, rounded(w.lon_lat.y(), kDegreeDecimals),
+                    rounded(w.lon_lat.x(), kDegreeDecimals), rounded(autopilotAltitude(w, o), 3)},
+                   true, o));
   }
   items.push_back(simpleItem(jump++, kCmdNavReturnToLaunch, {0, 0, 0, 0, 0, 0, 0}, false, o));
 

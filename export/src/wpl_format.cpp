@@ -3,6 +3,7 @@
 #include <array>
 
 #include "deroa/geometry/format.hpp"
+
 #include "format_text.hpp"
 
 namespace deroa::exporter::detail {
@@ -11,8 +12,8 @@ using nlohmann::json;
 
 namespace {
 
-std::string wplLine(int index, bool current, int frame, int command,
-                    const std::array<double, 4>& p, double lat, double lon, double alt) {
+std::string wplLine(int index, bool current, int frame, int command, const std::array<double, 4>& p,
+                    double lat, double lon, double alt) {
   std::string s = std::to_string(index) + "\t" + (current ? "1" : "0") + "\t" +
                   std::to_string(frame) + "\t" + std::to_string(command);
   for (const double v : p) s += "\t" + geometry::formatFixed(v, 6);
@@ -36,8 +37,8 @@ std::string wplFile(const ExportMission& m, const ExportUav& u, const ExportOpti
   s += wplLine(i++, false, frame, kCmdNavTakeoff, {pitch, 0, 0, 0}, lat0, lon0,
                autopilotAltitude(u.waypoints.front(), o));
   for (const ExportWaypoint& w : u.waypoints) {
-    s += wplLine(i++, false, frame, kCmdNavWaypoint, {0, acceptanceRadiusM(m), 0, 0},
-                 w.lon_lat.y(), w.lon_lat.x(), autopilotAltitude(w, o));
+    s += wplLine(i++, false, frame, kCmdNavWaypoint, {0, acceptanceRadiusM(m), 0, 0}, w.lon_lat.y(),
+                 w.lon_lat.x(), autopilotAltitude(w, o));
   }
   s += wplLine(i++, false, frame, kCmdNavReturnToLaunch, {0, 0, 0, 0}, 0, 0, 0);
   return s;

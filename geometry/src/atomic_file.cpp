@@ -1,21 +1,21 @@
 // SPDX-License-Identifier: MIT
 #include "deroa/geometry/atomic_file.hpp"
 
-#include <fcntl.h>
-#include <pthread.h>
-#include <sys/file.h>
-#include <sys/resource.h>
-#include <sys/syscall.h>
-#include <sys/stat.h>
-#include <sys/statvfs.h>
-#include <unistd.h>
-
 #include <atomic>
 #include <cerrno>
 #include <csignal>
 #include <cstring>
 #include <mutex>
 #include <system_error>
+
+#include <fcntl.h>
+#include <pthread.h>
+#include <sys/file.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/statvfs.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 
 #include "deroa/geometry/error.hpp"
 
@@ -199,7 +199,9 @@ void writeAtomically(const fs::path& target, const std::function<void(const fs::
 }
 
 OutputLock::OutputLock(OutputLock&& other) noexcept
-    : fd_(other.fd_), slot_(other.slot_), lock_(std::move(other.lock_)),
+    : fd_(other.fd_),
+      slot_(other.slot_),
+      lock_(std::move(other.lock_)),
       created_(std::move(other.created_)) {
   other.fd_ = -1;
   other.slot_ = -1;
@@ -216,7 +218,9 @@ OutputLock& OutputLock::operator=(OutputLock&& other) noexcept {
   return *this;
 }
 
-OutputLock::~OutputLock() { release(); }
+OutputLock::~OutputLock() {
+  release();
+}
 
 void OutputLock::release() noexcept {
   if (fd_ >= 0) {
@@ -252,15 +256,15 @@ OutputLock lockOutput(const fs::path& target) {
   fs::create_directories(t.parent_path(), ec);
   if (ec) {
     lock.created_.clear();
-    throw InputError(target.string(),
-                     "cannot create the folder it goes in (" + ec.message() + ")");
+    throw InputError(target.string(), "cannot create the folder it goes in (" + ec.message() + ")");
   }
   for (;;) {
     lock.fd_ = ::open(lock.lock_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
     if (lock.fd_ < 0) {
       const int err = errno;
       lock.release();
-      throw InputError(target.string(), "cannot write there (" + std::string(std::strerror(err)) + ")");
+      throw InputError(target.string(),
+                       "cannot write there (" + std::string(std::strerror(err)) + ")");
     }
     if (::flock(lock.fd_, LOCK_EX | LOCK_NB) != 0) {
       char pid[32] = {};
@@ -268,11 +272,14 @@ OutputLock lockOutput(const fs::path& target) {
       ::close(lock.fd_);
       lock.fd_ = -1;
       lock.release();
-      const std::string owner = n > 0 ? " (pid " + std::string(pid, static_cast<std::size_t>(n)) + ")" : "";
-      throw InputError(target.string(), "another deroa run" + owner + " is writing this output; "
-                                        "wait for it to finish or choose another --out");
+      const std::string owner =
+          n > 0 ? " (pid " + std::string(pid, static_cast<std::size_t>(n)) + ")" : "";
+      throw InputError(target.string(), "another deroa run" + owner +
+                                            " is writing this output; "
+                                            "wait for it to finish or choose another --out");
     }
-    struct stat held {}, named {};
+    struct stat held {
+    }, named{};
     if (::fstat(lock.fd_, &held) == 0 && ::stat(lock.lock_.c_str(), &named) == 0 &&
         held.st_ino == named.st_ino && held.st_dev == named.st_dev) {
       break;

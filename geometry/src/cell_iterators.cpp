@@ -7,8 +7,7 @@
 
 namespace deroa::geometry {
 
-std::vector<Cell> cellsOnSegment(const GridSpec& spec,
-                                 const Eigen::Vector2d& a,
+std::vector<Cell> cellsOnSegment(const GridSpec& spec, const Eigen::Vector2d& a,
                                  const Eigen::Vector2d& b) {
   // Amanatides–Woo traversal in continuous grid coordinates (u = col, v = row).
   const Eigen::Vector2d p = worldToGrid(spec, a);

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "deroa/geometry/crs_transform.hpp"
 
-#include <ogr_spatialref.h>
-
 #include <cmath>
 #include <memory>
 #include <sstream>
+
+#include <ogr_spatialref.h>
 
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/gdal_scope.hpp"
@@ -22,12 +22,12 @@ struct TransformDeleter {
 using TransformPtr = std::unique_ptr<OGRCoordinateTransformation, TransformDeleter>;
 
 std::vector<Eigen::Vector2d> transform(const std::vector<Eigen::Vector2d>& in,
-                                       const std::string& crs_wkt,
-                                       const std::string& source,
+                                       const std::string& crs_wkt, const std::string& source,
                                        bool to_wgs84) {
   if (crs_wkt.empty()) {
-    throw InputError(source, "the map has no CRS, so its positions cannot be georeferenced "
-                             "(rebuild the map with region.crs set)");
+    throw InputError(source,
+                     "the map has no CRS, so its positions cannot be georeferenced "
+                     "(rebuild the map with region.crs set)");
   }
   GdalScope gdal;
   OGRSpatialReference map_srs;
@@ -45,8 +45,8 @@ std::vector<Eigen::Vector2d> transform(const std::vector<Eigen::Vector2d>& in,
   TransformPtr ct(to_wgs84 ? OGRCreateCoordinateTransformation(&map_srs, &wgs84)
                            : OGRCreateCoordinateTransformation(&wgs84, &map_srs));
   if (!ct) {
-    throw InputError(source, "PROJ cannot convert between the map CRS and WGS 84" +
-                                 gdal.lastError());
+    throw InputError(source,
+                     "PROJ cannot convert between the map CRS and WGS 84" + gdal.lastError());
   }
   std::vector<double> x(in.size());
   std::vector<double> y(in.size());
@@ -55,8 +55,8 @@ std::vector<Eigen::Vector2d> transform(const std::vector<Eigen::Vector2d>& in,
     y[i] = in[i].y();
   }
   std::vector<int> ok(in.size(), 0);
-  const bool all = in.empty() || ct->Transform(in.size(), x.data(), y.data(), nullptr,
-                                               nullptr, ok.data()) != 0;
+  const bool all =
+      in.empty() || ct->Transform(in.size(), x.data(), y.data(), nullptr, nullptr, ok.data()) != 0;
   std::vector<Eigen::Vector2d> out(in.size());
   for (std::size_t i = 0; i < in.size(); ++i) {
     if (!all || ok[i] == 0 || !std::isfinite(x[i]) || !std::isfinite(y[i])) {
@@ -74,14 +74,12 @@ std::vector<Eigen::Vector2d> transform(const std::vector<Eigen::Vector2d>& in,
 }  // namespace
 
 std::vector<Eigen::Vector2d> toLonLat(const std::vector<Eigen::Vector2d>& xy,
-                                      const std::string& crs_wkt,
-                                      const std::string& source) {
+                                      const std::string& crs_wkt, const std::string& source) {
   return transform(xy, crs_wkt, source, true);
 }
 
 std::vector<Eigen::Vector2d> fromLonLat(const std::vector<Eigen::Vector2d>& lon_lat,
-                                        const std::string& crs_wkt,
-                                        const std::string& source) {
+                                        const std::string& crs_wkt, const std::string& source) {
   return transform(lon_lat, crs_wkt, source, false);
 }
 

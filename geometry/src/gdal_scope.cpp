@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "deroa/geometry/gdal_scope.hpp"
 
+#include <mutex>
+
 #include <cpl_error.h>
 #include <gdal.h>
-
-#include <mutex>
 
 namespace deroa::geometry {
 
@@ -15,7 +15,9 @@ GdalScope::GdalScope() {
   CPLErrorReset();
 }
 
-GdalScope::~GdalScope() { CPLPopErrorHandler(); }
+GdalScope::~GdalScope() {
+  CPLPopErrorHandler();
+}
 
 std::string GdalScope::lastError() const {
   const char* msg = CPLGetLastErrorMsg();
@@ -31,16 +33,19 @@ std::string GdalScope::openFailure(const std::filesystem::path& path, unsigned o
                          : kinds == GDAL_OF_VECTOR ? GDAL_OF_RASTER
                                                    : 0;
   if (other != 0) {
-    if (GDALDatasetH ds = GDALOpenEx(path.c_str(), other | GDAL_OF_READONLY, nullptr, nullptr, nullptr)) {
+    if (GDALDatasetH ds =
+            GDALOpenEx(path.c_str(), other | GDAL_OF_READONLY, nullptr, nullptr, nullptr)) {
       const std::string driver = GDALGetDriverShortName(GDALGetDatasetDriver(ds));
       GDALClose(ds);
       return std::string("is a ") + (other == GDAL_OF_VECTOR ? "vector" : "raster") + " file (" +
              driver + "), expected a " + what;
     }
   }
-  GDALDriverH driver = GDALIdentifyDriverEx(path.c_str(), GDAL_OF_RASTER | GDAL_OF_VECTOR, nullptr, nullptr);
+  GDALDriverH driver =
+      GDALIdentifyDriverEx(path.c_str(), GDAL_OF_RASTER | GDAL_OF_VECTOR, nullptr, nullptr);
   if (driver != nullptr && gdal_message.empty()) {
-    return std::string("is a ") + GDALGetDriverLongName(driver) + " file with no layers, expected a " + what;
+    return std::string("is a ") + GDALGetDriverLongName(driver) +
+           " file with no layers, expected a " + what;
   }
   return "cannot open as a " + what + " (unreadable, corrupt or unsupported format)" + gdal_message;
 }

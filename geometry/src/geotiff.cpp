@@ -1,14 +1,14 @@
 // SPDX-License-Identifier: MIT
 #include "deroa/geometry/geotiff.hpp"
 
-#include <cpl_string.h>
-#include <gdal_priv.h>
-
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <memory>
 #include <sstream>
+
+#include <cpl_string.h>
+#include <gdal_priv.h>
 
 #include "deroa/geometry/atomic_file.hpp"
 #include "deroa/geometry/error.hpp"
@@ -57,18 +57,19 @@ void writeGeoTiff(const std::filesystem::path& path, const LayeredGrid& grid) {
                                        : cv::Mat_<float>(grid.at(name).mat().clone());
       GDALRasterBand* band = ds->GetRasterBand(band_index++);
       band->SetDescription(name.c_str());
-      if (band->RasterIO(GF_Write, 0, 0, spec.cols, spec.rows, const_cast<float*>(data.ptr<float>()),
-                         spec.cols, spec.rows, GDT_Float32, 0, 0) != CE_None) {
-        throw Error(path.string() + ": cannot write band '" + name + "'" +
-                    writeFailureReason(tmp) + gdal.lastError());
+      if (band->RasterIO(GF_Write, 0, 0, spec.cols, spec.rows,
+                         const_cast<float*>(data.ptr<float>()), spec.cols, spec.rows, GDT_Float32,
+                         0, 0) != CE_None) {
+        throw Error(path.string() + ": cannot write band '" + name + "'" + writeFailureReason(tmp) +
+                    gdal.lastError());
       }
     }
     // GDAL 3.6 reports a failed final flush only through the error state.
     CPLErrorReset();
     ds.reset();
     if (CPLGetLastErrorType() == CE_Failure || CPLGetLastErrorType() == CE_Fatal) {
-      throw Error(path.string() + ": cannot finish writing the GeoTIFF" +
-                  writeFailureReason(tmp) + gdal.lastError());
+      throw Error(path.string() + ": cannot finish writing the GeoTIFF" + writeFailureReason(tmp) +
+                  gdal.lastError());
     }
   });
 }
@@ -81,7 +82,8 @@ LayeredGrid readGeoTiff(const std::filesystem::path& path, double max_bytes) {
       GDALOpenEx(name.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr)));
   if (!ds) throw InputError(name, gdal.openFailure(path, GDAL_OF_RASTER, "raster"));
   double gt[6];
-  if (ds->GetGeoTransform(gt) != CE_None) throw InputError(name, "raster has no georeference" + gdal.lastError());
+  if (ds->GetGeoTransform(gt) != CE_None)
+    throw InputError(name, "raster has no georeference" + gdal.lastError());
   if (!std::all_of(gt, gt + 6, [](double v) { return std::isfinite(v); }) || !(gt[1] > 0.0)) {
     throw InputError(name, "raster georeference is not finite or has no positive cell size");
   }
@@ -97,13 +99,15 @@ LayeredGrid readGeoTiff(const std::filesystem::path& path, double max_bytes) {
   spec.cell_size = gt[1];
   spec.rows = ds->GetRasterYSize();
   spec.cols = ds->GetRasterXSize();
-  const double bytes = static_cast<double>(spec.rows) * spec.cols * ds->GetRasterCount() * sizeof(float);
+  const double bytes =
+      static_cast<double>(spec.rows) * spec.cols * ds->GetRasterCount() * sizeof(float);
   if (bytes > max_bytes) {
     std::ostringstream msg;
     msg.precision(3);
     msg << "raster of " << spec.rows << " x " << spec.cols << " cells x " << ds->GetRasterCount()
-        << " bands needs about " << bytes / 1e9 << " GB of memory to read, over the memory budget of "
-        << max_bytes / 1e9 << " GB; crop or coarsen it "
+        << " bands needs about " << bytes / 1e9
+        << " GB of memory to read, over the memory budget of " << max_bytes / 1e9
+        << " GB; crop or coarsen it "
         << "(gdal_translate -srcwin / -tr), or check that its header is not damaged";
     throw InputError(name, msg.str());
   }

@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include "deroa/geometry/input_file.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <array>
 #include <cerrno>
 #include <cstring>
 #include <optional>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 #include "deroa/geometry/error.hpp"
 
@@ -19,13 +19,20 @@ namespace {
 
 std::string kindOf(fs::file_type type) {
   switch (type) {
-    case fs::file_type::regular: return "is a file";
-    case fs::file_type::directory: return "is a directory";
-    case fs::file_type::character: return "is a character device";
-    case fs::file_type::block: return "is a block device";
-    case fs::file_type::fifo: return "is a FIFO (named pipe)";
-    case fs::file_type::socket: return "is a socket";
-    default: return "is not a regular file";
+    case fs::file_type::regular:
+      return "is a file";
+    case fs::file_type::directory:
+      return "is a directory";
+    case fs::file_type::character:
+      return "is a character device";
+    case fs::file_type::block:
+      return "is a block device";
+    case fs::file_type::fifo:
+      return "is a FIFO (named pipe)";
+    case fs::file_type::socket:
+      return "is a socket";
+    default:
+      return "is not a regular file";
   }
 }
 
@@ -90,7 +97,8 @@ void readInputFileChunks(const fs::path& path, const std::string& what,
 
 std::string readInputFile(const fs::path& path, const std::string& what) {
   std::string text;
-  readInputFileChunks(path, what, [&](const char* data, std::size_t size) { text.append(data, size); });
+  readInputFileChunks(path, what,
+                      [&](const char* data, std::size_t size) { text.append(data, size); });
   return text;
 }
 

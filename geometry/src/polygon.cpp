@@ -2,17 +2,17 @@
 // The only translation unit of deroa_geometry that includes CGAL.
 #include "deroa/geometry/polygon.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <limits>
+
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2.h>
 #include <CGAL/Polygon_set_2.h>
 #include <CGAL/Polygon_with_holes_2.h>
 #include <CGAL/minkowski_sum_2.h>
-
-#include <algorithm>
-#include <cmath>
-#include <iterator>
-#include <limits>
 
 #include "deroa/geometry/cell_iterators.hpp"
 #include "deroa/geometry/error.hpp"
@@ -159,9 +159,10 @@ Raster<std::uint8_t> rasterizePolygons(const GridSpec& spec, const std::vector<P
       y_min = std::min(y_min, v.y());
       y_max = std::max(y_max, v.y());
     }
-    const int r0 = std::max(0, static_cast<int>(std::floor((spec.origin.y() - y_max) / spec.cell_size)));
-    const int r1 = std::min(spec.rows - 1,
-                            static_cast<int>(std::ceil((spec.origin.y() - y_min) / spec.cell_size)));
+    const int r0 =
+        std::max(0, static_cast<int>(std::floor((spec.origin.y() - y_max) / spec.cell_size)));
+    const int r1 = std::min(
+        spec.rows - 1, static_cast<int>(std::ceil((spec.origin.y() - y_min) / spec.cell_size)));
     for (int r = r0; r <= r1; ++r) {
       const double y = spec.origin.y() - (r + 0.5) * spec.cell_size;
       crossings.clear();
@@ -183,8 +184,7 @@ Raster<std::uint8_t> rasterizePolygons(const GridSpec& spec, const std::vector<P
   return mask;
 }
 
-bool segmentIsClear(const std::vector<Polygon>& polygons,
-                    const Eigen::Vector2d& a,
+bool segmentIsClear(const std::vector<Polygon>& polygons, const Eigen::Vector2d& a,
                     const Eigen::Vector2d& b) {
   const Epick::Segment_2 s({a.x(), a.y()}, {b.x(), b.y()});
   bool clear = true;
@@ -201,8 +201,7 @@ bool segmentIsClear(const std::vector<Polygon>& polygons,
   return true;
 }
 
-double segmentClearance(const std::vector<Polygon>& polygons,
-                        const Eigen::Vector2d& a,
+double segmentClearance(const std::vector<Polygon>& polygons, const Eigen::Vector2d& a,
                         const Eigen::Vector2d& b) {
   if (!segmentIsClear(polygons, a, b)) return 0.0;
   const Epick::Segment_2 s({a.x(), a.y()}, {b.x(), b.y()});

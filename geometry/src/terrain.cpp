@@ -1,9 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The only translation unit that sees OctoMap (STYLE.md §7).
-#include "deroa/geometry/format.hpp"
 #include "deroa/geometry/terrain.hpp"
-
-#include <octomap/OcTree.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -16,8 +13,11 @@
 #include <sstream>
 #include <streambuf>
 
+#include <octomap/OcTree.h>
+
 #include "deroa/geometry/atomic_file.hpp"
 #include "deroa/geometry/error.hpp"
+#include "deroa/geometry/format.hpp"
 
 namespace deroa::geometry {
 
@@ -91,8 +91,8 @@ Columns columnsOf(const cv::Mat_<float>& h, double s) {
   }
   for (int r = 0; r < h.rows; ++r) {
     for (int c = 0; c < h.cols; ++c) {
-      const std::size_t i =
-          static_cast<std::size_t>(r) * static_cast<std::size_t>(h.cols) + static_cast<std::size_t>(c);
+      const std::size_t i = static_cast<std::size_t>(r) * static_cast<std::size_t>(h.cols) +
+                            static_cast<std::size_t>(c);
       const int t = out.top[i];
       if (t == kNoColumn) {
         continue;
@@ -155,10 +155,14 @@ cv::Mat_<float> withBuildings(const Raster<float>& heights, const std::vector<Bu
       y0 = std::min(y0, p.y());
       y1 = std::max(y1, p.y());
     }
-    const int c0 = std::max(0, static_cast<int>(std::floor((x0 - spec.minX()) / spec.cell_size)) - 1);
-    const int c1 = std::min(spec.cols - 1, static_cast<int>(std::floor((x1 - spec.minX()) / spec.cell_size)) + 1);
-    const int r0 = std::max(0, static_cast<int>(std::floor((spec.maxY() - y1) / spec.cell_size)) - 1);
-    const int r1 = std::min(spec.rows - 1, static_cast<int>(std::floor((spec.maxY() - y0) / spec.cell_size)) + 1);
+    const int c0 =
+        std::max(0, static_cast<int>(std::floor((x0 - spec.minX()) / spec.cell_size)) - 1);
+    const int c1 = std::min(spec.cols - 1,
+                            static_cast<int>(std::floor((x1 - spec.minX()) / spec.cell_size)) + 1);
+    const int r0 =
+        std::max(0, static_cast<int>(std::floor((spec.maxY() - y1) / spec.cell_size)) - 1);
+    const int r1 = std::min(spec.rows - 1,
+                            static_cast<int>(std::floor((spec.maxY() - y0) / spec.cell_size)) + 1);
     if (c0 > c1 || r0 > r1) {
       continue;  // outside the terrain grid
     }
@@ -285,14 +289,17 @@ struct TerrainModel::Impl {
   double topIn(double x0, double x1, double y0, double y1) const {
     const double res = tree->getResolution();
     const int tx0 = std::max(0, (static_cast<int>(std::floor(x0 / res)) - ix0) >> kTileShift);
-    const int tx1 = std::min(tiles_x - 1, (static_cast<int>(std::floor(x1 / res)) - ix0) >> kTileShift);
+    const int tx1 =
+        std::min(tiles_x - 1, (static_cast<int>(std::floor(x1 / res)) - ix0) >> kTileShift);
     const int ty0 = std::max(0, (static_cast<int>(std::floor(y0 / res)) - iy0) >> kTileShift);
-    const int ty1 = std::min(tiles_y - 1, (static_cast<int>(std::floor(y1 / res)) - iy0) >> kTileShift);
+    const int ty1 =
+        std::min(tiles_y - 1, (static_cast<int>(std::floor(y1 / res)) - iy0) >> kTileShift);
     float top = -std::numeric_limits<float>::infinity();
     for (int ty = ty0; ty <= ty1; ++ty) {
       for (int tx = tx0; tx <= tx1; ++tx) {
-        top = std::max(top, tile_top[static_cast<std::size_t>(ty) * static_cast<std::size_t>(tiles_x) +
-                                     static_cast<std::size_t>(tx)]);
+        top = std::max(top,
+                       tile_top[static_cast<std::size_t>(ty) * static_cast<std::size_t>(tiles_x) +
+                                static_cast<std::size_t>(tx)]);
       }
     }
     return top;
@@ -309,12 +316,13 @@ TerrainEstimate TerrainModel::estimate(const Raster<float>& heights) {
   return {cols.voxels, memoryFor(cols.voxels)};
 }
 
-std::int64_t TerrainModel::memoryForVoxels(std::int64_t voxels) { return memoryFor(voxels); }
+std::int64_t TerrainModel::memoryForVoxels(std::int64_t voxels) {
+  return memoryFor(voxels);
+}
 
 TerrainModel TerrainModel::build(const Raster<float>& heights,
                                  const std::vector<Building>& buildings,
-                                 std::int64_t max_memory_bytes,
-                                 const std::string& source) {
+                                 std::int64_t max_memory_bytes, const std::string& source) {
   const GridSpec& spec = heights.spec();
   const double s = spec.cell_size;
   if (!(s > 0.0) || spec.rows <= 0 || spec.cols <= 0) {
@@ -333,9 +341,10 @@ TerrainModel TerrainModel::build(const Raster<float>& heights,
   }
   const std::int64_t bytes = memoryFor(columns.voxels);
   if (bytes > max_memory_bytes) {
-    throw InputError(source, "the terrain model at resolution_m " + formatNumber(s) + " would hold " +
-                                 std::to_string(columns.voxels) + " voxels, about " +
-                                 fmtBytes(static_cast<double>(bytes)) + ", over the budget of " +
+    throw InputError(source, "the terrain model at resolution_m " + formatNumber(s) +
+                                 " would hold " + std::to_string(columns.voxels) +
+                                 " voxels, about " + fmtBytes(static_cast<double>(bytes)) +
+                                 ", over the budget of " +
                                  fmtBytes(static_cast<double>(max_memory_bytes)) +
                                  " (terrain.max_memory_mb); use a coarser terrain.resolution_m");
   }
@@ -356,8 +365,8 @@ TerrainModel TerrainModel::build(const Raster<float>& heights,
       // Row r spans world y ∈ [maxY − (r+1)·s, maxY − r·s) = local ky = half_rows − r − 1.
       const auto ky = static_cast<octomap::key_type>(kKeyCentre + half_rows - r - 1);
       for (int c = 0; c < spec.cols; ++c) {
-        const std::size_t i =
-            static_cast<std::size_t>(r) * static_cast<std::size_t>(spec.cols) + static_cast<std::size_t>(c);
+        const std::size_t i = static_cast<std::size_t>(r) * static_cast<std::size_t>(spec.cols) +
+                              static_cast<std::size_t>(c);
         if (columns.top[i] == kNoColumn) {
           continue;
         }
@@ -377,7 +386,8 @@ TerrainModel TerrainModel::build(const Raster<float>& heights,
   return model;
 }
 
-bool TerrainModel::isVisible(const Eigen::Vector3d& eye, const Eigen::Vector3d& ground_point) const {
+bool TerrainModel::isVisible(const Eigen::Vector3d& eye,
+                             const Eigen::Vector3d& ground_point) const {
   const Impl& m = *impl_;
   if (!m.tree || m.tree->size() == 0) {
     return true;
@@ -390,8 +400,9 @@ bool TerrainModel::isVisible(const Eigen::Vector3d& eye, const Eigen::Vector3d& 
   octomap::point3d a = m.local(eye + nudge);
   octomap::point3d b = m.local(ground_point + nudge + Eigen::Vector3d(0.0, 0.0, 0.5 * s + 1e-3));
   // Nothing in the segment's bounding box rises above `top`.
-  const double top = m.topIn(std::min(a.x(), b.x()), std::max(a.x(), b.x()),
-                             std::min(a.y(), b.y()), std::max(a.y(), b.y())) + 1e-3;
+  const double top = m.topIn(std::min(a.x(), b.x()), std::max(a.x(), b.x()), std::min(a.y(), b.y()),
+                             std::max(a.y(), b.y())) +
+                     1e-3;
   if (a.z() > top && b.z() > top) {
     return true;  // the whole segment passes above every voxel near it
   }
@@ -504,13 +515,23 @@ TerrainModel TerrainModel::load(const std::filesystem::path& bt, const TerrainGe
   return model;
 }
 
-const TerrainGeoref& TerrainModel::georef() const { return impl_->georef; }
-std::size_t TerrainModel::nodeCount() const { return impl_->tree ? impl_->tree->size() : 0; }
+const TerrainGeoref& TerrainModel::georef() const {
+  return impl_->georef;
+}
+std::size_t TerrainModel::nodeCount() const {
+  return impl_->tree ? impl_->tree->size() : 0;
+}
 std::size_t TerrainModel::memoryBytes() const {
   return impl_->tree ? impl_->tree->memoryUsage() : 0;
 }
-double TerrainModel::minZ() const { return impl_->min_z; }
-double TerrainModel::maxZ() const { return impl_->max_z; }
-bool TerrainModel::empty() const { return !impl_->tree || impl_->tree->size() == 0; }
+double TerrainModel::minZ() const {
+  return impl_->min_z;
+}
+double TerrainModel::maxZ() const {
+  return impl_->max_z;
+}
+bool TerrainModel::empty() const {
+  return !impl_->tree || impl_->tree->size() == 0;
+}
 
 }  // namespace deroa::geometry

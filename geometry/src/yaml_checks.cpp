@@ -32,10 +32,10 @@ void walk(const YAML::Node& node, const std::string& source, const std::string& 
       const auto [first, fresh] = seen.emplace(key, kv.first.Mark());
       if (!fresh) {
         const YAML::Mark m = kv.first.Mark();
-        throw InputError(source + ":" + std::to_string(m.line + 1) + ":" +
-                             std::to_string(m.column + 1),
-                         "key '" + key_path + "' is given twice (first at line " +
-                             std::to_string(first->second.line + 1) + ")");
+        throw InputError(
+            source + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1),
+            "key '" + key_path + "' is given twice (first at line " +
+                std::to_string(first->second.line + 1) + ")");
       }
     }
     walk(kv.second, source, key_path, walked);
@@ -75,8 +75,9 @@ YAML::Node parseYaml(const std::string& text, const std::string& source) {
     throw InputError(position(source, e.mark.line, e.mark.column), "YAML syntax error: " + e.msg);
   }
   if (!root || root.IsNull()) {
-    throw InputError(source, "is empty: no YAML mapping in it (write the keys you mean; "
-                             "'{}' takes every default)");
+    throw InputError(source,
+                     "is empty: no YAML mapping in it (write the keys you mean; "
+                     "'{}' takes every default)");
   }
   return root;
 }

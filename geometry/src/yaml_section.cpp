@@ -88,7 +88,8 @@ double YamlSection::numberAt(const YAML::Node& n, const std::string& key_path) c
   if (!n.IsScalar()) failAt(n, key_path, "must be a number");
   const std::optional<double> v = parsed<double>(n.Scalar());
   if (!v) failAt(n, key_path, "must be a number, found '" + n.Scalar() + "'");
-  if (!std::isfinite(*v)) failAt(n, key_path, "must be a finite number, found '" + n.Scalar() + "'");
+  if (!std::isfinite(*v))
+    failAt(n, key_path, "must be a finite number, found '" + n.Scalar() + "'");
   return *v;
 }
 

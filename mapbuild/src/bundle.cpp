@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "deroa/geometry/atomic_file.hpp"
-#include "deroa/geometry/format.hpp"
 #include "deroa/geometry/error.hpp"
+#include "deroa/geometry/format.hpp"
 #include "deroa/geometry/geotiff.hpp"
 #include "deroa/geometry/input_file.hpp"
 #include "deroa/mapbuild/layer_reader.hpp"
@@ -24,9 +24,11 @@ namespace {
 const char* kRebuild = "rebuild the bundle with 'deroa map build' or 'deroa map import'";
 
 // "180 x 180 cells of 100 m from (371000, 4716000), WGS 84 / UTM zone 31N (EPSG:32631)"
-std::string describeGrid(int rows, int cols, double cell, double x0, double y0, const std::string& crs) {
-  return std::to_string(rows) + " x " + std::to_string(cols) + " cells of " + geometry::formatNumber(cell, 10) +
-         " m from (" + geometry::formatNumber(x0, 10) + ", " + geometry::formatNumber(y0, 10) + "), " + crs;
+std::string describeGrid(int rows, int cols, double cell, double x0, double y0,
+                         const std::string& crs) {
+  return std::to_string(rows) + " x " + std::to_string(cols) + " cells of " +
+         geometry::formatNumber(cell, 10) + " m from (" + geometry::formatNumber(x0, 10) + ", " +
+         geometry::formatNumber(y0, 10) + "), " + crs;
 }
 
 // The bands read from layers.tif: "prior" and "obstacle" present, no NaN, in range.
@@ -79,10 +81,11 @@ void checkGrid(const json& manifest, const GridSpec& spec, const fs::path& manif
     stated = describeGrid(rows, cols, cell, x0, y0, crs);
     const double tolerance = 1e-6 * spec.cell_size;
     same = rows == spec.rows && cols == spec.cols && std::abs(cell - spec.cell_size) <= tolerance &&
-           std::abs(x0 - spec.origin.x()) <= tolerance && std::abs(y0 - spec.origin.y()) <= tolerance &&
-           crs == crsName(spec.crs_wkt);
+           std::abs(x0 - spec.origin.x()) <= tolerance &&
+           std::abs(y0 - spec.origin.y()) <= tolerance && crs == crsName(spec.crs_wkt);
   } catch (const json::exception& e) {
-    throw InputError(manifest_path.string(), std::string("'grid' section is incomplete (") + e.what() + ")");
+    throw InputError(manifest_path.string(),
+                     std::string("'grid' section is incomplete (") + e.what() + ")");
   }
   if (!same) {
     throw InputError(manifest_path.string(),
@@ -100,8 +103,8 @@ void checkRecordedFile(const json& section, const fs::path& file, const fs::path
   const auto size = section.find("size_bytes");
   if (size != section.end() && size->is_number_unsigned() &&
       size->get<std::uintmax_t>() != fs::file_size(file, ec)) {
-    throw InputError(file.string(), "is " + std::to_string(fs::file_size(file, ec)) + " bytes, but " +
-                                        manifest_path.string() + " records " +
+    throw InputError(file.string(), "is " + std::to_string(fs::file_size(file, ec)) +
+                                        " bytes, but " + manifest_path.string() + " records " +
                                         std::to_string(size->get<std::uintmax_t>()) +
                                         " (damaged, or from another bundle); " + kRebuild);
   }
@@ -113,26 +116,33 @@ void checkRecordedFile(const json& section, const fs::path& file, const fs::path
 }
 
 // The terrain model the manifest lists: present, the recorded file, over the map grid.
-fs::path checkTerrain(const json& t, const fs::path& dir, const GridSpec& spec, const fs::path& manifest_path) {
+fs::path checkTerrain(const json& t, const fs::path& dir, const GridSpec& spec,
+                      const fs::path& manifest_path) {
   const auto file = t.find("file");
   if (file != t.end() && !file->is_string()) {
     throw InputError(manifest_path.string(), "key 'terrain.file' must be a string");
   }
   const fs::path bt = dir / (file != t.end() ? file->get<std::string>() : "terrain.bt");
-  geometry::requireRegularFile(bt, "an OctoMap file", "missing: manifest.json lists a terrain model");
+  geometry::requireRegularFile(bt, "an OctoMap file",
+                               "missing: manifest.json lists a terrain model");
   checkRecordedFile(t, bt, manifest_path);
   // The terrain grid starts at the map grid's north-west corner and covers it with whole voxels.
   const geometry::TerrainGeoref g = terrainGeoref(t, spec.crs_wkt, manifest_path.string());
   const double tol = 1e-6 * spec.cell_size;
   const auto& e = g.extent;
-  const bool over_grid = std::abs(e[0] - spec.minX()) <= tol && std::abs(e[3] - spec.maxY()) <= tol &&
-                         e[2] >= spec.maxX() - tol && e[2] < spec.maxX() + g.resolution_m + tol &&
-                         e[1] <= spec.minY() + tol && e[1] > spec.minY() - g.resolution_m - tol;
+  const bool over_grid = std::abs(e[0] - spec.minX()) <= tol &&
+                         std::abs(e[3] - spec.maxY()) <= tol && e[2] >= spec.maxX() - tol &&
+                         e[2] < spec.maxX() + g.resolution_m + tol && e[1] <= spec.minY() + tol &&
+                         e[1] > spec.minY() - g.resolution_m - tol;
   if (!over_grid) {
     throw InputError(manifest_path.string(),
-                     "its terrain model covers x " + geometry::formatNumber(e[0], 10) + " .. " + geometry::formatNumber(e[2], 10) + ", y " + geometry::formatNumber(e[1], 10) +
-                         " .. " + geometry::formatNumber(e[3], 10) + ", not the grid of layers.tif (x " + geometry::formatNumber(spec.minX(), 10) +
-                         " .. " + geometry::formatNumber(spec.maxX(), 10) + ", y " + geometry::formatNumber(spec.minY(), 10) + " .. " +
+                     "its terrain model covers x " + geometry::formatNumber(e[0], 10) + " .. " +
+                         geometry::formatNumber(e[2], 10) + ", y " +
+                         geometry::formatNumber(e[1], 10) + " .. " +
+                         geometry::formatNumber(e[3], 10) + ", not the grid of layers.tif (x " +
+                         geometry::formatNumber(spec.minX(), 10) + " .. " +
+                         geometry::formatNumber(spec.maxX(), 10) + ", y " +
+                         geometry::formatNumber(spec.minY(), 10) + " .. " +
                          geometry::formatNumber(spec.maxY(), 10) + "); " + kRebuild);
   }
   return bt;
@@ -141,8 +151,12 @@ fs::path checkTerrain(const json& t, const fs::path& dir, const GridSpec& spec, 
 }  // namespace
 
 json gridRecord(const GridSpec& spec) {
-  return {{"crs", crsName(spec.crs_wkt)}, {"origin_x", spec.origin.x()}, {"origin_y", spec.origin.y()},
-          {"cell_size_m", spec.cell_size}, {"rows", spec.rows}, {"cols", spec.cols},
+  return {{"crs", crsName(spec.crs_wkt)},
+          {"origin_x", spec.origin.x()},
+          {"origin_y", spec.origin.y()},
+          {"cell_size_m", spec.cell_size},
+          {"rows", spec.rows},
+          {"cols", spec.cols},
           {"extent", {spec.minX(), spec.minY(), spec.maxX(), spec.maxY()}}};
 }
 
@@ -163,7 +177,8 @@ void writeBundle(const fs::path& dir, const MapBundle& bundle,
     writePolygonsGeoJson(tmp / "obstacles.geojson", bundle.obstacles, bundle.layers.spec().crs_wkt);
     json manifest = bundle.manifest;
     manifest["grid"] = gridRecord(bundle.layers.spec());
-    manifest["layers"] = {{"file", "layers.tif"}, {"size_bytes", fs::file_size(tif)}, {"sha256", sha256File(tif)}};
+    manifest["layers"] = {
+        {"file", "layers.tif"}, {"size_bytes", fs::file_size(tif)}, {"sha256", sha256File(tif)}};
     if (bundle.terrain) {
       const fs::path bt = tmp / "terrain.bt";
       bundle.terrain->save(bt);
@@ -179,7 +194,8 @@ void writeBundle(const fs::path& dir, const MapBundle& bundle,
 }
 
 MapBundle readBundle(const fs::path& dir) {
-  geometry::requireFolder(dir, "a map bundle folder (made by 'deroa map build' or 'deroa map import')",
+  geometry::requireFolder(dir,
+                          "a map bundle folder (made by 'deroa map build' or 'deroa map import')",
                           "map bundle not found (expected a folder made by 'deroa map build' or "
                           "'deroa map import')");
   const fs::path tif = dir / "layers.tif";
@@ -192,12 +208,14 @@ MapBundle readBundle(const fs::path& dir) {
   const fs::path polys = dir / "obstacles.geojson";
   const fs::path manifest = dir / "manifest.json";
   for (const fs::path& part : {polys, manifest}) {
-    geometry::requireRegularFile(part, "a file", "missing: the bundle is incomplete (" + std::string(kRebuild) + ")");
+    geometry::requireRegularFile(
+        part, "a file", "missing: the bundle is incomplete (" + std::string(kRebuild) + ")");
   }
   bundle.manifest = readManifest(manifest);
   checkGrid(bundle.manifest, bundle.layers.spec(), manifest, tif);
   const auto layers = bundle.manifest.find("layers");
-  if (layers != bundle.manifest.end() && layers->is_object()) checkRecordedFile(*layers, tif, manifest);
+  if (layers != bundle.manifest.end() && layers->is_object())
+    checkRecordedFile(*layers, tif, manifest);
   const auto t = bundle.manifest.find("terrain");
   if (t != bundle.manifest.end() && t->is_object()) {
     bundle.terrain_bt = checkTerrain(*t, dir, bundle.layers.spec(), manifest);

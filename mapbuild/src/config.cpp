@@ -3,10 +3,11 @@
 
 #include <algorithm>
 
-#include "terrain_config.hpp"
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/format.hpp"
 #include "deroa/geometry/yaml_section.hpp"
+
+#include "terrain_config.hpp"
 
 namespace deroa::mapbuild {
 
@@ -56,8 +57,10 @@ void readRegion(const YamlSection& region, RegionConfig& cfg) {
     }
   }
   region.read("extent_of", cfg.extent_of);
-  if (cfg.extent && !cfg.extent_of.empty()) region.fail("takes either 'extent' or 'extent_of', not both");
-  if (!cfg.extent && cfg.extent_of.empty()) region.fail("needs 'extent' (with 'crs') or 'extent_of: <layer>'");
+  if (cfg.extent && !cfg.extent_of.empty())
+    region.fail("takes either 'extent' or 'extent_of', not both");
+  if (!cfg.extent && cfg.extent_of.empty())
+    region.fail("needs 'extent' (with 'crs') or 'extent_of: <layer>'");
   if (cfg.extent && cfg.crs.empty()) region.fail("needs 'crs' for its 'extent'");
   region.read("cell_size_m", cfg.cell_size_m, kPositive);
   region.finish();
@@ -114,8 +117,9 @@ void readLayers(const YamlSection& layers, const fs::path& base, RegionConfig& c
   }
   if (cfg.dem && cfg.slope) layers.fail("takes either 'dem' or 'slope', not both");
   if (cfg.landcover && (cfg.vegetation || cfg.shelter)) {
-    layers.fail("has 'landcover', which already feeds vegetation and shelter; drop "
-                "'vegetation'/'shelter' or 'landcover'");
+    layers.fail(
+        "has 'landcover', which already feeds vegetation and shelter; drop "
+        "'vegetation'/'shelter' or 'landcover'");
   }
   layers.finish();
 }
@@ -156,8 +160,8 @@ void readDropFactors(const YamlSection& root, RegionConfig& cfg) {
     const std::string at = "drop_factors[" + std::to_string(i) + "]";
     const std::string f = root.textAt(items[i], at);
     if (f != "road" && f != "flatness" && f != "shelter" && f != "vegetation") {
-      root.failAt(items[i], at, "names an unknown factor '" + f +
-                                    "' (road, flatness, shelter, vegetation)");
+      root.failAt(items[i], at,
+                  "names an unknown factor '" + f + "' (road, flatness, shelter, vegetation)");
     }
     cfg.drop_factors.push_back(f);
   }
@@ -169,8 +173,9 @@ RegionConfig regionConfigFrom(const YamlSection& root, const fs::path& yaml) {
   cfg.file = yaml;
   cfg.name = root.text("name").value_or(fs::absolute(yaml).parent_path().filename().string());
   if (!root.has("region")) {
-    throw InputError(yaml.string(), "the 'region' section is missing (crs, extent or "
-                                    "extent_of, cell_size_m)");
+    throw InputError(yaml.string(),
+                     "the 'region' section is missing (crs, extent or "
+                     "extent_of, cell_size_m)");
   }
   readRegion(root.child("region"), cfg);
   readLayers(root.child("layers"), base, cfg);
@@ -188,14 +193,18 @@ RegionConfig regionConfigFrom(const YamlSection& root, const fs::path& yaml) {
     FusionWeights& w = cfg.weights;
     for (const auto& f : cfg.drop_factors) {
       if (n.has(f)) continue;
-      (f == "road" ? w.road : f == "flatness" ? w.flatness : f == "shelter" ? w.shelter : w.vegetation) = 0.0;
+      (f == "road"       ? w.road
+       : f == "flatness" ? w.flatness
+       : f == "shelter"  ? w.shelter
+                         : w.vegetation) = 0.0;
     }
   }
   if (root.has("terrain")) {
     cfg.terrain = detail::terrainConfig(root, base);
     if (cfg.terrain.buildings && !cfg.dem) {
-      root.failKey("terrain", "has 'buildings', which need layers.dem (heights are added to the "
-                              "ground)");
+      root.failKey("terrain",
+                   "has 'buildings', which need layers.dem (heights are added to the "
+                   "ground)");
     }
     if (cfg.terrain.enabled && !cfg.dem) {
       root.failKey("terrain", "is built from layers.dem, which is not given");

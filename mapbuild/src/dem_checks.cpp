@@ -20,13 +20,14 @@ using geometry::GridSpec;
 struct Finding {
   long count = 0;
   float value = 0.0f;
-  float rise = 0.0f;     // above the highest neighbour (spikes) [m]
-  std::string place;     // of the first
+  float rise = 0.0f;  // above the highest neighbour (spikes) [m]
+  std::string place;  // of the first
 };
 
 // "x 380550, y 4700950 (map row 0, col 5)", or nothing when the cell's centre lies outside the
 // region (the strips reach one cell beyond it) or cannot be projected.
-std::optional<std::string> placeInRegion(const NativeStrip& strip, int r, int c, const GridSpec& spec) {
+std::optional<std::string> placeInRegion(const NativeStrip& strip, int r, int c,
+                                         const GridSpec& spec) {
   const auto centre = strip.centre(strip.first_row + r, strip.first_col + c);
   if (!centre) return std::nullopt;
   const auto cell = geometry::cellAt(spec, *centre);
@@ -69,9 +70,12 @@ std::string spikeNote(const Finding& spikes, const DemSource& dem, double min_ri
   return "elevation: " + std::to_string(spikes.count) + " cell(s) of " +
          dem.path.filename().string() + " stand more than " + geometry::formatNumber(min_rise, 4) +
          " m above all their neighbours, steeper than " + geometry::formatNumber(kSpikeSlopeDeg) +
-         " degrees all round at its " + geometry::formatNumber(cell_m, 4) + " m cells (no real terrain does); the "
-         "first, " + geometry::formatNumber(spikes.value) + " m, is " + geometry::formatNumber(spikes.rise, 5) + " m above them at " +
-         spikes.place + ". The terrain model and the exported altitudes keep them: check the "
+         " degrees all round at its " + geometry::formatNumber(cell_m, 4) +
+         " m cells (no real terrain does); the "
+         "first, " +
+         geometry::formatNumber(spikes.value) + " m, is " + geometry::formatNumber(spikes.rise, 5) +
+         " m above them at " + spikes.place +
+         ". The terrain model and the exported altitudes keep them: check the "
          "DEM there and mask or fill bad cells (gdal_calc.py, gdal_fillnodata.py)";
 }
 
@@ -100,11 +104,14 @@ DemCheck checkDemValues(const DemSource& dem, const GridSpec& spec) {
   });
   if (implausible.count > 0) {
     throw InputError(dem.path.string(),
-                     std::to_string(implausible.count) + " cell(s) inside the region hold values "
-                     "outside the range of Earth's surface (" + geometry::formatNumber(kLowestGroundM) + " to " +
-                     geometry::formatNumber(kHighestGroundM) + " m); the first, " + geometry::formatNumber(implausible.value) +
-                     " m, at " + implausible.place + ". If they mark voids, declare that value "
-                     "as nodata (gdal_edit.py -a_nodata VALUE); otherwise fix the DEM");
+                     std::to_string(implausible.count) +
+                         " cell(s) inside the region hold values "
+                         "outside the range of Earth's surface (" +
+                         geometry::formatNumber(kLowestGroundM) + " to " +
+                         geometry::formatNumber(kHighestGroundM) + " m); the first, " +
+                         geometry::formatNumber(implausible.value) + " m, at " + implausible.place +
+                         ". If they mark voids, declare that value "
+                         "as nodata (gdal_edit.py -a_nodata VALUE); otherwise fix the DEM");
   }
   if (spikes.count == 0) return {};
   return {spikes.count, spikeNote(spikes, dem, min_rise, cell_m)};

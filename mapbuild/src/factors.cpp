@@ -28,7 +28,8 @@ Raster<float> slopeDegrees(const Raster<float>& dem) {
         const double dzdy = ((g + 2 * h + i) - (a + 2 * b + cc)) / (8 * s);
         const double deg = std::atan(std::hypot(dzdx, dzdy)) * 180.0 / M_PI;
         // Horn's weights skip the centre; a void there must still void the slope.
-        slope(r, c) = std::isnan(e) ? std::numeric_limits<float>::quiet_NaN() : static_cast<float>(deg);
+        slope(r, c) =
+            std::isnan(e) ? std::numeric_limits<float>::quiet_NaN() : static_cast<float>(deg);
       }
     }
   });
@@ -40,8 +41,8 @@ Raster<float> flatnessFromSlope(const Raster<float>& slope_deg, double max_slope
   for (int r = 0; r < out.rows(); ++r) {
     for (int c = 0; c < out.cols(); ++c) {
       const float v = slope_deg(r, c);
-      out(r, c) = std::isnan(v) ? v
-                                : static_cast<float>(std::clamp(1.0 - v / max_slope_deg, 0.0, 1.0));
+      out(r, c) =
+          std::isnan(v) ? v : static_cast<float>(std::clamp(1.0 - v / max_slope_deg, 0.0, 1.0));
     }
   }
   return out;
@@ -116,7 +117,8 @@ MissingCells missingCells(const Raster<float>& raster, const std::array<double, 
   MissingCells out;
   for (int r = 0; r < raster.rows(); ++r) {
     const double top = spec.maxY() - r * spec.cell_size;
-    const bool rows_inside = top - spec.cell_size >= footprint[1] - tolerance && top <= footprint[3] + tolerance;
+    const bool rows_inside =
+        top - spec.cell_size >= footprint[1] - tolerance && top <= footprint[3] + tolerance;
     for (int c = 0; c < raster.cols(); ++c) {
       if (!std::isnan(raster(r, c))) continue;
       const double left = spec.minX() + c * spec.cell_size;

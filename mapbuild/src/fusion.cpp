@@ -9,8 +9,10 @@
 namespace deroa::mapbuild {
 
 void validateWeights(const FusionWeights& w, const std::string& source) {
-  const std::pair<const char*, double> all[] = {
-      {"road", w.road}, {"flatness", w.flatness}, {"shelter", w.shelter}, {"vegetation", w.vegetation}};
+  const std::pair<const char*, double> all[] = {{"road", w.road},
+                                                {"flatness", w.flatness},
+                                                {"shelter", w.shelter},
+                                                {"vegetation", w.vegetation}};
   double sum = 0.0;
   for (const auto& [name, value] : all) {
     if (!std::isfinite(value) || value < 0.0) {

@@ -1,15 +1,15 @@
 // SPDX-License-Identifier: MIT
 // GDAL/OGR/PROJ live here (and in geometry/src/geotiff.cpp) only.
+#include <cerrno>
+#include <cmath>
+#include <limits>
+#include <memory>
+
 #include <cpl_string.h>
 #include <gdal_priv.h>
 #include <gdal_utils.h>
 #include <ogr_spatialref.h>
 #include <ogrsf_frmts.h>
-
-#include <cerrno>
-#include <cmath>
-#include <limits>
-#include <memory>
 
 #include "deroa/geometry/atomic_file.hpp"
 #include "deroa/geometry/error.hpp"
@@ -81,7 +81,8 @@ std::array<double, 4> transformBox(const std::array<double, 4>& box,
                                    OGRCoordinateTransformation* ct, const std::string& source) {
   if (ct == nullptr) return box;
   std::array<double, 4> out{};
-  if (!ct->TransformBounds(box[0], box[1], box[2], box[3], &out[0], &out[1], &out[2], &out[3], 21)) {
+  if (!ct->TransformBounds(box[0], box[1], box[2], box[3], &out[0], &out[1], &out[2], &out[3],
+                           21)) {
     throw InputError(source, "cannot reproject the layer's extent to the grid CRS");
   }
   return out;
@@ -109,8 +110,8 @@ OGRLayer* pickLayer(GDALDataset& ds, const VectorSource& src, const GdalScope& g
     // "key 'layers.no_fly.where': " when the source came from region.yaml.
     const std::string key = src.yaml_key.empty() ? "" : "key '" + src.yaml_key + ".where': ";
     const auto invalid = [&] {
-      throw InputError(name, key + "invalid attribute filter 'where: " + src.where + "'" +
-                                 gdal.lastError());
+      throw InputError(
+          name, key + "invalid attribute filter 'where: " + src.where + "'" + gdal.lastError());
     };
     if (layer->SetAttributeFilter(src.where.c_str()) != OGRERR_NONE) invalid();
     // SQL drivers (GeoPackage, SQLite) accept any filter here and fail only when it runs:
@@ -118,8 +119,8 @@ OGRLayer* pickLayer(GDALDataset& ds, const VectorSource& src, const GdalScope& g
     const GIntBig matching = layer->GetFeatureCount(TRUE);
     if (matching < 0) invalid();
     if (matching == 0) {
-      throw InputError(name, key + "no feature of layer '" + layer->GetName() + "' matches 'where: " +
-                                 src.where + "'");
+      throw InputError(name, key + "no feature of layer '" + layer->GetName() +
+                                 "' matches 'where: " + src.where + "'");
     }
   }
   return layer;
@@ -166,19 +167,24 @@ std::vector<Polygon> validatedPolygonsOf(const OGRGeometry* g, const std::string
   } else if (type == wkbMultiPolygon) {
     for (const auto* part : *g->toMultiPolygon()) add(part);
   } else {
-    throw InputError(where, std::string("is a ") + OGRGeometryTypeToName(type) + ", expected " +
-                                expected);
+    throw InputError(where,
+                     std::string("is a ") + OGRGeometryTypeToName(type) + ", expected " + expected);
   }
   return out;
 }
 
 const char* resamplingName(Resampling r) {
   switch (r) {
-    case Resampling::Nearest: return "near";
-    case Resampling::Bilinear: return "bilinear";
-    case Resampling::Average: return "average";
-    case Resampling::Mode: return "mode";
-    case Resampling::Max: return "max";
+    case Resampling::Nearest:
+      return "near";
+    case Resampling::Bilinear:
+      return "bilinear";
+    case Resampling::Average:
+      return "average";
+    case Resampling::Mode:
+      return "mode";
+    case Resampling::Max:
+      return "max";
   }
   return "near";
 }
@@ -197,8 +203,10 @@ OpenRaster openRaster(const fs::path& path, int band, const GdalScope& gdal) {
     throw InputError(name, "has no band " + std::to_string(band) + " (it has " +
                                std::to_string(r.ds->GetRasterCount()) + ")");
   }
-  if (r.ds->GetGeoTransform(r.gt) != CE_None) throw InputError(name, "raster has no georeference" + gdal.lastError());
-  if (r.ds->GetSpatialRef() == nullptr) throw InputError(name, "raster has no CRS" + gdal.lastError());
+  if (r.ds->GetGeoTransform(r.gt) != CE_None)
+    throw InputError(name, "raster has no georeference" + gdal.lastError());
+  if (r.ds->GetSpatialRef() == nullptr)
+    throw InputError(name, "raster has no CRS" + gdal.lastError());
   r.band = r.ds->GetRasterBand(band);
   return r;
 }
@@ -249,13 +257,15 @@ std::string crsName(const std::string& wkt) {
 
 LayerExtent layerExtent(const fs::path& path, const std::string& target_wkt) {
   GdalScope gdal;
-  DatasetPtr ds = openDataset(path, GDAL_OF_RASTER | GDAL_OF_VECTOR, gdal, "raster or vector layer");
+  DatasetPtr ds =
+      openDataset(path, GDAL_OF_RASTER | GDAL_OF_VECTOR, gdal, "raster or vector layer");
   const std::string name = path.string();
   LayerExtent out{};
   const OGRSpatialReference* srs = nullptr;
   if (ds->GetRasterCount() > 0) {
     double gt[6];
-    if (ds->GetGeoTransform(gt) != CE_None) throw InputError(name, "raster has no georeference" + gdal.lastError());
+    if (ds->GetGeoTransform(gt) != CE_None)
+      throw InputError(name, "raster has no georeference" + gdal.lastError());
     const double x1 = gt[0] + gt[1] * ds->GetRasterXSize();
     const double y1 = gt[3] + gt[5] * ds->GetRasterYSize();
     out.box = {std::min(gt[0], x1), std::min(gt[3], y1), std::max(gt[0], x1), std::max(gt[3], y1)};
@@ -264,7 +274,8 @@ LayerExtent layerExtent(const fs::path& path, const std::string& target_wkt) {
     if (ds->GetLayerCount() == 0) throw InputError(name, "file holds no layer");
     OGREnvelope env;
     OGRLayer* layer = ds->GetLayer(0);
-    if (layer->GetExtent(&env, TRUE) != OGRERR_NONE) throw InputError(name, "layer has no features");
+    if (layer->GetExtent(&env, TRUE) != OGRERR_NONE)
+      throw InputError(name, "layer has no features");
     out.box = {env.MinX, env.MinY, env.MaxX, env.MaxY};
     srs = layer->GetSpatialRef();
   }
@@ -326,7 +337,9 @@ LinesRead readLines(const VectorSource& src, const std::string& grid_wkt,
   if (out.lines.empty() && in_window > 0) {
     throw InputError(name, "none of the layer's " + std::to_string(in_window) +
                                " features within reach of the region has a line geometry (the "
-                               "first is a " + first_type + "); roads need LineString or "
+                               "first is a " +
+                               first_type +
+                               "); roads need LineString or "
                                "MultiLineString features (polygons count by their rings)");
   }
   if (out.lines.empty()) {
@@ -356,13 +369,15 @@ std::vector<Polygon> readPolygons(const VectorSource& src, const std::string& gr
     OGREnvelope env;
     g->getEnvelope(&env);
     if (window && !boxesMeet({env.MinX, env.MinY, env.MaxX, env.MaxY}, *window)) continue;
-    for (auto& p : validatedPolygonsOf(g, where, "Polygon or MultiPolygon")) out.push_back(std::move(p));
+    for (auto& p : validatedPolygonsOf(g, where, "Polygon or MultiPolygon"))
+      out.push_back(std::move(p));
   }
   return out;
 }
 
-std::vector<geometry::Building> readBuildings(const BuildingSource& src, const std::string& grid_wkt,
-                                             const std::array<double, 4>& window) {
+std::vector<geometry::Building> readBuildings(const BuildingSource& src,
+                                              const std::string& grid_wkt,
+                                              const std::array<double, 4>& window) {
   GdalScope gdal;
   const std::string name = src.vector.path.string();
   DatasetPtr ds = openDataset(src.vector.path, GDAL_OF_VECTOR, gdal, "vector layer");
@@ -384,7 +399,8 @@ std::vector<geometry::Building> readBuildings(const BuildingSource& src, const s
     }
     const double h = feature->GetFieldAsDouble(field);
     if (!(std::isfinite(h) && h > 0.0)) {
-      throw InputError(where, "has '" + src.height_field + "' = " + feature->GetFieldAsString(field) +
+      throw InputError(where, "has '" + src.height_field +
+                                  "' = " + feature->GetFieldAsString(field) +
                                   "; building heights must be numbers > 0 [m]");
     }
     if (ct && g->transform(ct.get()) != OGRERR_NONE) {
@@ -415,8 +431,8 @@ Raster<float> readRasterOnGrid(const fs::path& path, int band, const GridSpec& s
   translate_args.AddString(std::to_string(band).c_str());
   std::unique_ptr<GDALTranslateOptions, decltype(&GDALTranslateOptionsFree)> topts(
       GDALTranslateOptionsNew(translate_args.List(), nullptr), GDALTranslateOptionsFree);
-  DatasetPtr vrt(GDALDataset::FromHandle(
-      GDALTranslate("", GDALDataset::ToHandle(ds), topts.get(), nullptr)));
+  DatasetPtr vrt(
+      GDALDataset::FromHandle(GDALTranslate("", GDALDataset::ToHandle(ds), topts.get(), nullptr)));
   if (!vrt) throw InputError(name, "cannot read band " + std::to_string(band) + gdal.lastError());
 
   CPLStringList args;
@@ -438,8 +454,8 @@ Raster<float> readRasterOnGrid(const fs::path& path, int band, const GridSpec& s
       GDALWarpAppOptionsNew(args.List(), nullptr), GDALWarpAppOptionsFree);
   GDALDatasetH src_handle = GDALDataset::ToHandle(vrt.get());
   int usage_error = 0;
-  DatasetPtr warped(GDALDataset::FromHandle(
-      GDALWarp("", nullptr, 1, &src_handle, wopts.get(), &usage_error)));
+  DatasetPtr warped(
+      GDALDataset::FromHandle(GDALWarp("", nullptr, 1, &src_handle, wopts.get(), &usage_error)));
   if (!warped) throw InputError(name, "cannot resample onto the grid" + gdal.lastError());
 
   Raster<float> out(spec);
@@ -449,8 +465,9 @@ Raster<float> readRasterOnGrid(const fs::path& path, int band, const GridSpec& s
     throw InputError(name, "cannot read the resampled raster" + gdal.lastError());
   }
   if (cv::countNonZero(out.mat() == out.mat()) == 0) {  // NaN != NaN
-    throw InputError(name, "no valid value inside the region (all nodata, or the raster does "
-                           "not overlap the region)");
+    throw InputError(name,
+                     "no valid value inside the region (all nodata, or the raster does "
+                     "not overlap the region)");
   }
   return out;
 }
@@ -472,7 +489,8 @@ void forEachNativeStrip(const fs::path& path, int band, const GridSpec& spec,
   // The grid's extent in raster rows and columns, one cell more on every side.
   const std::string raster_wkt = toWkt(*r.ds->GetSpatialRef());
   TransformPtr to_raster = transformTo(srsFromWkt(spec.crs_wkt), raster_wkt, name);
-  const auto box = transformBox({spec.minX(), spec.minY(), spec.maxX(), spec.maxY()}, to_raster.get(), name);
+  const auto box =
+      transformBox({spec.minX(), spec.minY(), spec.maxX(), spec.maxY()}, to_raster.get(), name);
   double col_lo = HUGE_VAL, col_hi = -HUGE_VAL, row_lo = HUGE_VAL, row_hi = -HUGE_VAL;
   for (const double x : {box[0], box[2]}) {
     for (const double y : {box[1], box[3]}) {
@@ -485,9 +503,13 @@ void forEachNativeStrip(const fs::path& path, int band, const GridSpec& spec,
     }
   }
   const int width = r.ds->GetRasterXSize(), height = r.ds->GetRasterYSize();
-  const auto clamped = [](double v, int hi) { return static_cast<int>(std::clamp(v, 0.0, double(hi))); };
-  const int col0 = clamped(std::floor(col_lo) - 1, width), col1 = clamped(std::ceil(col_hi) + 1, width);
-  const int row0 = clamped(std::floor(row_lo) - 1, height), row1 = clamped(std::ceil(row_hi) + 1, height);
+  const auto clamped = [](double v, int hi) {
+    return static_cast<int>(std::clamp(v, 0.0, double(hi)));
+  };
+  const int col0 = clamped(std::floor(col_lo) - 1, width),
+            col1 = clamped(std::ceil(col_hi) + 1, width);
+  const int row0 = clamped(std::floor(row_lo) - 1, height),
+            row1 = clamped(std::ceil(row_hi) + 1, height);
   if (col0 >= col1 || row0 >= row1) return;
 
   TransformPtr to_grid = transformTo(*r.ds->GetSpatialRef(), spec.crs_wkt, name);
@@ -537,8 +559,8 @@ void writePolygonsGeoJson(const fs::path& path, const std::vector<Polygon>& poly
     CPLStringList options;
     options.SetNameValue("RFC7946", "NO");
     options.SetNameValue("COORDINATE_PRECISION", "3");
-    OGRLayer* layer = ds->CreateLayer("obstacles", crs_wkt.empty() ? nullptr : &srs, wkbPolygon,
-                                      options.List());
+    OGRLayer* layer =
+        ds->CreateLayer("obstacles", crs_wkt.empty() ? nullptr : &srs, wkbPolygon, options.List());
     if (layer == nullptr) throw Error(path.string() + ": cannot create layer" + gdal.lastError());
     OGRFieldDefn area_field("area_m2", OFTReal);
     layer->CreateField(&area_field);

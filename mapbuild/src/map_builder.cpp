@@ -1,14 +1,14 @@
 // SPDX-License-Identifier: MIT
 #include "deroa/mapbuild/map_builder.hpp"
 
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
 #include <set>
 #include <sstream>
+
+#include <opencv2/imgproc.hpp>
 
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/format.hpp"
@@ -46,7 +46,7 @@ const fs::path* layerPath(const RegionConfig& cfg, const std::string& key) {
 // shapes), aligned with the map grid and an integer factor finer or coarser than it.
 struct WorkGrid {
   GridSpec spec;
-  int factor = 1;      ///< map cell / work cell (finer) or work cell / map cell (coarser)
+  int factor = 1;  ///< map cell / work cell (finer) or work cell / map cell (coarser)
   bool finer = false;
 };
 
@@ -133,17 +133,23 @@ std::pair<Raster<float>, Raster<float>> coverFromClasses(const Raster<float>& cl
   if (fractional > 0) {
     throw InputError(lc.path.string(),
                      std::to_string(fractional) + " of its cells sampled in the region (" +
-                         geometry::formatNumber(fine.cell_size) + " m) hold values that are not whole class codes "
-                         "(the first " + geometry::formatNumber(first_fractional) + "); layers.landcover takes a "
+                         geometry::formatNumber(fine.cell_size) +
+                         " m) hold values that are not whole class codes "
+                         "(the first " +
+                         geometry::formatNumber(first_fractional) +
+                         "); layers.landcover takes a "
                          "categorical raster of integer codes: give a continuous cover raster "
                          "as layers.vegetation or layers.shelter instead");
   }
   if (!unknown.empty()) {
     std::string list;
-    for (const auto& [code, n] : unknown) list += (list.empty() ? "" : ", ") + std::to_string(code) + " (" + std::to_string(n) + " cells)";
+    for (const auto& [code, n] : unknown)
+      list +=
+          (list.empty() ? "" : ", ") + std::to_string(code) + " (" + std::to_string(n) + " cells)";
     throw InputError(lc.path.string(), "class code(s) " + list +
                                            " occur in the region but are not listed under "
-                                           "layers.landcover.classes in " + source);
+                                           "layers.landcover.classes in " +
+                                           source);
   }
   return {std::move(veg), std::move(shel)};
 }
@@ -152,12 +158,13 @@ std::pair<Raster<float>, Raster<float>> coverFromClasses(const Raster<float>& cl
 struct RegionBox {
   std::array<double, 4> box{};  // xmin, ymin, xmax, ymax in crs_wkt [m]
   std::string crs_wkt;
-  std::string what;             // "the extent" or "the extent of dem.tif (extent_of: dem)"
+  std::string what;  // "the extent" or "the extent of dem.tif (extent_of: dem)"
 };
 
 RegionBox regionBox(const RegionConfig& cfg) {
   const std::string source = cfg.file.string();
-  if (cfg.extent) return {*cfg.extent, projectedMetricCrsWkt(cfg.crs, source + ": region.crs"), "the extent"};
+  if (cfg.extent)
+    return {*cfg.extent, projectedMetricCrsWkt(cfg.crs, source + ": region.crs"), "the extent"};
   const fs::path* path = layerPath(cfg, cfg.extent_of);
   if (path == nullptr) {
     throw InputError(source, "region.extent_of names '" + cfg.extent_of +
@@ -165,7 +172,8 @@ RegionBox regionBox(const RegionConfig& cfg) {
   }
   const std::string wkt = cfg.crs.empty() ? layerExtent(*path, "").crs_wkt : cfg.crs;
   RegionBox b;
-  b.crs_wkt = projectedMetricCrsWkt(wkt, cfg.crs.empty() ? path->string() : source + ": region.crs");
+  b.crs_wkt =
+      projectedMetricCrsWkt(wkt, cfg.crs.empty() ? path->string() : source + ": region.crs");
   b.box = layerExtent(*path, b.crs_wkt).box;
   b.what = "the extent of " + path->filename().string() + " (extent_of: " + cfg.extent_of + ")";
   return b;
@@ -182,13 +190,17 @@ GridSpec gridOver(const RegionBox& region, const RegionConfig& cfg) {
   const double rows = std::ceil((box[3] - box[1]) / cfg.cell_size_m - 1e-9);
   if (!(cols >= 1 && rows >= 1)) throw InputError(source, "region extent is empty");
   if (box[2] - box[0] < cfg.cell_size_m || box[3] - box[1] < cfg.cell_size_m) {
-    throw InputError(source, "region.cell_size_m (" + geometry::formatNumber(cfg.cell_size_m) + " m) is larger than "
-                             "the region (" + geometry::formatNumber(box[2] - box[0]) + " x " + geometry::formatNumber(box[3] - box[1]) +
-                             " m)");
+    throw InputError(source, "region.cell_size_m (" + geometry::formatNumber(cfg.cell_size_m) +
+                                 " m) is larger than "
+                                 "the region (" +
+                                 geometry::formatNumber(box[2] - box[0]) + " x " +
+                                 geometry::formatNumber(box[3] - box[1]) + " m)");
   }
   if (rows * cols > static_cast<double>(cfg.max_cells) || rows > 2e9 || cols > 2e9) {
-    throw InputError(source, "the grid would have " + geometry::formatNumber(rows) + " × " + geometry::formatNumber(cols) + " = " +
-                                 geometry::formatNumber(rows * cols) + " cells, over the limit of " +
+    throw InputError(source, "the grid would have " + geometry::formatNumber(rows) + " × " +
+                                 geometry::formatNumber(cols) + " = " +
+                                 geometry::formatNumber(rows * cols) +
+                                 " cells, over the limit of " +
                                  geometry::formatNumber(static_cast<double>(cfg.max_cells)) +
                                  " (limits.max_cells); use a larger region.cell_size_m");
   }
@@ -202,8 +214,9 @@ std::optional<std::string> growthNote(const RegionBox& region, const GridSpec& s
   const double east = spec.maxX() - region.box[2];
   const double south = region.box[1] - spec.minY();
   if (east <= 1e-6 * spec.cell_size && south <= 1e-6 * spec.cell_size) return std::nullopt;
-  return "region: " + region.what + " is not a whole number of " + geometry::formatNumber(spec.cell_size) +
-         " m cells; the grid reaches " + geometry::formatNumber(east) + " m further east and " + geometry::formatNumber(south) +
+  return "region: " + region.what + " is not a whole number of " +
+         geometry::formatNumber(spec.cell_size) + " m cells; the grid reaches " +
+         geometry::formatNumber(east) + " m further east and " + geometry::formatNumber(south) +
          " m further south" + (region.what == "the extent" ? "" : ", past the layer");
 }
 
@@ -211,10 +224,13 @@ std::optional<std::string> growthNote(const RegionBox& region, const GridSpec& s
 
 double estimatedBuildBytes(const GridSpec& spec, int halo_cells) {
   const GridSpec grown = geometry::grownBy(spec, halo_cells);
-  return 40.0 * static_cast<double>(spec.cellCount()) + 10.0 * static_cast<double>(grown.cellCount());
+  return 40.0 * static_cast<double>(spec.cellCount()) +
+         10.0 * static_cast<double>(grown.cellCount());
 }
 
-GridSpec regionGrid(const RegionConfig& cfg) { return gridOver(regionBox(cfg), cfg); }
+GridSpec regionGrid(const RegionConfig& cfg) {
+  return gridOver(regionBox(cfg), cfg);
+}
 
 namespace {
 
@@ -225,11 +241,10 @@ FusionWeights usedWeights(const RegionConfig& cfg, std::vector<std::string>& not
   validateWeights(cfg.weights, source);
   FusionWeights w = cfg.weights;
   const std::set<std::string> drop(cfg.drop_factors.begin(), cfg.drop_factors.end());
-  const std::pair<const char*, bool> fed[] = {
-      {"road", cfg.roads.has_value()},
-      {"flatness", cfg.dem || cfg.slope},
-      {"shelter", cfg.shelter || cfg.landcover},
-      {"vegetation", cfg.vegetation || cfg.landcover}};
+  const std::pair<const char*, bool> fed[] = {{"road", cfg.roads.has_value()},
+                                              {"flatness", cfg.dem || cfg.slope},
+                                              {"shelter", cfg.shelter || cfg.landcover},
+                                              {"vegetation", cfg.vegetation || cfg.landcover}};
   auto weight_of = [&](const std::string& f) -> double& {
     if (f == "road") return w.road;
     if (f == "flatness") return w.flatness;
@@ -320,7 +335,9 @@ class MapBuild {
   }
 
   static json weightsJson(const FusionWeights& w) {
-    return {{"road", w.road}, {"flatness", w.flatness}, {"shelter", w.shelter},
+    return {{"road", w.road},
+            {"flatness", w.flatness},
+            {"shelter", w.shelter},
             {"vegetation", w.vegetation}};
   }
 
@@ -332,9 +349,9 @@ class MapBuild {
     const double sigma_cells = cfg.sigma_m / spec_.cell_size;
     const int halo = static_cast<int>(std::ceil(cfg.halo_sigmas * sigma_cells));
     const GridSpec halo_spec = geometry::grownBy(spec_, halo);
-    const LinesRead lines = readLines(*cfg.roads, spec_.crs_wkt,
-                                      {halo_spec.minX(), halo_spec.minY(), halo_spec.maxX(),
-                                       halo_spec.maxY()});
+    const LinesRead lines =
+        readLines(*cfg.roads, spec_.crs_wkt,
+                  {halo_spec.minX(), halo_spec.minY(), halo_spec.maxX(), halo_spec.maxY()});
     inputs_.push_back(inputRecord("roads", cfg.roads->path));
     inputs_.back()["layer"] = cfg.roads->layer;
     inputs_.back()["where"] = cfg.roads->where;
@@ -453,12 +470,11 @@ class MapBuild {
     for (const auto& [code, v] : lc.classes) {
       table[std::to_string(code)] = {{"vegetation", v.vegetation}, {"shelter", v.shelter}};
     }
-    params_["landcover"] = {
-        {"classes", table},
-        {"sampled_at_m", fine.cell_size},
-        {"aggregation",
-         wg.finer ? "mean of class values per map cell" : "class value at the map cell"},
-        {"nodata_cells_set_to_0", filled}};
+    params_["landcover"] = {{"classes", table},
+                            {"sampled_at_m", fine.cell_size},
+                            {"aggregation", wg.finer ? "mean of class values per map cell"
+                                                     : "class value at the map cell"},
+                            {"nodata_cells_set_to_0", filled}};
   }
 
   /// No-fly polygons grown by the safety buffer; every cell they touch is an obstacle.
@@ -487,8 +503,8 @@ class MapBuild {
 
   /// The prior (Eq. 2) and the bundle's bands and manifest.
   void fuseIntoBundle(const Raster<std::uint8_t>& obstacle) {
-    for (Raster<float>* f : {&factors_.road_buffer, &factors_.flatness, &factors_.shelter,
-                             &factors_.vegetation}) {
+    for (Raster<float>* f :
+         {&factors_.road_buffer, &factors_.flatness, &factors_.shelter, &factors_.vegetation}) {
       if (f->mat().empty()) *f = Raster<float>(spec_, 0.0f);
     }
     const Raster<float> prior = fuse(factors_, w_, obstacle);
@@ -511,9 +527,10 @@ class MapBuild {
                      {"bands", layers.names()},
                      {"inputs", inputs_},
                      {"parameters", params_},
-                     {"fusion", "prior = road*road_buffer + flatness*flatness + shelter*shelter "
-                                "+ vegetation*vegetation (Eq. 2, weights_used), 0 in obstacle "
-                                "cells"},
+                     {"fusion",
+                      "prior = road*road_buffer + flatness*flatness + shelter*shelter "
+                      "+ vegetation*vegetation (Eq. 2, weights_used), 0 in obstacle "
+                      "cells"},
                      {"statistics", bundleStatistics(layers)}};
     if (terrain_.model) manifest["terrain"] = terrain_.manifest;
     if (cfg_.dem) manifest["parameters"]["elevation"] = terrain_.parameters;

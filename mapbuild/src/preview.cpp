@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "deroa/mapbuild/preview.hpp"
 
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <cmath>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "deroa/geometry/error.hpp"
 
@@ -20,8 +20,10 @@ constexpr int kBarWidth = 90;
 
 // YlOrRd-like ramp: light yellow (p = 0) to dark red (p = 1), BGR.
 cv::Vec3b rampColor(double p) {
-  static const double stops[][4] = {{0.00, 204, 255, 255}, {0.25, 118, 217, 254},
-                                    {0.50, 60, 141, 253},  {0.75, 28, 26, 227},
+  static const double stops[][4] = {{0.00, 204, 255, 255},
+                                    {0.25, 118, 217, 254},
+                                    {0.50, 60, 141, 253},
+                                    {0.75, 28, 26, 227},
                                     {1.00, 38, 0, 128}};
   p = std::clamp(p, 0.0, 1.0);
   for (int i = 0; i < 4; ++i) {
@@ -29,7 +31,8 @@ cv::Vec3b rampColor(double p) {
       const double t = (p - stops[i][0]) / (stops[i + 1][0] - stops[i][0]);
       cv::Vec3b c;
       for (int k = 0; k < 3; ++k) {
-        c[k] = cv::saturate_cast<uchar>(stops[i][k + 1] + t * (stops[i + 1][k + 1] - stops[i][k + 1]));
+        c[k] =
+            cv::saturate_cast<uchar>(stops[i][k + 1] + t * (stops[i + 1][k + 1] - stops[i][k + 1]));
       }
       return c;
     }
@@ -73,16 +76,19 @@ MapPicture renderProbability(const geometry::Raster<float>& p,
   cv::Mat map_img;
   cv::resize(cells, map_img, cv::Size(w, h), 0, 0, cv::INTER_NEAREST);
 
-  pic.image = cv::Mat(h + kTitleHeight + kMargin, w + kMargin + kBarWidth, CV_8UC3, cv::Scalar(255, 255, 255));
+  pic.image = cv::Mat(h + kTitleHeight + kMargin, w + kMargin + kBarWidth, CV_8UC3,
+                      cv::Scalar(255, 255, 255));
   map_img.copyTo(pic.image(cv::Rect(kMargin, kTitleHeight, w, h)));
-  cv::putText(pic.image, title, {kMargin, 22}, cv::FONT_HERSHEY_SIMPLEX, 0.55, {0, 0, 0}, 1, cv::LINE_AA);
+  cv::putText(pic.image, title, {kMargin, 22}, cv::FONT_HERSHEY_SIMPLEX, 0.55, {0, 0, 0}, 1,
+              cv::LINE_AA);
 
   // Colour bar with ticks; the high-probability threshold 0.6 marked.
   const int bx = kMargin + w + 14;
   const int bar_h = std::max(60, std::min(h, 400));
   for (int y = 0; y < bar_h; ++y) {
     const cv::Vec3b c = rampColor(1.0 - static_cast<double>(y) / (bar_h - 1));
-    cv::line(pic.image, {bx, kTitleHeight + y}, {bx + 16, kTitleHeight + y}, cv::Scalar(c[0], c[1], c[2]));
+    cv::line(pic.image, {bx, kTitleHeight + y}, {bx + 16, kTitleHeight + y},
+             cv::Scalar(c[0], c[1], c[2]));
   }
   cv::rectangle(pic.image, {bx, kTitleHeight}, {bx + 16, kTitleHeight + bar_h - 1}, {0, 0, 0});
   for (int k = 0; k <= 5; ++k) {

@@ -48,8 +48,8 @@ MapBundle importPrior(const PriorImport& in) {
     throw InputError(prior_path, "raster holds only nodata");
   }
   std::vector<geometry::Polygon> obstacles;
-  json inputs = json::array(
-      {{{"role", "prior"}, {"path", prior_path}, {"sha256", sha256File(in.prior)}}});
+  json inputs =
+      json::array({{{"role", "prior"}, {"path", prior_path}, {"sha256", sha256File(in.prior)}}});
   if (!in.obstacles.empty()) {
     const auto polys = readPolygons({in.obstacles, "", ""}, spec.crs_wkt, std::nullopt);
     obstacles = geometry::bufferedUnion(polys, in.buffer_m);
@@ -75,8 +75,9 @@ MapBundle importPrior(const PriorImport& in) {
                      {"kind", "imported"},
                      {"bands", layers.names()},
                      {"inputs", inputs},
-                     {"parameters", {{"no_fly_buffer_m", in.buffer_m},
-                                     {"nodata_cells_as_obstacles", cv::countNonZero(nodata.mat())}}},
+                     {"parameters",
+                      {{"no_fly_buffer_m", in.buffer_m},
+                       {"nodata_cells_as_obstacles", cv::countNonZero(nodata.mat())}}},
                      {"statistics", bundleStatistics(layers)}};
   return bundle;
 }

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "deroa/mapbuild/road_buffer.hpp"
 
-#include <opencv2/core.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <cmath>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "deroa/geometry/cell_iterators.hpp"
 
@@ -55,7 +55,8 @@ cv::Mat convolveRowsFft(const cv::Mat& src, double sigma_cells, int col0, int ou
   cv::dft(kernel_row, kernel_spectrum, cv::DFT_ROWS);
 
   cv::Mat dst(src.rows, out_cols, CV_32F);
-  constexpr int kBlockRows = 8;  // 8 rows of ~10⁴ floats stay in cache (measured: 64 rows was 2× slower)
+  constexpr int kBlockRows =
+      8;  // 8 rows of ~10⁴ floats stay in cache (measured: 64 rows was 2× slower)
   const int blocks = (src.rows + kBlockRows - 1) / kBlockRows;
   cv::parallel_for_(cv::Range(0, blocks), [&](const cv::Range& range) {
     cv::Mat block(kBlockRows, n, CV_32F);
@@ -124,7 +125,7 @@ BufferMethod autoBufferMethod(double sigma_cells, int rows, int cols) {
   const int ry = kernelRadius(sigma_cells, rows);
   const double taps = static_cast<double>(rows) * cols * (2.0 * rx + 1 + 2.0 * ry + 1);
   return std::max(rx, ry) <= kDirectMaxRadius || taps <= kDirectMaxTaps ? BufferMethod::Direct
-                                                                       : BufferMethod::Fft;
+                                                                        : BufferMethod::Fft;
 }
 
 cv::Mat gaussianBuffer(const cv::Mat& road_mask, double sigma_cells, BufferMethod method,
@@ -132,7 +133,8 @@ cv::Mat gaussianBuffer(const cv::Mat& road_mask, double sigma_cells, BufferMetho
   CV_Assert(sigma_cells > 0 && road_mask.channels() == 1);
   if (crop.empty()) crop = cv::Rect(0, 0, road_mask.cols, road_mask.rows);
   CV_Assert((crop & cv::Rect(0, 0, road_mask.cols, road_mask.rows)) == crop);
-  if (method == BufferMethod::Auto) method = autoBufferMethod(sigma_cells, road_mask.rows, road_mask.cols);
+  if (method == BufferMethod::Auto)
+    method = autoBufferMethod(sigma_cells, road_mask.rows, road_mask.cols);
   if (method == BufferMethod::Direct) {
     cv::Mat src;
     road_mask.convertTo(src, CV_64F);
@@ -147,7 +149,8 @@ cv::Mat gaussianBuffer(const cv::Mat& road_mask, double sigma_cells, BufferMetho
   // One float transpose in all, and no pass touches cells outside the crop it keeps.
   cv::Mat mask8;
   road_mask.convertTo(mask8, CV_8U);
-  cv::Mat columns_done = convolveRowsFft(transposed<std::uint8_t>(mask8), sigma_cells, crop.y, crop.height);
+  cv::Mat columns_done =
+      convolveRowsFft(transposed<std::uint8_t>(mask8), sigma_cells, crop.y, crop.height);
   mask8.release();
   cv::Mat rows_in = transposed<float>(columns_done);
   columns_done.release();

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 // SHA-256 of a file, for the manifest's checksums (OpenSSL's libcrypto).
-#include <openssl/evp.h>
-
 #include <array>
 #include <cstdio>
 #include <memory>
+
+#include <openssl/evp.h>
 
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/input_file.hpp"
@@ -13,7 +13,8 @@
 namespace deroa::mapbuild {
 
 std::string sha256File(const std::filesystem::path& path) {
-  const std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> ctx(EVP_MD_CTX_new(), EVP_MD_CTX_free);
+  const std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> ctx(EVP_MD_CTX_new(),
+                                                                    EVP_MD_CTX_free);
   if (!ctx || EVP_DigestInit_ex(ctx.get(), EVP_sha256(), nullptr) != 1) {
     throw Error("OpenSSL cannot set up SHA-256");
   }

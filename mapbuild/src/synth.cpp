@@ -1,18 +1,18 @@
 // SPDX-License-Identifier: MIT
 #include "deroa/mapbuild/synth.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <memory>
+#include <random>
+#include <sstream>
+
 #include <cpl_string.h>
 #include <gdal_priv.h>
 #include <ogr_spatialref.h>
 #include <ogrsf_frmts.h>
-
-#include <algorithm>
-#include <cmath>
-#include <fstream>
-#include <memory>
-#include <random>
-#include <iomanip>
-#include <sstream>
 
 #include "deroa/geometry/atomic_file.hpp"
 #include "deroa/geometry/error.hpp"
@@ -25,13 +25,15 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr int kEpsg = 32649;
-constexpr double kOriginX = 680'000.0;   // west edge [m]
-constexpr double kOriginY = 3'900'000.0; // north edge [m]
-constexpr double kDemCell = 250.0;       // [m]
-constexpr double kLandcoverCell = 250.0; // [m]
+constexpr double kOriginX = 680'000.0;    // west edge [m]
+constexpr double kOriginY = 3'900'000.0;  // north edge [m]
+constexpr double kDemCell = 250.0;        // [m]
+constexpr double kLandcoverCell = 250.0;  // [m]
 
 // Portable uniform [0,1): std::uniform_real_distribution differs across standard libraries.
-double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+double uniform01(std::mt19937_64& rng) {
+  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
 
 struct Town {
   double x, y, radius;  // [m]
@@ -40,10 +42,14 @@ struct Town {
 // Value noise: random values on a lattice, smoothly interpolated, summed over octaves.
 class FractalNoise {
  public:
-  FractalNoise(std::mt19937_64& rng, double width, double height, double base_spacing, int octaves) {
+  FractalNoise(std::mt19937_64& rng, double width, double height, double base_spacing,
+               int octaves) {
     double spacing = base_spacing;
     for (int o = 0; o < octaves; ++o, spacing /= 2) {
-      Octave oct{spacing, static_cast<int>(width / spacing) + 3, static_cast<int>(height / spacing) + 3, {}};
+      Octave oct{spacing,
+                 static_cast<int>(width / spacing) + 3,
+                 static_cast<int>(height / spacing) + 3,
+                 {}};
       oct.values.resize(static_cast<std::size_t>(oct.nx) * oct.ny);
       for (double& v : oct.values) v = uniform01(rng);
       octaves_.push_back(std::move(oct));
@@ -94,8 +100,9 @@ void writeRaster(const fs::path& path, const std::vector<T>& data, int cols, int
     CPLStringList options;
     options.SetNameValue("COMPRESS", "DEFLATE");
     options.SetNameValue("TILED", "YES");
-    std::unique_ptr<GDALDataset, DatasetCloser> ds(GetGDALDriverManager()->GetDriverByName("GTiff")->Create(
-        tmp.c_str(), cols, rows, 1, type, options.List()));
+    std::unique_ptr<GDALDataset, DatasetCloser> ds(
+        GetGDALDriverManager()->GetDriverByName("GTiff")->Create(tmp.c_str(), cols, rows, 1, type,
+                                                                 options.List()));
     if (!ds) throw Error(path.string() + ": cannot create" + gdal.lastError());
     double gt[6] = {kOriginX, cell, 0, kOriginY, 0, -cell};
     ds->SetGeoTransform(gt);
@@ -103,7 +110,8 @@ void writeRaster(const fs::path& path, const std::vector<T>& data, int cols, int
     ds->SetSpatialRef(&srs);
     GDALRasterBand* band = ds->GetRasterBand(1);
     band->SetNoDataValue(nodata);
-    if (band->RasterIO(GF_Write, 0, 0, cols, rows, const_cast<T*>(data.data()), cols, rows, type, 0, 0) != CE_None) {
+    if (band->RasterIO(GF_Write, 0, 0, cols, rows, const_cast<T*>(data.data()), cols, rows, type, 0,
+                       0) != CE_None) {
       throw Error(path.string() + ": cannot write" + gdal.lastError());
     }
   });
@@ -115,7 +123,9 @@ std::vector<fs::path> synthesizeRegion(const SynthOptions& opt) {
   geometry::GdalScope gdal;
   std::error_code ec;
   fs::create_directories(opt.out_dir, ec);
-  if (ec) throw InputError(opt.out_dir.string(), "cannot create the output folder (" + ec.message() + ")");
+  if (ec)
+    throw InputError(opt.out_dir.string(),
+                     "cannot create the output folder (" + ec.message() + ")");
   std::mt19937_64 rng(opt.seed);
   const double w = opt.width_m, h = opt.height_m;
 
@@ -146,7 +156,8 @@ std::vector<fs::path> synthesizeRegion(const SynthOptions& opt) {
   for (std::size_t a = 0; a < towns.size(); ++a) {
     std::vector<std::pair<double, std::size_t>> by_distance;
     for (std::size_t b = 0; b < towns.size(); ++b) {
-      if (b != a) by_distance.push_back({std::hypot(towns[a].x - towns[b].x, towns[a].y - towns[b].y), b});
+      if (b != a)
+        by_distance.push_back({std::hypot(towns[a].x - towns[b].x, towns[a].y - towns[b].y), b});
     }
     std::sort(by_distance.begin(), by_distance.end());
     for (std::size_t k = 0; k < std::min<std::size_t>(2, by_distance.size()); ++k) {
@@ -160,7 +171,8 @@ std::vector<fs::path> synthesizeRegion(const SynthOptions& opt) {
         drift = (i == 0 || i == n) ? 0.0 : 0.8 * drift + (uniform01(rng) - 0.5) * 1500.0;
         const double dx = towns[b].x - towns[a].x, dy = towns[b].y - towns[a].y;
         const double len = std::hypot(dx, dy);
-        r.pts.push_back({towns[a].x + t * dx - dy / len * drift, towns[a].y + t * dy + dx / len * drift});
+        r.pts.push_back(
+            {towns[a].x + t * dx - dy / len * drift, towns[a].y + t * dy + dx / len * drift});
       }
       roads.push_back(std::move(r));
     }
@@ -185,7 +197,8 @@ std::vector<fs::path> synthesizeRegion(const SynthOptions& opt) {
   const fs::path roads_path = opt.out_dir / "roads.gpkg";
   geometry::writeAtomically(roads_path, [&](const fs::path& tmp) {
     std::unique_ptr<GDALDataset, DatasetCloser> ds(
-        GetGDALDriverManager()->GetDriverByName("GPKG")->Create(tmp.c_str(), 0, 0, 0, GDT_Unknown, nullptr));
+        GetGDALDriverManager()->GetDriverByName("GPKG")->Create(tmp.c_str(), 0, 0, 0, GDT_Unknown,
+                                                                nullptr));
     if (!ds) throw Error(roads_path.string() + ": cannot create" + gdal.lastError());
     OGRSpatialReference srs = utm49n();
     OGRLayer* layer = ds->CreateLayer("roads", &srs, wkbLineString, nullptr);
@@ -210,12 +223,13 @@ std::vector<fs::path> synthesizeRegion(const SynthOptions& opt) {
   });
   written.push_back(roads_path);
 
-  const int dem_cols = static_cast<int>(std::ceil(w / kDemCell)), dem_rows = static_cast<int>(std::ceil(h / kDemCell));
+  const int dem_cols = static_cast<int>(std::ceil(w / kDemCell)),
+            dem_rows = static_cast<int>(std::ceil(h / kDemCell));
   std::vector<std::int16_t> dem(static_cast<std::size_t>(dem_cols) * dem_rows);
   for (int r = 0; r < dem_rows; ++r) {
     for (int c = 0; c < dem_cols; ++c) {
-      dem[static_cast<std::size_t>(r) * dem_cols + c] =
-          static_cast<std::int16_t>(std::lround(elevation((c + 0.5) * kDemCell, (r + 0.5) * kDemCell)));
+      dem[static_cast<std::size_t>(r) * dem_cols + c] = static_cast<std::int16_t>(
+          std::lround(elevation((c + 0.5) * kDemCell, (r + 0.5) * kDemCell)));
     }
   }
   writeRaster(opt.out_dir / "dem.tif", dem, dem_cols, dem_rows, kDemCell, GDT_Int16, -32768, gdal);
@@ -225,29 +239,37 @@ std::vector<fs::path> synthesizeRegion(const SynthOptions& opt) {
   // 6 built-up, 7 bare rock.
   FractalNoise cover(rng, w, h, 12'000.0, 4);
   const double river_y = (0.2 + 0.6 * uniform01(rng)) * h;
-  const int lc_cols = static_cast<int>(std::ceil(w / kLandcoverCell)), lc_rows = static_cast<int>(std::ceil(h / kLandcoverCell));
+  const int lc_cols = static_cast<int>(std::ceil(w / kLandcoverCell)),
+            lc_rows = static_cast<int>(std::ceil(h / kLandcoverCell));
   std::vector<std::uint8_t> lc(static_cast<std::size_t>(lc_cols) * lc_rows);
   for (int r = 0; r < lc_rows; ++r) {
     for (int c = 0; c < lc_cols; ++c) {
       const double x = (c + 0.5) * kLandcoverCell, y = (r + 0.5) * kLandcoverCell;
       const double z = elevation(x, y), n = cover.at(x, y);
       std::uint8_t code = 4;
-      if (std::abs(y - river_y - 3000.0 * std::sin(x / 9000.0)) < 400.0) code = 5;
-      else if (z > 1100) code = 7;
-      else if (z > 450) code = n > 0.35 ? 1 : 3;
-      else if (n > 0.72) code = 1;
-      else if (n < 0.2) code = 3;
+      if (std::abs(y - river_y - 3000.0 * std::sin(x / 9000.0)) < 400.0)
+        code = 5;
+      else if (z > 1100)
+        code = 7;
+      else if (z > 450)
+        code = n > 0.35 ? 1 : 3;
+      else if (n > 0.72)
+        code = 1;
+      else if (n < 0.2)
+        code = 3;
       for (const auto& t : towns) {
         if (std::hypot(x - t.x, y - t.y) < t.radius) code = 6;
       }
       lc[static_cast<std::size_t>(r) * lc_cols + c] = code;
     }
   }
-  writeRaster(opt.out_dir / "landcover.tif", lc, lc_cols, lc_rows, kLandcoverCell, GDT_Byte, 255, gdal);
+  writeRaster(opt.out_dir / "landcover.tif", lc, lc_cols, lc_rows, kLandcoverCell, GDT_Byte, 255,
+              gdal);
   written.push_back(opt.out_dir / "landcover.tif");
 
   // No-fly zones: an airport beside the largest town and a restricted circle in the hills.
-  const Town& big = *std::max_element(towns.begin(), towns.end(), [](const Town& a, const Town& b) { return a.radius < b.radius; });
+  const Town& big = *std::max_element(
+      towns.begin(), towns.end(), [](const Town& a, const Town& b) { return a.radius < b.radius; });
   std::ostringstream nofly;
   nofly.precision(10);
   auto ring_json = [&](const std::vector<std::pair<double, double>>& ring) {
@@ -262,13 +284,24 @@ std::vector<fs::path> synthesizeRegion(const SynthOptions& opt) {
     return s.str();
   };
   const double ax = std::min(w - 6000.0, big.x + big.radius + 2500.0), ay = big.y;
-  std::vector<std::pair<double, double>> airport = {{ax - 2000, ay - 1200}, {ax + 2000, ay - 1200}, {ax + 2000, ay + 1200}, {ax - 2000, ay + 1200}};
+  std::vector<std::pair<double, double>> airport = {{ax - 2000, ay - 1200},
+                                                    {ax + 2000, ay - 1200},
+                                                    {ax + 2000, ay + 1200},
+                                                    {ax - 2000, ay + 1200}};
   std::vector<std::pair<double, double>> circle;
   const double cx = 0.2 * w, cy = (0.25 + 0.5 * uniform01(rng)) * h;
-  for (int k = 0; k < 24; ++k) circle.push_back({cx + 6000.0 * std::cos(-k * M_PI / 12), cy + 6000.0 * std::sin(-k * M_PI / 12)});
-  nofly << "{\"type\":\"FeatureCollection\",\"name\":\"no_fly\",\"crs\":{\"type\":\"name\",\"properties\":{\"name\":\"urn:ogc:def:crs:EPSG::" << kEpsg << "\"}},\"features\":["
-        << "{\"type\":\"Feature\",\"properties\":{\"name\":\"airport\"},\"geometry\":{\"type\":\"Polygon\",\"coordinates\":" << ring_json(airport) << "}},"
-        << "{\"type\":\"Feature\",\"properties\":{\"name\":\"restricted area\"},\"geometry\":{\"type\":\"Polygon\",\"coordinates\":" << ring_json(circle) << "}}]}\n";
+  for (int k = 0; k < 24; ++k)
+    circle.push_back(
+        {cx + 6000.0 * std::cos(-k * M_PI / 12), cy + 6000.0 * std::sin(-k * M_PI / 12)});
+  nofly << "{\"type\":\"FeatureCollection\",\"name\":\"no_fly\",\"crs\":{\"type\":\"name\","
+           "\"properties\":{\"name\":\"urn:ogc:def:crs:EPSG::"
+        << kEpsg << "\"}},\"features\":["
+        << "{\"type\":\"Feature\",\"properties\":{\"name\":\"airport\"},\"geometry\":{\"type\":"
+           "\"Polygon\",\"coordinates\":"
+        << ring_json(airport) << "}},"
+        << "{\"type\":\"Feature\",\"properties\":{\"name\":\"restricted "
+           "area\"},\"geometry\":{\"type\":\"Polygon\",\"coordinates\":"
+        << ring_json(circle) << "}}]}\n";
   geometry::writeTextFile(opt.out_dir / "no_fly.geojson", nofly.str());
   written.push_back(opt.out_dir / "no_fly.geojson");
 
@@ -277,7 +310,8 @@ std::vector<fs::path> synthesizeRegion(const SynthOptions& opt) {
   yaml << "# Synthetic paper-sized region written by `deroa map synth --seed " << opt.seed << "`.\n"
        << "name: synthetic-zhengzhou\n"
        << "region:\n  crs: EPSG:" << kEpsg << "\n"
-       << "  extent: [" << kOriginX << ", " << kOriginY - h << ", " << kOriginX + w << ", " << kOriginY << "]\n"
+       << "  extent: [" << kOriginX << ", " << kOriginY - h << ", " << kOriginX + w << ", "
+       << kOriginY << "]\n"
        << "  cell_size_m: " << opt.cell_size_m << "\n"
        << "layers:\n"
        << "  roads: {path: roads.gpkg, layer: roads}\n"

@@ -10,6 +10,7 @@
 #include "deroa/geometry/input_file.hpp"
 #include "deroa/mapbuild/factors.hpp"
 #include "deroa/mapbuild/layer_reader.hpp"
+
 #include "dem_checks.hpp"
 
 namespace deroa::mapbuild {
@@ -63,9 +64,12 @@ BuiltTerrain buildTerrain(const RegionConfig& cfg, const GridSpec& map_spec) {
     const long filled = e.missing.total();
     out.notes.push_back(
         "elevation: " + describeMissing(e.missing, cfg.dem->path.filename().string()) + " (" +
-        geometry::formatNumber(100.0 * filled / static_cast<double>(map_spec.cellCount()), 4) + " % of " +
-        std::to_string(map_spec.cellCount()) + ") have no DEM data: set to the region's highest "
-        "elevation, " + geometry::formatNumber(e.highest, 4) + " m, so that exported legs stay above the real ground; "
+        geometry::formatNumber(100.0 * filled / static_cast<double>(map_spec.cellCount()), 4) +
+        " % of " + std::to_string(map_spec.cellCount()) +
+        ") have no DEM data: set to the region's highest "
+        "elevation, " +
+        geometry::formatNumber(e.highest, 4) +
+        " m, so that exported legs stay above the real ground; "
         "fill voids (gdal_fillnodata.py) or use a DEM that covers the region");
   }
   const TerrainConfig& tc = cfg.terrain;
@@ -85,8 +89,10 @@ BuiltTerrain buildTerrain(const RegionConfig& cfg, const GridSpec& map_spec) {
                                       : static_cast<double>(geometry::TerrainModel::memoryForVoxels(
                                             static_cast<std::int64_t>(columns)));
   if (lower > static_cast<double>(budget) || rows >= 65536 || cols >= 65536) {
-    throw InputError(source, "terrain.resolution_m " + geometry::formatNumber(res, 4) + " m gives " + geometry::formatNumber(rows, 4) + " x " +
-                                 geometry::formatNumber(cols, 4) + " voxel columns, at least " + geometry::formatNumber(lower / kMiB, 4) +
+    throw InputError(source, "terrain.resolution_m " + geometry::formatNumber(res, 4) +
+                                 " m gives " + geometry::formatNumber(rows, 4) + " x " +
+                                 geometry::formatNumber(cols, 4) + " voxel columns, at least " +
+                                 geometry::formatNumber(lower / kMiB, 4) +
                                  " MiB of terrain model (over terrain.max_memory_mb = " +
                                  geometry::formatNumber(tc.max_memory_mb, 4) +
                                  ", or over OctoMap's 65535 voxels per axis); use a coarser "
@@ -94,8 +100,9 @@ BuiltTerrain buildTerrain(const RegionConfig& cfg, const GridSpec& map_spec) {
   }
   tspec.cols = static_cast<int>(cols);
   tspec.rows = static_cast<int>(rows);
-  const Raster<float> heights = readRasterOnGrid(
-      cfg.dem->path, cfg.dem->band, tspec, res < native ? Resampling::Bilinear : Resampling::Average);
+  const Raster<float> heights =
+      readRasterOnGrid(cfg.dem->path, cfg.dem->band, tspec,
+                       res < native ? Resampling::Bilinear : Resampling::Average);
   std::vector<geometry::Building> buildings;
   if (tc.buildings) {
     buildings = readBuildings(*tc.buildings, map_spec.crs_wkt,
@@ -119,8 +126,9 @@ BuiltTerrain buildTerrain(const RegionConfig& cfg, const GridSpec& map_spec) {
       {"estimated_voxels_before_pruning", est.voxels},
       {"dem_resampling", res < native ? "bilinear" : "average"},
       {"buildings", buildings.size()},
-      {"surface", "cell-constant heights rounded to whole voxels; each column filled down to "
-                  "the lowest of its 8 neighbours"}};
+      {"surface",
+       "cell-constant heights rounded to whole voxels; each column filled down to "
+       "the lowest of its 8 neighbours"}};
   if (tc.buildings) {
     out.manifest["buildings_source"] = {{"path", tc.buildings->vector.path.string()},
                                         {"sha256", sha256File(tc.buildings->vector.path)},
@@ -140,7 +148,8 @@ geometry::TerrainGeoref terrainGeoref(const json& t, const std::string& crs_wkt,
     const auto& e = t.at("extent");
     for (std::size_t i = 0; i < 4; ++i) g.extent[i] = e.at(i).get<double>();
   } catch (const json::exception& e) {
-    throw InputError(manifest_source, std::string("'terrain' section is incomplete (") + e.what() + ")");
+    throw InputError(manifest_source,
+                     std::string("'terrain' section is incomplete (") + e.what() + ")");
   }
   if (!(g.resolution_m > 0.0)) {
     throw InputError(manifest_source, "'terrain.resolution_m' must be > 0");
@@ -157,7 +166,8 @@ geometry::TerrainModel readBundleTerrain(const fs::path& dir, const json& manife
   }
   const json& t = manifest["terrain"];
   const fs::path bt = dir / t.value("file", std::string("terrain.bt"));
-  geometry::requireRegularFile(bt, "an OctoMap file", "missing: the manifest lists a terrain model");
+  geometry::requireRegularFile(bt, "an OctoMap file",
+                               "missing: the manifest lists a terrain model");
   return geometry::TerrainModel::load(bt, terrainGeoref(t, crs_wkt, mf.string()));
 }
 

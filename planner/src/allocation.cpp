@@ -17,10 +17,14 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 SearchAllocation::SearchAllocation(const WorldModel& world, const AllocationSettings& settings,
                                    int horizon, std::uint64_t seed)
-    : world_(world), settings_(settings), horizon_(horizon), rng_(mixSeed(seed, kAllocationStream)) {
+    : world_(world),
+      settings_(settings),
+      horizon_(horizon),
+      rng_(mixSeed(seed, kAllocationStream)) {
   const geometry::GridSpec& spec = world_.spec();
-  block_ = std::max(1, static_cast<int>(std::ceil(std::sqrt(
-                           static_cast<double>(spec.cellCount()) / kMaxBlocks))));
+  block_ = std::max(
+      1,
+      static_cast<int>(std::ceil(std::sqrt(static_cast<double>(spec.cellCount()) / kMaxBlocks))));
   brows_ = (spec.rows + block_ - 1) / block_;
   bcols_ = (spec.cols + block_ - 1) / block_;
   double sum = 0.0;
@@ -37,7 +41,7 @@ SearchAllocation::SearchAllocation(const WorldModel& world, const AllocationSett
 
 int SearchAllocation::shareOf(int index) const {
   return index >= 0 && static_cast<std::size_t>(index) < share_of_uav_.size() ? share_of_uav_[index]
-                                                                             : -1;
+                                                                              : -1;
 }
 
 int SearchAllocation::blockOf(geometry::Cell c) const {
@@ -62,8 +66,7 @@ void SearchAllocation::blockValues(std::vector<double>& value) const {
     for (int c = 0; c < spec.cols; ++c) {
       const int i = r * spec.cols + c;
       if (!world_.enterableIndex(i)) continue;
-      value[blockOf({r, c})] +=
-          w * world_.probabilityAt(i) + (world_.looksAt(i) == 0 ? 1.0 : 0.0);
+      value[blockOf({r, c})] += w * world_.probabilityAt(i) + (world_.looksAt(i) == 0 ? 1.0 : 0.0);
     }
   }
 }
@@ -106,7 +109,8 @@ std::vector<Eigen::Vector2d> SearchAllocation::seedCentres(const std::vector<int
       d2[j] = k == 0 ? d : std::min(d2[j], d);
     }
   }
-  centre.resize(static_cast<std::size_t>(n), centre.empty() ? Eigen::Vector2d::Zero() : centre.front());
+  centre.resize(static_cast<std::size_t>(n),
+                centre.empty() ? Eigen::Vector2d::Zero() : centre.front());
   return centre;
 }
 
@@ -169,7 +173,8 @@ void SearchAllocation::allocate(const std::vector<AllocatedUav>& uavs, bool keep
     }
   } else {
     const std::vector<Eigen::Vector2d> seeds = seedCentres(live, n);
-    std::vector<std::vector<double>> cost(static_cast<std::size_t>(n), std::vector<double>(static_cast<std::size_t>(n)));
+    std::vector<std::vector<double>> cost(static_cast<std::size_t>(n),
+                                          std::vector<double>(static_cast<std::size_t>(n)));
     for (int s = 0; s < n; ++s) {
       for (int k = 0; k < n; ++k) {
         const double d = (seeds[s] - uavs[k].xy).norm();
@@ -263,7 +268,8 @@ double SearchAllocation::shareValue(int index) const {
 std::vector<int> SearchAllocation::hungarian(const std::vector<std::vector<double>>& cost) const {
   // Kuhn–Munkres with potentials, O(n³): rows = shares, columns = UAVs.
   const int n = static_cast<int>(cost.size());
-  std::vector<double> u(static_cast<std::size_t>(n) + 1, 0.0), v(static_cast<std::size_t>(n) + 1, 0.0);
+  std::vector<double> u(static_cast<std::size_t>(n) + 1, 0.0),
+      v(static_cast<std::size_t>(n) + 1, 0.0);
   std::vector<int> p(static_cast<std::size_t>(n) + 1, 0), way(static_cast<std::size_t>(n) + 1, 0);
   for (int i = 1; i <= n; ++i) {
     p[0] = i;
@@ -277,8 +283,7 @@ std::vector<int> SearchAllocation::hungarian(const std::vector<std::vector<doubl
       int j1 = 0;
       for (int j = 1; j <= n; ++j) {
         if (used[j]) continue;
-        const double cur = cost[i0 - 1][j - 1] -
-                           u[i0] - v[j];
+        const double cur = cost[i0 - 1][j - 1] - u[i0] - v[j];
         if (cur < minv[j]) {
           minv[j] = cur;
           way[j] = j0;

@@ -63,10 +63,10 @@ struct DmpcCoordinator::Impl {
   std::vector<Uav> uavs;
   Timing timing;
   std::vector<double> cycle_ms;
-  std::unique_ptr<VisibilityCache> visibility;  // terrain occlusion; null = all cells seen
+  std::unique_ptr<VisibilityCache> visibility;   // terrain occlusion; null = all cells seen
   std::unique_ptr<SearchAllocation> allocation;  // cooperative planners only
   double next_allocation_s = 0.0;
-  bool fleet_changed = false;                    // a UAV failed since the last allocation
+  bool fleet_changed = false;  // a UAV failed since the last allocation
   std::vector<int> calls_since_refresh;
   std::int64_t frame_cells = 0;
   std::int64_t hidden_frame_cells = 0;

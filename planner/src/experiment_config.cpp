@@ -30,9 +30,9 @@ const char* experimentKindName(ExperimentKind kind) {
 }
 
 std::optional<ExperimentKind> parseExperimentKind(const std::string& name) {
-  for (const ExperimentKind k : {ExperimentKind::Feasibility, ExperimentKind::Robustness,
-                                 ExperimentKind::Quality, ExperimentKind::Runtime,
-                                 ExperimentKind::Scaling}) {
+  for (const ExperimentKind k :
+       {ExperimentKind::Feasibility, ExperimentKind::Robustness, ExperimentKind::Quality,
+        ExperimentKind::Runtime, ExperimentKind::Scaling}) {
     if (name == experimentKindName(k)) {
       return k;
     }
@@ -56,8 +56,9 @@ void checkDistinct(const std::vector<T>& values, const std::vector<YAML::Node>& 
   for (std::size_t i = 0; i < values.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
       if (values[i] == values[j]) {
-        s.failAt(nodes[i], s.keyPath(key) + "[" + std::to_string(i) + "]",
-                 "repeats '" + s.keyPath(key) + "[" + std::to_string(j) + "]'; list each value once");
+        s.failAt(
+            nodes[i], s.keyPath(key) + "[" + std::to_string(i) + "]",
+            "repeats '" + s.keyPath(key) + "[" + std::to_string(j) + "]'; list each value once");
       }
     }
   }
@@ -79,8 +80,9 @@ std::vector<int> countsOf(const YamlSection& e, const std::string& key, long lon
     const std::string at = e.keyPath(key) + "[" + std::to_string(i) + "]";
     const long long n = e.integerAt(nodes[i], at);
     if (n < 1 || n > max) {
-      e.failAt(nodes[i], at, "must be >= 1" + (max < 1000000 ? " and <= " + std::to_string(max) : std::string()) +
-                                 ", found " + std::to_string(n));
+      e.failAt(nodes[i], at,
+               "must be >= 1" + (max < 1000000 ? " and <= " + std::to_string(max) : std::string()) +
+                   ", found " + std::to_string(n));
     }
     out.push_back(static_cast<int>(n));
     positions[at] = positionOf(e, nodes[i]);
@@ -96,7 +98,8 @@ std::vector<std::string> plannersOf(const YamlSection& s, const std::string& key
     const std::string at = s.keyPath(key) + "[" + std::to_string(i) + "]";
     names.push_back(s.textAt(nodes[i], at));
     if (findPlanner(names.back()) == nullptr) {
-      s.failAt(nodes[i], at, "must be one of " + plannerNameList() + ", found '" + names.back() + "'");
+      s.failAt(nodes[i], at,
+               "must be one of " + plannerNameList() + ", found '" + names.back() + "'");
     }
   }
   checkDistinct(names, nodes, s, key);
@@ -108,8 +111,8 @@ ExperimentKind kindOf(const YamlSection& root, std::optional<ExperimentKind> ask
   const auto name = root.text("kind");
   if (!name) {
     if (asked) return *asked;
-    throw InputError(root.source(), std::string("key 'kind' is missing: name the experiment (") +
-                                        kKindList + ")");
+    throw InputError(root.source(),
+                     std::string("key 'kind' is missing: name the experiment (") + kKindList + ")");
   }
   const std::optional<ExperimentKind> kind = parseExperimentKind(*name);
   if (!kind) {
@@ -137,9 +140,9 @@ std::vector<double> timesOf(const YamlSection& e, double endurance_min) {
     const std::string at = e.keyPath(key) + (single ? "" : "[" + std::to_string(i) + "]");
     times.push_back(e.numberAt(nodes[i], at));
     if (!(times.back() > 0.0) || !(times.back() <= endurance_min)) {
-      e.failAt(nodes[i], at, "must be > 0 and at most the mission's endurance 'fleet.endurance_h' (" +
-                                 formatNumber(endurance_min) + " min), found " +
-                                 formatNumber(times.back()));
+      e.failAt(nodes[i], at,
+               "must be > 0 and at most the mission's endurance 'fleet.endurance_h' (" +
+                   formatNumber(endurance_min) + " min), found " + formatNumber(times.back()));
     }
   }
   checkDistinct(times, nodes, e, key);
@@ -170,15 +173,16 @@ ExperimentConfig parseExperiment(const YamlSection& root, const std::filesystem:
     const YamlSection e = root.child(name);
     const bool scaling = name == std::string("scaling");
     if (name != std::string(experimentKindName(c.kind))) {
-      for (const char* k : {"times_min", "time_min", "runs", "fleet_sizes", "fault_rate_per_hour",
-                            "planners"}) {
+      for (const char* k :
+           {"times_min", "time_min", "runs", "fleet_sizes", "fault_rate_per_hour", "planners"}) {
         e.get(k);
       }
       if (scaling) e.get("bases");
       e.finish();
       continue;
     }
-    if (!root.has(name)) throw InputError(root.source(), "section '" + std::string(name) + "' is missing");
+    if (!root.has(name))
+      throw InputError(root.source(), "section '" + std::string(name) + "' is missing");
     c.times_min = timesOf(e, c.mission.endurance_s / 60.0);
     e.read("runs", c.runs, 1);
     if (scaling && !e.has("fleet_sizes")) {
@@ -190,8 +194,10 @@ ExperimentConfig parseExperiment(const YamlSection& root, const std::filesystem:
     if (e.has("planners")) c.planners = plannersOf(e, "planners");
     if (const auto rate = e.number("fault_rate_per_hour")) {
       if (!(*rate > 0.0)) {
-        e.failKey("fault_rate_per_hour", "must be a finite rate > 0 [1/h] (leave it out for the "
-                                         "mission's own faults), found " + formatNumber(*rate));
+        e.failKey("fault_rate_per_hour",
+                  "must be a finite rate > 0 [1/h] (leave it out for the "
+                  "mission's own faults), found " +
+                      formatNumber(*rate));
       }
       c.fault_rate_per_hour = *rate;
     }
@@ -271,8 +277,9 @@ void validateExperimentConfig(const ExperimentConfig& c, const std::string& sour
   }
   distinct(c.bases, section + ".bases");
   if (c.kind != ExperimentKind::Scaling && c.bases != std::vector<int>{1}) {
-    bad(section + ".bases", "is a dimension of the scaling experiment only (the others fly the "
-                            "mission's own bases)");
+    bad(section + ".bases",
+        "is a dimension of the scaling experiment only (the others fly the "
+        "mission's own bases)");
   }
   if (c.fault_rate_per_hour &&
       (!(*c.fault_rate_per_hour > 0.0) || !std::isfinite(*c.fault_rate_per_hour))) {
@@ -289,8 +296,7 @@ std::string resolvedExperimentYaml(const ExperimentConfig& c) {
   for (std::size_t i = 0; i < c.planners.size(); ++i) {
     s << (i ? ", " : "") << c.planners[i];
   }
-  s << "]\n" << experimentKindName(c.kind) << ":\n  runs: " << c.runs
-    << "\n  times_min: [";
+  s << "]\n" << experimentKindName(c.kind) << ":\n  runs: " << c.runs << "\n  times_min: [";
   for (std::size_t i = 0; i < c.times_min.size(); ++i) {
     s << (i ? ", " : "") << c.times_min[i];
   }

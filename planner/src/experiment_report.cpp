@@ -35,11 +35,11 @@ const std::vector<PaperRow> kTable2{{50, 0.30, 3.34e-4, 0.39, 1.43e-4, 0.40, 1.2
                                     {150, 0.52, 2.60e-4, 0.61, 3.15e-5, 0.62, 2.67e-5}};
 // Table 3: mean runtime [s] (no variances).
 const std::vector<PaperRow> kTable3{
-    {20, 0.26, 0, 0.39, 0, 0.48, 0},    {50, 0.72, 0, 0.94, 0, 1.12, 0},
-    {80, 1.23, 0, 1.52, 0, 2.09, 0},    {110, 1.64, 0, 2.37, 0, 2.56, 0},
-    {140, 2.00, 0, 3.64, 0, 4.42, 0},   {170, 3.38, 0, 3.84, 0, 4.21, 0},
-    {200, 4.17, 0, 4.56, 0, 5.24, 0},   {230, 5.75, 0, 7.76, 0, 9.12, 0},
-    {260, 6.99, 0, 9.78, 0, 10.63, 0},  {290, 7.88, 0, 10.89, 0, 12.81, 0}};
+    {20, 0.26, 0, 0.39, 0, 0.48, 0},   {50, 0.72, 0, 0.94, 0, 1.12, 0},
+    {80, 1.23, 0, 1.52, 0, 2.09, 0},   {110, 1.64, 0, 2.37, 0, 2.56, 0},
+    {140, 2.00, 0, 3.64, 0, 4.42, 0},  {170, 3.38, 0, 3.84, 0, 4.21, 0},
+    {200, 4.17, 0, 4.56, 0, 5.24, 0},  {230, 5.75, 0, 7.76, 0, 9.12, 0},
+    {260, 6.99, 0, 9.78, 0, 10.63, 0}, {290, 7.88, 0, 10.89, 0, 12.81, 0}};
 
 const std::string& title(const std::string& planner) {
   return plannerEntry(planner).title;
@@ -49,7 +49,8 @@ std::string meanVar(const std::vector<double>& x) {
   if (x.empty()) {
     return "–";
   }
-  return geometry::formatFixed(mean(x), 3) + " ± (" + geometry::formatScientific(sampleVariance(x), 2) + ")";
+  return geometry::formatFixed(mean(x), 3) + " ± (" +
+         geometry::formatScientific(sampleVariance(x), 2) + ")";
 }
 
 using Metric = double (*)(const RunRecord&);
@@ -101,10 +102,8 @@ int basesFlown(const MissionConfig& m, int b) {
 
 /// One table: rows = ([bases,] fleet, time), ours per planner, the limit, p-values vs DEROA,
 /// paper columns. The bases column only for scaling: the other experiments fly the mission's.
-std::string comparisonTable(const ExperimentConfig& c,
-                            const std::vector<RunRecord>& records,
-                            const TableSpec& t,
-                            std::vector<std::string>& honesty) {
+std::string comparisonTable(const ExperimentConfig& c, const std::vector<RunRecord>& records,
+                            const TableSpec& t, std::vector<std::string>& honesty) {
   const bool by_bases = c.kind == ExperimentKind::Scaling;
   std::ostringstream s;
   s << "### " << t.heading << "\n\n|" << (by_bases ? " Bases |" : "") << " UAVs | Time [min] |";
@@ -139,18 +138,23 @@ std::string comparisonTable(const ExperimentConfig& c,
         std::map<std::string, std::vector<double>> values;
         std::optional<double> limit;
         for (const RunRecord& r : records) {
-          if (r.spec.uav_count == n && std::abs(r.spec.time_min - time) < 1e-9 && r.spec.bases == b) {
+          if (r.spec.uav_count == n && std::abs(r.spec.time_min - time) < 1e-9 &&
+              r.spec.bases == b) {
             values[r.spec.planner].push_back(t.metric(r));
             if (t.bound != nullptr) limit = std::max(limit.value_or(0.0), t.bound(r));
           }
         }
-        const std::string where = (by_bases ? std::to_string(basesFlown(c.mission, b)) + " bases, " : "") +
-                                  std::to_string(n) + " UAVs, " + geometry::formatNumber(time) + " min";
-        s << '|' << (by_bases ? " " + std::to_string(basesFlown(c.mission, b)) + " |" : "") << ' ' << n
-          << " | " << geometry::formatNumber(time) << " |";
+        const int flown = basesFlown(c.mission, b);
+        const std::string where =
+            (by_bases ? std::to_string(flown) + (flown == 1 ? " base, " : " bases, ") : "") +
+            std::to_string(n) + " UAVs, " + geometry::formatNumber(time) + " min";
+        s << '|' << (by_bases ? " " + std::to_string(flown) + " |" : "") << ' ' << n << " | "
+          << geometry::formatNumber(time) << " |";
         for (const std::string& k : c.planners) {
           const auto& v = values[k];
-          s << ' ' << (t.with_variance ? meanVar(v) : (v.empty() ? "–" : geometry::formatFixed(mean(v), 3)))
+          s << ' '
+            << (t.with_variance ? meanVar(v)
+                                : (v.empty() ? "–" : geometry::formatFixed(mean(v), 3)))
             << " |";
         }
         if (t.bound != nullptr) {
@@ -171,29 +175,33 @@ std::string comparisonTable(const ExperimentConfig& c,
             const bool sig = !w.no_variance && w.p_value < 0.05;
             const double diff = mean(d) - mean(values[k]);
             const bool deroa_better = t.higher_is_better ? diff > 0 : diff < 0;
-            std::string cell = w.no_variance ? "n/a (no variance)" : geometry::formatNumber(w.p_value, 3);
+            std::string cell =
+                w.no_variance ? "n/a (no variance)" : geometry::formatNumber(w.p_value, 3);
             if (sig) {
               cell = "**" + cell + "** " + (deroa_better ? "(DEROA better)" : "(DEROA worse)");
             }
             s << ' ' << cell << " |";
             // Ties are listed too: "not ahead" includes level (e.g. identical runs).
             if (diff == 0.0) {
-              honesty.push_back(t.heading + ", " + where + ": DEROA " + geometry::formatNumber(mean(d), 4) +
-                                " = " + title(k) + " " + geometry::formatNumber(mean(values[k]), 4) + " (tie)");
+              honesty.push_back(t.heading + ", " + where + ": DEROA " +
+                                geometry::formatNumber(mean(d), 4) + " = " + title(k) + " " +
+                                geometry::formatNumber(mean(values[k]), 4) + " (tie)");
             } else if (!deroa_better) {
-              honesty.push_back(t.heading + ", " + where + ": DEROA " + geometry::formatNumber(mean(d), 4) +
-                                " vs " + title(k) + " " +
-                                geometry::formatNumber(mean(values[k]), 4) +
-                                (w.no_variance ? " (every run the same: no variance)"
-                                 : sig ? " (significant, p = " + geometry::formatNumber(w.p_value, 3) + ")"
-                                       : " (not significant)"));
+              honesty.push_back(
+                  t.heading + ", " + where + ": DEROA " + geometry::formatNumber(mean(d), 4) +
+                  " vs " + title(k) + " " + geometry::formatNumber(mean(values[k]), 4) +
+                  (w.no_variance ? " (every run the same: no variance)"
+                   : sig ? " (significant, p = " + geometry::formatNumber(w.p_value, 3) + ")"
+                         : " (not significant)"));
             }
           }
         }
         if (t.paper != nullptr) {
           const PaperRow* p = paperRow(t.paper, time);
           auto cell = [&](double m, double v) {
-            return t.with_variance ? geometry::formatFixed(m, 2) + " ± (" + geometry::formatScientific(v, 2) + ")" : geometry::formatFixed(m, 2);
+            return t.with_variance ? geometry::formatFixed(m, 2) + " ± (" +
+                                         geometry::formatScientific(v, 2) + ")"
+                                   : geometry::formatFixed(m, 2);
           };
           if (p != nullptr) {
             s << ' ' << cell(p->gs_mean, p->gs_var) << " | " << cell(p->pso_mean, p->pso_var)
@@ -232,12 +240,13 @@ std::string experimentMarkdown(const ExperimentConfig& c, const std::vector<RunR
   s << c.runs << " runs per cell (seeds " << c.base_seed << ".."
     << c.base_seed + static_cast<std::uint64_t>(c.runs) - 1
     << ", the same seeds — targets and faults — for every planner), faults: "
-    << (c.fault_rate_per_hour ? "random, " + geometry::formatNumber(*c.fault_rate_per_hour) + " per UAV-hour"
-                              : std::string(m.fault_mode == FaultMode::None ? "none"
-                                                                            : "from the mission"))
-    << ". DE population " << m.planner.de.population << " × (generations " << m.planner.de.generations
-    << " + 1) fitness calls per UAV per cycle; PSO swarm " << m.planner.de.population << " × (iterations "
-    << m.planner.de.generations << " + 1): the same fitness calls (each optimizer's plan cache answers "
+    << (c.fault_rate_per_hour
+            ? "random, " + geometry::formatNumber(*c.fault_rate_per_hour) + " per UAV-hour"
+            : std::string(m.fault_mode == FaultMode::None ? "none" : "from the mission"))
+    << ". DE population " << m.planner.de.population << " × (generations "
+    << m.planner.de.generations << " + 1) fitness calls per UAV per cycle; PSO swarm "
+    << m.planner.de.population << " × (iterations " << m.planner.de.generations
+    << " + 1): the same fitness calls (each optimizer's plan cache answers "
     << "repeats, so runs.csv's reward_evaluations differ). GS scores 3 one-step turns; the "
     << "lawnmower makes none.\n\n"
     << "Cells: ours as mean ± (sample variance, n − 1); p = two-sided Welch t-test of DEROA vs "
@@ -275,11 +284,12 @@ std::string experimentMarkdown(const ExperimentConfig& c, const std::vector<RunR
                           found);
       break;
     case ExperimentKind::Runtime:
-      tables.push_back(
-          TableSpec("Table 3: mean wall time per mission [s]", wall, false, false).withPaper(kTable3));
+      tables.push_back(TableSpec("Table 3: mean wall time per mission [s]", wall, false, false)
+                           .withPaper(kTable3));
       break;
     case ExperimentKind::Scaling:
-      tables.push_back(TableSpec("Grid coverage rate (Eq. 8, fleet)", cov).withLimit(cov_bound, kSwath));
+      tables.push_back(
+          TableSpec("Grid coverage rate (Eq. 8, fleet)", cov).withLimit(cov_bound, kSwath));
       tables.push_back(TableSpec("Maximum target discovery probability (Eq. 9)", disc)
                            .withLimit(disc_bound, "Best-cells limit (max over runs)"));
       tables.emplace_back("High-probability coverage (prior p > 0.6)", hp);

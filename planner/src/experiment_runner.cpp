@@ -79,8 +79,7 @@ MissionConfig runMission(const ExperimentConfig& c, const RunSpec& run) {
   return m;
 }
 
-void checkExperimentMissions(const ExperimentConfig& c, const PlanningMap& map,
-                             int parallel_runs) {
+void checkExperimentMissions(const ExperimentConfig& c, const PlanningMap& map, int parallel_runs) {
   if (c.times_min.empty()) return;
   const double longest = *std::max_element(c.times_min.begin(), c.times_min.end());
   const std::string section = experimentKindName(c.kind);
@@ -101,20 +100,18 @@ void checkExperimentMissions(const ExperimentConfig& c, const PlanningMap& map,
         const std::string where = at == c.positions.end() ? "" : at->second;
         const std::string named = at == c.positions.end() ? "" : "key '" + key + "', ";
         const std::string bases = c.kind != ExperimentKind::Scaling ? ""
-                                  : b == 1 ? "the mission's bases, "
+                                  : b == 1                          ? "the mission's bases, "
                                            : std::to_string(b) + " spread bases, ";
-        throw InputError(where, "fleet size " + std::to_string(s.uav_count) + " (" + named +
-                                    bases + geometry::formatNumber(longest) +
+        throw InputError(where, "fleet size " + std::to_string(s.uav_count) + " (" + named + bases +
+                                    geometry::formatNumber(longest) +
                                     " min) cannot fly on this map: " + e.what());
       }
     }
   }
 }
 
-std::vector<RunRecord> runExperiment(const PlanningMap& map,
-                                     const ExperimentConfig& config,
-                                     const std::vector<RunSpec>& runs,
-                                     int jobs,
+std::vector<RunRecord> runExperiment(const PlanningMap& map, const ExperimentConfig& config,
+                                     const std::vector<RunSpec>& runs, int jobs,
                                      const std::function<void(int, int)>& done) {
   std::vector<RunRecord> out(runs.size());
   std::atomic<std::size_t> next{0};

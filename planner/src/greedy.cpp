@@ -19,7 +19,8 @@ GreedyPlanner::GreedyPlanner(const PlannerSetup& setup)
       one_step_(*setup.world, *setup.tables, oneStep(setup.reward)) {}
 
 nlohmann::json GreedyPlanner::budget(const MissionConfig& /*config*/) {
-  return {{"fitness_calls_per_cycle", 3}, {"note", "GS: the 3 turns scored with the 1-step reward"}};
+  return {{"fitness_calls_per_cycle", 3},
+          {"note", "GS: the 3 turns scored with the 1-step reward"}};
 }
 
 PlanChoice GreedyPlanner::plan(const PlanRequest& request, Rng& /*rng*/) {

@@ -25,7 +25,8 @@ nlohmann::json LawnmowerPlanner::budget(const MissionConfig& /*config*/) {
 LawnmowerPlanner::LawnmowerPlanner(const PlannerSetup& setup)
     : setup_(setup),
       horizon_(setup.config->planner.horizon),
-      field_capacity_(std::max<std::size_t>(65, 2 * static_cast<std::size_t>(setup.config->uav_count))) {
+      field_capacity_(
+          std::max<std::size_t>(65, 2 * static_cast<std::size_t>(setup.config->uav_count))) {
   const geometry::GridSpec& spec = setup.map->prior.spec();
   const auto& obstacle = setup.map->obstacle;
   const int rows = spec.rows;
@@ -127,9 +128,9 @@ const std::vector<int>& LawnmowerPlanner::distanceTo(geometry::Cell goal) {
     return cached->second.distance;
   }
   if (fields_.size() >= field_capacity_) {
-    const auto oldest = std::min_element(fields_.begin(), fields_.end(), [](const auto& a, const auto& b) {
-      return a.second.last_use < b.second.last_use;
-    });
+    const auto oldest = std::min_element(
+        fields_.begin(), fields_.end(),
+        [](const auto& a, const auto& b) { return a.second.last_use < b.second.last_use; });
     fields_.erase(oldest);
   }
   std::vector<int> d(static_cast<std::size_t>(spec.cellCount()), kUnreachable);
@@ -197,8 +198,8 @@ void LawnmowerPlanner::advance(UavState& u, Guide& g, const Pose& pose) {
     if (!g.sweeping) {
       // Entry reached: within a cell of it, or already on the column past it.
       const bool near = chebyshev(pose.cell, {s.from, s.col}) <= 1;
-      const bool past = std::abs(pose.cell.col - s.col) <= 1 && dir * (pose.cell.row - s.from) >= 0 &&
-                        dir * (s.to - pose.cell.row) >= 0;
+      const bool past = std::abs(pose.cell.col - s.col) <= 1 &&
+                        dir * (pose.cell.row - s.from) >= 0 && dir * (s.to - pose.cell.row) >= 0;
       if (near || past) {
         g.sweeping = true;
         startPhase(u, g, pose);

@@ -59,10 +59,8 @@ PlanningMemory estimatePlanningMemory(const MissionConfig& config, const Plannin
   return m;
 }
 
-void checkPlanningMemory(const MissionConfig& config,
-                         const PlanningMap& map,
-                         const std::string& source,
-                         int parallel_runs) {
+void checkPlanningMemory(const MissionConfig& config, const PlanningMap& map,
+                         const std::string& source, int parallel_runs) {
   const PlanningMemory m = estimatePlanningMemory(config, map);
   const double runs = std::max(1, parallel_runs);
   const double total = m.total() * runs;
@@ -78,9 +76,9 @@ void checkPlanningMemory(const MissionConfig& config,
       {m.visibility, "the terrain occlusion memo (footprint size × cells flown)"},
       {m.tracks, "the tracks (fleet.count × mission steps)"},
       {m.grid, "the per-cell planning state (map size)"}};
-  const Part& top = *std::max_element(
-      std::begin(parts), std::end(parts),
-      [](const Part& x, const Part& y) { return x.bytes < y.bytes; });
+  const Part& top =
+      *std::max_element(std::begin(parts), std::end(parts),
+                        [](const Part& x, const Part& y) { return x.bytes < y.bytes; });
   std::ostringstream s;
   s << "planning needs an estimated " << gb(total);
   if (runs > 1) s << " (" << runs << " runs at once)";

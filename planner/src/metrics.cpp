@@ -57,8 +57,7 @@ double reachBound(const MissionResult& result, const geometry::Raster<std::uint8
 
 double discoveryProbability(const geometry::Raster<float>& prior,
                             const geometry::Raster<std::uint8_t>& obstacle,
-                            const geometry::Raster<std::int32_t>& looks,
-                            double p_d) {
+                            const geometry::Raster<std::int32_t>& looks, double p_d) {
   const double total = enterableMass(prior, obstacle);
   if (!(total > 0.0)) {
     return 0.0;
@@ -76,8 +75,7 @@ double discoveryProbability(const geometry::Raster<float>& prior,
 
 double discoveryProbabilityStepwise(const geometry::Raster<float>& prior,
                                     const geometry::Raster<std::uint8_t>& obstacle,
-                                    const std::vector<std::vector<int>>& frames,
-                                    double p_d) {
+                                    const std::vector<std::vector<int>>& frames, double p_d) {
   const double total = enterableMass(prior, obstacle);
   if (!(total > 0.0)) {
     return 0.0;
@@ -113,10 +111,8 @@ double discoveryProbabilityStepwise(const geometry::Raster<float>& prior,
 }
 
 std::vector<int> frameCells(const FootprintTables& tables,
-                            const geometry::Raster<std::uint8_t>& obstacle,
-                            geometry::Cell cell,
-                            int heading,
-                            const LineOfSight* visibility) {
+                            const geometry::Raster<std::uint8_t>& obstacle, geometry::Cell cell,
+                            int heading, const LineOfSight* visibility) {
   std::vector<int> out;
   const int rows = obstacle.rows();
   const int cols = obstacle.cols();
@@ -132,8 +128,7 @@ std::vector<int> frameCells(const FootprintTables& tables,
 }
 
 double bestCellsMass(const geometry::Raster<float>& prior,
-                     const geometry::Raster<std::uint8_t>& obstacle,
-                     std::int64_t k) {
+                     const geometry::Raster<std::uint8_t>& obstacle, std::int64_t k) {
   const double total = enterableMass(prior, obstacle);
   if (!(total > 0.0) || k <= 0) {
     return 0.0;
@@ -157,9 +152,7 @@ double bestCellsMass(const geometry::Raster<float>& prior,
   return std::min(1.0, s);
 }
 
-void computeMetrics(MissionResult& result,
-                    const PlanningMap& map,
-                    const FootprintTables& tables,
+void computeMetrics(MissionResult& result, const PlanningMap& map, const FootprintTables& tables,
                     const LineOfSight* visibility) {
   Metrics& m = result.metrics;
   const auto& prior = map.prior;

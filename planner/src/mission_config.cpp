@@ -58,7 +58,8 @@ void readBases(const YamlSection& fleet, MissionConfig& cfg) {
   const YAML::Node n = fleet.get("bases");
   if (!n || n.IsNull()) return;
   for (const char* other : {"base_xy", "starts"}) {
-    if (fleet.has(other)) fleet.failKey("bases", std::string("cannot be given together with 'fleet.") + other + "'");
+    if (fleet.has(other))
+      fleet.failKey("bases", std::string("cannot be given together with 'fleet.") + other + "'");
   }
   if (n.IsScalar()) {
     fleet.read("bases", cfg.spread_bases, 1, 10000);
@@ -67,8 +68,10 @@ void readBases(const YamlSection& fleet, MissionConfig& cfg) {
   const std::vector<YAML::Node> items = fleet.list("bases", "[x, y] positions");
   for (std::size_t i = 0; i < items.size(); ++i) {
     const std::string at = fleet.keyPath("bases[" + std::to_string(i) + "]");
-    if (!items[i].IsSequence() || items[i].size() != 2) fleet.failAt(items[i], at, "must be [x, y] in map metres");
-    cfg.bases.push_back({fleet.numberAt(items[i][0], at + "[0]"), fleet.numberAt(items[i][1], at + "[1]")});
+    if (!items[i].IsSequence() || items[i].size() != 2)
+      fleet.failAt(items[i], at, "must be [x, y] in map metres");
+    cfg.bases.push_back(
+        {fleet.numberAt(items[i][0], at + "[0]"), fleet.numberAt(items[i][1], at + "[1]")});
   }
 }
 
@@ -76,15 +79,16 @@ void readFleet(const YamlSection& fleet, MissionConfig& cfg) {
   fleet.read("count", cfg.uav_count, 1);
   cfg.starts = readStarts(fleet);
   if (const auto base = fleet.numbers<2>("base_xy")) {
-    if (!cfg.starts.empty()) fleet.failKey("base_xy", "cannot be given together with 'fleet.starts'");
+    if (!cfg.starts.empty())
+      fleet.failKey("base_xy", "cannot be given together with 'fleet.starts'");
     cfg.bases = {Eigen::Vector2d((*base)[0], (*base)[1])};
   }
   readBases(fleet, cfg);
   if (const auto deg = fleet.number("start_heading_deg", {0.0, 360.0})) {
     const double steps = *deg / 45.0;
     if (std::abs(steps - std::round(steps)) > 1e-9) {
-      fleet.failKey("start_heading_deg", "must be a multiple of 45 (0 = north, clockwise), found " +
-                                             formatNumber(*deg));
+      fleet.failKey("start_heading_deg",
+                    "must be a multiple of 45 (0 = north, clockwise), found " + formatNumber(*deg));
     }
     cfg.start_heading = static_cast<int>(std::lround(steps)) % kHeadingCount;
   }
@@ -92,8 +96,10 @@ void readFleet(const YamlSection& fleet, MissionConfig& cfg) {
   fleet.read("altitude_m", cfg.altitude_m, kPositive);
   if (const auto ref = fleet.text("altitude_reference")) {
     if (*ref != "agl" && *ref != "amsl") {
-      fleet.failKey("altitude_reference", "must be agl (above the ground under the UAV) or amsl "
-                                          "(above sea level), found '" + *ref + "'");
+      fleet.failKey("altitude_reference",
+                    "must be agl (above the ground under the UAV) or amsl "
+                    "(above sea level), found '" +
+                        *ref + "'");
     }
     cfg.altitude_reference = *ref == "amsl" ? AltitudeReference::Amsl : AltitudeReference::Agl;
   }
@@ -289,8 +295,10 @@ void validateConfig(const MissionConfig& c, const std::string& source) {
     }
   }
   if (!(c.detection.p_d > c.detection.p_fa)) {
-    bad("sensor.p_d", "(" + formatNumber(c.detection.p_d) + ") must be greater than 'sensor.p_fa' (" +
-                          formatNumber(c.detection.p_fa) + "): a sensor that reports a target "
+    bad("sensor.p_d", "(" + formatNumber(c.detection.p_d) +
+                          ") must be greater than 'sensor.p_fa' (" +
+                          formatNumber(c.detection.p_fa) +
+                          "): a sensor that reports a target "
                           "no more often where one is than where none is tells nothing");
   }
   if (c.duration_s.has_value() == c.duration_steps.has_value()) {
@@ -339,8 +347,8 @@ void validateConfig(const MissionConfig& c, const std::string& source) {
   if (const double bytes = optimizerMemoryBytes(c); bytes > c.limits.max_memory_gb * 1e9) {
     bad("planner.population",
         "x 'planner.horizon' (" + std::to_string(c.planner.de.population) + " x " +
-            std::to_string(c.planner.horizon) + " genes) needs an estimated " + formatNumber(bytes / 1e9) +
-            " GB for the optimizer, over the memory budget of " +
+            std::to_string(c.planner.horizon) + " genes) needs an estimated " +
+            formatNumber(bytes / 1e9) + " GB for the optimizer, over the memory budget of " +
             formatNumber(c.limits.max_memory_gb) + " GB (limits.max_memory_gb)");
   }
   if (!(c.planner.de.mutation_factor >= 0.0 && c.planner.de.mutation_factor <= 2.0)) {

@@ -94,12 +94,8 @@ json trackJson(const std::vector<TrackPoint>& track) {
 json waypointsJson(const std::vector<Waypoint>& waypoints) {
   json out = json::array();
   for (const auto& w : waypoints) {
-    json jw = {{"t_s", round3(w.time_s)},
-               {"row", w.cell.row},
-               {"col", w.cell.col},
-               {"x", round3(w.xy.x())},
-               {"y", round3(w.xy.y())},
-               {"track_index", w.track_index}};
+    json jw = {{"t_s", round3(w.time_s)}, {"row", w.cell.row},     {"col", w.cell.col},
+               {"x", round3(w.xy.x())},   {"y", round3(w.xy.y())}, {"track_index", w.track_index}};
     if (w.ground_m) jw["ground_m"] = round3(*w.ground_m);
     if (w.leg_max_ground_m) jw["leg_max_ground_m"] = round3(*w.leg_max_ground_m);
     if (w.leg_min_ground_m) jw["leg_min_ground_m"] = round3(*w.leg_min_ground_m);
@@ -247,8 +243,8 @@ std::vector<TrackPoint> readTrack(const Reader& in, const json& ju, const std::s
     p.xy = {in.number(points[k], "x", wk), in.number(points[k], "y", wk)};
     if (!spec.contains(p.cell)) {
       throw InputError(in.file, at + "cell " + cellText(p.cell) + " is off the map (" +
-                                    std::to_string(spec.rows) + " x " +
-                                    std::to_string(spec.cols) + " cells)");
+                                    std::to_string(spec.rows) + " x " + std::to_string(spec.cols) +
+                                    " cells)");
     }
     if (p.heading < 0 || p.heading >= kHeadingCount) {
       throw InputError(in.file, at + "heading " + std::to_string(p.heading) +
@@ -300,8 +296,8 @@ std::vector<Waypoint> readWaypoints(const Reader& in, const json& wps, const std
   std::vector<std::size_t> following;        // terrain-following waypoints since then
   for (std::size_t k = 0; k < wps.size(); ++k) {
     const std::string wk = where + "waypoints[" + std::to_string(k) + "].";
-    const std::string at = name + ", waypoint " + std::to_string(k + 1) + " (" +
-                           wk.substr(0, wk.size() - 1) + "): ";
+    const std::string at =
+        name + ", waypoint " + std::to_string(k + 1) + " (" + wk.substr(0, wk.size() - 1) + "): ";
     Waypoint w;
     w.xy = {in.number(wps[k], "x", wk), in.number(wps[k], "y", wk)};
     w.time_s = in.number(wps[k], "t_s", wk);
@@ -320,8 +316,8 @@ std::vector<Waypoint> readWaypoints(const Reader& in, const json& wps, const std
                                     geometry::formatFixed(spec.maxY(), 1) + " m in the map CRS)");
     }
     if (!spec.contains(w.cell) || !inCell(spec, w.cell, w.xy)) {
-      throw InputError(in.file, at + "position " + xyText(w.xy) + " is not in its cell " +
-                                    cellText(w.cell));
+      throw InputError(in.file,
+                       at + "position " + xyText(w.xy) + " is not in its cell " + cellText(w.cell));
     }
     const int index = w.track_index;
     if (index < 0 || static_cast<std::size_t>(index) >= track.size()) {
@@ -350,8 +346,8 @@ std::vector<Waypoint> readWaypoints(const Reader& in, const json& wps, const std
       }
       if (p.cell != w.cell || (p.xy - w.xy).norm() > kPositionToleranceM ||
           std::abs(p.time_s - w.time_s) > kTimeToleranceS) {
-        throw InputError(in.file, at + "cell " + cellText(w.cell) + ", position " +
-                                      xyText(w.xy) + " at " + secondsText(w.time_s) +
+        throw InputError(in.file, at + "cell " + cellText(w.cell) + ", position " + xyText(w.xy) +
+                                      " at " + secondsText(w.time_s) +
                                       " is not the track point it names (track_index " +
                                       std::to_string(index) + ": cell " + cellText(p.cell) +
                                       " at " + secondsText(p.time_s) + ")");
@@ -361,8 +357,9 @@ std::vector<Waypoint> readWaypoints(const Reader& in, const json& wps, const std
           throw InputError(in.file, name + ", waypoint " + std::to_string(f + 1) + " (" + where +
                                         "waypoints[" + std::to_string(f) +
                                         "]): a terrain-following waypoint off the leg from "
-                                        "waypoint " + std::to_string(*last_on_track + 1) +
-                                        " to waypoint " + std::to_string(k + 1));
+                                        "waypoint " +
+                                        std::to_string(*last_on_track + 1) + " to waypoint " +
+                                        std::to_string(k + 1));
         }
       }
       following.clear();
@@ -370,7 +367,8 @@ std::vector<Waypoint> readWaypoints(const Reader& in, const json& wps, const std
       previous = index;
     } else {
       if (index != previous) {
-        throw InputError(in.file, at + "a terrain-following waypoint must carry the "
+        throw InputError(in.file, at +
+                                      "a terrain-following waypoint must carry the "
                                       "track_index of the leg's first waypoint (" +
                                       std::to_string(previous) + ")");
       }
@@ -389,8 +387,10 @@ UavResult readUav(const Reader& in, const json& ju, const std::string& where,
   const std::string name = "UAV " + std::to_string(u.id);
   const json& status = in.member(ju, "status", where);
   if (status != "Working" && status != "Faulty") {
-    throw InputError(in.file, "key '" + where + "status' must be \"Working\" or \"Faulty\", "
-                              "found " + status.dump());
+    throw InputError(in.file, "key '" + where +
+                                  "status' must be \"Working\" or \"Faulty\", "
+                                  "found " +
+                                  status.dump());
   }
   u.status = status == "Faulty" ? UavStatus::Faulty : UavStatus::Working;
   in.member(ju, "failure_time_s", where);
@@ -431,8 +431,10 @@ ScenarioSummary readScenario(const Reader& in, const json& scenario) {
   if (scenario.contains("altitude_reference")) {  // absent in files of older deroa: AGL
     const json& ref = scenario["altitude_reference"];
     if (ref != "agl" && ref != "amsl") {
-      throw InputError(in.file, "key 'scenario.altitude_reference' must be \"agl\" or \"amsl\", "
-                                "found " + ref.dump());
+      throw InputError(in.file,
+                       "key 'scenario.altitude_reference' must be \"agl\" or \"amsl\", "
+                       "found " +
+                           ref.dump());
     }
     s.altitude_reference = ref == "amsl" ? AltitudeReference::Amsl : AltitudeReference::Agl;
   }
@@ -492,16 +494,19 @@ json missionJson(const MissionDocument& doc) {
   j["grid"] = gridJson(doc.spec);
   j["conventions"] = {{"cell", "[row, col], row 0 = north edge, col 0 = west edge"},
                       {"heading", "0 = north, clockwise in 45 degree steps (1 = NE ... 7 = NW)"},
-                      {"xy", "position in the grid CRS [m]: the cell centre, or for a "
-                             "terrain_following waypoint a point on the leg"},
+                      {"xy",
+                       "position in the grid CRS [m]: the cell centre, or for a "
+                       "terrain_following waypoint a point on the leg"},
                       {"t_s", "mission time [s]"},
-                      {"ground_m", "waypoint cell's value of the map's elevation band [m AMSL]; "
-                                   "leg_max_ground_m / leg_min_ground_m: highest / lowest value "
-                                   "under the leg to the next waypoint (all only with a DEM)"},
-                      {"terrain_following", "true on a waypoint added along a leg so that an "
-                                            "AGL mission flies between altitude_m and altitude_m "
-                                            "+ scenario.terrain_following_m above the ground; "
-                                            "its track_index is that of the leg's first waypoint"}};
+                      {"ground_m",
+                       "waypoint cell's value of the map's elevation band [m AMSL]; "
+                       "leg_max_ground_m / leg_min_ground_m: highest / lowest value "
+                       "under the leg to the next waypoint (all only with a DEM)"},
+                      {"terrain_following",
+                       "true on a waypoint added along a leg so that an "
+                       "AGL mission flies between altitude_m and altitude_m "
+                       "+ scenario.terrain_following_m above the ground; "
+                       "its track_index is that of the leg's first waypoint"}};
   j["scenario"] = doc.scenario;
   json uavs = json::array();
   for (const auto& u : doc.uavs) {
@@ -545,8 +550,9 @@ json mapJson(const MissionDocument& doc) {
   j["crs_wkt"] = doc.spec.crs_wkt;
   j["grid"] = gridJson(doc.spec);
   j["obstacles"] = std::move(polys);
-  j["conventions"] = {{"obstacles", "polygons of the bundle's obstacles.geojson, map CRS [m]; "
-                                    "outer ring counter-clockwise, holes clockwise, open rings"}};
+  j["conventions"] = {{"obstacles",
+                       "polygons of the bundle's obstacles.geojson, map CRS [m]; "
+                       "outer ring counter-clockwise, holes clockwise, open rings"}};
   return j;
 }
 

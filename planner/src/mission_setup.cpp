@@ -61,7 +61,6 @@ std::string firstStepProblem(const PlanningMap& map, geometry::Cell c, int headi
   return why;
 }
 
-
 /// The key a base came from, for messages.
 std::string baseKey(const MissionConfig& config, std::size_t i) {
   if (config.spread_bases > 0) return "fleet.bases";
@@ -113,20 +112,22 @@ void checkAgainstMap(const MissionConfig& config, const PlanningMap& map,
   if (config.duration_steps) {
     const double t = missionDurationS(config, spec);
     if (t > config.endurance_s) {
-      throw InputError(source,
-                       "key 'mission.duration_steps' (" + std::to_string(*config.duration_steps) +
-                           " steps = " + geometry::formatNumber(t / 60.0) + " min) exceeds the endurance " +
-                           "'fleet.endurance_h' (" + geometry::formatNumber(config.endurance_s / 3600.0) + " h)");
+      throw InputError(source, "key 'mission.duration_steps' (" +
+                                   std::to_string(*config.duration_steps) +
+                                   " steps = " + geometry::formatNumber(t / 60.0) +
+                                   " min) exceeds the endurance " + "'fleet.endurance_h' (" +
+                                   geometry::formatNumber(config.endurance_s / 3600.0) + " h)");
     }
   }
   const double margin =
       config.separation_m + 2.0 * std::sqrt(2.0) * config.planner.steps_per_cycle * spec.cell_size;
   if (config.uav_count > 1 && config.comm_range_m < margin) {  // one UAV meets nobody
-    throw InputError(source, "key 'mission.comm_range_m' (d_2 = " + geometry::formatNumber(config.comm_range_m) +
-                                 " m) must be at least separation_m + 2*sqrt(2)*steps_per_cycle*"
-                                 "cell_size = " +
-                                 geometry::formatNumber(margin) +
-                                 " m, so UAVs out of range cannot close to d_1 within a cycle");
+    throw InputError(
+        source, "key 'mission.comm_range_m' (d_2 = " + geometry::formatNumber(config.comm_range_m) +
+                    " m) must be at least separation_m + 2*sqrt(2)*steps_per_cycle*"
+                    "cell_size = " +
+                    geometry::formatNumber(margin) +
+                    " m, so UAVs out of range cannot close to d_1 within a cycle");
   }
   for (std::size_t i = 0; i < config.starts.size(); ++i) {
     const geometry::Cell c = config.starts[i];
@@ -151,9 +152,9 @@ void checkAgainstMap(const MissionConfig& config, const PlanningMap& map,
       const double d =
           (geometry::cellCenter(spec, c) - geometry::cellCenter(spec, config.starts[j])).norm();
       if (d < config.separation_m) {
-        throw InputError(source, "key '" + key + "' = " + cellText(c) + " is " + geometry::formatNumber(d) +
-                                     " m from fleet.starts[" + std::to_string(j) +
-                                     "], closer than 'mission.separation_m' (" +
+        throw InputError(source, "key '" + key + "' = " + cellText(c) + " is " +
+                                     geometry::formatNumber(d) + " m from fleet.starts[" +
+                                     std::to_string(j) + "], closer than 'mission.separation_m' (" +
                                      geometry::formatNumber(config.separation_m) + " m)");
       }
     }
@@ -166,9 +167,9 @@ void checkAgainstMap(const MissionConfig& config, const PlanningMap& map,
       if (config.altitude_m < need) {
         std::ostringstream s;
         s << std::fixed << std::setprecision(1) << "key 'fleet.altitude_m' (" << config.altitude_m
-          << " m AMSL) is below the highest ground of the enterable cells ("
-          << ground->highest_m << " m at cell " << cellText(ground->highest_cell)
-          << ") + 'fleet.terrain_margin_m' (" << config.terrain_margin_m << " m) = " << need
+          << " m AMSL) is below the highest ground of the enterable cells (" << ground->highest_m
+          << " m at cell " << cellText(ground->highest_cell) << ") + 'fleet.terrain_margin_m' ("
+          << config.terrain_margin_m << " m) = " << need
           << " m; the planner does not steer around terrain, so raise the altitude or use "
              "'fleet.altitude_reference: agl'";
         throw InputError(source, s.str());
@@ -178,10 +179,12 @@ void checkAgainstMap(const MissionConfig& config, const PlanningMap& map,
   for (std::size_t i = 0; i < config.bases.size(); ++i) {
     const Eigen::Vector2d& b = config.bases[i];
     if (!geometry::cellAt(spec, b)) {
-      throw InputError(source, "key '" + baseKey(config, i) + "' = [" + geometry::formatNumber(b.x()) +
-                                   ", " + geometry::formatNumber(b.y()) + "] is off the map (x " +
-                                   geometry::formatNumber(spec.minX()) + ".." + geometry::formatNumber(spec.maxX()) +
-                                   ", y " + geometry::formatNumber(spec.minY()) + ".." +
+      throw InputError(source, "key '" + baseKey(config, i) + "' = [" +
+                                   geometry::formatNumber(b.x()) + ", " +
+                                   geometry::formatNumber(b.y()) + "] is off the map (x " +
+                                   geometry::formatNumber(spec.minX()) + ".." +
+                                   geometry::formatNumber(spec.maxX()) + ", y " +
+                                   geometry::formatNumber(spec.minY()) + ".." +
                                    geometry::formatNumber(spec.maxY()) + ")");
     }
   }
@@ -189,8 +192,7 @@ void checkAgainstMap(const MissionConfig& config, const PlanningMap& map,
 
 /// fleet.starts as given (checkAgainstMap checks them), or cells spread from the base (see
 /// MissionSetup::starts).
-std::vector<geometry::Cell> startCells(const MissionConfig& config,
-                                       const PlanningMap& map,
+std::vector<geometry::Cell> startCells(const MissionConfig& config, const PlanningMap& map,
                                        const std::string& source) {
   if (!config.starts.empty()) {
     return config.starts;
@@ -239,7 +241,8 @@ std::vector<geometry::Cell> startCells(const MissionConfig& config,
       throw InputError(source, "key '" + baseKey(config, b) + "': cannot place " +
                                    std::to_string(config.uav_count) +
                                    " UAVs on free cells at least 'mission.separation_m' apart "
-                                   "with " + std::to_string(kStartRunSteps) +
+                                   "with " +
+                                   std::to_string(kStartRunSteps) +
                                    " free cells straight ahead along 'fleet.start_heading_deg'");
     }
   }

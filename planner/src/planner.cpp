@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "deroa/planner/planner.hpp"
 
-#include "deroa/planner/planner_registry.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+
+#include "deroa/planner/planner_registry.hpp"
 
 namespace deroa::planner {
 
@@ -62,7 +62,8 @@ nlohmann::json scenarioJson(const MissionResult& r, bool always_name_planner) {
   s["crossover_rate"] = c.planner.de.crossover_rate;
   s["reset_rate"] = c.planner.de.reset_rate;
   s["steps_per_cycle"] = c.planner.steps_per_cycle;
-  s["weights_inside"] = {c.planner.weights_inside.beta2, c.planner.weights_inside.beta3, c.planner.weights_inside.beta4};
+  s["weights_inside"] = {c.planner.weights_inside.beta2, c.planner.weights_inside.beta3,
+                         c.planner.weights_inside.beta4};
   s["weights_outside"] = {c.planner.weights_outside.beta2, c.planner.weights_outside.beta3,
                           c.planner.weights_outside.beta4};
   s["faults"] = faultModeName(c.fault_mode);
@@ -71,7 +72,6 @@ nlohmann::json scenarioJson(const MissionResult& r, bool always_name_planner) {
   s["seed"] = c.seed;
   return s;
 }
-
 
 nlohmann::json plannerJson(const MissionConfig& c) {
   nlohmann::json j = plannerEntry(c.planner.kind).budget(c);
@@ -85,8 +85,7 @@ MissionResult planMission(const MissionSetup& setup, const ProgressCallback& pro
   return coordinator.run(progress);
 }
 
-MissionResult planMission(const PlanningMap& map,
-                          const MissionConfig& config,
+MissionResult planMission(const PlanningMap& map, const MissionConfig& config,
                           const ProgressCallback& progress) {
   return planMission(
       setUpMission(config, map, config.source.empty() ? std::string("mission") : config.source),
@@ -123,7 +122,8 @@ nlohmann::json metricsToJson(const MissionResult& r) {
   j["path_length_m"] = m.path_length_m;
   j["terrain_occlusion"] = {
       {"modelled", m.occlusion_modelled},
-      {"altitude_reference", r.config.altitude_reference == AltitudeReference::Amsl ? "amsl" : "agl"},
+      {"altitude_reference",
+       r.config.altitude_reference == AltitudeReference::Amsl ? "amsl" : "agl"},
       {"footprint_cells_over_all_frames", m.frame_cells},
       {"hidden_footprint_cells_over_all_frames", m.hidden_frame_cells},
       {"ray_casts", m.visibility_rays},
@@ -167,17 +167,18 @@ std::string summaryText(const MissionResult& r) {
       "  total path length:                                    %.1f km\n"
       "  planning time per UAV per cycle: median %.3f ms, max %.3f ms over %d cycles\n"
       "  time split: DE %.1f ms, reward %.1f ms, map update %.1f ms; whole mission %.1f ms\n",
-      plannerEntry(r.config.planner.kind).title.c_str(), m.uav_count, m.faulty_count, r.duration_s / 60.0, r.spec.rows, r.spec.cols, r.spec.cell_size,
+      plannerEntry(r.config.planner.kind).title.c_str(), m.uav_count, m.faulty_count,
+      r.duration_s / 60.0, r.spec.rows, r.spec.cols, r.spec.cell_size,
       static_cast<unsigned long long>(r.config.seed), r.footprint.semi_major_m,
       r.footprint.semi_minor_m, r.config.detection.p_d, r.config.detection.p_fa,
       r.config.separation_m, r.config.comm_range_m, 100.0 * m.coverage, m.covered_cells,
-      m.enterable_cells, 100.0 * m.coverage_bound, 100.0 * m.reach_bound, 100.0 * m.coverage_working,
-      100.0 * m.coverage_bound_working, r.config.high_probability_threshold,
-      100.0 * m.high_prob_coverage, m.high_prob_cells, 100.0 * m.high_prob_coverage_working,
-      m.discovery_probability, m.discovery_bound, m.discovery_probability_working, m.targets_found,
-      m.targets_total, m.true_detections, m.false_alarms, m.turns_before, m.turns_after,
-      m.path_length_m / 1000.0, t.cycle_median_ms, t.cycle_max_ms, t.planning_calls, t.de_ms,
-      t.reward_ms, t.map_update_ms, t.mission_ms);
+      m.enterable_cells, 100.0 * m.coverage_bound, 100.0 * m.reach_bound,
+      100.0 * m.coverage_working, 100.0 * m.coverage_bound_working,
+      r.config.high_probability_threshold, 100.0 * m.high_prob_coverage, m.high_prob_cells,
+      100.0 * m.high_prob_coverage_working, m.discovery_probability, m.discovery_bound,
+      m.discovery_probability_working, m.targets_found, m.targets_total, m.true_detections,
+      m.false_alarms, m.turns_before, m.turns_after, m.path_length_m / 1000.0, t.cycle_median_ms,
+      t.cycle_max_ms, t.planning_calls, t.de_ms, t.reward_ms, t.map_update_ms, t.mission_ms);
   std::string out = buf;
   if (r.config.altitude_reference == AltitudeReference::Amsl && !r.config.sensor_radius_m) {
     char line[256];

@@ -77,8 +77,7 @@ double maxSpeed(const TimedPath& path) {
 
 }  // namespace
 
-PlannedFootprints plannedFootprints(const std::vector<Pose>& poses,
-                                    const FootprintTables& tables,
+PlannedFootprints plannedFootprints(const std::vector<Pose>& poses, const FootprintTables& tables,
                                     const geometry::GridSpec& spec,
                                     const VisibilityCache* visibility) {
   PlannedFootprints out;
@@ -90,8 +89,7 @@ PlannedFootprints plannedFootprints(const std::vector<Pose>& poses,
   return out;
 }
 
-RewardEvaluator::RewardEvaluator(const WorldModel& world,
-                                 const FootprintTables& tables,
+RewardEvaluator::RewardEvaluator(const WorldModel& world, const FootprintTables& tables,
                                  RewardParams params)
     : world_(world), tables_(tables), params_(params) {
   seen_.assign(static_cast<std::size_t>(world_.spec().cellCount()), 0U);
@@ -110,7 +108,8 @@ RewardEvaluator::RewardEvaluator(const WorldModel& world,
     for (Turn turn = -1; turn <= 1; ++turn) {
       Edge& e = edges_[static_cast<std::size_t>(h * 3 + turn + 1)];
       for (const Offset o : tables_.leadingEdge(h, turn)) {
-        const int memo = params_.visibility != nullptr ? params_.visibility->memoIndex(o.drow, o.dcol) : -1;
+        const int memo =
+            params_.visibility != nullptr ? params_.visibility->memoIndex(o.drow, o.dcol) : -1;
         e.cells.push_back({o, o.drow * world_.cols() + o.dcol, memo});
         e.reach = std::max({e.reach, std::abs(o.drow), std::abs(o.dcol)});
       }
@@ -130,10 +129,8 @@ RewardEvaluator::RewardEvaluator(const WorldModel& world,
   memo_.assign(static_cast<std::size_t>(nodes), PrefixState{});
 }
 
-void RewardEvaluator::begin(const Pose& start,
-                            const std::vector<const NeighbourPlan*>& neighbours,
-                            bool others_working,
-                            AllocationView share) {
+void RewardEvaluator::begin(const Pose& start, const std::vector<const NeighbourPlan*>& neighbours,
+                            bool others_working, AllocationView share) {
   start_ = start;
   neighbours_ = neighbours;
   others_working_ = others_working;
@@ -234,7 +231,8 @@ void RewardEvaluator::classifyNeighbours() {
       start_gap_[n] = (positionAt(path, start_.time_s) - s0).norm();
     }
     sep_needed_[n] = path.empty() || dmin[n] > params_.separation_m + reach ? 0 : 1;
-    always_connected_ = always_connected_ || (!path.empty() && dmax + reach <= params_.comm_range_m);
+    always_connected_ =
+        always_connected_ || (!path.empty() && dmax + reach <= params_.comm_range_m);
   }
   for (std::size_t n = 0; n < count; ++n) {
     if (neighbours_[n]->path.empty()) {
@@ -296,8 +294,8 @@ bool RewardEvaluator::withinCommRange(double end_sq) const {
 /// their distance at the end of the previous step when this evaluation computed it. The others
 /// are asked for S2 only, and only until one of them connects. (The order does not matter: S1
 /// fails if any neighbour fails it, S2 holds if any connects, each neighbour has its cursor.)
-bool RewardEvaluator::stepClear(int step, const TimedPoint& a0, const TimedPoint& a1,
-                                double step_m, double travelled, bool& connected) {
+bool RewardEvaluator::stepClear(int step, const TimedPoint& a0, const TimedPoint& a1, double step_m,
+                                double travelled, bool& connected) {
   connected = always_connected_;
   const std::uint64_t serial = ++step_serial_;
   const double apart = params_.separation_m + kSeparationMargin;

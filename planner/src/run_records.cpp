@@ -87,7 +87,8 @@ const std::vector<Column>& columns() {
 /// The header of the first `count` columns.
 std::string header(std::size_t count) {
   std::string h;
-  for (std::size_t i = 0; i < count; ++i) h += (h.empty() ? "" : ",") + std::string(columns()[i].name);
+  for (std::size_t i = 0; i < count; ++i)
+    h += (h.empty() ? "" : ",") + std::string(columns()[i].name);
   return h;
 }
 
@@ -195,8 +196,8 @@ std::vector<RunRecord> mergeRecords(std::vector<std::vector<RunRecord>> parts,
             [](const RunRecord& a, const RunRecord& b) { return a.spec.index < b.spec.index; });
   for (std::size_t i = 1; i < all.size(); ++i) {
     if (all[i].spec.index == all[i - 1].spec.index) {
-      throw InputError(source, "run " + std::to_string(all[i].spec.index) +
-                                   " appears in more than one shard");
+      throw InputError(
+          source, "run " + std::to_string(all[i].spec.index) + " appears in more than one shard");
     }
   }
   return all;

@@ -44,8 +44,7 @@ SimulatedSearch::SimulatedSearch(const PlanningMap& map, const MissionConfig& co
   }
 }
 
-bool SimulatedSearch::report(geometry::Cell /*cell*/, int cell_index, int uav_id,
-                             double time_s) {
+bool SimulatedSearch::report(geometry::Cell /*cell*/, int cell_index, int uav_id, double time_s) {
   const int target = target_at_[static_cast<std::size_t>(cell_index)];
   const double draw = uniform01(sensor_rng_);
   const bool detected = target > 0 ? draw < model_.p_d : draw < model_.p_fa;

@@ -29,9 +29,7 @@ FootprintShape footprintFromOptics(double altitude_m, double half_angle_deg, dou
   return shape;
 }
 
-bool offsetInFootprint(const FootprintShape& shape,
-                       double cell_size_m,
-                       int heading,
+bool offsetInFootprint(const FootprintShape& shape, double cell_size_m, int heading,
                        Offset offset) {
   if (offset.drow == 0 && offset.dcol == 0) {
     return true;

@@ -13,9 +13,7 @@ namespace deroa::planner {
 namespace {
 
 /// Signed turn sense at waypoint b on a → b → c: +1 clockwise (right), −1 left, 0 straight.
-int turnSense(const Eigen::Vector2d& a,
-              const Eigen::Vector2d& b,
-              const Eigen::Vector2d& c,
+int turnSense(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
               double scale) {
   const Eigen::Vector2d u = b - a;
   const Eigen::Vector2d v = c - b;
@@ -30,8 +28,7 @@ int turnSense(const Eigen::Vector2d& a,
   return 0;
 }
 
-bool shortcutClear(const Eigen::Vector2d& a,
-                   const Eigen::Vector2d& b,
+bool shortcutClear(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                    const geometry::Raster<std::uint8_t>& obstacle,
                    const std::vector<geometry::Polygon>& polygons) {
   const geometry::GridSpec& spec = obstacle.spec();
@@ -144,8 +141,7 @@ int trackTurns(const std::vector<TrackPoint>& track) {
 
 SimplifiedPath simplifyTrack(const std::vector<TrackPoint>& track,
                              const geometry::Raster<std::uint8_t>& obstacle,
-                             const std::vector<geometry::Polygon>& polygons,
-                             int max_zigzag_steps) {
+                             const std::vector<geometry::Polygon>& polygons, int max_zigzag_steps) {
   SimplifiedPath out;
   if (track.empty()) {
     return out;
@@ -223,8 +219,7 @@ void attachGround(std::vector<Waypoint>& waypoints, const geometry::Raster<float
     if (k + 1 == waypoints.size()) break;
     std::optional<double> highest;
     std::optional<double> lowest;
-    for (const geometry::Cell c :
-         geometry::cellsOnSegment(spec, w.xy, waypoints[k + 1].xy)) {
+    for (const geometry::Cell c : geometry::cellsOnSegment(spec, w.xy, waypoints[k + 1].xy)) {
       const auto z = ground(c);
       if (z && (!highest || *z > *highest)) highest = z;
       if (z && (!lowest || *z < *lowest)) lowest = z;

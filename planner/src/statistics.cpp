@@ -94,8 +94,8 @@ double regularizedIncompleteBeta(double a, double b, double x) {
     return 1.0;
   }
   // ln of x^a (1−x)^b / B(a, b)
-  const double ln_front = std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) +
-                          b * std::log1p(-x);
+  const double ln_front =
+      std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x);
   const double front = std::exp(ln_front);
   if (x < (a + 1.0) / (a + b + 2.0)) {
     return front * betaContinuedFraction(a, b, x) / a;

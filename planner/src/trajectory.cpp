@@ -63,11 +63,8 @@ Eigen::Vector2d positionAt(const TimedPath& path, double t) {
   return positionFrom(path, k, t);
 }
 
-double segmentMinDistance(const TimedPoint& a0,
-                          const TimedPoint& a1,
-                          const TimedPath& b,
-                          int& cursor,
-                          double* end_distance) {
+double segmentMinDistance(const TimedPoint& a0, const TimedPoint& a1, const TimedPath& b,
+                          int& cursor, double* end_distance) {
   const int n = static_cast<int>(b.size());
   if (n == 0) {
     if (end_distance != nullptr) {
@@ -102,9 +99,7 @@ double segmentMinDistance(const TimedPoint& a0,
   return best;
 }
 
-double segmentEndDistanceSquared(const TimedPoint& a0,
-                                 const TimedPoint& a1,
-                                 const TimedPath& b,
+double segmentEndDistanceSquared(const TimedPoint& a0, const TimedPoint& a1, const TimedPath& b,
                                  int& cursor) {
   const int n = static_cast<int>(b.size());
   if (n == 0) {
@@ -116,9 +111,9 @@ double segmentEndDistanceSquared(const TimedPoint& a0,
     ++j;
   }
   // lerp(a0, a1, a1.t) without its division: the weight is dt / dt, exactly 1.
-  const Eigen::Vector2d pan =
-      a1.t - a0.t > 0.0 ? Eigen::Vector2d(a0.x + (a1.x - a0.x), a0.y + (a1.y - a0.y))
-                        : Eigen::Vector2d(a0.x, a0.y);
+  const Eigen::Vector2d pan = a1.t - a0.t > 0.0
+                                  ? Eigen::Vector2d(a0.x + (a1.x - a0.x), a0.y + (a1.y - a0.y))
+                                  : Eigen::Vector2d(a0.x, a0.y);
   const Eigen::Vector2d pbn = positionFrom(b, std::max(0, j - 1), a1.t);
   return (pan - pbn).squaredNorm();
 }

@@ -6,8 +6,7 @@
 namespace deroa::planner {
 
 VisibilityCache::VisibilityCache(std::shared_ptr<const LineOfSight> source,
-                                 const geometry::GridSpec& spec,
-                                 int reach_cells)
+                                 const geometry::GridSpec& spec, int reach_cells)
     : source_(std::move(source)),
       rows_(spec.rows),
       cols_(spec.cols),

@@ -17,8 +17,7 @@ double bayesUpdate(double p, bool detected, const DetectionModel& model) {
 }
 
 WorldModel::WorldModel(const geometry::Raster<float>& prior,
-                       const geometry::Raster<std::uint8_t>& obstacle,
-                       DetectionModel model)
+                       const geometry::Raster<std::uint8_t>& obstacle, DetectionModel model)
     : spec_(prior.spec()), model_(model) {
   const auto n = static_cast<std::size_t>(spec_.cellCount());
   prior_.resize(n);

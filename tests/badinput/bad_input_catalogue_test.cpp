@@ -26,15 +26,6 @@
 // Placeholders: {deroa} the binary, {case} the case copy (also the working folder), {out} the
 // output path, {samples} samples/, {bundle} the Andorra sample map bundle (built once per
 // binary), {mission} the Andorra sample mission folder planned on it.
-#include <gtest/gtest.h>
-#include <sys/mount.h>
-#include <sys/resource.h>
-#include <sys/stat.h>
-#include <sys/wait.h>
-#include <yaml-cpp/yaml.h>
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cerrno>
 #include <csignal>
@@ -44,6 +35,15 @@
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <sys/mount.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
 
 #include "test_cli.hpp"
 #include "test_support.hpp"
@@ -134,9 +134,9 @@ fs::path sampleOutput(const std::string& what) {
     argv.insert(argv.end(), {"map", "build", (samples / "region.yaml").string(), "--out",
                              (work / "andorra.map").string()});
   } else {
-    argv.insert(argv.end(), {"plan", "--map", sampleOutput("bundle").string(), "--mission",
-                             (samples / "mission.yaml").string(), "--out",
-                             (work / "mission").string()});
+    argv.insert(argv.end(),
+                {"plan", "--map", sampleOutput("bundle").string(), "--mission",
+                 (samples / "mission.yaml").string(), "--out", (work / "mission").string()});
   }
   const RunResult r = runCommand(argv, work);
   if (r.exit_code != 0) {
@@ -156,7 +156,8 @@ std::map<std::string, std::string> snapshot(const fs::path& root) {
        ++it) {
     const std::string rel = it->path().lexically_relative(root).string();
     const fs::file_type type = it->symlink_status().type();
-    entries[rel] = type == fs::file_type::symlink ? "<link to " + fs::read_symlink(it->path()).string() + ">"
+    entries[rel] = type == fs::file_type::symlink
+                       ? "<link to " + fs::read_symlink(it->path()).string() + ">"
                    : type == fs::file_type::directory ? std::string("<dir>")
                    : type == fs::file_type::fifo      ? std::string("<fifo>")
                                                       : readFile(it->path());

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 // Gaussian buffer (Eq. 1): naive double sum vs separable direct vs separable FFT.
 //   deroa_map_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
-#include <benchmark/benchmark.h>
-
 #include <cmath>
 #include <random>
+
+#include <benchmark/benchmark.h>
 
 #include "deroa/mapbuild/road_buffer.hpp"
 
@@ -72,7 +72,14 @@ void BM_MegaDirect(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(gaussianBuffer(mask, sigma, BufferMethod::Direct));
   state.SetItemsProcessed(state.iterations() * mask.total());
 }
-BENCHMARK(BM_MegaDirect)->Arg(2)->Arg(5)->Arg(8)->Arg(12)->Arg(20)->Arg(50)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MegaDirect)
+    ->Arg(2)
+    ->Arg(5)
+    ->Arg(8)
+    ->Arg(12)
+    ->Arg(20)
+    ->Arg(50)
+    ->Unit(benchmark::kMillisecond);
 
 void BM_MegaFft(benchmark::State& state) {
   const cv::Mat mask = randomRoads(1000, 1000, 0.01);
@@ -80,7 +87,15 @@ void BM_MegaFft(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(gaussianBuffer(mask, sigma, BufferMethod::Fft));
   state.SetItemsProcessed(state.iterations() * mask.total());
 }
-BENCHMARK(BM_MegaFft)->Arg(2)->Arg(5)->Arg(8)->Arg(12)->Arg(20)->Arg(50)->Arg(500)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MegaFft)
+    ->Arg(2)
+    ->Arg(5)
+    ->Arg(8)
+    ->Arg(12)
+    ->Arg(20)
+    ->Arg(50)
+    ->Arg(500)
+    ->Unit(benchmark::kMillisecond);
 
 // 10 000 × 10 000 cells, σ = 250 cells (2.5 km at 10 m): cells per second of the automatic path.
 void BM_TenThousandSquared(benchmark::State& state) {

@@ -4,18 +4,18 @@
 //   deroa_planner_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // Map: samples/synth-zhengzhou built in memory (118 × 121 cells of 1 km, no terrain model, as
 // `deroa experiment` plans); mission: samples/synth-zhengzhou/mission.yaml (10 UAVs, 150 min).
-#include <benchmark/benchmark.h>
-
 #include <string>
 #include <vector>
 
+#include <benchmark/benchmark.h>
+
 #include "deroa/mapbuild/config.hpp"
 #include "deroa/mapbuild/map_builder.hpp"
-#include "deroa/planner/lawnmower_planner.hpp"
-#include "deroa/planner/planner_registry.hpp"
 #include "deroa/planner/de_optimizer.hpp"
 #include "deroa/planner/dmpc.hpp"
+#include "deroa/planner/lawnmower_planner.hpp"
 #include "deroa/planner/planner.hpp"
+#include "deroa/planner/planner_registry.hpp"
 #include "deroa/planner/reward.hpp"
 #include "deroa/planner/sensor.hpp"
 #include "deroa/planner/turn_planner.hpp"
@@ -30,8 +30,8 @@ const std::string kSample = std::string(DEROA_SAMPLES) + "/synth-zhengzhou";
 /// The sample's prior and obstacles, built once (GDAL, ≈ 1 s) and shared by every benchmark.
 const PlanningMap& paperMap() {
   static const PlanningMap map = [] {
-    const auto built = deroa::mapbuild::buildMap(
-        deroa::mapbuild::loadRegionConfig(kSample + "/region.yaml"));
+    const auto built =
+        deroa::mapbuild::buildMap(deroa::mapbuild::loadRegionConfig(kSample + "/region.yaml"));
     PlanningMap m;
     m.prior = built.bundle.layers.at("prior");
     m.obstacle = deroa::geometry::Raster<std::uint8_t>(built.bundle.layers.spec());
@@ -84,8 +84,8 @@ struct CycleScene {
         n.path.push_back({p.time_s, q.x(), q.y()});
         poses.push_back(p);
       }
-      n.planned =
-          std::make_shared<const PlannedFootprints>(plannedFootprints(poses, tables, spec, nullptr));
+      n.planned = std::make_shared<const PlannedFootprints>(
+          plannedFootprints(poses, tables, spec, nullptr));
     }
     for (const auto& n : plans) {
       neighbours.push_back(&n);
@@ -125,8 +125,8 @@ void BM_DeOptimizerAlone(benchmark::State& state) {
     calls += r.evaluations;
     benchmark::DoNotOptimize(r.value);
   }
-  state.counters["fitness_calls"] = benchmark::Counter(static_cast<double>(calls),
-                                                       benchmark::Counter::kAvgIterations);
+  state.counters["fitness_calls"] =
+      benchmark::Counter(static_cast<double>(calls), benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_DeOptimizerAlone)->Unit(benchmark::kMicrosecond);
 
@@ -220,8 +220,8 @@ void BM_PlanningCycle(benchmark::State& state) {
     evaluations += choice.evaluations;
     benchmark::DoNotOptimize(choice.value);
   }
-  state.counters["evaluations"] = benchmark::Counter(static_cast<double>(evaluations),
-                                                     benchmark::Counter::kAvgIterations);
+  state.counters["evaluations"] =
+      benchmark::Counter(static_cast<double>(evaluations), benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_PlanningCycle)
     ->DenseRange(0, static_cast<int>(plannerRegistry().size()) - 1)

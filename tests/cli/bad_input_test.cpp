@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 // Bad input through the CLI (STYLE.md §9): each case exits 1 with exactly
 // one "deroa: error: " stderr line naming the offending file (and key), and leaves no bundle.
-#include <gtest/gtest.h>
-
 #include <chrono>
+
+#include <gtest/gtest.h>
 
 #include "test_cli.hpp"
 #include "test_gdal.hpp"
@@ -31,17 +31,34 @@ struct Config {
   std::string text() const {
     return "name: broken\n"
            "region:\n"
-           "  crs: " + crs + "\n"
-           "  extent: " + extent + "\n"
-           "  cell_size_m: " + cell + "\n"
+           "  crs: " +
+           crs +
+           "\n"
+           "  extent: " +
+           extent +
+           "\n"
+           "  cell_size_m: " +
+           cell +
+           "\n"
            "layers:\n"
-           "  roads: " + roads + "\n"
-           "  dem: {path: " + dem + "}\n"
-           "  vegetation: {path: " + vegetation + ", range: [0, 1]}\n"
-           "  shelter: {path: " + shelter + "}\n"
-           "  no_fly: {path: " + no_fly + ", buffer_m: 100}\n"
+           "  roads: " +
+           roads +
+           "\n"
+           "  dem: {path: " +
+           dem +
+           "}\n"
+           "  vegetation: {path: " +
+           vegetation +
+           ", range: [0, 1]}\n"
+           "  shelter: {path: " +
+           shelter +
+           "}\n"
+           "  no_fly: {path: " +
+           no_fly +
+           ", buffer_m: 100}\n"
            "road_buffer: {sigma_m: 500}\n"
-           "weights: " + weights + "\n" + extra;
+           "weights: " +
+           weights + "\n" + extra;
   }
 };
 
@@ -147,7 +164,7 @@ TEST_F(BadInput, NegativeCellSize) {
 TEST_F(BadInput, GridOverTwoBillionCellsFailsFastWithTheCellCount) {
   Config cfg;
   cfg.extent = "[300000, 4600000, 400000, 4700000]";  // 100 km × 100 km
-  cfg.cell = "1";                                      // 1e10 cells
+  cfg.cell = "1";                                     // 1e10 cells
   const auto start = std::chrono::steady_clock::now();
   const RunResult r = build(cfg);
   const double seconds =
@@ -207,24 +224,24 @@ TEST_F(BadInput, FailedRebuildKeepsThePreviousBundle) {
 TEST_F(BadInput, ImportOfARasterWithValuesOutsideUnitInterval) {
   std::vector<float> values(60 * 80);
   for (std::size_t i = 0; i < values.size(); ++i) values[i] = 2.0f * i / values.size();
-  writeFloatTiff(dir / "prior_0_2.tif", 60, 80, {371000, 100, 0, 4716000, 0, -100},
-                 epsgWkt(32631), {values});
-  const RunResult r = deroa(dir, {"map", "import", (dir / "prior_0_2.tif").string(), "--out",
-                                  out().string()});
+  writeFloatTiff(dir / "prior_0_2.tif", 60, 80, {371000, 100, 0, 4716000, 0, -100}, epsgWkt(32631),
+                 {values});
+  const RunResult r =
+      deroa(dir, {"map", "import", (dir / "prior_0_2.tif").string(), "--out", out().string()});
   expectCleanFailure(r, {(dir / "prior_0_2.tif").string()}, out());
 }
 
 TEST_F(BadInput, ImportOfARasterInAGeographicCrs) {
-  writeFloatTiff(dir / "prior_lonlat.tif", 60, 80, {1.4, 0.001, 0, 42.7, 0, -0.001},
-                 epsgWkt(4326), {std::vector<float>(60 * 80, 0.5f)});
-  const RunResult r = deroa(dir, {"map", "import", (dir / "prior_lonlat.tif").string(), "--out",
-                                  out().string()});
+  writeFloatTiff(dir / "prior_lonlat.tif", 60, 80, {1.4, 0.001, 0, 42.7, 0, -0.001}, epsgWkt(4326),
+                 {std::vector<float>(60 * 80, 0.5f)});
+  const RunResult r =
+      deroa(dir, {"map", "import", (dir / "prior_lonlat.tif").string(), "--out", out().string()});
   expectCleanFailure(r, {(dir / "prior_lonlat.tif").string(), "not projected"}, out());
 }
 
 TEST_F(BadInput, ImportOfAMissingRaster) {
-  const RunResult r = deroa(dir, {"map", "import", (dir / "absent.tif").string(), "--out",
-                                  out().string()});
+  const RunResult r =
+      deroa(dir, {"map", "import", (dir / "absent.tif").string(), "--out", out().string()});
   expectCleanFailure(r, {(dir / "absent.tif").string()}, out());
 }
 

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // End to end: the built `deroa` binary on the sample region.
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 #include "test_cli.hpp"
 #include "test_gdal.hpp"
@@ -34,9 +34,9 @@ TEST(MapBuildCli, SampleRegionProducesABundleThatGdalOpens) {
   const auto info = readTiff(out / "layers.tif");
   ASSERT_TRUE(info.has_value()) << "GDAL cannot open layers.tif";
   EXPECT_EQ(info->bands, 7);  // the region has a DEM: "elevation" follows the six
-  EXPECT_EQ(info->descriptions, (std::vector<std::string>{"prior", "road_buffer", "flatness",
-                                                          "shelter", "vegetation", "obstacle",
-                                                          "elevation"}));
+  EXPECT_EQ(info->descriptions,
+            (std::vector<std::string>{"prior", "road_buffer", "flatness", "shelter", "vegetation",
+                                      "obstacle", "elevation"}));
   EXPECT_TRUE(fs::exists(out / "terrain.bt"));
   // region.yaml: extent [371000, 4698000, 389000, 4716000], 100 m cells.
   ASSERT_TRUE(info->has_gt);

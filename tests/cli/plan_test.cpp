@@ -1,15 +1,14 @@
 // SPDX-License-Identifier: MIT
 // `deroa plan` end to end on the bundled samples, and its bad-input cases.
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
+#include <filesystem>
+#include <string>
 
 #include <fcntl.h>
 #include <gdal.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <sys/file.h>
 #include <unistd.h>
-
-#include <filesystem>
-#include <string>
 
 #include "test_cli.hpp"
 
@@ -26,8 +25,9 @@ class PlanCli : public ::testing::Test {
   static void SetUpTestSuite() {
     scratch_ = new TempDir();
     bundle_ = scratch_->path() / "andorra.map";
-    const RunResult r = deroa(*scratch_, {"map", "build", (kSamples / "andorra/region.yaml").string(),
-                                          "--out", bundle_.string()});
+    const RunResult r = deroa(
+        *scratch_,
+        {"map", "build", (kSamples / "andorra/region.yaml").string(), "--out", bundle_.string()});
     ASSERT_EQ(r.exit_code, 0) << describe(r);
   }
   static void TearDownTestSuite() { delete scratch_; }
@@ -54,8 +54,9 @@ mission: {duration_min: 10, separation_m: 150, comm_range_m: 5000}
 TEST_F(PlanCli, SampleMissionWritesAllOutputsAndASummary) {
   TempDir dir;
   const fs::path out = dir.path() / "mission";
-  const RunResult r = deroa(dir, {"plan", "--map", bundle_.string(), "--mission",
-                                  (kSamples / "andorra/mission.yaml").string(), "--out", out.string()});
+  const RunResult r =
+      deroa(dir, {"plan", "--map", bundle_.string(), "--mission",
+                  (kSamples / "andorra/mission.yaml").string(), "--out", out.string()});
   ASSERT_EQ(r.exit_code, 0) << describe(r);
   for (const char* f : {"mission.json", "metrics.json", "paths.png", "posterior.tif"}) {
     EXPECT_TRUE(fs::exists(out / f)) << f;
@@ -102,8 +103,8 @@ TEST_F(PlanCli, SameSeedTwiceGivesByteIdenticalMissionJson) {
   std::string first;
   for (int k = 0; k < 2; ++k) {
     const fs::path out = dir.path() / ("m" + std::to_string(k));
-    const RunResult r = deroa(dir, {"plan", "--map", bundle_.string(), "--mission", mission.string(),
-                                    "--out", out.string()});
+    const RunResult r = deroa(dir, {"plan", "--map", bundle_.string(), "--mission",
+                                    mission.string(), "--out", out.string()});
     ASSERT_EQ(r.exit_code, 0) << describe(r);
     const std::string json = readFile(out / "mission.json");
     if (k == 0) {
@@ -188,7 +189,9 @@ INSTANTIATE_TEST_SUITE_P(
                    "fleet: {count: 1, starts: [[500, 3]], speed_kmh: 54, altitude_m: 120}\n"
                    "mission: {duration_min: 10, separation_m: 150, comm_range_m: 5000}\n",
                    "map"}),
-    [](const ::testing::TestParamInfo<BadMission>& param) { return std::string(param.param.name); });
+    [](const ::testing::TestParamInfo<BadMission>& param) {
+      return std::string(param.param.name);
+    });
 
 TEST_F(PlanCli, UnwritableOutputLeavesNothing) {
   TempDir dir;

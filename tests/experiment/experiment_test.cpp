@@ -1,17 +1,17 @@
 // SPDX-License-Identifier: MIT
 // The experiment runner: shards, jobs, CSV round trip, tables; and `deroa experiment` end to end.
+#include "deroa/planner/experiment.hpp"
+
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
-#include <gtest/gtest.h>
-
 #include "deroa/geometry/error.hpp"
-#include "deroa/planner/experiment.hpp"
 #include "deroa/planner/experiment_report.hpp"
 #include "deroa/planner/planner_registry.hpp"
 #include "deroa/planner/statistics.hpp"
@@ -72,8 +72,8 @@ TEST(ExperimentRunner, MergedShardsEqualTheUnshardedRunWhateverTheJobs) {
   std::vector<std::vector<RunRecord>> parts;
   for (int i = 0; i < 3; ++i) {
     // Through the CSV text, as `deroa experiment merge` does.
-    parts.push_back(recordsFromCsv(recordsToCsv(runExperiment(map, c, shardRuns(runs, i, 3), 2)),
-                                   "shard.csv"));
+    parts.push_back(
+        recordsFromCsv(recordsToCsv(runExperiment(map, c, shardRuns(runs, i, 3), 2)), "shard.csv"));
   }
   const auto merged = mergeRecords(parts, "merge");
   EXPECT_EQ(withoutWall(whole), withoutWall(merged));
@@ -153,15 +153,14 @@ TEST(ExperimentRunner, EveryRunStaysWithinItsLimitsAndTheTableShowsTheirMaximum)
   const PlanningMap map = test::randomMap(25, 25, 3, 3, 0);
   ExperimentConfig c = smallExperiment();
   c.times_min = {20};
-  const auto records = recordsFromCsv(recordsToCsv(runExperiment(map, c, experimentRuns(c), 2)),
-                                      "x.csv");
+  const auto records =
+      recordsFromCsv(recordsToCsv(runExperiment(map, c, experimentRuns(c), 2)), "x.csv");
   double cov_limit = 0.0;
   double disc_limit = 0.0;
   for (const auto& r : records) {
     EXPECT_GT(r.coverage_swath_bound, 0.0);
     EXPECT_LE(r.coverage, r.coverage_swath_bound + 1e-12) << r.spec.planner;
-    EXPECT_LE(r.discovery_probability, r.discovery_best_cells_bound + 1e-12)
-        << r.spec.planner;
+    EXPECT_LE(r.discovery_probability, r.discovery_best_cells_bound + 1e-12) << r.spec.planner;
     cov_limit = std::max(cov_limit, r.coverage_swath_bound);
     disc_limit = std::max(disc_limit, r.discovery_best_cells_bound);
   }
@@ -305,9 +304,7 @@ class ExperimentYaml : public ::testing::Test {
 
   /// Expects loadExperimentConfig(`text`, kind) to throw one InputError whose message starts
   /// with the file's path followed by `where` (":line:col: " or ": ") and contains every needle.
-  void expectBad(const std::string& text,
-                 ExperimentKind kind,
-                 const std::string& where,
+  void expectBad(const std::string& text, ExperimentKind kind, const std::string& where,
                  const std::vector<std::string>& needles) const {
     const fs::path p = write(text);
     try {
@@ -352,7 +349,8 @@ TEST_F(ExperimentYaml, SampleFileLoadsWithItsValuesForEveryKind) {
 
 TEST_F(ExperimentYaml, TheResolvedFileNamesItsKindAndReadsBackTheSame) {
   const fs::path sample = fs::path(DEROA_SAMPLES) / "synth-zhengzhou" / "experiment.yaml";
-  for (const ExperimentKind kind : {kFeas, kRob, ExperimentKind::Quality, ExperimentKind::Runtime}) {
+  for (const ExperimentKind kind :
+       {kFeas, kRob, ExperimentKind::Quality, ExperimentKind::Runtime}) {
     ExperimentConfig c = loadExperimentConfig(sample, kind);
     c.runs = 3;
     const std::string yaml = resolvedExperimentYaml(c);
@@ -367,8 +365,8 @@ TEST_F(ExperimentYaml, TheResolvedFileNamesItsKindAndReadsBackTheSame) {
     EXPECT_EQ(back.fault_rate_per_hour, c.fault_rate_per_hour);
     EXPECT_EQ(resolvedExperimentYaml(back), yaml);
   }
-  expectBad("kind: quality\nmission: mission.yaml\nrobustness: {times_min: [30]}\n", kRob, ":1:7:",
-            {"key 'kind' is 'quality', but the command runs robustness"});
+  expectBad("kind: quality\nmission: mission.yaml\nrobustness: {times_min: [30]}\n", kRob,
+            ":1:7:", {"key 'kind' is 'quality', but the command runs robustness"});
   expectBad("kind: fast\nmission: mission.yaml\n", kRob, ":1:7:", {"key 'kind'", "'fast'"});
   try {
     (void)loadExperimentConfig(write("mission: mission.yaml\nrobustness: {times_min: [30]}\n"),
@@ -382,8 +380,8 @@ TEST_F(ExperimentYaml, TheResolvedFileNamesItsKindAndReadsBackTheSame) {
 TEST_F(ExperimentYaml, UnknownKeysAreErrorsInEverySection) {
   expectBad("mission: mission.yaml\nplannerz: [deroa]\nrobustness: {times_min: [30]}\n", kRob,
             ":2:1: ", {"key 'plannerz' is unknown", "planners"});
-  expectBad("mission: mission.yaml\nrobustness:\n  times_min: [30]\n  run: 3\n", kRob, ":4:3: ",
-            {"key 'robustness.run' is unknown", "runs"});
+  expectBad("mission: mission.yaml\nrobustness:\n  times_min: [30]\n  run: 3\n", kRob,
+            ":4:3: ", {"key 'robustness.run' is unknown", "runs"});
   // A section of another experiment is checked too: a typo there is not silently ignored.
   expectBad("mission: mission.yaml\nrobustness: {times_min: [30]}\nquality: {time: [50]}\n", kRob,
             ":3:11: ", {"key 'quality.time' is unknown"});
@@ -411,26 +409,26 @@ TEST_F(ExperimentYaml, AKeyGivenTwiceNamesTheSecondAndTheFirstLine) {
 
 TEST_F(ExperimentYaml, WrongTypesNameTheKeyAndPosition) {
   const std::string head = "mission: mission.yaml\n";
-  expectBad(head + "base_seed: abc\nrobustness: {times_min: [30]}\n", kRob, ":2:12: ",
-            {"key 'base_seed'", "non-negative integer"});
-  expectBad(head + "base_seed: -1\nrobustness: {times_min: [30]}\n", kRob, ":2:12: ",
-            {"key 'base_seed'", "non-negative integer"});
-  expectBad(head + "fleet_size: [10]\nrobustness: {times_min: [30]}\n", kRob, ":2:13: ",
-            {"key 'fleet_size'", "integer"});
-  expectBad(head + "robustness: {times_min: 30}\n", kRob, ":2:25: ",
-            {"key 'robustness.times_min'", "non-empty list"});
-  expectBad(head + "robustness: {times_min: [30, x]}\n", kRob, ":2:30: ",
-            {"key 'robustness.times_min[1]'", "must be a number"});
-  expectBad(head + "robustness: {times_min: [30], runs: three}\n", kRob, ":2:37: ",
-            {"key 'robustness.runs'", "integer"});
-  expectBad(head + "robustness: {times_min: [30], runs: 2.5}\n", kRob, ":2:37: ",
-            {"key 'robustness.runs'", "integer"});
-  expectBad(head + "robustness: [30, 40]\n", kRob, ":2:13: ",
-            {"key 'robustness' must be a mapping"});
-  expectBad(head + "robustness: {times_min: [30], fault_rate_per_hour: high}\n", kRob, ":2:52: ",
-            {"key 'robustness.fault_rate_per_hour'", "number"});
-  expectBad(head + "planners: deroa\nrobustness: {times_min: [30]}\n", kRob, ":2:11: ",
-            {"key 'planners'", "non-empty list"});
+  expectBad(head + "base_seed: abc\nrobustness: {times_min: [30]}\n", kRob,
+            ":2:12: ", {"key 'base_seed'", "non-negative integer"});
+  expectBad(head + "base_seed: -1\nrobustness: {times_min: [30]}\n", kRob,
+            ":2:12: ", {"key 'base_seed'", "non-negative integer"});
+  expectBad(head + "fleet_size: [10]\nrobustness: {times_min: [30]}\n", kRob,
+            ":2:13: ", {"key 'fleet_size'", "integer"});
+  expectBad(head + "robustness: {times_min: 30}\n", kRob,
+            ":2:25: ", {"key 'robustness.times_min'", "non-empty list"});
+  expectBad(head + "robustness: {times_min: [30, x]}\n", kRob,
+            ":2:30: ", {"key 'robustness.times_min[1]'", "must be a number"});
+  expectBad(head + "robustness: {times_min: [30], runs: three}\n", kRob,
+            ":2:37: ", {"key 'robustness.runs'", "integer"});
+  expectBad(head + "robustness: {times_min: [30], runs: 2.5}\n", kRob,
+            ":2:37: ", {"key 'robustness.runs'", "integer"});
+  expectBad(head + "robustness: [30, 40]\n", kRob,
+            ":2:13: ", {"key 'robustness' must be a mapping"});
+  expectBad(head + "robustness: {times_min: [30], fault_rate_per_hour: high}\n", kRob,
+            ":2:52: ", {"key 'robustness.fault_rate_per_hour'", "number"});
+  expectBad(head + "planners: deroa\nrobustness: {times_min: [30]}\n", kRob,
+            ":2:11: ", {"key 'planners'", "non-empty list"});
   expectBad("- mission.yaml\n- 30\n", kRob, ": ", {"must be a YAML mapping"});
   expectBad("", kRob, ": ", {"is empty"});
   // A mapping used as a key makes yaml-cpp throw from inside the loader: still an InputError.
@@ -440,12 +438,12 @@ TEST_F(ExperimentYaml, WrongTypesNameTheKeyAndPosition) {
 
 TEST_F(ExperimentYaml, PlannerListsMustNameDistinctKnownPlanners) {
   const std::string tail = "robustness: {times_min: [30]}\n";
-  expectBad("mission: mission.yaml\nplanners: []\n" + tail, kRob, ":2:11: ",
-            {"key 'planners'", "non-empty list"});
-  expectBad("mission: mission.yaml\nplanners: [deroa, rrt]\n" + tail, kRob, ":2:19: ",
-            {"key 'planners[1]'", "found 'rrt'", plannerNameList()});
-  expectBad("mission: mission.yaml\nplanners: [deroa, pso, deroa]\n" + tail, kRob, ":2:24: ",
-            {"key 'planners[2]' repeats 'planners[0]'"});
+  expectBad("mission: mission.yaml\nplanners: []\n" + tail, kRob,
+            ":2:11: ", {"key 'planners'", "non-empty list"});
+  expectBad("mission: mission.yaml\nplanners: [deroa, rrt]\n" + tail, kRob,
+            ":2:19: ", {"key 'planners[1]'", "found 'rrt'", plannerNameList()});
+  expectBad("mission: mission.yaml\nplanners: [deroa, pso, deroa]\n" + tail, kRob,
+            ":2:24: ", {"key 'planners[2]' repeats 'planners[0]'"});
   expectBad("mission: mission.yaml\nrobustness: {times_min: [30], planners: []}\n", kRob,
             ":2:41: ", {"key 'robustness.planners'", "non-empty list"});
   expectBad("mission: mission.yaml\nrobustness: {times_min: [30], planners: [gs]}\n", kRob,
@@ -454,35 +452,35 @@ TEST_F(ExperimentYaml, PlannerListsMustNameDistinctKnownPlanners) {
 
 TEST_F(ExperimentYaml, RunsTimesFleetSizesAndFaultRatesMustBePositive) {
   const std::string head = "mission: mission.yaml\n";
-  expectBad(head + "robustness: {times_min: [30], runs: 0}\n", kRob, ":2:37: ",
-            {"key 'robustness.runs' must be an integer >= 1, found 0"});
-  expectBad(head + "robustness: {times_min: [30], runs: -2}\n", kRob, ":2:37: ",
-            {"key 'robustness.runs' must be an integer >= 1, found -2"});
-  expectBad(head + "robustness: {times_min: [30, 0]}\n", kRob, ":2:30: ",
-            {"key 'robustness.times_min[1]' must be > 0", "found 0"});
-  expectBad(head + "robustness: {times_min: [-10]}\n", kRob, ":2:26: ",
-            {"key 'robustness.times_min[0]'", "found -10"});
-  expectBad(head + "feasibility: {time_min: 0, fleet_sizes: [2]}\n", kFeas, ":2:25: ",
-            {"key 'feasibility.time_min' must be > 0", "found 0"});
+  expectBad(head + "robustness: {times_min: [30], runs: 0}\n", kRob,
+            ":2:37: ", {"key 'robustness.runs' must be an integer >= 1, found 0"});
+  expectBad(head + "robustness: {times_min: [30], runs: -2}\n", kRob,
+            ":2:37: ", {"key 'robustness.runs' must be an integer >= 1, found -2"});
+  expectBad(head + "robustness: {times_min: [30, 0]}\n", kRob,
+            ":2:30: ", {"key 'robustness.times_min[1]' must be > 0", "found 0"});
+  expectBad(head + "robustness: {times_min: [-10]}\n", kRob,
+            ":2:26: ", {"key 'robustness.times_min[0]'", "found -10"});
+  expectBad(head + "feasibility: {time_min: 0, fleet_sizes: [2]}\n", kFeas,
+            ":2:25: ", {"key 'feasibility.time_min' must be > 0", "found 0"});
   // mission.yaml gives a 2 h endurance: 121 minutes cannot be flown.
-  expectBad(head + "robustness: {times_min: [30, 121]}\n", kRob, ":2:30: ",
-            {"key 'robustness.times_min[1]'", "endurance", "120 min", "found 121"});
-  expectBad(head + "robustness: {times_min: [30, .nan]}\n", kRob, ":2:30: ",
-            {"key 'robustness.times_min[1]'"});
-  expectBad(head + "robustness: {times_min: [30, 40, 30]}\n", kRob, ":2:34: ",
-            {"key 'robustness.times_min[2]' repeats 'robustness.times_min[0]'"});
-  expectBad(head + "feasibility: {time_min: 50, times_min: [50]}\n", kFeas, ":2:25: ",
-            {"'feasibility.time_min' and 'feasibility.times_min'", "not both"});
-  expectBad(head + "fleet_size: 0\nrobustness: {times_min: [30]}\n", kRob, ":2:13: ",
-            {"key 'fleet_size' must be an integer >= 1, found 0"});
-  expectBad(head + "feasibility: {time_min: 50, fleet_sizes: [2, 0]}\n", kFeas, ":2:46: ",
-            {"key 'feasibility.fleet_sizes[1]' must be >= 1, found 0"});
-  expectBad(head + "feasibility: {time_min: 50, fleet_sizes: [2, 5, 2]}\n", kFeas, ":2:49: ",
-            {"key 'feasibility.fleet_sizes[2]' repeats 'feasibility.fleet_sizes[0]'"});
-  expectBad(head + "feasibility: {time_min: 50, fault_rate_per_hour: -0.2}\n", kFeas, ":2:50: ",
-            {"key 'feasibility.fault_rate_per_hour'", "> 0", "found -0.2"});
-  expectBad(head + "feasibility: {time_min: 50, fault_rate_per_hour: 0}\n", kFeas, ":2:50: ",
-            {"key 'feasibility.fault_rate_per_hour'", "found 0"});
+  expectBad(head + "robustness: {times_min: [30, 121]}\n", kRob,
+            ":2:30: ", {"key 'robustness.times_min[1]'", "endurance", "120 min", "found 121"});
+  expectBad(head + "robustness: {times_min: [30, .nan]}\n", kRob,
+            ":2:30: ", {"key 'robustness.times_min[1]'"});
+  expectBad(head + "robustness: {times_min: [30, 40, 30]}\n", kRob,
+            ":2:34: ", {"key 'robustness.times_min[2]' repeats 'robustness.times_min[0]'"});
+  expectBad(head + "feasibility: {time_min: 50, times_min: [50]}\n", kFeas,
+            ":2:25: ", {"'feasibility.time_min' and 'feasibility.times_min'", "not both"});
+  expectBad(head + "fleet_size: 0\nrobustness: {times_min: [30]}\n", kRob,
+            ":2:13: ", {"key 'fleet_size' must be an integer >= 1, found 0"});
+  expectBad(head + "feasibility: {time_min: 50, fleet_sizes: [2, 0]}\n", kFeas,
+            ":2:46: ", {"key 'feasibility.fleet_sizes[1]' must be >= 1, found 0"});
+  expectBad(head + "feasibility: {time_min: 50, fleet_sizes: [2, 5, 2]}\n", kFeas,
+            ":2:49: ", {"key 'feasibility.fleet_sizes[2]' repeats 'feasibility.fleet_sizes[0]'"});
+  expectBad(head + "feasibility: {time_min: 50, fault_rate_per_hour: -0.2}\n", kFeas,
+            ":2:50: ", {"key 'feasibility.fault_rate_per_hour'", "> 0", "found -0.2"});
+  expectBad(head + "feasibility: {time_min: 50, fault_rate_per_hour: 0}\n", kFeas,
+            ":2:50: ", {"key 'feasibility.fault_rate_per_hour'", "found 0"});
 }
 
 TEST_F(ExperimentYaml, ScalingNeedsFleetSizesAndOnlyItTakesBases) {
@@ -497,8 +495,8 @@ TEST_F(ExperimentYaml, ScalingNeedsFleetSizesAndOnlyItTakesBases) {
                                  ExperimentKind::Scaling)
                 .bases,
             (std::vector<int>{1}));
-  expectBad(head + "scaling: {times_min: [30]}\n", ExperimentKind::Scaling, ":2:",
-            {"'scaling.fleet_sizes'", "required"});
+  expectBad(head + "scaling: {times_min: [30]}\n", ExperimentKind::Scaling,
+            ":2:", {"'scaling.fleet_sizes'", "required"});
   expectBad(head + "scaling: {fleet_sizes: [2], times_min: [30], bases: [1, 0]}\n",
             ExperimentKind::Scaling, ":2:", {"'scaling.bases[1]'", "found 0"});
   expectBad(head + "scaling: {fleet_sizes: [2], times_min: [30], bases: [4, 4]}\n",
@@ -507,8 +505,8 @@ TEST_F(ExperimentYaml, ScalingNeedsFleetSizesAndOnlyItTakesBases) {
 }
 
 TEST_F(ExperimentYaml, MissionFileMustExist) {
-  expectBad("mission: nope.yaml\nrobustness: {times_min: [30]}\n", kRob, ":1:10: ",
-            {"key 'mission' = 'nope.yaml'", (dir_ / "nope.yaml").string()});
+  expectBad("mission: nope.yaml\nrobustness: {times_min: [30]}\n", kRob,
+            ":1:10: ", {"key 'mission' = 'nope.yaml'", (dir_ / "nope.yaml").string()});
   expectBad("mission: ''\nrobustness: {times_min: [30]}\n", kRob, ":1:10: ", {"key 'mission'"});
   expectBad("robustness: {times_min: [30]}\n", kRob, ": ", {"key 'mission'", "required"});
   // The experiment file itself missing.
@@ -593,9 +591,9 @@ TEST(ExperimentCli, SmallRobustnessExperimentEndToEndAndShardsMerge) {
   ASSERT_EQ(sh(deroa + " map build " + samples + "/synth-zhengzhou/region.yaml --out " + map), 0);
   const std::string cfg = samples + "/synth-zhengzhou/experiment.yaml";
   const std::string common = " --map " + map + " --config " + cfg + " --runs 3 --times 20,30";
-  ASSERT_EQ(sh(deroa + " experiment robustness" + common + " --jobs 2 --out " +
-               (dir / "whole").string()),
-            0);
+  ASSERT_EQ(
+      sh(deroa + " experiment robustness" + common + " --jobs 2 --out " + (dir / "whole").string()),
+      0);
   for (const char* f : {"table.md", "runs.csv", "experiment.yaml", "mission.yaml",
                         "coverage-10uav.png", "wall_time-10uav.png"}) {
     EXPECT_TRUE(fs::exists(dir / "whole" / f)) << f;
@@ -643,7 +641,8 @@ TEST(ExperimentCli, ThePaperPlannerReproducesTheCommittedDeroaRuns) {
   const std::string deroa = DEROA_BINARY;
   const fs::path sample = fs::path(DEROA_SAMPLES) / "synth-zhengzhou";
   const std::string map = (dir / "s.map").string();
-  ASSERT_EQ(sh(deroa + " --quiet map build " + (sample / "region.yaml").string() + " --out " + map), 0);
+  ASSERT_EQ(sh(deroa + " --quiet map build " + (sample / "region.yaml").string() + " --out " + map),
+            0);
   std::string yaml = readFile(sample / "experiment.yaml");
   const auto at = yaml.find("planners: [");
   ASSERT_NE(at, std::string::npos);
@@ -654,7 +653,8 @@ TEST(ExperimentCli, ThePaperPlannerReproducesTheCommittedDeroaRuns) {
                (dir / "experiment.yaml").string() + " --runs 2 --times 30,40 --jobs 2 --out " +
                (dir / "paper").string()),
             0);
-  const auto committed = recordsFromCsv(readFile(sample / "results/robustness/runs.csv"), "committed");
+  const auto committed =
+      recordsFromCsv(readFile(sample / "results/robustness/runs.csv"), "committed");
   const auto now = recordsFromCsv(readFile(dir / "paper/runs.csv"), "now");
   ASSERT_EQ(now.size(), 4U);
   for (RunRecord r : now) {
@@ -667,8 +667,8 @@ TEST(ExperimentCli, ThePaperPlannerReproducesTheCommittedDeroaRuns) {
     expected.spec.index = r.spec.index;
     expected.spec.planner = r.spec.planner;
     expected.wall_s = r.wall_s = 0.0;
-    EXPECT_EQ(recordsToCsv({r}), recordsToCsv({expected})) << "run " << r.spec.run << " at "
-                                                          << r.spec.time_min << " min";
+    EXPECT_EQ(recordsToCsv({r}), recordsToCsv({expected}))
+        << "run " << r.spec.run << " at " << r.spec.time_min << " min";
   }
   fs::remove_all(dir);
 }
@@ -683,14 +683,16 @@ TEST(ExperimentCli, ScalingShardsRunByGnuParallelMergeIntoTheWholeExperiment) {
   const std::string deroa = DEROA_BINARY;
   const fs::path sample = fs::path(DEROA_SAMPLES) / "synth-zhengzhou";
   const std::string map = (dir / "s.map").string();
-  ASSERT_EQ(sh(deroa + " --quiet map build " + (sample / "region.yaml").string() + " --out " + map), 0);
+  ASSERT_EQ(sh(deroa + " --quiet map build " + (sample / "region.yaml").string() + " --out " + map),
+            0);
   const std::string cfg = (sample / "scaling.yaml").string();
   const std::string small = " --runs 2 --times 20 --fleet-sizes 2,4 --bases 1,4";
   ASSERT_EQ(sh(deroa + " --quiet experiment scaling --map " + map + " --config " + cfg + small +
                " --jobs 2 --out " + (dir / "whole").string()),
             0);
   const std::string script =
-      (fs::path(DEROA_SAMPLES).parent_path() / "tools" / "cluster" / "scaling-parallel.sh").string();
+      (fs::path(DEROA_SAMPLES).parent_path() / "tools" / "cluster" / "scaling-parallel.sh")
+          .string();
   ASSERT_EQ(sh("DEROA=" + deroa + " JOBS=2 bash " + script + " " + map + " " + cfg + " " +
                (dir / "sharded").string() + " 3" + small),
             0);
@@ -706,8 +708,8 @@ TEST(ExperimentCli, ScalingShardsRunByGnuParallelMergeIntoTheWholeExperiment) {
   EXPECT_EQ(recordsToCsv(whole), recordsToCsv(records(dir / "sharded")));
   const std::string table = readFile(dir / "whole" / "table.md");
   EXPECT_NE(table.find("| Bases | UAVs |"), std::string::npos) << table;
-  for (const char* f : {"coverage-20min-1base.png", "coverage-20min-4bases.png",
-                        "wall_time-20min-4bases.png"}) {
+  for (const char* f :
+       {"coverage-20min-1base.png", "coverage-20min-4bases.png", "wall_time-20min-4bases.png"}) {
     EXPECT_TRUE(fs::exists(dir / "whole" / f)) << f;
   }
   std::string out;
@@ -762,8 +764,8 @@ TEST(ExperimentCli, BadShardSpecsAndShardsOfDifferentConfigurationsAreRefused) {
   ASSERT_EQ(sh(deroa + " experiment robustness" + common + " --runs 3 --shard 1/2 --out " +
                (dir / "b").string()),
             0);
-  EXPECT_NE(shOut(deroa + " experiment merge " + (dir / "a").string() + " " +
-                      (dir / "b").string() + " --out " + (dir / "merged").string(),
+  EXPECT_NE(shOut(deroa + " experiment merge " + (dir / "a").string() + " " + (dir / "b").string() +
+                      " --out " + (dir / "merged").string(),
                   out),
             0);
   EXPECT_NE(out.find("different experiment configuration"), std::string::npos) << out;
@@ -773,15 +775,15 @@ TEST(ExperimentCli, BadShardSpecsAndShardsOfDifferentConfigurationsAreRefused) {
                (dir / "c").string()),
             0);
   std::ofstream(dir / "c" / "mission.yaml", std::ios::app) << "# edited\n";
-  EXPECT_NE(shOut(deroa + " experiment merge " + (dir / "a").string() + " " +
-                      (dir / "c").string() + " --out " + (dir / "merged").string(),
+  EXPECT_NE(shOut(deroa + " experiment merge " + (dir / "a").string() + " " + (dir / "c").string() +
+                      " --out " + (dir / "merged").string(),
                   out),
             0);
   EXPECT_NE(out.find("different mission.yaml"), std::string::npos) << out;
   EXPECT_FALSE(fs::exists(dir / "merged"));
   // The same shard twice: its runs would be counted twice.
-  EXPECT_NE(shOut(deroa + " experiment merge " + (dir / "a").string() + " " +
-                      (dir / "a").string() + " --out " + (dir / "merged").string(),
+  EXPECT_NE(shOut(deroa + " experiment merge " + (dir / "a").string() + " " + (dir / "a").string() +
+                      " --out " + (dir / "merged").string(),
                   out),
             0);
   EXPECT_NE(out.find("more than one shard"), std::string::npos) << out;

@@ -1,13 +1,15 @@
 // SPDX-License-Identifier: MIT
 // geometry::toLonLat / fromLonLat (PROJ through OGR): the round trip map CRS → WGS 84 → map CRS
 // lands in the same cell, the values agree with OSR's C API, and a map without a CRS is refused.
-#include <gtest/gtest.h>
+#include "deroa/geometry/crs_transform.hpp"
 
 #include <random>
 
-#include "deroa/geometry/crs_transform.hpp"
+#include <gtest/gtest.h>
+
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/grid_spec.hpp"
+
 #include "export_test_support.hpp"
 
 namespace deroa::test {

@@ -2,18 +2,19 @@
 // Checked before anything is exported: a leg crossing an obstacle, a missing or
 // corrupt mission folder, an unknown format, a map without CRS and an unwritable output all end
 // with one clear line and a non-zero exit, and leave no file behind (STYLE.md §9).
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <random>
 
-#include "deroa/geometry/error.hpp"
+#include <gtest/gtest.h>
+
 #include "deroa/export/formats.hpp"
 #include "deroa/export/mission_export.hpp"
+#include "deroa/geometry/error.hpp"
 #include "deroa/planner/mission_document.hpp"
+
 #include "export_test_support.hpp"
 
 namespace deroa::test {
@@ -51,9 +52,9 @@ TEST_F(ExportBadInput, LegCrossingAnObstacleIsRefusedNamingUavAndLeg) {
   const double x = 0.5 * (w[0]["x"].get<double>() + w[1]["x"].get<double>());
   const double y = 0.5 * (w[0]["y"].get<double>() + w[1]["y"].get<double>());
   editJson("map.json", [&](json& m) {
-    m["obstacles"].push_back({{"outer", {{x - 10, y - 10}, {x + 10, y - 10}, {x + 10, y + 10},
-                                         {x - 10, y + 10}}},
-                              {"holes", json::array()}});
+    m["obstacles"].push_back(
+        {{"outer", {{x - 10, y - 10}, {x + 10, y - 10}, {x + 10, y + 10}, {x - 10, y + 10}}},
+         {"holes", json::array()}});
   });
   const int id = readJsonFile(mission / "mission.json")["uavs"][0]["id"].get<int>();
   const RunResult r = exportMission({mission.string(), "--format", "plan", "--out", out.string()});
@@ -65,9 +66,8 @@ TEST_F(ExportBadInput, LegCrossingAnObstacleIsRefusedNamingUavAndLeg) {
 }
 
 TEST_F(ExportBadInput, SafetyMarginLargerThanTheClearanceIsRefused) {
-  const RunResult r =
-      exportMission({mission.string(), "--format", "geojson", "--out", out.string(), "--margin-m",
-                     "100000"});
+  const RunResult r = exportMission(
+      {mission.string(), "--format", "geojson", "--out", out.string(), "--margin-m", "100000"});
   expectCleanFailure(r, {"safety margin of 100000 m"}, out);
 }
 
@@ -150,9 +150,9 @@ json handMadeMap() {
   map["crs_wkt"] = epsgWkt(32631);
   map["grid"] = handMadeGrid();
   const double x0 = kX + 1000, y0 = kY + 1000;
-  map["obstacles"] = json::array(
-      {{{"outer", {{x0, y0}, {x0 + 200, y0}, {x0 + 200, y0 + 200}, {x0, y0 + 200}}},
-        {"holes", json::array()}}});
+  map["obstacles"] =
+      json::array({{{"outer", {{x0, y0}, {x0 + 200, y0}, {x0 + 200, y0 + 200}, {x0, y0 + 200}}},
+                    {"holes", json::array()}}});
   return map;
 }
 
@@ -163,8 +163,8 @@ json handMadeMission(const std::vector<std::vector<std::array<double, 2>>>& path
   json m;
   m["format"] = "deroa-mission/1";
   m["grid"] = handMadeGrid();
-  m["scenario"] = {{"altitude_m", 120.0}, {"speed_mps", kSpeed}, {"duration_s", 600.0},
-                   {"seed", 1}};
+  m["scenario"] = {
+      {"altitude_m", 120.0}, {"speed_mps", kSpeed}, {"duration_s", 600.0}, {"seed", 1}};
   json uavs = json::array();
   int id = 1;
   for (const auto& p : paths) {
@@ -180,20 +180,33 @@ json handMadeMission(const std::vector<std::vector<std::array<double, 2>>>& path
       }
       row = r;
       col = c;
-      track.push_back({{"t_s", t}, {"row", r}, {"col", c}, {"heading", heading},
-                       {"x", 370950.0 + (c + 0.5) * kCell}, {"y", 4716050.0 - (r + 0.5) * kCell}});
+      track.push_back({{"t_s", t},
+                       {"row", r},
+                       {"col", c},
+                       {"heading", heading},
+                       {"x", 370950.0 + (c + 0.5) * kCell},
+                       {"y", 4716050.0 - (r + 0.5) * kCell}});
     };
     for (const auto& q : p) {
       const int r = static_cast<int>(std::lround((4716000.0 - q[1]) / kCell));
       const int c = static_cast<int>(std::lround((q[0] - 371000.0) / kCell));
       if (track.empty()) stepTo(r, c);
       while (row != r || col != c) stepTo(row + (r > row) - (r < row), col + (c > col) - (c < col));
-      w.push_back({{"t_s", t}, {"x", q[0]}, {"y", q[1]}, {"row", r}, {"col", c},
+      w.push_back({{"t_s", t},
+                   {"x", q[0]},
+                   {"y", q[1]},
+                   {"row", r},
+                   {"col", c},
                    {"track_index", track.size() - 1}});
     }
-    uavs.push_back({{"id", id++}, {"status", "Working"}, {"failure_time_s", nullptr},
-                    {"turns_after_simplification", 0}, {"turns_before_simplification", 0},
-                    {"path_length_m", 0.0}, {"track", track}, {"waypoints", w}});
+    uavs.push_back({{"id", id++},
+                    {"status", "Working"},
+                    {"failure_time_s", nullptr},
+                    {"turns_after_simplification", 0},
+                    {"turns_before_simplification", 0},
+                    {"path_length_m", 0.0},
+                    {"track", track},
+                    {"waypoints", w}});
   }
   m["uavs"] = uavs;
   return m;
@@ -201,13 +214,14 @@ json handMadeMission(const std::vector<std::vector<std::array<double, 2>>>& path
 
 /// The export of a hand-made mission on handMadeMap(), as `deroa export` prepares it.
 exporter::ExportMission prepare(const json& mission, const exporter::ExportOptions& o) {
-  return exporter::prepareExport(planner::readMissionDocument(mission, handMadeMap(), nullptr, "hand"), o);
+  return exporter::prepareExport(
+      planner::readMissionDocument(mission, handMadeMap(), nullptr, "hand"), o);
 }
 
 TEST(ExportCheck, CrossingLegThrowsNamingUavAndLeg) {
   const double x = kX, y = kY;
   const json mission = handMadeMission({
-      {{x + 500, y + 500}, {x + 500, y + 2500}},                      // clear of the square
+      {{x + 500, y + 500}, {x + 500, y + 2500}},                       // clear of the square
       {{x + 500, y + 500}, {x + 800, y + 1100}, {x + 1500, y + 1100}}  // leg 2 crosses it
   });
   try {
@@ -231,7 +245,7 @@ TEST(ExportCheck, MinimumClearanceIsTheDistanceToTheNearestObstacle) {
   EXPECT_NEAR(m.uavs[0].min_clearance_m, 500.0, 1e-6);
   EXPECT_NEAR(m.uavs[1].min_clearance_m, 300.0, 1e-6);
   EXPECT_NE(exporter::clearanceSummary(m).find("UAV 2 (Working): 3 waypoints, 2 legs, minimum "
-                                          "clearance to the nearest obstacle 300.0 m"),
+                                               "clearance to the nearest obstacle 300.0 m"),
             std::string::npos)
       << exporter::clearanceSummary(m);
   // A margin of 400 m refuses UAV 2 (300 m away) but would pass UAV 1 (500 m away).
@@ -254,7 +268,8 @@ void expectRefused(const json& mission, const exporter::ExportOptions& o,
     exporter::renderFormat(m, exporter::ExportFormat::Plan, o);
     ADD_FAILURE() << "no exception";
   } catch (const InputError& e) {
-    for (const auto& w : words) EXPECT_NE(std::string(e.what()).find(w), std::string::npos) << e.what();
+    for (const auto& w : words)
+      EXPECT_NE(std::string(e.what()).find(w), std::string::npos) << e.what();
   }
 }
 
@@ -322,7 +337,8 @@ TEST(ExportAltitude, AmslMissionWithoutDemNeedsTheHomeAltitudeForRelativeFrames)
   mission["scenario"]["altitude_reference"] = "amsl";
   expectRefused(mission, {}, {"UAV 1", "take-off point", "--home-alt-m"});
   // What deroa plan writes by default: the GeoJSON (2-D) stays, the .plan files are left out.
-  const exporter::DefaultExports d = exporter::defaultPlanExports(planner::readMissionDocument(mission, handMadeMap(), nullptr, "hand"));
+  const exporter::DefaultExports d = exporter::defaultPlanExports(
+      planner::readMissionDocument(mission, handMadeMap(), nullptr, "hand"));
   ASSERT_EQ(d.files.size(), 1u);
   EXPECT_EQ(d.files[0].name, "mission.geojson");
   EXPECT_NE(d.problem.find("--home-alt-m"), std::string::npos) << d.problem;
@@ -366,7 +382,8 @@ TEST(ExportAltitude, LegsStayWithinTheClimbLimitAtTheLeastRaise) {
       int raised = 0;
       for (std::size_t k = 0; k < n; ++k) {
         double want = base[k];
-        for (std::size_t j = 0; j < n; ++j) want = std::max(want, base[j] - slope * std::abs(s[j] - s[k]));
+        for (std::size_t j = 0; j < n; ++j)
+          want = std::max(want, base[j] - slope * std::abs(s[j] - s[k]));
         ASSERT_NEAR(*got[k].altitude_amsl_m, want, 1e-6) << "limit " << limit << ", waypoint " << k;
         raised += want > base[k] + 1e-9 ? 1 : 0;
       }
@@ -404,7 +421,6 @@ TEST(ExportCheck, NoFlyPolygonsAreExportedCounterClockwiseInWgs84) {
   EXPECT_EQ(m.search_area.outer.size(), 32u);
 }
 
-
 // --- every waypoint on the map, in its cell, on its track; times forward ---
 
 struct PathEdit {
@@ -417,9 +433,9 @@ class ExportPathCheck : public ::testing::TestWithParam<PathEdit> {};
 
 TEST_P(ExportPathCheck, InconsistentPathIsRefusedNamingUavAndPoint) {
   // UAV 2 flies three legs; the edit breaks one thing about it.
-  json mission = handMadeMission({{{kX + 500, kY + 500}, {kX + 500, kY + 2500}},
-                                  {{kX + 300, kY + 300}, {kX + 300, kY + 800},
-                                   {kX + 800, kY + 800}, {kX + 800, kY + 2000}}});
+  json mission = handMadeMission(
+      {{{kX + 500, kY + 500}, {kX + 500, kY + 2500}},
+       {{kX + 300, kY + 300}, {kX + 300, kY + 800}, {kX + 800, kY + 800}, {kX + 800, kY + 2000}}});
   ASSERT_NO_THROW(prepare(mission, {}));
   GetParam().edit(mission["uavs"][1]);
   try {
@@ -439,7 +455,8 @@ void addFollowingWaypoint(json& u, double off_leg_m, int track_index) {
   w["x"] = kX + 550.0;
   w["y"] = kY + 800.0 + off_leg_m;
   w["col"] = 6;
-  w["t_s"] = 0.5 * (u["waypoints"][1]["t_s"].get<double>() + u["waypoints"][2]["t_s"].get<double>());
+  w["t_s"] =
+      0.5 * (u["waypoints"][1]["t_s"].get<double>() + u["waypoints"][2]["t_s"].get<double>());
   w["track_index"] = track_index;
   w["terrain_following"] = true;
   u["waypoints"].insert(u["waypoints"].begin() + 2, w);
@@ -448,20 +465,28 @@ void addFollowingWaypoint(json& u, double off_leg_m, int track_index) {
 INSTANTIATE_TEST_SUITE_P(
     Edits, ExportPathCheck,
     ::testing::Values(
-        PathEdit{"NonFinite", [](json& u) { u["waypoints"][1]["y"] = 1e300; },
+        PathEdit{"NonFinite",
+                 [](json& u) { u["waypoints"][1]["y"] = 1e300; },
                  {"UAV 2, waypoint 2", "outside the map"}},
-        PathEdit{"OffTheMap", [](json& u) { u["waypoints"][2]["x"] = kX - 2000.0; },
+        PathEdit{"OffTheMap",
+                 [](json& u) { u["waypoints"][2]["x"] = kX - 2000.0; },
                  {"UAV 2, waypoint 3", "uavs[1].waypoints[2]", "outside the map"}},
-        PathEdit{"NotInItsCell", [](json& u) { u["waypoints"][1]["x"] = kX + 700.0; },
+        PathEdit{"NotInItsCell",
+                 [](json& u) { u["waypoints"][1]["x"] = kX + 700.0; },
                  {"UAV 2, waypoint 2", "not in its cell"}},
         PathEdit{"NotOnItsTrackPoint",
-                 [](json& u) { u["waypoints"][1]["t_s"] = u["waypoints"][1]["t_s"].get<double>() + 1.0; },
+                 [](json& u) {
+                   u["waypoints"][1]["t_s"] = u["waypoints"][1]["t_s"].get<double>() + 1.0;
+                 },
                  {"UAV 2, waypoint 2", "not the track point it names"}},
-        PathEdit{"TimeBackwards", [](json& u) { u["waypoints"][2]["t_s"] = 1.0; },
+        PathEdit{"TimeBackwards",
+                 [](json& u) { u["waypoints"][2]["t_s"] = 1.0; },
                  {"UAV 2, waypoint 3", "not after the previous waypoint"}},
-        PathEdit{"TrackIndexBackwards", [](json& u) { u["waypoints"][2]["track_index"] = 1; },
+        PathEdit{"TrackIndexBackwards",
+                 [](json& u) { u["waypoints"][2]["track_index"] = 1; },
                  {"UAV 2, waypoint 3", "track_index 1"}},
-        PathEdit{"TrackIndexOffTheTrack", [](json& u) { u["waypoints"][2]["track_index"] = 999; },
+        PathEdit{"TrackIndexOffTheTrack",
+                 [](json& u) { u["waypoints"][2]["track_index"] = 999; },
                  {"UAV 2, waypoint 3", "not a point of the track"}},
         PathEdit{"FirstWaypointNotTheStart",
                  [](json& u) { u["waypoints"].erase(u["waypoints"].begin()); },
@@ -469,9 +494,11 @@ INSTANTIATE_TEST_SUITE_P(
         PathEdit{"LastWaypointNotTheEnd",
                  [](json& u) { u["waypoints"].erase(u["waypoints"].end() - 1); },
                  {"UAV 2, waypoint 3", "last waypoint must be the track's last point"}},
-        PathEdit{"TrackPointOffTheMap", [](json& u) { u["track"][0]["row"] = -1; },
+        PathEdit{"TrackPointOffTheMap",
+                 [](json& u) { u["track"][0]["row"] = -1; },
                  {"UAV 2, track point 0", "uavs[1].track[0]", "off the map"}},
-        PathEdit{"TrackPointNotACellCentre", [](json& u) { u["track"][3]["x"] = kX + 333.0; },
+        PathEdit{"TrackPointNotACellCentre",
+                 [](json& u) { u["track"][3]["x"] = kX + 333.0; },
                  {"UAV 2, track point 3", "not the centre of its cell"}},
         PathEdit{"TrackJump",
                  [](json& u) {
@@ -479,24 +506,28 @@ INSTANTIATE_TEST_SUITE_P(
                    u["track"][3]["x"] = u["track"][3]["x"].get<double>() + 200.0;
                  },
                  {"UAV 2, track point 3", "not a neighbour"}},
-        PathEdit{"TrackHeadingNotItsStep", [](json& u) { u["track"][2]["heading"] = 6; },
+        PathEdit{"TrackHeadingNotItsStep",
+                 [](json& u) { u["track"][2]["heading"] = 6; },
                  {"UAV 2, track point 2", "heading 6 is not the direction of the step"}},
-        PathEdit{"TrackTimeBackwards", [](json& u) { u["track"][4]["t_s"] = 0.5; },
+        PathEdit{"TrackTimeBackwards",
+                 [](json& u) { u["track"][4]["t_s"] = 0.5; },
                  {"UAV 2, track point 4", "not after the previous point"}},
         PathEdit{"TrackAfterTheMissionEnd",
                  [](json& u) { u["track"].back()["t_s"] = 1e6; },
                  {"UAV 2, track point", "after the end of the mission"}},
-        PathEdit{"FollowingWaypointOffItsLeg", [](json& u) { addFollowingWaypoint(u, 40.0, 5); },
-                 {"UAV 2, waypoint 3", "terrain-following waypoint off the leg from waypoint 2 "
-                                       "to waypoint 4"}},
+        PathEdit{"FollowingWaypointOffItsLeg",
+                 [](json& u) { addFollowingWaypoint(u, 40.0, 5); },
+                 {"UAV 2, waypoint 3",
+                  "terrain-following waypoint off the leg from waypoint 2 "
+                  "to waypoint 4"}},
         PathEdit{"FollowingWaypointWithAnotherLegsIndex",
                  [](json& u) { addFollowingWaypoint(u, 0.0, 7); },
                  {"UAV 2, waypoint 3", "track_index of the leg's first waypoint (5)"}}),
     [](const ::testing::TestParamInfo<PathEdit>& p) { return p.param.name; });
 
 TEST(ExportPathCheck, FollowingWaypointOnItsLegIsAccepted) {
-  json mission = handMadeMission({{{kX + 300, kY + 300}, {kX + 300, kY + 800},
-                                   {kX + 800, kY + 800}, {kX + 800, kY + 2000}}});
+  json mission = handMadeMission(
+      {{{kX + 300, kY + 300}, {kX + 300, kY + 800}, {kX + 800, kY + 800}, {kX + 800, kY + 2000}}});
   addFollowingWaypoint(mission["uavs"][0], 0.0, 5);
   const exporter::ExportMission m = prepare(mission, {});
   EXPECT_EQ(m.uavs[0].waypoints.size(), 5u);

@@ -3,15 +3,16 @@
 // back by an independent reader — GDAL/OGR's C API for GeoJSON, KML and GPX (feature counts,
 // vertex counts, coordinates to 1e-7 degrees against the mission's waypoints converted by OSR),
 // nlohmann::json for the .plan (field by field), plain text for WPL and CSV.
-#include <gdal.h>
-#include <ogr_api.h>
-
 #include <cmath>
 #include <map>
 
-#include "export_test_support.hpp"
+#include <gdal.h>
+#include <ogr_api.h>
+
 #include "deroa/export/palette.hpp"
 #include "deroa/planner/mission_document.hpp"
+
+#include "export_test_support.hpp"
 
 namespace deroa::test {
 namespace {
@@ -91,8 +92,8 @@ class ExportFormats : public ::testing::Test {
   /// Runs `deroa export` for one format into a fresh folder and returns that folder.
   fs::path exportTo(const std::string& format, std::vector<std::string> extra = {}) {
     const fs::path out = scratch / format;
-    std::vector<std::string> args{"export", mission_dir.string(), "--format", format, "--out",
-                                  out.string()};
+    std::vector<std::string> args{"export", mission_dir.string(), "--format", format,
+                                  "--out",  out.string()};
     args.insert(args.end(), extra.begin(), extra.end());
     last = deroa(scratch, args);
     EXPECT_EQ(last.exit_code, 0) << describe(last);
@@ -266,8 +267,8 @@ TEST_F(ExportFormats, KmlColoursMatchPathsPng) {
     const exporter::Rgb c = exporter::uavColour(id);  // as paths.png draws it
     char aabbggrr[9];
     std::snprintf(aabbggrr, sizeof aabbggrr, "ff%02x%02x%02x", c.b, c.g, c.r);
-    const std::string style = "<Style id=\"uav-" + std::to_string(id) +
-                              "\"><LineStyle><color>" + aabbggrr + "</color>";
+    const std::string style =
+        "<Style id=\"uav-" + std::to_string(id) + "\"><LineStyle><color>" + aabbggrr + "</color>";
     EXPECT_NE(text.find(style), std::string::npos) << style;
   }
 }
@@ -483,9 +484,9 @@ TEST_F(ExportFormats, TerrainFollowingKeepsTheLegsCloserToThePlannedHeight) {
   auto planAndExport = [&](const std::string& name, const std::string& keys) {
     writeFile(scratch / (name + ".yaml"),
               yaml.substr(0, at) + keys + "  max_climb_deg: 90\n" + yaml.substr(at));
-    const RunResult plan = deroa(scratch, {"--quiet", "plan", "--map", bundle.string(),
-                                           "--mission", (scratch / (name + ".yaml")).string(),
-                                           "--out", (scratch / name).string()});
+    const RunResult plan =
+        deroa(scratch, {"--quiet", "plan", "--map", bundle.string(), "--mission",
+                        (scratch / (name + ".yaml")).string(), "--out", (scratch / name).string()});
     EXPECT_EQ(plan.exit_code, 0) << describe(plan);
     const RunResult r = deroa(scratch, {"export", (scratch / name).string(), "--format", "csv",
                                         "--out", (scratch / (name + "-csv")).string()});
@@ -502,7 +503,8 @@ TEST_F(ExportFormats, TerrainFollowingKeepsTheLegsCloserToThePlannedHeight) {
   EXPECT_EQ(readJsonFile(scratch / "off" / "mission.json")["uavs"][0]["track"],
             mission["uavs"][0]["track"]);
   int added = 0;
-  for (const auto& w : mission["uavs"][0]["waypoints"]) added += w.value("terrain_following", false);
+  for (const auto& w : mission["uavs"][0]["waypoints"])
+    added += w.value("terrain_following", false);
   EXPECT_GT(added, 0);
 }
 
@@ -544,8 +546,8 @@ TEST_F(ExportFormats, EveryLegStaysAtLeastTheFlightAltitudeAboveTheGroundItCross
       EXPECT_GE(leg_max, w[k + 1]["ground_m"].get<double>());
       EXPECT_GE(std::min(flown[k], flown[k + 1]) - leg_max, altitude - 1e-3)
           << "UAV index " << u << " leg " << k + 1;
-      highest = std::max(highest, std::max(flown[k], flown[k + 1]) -
-                                      w[k]["leg_min_ground_m"].get<double>());
+      highest = std::max(highest,
+                         std::max(flown[k], flown[k + 1]) - w[k]["leg_min_ground_m"].get<double>());
     }
     // The summary's "highest at most" is the higher end of each leg over its lowest ground.
     const std::string uav = "UAV " + std::to_string(mission["uavs"][u]["id"].get<int>()) + " (";

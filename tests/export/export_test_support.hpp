@@ -5,14 +5,14 @@
 // conversion through OSR's C API.
 #pragma once
 
-#include <gtest/gtest.h>
-#include <ogr_srs_api.h>
-
 #include <chrono>
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <ogr_srs_api.h>
 
 #include "test_cli.hpp"
 #include "test_gdal.hpp"
@@ -42,10 +42,10 @@ inline fs::path sampleMissionDir() {
     ADD_FAILURE() << "map build failed: " << describe(map);
     return {};
   }
-  RunResult plan = runCommand({DEROA_BINARY, "--quiet", "plan", "--map",
-                               (work / "andorra.map").string(), "--mission",
-                               samples + "/mission.yaml", "--out", (work / "mission").string()},
-                              work);
+  RunResult plan =
+      runCommand({DEROA_BINARY, "--quiet", "plan", "--map", (work / "andorra.map").string(),
+                  "--mission", samples + "/mission.yaml", "--out", (work / "mission").string()},
+                 work);
   if (plan.exit_code != 0) {
     ADD_FAILURE() << "plan failed: " << describe(plan);
     return {};

@@ -2,6 +2,7 @@
 // Vector layer reading (roads as lines, no-fly zones as polygons) of small GeoJSON inputs.
 #include "deroa/geometry/error.hpp"
 #include "deroa/mapbuild/layer_reader.hpp"
+
 #include "fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

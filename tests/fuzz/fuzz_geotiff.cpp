@@ -3,6 +3,7 @@
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/geotiff.hpp"
 #include "deroa/mapbuild/layer_reader.hpp"
+
 #include "fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -17,7 +18,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }();
   const auto path = deroa::fuzz::writeInput("raster.tif", data, size);
   try {
-    deroa::geometry::readGeoTiff(path, 256e6);  // below -rss_limit_mb: a huge declared raster must be refused, not allocated
+    deroa::geometry::readGeoTiff(
+        path, 256e6);  // below -rss_limit_mb: a huge declared raster must be refused, not allocated
   } catch (const deroa::Error&) {
   }
   try {

@@ -5,6 +5,7 @@
 #include "deroa/geometry/geotiff.hpp"
 #include "deroa/mapbuild/bundle.hpp"
 #include "deroa/mapbuild/layer_reader.hpp"
+
 #include "fuzz_support.hpp"
 
 namespace {

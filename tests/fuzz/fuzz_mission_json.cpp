@@ -1,16 +1,16 @@
 // SPDX-License-Identifier: MIT
 // The mission.json reader (planner::readMissionDocument) with a fixed valid map.json, the export's
-// preparation and every format writer on what it accepts. InputError is the way to refuse; anything else
-// escaping (another exception, a crash, UB) is a bug.
-#include <nlohmann/json.hpp>
-
+// preparation and every format writer on what it accepts. InputError is the way to refuse; anything
+// else escaping (another exception, a crash, UB) is a bug.
 #include <cstddef>
 #include <cstdint>
 
-#include "deroa/geometry/error.hpp"
-#include "deroa/mapbuild/layer_reader.hpp"
+#include <nlohmann/json.hpp>
+
 #include "deroa/export/formats.hpp"
 #include "deroa/export/mission_export.hpp"
+#include "deroa/geometry/error.hpp"
+#include "deroa/mapbuild/layer_reader.hpp"
 #include "deroa/planner/mission_document.hpp"
 
 namespace {
@@ -25,10 +25,8 @@ const nlohmann::json& mapJson() {
     spec.cols = 180;
     spec.crs_wkt = deroa::mapbuild::projectedMetricCrsWkt("EPSG:32631", "fuzz");
     deroa::geometry::Polygon square;
-    square.outer = {{379000.0, 4706000.0},
-                    {380000.0, 4706000.0},
-                    {380000.0, 4707000.0},
-                    {379000.0, 4707000.0}};
+    square.outer = {
+        {379000.0, 4706000.0}, {380000.0, 4706000.0}, {380000.0, 4707000.0}, {379000.0, 4707000.0}};
     deroa::planner::MissionDocument doc;
     doc.spec = spec;
     doc.obstacles = {square};

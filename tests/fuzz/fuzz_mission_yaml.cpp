@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 // mission.yaml loader and its map-independent checks.
+#include <string>
+
 #include "deroa/geometry/error.hpp"
 #include "deroa/planner/mission_config.hpp"
-
-#include <string>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {

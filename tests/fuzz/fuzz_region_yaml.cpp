@@ -2,6 +2,7 @@
 // region.yaml loader: any bytes either load or throw deroa::Error; nothing else may escape.
 #include "deroa/geometry/error.hpp"
 #include "deroa/mapbuild/config.hpp"
+
 #include "fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -3,13 +3,13 @@
 // the readers under test take paths (as users give them).
 #pragma once
 
-#include <unistd.h>
-
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string>
+
+#include <unistd.h>
 
 namespace deroa::fuzz {
 

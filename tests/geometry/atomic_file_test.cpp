@@ -1,16 +1,17 @@
 // SPDX-License-Identifier: MIT
 #include "deroa/geometry/atomic_file.hpp"
 
+#include <csignal>
+#include <cstring>
+#include <stdexcept>
+
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <csignal>
-#include <cstring>
-#include <stdexcept>
-
 #include "deroa/geometry/error.hpp"
+
 #include "test_support.hpp"
 
 namespace deroa::geometry {

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "deroa/geometry/cell_iterators.hpp"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <set>
 #include <utility>
+
+#include <gtest/gtest.h>
 
 #include "test_geometry.hpp"
 #include "test_support.hpp"
@@ -33,8 +33,7 @@ GridSpec unitGrid() {
 
 // Closed square of a cell in grid coordinates (u = col, v = row), grown by tol.
 std::optional<std::pair<double, double>> clipToCell(const Eigen::Vector2d& p,
-                                                    const Eigen::Vector2d& q, Cell c,
-                                                    double tol) {
+                                                    const Eigen::Vector2d& q, Cell c, double tol) {
   return test::clipSegment(p, q, c.col - tol, c.col + 1 + tol, c.row - tol, c.row + 1 + tol);
 }
 
@@ -126,8 +125,8 @@ TEST(CellsOnSegment, RandomSegmentsMatchDenseSamplingAndClipping) {
     Eigen::Vector2d b = a + len * Eigen::Vector2d(std::cos(ang), std::sin(ang));
     if (s % 25 == 0) b.x() = a.x();  // some vertical
     if (s % 25 == 1) b.y() = a.y();  // some horizontal
-    SCOPED_TRACE(testing::Message() << "segment " << s << ": (" << a.transpose() << ") -> ("
-                                    << b.transpose() << ")");
+    SCOPED_TRACE(testing::Message()
+                 << "segment " << s << ": (" << a.transpose() << ") -> (" << b.transpose() << ")");
     const auto cells = cellsOnSegment(spec, a, b);
     const CellSet got = asSet(cells);
 
@@ -135,8 +134,8 @@ TEST(CellsOnSegment, RandomSegmentsMatchDenseSamplingAndClipping) {
     for (int k = 0; k <= kSamples; ++k) {
       const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(k) / kSamples);
       const Cell c = cellAtNoBounds(spec, p);
-      ASSERT_TRUE(got.count({c.row, c.col})) << "sample " << k << " in cell (" << c.row << ","
-                                             << c.col << ") missing";
+      ASSERT_TRUE(got.count({c.row, c.col}))
+          << "sample " << k << " in cell (" << c.row << "," << c.col << ") missing";
     }
     // Every listed cell really meets the segment, and cells come in order along it.
     const Eigen::Vector2d p = worldToGrid(spec, a);
@@ -144,8 +143,8 @@ TEST(CellsOnSegment, RandomSegmentsMatchDenseSamplingAndClipping) {
     double last_enter = -1.0;
     for (Cell c : cells) {
       const auto clip = clipToCell(p, q, c, 1e-9);
-      ASSERT_TRUE(clip.has_value()) << "cell (" << c.row << "," << c.col
-                                    << ") does not meet the segment";
+      ASSERT_TRUE(clip.has_value())
+          << "cell (" << c.row << "," << c.col << ") does not meet the segment";
       EXPECT_GE(clip->first, last_enter - 1e-9)
           << "cell (" << c.row << "," << c.col << ") out of order";
       last_enter = clip->first;

@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "deroa/geometry/geotiff.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cstring>
 
+#include <gtest/gtest.h>
+
 #include "deroa/geometry/error.hpp"
+
 #include "test_gdal.hpp"
 #include "test_support.hpp"
 
@@ -83,8 +84,8 @@ TEST(GeoTiff, RasterNeedingMoreThanTheMemoryBudgetIsRefusedBeforeReading) {
     FAIL() << "no exception";
   } catch (const InputError& e) {
     const std::string what = e.what();
-    for (const std::string& word : {path.string(), std::string("37 x 53 cells x 2 bands"),
-                                   std::string("GB of memory")}) {
+    for (const std::string& word :
+         {path.string(), std::string("37 x 53 cells x 2 bands"), std::string("GB of memory")}) {
       EXPECT_NE(what.find(word), std::string::npos) << word << " not in: " << what;
     }
   }
@@ -119,8 +120,8 @@ TEST(GeoTiff, RasterWithoutGeoreferenceIsAnInputError) {
   test::TempDir dir;
   const auto path = dir / "plain.tif";
   test::registerGdal();
-  GDALDatasetH ds = GDALCreate(GDALGetDriverByName("GTiff"), path.c_str(), 4, 3, 1, GDT_Float32,
-                               nullptr);
+  GDALDatasetH ds =
+      GDALCreate(GDALGetDriverByName("GTiff"), path.c_str(), 4, 3, 1, GDT_Float32, nullptr);
   ASSERT_NE(ds, nullptr);
   GDALClose(ds);
   try {

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "deroa/geometry/grid_spec.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <limits>
+
+#include <gtest/gtest.h>
 
 namespace deroa::geometry {
 namespace {
@@ -54,8 +54,8 @@ TEST(GridSpec, CellCenterIsHalfACellFromTheCorners) {
 
 TEST(GridSpec, FourCornerCellsAndCornerPoints) {
   const GridSpec spec = exactSpec();
-  const Cell corners[] = {{0, 0}, {0, spec.cols - 1}, {spec.rows - 1, 0},
-                          {spec.rows - 1, spec.cols - 1}};
+  const Cell corners[] = {
+      {0, 0}, {0, spec.cols - 1}, {spec.rows - 1, 0}, {spec.rows - 1, spec.cols - 1}};
   for (Cell c : corners) {
     const auto back = cellAt(spec, cellCenter(spec, c));
     ASSERT_TRUE(back.has_value());
@@ -82,12 +82,15 @@ TEST(GridSpec, FourCornerCellsAndCornerPoints) {
 TEST(GridSpec, PointsOutsideGiveNullopt) {
   const GridSpec spec = sampleSpec();
   const double s = spec.cell_size;
-  const Eigen::Vector2d outside[] = {
-      {spec.minX() - 0.01, spec.maxY() - s},  {spec.maxX() + 0.01, spec.maxY() - s},
-      {spec.minX() + s, spec.maxY() + 0.01},  {spec.minX() + s, spec.minY() - 0.01},
-      {spec.minX() - 1e6, spec.maxY() + 1e6}, {spec.maxX() + 5 * s, spec.minY() - 5 * s},
-      {std::nan(""), spec.maxY() - s},        {spec.minX() + s, std::nan("")},
-      {std::numeric_limits<double>::infinity(), spec.maxY() - s}};
+  const Eigen::Vector2d outside[] = {{spec.minX() - 0.01, spec.maxY() - s},
+                                     {spec.maxX() + 0.01, spec.maxY() - s},
+                                     {spec.minX() + s, spec.maxY() + 0.01},
+                                     {spec.minX() + s, spec.minY() - 0.01},
+                                     {spec.minX() - 1e6, spec.maxY() + 1e6},
+                                     {spec.maxX() + 5 * s, spec.minY() - 5 * s},
+                                     {std::nan(""), spec.maxY() - s},
+                                     {spec.minX() + s, std::nan("")},
+                                     {std::numeric_limits<double>::infinity(), spec.maxY() - s}};
   for (const auto& p : outside) {
     EXPECT_FALSE(cellAt(spec, p).has_value()) << p.transpose();
   }

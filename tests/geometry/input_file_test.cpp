@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 
 #include "deroa/geometry/error.hpp"
+
 #include "test_support.hpp"
 
 namespace deroa::geometry {
@@ -44,9 +45,10 @@ TEST(InputFile, EveryOtherKindIsRefusedNamingThePathAndWhy) {
   const auto file = [](const fs::path& p) { return [p] { requireRegularFile(p, "a raster"); }; };
   EXPECT_EQ(messageOf(file(loop)),
             loop.string() + ": cannot be accessed (Too many levels of symbolic links)");
-  EXPECT_EQ(messageOf(file(dir / "dangling")),
-            (dir / "dangling").string() +
-                ": is a symbolic link to 'gone.tif', which does not exist (No such file or directory)");
+  EXPECT_EQ(
+      messageOf(file(dir / "dangling")),
+      (dir / "dangling").string() +
+          ": is a symbolic link to 'gone.tif', which does not exist (No such file or directory)");
   EXPECT_EQ(messageOf(file(missing)), missing.string() + ": not found (No such file or directory)");
   EXPECT_EQ(messageOf([&] { requireRegularFile(missing, "a raster", "missing: rebuild it"); }),
             missing.string() + ": missing: rebuild it");

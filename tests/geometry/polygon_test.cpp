@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: MIT
 #include "deroa/geometry/polygon.hpp"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include <gtest/gtest.h>
+
 #include "deroa/geometry/error.hpp"
+
 #include "test_geometry.hpp"
 #include "test_support.hpp"
 
@@ -105,8 +106,8 @@ Polygon randomStarPolygon(std::mt19937_64& rng, const Eigen::Vector2d& centre, d
   if (with_hole) {
     double d = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < p.outer.size(); ++i) {
-      d = std::min(d, test::pointSegmentDistance(centre, p.outer[i],
-                                                 p.outer[(i + 1) % p.outer.size()]));
+      d = std::min(
+          d, test::pointSegmentDistance(centre, p.outer[i], p.outer[(i + 1) % p.outer.size()]));
     }
     Ring hole;
     const int m = test::uniformInt(rng, 3, 9);

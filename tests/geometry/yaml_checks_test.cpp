@@ -18,8 +18,9 @@ std::string parseError(const std::string& text) {
 }
 
 TEST(ParseYaml, ATabInTheIndentationIsNamedWithItsPosition) {
-  const std::string tab = ": a tab indents this line; YAML allows only spaces for indentation "
-                          "(replace the tabs with spaces)";
+  const std::string tab =
+      ": a tab indents this line; YAML allows only spaces for indentation "
+      "(replace the tabs with spaces)";
   EXPECT_EQ(parseError("a:\n\tb: 1\n"), "f.yaml:2:1" + tab);
   EXPECT_EQ(parseError("a:\n  b: 1\n \tc: 2\n"), "f.yaml:3:2" + tab);
   EXPECT_EQ(parseError("\ta: 1\n"), "f.yaml:1:1" + tab);
@@ -31,7 +32,8 @@ TEST(ParseYaml, TabsThatYamlAllowsStayAllowed) {
 }
 
 TEST(ParseYaml, OtherSyntaxErrorsKeepYamlCppsWords) {
-  EXPECT_EQ(parseError("a: [1, 2\n"), "f.yaml:2:1: YAML syntax error: end of sequence flow not found");
+  EXPECT_EQ(parseError("a: [1, 2\n"),
+            "f.yaml:2:1: YAML syntax error: end of sequence flow not found");
 }
 
 }  // namespace

@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: MIT
 #include "deroa/mapbuild/bundle.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cstring>
+
+#include <gtest/gtest.h>
 
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/geotiff.hpp"
 #include "deroa/mapbuild/layer_reader.hpp"
+
 #include "test_gdal.hpp"
 #include "test_geometry.hpp"
 #include "test_support.hpp"
@@ -55,17 +56,22 @@ MapBundle handMadeBundle(std::uint64_t seed) {
   layers.add("obstacle", obstacle);
 
   Polygon a;
-  a.outer = {{371312.3456, 4715204.1234}, {371905.5, 4715198.25}, {371870.0625, 4715655.875},
+  a.outer = {{371312.3456, 4715204.1234},
+             {371905.5, 4715198.25},
+             {371870.0625, 4715655.875},
              {371300.125, 4715700.5}};
   Polygon b;
-  b.outer = {{373000.0, 4713000.0}, {374000.0, 4713000.0}, {374000.0, 4714000.0},
-             {373000.0, 4714000.0}};
-  b.holes = {{{373400.25, 4713400.75}, {373400.25, 4713600.5}, {373600.125, 4713600.5},
+  b.outer = {
+      {373000.0, 4713000.0}, {374000.0, 4713000.0}, {374000.0, 4714000.0}, {373000.0, 4714000.0}};
+  b.holes = {{{373400.25, 4713400.75},
+              {373400.25, 4713600.5},
+              {373600.125, 4713600.5},
               {373600.125, 4713400.75}}};  // clockwise
-  nlohmann::json manifest = {{"format", "deroa-map-bundle"},
-                             {"format_version", 1},
-                             {"inputs", nlohmann::json::array({{{"role", "roads"}, {"sha256", "00ff"}}})},
-                             {"parameters", {{"sigma_m", 500.0}, {"name", "Zürich – ü"}}}};
+  nlohmann::json manifest = {
+      {"format", "deroa-map-bundle"},
+      {"format_version", 1},
+      {"inputs", nlohmann::json::array({{{"role", "roads"}, {"sha256", "00ff"}}})},
+      {"parameters", {{"sigma_m", 500.0}, {"name", "Zürich – ü"}}}};
   return {std::move(layers), {a, b}, manifest};
 }
 
@@ -133,7 +139,8 @@ TEST(Bundle, WritingAgainReplacesTheOldBundle) {
   EXPECT_FALSE(fs::exists(out / "preview.png"));
   const MapBundle back = readBundle(out);
   const MapBundle want = handMadeBundle(2);
-  EXPECT_EQ(cv::norm(back.layers.at("prior").mat(), want.layers.at("prior").mat(), cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(back.layers.at("prior").mat(), want.layers.at("prior").mat(), cv::NORM_INF),
+            0.0);
   EXPECT_EQ(test::entriesStartingWith(dir.path(), "").size(), 1u);
 }
 
@@ -194,7 +201,8 @@ class MixedBundle : public ::testing::Test {
     GridSpec moved = other.layers.spec();
     moved.origin = {500000.0, 3900000.0};
     geometry::LayeredGrid layers(moved);
-    for (const auto& name : other.layers.names()) layers.add(name, Raster<float>(moved, other.layers.at(name).mat()));
+    for (const auto& name : other.layers.names())
+      layers.add(name, Raster<float>(moved, other.layers.at(name).mat()));
     other.layers = std::move(layers);
     writeBundle(b_, other, {});
   }
@@ -216,7 +224,8 @@ TEST_F(MixedBundle, LayersOfAnotherGridAreRefusedNamingBothFiles) {
   EXPECT_EQ(errorReading(a_),
             (a_ / "manifest.json").string() +
                 ": states a grid of 23 x 31 cells of 100 m from (371000, 4716000), WGS 84 / UTM "
-                "zone 31N (EPSG:32631), but " + (a_ / "layers.tif").string() +
+                "zone 31N (EPSG:32631), but " +
+                (a_ / "layers.tif").string() +
                 " has 23 x 31 cells of 100 m from (500000, 3900000), WGS 84 / UTM zone 31N "
                 "(EPSG:32631): the files come from different bundles; rebuild the bundle with "
                 "'deroa map build' or 'deroa map import'");
@@ -225,7 +234,8 @@ TEST_F(MixedBundle, LayersOfAnotherGridAreRefusedNamingBothFiles) {
 TEST_F(MixedBundle, LayersOfTheSameGridButOtherValuesFailTheChecksum) {
   MapBundle rebuilt = handMadeBundle(3);  // same grid as a.map, other values
   writeBundle(dir_ / "c.map", rebuilt, {});
-  fs::copy_file(dir_ / "c.map" / "layers.tif", a_ / "layers.tif", fs::copy_options::overwrite_existing);
+  fs::copy_file(dir_ / "c.map" / "layers.tif", a_ / "layers.tif",
+                fs::copy_options::overwrite_existing);
   const std::string e = errorReading(a_);
   EXPECT_NE(e.find((a_ / "layers.tif").string() + ": "), std::string::npos) << e;
   EXPECT_NE(e.find((a_ / "manifest.json").string()), std::string::npos) << e;

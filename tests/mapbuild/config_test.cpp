@@ -5,6 +5,7 @@
 
 #include "deroa/geometry/error.hpp"
 #include "deroa/mapbuild/fusion.hpp"
+
 #include "test_support.hpp"
 
 namespace deroa::mapbuild {
@@ -30,7 +31,8 @@ void expectConfigError(const test::TempDir& dir, const std::string& yaml,
   } catch (const InputError& e) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find(file.string()), std::string::npos) << msg;
-    for (const auto& p : parts) EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' not in: " << msg;
+    for (const auto& p : parts)
+      EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' not in: " << msg;
   }
 }
 
@@ -42,8 +44,10 @@ TEST(RegionConfig, UnknownTopLevelKeyNamesFileLineAndKey) {
 // Found by fuzz_region_yaml: a mapping used as a key made yaml-cpp throw past the loader.
 TEST(RegionConfig, MappingUsedAsAKeyIsAnInputErrorWithItsPosition) {
   test::TempDir dir;
-  expectConfigError(dir, std::string(kRegion) + "layers:\n  landcover:\n    path: lc.tif\n"
-                         "    classes:\n      1: {vegetation: 1.0}\n  ?   6: {vegetation: 0.6}\n",
+  expectConfigError(dir,
+                    std::string(kRegion) +
+                        "layers:\n  landcover:\n    path: lc.tif\n"
+                        "    classes:\n      1: {vegetation: 1.0}\n  ?   6: {vegetation: 0.6}\n",
                     {"region.yaml"});
 }
 
@@ -58,9 +62,9 @@ TEST(RegionConfig, UnknownNestedKeyNamesFileLineAndKey) {
 
 TEST(RegionConfig, WrongTypeNamesTheKey) {
   test::TempDir dir;
-  expectConfigError(dir,
-                    "region:\n  crs: EPSG:32631\n  extent: [0, 0, 1000, 1000]\n  cell_size_m: abc\n",
-                    {"cell_size_m", "abc", ":4:"});
+  expectConfigError(
+      dir, "region:\n  crs: EPSG:32631\n  extent: [0, 0, 1000, 1000]\n  cell_size_m: abc\n",
+      {"cell_size_m", "abc", ":4:"});
   expectConfigError(dir, std::string(kRegion) + "weights: {road: lots}\n", {"weights.road"});
   expectConfigError(dir, "region:\n  crs: EPSG:32631\n  extent: [0, 0, 1000]\n", {"extent"});
 }
@@ -70,7 +74,8 @@ TEST(RegionConfig, CellSizeMustBePositive) {
   for (const char* bad : {"0", "-100", "-0.5"}) {
     expectConfigError(dir,
                       std::string("region:\n  crs: EPSG:32631\n  extent: [0, 0, 1000, 1000]\n  "
-                                  "cell_size_m: ") + bad + "\n",
+                                  "cell_size_m: ") +
+                          bad + "\n",
                       {"cell_size_m"});
   }
 }
@@ -153,8 +158,7 @@ TEST(RegionConfig, LayerPathsResolveAgainstTheYamlFolder) {
 }
 
 TEST(RegionConfig, TheSampleConfigLoads) {
-  const RegionConfig cfg =
-      loadRegionConfig(fs::path(DEROA_SAMPLES) / "andorra" / "region.yaml");
+  const RegionConfig cfg = loadRegionConfig(fs::path(DEROA_SAMPLES) / "andorra" / "region.yaml");
   EXPECT_EQ(cfg.cell_size_m, 100.0);
   EXPECT_EQ(cfg.sigma_m, 500.0);
   ASSERT_TRUE(cfg.landcover.has_value());
@@ -183,21 +187,23 @@ TEST(RegionConfig, AKeyGivenTwiceNamesTheSecondAndTheFirstLine) {
   expectConfigError(dir, std::string(kRegion) + "road_buffer:\n  sigma_m: 500\n  sigma_m: 900\n",
                     {":8:3:", "key 'road_buffer.sigma_m' is given twice (first at line 7)"});
   // Nested, flow style, two levels down.
-  expectConfigError(dir,
-                    std::string(kRegion) + "layers:\n  no_fly: {path: a.geojson, path: b.geojson}\n",
-                    {":7:", "key 'layers.no_fly.path' is given twice (first at line 7)"});
+  expectConfigError(
+      dir, std::string(kRegion) + "layers:\n  no_fly: {path: a.geojson, path: b.geojson}\n",
+      {":7:", "key 'layers.no_fly.path' is given twice (first at line 7)"});
   // A land-cover class code written twice, also as "1" and "01".
   expectConfigError(dir,
-                    std::string(kRegion) + "layers:\n  landcover:\n    path: lc.tif\n    classes:\n"
-                                           "      1: {vegetation: 1.0}\n      01: {vegetation: 0.5}\n",
+                    std::string(kRegion) +
+                        "layers:\n  landcover:\n    path: lc.tif\n    classes:\n"
+                        "      1: {vegetation: 1.0}\n      01: {vegetation: 0.5}\n",
                     {":11:", "key 'layers.landcover.classes.1' is given twice"});
 }
 
 TEST(RegionConfig, DroppedFactorsWithoutAWeightGetNone) {
   test::TempDir dir;
   const fs::path file = dir / "region.yaml";
-  test::writeFile(file, std::string(kRegion) + "drop_factors: [shelter, vegetation]\n"
-                                               "weights: {road: 0.8, flatness: 0.2}\n");
+  test::writeFile(file, std::string(kRegion) +
+                            "drop_factors: [shelter, vegetation]\n"
+                            "weights: {road: 0.8, flatness: 0.2}\n");
   const RegionConfig cfg = loadRegionConfig(file);
   EXPECT_EQ(cfg.weights.road, 0.8);
   EXPECT_EQ(cfg.weights.flatness, 0.2);
@@ -209,8 +215,9 @@ TEST(RegionConfig, DroppedFactorsWithoutAWeightGetNone) {
 TEST(RegionConfig, AWeightWrittenForADroppedFactorStillCounts) {
   test::TempDir dir;
   const fs::path file = dir / "region.yaml";
-  test::writeFile(file, std::string(kRegion) + "drop_factors: [shelter]\n"
-                                               "weights: {road: 0.8, flatness: 0.1, shelter: 0.1}\n");
+  test::writeFile(file, std::string(kRegion) +
+                            "drop_factors: [shelter]\n"
+                            "weights: {road: 0.8, flatness: 0.1, shelter: 0.1}\n");
   const RegionConfig cfg = loadRegionConfig(file);
   EXPECT_EQ(cfg.weights.shelter, 0.1);     // written: kept (and renormalized away at build)
   EXPECT_EQ(cfg.weights.vegetation, 0.1);  // not dropped: its default stays

@@ -1,19 +1,19 @@
 // SPDX-License-Identifier: MIT
 #include "deroa/mapbuild/factors.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <limits>
+
+#include <gtest/gtest.h>
 
 #include "test_support.hpp"
 
 namespace deroa::mapbuild {
 namespace {
 
+using geometry::Cell;
 using geometry::GridSpec;
 using geometry::Raster;
-using geometry::Cell;
 
 GridSpec demGrid(int rows = 20, int cols = 25, double cell = 30.0) {
   GridSpec spec;
@@ -36,8 +36,8 @@ Raster<float> tiltedPlane(const GridSpec& spec, double a, double b) {
 }
 
 TEST(Factors, HornSlopeOfATiltedPlane) {
-  const std::pair<double, double> planes[] = {{0.3, -0.45}, {0.0, 0.0}, {-1.2, 0.0},
-                                              {0.0, 0.05}, {2.0, 1.5}};
+  const std::pair<double, double> planes[] = {
+      {0.3, -0.45}, {0.0, 0.0}, {-1.2, 0.0}, {0.0, 0.05}, {2.0, 1.5}};
   for (const auto& [a, b] : planes) {
     const GridSpec spec = demGrid();
     const auto slope = slopeDegrees(tiltedPlane(spec, a, b));
@@ -80,8 +80,8 @@ TEST(Factors, NaNInTheDemMakesItsThreeByThreeNeighbourhoodNaN) {
 TEST(Factors, FlatnessFromSlopeClampsToUnitInterval) {
   GridSpec spec = demGrid(1, 7);
   Raster<float> slope(spec);
-  const float values[] = {-5.0f, 0.0f, 15.0f, 30.0f, 45.0f, 89.0f,
-                          std::numeric_limits<float>::quiet_NaN()};
+  const float values[] = {
+      -5.0f, 0.0f, 15.0f, 30.0f, 45.0f, 89.0f, std::numeric_limits<float>::quiet_NaN()};
   for (int c = 0; c < 7; ++c) slope(0, c) = values[c];
   const auto flat = flatnessFromSlope(slope, 30.0);
   const float expected[] = {1.0f, 1.0f, 0.5f, 0.0f, 0.0f, 0.0f};
@@ -107,8 +107,8 @@ TEST(Factors, NormalizedToUnitClamps) {
 
 TEST(Factors, BlockMeanIsNaNAwareAndMatchesANaiveMean) {
   std::mt19937_64 rng(5);
-  for (const auto& [rows, cols, k] : {std::tuple{30, 40, 5}, std::tuple{32, 41, 5},
-                                      std::tuple{9, 9, 3}, std::tuple{7, 11, 1}}) {
+  for (const auto& [rows, cols, k] :
+       {std::tuple{30, 40, 5}, std::tuple{32, 41, 5}, std::tuple{9, 9, 3}, std::tuple{7, 11, 1}}) {
     GridSpec fine_spec = demGrid(rows, cols, 10.0);
     GridSpec coarse = fine_spec;
     coarse.cell_size = 10.0 * k;

@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include "deroa/mapbuild/fusion.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <limits>
 
+#include <gtest/gtest.h>
+
 #include "deroa/geometry/error.hpp"
+
 #include "test_support.hpp"
 
 namespace deroa::mapbuild {
@@ -60,10 +61,12 @@ TEST(Fusion, ConstantLayersGiveTheConstantWeightedSum) {
   const Factors f{Raster<float>(spec, float(c[0])), Raster<float>(spec, float(c[1])),
                   Raster<float>(spec, float(c[2])), Raster<float>(spec, float(c[3]))};
   const Raster<std::uint8_t> none(spec, 0);
-  for (const FusionWeights& w : {FusionWeights{0.7, 0.1, 0.1, 0.1}, FusionWeights{0.25, 0.25, 0.25, 0.25},
-                                 FusionWeights{0.0, 1.0, 0.0, 0.0}}) {
+  for (const FusionWeights& w :
+       {FusionWeights{0.7, 0.1, 0.1, 0.1}, FusionWeights{0.25, 0.25, 0.25, 0.25},
+        FusionWeights{0.0, 1.0, 0.0, 0.0}}) {
     const auto prior = fuse(f, w, none);
-    const double expected = w.road * c[0] + w.flatness * c[1] + w.shelter * c[2] + w.vegetation * c[3];
+    const double expected =
+        w.road * c[0] + w.flatness * c[1] + w.shelter * c[2] + w.vegetation * c[3];
     for (int r = 0; r < spec.rows; ++r) {
       for (int col = 0; col < spec.cols; ++col) {
         ASSERT_NEAR(prior(r, col), expected, 1e-6);

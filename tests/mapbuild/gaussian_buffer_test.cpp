@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 // Eq. 1 of the DEROA paper against its naive double sum.
-#include "deroa/mapbuild/road_buffer.hpp"
+#include <cmath>
 
 #include <gtest/gtest.h>
 
-#include <cmath>
+#include "deroa/mapbuild/road_buffer.hpp"
 
 #include "test_support.hpp"
 
@@ -123,7 +123,8 @@ TEST(GaussianBuffer, FftMatchesNaiveEq1OnALongGrid) {
   std::uint64_t state = 12345;
   for (int k = 0; k < 200; ++k) {
     state = state * 6364136223846793005ull + 1442695040888963407ull;
-    mask.at<std::uint8_t>(static_cast<int>((state >> 33) % 60), static_cast<int>((state >> 13) % 3000)) = 1;
+    mask.at<std::uint8_t>(static_cast<int>((state >> 33) % 60),
+                          static_cast<int>((state >> 13) % 3000)) = 1;
   }
   const double sigma = 40.0;
   const cv::Mat expected = naiveEq1(mask, sigma);

@@ -1,15 +1,16 @@
 // SPDX-License-Identifier: MIT
 #include "deroa/mapbuild/map_builder.hpp"
 
-#include <gtest/gtest.h>
-#include <ogr_api.h>
-
 #include <cmath>
 #include <regex>
 #include <set>
 
+#include <gtest/gtest.h>
+#include <ogr_api.h>
+
 #include "deroa/geometry/error.hpp"
 #include "deroa/mapbuild/layer_reader.hpp"
+
 #include "test_gdal.hpp"
 #include "test_support.hpp"
 
@@ -224,7 +225,8 @@ std::vector<Eigen::Vector2d> roadVertices(const fs::path& gpkg) {
   while (OGRFeatureH f = OGR_L_GetNextFeature(layer)) {
     OGRGeometryH g = OGR_F_GetGeometryRef(f);
     if (g != nullptr) {
-      for (int i = 0; i < OGR_G_GetPointCount(g); ++i) out.emplace_back(OGR_G_GetX(g, i), OGR_G_GetY(g, i));
+      for (int i = 0; i < OGR_G_GetPointCount(g); ++i)
+        out.emplace_back(OGR_G_GetX(g, i), OGR_G_GetY(g, i));
     }
     OGR_F_Destroy(f);
   }
@@ -242,21 +244,28 @@ TEST(BuildMap, SharedAndorraDataAtOneKilometre) {
   }
   test::TempDir dir;
   const std::string a = andorra.string();
-  test::writeFile(dir / "region.yaml", "name: andorra-1km\nregion:\n  extent_of: dem\n"
-                                       "  cell_size_m: 1000\nlayers:\n"
-                                       "  roads: {path: " + a + "/roads.gpkg, layer: roads}\n"
-                                       "  dem: {path: " + a + "/dem.tif}\n"
-                                       "  landcover:\n    path: " + a + "/landcover_osm.tif\n"
-                                       "    classes:\n"
-                                       "      0: {vegetation: 0.0, shelter: 0.0}\n"
-                                       "      1: {vegetation: 1.0, shelter: 1.0}\n"
-                                       "      2: {vegetation: 0.7, shelter: 0.5}\n"
-                                       "      3: {vegetation: 0.6, shelter: 0.1}\n"
-                                       "      4: {vegetation: 0.4, shelter: 0.0}\n"
-                                       "      5: {vegetation: 0.0, shelter: 0.0}\n"
-                                       "      6: {vegetation: 0.1, shelter: 0.9}\n"
-                                       "      7: {vegetation: 0.0, shelter: 0.2}\n"
-                                       "      8: {vegetation: 0.2, shelter: 0.0}\n");
+  test::writeFile(dir / "region.yaml",
+                  "name: andorra-1km\nregion:\n  extent_of: dem\n"
+                  "  cell_size_m: 1000\nlayers:\n"
+                  "  roads: {path: " +
+                      a +
+                      "/roads.gpkg, layer: roads}\n"
+                      "  dem: {path: " +
+                      a +
+                      "/dem.tif}\n"
+                      "  landcover:\n    path: " +
+                      a +
+                      "/landcover_osm.tif\n"
+                      "    classes:\n"
+                      "      0: {vegetation: 0.0, shelter: 0.0}\n"
+                      "      1: {vegetation: 1.0, shelter: 1.0}\n"
+                      "      2: {vegetation: 0.7, shelter: 0.5}\n"
+                      "      3: {vegetation: 0.6, shelter: 0.1}\n"
+                      "      4: {vegetation: 0.4, shelter: 0.0}\n"
+                      "      5: {vegetation: 0.0, shelter: 0.0}\n"
+                      "      6: {vegetation: 0.1, shelter: 0.9}\n"
+                      "      7: {vegetation: 0.0, shelter: 0.2}\n"
+                      "      8: {vegetation: 0.2, shelter: 0.0}\n");
   const BuiltMap built = buildMap(loadRegionConfig(dir / "region.yaml"));
   const GridSpec& spec = built.bundle.layers.spec();
   EXPECT_EQ(spec.cell_size, 1000.0);

@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: MIT
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <set>
+
+#include <gtest/gtest.h>
 
 #include "deroa/geometry/error.hpp"
 #include "deroa/mapbuild/layer_reader.hpp"
 #include "deroa/mapbuild/road_buffer.hpp"
+
 #include "test_gdal.hpp"
 #include "test_geometry.hpp"
 #include "test_support.hpp"
@@ -139,8 +140,8 @@ TEST(BurnRoads, ReprojectionPutsAKnownLonLatPointInTheKnownCell) {
   spec.origin = {500000.0 - 5.5 * spec.cell_size, 2660.0};
   spec.crs_wkt = test::epsgWkt(32631);
 
-  const LinesRead read = readLines({path, "", ""}, spec.crs_wkt,
-                                   {spec.minX(), spec.minY(), spec.maxX(), spec.maxY()});
+  const LinesRead read =
+      readLines({path, "", ""}, spec.crs_wkt, {spec.minX(), spec.minY(), spec.maxX(), spec.maxY()});
   EXPECT_EQ(read.features_in_layer, 1);
   EXPECT_EQ(read.features_used, 1);
   ASSERT_EQ(read.lines.size(), 1u);

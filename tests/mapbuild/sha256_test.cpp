@@ -3,6 +3,7 @@
 
 #include "deroa/geometry/error.hpp"
 #include "deroa/mapbuild/layer_reader.hpp"
+
 #include "test_support.hpp"
 
 namespace deroa::mapbuild {

@@ -2,14 +2,15 @@
 // The `where:` attribute filter of vector layers (roads, no_fly): a filter that fails and a
 // filter that matches nothing are InputErrors naming the file and the key, also with SQL
 // drivers (GeoPackage), where OGR accepts any filter and fails only when it runs.
-#include <gdal_utils.h>
-#include <gtest/gtest.h>
-
 #include <string>
 #include <vector>
 
+#include <gdal_utils.h>
+#include <gtest/gtest.h>
+
 #include "deroa/geometry/error.hpp"
 #include "deroa/mapbuild/layer_reader.hpp"
+
 #include "test_gdal.hpp"
 #include "test_support.hpp"
 
@@ -69,14 +70,16 @@ std::string inputErrorOf(F&& f) {
 }
 
 void expectAll(const std::string& msg, const std::vector<std::string>& parts) {
-  for (const auto& p : parts) EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' not in: " << msg;
+  for (const auto& p : parts)
+    EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' not in: " << msg;
 }
 
 TEST(VectorFilter, AFilterThatMatchesSomeFeaturesKeepsOnlyThem) {
   test::TempDir dir;
   const std::string wkt = test::epsgWkt(32631);
   for (const fs::path& path : {writeGeoJson(dir), writeGpkg(dir)}) {
-    const auto polys = readPolygons({path, "", "landuse = 'residential'", "layers.no_fly"}, wkt, kWindow);
+    const auto polys =
+        readPolygons({path, "", "landuse = 'residential'", "layers.no_fly"}, wkt, kWindow);
     EXPECT_EQ(polys.size(), 1u) << path;
   }
 }
@@ -90,9 +93,11 @@ TEST(VectorFilter, AFailingFilterOnAGeoPackageNamesFileKeyAndGdalsReason) {
             }),
             {gpkg.string(), "key 'layers.no_fly.where'", "invalid attribute filter",
              "landuze = 'residential'", "GDAL:", "landuze"});
-  const std::string roads = inputErrorOf(
-      [&] { readLines({gpkg, "", "hihgway = 'primary'", "layers.roads"}, wkt, kWindow); });
-  expectAll(roads, {gpkg.string(), "key 'layers.roads.where'", "invalid attribute filter", "hihgway"});
+  const std::string roads = inputErrorOf([&] {
+    readLines({gpkg, "", "hihgway = 'primary'", "layers.roads"}, wkt, kWindow);
+  });
+  expectAll(roads,
+            {gpkg.string(), "key 'layers.roads.where'", "invalid attribute filter", "hihgway"});
   EXPECT_EQ(roads.find("-1 features"), std::string::npos) << roads;
 }
 
@@ -100,7 +105,8 @@ TEST(VectorFilter, AFailingFilterOnGeoJsonIsTheSameError) {
   test::TempDir dir;
   const fs::path path = writeGeoJson(dir);
   expectAll(inputErrorOf([&] {
-              readPolygons({path, "", "landuze = 'residential'", "layers.no_fly"}, test::epsgWkt(32631), kWindow);
+              readPolygons({path, "", "landuze = 'residential'", "layers.no_fly"},
+                           test::epsgWkt(32631), kWindow);
             }),
             {path.string(), "key 'layers.no_fly.where'", "invalid attribute filter"});
 }

@@ -2,14 +2,16 @@
 // The cooperative allocation: every cell of value that the fleet can reach belongs to exactly one
 // working UAV's share, the shares balance, a lost UAV's share goes to the others, no UAV is given
 // a share out of its reach, the pull leads into the share, and all of it is seeded.
-#include <gtest/gtest.h>
+#include "deroa/planner/allocation.hpp"
 
 #include <algorithm>
 #include <map>
 #include <set>
 
-#include "deroa/planner/allocation.hpp"
+#include <gtest/gtest.h>
+
 #include "deroa/planner/planner.hpp"
+
 #include "planner_test_support.hpp"
 
 namespace deroa::planner {
@@ -74,7 +76,8 @@ TEST(Allocation, ALostUavsShareGoesToTheOthers) {
   EXPECT_EQ(a.shareValue(2), 0.0);
   for (const auto& [r, c] : lost_cells) {
     const int owner = a.owner({r, c});
-    EXPECT_TRUE(owner == 0 || owner == 1 || owner == 3) << "cell " << r << "," << c << ": " << owner;
+    EXPECT_TRUE(owner == 0 || owner == 1 || owner == 3)
+        << "cell " << r << "," << c << ": " << owner;
   }
 }
 

@@ -10,6 +10,7 @@
 #include "deroa/geometry/error.hpp"
 #include "deroa/planner/dmpc.hpp"
 #include "deroa/planner/planner.hpp"
+
 #include "planner_test_support.hpp"
 
 namespace deroa::planner {
@@ -110,17 +111,16 @@ TEST(PlannerAmslFootprint, MissionSummaryAndScenarioNameTheHeight) {
   EXPECT_NE(summary.find("footprint from 1500 m mean height above the ground (AMSL mission"),
             std::string::npos)
       << summary;
-  EXPECT_DOUBLE_EQ(
-      test::missionJsonOf(r)["scenario"]["footprint_mean_height_above_ground_m"],
-      1500.0);
+  EXPECT_DOUBLE_EQ(test::missionJsonOf(r)["scenario"]["footprint_mean_height_above_ground_m"],
+                   1500.0);
   EXPECT_DOUBLE_EQ(metricsToJson(r)["scenario"]["footprint_mean_height_above_ground_m"], 1500.0);
   MissionConfig agl = amslConfig(1500.0);
   agl.altitude_reference = AltitudeReference::Agl;
   const MissionResult ra = planMission(map, agl);
   EXPECT_NEAR(ra.footprint.semi_minor_m, r.footprint.semi_minor_m, 1e-9);  // same height
   EXPECT_EQ(summaryText(ra).find("footprint from"), std::string::npos);
-  EXPECT_FALSE(test::missionJsonOf(ra)["scenario"].contains(
-      "footprint_mean_height_above_ground_m"));
+  EXPECT_FALSE(
+      test::missionJsonOf(ra)["scenario"].contains("footprint_mean_height_above_ground_m"));
 }
 
 }  // namespace

@@ -110,11 +110,11 @@ TEST(PlannerConfig, TerrainFollowingDefaultsToAFifthOfTheAltitudeAndIsOffForAmsl
   EXPECT_DOUBLE_EQ(terrainFollowingM(parseMissionConfig(
                        "fleet: {altitude_m: 250, terrain_following_m: 0}\n", "m.yaml")),
                    0.0);
-  EXPECT_DOUBLE_EQ(terrainFollowingM(parseMissionConfig(
-                       "fleet: {altitude_m: 2500, altitude_reference: amsl, "
-                       "terrain_following_m: 30}\n",
-                       "m.yaml")),
-                   0.0);
+  EXPECT_DOUBLE_EQ(
+      terrainFollowingM(parseMissionConfig("fleet: {altitude_m: 2500, altitude_reference: amsl, "
+                                           "terrain_following_m: 30}\n",
+                                           "m.yaml")),
+      0.0);
   expectBad("fleet: {terrain_following_m: -1}\n", {"fleet.terrain_following_m", ">= 0"});
   expectBad("fleet: {terrain_following_m: high}\n", {"fleet.terrain_following_m", "number"});
 }
@@ -208,8 +208,9 @@ TEST(PlannerConfig, AKeyGivenTwiceNamesTheSecondAndTheFirstLine) {
             {"mission.yaml:2:1:", "key 'fleet' is given twice (first at line 1)"});
   expectBad("seed: 1\nfleet:\n  count: 2\n  speed_kmh: 80\n  count: 3\n",
             {"mission.yaml:5:3:", "key 'fleet.count' is given twice (first at line 3)"});
-  expectBad("faults:\n  scheduled:\n    - {uav: 1, at_min: 5, at_min: 6}\n",
-            {"mission.yaml:3:", "key 'faults.scheduled[0].at_min' is given twice (first at line 3)"});
+  expectBad(
+      "faults:\n  scheduled:\n    - {uav: 1, at_min: 5, at_min: 6}\n",
+      {"mission.yaml:3:", "key 'faults.scheduled[0].at_min' is given twice (first at line 3)"});
 }
 
 TEST(PlannerConfig, ValidateMissionChecksTheMap) {

@@ -12,8 +12,7 @@
 namespace deroa::planner {
 namespace {
 
-std::vector<std::vector<int>> framesOf(const MissionResult& r,
-                                       const PlanningMap& map,
+std::vector<std::vector<int>> framesOf(const MissionResult& r, const PlanningMap& map,
                                        const FootprintTables& tables) {
   std::vector<std::vector<int>> frames;
   for (const auto& u : r.uavs) {

@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: MIT
 // The planner's memory budget (mission.yaml `limits:`): estimates that grow with what
 // they claim to count, and refusals naming the key, the estimate and limits.max_memory_gb.
-#include <gtest/gtest.h>
+#include "deroa/planner/memory_budget.hpp"
 
 #include <string>
 
+#include <gtest/gtest.h>
+
 #include "deroa/geometry/error.hpp"
-#include "deroa/planner/memory_budget.hpp"
+
 #include "planner_test_support.hpp"
 
 namespace deroa::planner {
@@ -23,9 +25,8 @@ std::string refusal(const MissionConfig& c, const PlanningMap& map) {
 
 TEST(PlannerMemoryBudget, LimitsSectionIsReadAndChecked) {
   EXPECT_DOUBLE_EQ(parseMissionConfig("{}\n", "m.yaml").limits.max_memory_gb, 4.0);
-  EXPECT_DOUBLE_EQ(parseMissionConfig("limits: {max_memory_gb: 0.5}\n", "m.yaml")
-                       .limits.max_memory_gb,
-                   0.5);
+  EXPECT_DOUBLE_EQ(
+      parseMissionConfig("limits: {max_memory_gb: 0.5}\n", "m.yaml").limits.max_memory_gb, 0.5);
   for (const char* bad : {"limits: {max_memory_gb: 0}\n", "limits: {max_memory_gb: lots}\n",
                           "limits: {max_gb: 1}\n"}) {
     EXPECT_THROW(parseMissionConfig(bad, "m.yaml"), InputError) << bad;
@@ -44,8 +45,8 @@ TEST(PlannerMemoryBudget, HugePopulationIsRefusedBeforePlanningWithTheEstimate) 
     }
   }
   // The same population fits a budget raised above its estimate (≈ 155 GB).
-  EXPECT_NO_THROW(
-      validateConfig(parseMissionConfig(yaml + "limits: {max_memory_gb: 200}\n", "m.yaml"), "m.yaml"));
+  EXPECT_NO_THROW(validateConfig(
+      parseMissionConfig(yaml + "limits: {max_memory_gb: 200}\n", "m.yaml"), "m.yaml"));
   // The default population is far below the default budget.
   EXPECT_LT(optimizerMemoryBytes(MissionConfig{}), 1e6);
 }

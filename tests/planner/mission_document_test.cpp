@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: MIT
 // The mission document has one owner: what it writes it reads back, and reading then writing
 // again gives the same bytes; a document made in process equals the one read from its files.
-#include <gtest/gtest.h>
+#include "deroa/planner/mission_document.hpp"
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "deroa/planner/mission_document.hpp"
 #include "deroa/planner/planner.hpp"
+
 #include "planner_test_support.hpp"
 
 namespace deroa::planner {
@@ -52,9 +53,8 @@ TEST(MissionDocument, ReadingWhatItWroteAndWritingAgainGivesTheSameBytes) {
     }
     const auto files = missionFiles(made);
     ASSERT_EQ(files.size(), 2U);
-    const MissionDocument read = readMissionDocument(json::parse(files[0].second),
-                                                     json::parse(files[1].second), nullptr,
-                                                     "folder");
+    const MissionDocument read = readMissionDocument(
+        json::parse(files[0].second), json::parse(files[1].second), nullptr, "folder");
     EXPECT_EQ(missionFiles(read), files);
     // Field by field, what was made in process is what the files say.
     ASSERT_EQ(read.uavs.size(), made.uavs.size());

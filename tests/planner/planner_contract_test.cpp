@@ -10,8 +10,8 @@
 
 #include "deroa/geometry/error.hpp"
 #include "deroa/planner/lawnmower_planner.hpp"
-#include "deroa/planner/planner_registry.hpp"
 #include "deroa/planner/planner.hpp"
+#include "deroa/planner/planner_registry.hpp"
 #include "deroa/planner/trajectory.hpp"
 
 #include "planner_test_support.hpp"
@@ -94,8 +94,7 @@ TEST_P(PlannerContract, SameSeedSameResult) {
   const MissionResult a = planMission(map, cfg);
   const MissionResult b = planMission(map, cfg);
   EXPECT_EQ(test::missionJsonOf(a).dump(), test::missionJsonOf(b).dump());
-  EXPECT_EQ(test::missionJsonOf(a)["scenario"].value("planner", std::string("deroa")),
-            GetParam());
+  EXPECT_EQ(test::missionJsonOf(a)["scenario"].value("planner", std::string("deroa")), GetParam());
 }
 
 TEST_P(PlannerContract, CoversSomethingAndLookaheadPlannersFlyTheWholeMission) {
@@ -112,9 +111,7 @@ TEST_P(PlannerContract, CoversSomethingAndLookaheadPlannersFlyTheWholeMission) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllPlanners,
-                         PlannerContract,
-                         ::testing::ValuesIn(plannerNames()),
+INSTANTIATE_TEST_SUITE_P(AllPlanners, PlannerContract, ::testing::ValuesIn(plannerNames()),
                          [](const ::testing::TestParamInfo<std::string>& param_info) {
                            std::string name = param_info.param;
                            std::replace(name.begin(), name.end(), '-', '_');
@@ -132,11 +129,10 @@ TEST(PlannerBaselines, PsoSpendsTheSameFitnessCallsAsDe) {
   const MissionResult de = planMission(map, cfg);
   cfg.planner.kind = "pso";
   const MissionResult pso = planMission(map, cfg);
-  const std::int64_t per_cycle = static_cast<std::int64_t>(cfg.planner.de.population) * (cfg.planner.de.generations + 1);
-  EXPECT_EQ(de.metrics.timing.reward_evaluations,
-            per_cycle * de.metrics.timing.planning_calls);
-  EXPECT_EQ(pso.metrics.timing.reward_evaluations,
-            per_cycle * pso.metrics.timing.planning_calls);
+  const std::int64_t per_cycle =
+      static_cast<std::int64_t>(cfg.planner.de.population) * (cfg.planner.de.generations + 1);
+  EXPECT_EQ(de.metrics.timing.reward_evaluations, per_cycle * de.metrics.timing.planning_calls);
+  EXPECT_EQ(pso.metrics.timing.reward_evaluations, per_cycle * pso.metrics.timing.planning_calls);
   EXPECT_EQ(plannerJson(cfg)["fitness_calls_per_cycle"], per_cycle);
 }
 

@@ -31,12 +31,8 @@ inline geometry::GridSpec makeSpec(int rows, int cols, double cell_size = 1000.0
 /// A map with `blobs` Gaussian hills of probability (peaks up to ~0.95) and, when
 /// `obstacle_boxes` > 0, that many rectangular no-fly boxes (mask cells + a polygon lying
 /// strictly inside those cells).
-inline PlanningMap randomMap(int rows,
-                             int cols,
-                             std::uint64_t seed,
-                             int blobs = 5,
-                             int obstacle_boxes = 0,
-                             double cell_size = 1000.0) {
+inline PlanningMap randomMap(int rows, int cols, std::uint64_t seed, int blobs = 5,
+                             int obstacle_boxes = 0, double cell_size = 1000.0) {
   const geometry::GridSpec spec = makeSpec(rows, cols, cell_size);
   PlanningMap map;
   map.prior = geometry::Raster<float>(spec, 0.02F);

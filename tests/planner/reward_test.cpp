@@ -22,12 +22,9 @@ TimedPath held(const TimedPath& p) {
 
 /// Naive reference of RewardEvaluator::evaluate: full footprints and std::set instead of
 /// leading edges and epoch stamps; pathMinDistance instead of the cursor walk.
-RewardBreakdown naiveReward(const WorldModel& world,
-                            const FootprintTables& tables,
-                            const RewardParams& rp,
-                            const Pose& start,
-                            const std::vector<Turn>& plan,
-                            const std::vector<NeighbourPlan>& nbrs,
+RewardBreakdown naiveReward(const WorldModel& world, const FootprintTables& tables,
+                            const RewardParams& rp, const Pose& start,
+                            const std::vector<Turn>& plan, const std::vector<NeighbourPlan>& nbrs,
                             const std::vector<std::vector<Pose>>& planned_poses,
                             bool others_working) {
   const auto& spec = world.spec();
@@ -183,7 +180,8 @@ TEST(PlannerReward, FastPathEqualsNaiveReferenceOnRandomInputs) {
       for (int k = 0; k < 30; ++k) {
         const auto plan = randomPlan(rng, rp.horizon);
         const RewardBreakdown fast = ev.evaluate(plan.data());
-        const RewardBreakdown ref = naiveReward(world, tables, rp, start, plan, nbrs, planned, others);
+        const RewardBreakdown ref =
+            naiveReward(world, tables, rp, start, plan, nbrs, planned, others);
         ASSERT_EQ(fast.feasible, ref.feasible) << "seed " << seed << " call " << call;
         ASSERT_EQ(fast.steps, ref.steps);
         ASSERT_EQ(fast.turns, ref.turns);
@@ -228,15 +226,18 @@ TEST(PlannerReward, PrefixMemoGivesBitIdenticalResults) {
       start.heading = uniformIndex(rng, 8);
       NeighbourPlan n;
       const auto xy = geometry::cellCenter(world.spec(), start.cell);
-      n.path = {{start.time_s, xy.x() + 3000.0, xy.y()}, {start.time_s + 300.0, xy.x(), xy.y() + 3000.0}};
+      n.path = {{start.time_s, xy.x() + 3000.0, xy.y()},
+                {start.time_s + 300.0, xy.x(), xy.y() + 3000.0}};
       const std::vector<const NeighbourPlan*> nbrs{&n};
       memo.begin(start, nbrs, true);
       reference.begin(start, nbrs, true);
       std::vector<std::vector<Turn>> plans{randomPlan(rng, rp.horizon)};
       for (int k = 0; k < 200; ++k) {
-        std::vector<Turn> p = plans[static_cast<std::size_t>(uniformIndex(rng, static_cast<int>(plans.size())))];
+        std::vector<Turn> p =
+            plans[static_cast<std::size_t>(uniformIndex(rng, static_cast<int>(plans.size())))];
         const int from = uniformIndex(rng, rp.horizon);  // keep a prefix, redraw the rest
-        for (int j = from; j < rp.horizon; ++j) p[static_cast<std::size_t>(j)] = uniformIndex(rng, 3) - 1;
+        for (int j = from; j < rp.horizon; ++j)
+          p[static_cast<std::size_t>(j)] = uniformIndex(rng, 3) - 1;
         plans.push_back(p);
         const RewardBreakdown a = memo.evaluate(p.data());
         const RewardBreakdown b = reference.evaluate(p.data());

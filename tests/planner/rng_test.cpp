@@ -50,8 +50,14 @@ TEST(PlannerRng, Uniform01InUnitIntervalWithMeanHalf) {
 // Rng is MT19937-64 written out: the same numbers as std::mt19937_64 for any seed, through
 // several state refreshes, and the standard's check value (the 10 000th draw of seed 5489).
 TEST(PlannerRng, EngineIsStdMt19937_64) {
-  const std::uint64_t seeds[] = {0, 1, 5489, 42, 0x9E3779B97F4A7C15ULL, ~0ULL,
-                                 mixSeed(1, kUavStreamBase), mixSeed(7, kSensorStream)};
+  const std::uint64_t seeds[] = {0,
+                                 1,
+                                 5489,
+                                 42,
+                                 0x9E3779B97F4A7C15ULL,
+                                 ~0ULL,
+                                 mixSeed(1, kUavStreamBase),
+                                 mixSeed(7, kSensorStream)};
   for (const std::uint64_t seed : seeds) {
     Rng ours(seed);
     std::mt19937_64 reference(seed);

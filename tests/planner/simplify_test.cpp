@@ -1,19 +1,18 @@
 // SPDX-License-Identifier: MIT
 #include "deroa/planner/simplify.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <limits>
 #include <random>
+
+#include <gtest/gtest.h>
 
 #include "planner_test_support.hpp"
 
 namespace deroa::planner {
 namespace {
 
-std::vector<TrackPoint> trackFrom(const geometry::GridSpec& spec,
-                                  Pose p,
+std::vector<TrackPoint> trackFrom(const geometry::GridSpec& spec, Pose p,
                                   const std::vector<Turn>& turns) {
   std::vector<TrackPoint> t{{p.cell, p.heading, p.time_s, geometry::cellCenter(spec, p.cell)}};
   for (Turn turn : turns) {
@@ -147,7 +146,8 @@ TEST(PlannerSimplify, GroundUnderLegsMatchesDenseSampling) {
 // Terrain following
 
 /// A smooth random DEM whose 8-neighbour cells differ by at most `max_step` [m].
-geometry::Raster<float> gentleDem(const geometry::GridSpec& spec, double max_step, std::mt19937_64& rng) {
+geometry::Raster<float> gentleDem(const geometry::GridSpec& spec, double max_step,
+                                  std::mt19937_64& rng) {
   std::uniform_real_distribution<double> phase(0.0, 6.3), freq(0.05, 0.6);
   const double fr1 = freq(rng), fc1 = freq(rng), fr2 = freq(rng), fc2 = freq(rng);
   const double p1 = phase(rng), p2 = phase(rng);
@@ -256,7 +256,8 @@ double passedGroundSpread(const geometry::Raster<float>& dem, const Eigen::Vecto
       double t0 = 0.0, t1 = 1.0;
       for (int axis = 0; axis < 2; ++axis) {
         const double d = b[axis] - a[axis];
-        const double lo_edge = centre[axis] - spec.cell_size / 2, hi_edge = centre[axis] + spec.cell_size / 2;
+        const double lo_edge = centre[axis] - spec.cell_size / 2,
+                     hi_edge = centre[axis] + spec.cell_size / 2;
         if (d == 0.0) {
           if (a[axis] < lo_edge || a[axis] > hi_edge) t1 = -1.0;
           continue;

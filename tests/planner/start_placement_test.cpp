@@ -1,16 +1,16 @@
 // SPDX-License-Identifier: MIT
 // Start placement: automatic starts can fly away; explicit starts without a first step are
 // refused naming fleet.starts[i]; a UAV boxed in later is allowed.
+#include <set>
 #include <string>
 
 #include <gtest/gtest.h>
-
-#include <set>
 
 #include "deroa/geometry/error.hpp"
 #include "deroa/planner/dmpc.hpp"
 #include "deroa/planner/kinematics.hpp"
 #include "deroa/planner/planner.hpp"
+
 #include "planner_test_support.hpp"
 
 namespace deroa::planner {
@@ -139,8 +139,9 @@ TEST(PlannerStartPlacement, StartsOnTheTopRowHeadingNorthAreNotChosen) {
 }
 
 TEST(PlannerStartPlacement, PackedFleetBehindAWallTakesItsFirstSteps) {
-  // 12 UAVs packed d_1 apart south of a block around the centre: without the free-run rule the front row
-  // faced the block and every row behind was held by the row in front (13 of 20 never moved).
+  // 12 UAVs packed d_1 apart south of a block around the centre: without the free-run rule the
+  // front row faced the block and every row behind was held by the row in front (13 of 20 never
+  // moved).
   PlanningMap map = openMap(30, 30);
   block(map, 9, 15, 9, 18);
   for (const std::string kind : {"deroa", "greedy"}) {
@@ -179,7 +180,8 @@ TEST(PlannerStartPlacement, SeveralBasesEachSendTheirUavs) {
   for (int i = 0; i < c.uav_count; ++i) {
     const Eigen::Vector2d base = c.bases[static_cast<std::size_t>(i % 2)];
     const Eigen::Vector2d other = c.bases[static_cast<std::size_t>(1 - i % 2)];
-    const Eigen::Vector2d at = geometry::cellCenter(spec, setup.starts[static_cast<std::size_t>(i)]);
+    const Eigen::Vector2d at =
+        geometry::cellCenter(spec, setup.starts[static_cast<std::size_t>(i)]);
     EXPECT_LT((at - base).norm(), (at - other).norm()) << "UAV " << i + 1 << " not from its base";
   }
   EXPECT_EQ(setup.start_note, "");

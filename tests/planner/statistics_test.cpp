@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
+#include "deroa/planner/statistics.hpp"
+
 #include <cmath>
 
 #include <gtest/gtest.h>
-
-#include "deroa/planner/statistics.hpp"
 
 namespace deroa::planner {
 namespace {

@@ -73,7 +73,8 @@ TEST(PlannerTrajectory, SegmentEndDistanceIsTheWalksEndDistanceBitForBit) {
   Rng rng(17);
   for (int trial = 0; trial < 2000; ++trial) {
     const TimedPath b = randomPath(rng, 100 * uniform01(rng), 1 + uniformIndex(rng, 8));
-    const TimedPoint& knot = b[static_cast<std::size_t>(uniformIndex(rng, static_cast<int>(b.size())))];
+    const TimedPoint& knot =
+        b[static_cast<std::size_t>(uniformIndex(rng, static_cast<int>(b.size())))];
     const double ta = trial % 3 == 0 ? knot.t - 20 * uniform01(rng) : 400 * uniform01(rng);
     const double tb = trial % 4 == 0 ? knot.t : ta + 1 + 80 * uniform01(rng);
     const TimedPoint a0{ta, 5000 * uniform01(rng), 5000 * uniform01(rng)};

@@ -2,10 +2,10 @@
 // Running the built `deroa` binary from the CLI tests.
 #pragma once
 
-#include <gtest/gtest.h>
-
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "test_support.hpp"
 
@@ -18,8 +18,8 @@ inline RunResult deroa(const TempDir& scratch, const std::vector<std::string>& a
 }
 
 inline std::string describe(const RunResult& r) {
-  return "exit " + std::to_string(r.exit_code) + "\n--- stdout ---\n" + r.out +
-         "--- stderr ---\n" + r.err;
+  return "exit " + std::to_string(r.exit_code) + "\n--- stdout ---\n" + r.out + "--- stderr ---\n" +
+         r.err;
 }
 
 /// The error policy (STYLE.md §9): exit 1, exactly one stderr line "deroa: error: ..." that

@@ -3,17 +3,17 @@
 // test.
 #pragma once
 
-#include <cpl_conv.h>
-#include <cpl_error.h>
-#include <gdal.h>
-#include <ogr_srs_api.h>
-
 #include <array>
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <cpl_conv.h>
+#include <cpl_error.h>
+#include <gdal.h>
+#include <ogr_srs_api.h>
 
 namespace deroa::test {
 
@@ -109,8 +109,8 @@ inline std::optional<TiffInfo> readTiff(const std::filesystem::path& path) {
     const char* d = GDALGetDescription(band);
     info.descriptions.emplace_back(d != nullptr ? d : "");
     std::vector<float> values(static_cast<std::size_t>(info.rows) * info.cols);
-    if (GDALRasterIO(band, GF_Read, 0, 0, info.cols, info.rows, values.data(), info.cols,
-                     info.rows, GDT_Float32, 0, 0) != CE_None) {
+    if (GDALRasterIO(band, GF_Read, 0, 0, info.cols, info.rows, values.data(), info.cols, info.rows,
+                     GDT_Float32, 0, 0) != CE_None) {
       GDALClose(ds);
       return std::nullopt;
     }

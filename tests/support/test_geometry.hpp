@@ -3,13 +3,13 @@
 // box, even-odd point-in-polygon, and point–segment distance.
 #pragma once
 
-#include <Eigen/Core>
-
 #include <algorithm>
 #include <cmath>
 #include <optional>
 #include <utility>
 #include <vector>
+
+#include <Eigen/Core>
 
 namespace deroa::test {
 
@@ -17,8 +17,7 @@ namespace deroa::test {
 /// [xmin, xmax] × [ymin, ymax], or nullopt when they do not meet.
 inline std::optional<std::pair<double, double>> clipSegment(const Eigen::Vector2d& p,
                                                             const Eigen::Vector2d& q, double xmin,
-                                                            double xmax, double ymin,
-                                                            double ymax) {
+                                                            double xmax, double ymin, double ymax) {
   double t0 = 0.0, t1 = 1.0;
   const double dx = q.x() - p.x(), dy = q.y() - p.y();
   const double pk[4] = {-dx, dx, -dy, dy};

@@ -4,13 +4,6 @@
 // stdout and stderr captured separately.
 #pragma once
 
-#include <gtest/gtest.h>
-#include <sys/resource.h>
-#include <sys/types.h>
-#include <sys/wait.h>
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <atomic>
 #include <cstdint>
 #include <filesystem>
@@ -20,6 +13,13 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace deroa::test {
 
@@ -32,15 +32,13 @@ class TempDir {
   TempDir() {
     static std::atomic<int> counter{0};
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = info != nullptr
-                           ? std::string(info->test_suite_name()) + "." + info->name()
-                           : std::string("deroa");
+    std::string name = info != nullptr ? std::string(info->test_suite_name()) + "." + info->name()
+                                       : std::string("deroa");
     for (char& ch : name) {
       if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '_')) ch = '_';
     }
     path_ = fs::path(::testing::TempDir()) /
-            ("deroa-" + name + "-" + std::to_string(::getpid()) + "-" +
-             std::to_string(counter++));
+            ("deroa-" + name + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
     std::error_code ec;
     fs::remove_all(path_, ec);
     fs::create_directories(path_);
@@ -108,7 +106,7 @@ struct RunResult {
 
 /// How runCommand starts the child.
 struct RunOptions {
-  std::optional<fs::path> cwd;              ///< working folder of the child (default: ours)
+  std::optional<fs::path> cwd;  ///< working folder of the child (default: ours)
   /// RLIMIT_FSIZE [bytes]: a write beyond it raises SIGXFSZ, which the child must ignore itself
   /// (deroa does) to see EFBIG instead of being killed.
   std::optional<rlim_t> file_size_limit;

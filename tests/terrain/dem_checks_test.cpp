@@ -2,14 +2,15 @@
 // What map build makes of implausible DEMs: values outside Earth's range of elevations are
 // refused whichever product reads the DEM, single-cell spikes are a note, a grid larger than
 // the DEM counts its cells outside apart from the DEM's voids.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <functional>
+
+#include <gtest/gtest.h>
 
 #include "deroa/geometry/error.hpp"
 #include "deroa/mapbuild/config.hpp"
 #include "deroa/mapbuild/map_builder.hpp"
+
 #include "test_gdal.hpp"
 #include "test_support.hpp"
 
@@ -26,7 +27,8 @@ void writeDem(const fs::path& path, int n, double cell_m,
   for (int r = 0; r < n; ++r) {
     for (int c = 0; c < n; ++c) {
       const double x = (c - n / 2.0) / (n / 2.0);
-      v[static_cast<std::size_t>(r * n + c)] = static_cast<float>(1000.0 + 400.0 * x * x + 20.0 * std::sin(r / 6.0));
+      v[static_cast<std::size_t>(r * n + c)] =
+          static_cast<float>(1000.0 + 400.0 * x * x + 20.0 * std::sin(r / 6.0));
     }
   }
   if (edit) edit(v);
@@ -35,10 +37,11 @@ void writeDem(const fs::path& path, int n, double cell_m,
 }
 
 BuiltMap build(const test::TempDir& dir, const std::string& region, const std::string& more = "") {
-  test::writeFile(dir / "region.yaml", "region:\n  crs: EPSG:32631\n  " + region +
-                                           "\nlayers:\n  dem: {path: dem.tif}\n"
-                                           "weights: {road: 0, flatness: 1, shelter: 0, vegetation: 0}\n" +
-                                           more);
+  test::writeFile(dir / "region.yaml",
+                  "region:\n  crs: EPSG:32631\n  " + region +
+                      "\nlayers:\n  dem: {path: dem.tif}\n"
+                      "weights: {road: 0, flatness: 1, shelter: 0, vegetation: 0}\n" +
+                      more);
   return buildMap(loadRegionConfig(dir / "region.yaml"));
 }
 
@@ -62,12 +65,13 @@ std::string notesOf(const BuiltMap& built) {
 TEST(DemChecks, ValuesOutsideEarthsRangeAreRefusedWithTheirCountAndTheFirstPlace) {
   const test::TempDir dir;
   writeDem(dir / "dem.tif", 100, 30.0, [](std::vector<float>& v) {
-    v[10 * 100 + 20] = 1e30F;   // centre x 400615, y 4699685: map row 3, col 6
+    v[10 * 100 + 20] = 1e30F;  // centre x 400615, y 4699685: map row 3, col 6
     v[50 * 100 + 50] = -1000.0F;
   });
   for (const char* terrain : {"", "terrain: false\n"}) {  // the slope reads it either way
     const std::string e = errorOf([&] { build(dir, kRegion3km, terrain); });
-    EXPECT_NE(e.find((dir / "dem.tif").string() + ": 2 cell(s) inside the region hold values "
+    EXPECT_NE(e.find((dir / "dem.tif").string() +
+                     ": 2 cell(s) inside the region hold values "
                      "outside the range of Earth's surface (-500 to 9000 m); the first, 1e+30 m, "
                      "at x 400615, y 4699685 (map row 3, col 6)"),
               std::string::npos)
@@ -100,8 +104,8 @@ TEST(DemChecks, ASingleCellSpikeIsANoteWithItsPlaceAndALowerBumpIsNot) {
 TEST(DemChecks, A500MetreHillOnKilometreCellsIsNoSpike) {
   const test::TempDir dir;
   writeDem(dir / "dem.tif", 20, 1000.0, [](std::vector<float>& v) { v[10 * 20 + 10] += 500.0F; });
-  const BuiltMap built = build(dir, "extent: [400000, 4680000, 420000, 4700000]\n  cell_size_m: 1000",
-                               "terrain: false\n");
+  const BuiltMap built = build(
+      dir, "extent: [400000, 4680000, 420000, 4700000]\n  cell_size_m: 1000", "terrain: false\n");
   EXPECT_EQ(notesOf(built).find("stand more than"), std::string::npos) << notesOf(built);
   EXPECT_EQ(built.bundle.manifest["parameters"]["elevation"]["single_cell_spikes"], 0);
 }
@@ -111,12 +115,14 @@ TEST(DemChecks, A500MetreHillOnKilometreCellsIsNoSpike) {
 TEST(DemChecks, AGridGrownPastTheDemSaysSoAndCountsThoseCellsAsOutsideNotVoids) {
   const test::TempDir dir;
   std::vector<float> v(80);
-  for (int i = 0; i < 80; ++i) v[static_cast<std::size_t>(i)] = 1000.0F + 5.0F * static_cast<float>(i % 8 + i / 8);
+  for (int i = 0; i < 80; ++i)
+    v[static_cast<std::size_t>(i)] = 1000.0F + 5.0F * static_cast<float>(i % 8 + i / 8);
   test::writeFloatTiff(dir / "dem.tif", 10, 8, {400000.0, 100.0, 0.0, 4700000.0, 0.0, -100.0},
                        test::epsgWkt(32631), {v}, -9999.0);
-  test::writeFile(dir / "region.yaml", "region:\n  extent_of: dem\n  cell_size_m: 250\n"
-                                       "layers:\n  dem: {path: dem.tif}\n"
-                                       "weights: {road: 0, flatness: 1, shelter: 0, vegetation: 0}\n");
+  test::writeFile(dir / "region.yaml",
+                  "region:\n  extent_of: dem\n  cell_size_m: 250\n"
+                  "layers:\n  dem: {path: dem.tif}\n"
+                  "weights: {road: 0, flatness: 1, shelter: 0, vegetation: 0}\n");
   const BuiltMap built = buildMap(loadRegionConfig(dir / "region.yaml"));
   const std::string notes = notesOf(built);
   EXPECT_NE(notes.find("region: the extent of dem.tif (extent_of: dem) is not a whole number of "
@@ -124,7 +130,9 @@ TEST(DemChecks, AGridGrownPastTheDemSaysSoAndCountsThoseCellsAsOutsideNotVoids) 
                        "past the layer"),
             std::string::npos)
       << notes;
-  EXPECT_NE(notes.find("flatness: 4 cells outside dem.tif (the grid reaches past it)"), std::string::npos) << notes;
+  EXPECT_NE(notes.find("flatness: 4 cells outside dem.tif (the grid reaches past it)"),
+            std::string::npos)
+      << notes;
   EXPECT_EQ(notes.find("voids"), std::string::npos) << notes;
   const auto& flatness = built.bundle.manifest["parameters"]["flatness"];
   EXPECT_EQ(flatness["cells_outside_layer_set_to_0"], 4);
@@ -138,8 +146,8 @@ TEST(DemChecks, VoidsInsideTheDemAndCellsOutsideItAreCountedApart) {
       for (int c = 40; c < 60; ++c) v[static_cast<std::size_t>(r * 100 + c)] = -9999.0F;
     }
   });
-  const BuiltMap built = build(dir, "extent: [399000, 4697000, 403000, 4700000]\n  cell_size_m: 100",
-                               "terrain: false\n");
+  const BuiltMap built = build(
+      dir, "extent: [399000, 4697000, 403000, 4700000]\n  cell_size_m: 100", "terrain: false\n");
   const auto& elevation = built.bundle.manifest["parameters"]["elevation"];
   // The 1 km west of the DEM: 10 columns, of which the warp may fill the one touching the DEM.
   const long outside = elevation["cells_outside_dem"].get<long>();

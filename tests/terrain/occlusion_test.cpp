@@ -1,17 +1,18 @@
 // SPDX-License-Identifier: MIT
 // Terrain occlusion in the planner: the visibility cache, flat terrain changes nothing, and on a
 // real DEM coverage with occlusion never exceeds coverage without it for the same plan.
-#include <gtest/gtest.h>
-
 #include <chrono>
 #include <cmath>
 #include <map>
 #include <random>
 
+#include <gtest/gtest.h>
+
 #include "deroa/mapbuild/layer_reader.hpp"
 #include "deroa/planner/metrics.hpp"
 #include "deroa/planner/planner.hpp"
 #include "deroa/planner/visibility.hpp"
+
 #include "terrain_visibility.hpp"
 #include "test_support.hpp"
 
@@ -49,7 +50,8 @@ TEST(OcclusionCache, AsksEachPairOnceAndAnswersLikeItsSource) {
       ASSERT_EQ(cache.visible(u, t), plain.visible(u, t));
     } else {  // the footprint loops' way: one view per UAV cell, memo index given
       VisibilityCache::From sight = cache.from(u);
-      ASSERT_EQ(sight.visible(t, cache.memoIndex(t.row - u.row, t.col - u.col)), plain.visible(u, t));
+      ASSERT_EQ(sight.visible(t, cache.memoIndex(t.row - u.row, t.col - u.col)),
+                plain.visible(u, t));
       ASSERT_EQ(sight.visible(t), plain.visible(u, t));
     }
   }
@@ -146,8 +148,8 @@ TEST(OcclusionPlanner, FlatTerrainChangesNothing) {
   tspec.rows = tspec.cols = 120;
   auto terrain = std::make_shared<const geometry::TerrainModel>(
       geometry::TerrainModel::build(Raster<float>(tspec, 700.0F), {}, 1LL << 30, "flat"));
-  map.line_of_sight = std::make_shared<cli::TerrainLineOfSight>(terrain, spec, map.elevation,
-                                                                cfg.altitude_m, cfg.altitude_reference);
+  map.line_of_sight = std::make_shared<cli::TerrainLineOfSight>(
+      terrain, spec, map.elevation, cfg.altitude_m, cfg.altitude_reference);
   const MissionResult occluded = planMission(map, cfg);
   EXPECT_TRUE(occluded.metrics.occlusion_modelled);
   EXPECT_FALSE(plain.metrics.occlusion_modelled);
@@ -188,8 +190,8 @@ TEST(OcclusionRealDem, CoverageWithOcclusionIsNeverAboveWithoutForTheSamePlan) {
   for (const double altitude : {120.0, 400.0}) {
     MissionConfig cfg = smallMission(3, 30, altitude);
     cfg.bases = {Eigen::Vector2d(380500, 4707000)};
-    const auto los = std::make_shared<cli::TerrainLineOfSight>(terrain, spec, map.elevation,
-                                                               cfg.altitude_m, cfg.altitude_reference);
+    const auto los = std::make_shared<cli::TerrainLineOfSight>(
+        terrain, spec, map.elevation, cfg.altitude_m, cfg.altitude_reference);
     // The same plan (no occlusion while planning), replayed with and without line of sight.
     const MissionResult plain = planMission(map, cfg);
     const Replay seen_all = replay(plain, map, nullptr);
@@ -213,12 +215,14 @@ TEST(OcclusionRealDem, CoverageWithOcclusionIsNeverAboveWithoutForTheSamePlan) {
     EXPECT_GT(occluded.metrics.hidden_frame_cells, 0);
     std::cout << "[ info ] Andorra DEM, " << altitude << " m AGL: same plan covers "
               << seen_all.covered << " cells without occlusion, " << seen_visible.covered
-              << " visible; planned with occlusion: " << occluded.metrics.covered_cells << " visible of "
-              << own_all.covered << " in footprints, "
-              << 100.0 * occluded.metrics.hidden_frame_cells / std::max<std::int64_t>(1, occluded.metrics.frame_cells)
-              << " % of frame cells hidden; mission " << plain.metrics.timing.mission_ms << " ms vs "
-              << occluded.metrics.timing.mission_ms << " ms (" << occluded.metrics.visibility_rays
-              << " rays); terrain build " << build_ms << " ms, " << terrain->nodeCount() << " nodes\n";
+              << " visible; planned with occlusion: " << occluded.metrics.covered_cells
+              << " visible of " << own_all.covered << " in footprints, "
+              << 100.0 * occluded.metrics.hidden_frame_cells /
+                     std::max<std::int64_t>(1, occluded.metrics.frame_cells)
+              << " % of frame cells hidden; mission " << plain.metrics.timing.mission_ms
+              << " ms vs " << occluded.metrics.timing.mission_ms << " ms ("
+              << occluded.metrics.visibility_rays << " rays); terrain build " << build_ms << " ms, "
+              << terrain->nodeCount() << " nodes\n";
   }
 }
 

@@ -1,17 +1,18 @@
 // SPDX-License-Identifier: MIT
 // The terrain model in the map bundle: region.yaml `terrain:`, map build, manifest, round trip,
 // bad input.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <fstream>
 #include <random>
+
+#include <gtest/gtest.h>
 
 #include "deroa/geometry/error.hpp"
 #include "deroa/mapbuild/bundle.hpp"
 #include "deroa/mapbuild/config.hpp"
 #include "deroa/mapbuild/map_builder.hpp"
 #include "deroa/mapbuild/terrain_build.hpp"
+
 #include "test_gdal.hpp"
 #include "test_support.hpp"
 
@@ -28,7 +29,8 @@ void writeDem(const fs::path& path, bool with_crs = true, bool all_nodata = fals
     for (int c = 0; c < n; ++c) {
       const double x = (c - 50) / 50.0;
       v[static_cast<std::size_t>(r * n + c)] =
-          all_nodata ? -9999.0F : static_cast<float>(1000.0 + 400.0 * x * x + 20.0 * std::sin(r / 6.0));
+          all_nodata ? -9999.0F
+                     : static_cast<float>(1000.0 + 400.0 * x * x + 20.0 * std::sin(r / 6.0));
     }
   }
   test::writeFloatTiff(path, n, n, {400000.0, 30.0, 0.0, 4700000.0, 0.0, -30.0},
@@ -38,11 +40,12 @@ void writeDem(const fs::path& path, bool with_crs = true, bool all_nodata = fals
 
 fs::path writeRegion(const fs::path& dir, const std::string& terrain_yaml) {
   const fs::path yaml = dir / "region.yaml";
-  test::writeFile(yaml, "region:\n  crs: EPSG:32631\n  extent: [400000, 4697000, 403000, 4700000]\n"
-                        "  cell_size_m: 100\n"
-                        "layers:\n  dem: {path: dem.tif}\n"
-                        "weights: {road: 0, flatness: 1, shelter: 0, vegetation: 0}\n" +
-                            terrain_yaml);
+  test::writeFile(yaml,
+                  "region:\n  crs: EPSG:32631\n  extent: [400000, 4697000, 403000, 4700000]\n"
+                  "  cell_size_m: 100\n"
+                  "layers:\n  dem: {path: dem.tif}\n"
+                  "weights: {road: 0, flatness: 1, shelter: 0, vegetation: 0}\n" +
+                      terrain_yaml);
   return yaml;
 }
 
@@ -58,7 +61,8 @@ std::string errorOf(const std::function<void()>& f) {
 TEST(TerrainBundle, MapBuildWritesTerrainAndElevationAndTheBundleRoundTrips) {
   const test::TempDir dir;
   writeDem(dir.path() / "dem.tif");
-  const RegionConfig cfg = loadRegionConfig(writeRegion(dir.path(), "terrain: {resolution_m: 30}\n"));
+  const RegionConfig cfg =
+      loadRegionConfig(writeRegion(dir.path(), "terrain: {resolution_m: 30}\n"));
   const BuiltMap built = buildMap(cfg);
   ASSERT_TRUE(built.bundle.terrain);
   ASSERT_TRUE(built.bundle.layers.contains(kElevationBand));
@@ -80,14 +84,16 @@ TEST(TerrainBundle, MapBuildWritesTerrainAndElevationAndTheBundleRoundTrips) {
   EXPECT_EQ(t["sha256"].get<std::string>().size(), 64U);
   EXPECT_EQ(t["extent"][0].get<double>(), 400000.0);
 
-  const geometry::TerrainModel model = readBundleTerrain(out, back.manifest, back.layers.spec().crs_wkt);
+  const geometry::TerrainModel model =
+      readBundleTerrain(out, back.manifest, back.layers.spec().crs_wkt);
   EXPECT_EQ(model.nodeCount(), built.bundle.terrain->nodeCount());
   std::mt19937_64 rng(11);
   int hidden = 0;
   for (int k = 0; k < 1000; ++k) {
-    const Eigen::Vector3d eye(test::uniform(rng, 400000, 403000), test::uniform(rng, 4697000, 4700000),
-                              test::uniform(rng, 1000, 1500));
-    const Eigen::Vector2d g(test::uniform(rng, 400000, 403000), test::uniform(rng, 4697000, 4700000));
+    const Eigen::Vector3d eye(test::uniform(rng, 400000, 403000),
+                              test::uniform(rng, 4697000, 4700000), test::uniform(rng, 1000, 1500));
+    const Eigen::Vector2d g(test::uniform(rng, 400000, 403000),
+                            test::uniform(rng, 4697000, 4700000));
     const Eigen::Vector3d ground(g.x(), g.y(), *model.surfaceHeight(g));
     const bool v = model.isVisible(eye, ground);
     hidden += v ? 0 : 1;
@@ -122,7 +128,8 @@ TEST(TerrainBundle, ElevationBandNeverUnderstatesTheGround) {
     for (int c = 0; c < n; ++c) {
       const float z = v[static_cast<std::size_t>(r * n + c)];
       if (z == -9999.0F) continue;
-      const auto cell = geometry::cellAt(spec, {400000.0 + 30.0 * (c + 0.5), 4700000.0 - 30.0 * (r + 0.5)});
+      const auto cell =
+          geometry::cellAt(spec, {400000.0 + 30.0 * (c + 0.5), 4700000.0 - 30.0 * (r + 0.5)});
       ASSERT_TRUE(cell);
       ASSERT_GE(band(*cell), z) << "pixel " << r << ", " << c;
       highest = std::max(highest, double(z));
@@ -149,8 +156,9 @@ TEST(TerrainBundle, TerrainFalseBuildsNoModelButKeepsTheElevationBand) {
 TEST(TerrainBundle, BuildingsAreExtrudedFromTheirHeightAttribute) {
   const test::TempDir dir;
   writeDem(dir.path() / "dem.tif");
-  test::writeFile(dir.path() / "buildings.geojson",
-                  R"({"type": "FeatureCollection", "crs": {"type": "name", "properties": {"name": "EPSG:32631"}},
+  test::writeFile(
+      dir.path() / "buildings.geojson",
+      R"({"type": "FeatureCollection", "crs": {"type": "name", "properties": {"name": "EPSG:32631"}},
   "features": [{"type": "Feature", "properties": {"height": 150},
     "geometry": {"type": "Polygon", "coordinates": [[[401000, 4698000], [401300, 4698000], [401300, 4698300], [401000, 4698300], [401000, 4698000]]]}}]})");
   const BuiltMap built = buildMap(loadRegionConfig(writeRegion(
@@ -167,31 +175,37 @@ TEST(TerrainBundle, BadInputIsAClearErrorNamingTheFileAndKey) {
   const test::TempDir dir;
   writeDem(dir.path() / "dem.tif");
   // resolution ≤ 0
-  std::string m = errorOf([&] { loadRegionConfig(writeRegion(dir.path(), "terrain: {resolution_m: 0}\n")); });
+  std::string m =
+      errorOf([&] { loadRegionConfig(writeRegion(dir.path(), "terrain: {resolution_m: 0}\n")); });
   EXPECT_NE(m.find("region.yaml"), std::string::npos) << m;
   EXPECT_NE(m.find("terrain.resolution_m"), std::string::npos) << m;
   // unknown key
   m = errorOf([&] { loadRegionConfig(writeRegion(dir.path(), "terrain: {voxel: 3}\n")); });
   EXPECT_NE(m.find("voxel"), std::string::npos) << m;
-  // so fine that the tree would exceed the memory budget: refused before building, with the estimate
+  // so fine that the tree would exceed the memory budget: refused before building, with the
+  // estimate
   m = errorOf([&] {
-    buildMap(loadRegionConfig(writeRegion(dir.path(), "terrain: {resolution_m: 0.5, max_memory_mb: 64}\n")));
+    buildMap(loadRegionConfig(
+        writeRegion(dir.path(), "terrain: {resolution_m: 0.5, max_memory_mb: 64}\n")));
   });
   EXPECT_NE(m.find("region.yaml"), std::string::npos) << m;
   EXPECT_NE(m.find("MiB"), std::string::npos) << m;
   EXPECT_NE(m.find("max_memory_mb"), std::string::npos) << m;
   // buildings without heights
-  test::writeFile(dir.path() / "nohight.geojson",
-                  R"({"type": "FeatureCollection", "crs": {"type": "name", "properties": {"name": "EPSG:32631"}},
+  test::writeFile(
+      dir.path() / "nohight.geojson",
+      R"({"type": "FeatureCollection", "crs": {"type": "name", "properties": {"name": "EPSG:32631"}},
   "features": [{"type": "Feature", "properties": {"height": null, "name": "x"},
     "geometry": {"type": "Polygon", "coordinates": [[[401000, 4698000], [401300, 4698000], [401300, 4698300], [401000, 4698000]]]}}]})");
   m = errorOf([&] {
-    buildMap(loadRegionConfig(writeRegion(dir.path(), "terrain: {buildings: {path: nohight.geojson}}\n")));
+    buildMap(loadRegionConfig(
+        writeRegion(dir.path(), "terrain: {buildings: {path: nohight.geojson}}\n")));
   });
   EXPECT_NE(m.find("nohight.geojson"), std::string::npos) << m;
   EXPECT_NE(m.find("height"), std::string::npos) << m;
   m = errorOf([&] {
-    buildMap(loadRegionConfig(writeRegion(dir.path(), "terrain: {buildings: {path: nohight.geojson, height_field: levels}}\n")));
+    buildMap(loadRegionConfig(writeRegion(
+        dir.path(), "terrain: {buildings: {path: nohight.geojson, height_field: levels}}\n")));
   });
   EXPECT_NE(m.find("levels"), std::string::npos) << m;
   // DEM without CRS, DEM with only nodata
@@ -242,7 +256,8 @@ TEST(TerrainBundle, ATerrainGeoreferenceOffTheGridIsRefused) {
   t["extent"][2] = t["extent"][2].get<double>() + 1e6;
   test::writeFile(out / "manifest.json", m.dump());
   const std::string e = errorOf([&] { readBundle(out); });
-  EXPECT_NE(e.find((out / "manifest.json").string() + ": its terrain model covers x 1400000 .. "
+  EXPECT_NE(e.find((out / "manifest.json").string() +
+                   ": its terrain model covers x 1400000 .. "
                    "1403000, y 4697000 .. 4700000, not the grid of layers.tif (x 400000 .. "
                    "403000, y 4697000 .. 4700000)"),
             std::string::npos)

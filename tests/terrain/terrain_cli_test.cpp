@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
 // End to end: map build writes terrain.bt, map info reports it, plan models occlusion; bad
 // terrain input fails cleanly (one stderr line naming the file, exit 1, no output).
-#include <gtest/gtest.h>
-
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <fstream>
+
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "test_cli.hpp"
@@ -22,7 +22,8 @@ void writeValleyDem(const fs::path& path) {
   for (int r = 0; r < n; ++r) {
     for (int c = 0; c < n; ++c) {
       const double x = (c - 50) / 50.0;
-      v[static_cast<std::size_t>(r * n + c)] = static_cast<float>(1000.0 + 600.0 * x * x + 60.0 * std::sin(c / 3.0));
+      v[static_cast<std::size_t>(r * n + c)] =
+          static_cast<float>(1000.0 + 600.0 * x * x + 60.0 * std::sin(c / 3.0));
     }
   }
   writeFloatTiff(path, n, n, {400000.0, 30.0, 0.0, 4700000.0, 0.0, -30.0}, epsgWkt(32631), {v});
@@ -31,9 +32,11 @@ void writeValleyDem(const fs::path& path) {
 fs::path region(const TempDir& dir, const std::string& terrain) {
   writeValleyDem(dir.path() / "dem.tif");
   const fs::path yaml = dir.path() / "region.yaml";
-  writeFile(yaml, "region:\n  crs: EPSG:32631\n  extent: [400000, 4697000, 403000, 4700000]\n"
-                  "  cell_size_m: 100\nlayers:\n  dem: {path: dem.tif}\n"
-                  "weights: {road: 0, flatness: 1, shelter: 0, vegetation: 0}\n" + terrain);
+  writeFile(yaml,
+            "region:\n  crs: EPSG:32631\n  extent: [400000, 4697000, 403000, 4700000]\n"
+            "  cell_size_m: 100\nlayers:\n  dem: {path: dem.tif}\n"
+            "weights: {road: 0, flatness: 1, shelter: 0, vegetation: 0}\n" +
+                terrain);
   return yaml;
 }
 
@@ -50,13 +53,16 @@ TEST(TerrainCli, MapBuildInfoAndPlanWithOcclusion) {
   EXPECT_TRUE(fs::exists(map / "terrain.bt"));
   r = deroa(dir, {"map", "info", map.string()});
   ASSERT_EQ(r.exit_code, 0) << describe(r);
-  EXPECT_NE(r.out.find("terrain model         terrain.bt: OctoMap voxels of 30.0 m"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("terrain model         terrain.bt: OctoMap voxels of 30.0 m"),
+            std::string::npos)
+      << r.out;
   EXPECT_NE(r.out.find("nodes"), std::string::npos) << r.out;
 
   const fs::path mission = dir.path() / "mission.yaml";
-  writeFile(mission, "seed: 2\nfleet: {count: 2, speed_kmh: 54, altitude_m: 60, endurance_h: 1,"
-                     " base_xy: [401500, 4698500]}\nsensor: {half_angle_deg: 80}\n"
-                     "mission: {duration_min: 10, separation_m: 150, comm_range_m: 3000, targets: 2}\n");
+  writeFile(mission,
+            "seed: 2\nfleet: {count: 2, speed_kmh: 54, altitude_m: 60, endurance_h: 1,"
+            " base_xy: [401500, 4698500]}\nsensor: {half_angle_deg: 80}\n"
+            "mission: {duration_min: 10, separation_m: 150, comm_range_m: 3000, targets: 2}\n");
   r = deroa(dir, {"plan", "--map", map.string(), "--mission", mission.string(), "--out",
                   (dir.path() / "out").string()});
   ASSERT_EQ(r.exit_code, 0) << describe(r);
@@ -69,9 +75,10 @@ TEST(TerrainCli, MapBuildInfoAndPlanWithOcclusion) {
             std::string::npos)
       << r.err;  // 60 m < 100 m margin
 
-  writeFile(mission, "seed: 2\nfleet: {count: 2, speed_kmh: 54, altitude_m: 60, endurance_h: 1,"
-                     " base_xy: [401500, 4698500]}\nsensor: {half_angle_deg: 80, occlusion: false}\n"
-                     "mission: {duration_min: 10, separation_m: 150, comm_range_m: 3000, targets: 2}\n");
+  writeFile(mission,
+            "seed: 2\nfleet: {count: 2, speed_kmh: 54, altitude_m: 60, endurance_h: 1,"
+            " base_xy: [401500, 4698500]}\nsensor: {half_angle_deg: 80, occlusion: false}\n"
+            "mission: {duration_min: 10, separation_m: 150, comm_range_m: 3000, targets: 2}\n");
   r = deroa(dir, {"plan", "--map", map.string(), "--mission", mission.string(), "--out",
                   (dir.path() / "out2").string()});
   ASSERT_EQ(r.exit_code, 0) << describe(r);
@@ -82,14 +89,22 @@ TEST(TerrainCli, ShowVisibilityDrawsTheChosenUavAndStep) {
   const TempDir dir;
   const fs::path map = dir.path() / "v.map";
   ASSERT_EQ(deroa(dir, {"map", "build", region(dir, "terrain: {resolution_m: 30}\n").string(),
-                        "--out", map.string()}).exit_code, 0);
+                        "--out", map.string()})
+                .exit_code,
+            0);
   const fs::path mission = dir.path() / "mission.yaml";
-  writeFile(mission, "seed: 2\nfleet: {count: 2, speed_kmh: 54, altitude_m: 60, endurance_h: 1,"
-                     " base_xy: [401500, 4698500]}\nsensor: {half_angle_deg: 80}\n"
-                     "mission: {duration_min: 10, separation_m: 150, comm_range_m: 3000, targets: 2}\n");
+  writeFile(mission,
+            "seed: 2\nfleet: {count: 2, speed_kmh: 54, altitude_m: 60, endurance_h: 1,"
+            " base_xy: [401500, 4698500]}\nsensor: {half_angle_deg: 80}\n"
+            "mission: {duration_min: 10, separation_m: 150, comm_range_m: 3000, targets: 2}\n");
   auto pathsPng = [&](const std::string& name, std::vector<std::string> extra) {
-    std::vector<std::string> args{"plan", "--map", map.string(), "--mission", mission.string(),
-                                  "--out", (dir.path() / name).string()};
+    std::vector<std::string> args{"plan",
+                                  "--map",
+                                  map.string(),
+                                  "--mission",
+                                  mission.string(),
+                                  "--out",
+                                  (dir.path() / name).string()};
     args.insert(args.end(), extra.begin(), extra.end());
     const RunResult r = deroa(dir, args);
     EXPECT_EQ(r.exit_code, 0) << describe(r);
@@ -120,9 +135,10 @@ TEST(TerrainCli, ShowVisibilityDrawsTheChosenUavAndStep) {
     EXPECT_FALSE(fs::exists(out)) << value;
   }
   // Without terrain occlusion there is nothing to show: refused before planning.
-  writeFile(mission, "seed: 2\nfleet: {count: 2, speed_kmh: 54, altitude_m: 60, endurance_h: 1,"
-                     " base_xy: [401500, 4698500]}\nsensor: {half_angle_deg: 80, occlusion: false}\n"
-                     "mission: {duration_min: 10, separation_m: 150, comm_range_m: 3000, targets: 2}\n");
+  writeFile(mission,
+            "seed: 2\nfleet: {count: 2, speed_kmh: 54, altitude_m: 60, endurance_h: 1,"
+            " base_xy: [401500, 4698500]}\nsensor: {half_angle_deg: 80, occlusion: false}\n"
+            "mission: {duration_min: 10, separation_m: 150, comm_range_m: 3000, targets: 2}\n");
   expectCleanFailure(deroa(dir, {"plan", "--map", map.string(), "--mission", mission.string(),
                                  "--out", out.string(), "--show-visibility", "1"}),
                      {"--show-visibility", "terrain occlusion"}, out);
@@ -134,7 +150,9 @@ TEST(TerrainCli, ExperimentRunsMatchPlanWithOcclusion) {
   const TempDir dir;
   const fs::path map = dir.path() / "v.map";
   ASSERT_EQ(deroa(dir, {"map", "build", region(dir, "terrain: {resolution_m: 30}\n").string(),
-                        "--out", map.string()}).exit_code, 0);
+                        "--out", map.string()})
+                .exit_code,
+            0);
   writeFile(dir.path() / "mission.yaml",
             "seed: 2\nfleet: {count: 2, speed_kmh: 54, altitude_m: 60, endurance_h: 1,"
             " base_xy: [401500, 4698500]}\nsensor: {half_angle_deg: 80}\n"
@@ -178,30 +196,39 @@ TEST(TerrainCli, ExperimentRunsMatchPlanWithOcclusion) {
 TEST(TerrainCli, BadTerrainInputFailsCleanly) {
   const TempDir dir;
   const fs::path map = dir.path() / "v.map";
-  expectCleanFailure(deroa(dir, {"map", "build", region(dir, "terrain: {resolution_m: -5}\n").string(),
-                                 "--out", map.string()}),
-                     {"region.yaml", "terrain.resolution_m"}, map);
-  expectCleanFailure(deroa(dir, {"map", "build",
-                                 region(dir, "terrain: {resolution_m: 0.2, max_memory_mb: 100}\n").string(),
-                                 "--out", map.string()}),
-                     {"region.yaml", "MiB", "max_memory_mb"}, map);
-  writeFile(dir.path() / "b.geojson",
-            R"({"type": "FeatureCollection", "crs": {"type": "name", "properties": {"name": "EPSG:32631"}},
+  expectCleanFailure(
+      deroa(dir, {"map", "build", region(dir, "terrain: {resolution_m: -5}\n").string(), "--out",
+                  map.string()}),
+      {"region.yaml", "terrain.resolution_m"}, map);
+  expectCleanFailure(
+      deroa(dir, {"map", "build",
+                  region(dir, "terrain: {resolution_m: 0.2, max_memory_mb: 100}\n").string(),
+                  "--out", map.string()}),
+      {"region.yaml", "MiB", "max_memory_mb"}, map);
+  writeFile(
+      dir.path() / "b.geojson",
+      R"({"type": "FeatureCollection", "crs": {"type": "name", "properties": {"name": "EPSG:32631"}},
   "features": [{"type": "Feature", "properties": {"height": -3},
     "geometry": {"type": "Polygon", "coordinates": [[[401000, 4698000], [401300, 4698000], [401300, 4698300], [401000, 4698000]]]}}]})");
-  expectCleanFailure(deroa(dir, {"map", "build", region(dir, "terrain: {buildings: {path: b.geojson}}\n").string(),
-                                 "--out", map.string()}),
-                     {"b.geojson", "height"}, map);
+  expectCleanFailure(
+      deroa(dir, {"map", "build", region(dir, "terrain: {buildings: {path: b.geojson}}\n").string(),
+                  "--out", map.string()}),
+      {"b.geojson", "height"}, map);
   // A bundle whose terrain.bt was damaged: plan refuses it, naming the file.
   const fs::path good = dir.path() / "good.map";
-  ASSERT_EQ(deroa(dir, {"map", "build", region(dir, "").string(), "--out", good.string()}).exit_code, 0);
-  { std::ofstream f(good / "terrain.bt", std::ios::binary | std::ios::trunc); f << "junk"; }
+  ASSERT_EQ(
+      deroa(dir, {"map", "build", region(dir, "").string(), "--out", good.string()}).exit_code, 0);
+  {
+    std::ofstream f(good / "terrain.bt", std::ios::binary | std::ios::trunc);
+    f << "junk";
+  }
   const fs::path mission = dir.path() / "m.yaml";
-  writeFile(mission, "fleet: {count: 1, speed_kmh: 54, altitude_m: 100, endurance_h: 1}\n"
-                     "mission: {duration_min: 5, separation_m: 150, comm_range_m: 3000}\n");
+  writeFile(mission,
+            "fleet: {count: 1, speed_kmh: 54, altitude_m: 100, endurance_h: 1}\n"
+            "mission: {duration_min: 5, separation_m: 150, comm_range_m: 3000}\n");
   const fs::path out = dir.path() / "out";
-  expectCleanFailure(deroa(dir, {"plan", "--map", good.string(), "--mission", mission.string(), "--out",
-                                 out.string()}),
+  expectCleanFailure(deroa(dir, {"plan", "--map", good.string(), "--mission", mission.string(),
+                                 "--out", out.string()}),
                      {"terrain.bt"}, out);
 }
 

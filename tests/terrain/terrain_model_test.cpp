@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: MIT
 // geometry::TerrainModel (OctoMap): ridge, flat ground, brute-force line of sight, .bt round
 // trip, memory estimate.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <random>
 
+#include <gtest/gtest.h>
+
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/terrain.hpp"
+
 #include "test_support.hpp"
 
 namespace deroa::geometry {
@@ -42,8 +43,8 @@ TEST(TerrainModel, RidgeHidesTheFarSideFromALowUavButNotFromAHighOne) {
   const Raster<float> h = ridge(200.0);
   const TerrainModel t = TerrainModel::build(h, {}, kBudget, "ridge");
   const Eigen::Vector3d target = at(h, {10, 30}, 100.0);
-  EXPECT_FALSE(t.isVisible(at(h, {10, 5}, 150.0), target));   // below the ridge top
-  EXPECT_TRUE(t.isVisible(at(h, {10, 5}, 2000.0), target));   // far above it
+  EXPECT_FALSE(t.isVisible(at(h, {10, 5}, 150.0), target));                 // below the ridge top
+  EXPECT_TRUE(t.isVisible(at(h, {10, 5}, 2000.0), target));                 // far above it
   EXPECT_TRUE(t.isVisible(at(h, {10, 5}, 150.0), at(h, {10, 10}, 100.0)));  // same side
   EXPECT_TRUE(t.isVisible(at(h, {10, 25}, 150.0), target));  // from the far side itself
 }
@@ -105,8 +106,9 @@ TEST(TerrainModel, RayCastingAgreesWithBruteForceLineOfSight) {
   std::mt19937_64 rng(17);
   for (int r = 0; r < 70; ++r) {
     for (int c = 0; c < 70; ++c) {
-      h(r, c) = static_cast<float>(800.0 + 60.0 * std::sin(r / 7.0) * std::cos(c / 9.0) +
-                                   40.0 * std::sin((r + 2 * c) / 5.0) + test::uniform(rng, 0.0, 8.0));
+      h(r, c) =
+          static_cast<float>(800.0 + 60.0 * std::sin(r / 7.0) * std::cos(c / 9.0) +
+                             40.0 * std::sin((r + 2 * c) / 5.0) + test::uniform(rng, 0.0, 8.0));
     }
   }
   const TerrainModel t = TerrainModel::build(h, {}, kBudget, "hills");
@@ -140,8 +142,8 @@ TEST(TerrainModel, RayCastingAgreesWithBruteForceLineOfSight) {
       ++agree;
     } else {
       // The ray walks voxel faces, the reference samples every 0.02 cell: only grazing rays differ.
-      EXPECT_LT(std::abs(clearance), s) << "pair " << k << ": model " << model << ", clearance "
-                                        << clearance << " m";
+      EXPECT_LT(std::abs(clearance), s)
+          << "pair " << k << ": model " << model << ", clearance " << clearance << " m";
     }
   }
   std::cout << "[ info ] terrain vs brute force: " << agree << " of " << kPairs << " agree, "

@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include "cli.hpp"
 
-#include <unistd.h>
-
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <sstream>
+
+#include <unistd.h>
 
 #include "deroa/geometry/atomic_file.hpp"
 #include "deroa/geometry/error.hpp"
@@ -50,12 +50,15 @@ CLI::Validator decimalIn(std::uint64_t lo, std::uint64_t hi) {
 
 CLI::Validator nonEmptyPath() {
   return CLI::Validator(
-      [](std::string& v) { return v.empty() ? std::string("expected a path, found ''") : std::string(); },
+      [](std::string& v) {
+        return v.empty() ? std::string("expected a path, found ''") : std::string();
+      },
       "PATH");
 }
 
 std::optional<int> parseCount(const std::string& text) {
-  if (text.empty() || text.size() > 8 || text.find_first_not_of("0123456789") != std::string::npos) {
+  if (text.empty() || text.size() > 8 ||
+      text.find_first_not_of("0123456789") != std::string::npos) {
     return std::nullopt;
   }
   return std::stoi(text);

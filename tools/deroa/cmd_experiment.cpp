@@ -16,13 +16,9 @@
 #include <sstream>
 #include <thread>
 
+#include <opencv2/imgproc.hpp>
 #include <unistd.h>
 
-#include <opencv2/imgproc.hpp>
-
-#include "cli.hpp"
-#include "output_folder.hpp"
-#include "planning_map.hpp"
 #include "deroa/geometry/atomic_file.hpp"
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/format.hpp"
@@ -32,9 +28,13 @@
 #include "deroa/mapbuild/preview.hpp"
 #include "deroa/planner/experiment.hpp"
 #include "deroa/planner/experiment_report.hpp"
-#include "deroa/planner/planner_registry.hpp"
 #include "deroa/planner/planner.hpp"
+#include "deroa/planner/planner_registry.hpp"
 #include "deroa/planner/statistics.hpp"
+
+#include "cli.hpp"
+#include "output_folder.hpp"
+#include "planning_map.hpp"
 #include "render_paths.hpp"
 #include "terrain_visibility.hpp"
 
@@ -62,7 +62,9 @@ struct MergeOptions {
   std::string out;
 };
 
-std::string readText(const fs::path& p) { return geometry::readInputFile(p, "a file"); }
+std::string readText(const fs::path& p) {
+  return geometry::readInputFile(p, "a file");
+}
 
 cv::Scalar plannerColor(const std::string& planner) {
   const std::uint32_t rgb = planner::plannerEntry(planner).colour;
@@ -82,8 +84,7 @@ struct PlotAxis {
 /// Metric vs `axis`, one line per planner, error bars ±1 standard deviation.
 std::vector<unsigned char> linePlot(const planner::ExperimentConfig& c,
                                     const std::vector<planner::RunRecord>& records,
-                                    const PlotAxis& axis,
-                                    const std::string& title,
+                                    const PlotAxis& axis, const std::string& title,
                                     double (*metric)(const planner::RunRecord&)) {
   const int w = 760;
   const int h = 480;
@@ -139,11 +140,10 @@ std::vector<unsigned char> linePlot(const planner::ExperimentConfig& c,
   for (const double xv : axis.xs) {
     std::ostringstream s;
     s << xv;
-    cv::putText(img, s.str(), {px(xv) - 10, h - b + 18}, cv::FONT_HERSHEY_SIMPLEX, 0.4,
-                {0, 0, 0}, 1);
+    cv::putText(img, s.str(), {px(xv) - 10, h - b + 18}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 0, 0},
+                1);
   }
-  cv::putText(img, axis.label, {w / 2 - 80, h - 15}, cv::FONT_HERSHEY_SIMPLEX, 0.5,
-              {0, 0, 0}, 1);
+  cv::putText(img, axis.label, {w / 2 - 80, h - 15}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1);
   cv::putText(img, title, {l, 25}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1);
   int legend = 0;
   for (const planner::PlannerEntry& e : planner::plannerRegistry()) {  // legend in registry order
@@ -163,15 +163,13 @@ std::vector<unsigned char> linePlot(const planner::ExperimentConfig& c,
     }
     const int y = t + 20 + 22 * legend++;
     cv::line(img, {w - r + 15, y}, {w - r + 45, y}, col, 2);
-    cv::putText(img, k, {w - r + 52, y + 5}, cv::FONT_HERSHEY_SIMPLEX,
-                0.5, {0, 0, 0}, 1);
+    cv::putText(img, k, {w - r + 52, y + 5}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1);
   }
   return mapbuild::encodePng(img);
 }
 
 /// table.md, runs.csv and the plots into `tmp`.
-void writeReport(const fs::path& tmp,
-                 const planner::ExperimentConfig& c,
+void writeReport(const fs::path& tmp, const planner::ExperimentConfig& c,
                  const std::vector<planner::RunRecord>& records) {
   geometry::writeTextFile(tmp / "runs.csv", planner::recordsToCsv(records));
   geometry::writeTextFile(tmp / "table.md", planner::experimentMarkdown(c, records));
@@ -181,12 +179,14 @@ void writeReport(const fs::path& tmp,
     double (*metric)(const planner::RunRecord&);
   };
   const std::vector<Plot> plots{
-      {"coverage", "grid coverage rate (Eq. 8)", [](const planner::RunRecord& r) { return r.coverage; }},
+      {"coverage", "grid coverage rate (Eq. 8)",
+       [](const planner::RunRecord& r) { return r.coverage; }},
       {"high_prob_coverage", "high-probability coverage (p > 0.6)",
        [](const planner::RunRecord& r) { return r.high_prob_coverage; }},
       {"discovery_probability", "max target discovery probability (Eq. 9)",
        [](const planner::RunRecord& r) { return r.discovery_probability; }},
-      {"wall_time", "wall time per mission [s]", [](const planner::RunRecord& r) { return r.wall_s; }},
+      {"wall_time", "wall time per mission [s]",
+       [](const planner::RunRecord& r) { return r.wall_s; }},
       {"turns", "turns before simplification",
        [](const planner::RunRecord& r) { return static_cast<double>(r.turns_before); }}};
   auto write = [&](const std::string& name, const std::vector<unsigned char>& png) {
@@ -200,7 +200,8 @@ void writeReport(const fs::path& tmp,
       for (const int b : c.bases) {
         PlotAxis axis{sizes, "UAVs (log scale)", true,
                       [t, b](const planner::RunRecord& r) -> std::optional<double> {
-                        if (r.spec.bases != b || std::abs(r.spec.time_min - t) >= 1e-9) return std::nullopt;
+                        if (r.spec.bases != b || std::abs(r.spec.time_min - t) >= 1e-9)
+                          return std::nullopt;
                         return r.spec.uav_count;
                       }};
         const std::string what = geometry::formatNumber(t) + " min, " + std::to_string(b) +
@@ -209,7 +210,9 @@ void writeReport(const fs::path& tmp,
                                    (b == 1 ? "base" : "bases") + ".png";
         for (const Plot& p : plots) {
           if (std::string(p.file) == "turns") continue;  // a fleet total: it grows with the fleet
-          write(p.file + suffix, linePlot(c, records, axis, std::string(p.label) + " (" + what + ", mean +- sd)", p.metric));
+          write(p.file + suffix,
+                linePlot(c, records, axis, std::string(p.label) + " (" + what + ", mean +- sd)",
+                         p.metric));
         }
       }
     }
@@ -223,7 +226,9 @@ void writeReport(const fs::path& tmp,
                         }};
     for (const Plot& p : plots) {
       write(std::string(p.file) + "-" + std::to_string(n) + "uav.png",
-            linePlot(c, records, axis, std::string(p.label) + " (" + std::to_string(n) + " UAVs, mean +- sd)", p.metric));
+            linePlot(c, records, axis,
+                     std::string(p.label) + " (" + std::to_string(n) + " UAVs, mean +- sd)",
+                     p.metric));
     }
   }
 }
@@ -252,7 +257,9 @@ int experiment(const Dispatch& d, const ExperimentOptions& o) {
   const auto kind = *planner::parseExperimentKind(o.kind);
   planner::ExperimentConfig cfg = planner::loadExperimentConfig(o.config, kind);
   std::string overrides;  // the options given, for messages: "--runs/--times"
-  auto given = [&](const char* name) { overrides += (overrides.empty() ? "" : "/") + std::string(name); };
+  auto given = [&](const char* name) {
+    overrides += (overrides.empty() ? "" : "/") + std::string(name);
+  };
   if (o.runs) {
     cfg.runs = *o.runs;
     given("--runs");
@@ -272,7 +279,7 @@ int experiment(const Dispatch& d, const ExperimentOptions& o) {
   }
   if (!overrides.empty()) planner::validateExperimentConfig(cfg, overrides);
   const auto output_lock = claimOutputFolder(o.out, "runs.csv", "deroa experiment folder",
-                    {o.map, o.config, cfg.mission_path});
+                                             {o.map, o.config, cfg.mission_path});
   const mapbuild::MapBundle bundle = mapbuild::readBundle(o.map);
   planner::PlanningMap map = planningMap(bundle);
   // Terrain occlusion as in deroa plan: every run shares the base mission's altitude.
@@ -284,11 +291,12 @@ int experiment(const Dispatch& d, const ExperimentOptions& o) {
     shard = *parseShard(o.shard);  // checked by the option's validator
     runs = planner::shardRuns(runs, shard->first, shard->second);
   }
-  const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+  const int jobs =
+      o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
   // A bad scenario fails before hours of runs, with the memory of as many missions at once as
   // will run.
-  const int at_once = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(jobs),
-                                                             std::max<std::size_t>(1, runs.size())));
+  const int at_once = static_cast<int>(
+      std::min<std::size_t>(static_cast<std::size_t>(jobs), std::max<std::size_t>(1, runs.size())));
   planner::checkExperimentMissions(cfg, map, at_once);
   const bool tty = !d.quiet && ::isatty(STDERR_FILENO);
   const auto records = planner::runExperiment(map, cfg, runs, jobs, [&](int k, int n) {
@@ -327,8 +335,8 @@ int experiment(const Dispatch& d, const ExperimentOptions& o) {
         s.time_min = cfg.times_min.front();
         s.seed = cfg.base_seed;
         const auto result = planner::planMission(map, planner::runMission(cfg, s));
-        const auto png = renderPathsPng(map, result, std::to_string(n) + " UAVs, DEROA, seed " +
-                                                         std::to_string(s.seed));
+        const auto png = renderPathsPng(
+            map, result, std::to_string(n) + " UAVs, DEROA, seed " + std::to_string(s.seed));
         geometry::writeTextFile(tmp / ("paths-" + std::to_string(n) + "uav.png"),
                                 std::string(png.begin(), png.end()));
       }
@@ -349,7 +357,7 @@ int experiment(const Dispatch& d, const ExperimentOptions& o) {
 
 int merge(const Dispatch&, const MergeOptions& o) {
   const auto output_lock = claimOutputFolder(o.out, "runs.csv", "deroa experiment folder",
-                    std::vector<fs::path>(o.dirs.begin(), o.dirs.end()));
+                                             std::vector<fs::path>(o.dirs.begin(), o.dirs.end()));
   std::vector<std::vector<planner::RunRecord>> parts;
   for (const auto& dir : o.dirs) {
     const fs::path csv = fs::path(dir) / "runs.csv";
@@ -363,11 +371,12 @@ int merge(const Dispatch&, const MergeOptions& o) {
   const std::string map = readText(first / "map.txt");
   for (const auto& dir : o.dirs) {
     if (readText(fs::path(dir) / "map.txt") != map) {
-      throw InputError(dir, "was run on another map bundle than " + first.string() +
-                                " (map.txt differs)");
+      throw InputError(
+          dir, "was run on another map bundle than " + first.string() + " (map.txt differs)");
     }
     if (readText(fs::path(dir) / "experiment.yaml") != yaml) {
-      throw InputError(dir, "was made with a different experiment configuration than " + first.string());
+      throw InputError(dir,
+                       "was made with a different experiment configuration than " + first.string());
     }
     if (readText(fs::path(dir) / "mission.yaml") != mission) {
       throw InputError(dir, "was made with a different mission.yaml than " + first.string());
@@ -399,8 +408,9 @@ int merge(const Dispatch&, const MergeOptions& o) {
 
 void addExperimentCommand(CLI::App& app, Dispatch& d) {
   CLI::App* cmd = app.add_subcommand(
-      "experiment", "Seeded runs of every planner: the paper's section 4 (feasibility, robustness, "
-                    "quality, runtime) and a scaling sweep (fleet size x time x bases)");
+      "experiment",
+      "Seeded runs of every planner: the paper's section 4 (feasibility, robustness, "
+      "quality, runtime) and a scaling sweep (fleet size x time x bases)");
   cmd->require_subcommand(1);
   for (const char* k : {"feasibility", "robustness", "quality", "runtime", "scaling"}) {
     auto o = std::make_shared<ExperimentOptions>();
@@ -411,32 +421,46 @@ void addExperimentCommand(CLI::App& app, Dispatch& d) {
                                  "--map for another map)")
                    : std::string("Run the ") + k + " experiment");
     sub->add_option("--map", o->map, "Map bundle folder")->required();
-    sub->add_option("--config", o->config, "experiment.yaml (base mission, planners, times, runs)")->required();
-    sub->add_option("-o,--out", o->out, "Output folder: table.md, runs.csv, *.png, the configuration used")->required()->check(nonEmptyPath());
-    sub->add_option("-j,--jobs", o->jobs, "Parallel runs (0 = all cores); results do not depend on it")
+    sub->add_option("--config", o->config, "experiment.yaml (base mission, planners, times, runs)")
+        ->required();
+    sub->add_option("-o,--out", o->out,
+                    "Output folder: table.md, runs.csv, *.png, the configuration used")
+        ->required()
+        ->check(nonEmptyPath());
+    sub->add_option("-j,--jobs", o->jobs,
+                    "Parallel runs (0 = all cores); results do not depend on it")
         ->transform(decimalIn(0, static_cast<std::uint64_t>(std::numeric_limits<int>::max())));
-    sub->add_option("--shard", o->shard, "Run only slice i of n (0-based, runs with index % n == i); join with 'merge'")
+    sub->add_option("--shard", o->shard,
+                    "Run only slice i of n (0-based, runs with index % n == i); join with 'merge'")
         ->check(CLI::Validator(
             [](std::string& v) {
               return parseShard(v) ? std::string()
                                    : "expected i/n with 0 <= i < n, e.g. 0/4, found '" + v + "'";
             },
             "i/n"));
-    sub->add_option("--runs", o->runs, "Override the runs per cell")->transform(decimalIn(1, 1000000));
-    sub->add_option("--times", o->times, "Override the mission times [min], e.g. --times 30,40")->delimiter(',');
-    sub->add_option("--fleet-sizes", o->fleet_sizes, "Override the fleet sizes, e.g. --fleet-sizes 2,10")
+    sub->add_option("--runs", o->runs, "Override the runs per cell")
+        ->transform(decimalIn(1, 1000000));
+    sub->add_option("--times", o->times, "Override the mission times [min], e.g. --times 30,40")
+        ->delimiter(',');
+    sub->add_option("--fleet-sizes", o->fleet_sizes,
+                    "Override the fleet sizes, e.g. --fleet-sizes 2,10")
         ->delimiter(',')
         ->transform(decimalIn(1, 1000000));
     if (scaling) {
-      sub->add_option("--bases", o->bases, "Override the bases (1 = the mission's, k = k spread over the map), e.g. --bases 1,4")
+      sub->add_option(
+             "--bases", o->bases,
+             "Override the bases (1 = the mission's, k = k spread over the map), e.g. --bases 1,4")
           ->delimiter(',')
           ->transform(decimalIn(1, 10000));
     }
     sub->callback([&d, o] { d.run = [&d, o] { return experiment(d, *o); }; });
   }
   auto m = std::make_shared<MergeOptions>();
-  CLI::App* sub = cmd->add_subcommand("merge", "Join shard folders and re-make the tables and plots");
-  sub->add_option("dirs", m->dirs, "Shard output folders")->required()->check(CLI::ExistingDirectory);
+  CLI::App* sub =
+      cmd->add_subcommand("merge", "Join shard folders and re-make the tables and plots");
+  sub->add_option("dirs", m->dirs, "Shard output folders")
+      ->required()
+      ->check(CLI::ExistingDirectory);
   sub->add_option("-o,--out", m->out, "Output folder")->required()->check(nonEmptyPath());
   sub->callback([&d, m] { d.run = [&d, m] { return merge(d, *m); }; });
 }

@@ -3,11 +3,12 @@
 #include <iostream>
 #include <memory>
 
-#include "cli.hpp"
-#include "output_folder.hpp"
 #include "deroa/export/formats.hpp"
 #include "deroa/export/mission_export.hpp"
 #include "deroa/planner/mission_document.hpp"
+
+#include "cli.hpp"
+#include "output_folder.hpp"
 
 namespace deroa::cli {
 
@@ -30,8 +31,7 @@ int exportMission(ExportCommandOptions o) {
   o.exporter.vehicle = o.vehicle == "multirotor" ? VehicleKind::Multirotor : VehicleKind::FixedWing;
   o.exporter.altitude_frame =
       o.altitude_frame == "amsl" ? AltitudeFrame::Amsl : AltitudeFrame::RelativeToHome;
-  const std::filesystem::path out =
-      std::filesystem::path(o.out.empty() ? o.mission_dir : o.out);
+  const std::filesystem::path out = std::filesystem::path(o.out.empty() ? o.mission_dir : o.out);
   const auto output_lock = claimOutputFolder(out);
   const ExportMission mission =
       prepareExport(planner::loadMissionFolder(o.mission_dir), o.exporter);
@@ -48,8 +48,9 @@ int exportMission(ExportCommandOptions o) {
 void addExportCommand(CLI::App& app, Dispatch& d) {
   auto o = std::make_shared<ExportCommandOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "export", "Export a planned mission for QGroundControl/MAVLink, Google Earth, QGIS and GPS "
-                "devices (every leg is checked against the obstacles first)");
+      "export",
+      "Export a planned mission for QGroundControl/MAVLink, Google Earth, QGIS and GPS "
+      "devices (every leg is checked against the obstacles first)");
   cmd->add_option("mission", o->mission_dir, "Mission folder written by deroa plan")->required();
   cmd->add_option("-f,--format", o->format,
                   "plan: one QGroundControl .plan per UAV; wpl: one QGC WPL 110 .waypoints per "

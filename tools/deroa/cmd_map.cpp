@@ -7,8 +7,6 @@
 #include <memory>
 #include <sstream>
 
-#include "cli.hpp"
-#include "output_folder.hpp"
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/geotiff.hpp"
 #include "deroa/geometry/input_file.hpp"
@@ -18,6 +16,9 @@
 #include "deroa/mapbuild/preview.hpp"
 #include "deroa/mapbuild/prior_import.hpp"
 #include "deroa/mapbuild/synth.hpp"
+
+#include "cli.hpp"
+#include "output_folder.hpp"
 
 namespace deroa::cli {
 
@@ -35,13 +36,15 @@ void printTerrain(std::ostream& out, const fs::path& dir, const json& manifest) 
   }
   const fs::path bt = dir / t->value("file", std::string("terrain.bt"));
   std::error_code ec;
-  const auto size = t->contains("size_bytes") ? (*t)["size_bytes"].get<std::uintmax_t>() : fs::file_size(bt, ec);
+  const auto size =
+      t->contains("size_bytes") ? (*t)["size_bytes"].get<std::uintmax_t>() : fs::file_size(bt, ec);
   const json& e = (*t)["extent"];
   out << std::fixed << std::setprecision(1);
   out << "terrain model         " << bt.filename().string() << ": OctoMap voxels of "
       << (*t)["resolution_m"].get<double>() << " m, " << (*t)["node_count"].get<std::size_t>()
-      << " nodes, " << std::setprecision(2) << static_cast<double>(ec ? 0 : size) / (1024.0 * 1024.0)
-      << " MiB on disk\n" << std::setprecision(1);
+      << " nodes, " << std::setprecision(2)
+      << static_cast<double>(ec ? 0 : size) / (1024.0 * 1024.0) << " MiB on disk\n"
+      << std::setprecision(1);
   out << "  extent [m]          x " << e[0].get<double>() << " .. " << e[2].get<double>() << ", y "
       << e[1].get<double>() << " .. " << e[3].get<double>() << ", z "
       << (*t)["z_range"][0].get<double>() << " .. " << (*t)["z_range"][1].get<double>() << "\n";
@@ -50,8 +53,9 @@ void printTerrain(std::ostream& out, const fs::path& dir, const json& manifest) 
 void printSummary(const fs::path& dir, const mapbuild::MapBundle& bundle) {
   const auto& spec = bundle.layers.spec();
   // Built and imported bundles carry their statistics; compute them for older ones.
-  const json stats = bundle.manifest.contains("statistics") ? bundle.manifest["statistics"]
-                                                            : mapbuild::bundleStatistics(bundle.layers);
+  const json stats = bundle.manifest.contains("statistics")
+                         ? bundle.manifest["statistics"]
+                         : mapbuild::bundleStatistics(bundle.layers);
   std::ostringstream out;
   out << std::setprecision(6);
   out << "map bundle            " << dir.string() << "\n";
@@ -60,8 +64,8 @@ void printSummary(const fs::path& dir, const mapbuild::MapBundle& bundle) {
       << " km)\n";
   out << "CRS                   " << mapbuild::crsName(spec.crs_wkt) << "\n";
   out << std::fixed << std::setprecision(1);
-  out << "extent [m]            x " << spec.minX() << " .. " << spec.maxX() << ", y "
-      << spec.minY() << " .. " << spec.maxY() << "\n";
+  out << "extent [m]            x " << spec.minX() << " .. " << spec.maxX() << ", y " << spec.minY()
+      << " .. " << spec.maxY() << "\n";
   out << std::setprecision(3);
   out << "band value ranges     (min / mean / max)\n";
   for (const auto& band : bundle.layers.names()) {
@@ -73,9 +77,8 @@ void printSummary(const fs::path& dir, const mapbuild::MapBundle& bundle) {
   out << std::setprecision(1);
   out << "enterable cells with prior p > 0.6   "
       << 100.0 * stats["share_enterable_cells_prior_above_0.6"].get<double>() << " %\n";
-  out << "obstacle cells (share of all cells)  "
-      << 100.0 * stats["obstacle_share"].get<double>() << " % ("
-      << bundle.obstacles.size() << " obstacle polygons)\n";
+  out << "obstacle cells (share of all cells)  " << 100.0 * stats["obstacle_share"].get<double>()
+      << " % (" << bundle.obstacles.size() << " obstacle polygons)\n";
   printTerrain(out, dir, bundle.manifest);
   std::cout << out.str();
 }
@@ -92,24 +95,27 @@ int mapBuild(const Dispatch& d, const std::string& config_path, const std::strin
   if (cfg.no_fly) inputs.push_back(cfg.no_fly->vector.path);
   if (cfg.terrain.buildings) inputs.push_back(cfg.terrain.buildings->vector.path);
   const auto output_lock = claimOutputFolder(out_dir, "manifest.json", "deroa map bundle", inputs);
-  const auto built = mapbuild::buildMap(cfg, [&](const std::string& s) { progress(d, "map build: " + s); });
+  const auto built =
+      mapbuild::buildMap(cfg, [&](const std::string& s) { progress(d, "map build: " + s); });
   progress(d, "map build: writing " + out_dir);
   const auto& spec = built.bundle.layers.spec();
   std::ostringstream title;
   title << cfg.name << ": prior p (Eq. 2), " << spec.rows << " x " << spec.cols << " cells of "
         << spec.cell_size << " m";
-  mapbuild::writeBundle(out_dir, built.bundle,
-                        mapbuild::previewPng(built.bundle.layers, built.roads,
-                                             built.bundle.obstacles, title.str()));
+  mapbuild::writeBundle(
+      out_dir, built.bundle,
+      mapbuild::previewPng(built.bundle.layers, built.roads, built.bundle.obstacles, title.str()));
   for (const auto& note : built.notes) std::cout << "note: " << note << "\n";
   printSummary(out_dir, built.bundle);
   std::string bands;  // from the bundle itself, so the list cannot go stale (e.g. elevation)
   for (const auto& name : built.bundle.layers.names()) bands += (bands.empty() ? "" : ", ") + name;
-  std::cout << "wrote " << (fs::path(out_dir) / "layers.tif").string() << " (bands: " << bands << ")\n"
+  std::cout << "wrote " << (fs::path(out_dir) / "layers.tif").string() << " (bands: " << bands
+            << ")\n"
             << "      " << (fs::path(out_dir) / "obstacles.geojson").string() << "\n"
             << "      " << (fs::path(out_dir) / "manifest.json").string() << "\n"
             << "      " << (fs::path(out_dir) / "preview.png").string() << "\n";
-  if (built.bundle.terrain) std::cout << "      " << (fs::path(out_dir) / "terrain.bt").string() << "\n";
+  if (built.bundle.terrain)
+    std::cout << "      " << (fs::path(out_dir) / "terrain.bt").string() << "\n";
   return kOk;
 }
 
@@ -120,8 +126,8 @@ int mapInfo(const std::string& dir) {
 
 int mapImport(const mapbuild::PriorImport& in, const std::string& out_dir) {
   geometry::requireRegularFile(in.prior, "a raster");
-  const auto output_lock = claimOutputFolder(out_dir, "manifest.json", "deroa map bundle",
-                                             {in.prior, in.obstacles});
+  const auto output_lock =
+      claimOutputFolder(out_dir, "manifest.json", "deroa map bundle", {in.prior, in.obstacles});
   const mapbuild::MapBundle bundle = mapbuild::importPrior(in);
   mapbuild::writeBundle(out_dir, bundle,
                         mapbuild::previewPng(bundle.layers, {}, bundle.obstacles,
@@ -136,39 +142,67 @@ void addMapCommands(CLI::App& app, Dispatch& d) {
   CLI::App* map = app.add_subcommand("map", "Build, inspect, import or synthesize prior maps");
   map->require_subcommand(1);
 
-  struct BuildOpts { std::string config, out; };
+  struct BuildOpts {
+    std::string config, out;
+  };
   auto b = std::make_shared<BuildOpts>();
-  CLI::App* build = map->add_subcommand("build", "Build a map bundle from the layers named in region.yaml");
+  CLI::App* build =
+      map->add_subcommand("build", "Build a map bundle from the layers named in region.yaml");
   build->add_option("config", b->config, "region.yaml")->required();
-  build->add_option("-o,--out", b->out, "Output bundle folder, e.g. out/region.map")->required()->check(nonEmptyPath());
+  build->add_option("-o,--out", b->out, "Output bundle folder, e.g. out/region.map")
+      ->required()
+      ->check(nonEmptyPath());
   build->callback([&d, b] { d.run = [&d, b] { return mapBuild(d, b->config, b->out); }; });
 
   auto info_dir = std::make_shared<std::string>();
-  CLI::App* info = map->add_subcommand("info", "Print a bundle's size, CRS, value ranges and shares");
+  CLI::App* info =
+      map->add_subcommand("info", "Print a bundle's size, CRS, value ranges and shares");
   info->add_option("bundle", *info_dir, "Map bundle folder")->required();
   info->callback([&d, info_dir] { d.run = [info_dir] { return mapInfo(*info_dir); }; });
 
-  struct ImportOpts { std::string prior, obstacles, out; double buffer_m = 0.0; };
+  struct ImportOpts {
+    std::string prior, obstacles, out;
+    double buffer_m = 0.0;
+  };
   auto i = std::make_shared<ImportOpts>();
-  CLI::App* imp = map->add_subcommand("import", "Wrap a probability raster ([0,1], projected metric CRS) as a bundle");
+  CLI::App* imp = map->add_subcommand(
+      "import", "Wrap a probability raster ([0,1], projected metric CRS) as a bundle");
   imp->add_option("prior", i->prior, "Probability raster (GeoTIFF or any GDAL raster)")->required();
   imp->add_option("--obstacles", i->obstacles, "No-fly polygons (any OGR vector format)");
-  imp->add_option("--buffer-m", i->buffer_m, "Safety buffer around the obstacles [m]")->capture_default_str()->check(CLI::NonNegativeNumber);
+  imp->add_option("--buffer-m", i->buffer_m, "Safety buffer around the obstacles [m]")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   imp->add_option("-o,--out", i->out, "Output bundle folder")->required()->check(nonEmptyPath());
-  imp->callback([&d, i] { d.run = [i] { return mapImport({i->prior, i->obstacles, i->buffer_m}, i->out); }; });
+  imp->callback([&d, i] {
+    d.run = [i] { return mapImport({i->prior, i->obstacles, i->buffer_m}, i->out); };
+  });
 
-  struct SynthOpts { std::string out; std::uint64_t seed = 1; double width_km = 118, height_km = 121, cell_m = 1000; };
+  struct SynthOpts {
+    std::string out;
+    std::uint64_t seed = 1;
+    double width_km = 118, height_km = 121, cell_m = 1000;
+  };
   auto s = std::make_shared<SynthOpts>();
-  CLI::App* synth = map->add_subcommand("synth", "Write a seeded synthetic region (roads GeoPackage, DEM and land-cover GeoTIFF, no-fly GeoJSON, region.yaml) in UTM 49N, paper-sized by default");
+  CLI::App* synth = map->add_subcommand(
+      "synth",
+      "Write a seeded synthetic region (roads GeoPackage, DEM and land-cover GeoTIFF, no-fly "
+      "GeoJSON, region.yaml) in UTM 49N, paper-sized by default");
   synth->add_option("-o,--out", s->out, "Output folder")->required()->check(nonEmptyPath());
   synth->add_option("--seed", s->seed, "Random seed")->capture_default_str();
-  synth->add_option("--width-km", s->width_km, "East-west size [km]")->capture_default_str()->check(finiteIn(1.0, 2000.0));
-  synth->add_option("--height-km", s->height_km, "North-south size [km]")->capture_default_str()->check(finiteIn(1.0, 2000.0));
-  synth->add_option("--cell-m", s->cell_m, "Cell size written into region.yaml [m]")->capture_default_str()->check(CLI::PositiveNumber);
+  synth->add_option("--width-km", s->width_km, "East-west size [km]")
+      ->capture_default_str()
+      ->check(finiteIn(1.0, 2000.0));
+  synth->add_option("--height-km", s->height_km, "North-south size [km]")
+      ->capture_default_str()
+      ->check(finiteIn(1.0, 2000.0));
+  synth->add_option("--cell-m", s->cell_m, "Cell size written into region.yaml [m]")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   synth->callback([&d, s] {
     d.run = [s] {
       const auto output_lock = claimOutputFolder(s->out);
-      const auto files = mapbuild::synthesizeRegion({s->out, s->seed, s->width_km * 1000, s->height_km * 1000, s->cell_m});
+      const auto files = mapbuild::synthesizeRegion(
+          {s->out, s->seed, s->width_km * 1000, s->height_km * 1000, s->cell_m});
       for (const auto& f : files) std::cout << "wrote " << f.string() << "\n";
       return kOk;
     };

@@ -7,17 +7,18 @@
 #include <memory>
 #include <sstream>
 
-#include "cli.hpp"
-#include "output_folder.hpp"
-#include "planning_map.hpp"
+#include "deroa/export/formats.hpp"
 #include "deroa/geometry/atomic_file.hpp"
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/geotiff.hpp"
 #include "deroa/mapbuild/bundle.hpp"
+#include "deroa/planner/mission_document.hpp"
 #include "deroa/planner/planner.hpp"
 #include "deroa/planner/planner_registry.hpp"
-#include "deroa/export/formats.hpp"
-#include "deroa/planner/mission_document.hpp"
+
+#include "cli.hpp"
+#include "output_folder.hpp"
+#include "planning_map.hpp"
 #include "render_paths.hpp"
 #include "terrain_visibility.hpp"
 
@@ -32,7 +33,7 @@ struct PlanOptions {
   std::string mission;
   std::string out;
   std::optional<std::uint64_t> seed;
-  std::string planner;  // --planner: overrides planner.kind of mission.yaml
+  std::string planner;          // --planner: overrides planner.kind of mission.yaml
   std::string show_visibility;  // --show-visibility UAV[:STEP]
 };
 
@@ -52,7 +53,8 @@ std::optional<VisibilityView> parseVisibilityView(const std::string& text) {
 }
 
 int plan(const Dispatch& d, const PlanOptions& o) {
-  const auto output_lock = claimOutputFolder(o.out, "mission.json", "deroa mission folder", {o.map, o.mission});
+  const auto output_lock =
+      claimOutputFolder(o.out, "mission.json", "deroa mission folder", {o.map, o.mission});
   const mapbuild::MapBundle bundle = mapbuild::readBundle(o.map);
   planner::PlanningMap map = planningMap(bundle);
   planner::MissionConfig config = planner::loadMissionConfig(o.mission);
@@ -72,17 +74,19 @@ int plan(const Dispatch& d, const PlanOptions& o) {
                                               std::to_string(config.uav_count));
   }
   if (!o.show_visibility.empty() && !map.line_of_sight) {
-    throw InputError("--show-visibility", "needs terrain occlusion: the bundle has no terrain "
-                                          "model (terrain.bt) or the mission sets "
-                                          "sensor.occlusion: false");
+    throw InputError("--show-visibility",
+                     "needs terrain occlusion: the bundle has no terrain "
+                     "model (terrain.bt) or the mission sets "
+                     "sensor.occlusion: false");
   }
 
-  const planner::MissionResult result = planner::planMission(setup, [&](const planner::Progress& p) {
-    std::ostringstream s;
-    s << "plan: minute " << std::fixed << std::setprecision(0) << p.time_s / 60 << " of "
-      << p.duration_s / 60 << ", " << p.working_uavs << " UAVs working";
-    progress(d, s.str());
-  });
+  const planner::MissionResult result =
+      planner::planMission(setup, [&](const planner::Progress& p) {
+        std::ostringstream s;
+        s << "plan: minute " << std::fixed << std::setprecision(0) << p.time_s / 60 << " of "
+          << p.duration_s / 60 << ", " << p.working_uavs << " UAVs working";
+        progress(d, s.str());
+      });
 
   const auto& spec = map.prior.spec();
   geometry::LayeredGrid posterior(spec);
@@ -118,10 +122,12 @@ int plan(const Dispatch& d, const PlanOptions& o) {
   });
   std::cout << planner::summaryText(result);
   std::cerr << terrainClearanceWarning(result, map, terrain.get());
-  std::cout << "wrote " << (out / "mission.json").string() << ", metrics.json, map.json, paths.png, posterior.tif";
+  std::cout << "wrote " << (out / "mission.json").string()
+            << ", metrics.json, map.json, paths.png, posterior.tif";
   for (const auto& f : exports.files) std::cout << ", " << f.name;
   std::cout << "\n";
-  if (!exports.problem.empty()) std::cerr << "deroa: warning: not exported: " << exports.problem << "\n";
+  if (!exports.problem.empty())
+    std::cerr << "deroa: warning: not exported: " << exports.problem << "\n";
   return kOk;
 }
 
@@ -129,10 +135,17 @@ int plan(const Dispatch& d, const PlanOptions& o) {
 
 void addPlanCommand(CLI::App& app, Dispatch& d) {
   auto o = std::make_shared<PlanOptions>();
-  CLI::App* cmd = app.add_subcommand("plan", "Plan a cooperative multi-UAV search on a map bundle with DEROA");
+  CLI::App* cmd =
+      app.add_subcommand("plan", "Plan a cooperative multi-UAV search on a map bundle with DEROA");
   cmd->add_option("--map", o->map, "Map bundle folder (deroa map build / import)")->required();
-  cmd->add_option("--mission", o->mission, "mission.yaml (fleet, sensor, duration, planner, faults, seed)")->required();
-  cmd->add_option("-o,--out", o->out, "Output folder: mission.json, metrics.json, map.json, paths.png, posterior.tif, mission.geojson, uav-<id>.plan")->required()->check(nonEmptyPath());
+  cmd->add_option("--mission", o->mission,
+                  "mission.yaml (fleet, sensor, duration, planner, faults, seed)")
+      ->required();
+  cmd->add_option("-o,--out", o->out,
+                  "Output folder: mission.json, metrics.json, map.json, paths.png, posterior.tif, "
+                  "mission.geojson, uav-<id>.plan")
+      ->required()
+      ->check(nonEmptyPath());
   cmd->add_option("--seed", o->seed, "Override the seed of mission.yaml")
       ->transform(decimalIn(0, std::numeric_limits<std::uint64_t>::max()));
   cmd->add_option("--planner", o->planner,

@@ -1,4 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "cli.hpp"
 
-int main(int argc, char** argv) { return deroa::cli::run(argc, argv); }
+int main(int argc, char** argv) {
+  return deroa::cli::run(argc, argv);
+}

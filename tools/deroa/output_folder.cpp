@@ -55,9 +55,11 @@ geometry::OutputLock claimOutputFolder(const fs::path& out, const std::string& m
   }
   std::error_code ec;
   if (fs::is_directory(out, ec) && !fs::is_empty(out, ec) && !fs::exists(out / marker, ec)) {
-    throw InputError(out.string(),
-                     "exists and is not a " + kind + " (no " + marker + " in it); deroa replaces "
-                     "its output folder whole, so choose a new folder or remove this one first");
+    throw InputError(
+        out.string(),
+        "exists and is not a " + kind + " (no " + marker +
+            " in it); deroa replaces "
+            "its output folder whole, so choose a new folder or remove this one first");
   }
   return geometry::lockOutput(out);
 }

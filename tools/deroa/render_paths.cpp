@@ -1,14 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include "render_paths.hpp"
 
-#include "deroa/export/palette.hpp"
-
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <cstdlib>
 #include <sstream>
 
+#include <opencv2/imgproc.hpp>
+
+#include "deroa/export/palette.hpp"
 #include "deroa/geometry/error.hpp"
 #include "deroa/mapbuild/preview.hpp"
 #include "deroa/planner/metrics.hpp"
@@ -27,11 +26,14 @@ std::size_t mostHiddenStep(const planner::PlanningMap& map, const planner::Footp
                            const planner::UavResult& uav) {
   std::size_t best = 0;
   int best_hidden = -1;
-  for (std::size_t k = 0; k < uav.track.size(); k += std::max<std::size_t>(1, uav.track.size() / 200)) {
+  for (std::size_t k = 0; k < uav.track.size();
+       k += std::max<std::size_t>(1, uav.track.size() / 200)) {
     const auto& p = uav.track[k];
-    const int all = static_cast<int>(planner::frameCells(tables, map.obstacle, p.cell, p.heading).size());
+    const int all =
+        static_cast<int>(planner::frameCells(tables, map.obstacle, p.cell, p.heading).size());
     const int seen = static_cast<int>(
-        planner::frameCells(tables, map.obstacle, p.cell, p.heading, map.line_of_sight.get()).size());
+        planner::frameCells(tables, map.obstacle, p.cell, p.heading, map.line_of_sight.get())
+            .size());
     if (all - seen > best_hidden) {
       best_hidden = all - seen;
       best = k;
@@ -55,7 +57,8 @@ void drawFootprintVisibility(mapbuild::MapPicture& pic, const planner::PlanningM
   const planner::UavResult& uav = *found;
   if (uav.track.empty()) return;
   if (view.step && *view.step >= uav.track.size()) {
-    throw InputError("--show-visibility", "UAV " + std::to_string(uav.id) + " has track steps 0 to " +
+    throw InputError("--show-visibility", "UAV " + std::to_string(uav.id) +
+                                              " has track steps 0 to " +
                                               std::to_string(uav.track.size() - 1) + ", not " +
                                               std::to_string(*view.step));
   }
@@ -77,7 +80,8 @@ void drawFootprintVisibility(mapbuild::MapPicture& pic, const planner::PlanningM
   cv::addWeighted(overlay, 0.6, pic.image, 0.4, 0.0, pic.image);
   // An enlarged inset (top-left) so that small footprints read at a glance too.
   int reach = 0;
-  for (const auto& o : tables.footprint(p.heading)) reach = std::max({reach, std::abs(o.drow), std::abs(o.dcol)});
+  for (const auto& o : tables.footprint(p.heading))
+    reach = std::max({reach, std::abs(o.drow), std::abs(o.dcol)});
   const int side = 2 * reach + 1;
   const int px = std::max(4, std::min(24, 160 / side));
   const cv::Point corner(static_cast<int>(pic.offset.x) + 6, static_cast<int>(pic.offset.y) + 6);
@@ -100,9 +104,9 @@ void drawFootprintVisibility(mapbuild::MapPicture& pic, const planner::PlanningM
   minute.precision(1);
   minute << std::fixed << p.time_s / 60.0;
   const std::string legend = "footprint of UAV " + std::to_string(uav.id) + " at minute " +
-                             minute.str() + ": " +
-                             std::to_string(visible) + " cells visible (green), " +
-                             std::to_string(hidden) + " hidden by terrain (purple)";
+                             minute.str() + ": " + std::to_string(visible) +
+                             " cells visible (green), " + std::to_string(hidden) +
+                             " hidden by terrain (purple)";
   cv::putText(pic.image, legend, {8, pic.image.rows - 8}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
               {20, 20, 20}, 1, cv::LINE_AA);
 }
@@ -111,8 +115,7 @@ void drawFootprintVisibility(mapbuild::MapPicture& pic, const planner::PlanningM
 
 std::vector<unsigned char> renderPathsPng(const planner::PlanningMap& map,
                                           const planner::MissionResult& result,
-                                          const std::string& title,
-                                          const VisibilityView& view) {
+                                          const std::string& title, const VisibilityView& view) {
   const auto& spec = map.prior.spec();
   geometry::Raster<float> obstacle(spec);
   map.obstacle.mat().convertTo(obstacle.mat(), CV_32F);
@@ -133,16 +136,20 @@ std::vector<unsigned char> renderPathsPng(const planner::PlanningMap& map,
     cv::putText(pic.image, std::to_string(uav.id), start + cv::Point(7, -7),
                 cv::FONT_HERSHEY_SIMPLEX, 0.45, color, 1, cv::LINE_AA);
     if (uav.status == planner::UavStatus::Faulty) {
-      cv::line(pic.image, end - cv::Point(7, 7), end + cv::Point(7, 7), {0, 0, 255}, 2, cv::LINE_AA);
-      cv::line(pic.image, end + cv::Point(-7, 7), end + cv::Point(7, -7), {0, 0, 255}, 2, cv::LINE_AA);
+      cv::line(pic.image, end - cv::Point(7, 7), end + cv::Point(7, 7), {0, 0, 255}, 2,
+               cv::LINE_AA);
+      cv::line(pic.image, end + cv::Point(-7, 7), end + cv::Point(7, -7), {0, 0, 255}, 2,
+               cv::LINE_AA);
       // Left of the mark when it would run off the picture; a white halo keeps the red label
       // readable on the dark-red high-probability cells.
       int baseline = 0;
       const cv::Size size = cv::getTextSize("Faulty", cv::FONT_HERSHEY_SIMPLEX, 0.5, 1, &baseline);
       cv::Point at = end + cv::Point(9, 4);
       if (at.x + size.width > pic.image.cols) at.x = end.x - 9 - size.width;
-      cv::putText(pic.image, "Faulty", at, cv::FONT_HERSHEY_SIMPLEX, 0.5, {255, 255, 255}, 3, cv::LINE_AA);
-      cv::putText(pic.image, "Faulty", at, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 255}, 1, cv::LINE_AA);
+      cv::putText(pic.image, "Faulty", at, cv::FONT_HERSHEY_SIMPLEX, 0.5, {255, 255, 255}, 3,
+                  cv::LINE_AA);
+      cv::putText(pic.image, "Faulty", at, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 255}, 1,
+                  cv::LINE_AA);
     }
   }
   return mapbuild::encodePng(pic.image);

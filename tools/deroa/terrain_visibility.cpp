@@ -28,7 +28,8 @@ double highestGround(const planner::PlanningMap& map, const geometry::TerrainMod
     const Eigen::Vector2d centre = geometry::cellCenter(spec, c);
     for (int i = -1; i <= 1; ++i) {
       for (int j = -1; j <= 1; ++j) {
-        const auto z = terrain->surfaceHeight(centre + 0.45 * spec.cell_size * Eigen::Vector2d(i, j));
+        const auto z =
+            terrain->surfaceHeight(centre + 0.45 * spec.cell_size * Eigen::Vector2d(i, j));
         if (z && !(*z <= h)) h = *z;
       }
     }
@@ -39,13 +40,12 @@ double highestGround(const planner::PlanningMap& map, const geometry::TerrainMod
 
 TerrainLineOfSight::TerrainLineOfSight(std::shared_ptr<const geometry::TerrainModel> terrain,
                                        const geometry::GridSpec& spec,
-                                       const geometry::Raster<float>& elevation,
-                                       double altitude_m,
+                                       const geometry::Raster<float>& elevation, double altitude_m,
                                        planner::AltitudeReference reference)
     : terrain_(std::move(terrain)), spec_(spec), altitude_m_(altitude_m), reference_(reference) {
   ground_.assign(static_cast<std::size_t>(spec.cellCount()), kNaN);
-  const bool band = !elevation.mat().empty() && elevation.rows() == spec.rows &&
-                    elevation.cols() == spec.cols;
+  const bool band =
+      !elevation.mat().empty() && elevation.rows() == spec.rows && elevation.cols() == spec.cols;
   for (int r = 0; r < spec.rows; ++r) {
     for (int c = 0; c < spec.cols; ++c) {
       const auto z = terrain_ ? terrain_->surfaceHeight(geometry::cellCenter(spec, {r, c}))

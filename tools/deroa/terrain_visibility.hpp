@@ -23,12 +23,11 @@ class TerrainLineOfSight final : public planner::LineOfSight {
   TerrainLineOfSight(std::shared_ptr<const geometry::TerrainModel> terrain,
                      const geometry::GridSpec& spec,
                      const geometry::Raster<float>& elevation,  // may be empty
-                     double altitude_m,
-                     planner::AltitudeReference reference);
+                     double altitude_m, planner::AltitudeReference reference);
 
   bool visible(geometry::Cell uav, geometry::Cell target) const override;
   double groundZ(geometry::Cell c) const { return ground_[index(c)]; }  ///< NaN: no terrain
-  double eyeZ(geometry::Cell c) const;                                   ///< [m AMSL]
+  double eyeZ(geometry::Cell c) const;                                  ///< [m AMSL]
 
  private:
   std::size_t index(geometry::Cell c) const {
@@ -59,7 +58,8 @@ std::optional<double> minTerrainClearance(const planner::MissionResult& result,
                                           const planner::PlanningMap& map,
                                           const geometry::TerrainModel* terrain);
 
-/// "deroa: warning: ..." line (for stderr) when the clearance is below config.terrain_margin_m, else "".
+/// "deroa: warning: ..." line (for stderr) when the clearance is below config.terrain_margin_m,
+/// else "".
 std::string terrainClearanceWarning(const planner::MissionResult& result,
                                     const planner::PlanningMap& map,
                                     const geometry::TerrainModel* terrain);

@@ -27,8 +27,7 @@ struct ExportFile {
 /// mission.gpx, mission.csv). Nothing touches the disk.
 /// @throws InputError for plan and wpl when an altitude in options.altitude_frame is unknown
 ///         (no DEM value and no --home-alt-m), naming the UAV and the option to give.
-std::vector<ExportFile> renderFormat(const ExportMission& mission,
-                                     ExportFormat format,
+std::vector<ExportFile> renderFormat(const ExportMission& mission, ExportFormat format,
                                      const ExportOptions& options);
 
 /// Writes all files into `dir` (created if missing) or none: every file goes to a temporary

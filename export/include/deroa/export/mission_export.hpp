@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "deroa/geometry/grid_spec.hpp"
 #include "deroa/geometry/polygon.hpp"
@@ -35,9 +36,9 @@ struct ExportOptions {
 /// One waypoint of a UAV's simplified path, in the map CRS and in WGS 84, with the altitude
 /// the exported mission flies there.
 struct ExportWaypoint {
-  Eigen::Vector2d xy{0.0, 0.0};       ///< [m, map CRS]
-  Eigen::Vector2d lon_lat{0.0, 0.0};  ///< [deg, WGS 84]
-  double time_s = 0.0;                ///< arrival time [s]
+  Eigen::Vector2d xy{0.0, 0.0};            ///< [m, map CRS]
+  Eigen::Vector2d lon_lat{0.0, 0.0};       ///< [deg, WGS 84]
+  double time_s = 0.0;                     ///< arrival time [s]
   std::optional<double> ground_m;          ///< elevation band at the waypoint [m AMSL]
   std::optional<double> leg_max_ground_m;  ///< highest ground under the leg to the next [m AMSL]
   std::optional<double> leg_min_ground_m;  ///< lowest ground under the leg to the next [m AMSL]
@@ -81,12 +82,12 @@ struct LonLatPolygon {
 struct ExportMission {
   std::string source;  ///< the mission directory, for messages
   geometry::GridSpec spec;
-  double altitude_m = 0.0;  ///< the planned flight altitude h [m]
+  double altitude_m = 0.0;        ///< the planned flight altitude h [m]
   bool altitude_is_amsl = false;  ///< h above mean sea level (else above the ground below)
   AltitudeFrame altitude_frame = AltitudeFrame::RelativeToHome;  ///< of the autopilot files
   bool home_from_option = false;  ///< take-off altitude given by the user, not the DEM
   double max_climb_deg = 12.0;    /// steepest climb or descent of a leg [deg], 90 = no limit
-  double speed_mps = 0.0;   ///< cruise speed [m/s]
+  double speed_mps = 0.0;         ///< cruise speed [m/s]
   double duration_s = 0.0;
   std::uint64_t seed = 0;
   std::optional<double> fleet_discovery_probability;  ///< Eq. 9, fleet (metrics.json)

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include <Eigen/Core>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 namespace deroa::geometry {
 
@@ -15,13 +16,11 @@ namespace deroa::geometry {
 /// @throws InputError naming `source` when `crs_wkt` is empty (a map without a CRS cannot be
 ///         georeferenced), when PROJ cannot use it, or when a point cannot be converted.
 std::vector<Eigen::Vector2d> toLonLat(const std::vector<Eigen::Vector2d>& xy,
-                                      const std::string& crs_wkt,
-                                      const std::string& source = "");
+                                      const std::string& crs_wkt, const std::string& source = "");
 
 /// The inverse of toLonLat: (longitude, latitude) [deg] in WGS 84 to map-CRS (x, y).
 /// @throws InputError as toLonLat.
 std::vector<Eigen::Vector2d> fromLonLat(const std::vector<Eigen::Vector2d>& lon_lat,
-                                        const std::string& crs_wkt,
-                                        const std::string& source = "");
+                                        const std::string& crs_wkt, const std::string& source = "");
 
 }  // namespace deroa::geometry

@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include <Eigen/Core>
 #include <cstdint>
 #include <optional>
 #include <string>
+
+#include <Eigen/Core>
 
 namespace deroa::geometry {
 
@@ -34,8 +35,8 @@ struct GridSpec {
 
   std::int64_t cellCount() const { return static_cast<std::int64_t>(rows) * cols; }
   bool contains(Cell c) const { return c.row >= 0 && c.row < rows && c.col >= 0 && c.col < cols; }
-  double width() const { return cols * cell_size; }    ///< [m]
-  double height() const { return rows * cell_size; }   ///< [m]
+  double width() const { return cols * cell_size; }   ///< [m]
+  double height() const { return rows * cell_size; }  ///< [m]
   double minX() const { return origin.x(); }
   double maxX() const { return origin.x() + width(); }
   double minY() const { return origin.y() - height(); }

@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include <Eigen/Core>
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "deroa/geometry/raster.hpp"
 
@@ -31,14 +32,12 @@ std::vector<Polygon> bufferedUnion(const std::vector<Polygon>& polygons, double 
 Raster<std::uint8_t> rasterizePolygons(const GridSpec& spec, const std::vector<Polygon>& polygons);
 
 /// True when the closed segment a→b meets no polygon (neither interior nor boundary).
-bool segmentIsClear(const std::vector<Polygon>& polygons,
-                    const Eigen::Vector2d& a,
+bool segmentIsClear(const std::vector<Polygon>& polygons, const Eigen::Vector2d& a,
                     const Eigen::Vector2d& b);
 
 /// Smallest distance from the segment a→b to any polygon [m]; 0 when they meet,
 /// +infinity when there are no polygons.
-double segmentClearance(const std::vector<Polygon>& polygons,
-                        const Eigen::Vector2d& a,
+double segmentClearance(const std::vector<Polygon>& polygons, const Eigen::Vector2d& a,
                         const Eigen::Vector2d& b);
 
 /// Area of a polygon, holes subtracted [m²].

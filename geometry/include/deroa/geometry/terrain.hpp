@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <filesystem>
@@ -9,6 +8,8 @@
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "deroa/geometry/polygon.hpp"
 #include "deroa/geometry/raster.hpp"
@@ -28,10 +29,10 @@ struct Building {
 ///   voxel (kx, ky, kz) covers world x ∈ [ox + kx·s, ox + (kx+1)·s), y likewise, z ∈ [kz·s, ...)
 ///   terrain grid cell (r, c) is exactly one voxel column (cell size = voxel size s)
 struct TerrainGeoref {
-  Eigen::Vector2d origin{0.0, 0.0};     ///< world x, y of octree coordinate (0, 0) [m, grid CRS]
-  double resolution_m = 0.0;            ///< voxel edge s [m]
-  std::array<double, 4> extent{};       ///< [xmin, ymin, xmax, ymax] of the terrain grid [m]
-  std::string crs_wkt;                  ///< the grid CRS (not stored in the .bt)
+  Eigen::Vector2d origin{0.0, 0.0};  ///< world x, y of octree coordinate (0, 0) [m, grid CRS]
+  double resolution_m = 0.0;         ///< voxel edge s [m]
+  std::array<double, 4> extent{};    ///< [xmin, ymin, xmax, ymax] of the terrain grid [m]
+  std::string crs_wkt;               ///< the grid CRS (not stored in the .bt)
 };
 
 /// Size of a terrain tree before it is built.
@@ -66,10 +67,8 @@ class TerrainModel {
   /// there). Throws InputError naming `source` when the estimated memory exceeds
   /// `max_memory_bytes` (the estimate is in the message), when no height is valid, or when the
   /// grid is too large for the 16-level octree (65 536 voxels per axis).
-  static TerrainModel build(const Raster<float>& heights,
-                            const std::vector<Building>& buildings,
-                            std::int64_t max_memory_bytes,
-                            const std::string& source);
+  static TerrainModel build(const Raster<float>& heights, const std::vector<Building>& buildings,
+                            std::int64_t max_memory_bytes, const std::string& source);
 
   /// True when the segment from `eye` to `ground_point` (world x, y [m, grid CRS], z [m AMSL])
   /// meets no occupied voxel. The ground point is lifted by half a voxel (plus 1 mm) so that

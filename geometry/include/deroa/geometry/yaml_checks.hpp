@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include <yaml-cpp/yaml.h>
-
 #include <filesystem>
 #include <string>
+
+#include <yaml-cpp/yaml.h>
 
 namespace deroa::geometry {
 

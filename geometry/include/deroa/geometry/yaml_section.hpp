@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include <yaml-cpp/yaml.h>
-
 #include <array>
 #include <cstdint>
 #include <filesystem>
@@ -11,6 +9,8 @@
 #include <set>
 #include <string>
 #include <vector>
+
+#include <yaml-cpp/yaml.h>
 
 namespace deroa::geometry {
 
@@ -59,8 +59,7 @@ class YamlSection {
   /// A finite number in `range`, or nothing when absent. Written in decimal or exponent form.
   std::optional<double> number(const std::string& key, const NumberRange& range = {}) const;
   /// A whole number in [min, max] (written without a fraction), or nothing when absent.
-  std::optional<long long> integer(const std::string& key,
-                                   long long min = -1000000000LL,
+  std::optional<long long> integer(const std::string& key, long long min = -1000000000LL,
                                    long long max = 1000000000LL) const;
   /// A non-negative whole number of up to 64 bits (seeds), or nothing when absent.
   std::optional<std::uint64_t> unsignedInteger(const std::string& key) const;

@@ -3,9 +3,10 @@
 
 #include <filesystem>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "deroa/geometry/layered_grid.hpp"
 #include "deroa/geometry/polygon.hpp"
@@ -47,8 +48,7 @@ nlohmann::json gridRecord(const geometry::GridSpec& spec);
 /// manifest written is `bundle.manifest` with "grid" (gridRecord) and "layers" (size and
 /// SHA-256 of layers.tif) set, and the size and SHA-256 of terrain.bt in "terrain".
 /// `preview_png` is the encoded preview image; empty writes none.
-void writeBundle(const std::filesystem::path& dir,
-                 const MapBundle& bundle,
+void writeBundle(const std::filesystem::path& dir, const MapBundle& bundle,
                  const std::vector<unsigned char>& preview_png);
 
 /// Reads and validates a bundle: the "prior" and "obstacle" bands must exist, contain no NaN,

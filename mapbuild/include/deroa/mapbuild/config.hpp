@@ -90,7 +90,7 @@ struct RegionConfig {
 
   std::string crs;  ///< "EPSG:32631", WKT, PROJ string; "" = the CRS of `extent_of`
   std::optional<std::array<double, 4>> extent;  ///< [xmin, ymin, xmax, ymax] in `crs` [m]
-  std::string extent_of;       ///< layer key (roads, dem, slope, ...) whose extent is the region
+  std::string extent_of;  ///< layer key (roads, dem, slope, ...) whose extent is the region
   double cell_size_m = 1000.0;
 
   std::optional<VectorSource> roads;
@@ -101,18 +101,18 @@ struct RegionConfig {
   std::optional<LandcoverSource> landcover;
   std::optional<NoFlySource> no_fly;
 
-  double sigma_m = 2500.0;       ///< Gaussian buffer σ [m]; `radius_m: r` sets σ = r / 2
+  double sigma_m = 2500.0;         ///< Gaussian buffer σ [m]; `radius_m: r` sets σ = r / 2
   std::optional<double> radius_m;  ///< as given in the YAML, for the manifest
-  double halo_sigmas = 4.0;      ///< roads this many σ outside the region still count
+  double halo_sigmas = 4.0;        ///< roads this many σ outside the region still count
   /// How Eq. 1 is mapped onto [0,1]: "line" multiplies by √(2π)·σ (so a cell on an isolated
   /// straight road gets 1) and clamps at 1; "max" divides by the maximum over the region.
   std::string normalize = "line";
-  double max_slope_deg = 30.0;   ///< flatness p_s = 1 − slope / max_slope, clamped to [0,1]
+  double max_slope_deg = 30.0;  ///< flatness p_s = 1 − slope / max_slope, clamped to [0,1]
   FusionWeights weights;
   /// Factors without a layer, dropped on purpose. With a 'weights' section, a dropped factor
   /// not listed in it has weight 0 (not its default); the weights are renormalized at build.
   std::vector<std::string> drop_factors;
-  TerrainConfig terrain;                  ///< `terrain:` section (needs layers.dem)
+  TerrainConfig terrain;  ///< `terrain:` section (needs layers.dem)
 
   std::int64_t max_cells = 2'000'000'000;  ///< refuse larger grids
   /// Refuse builds whose estimated peak memory exceeds this [GB]; 0 = 80 % of physical memory.

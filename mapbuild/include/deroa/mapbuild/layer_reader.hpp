@@ -49,8 +49,9 @@ std::vector<geometry::Polygon> readPolygons(const VectorSource& src, const std::
 /// Building footprints with their heights (attribute `src.height_field` [m], > 0), reprojected
 /// to the grid CRS; features outside `window` are skipped. A feature without a positive height
 /// throws InputError naming the file and the feature id.
-std::vector<geometry::Building> readBuildings(const BuildingSource& src, const std::string& grid_wkt,
-                                             const std::array<double, 4>& window);
+std::vector<geometry::Building> readBuildings(const BuildingSource& src,
+                                              const std::string& grid_wkt,
+                                              const std::array<double, 4>& window);
 
 enum class Resampling { Nearest, Bilinear, Average, Mode, Max };
 
@@ -79,8 +80,7 @@ struct NativeStrip {
 /// window covers `spec`'s extent, plus one cell on every side, in strips of rows (memory stays
 /// bounded on any DEM). Each cell of the window is in exactly one strip's own rows, with its
 /// 8 neighbours in the same strip. Throws InputError as readRasterOnGrid does.
-void forEachNativeStrip(const std::filesystem::path& path, int band,
-                        const geometry::GridSpec& spec,
+void forEachNativeStrip(const std::filesystem::path& path, int band, const geometry::GridSpec& spec,
                         const std::function<void(const NativeStrip&)>& visit);
 
 /// Polygons as a GeoJSON file in `crs_wkt` (written atomically), and read back.

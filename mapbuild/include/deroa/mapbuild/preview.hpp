@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
+
+#include <opencv2/core.hpp>
 
 #include "deroa/geometry/layered_grid.hpp"
 #include "deroa/geometry/polygon.hpp"
@@ -17,14 +18,13 @@ namespace deroa::mapbuild {
 /// `pixels_per_cell` is chosen so the long side is about 900 px (never below 1/8 px per cell
 /// for huge grids). The returned `scale` converts cell coordinates to picture pixels.
 struct MapPicture {
-  cv::Mat image;        ///< CV_8UC3, BGR
-  double scale = 1.0;   ///< pixels per cell
-  cv::Point2d offset;   ///< picture position of the grid's top-left corner [px]
+  cv::Mat image;       ///< CV_8UC3, BGR
+  double scale = 1.0;  ///< pixels per cell
+  cv::Point2d offset;  ///< picture position of the grid's top-left corner [px]
   cv::Point toPixel(const geometry::GridSpec& spec, const Eigen::Vector2d& world) const;
 };
 MapPicture renderProbability(const geometry::Raster<float>& p,
-                             const geometry::Raster<float>& obstacle,
-                             const std::string& title);
+                             const geometry::Raster<float>& obstacle, const std::string& title);
 
 /// Draws polylines (grid CRS) in one colour.
 void drawLines(MapPicture& picture, const geometry::GridSpec& spec,

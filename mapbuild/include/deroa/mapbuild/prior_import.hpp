@@ -9,7 +9,7 @@ namespace deroa::mapbuild {
 
 /// What `deroa map import` wraps as a bundle.
 struct PriorImport {
-  std::filesystem::path prior;      ///< a probability raster: values in [0, 1], projected metric CRS
+  std::filesystem::path prior;  ///< a probability raster: values in [0, 1], projected metric CRS
   std::filesystem::path obstacles;  ///< no-fly polygons (any OGR vector format); empty = none
   double buffer_m = 0.0;            ///< safety buffer around them [m]
 };

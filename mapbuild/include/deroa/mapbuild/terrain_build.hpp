@@ -3,8 +3,9 @@
 
 #include <filesystem>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "deroa/geometry/raster.hpp"
 #include "deroa/geometry/terrain.hpp"
@@ -24,7 +25,8 @@ struct BuiltTerrain {
 /// Checks the DEM's values inside the region (values outside Earth's range of elevations are
 /// an InputError, single-cell spikes a note) and builds the elevation band from `cfg.dem` on
 /// the map grid (the highest DEM value per cell; voids and cells outside the DEM take the
-/// region's highest, so clearances are never overstated) and, unless `cfg.terrain.enabled` is false, the terrain voxel model on a grid of `terrain.resolution_m` cells (default: the DEM's own
+/// region's highest, so clearances are never overstated) and, unless `cfg.terrain.enabled` is
+/// false, the terrain voxel model on a grid of `terrain.resolution_m` cells (default: the DEM's own
 /// cell size) aligned with the map grid, with `terrain.buildings` extruded on top.
 /// Bad input throws InputError naming the file and key: a DEM without CRS or with only
 /// nodata, buildings without a positive height, or a model whose estimated memory exceeds

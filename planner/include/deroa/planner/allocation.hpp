@@ -23,9 +23,9 @@ struct AllocationSettings {
 
 /// One working UAV as the allocation sees it.
 struct AllocatedUav {
-  int index = 0;                   ///< 0-based UAV index (id − 1)
-  Eigen::Vector2d xy{0.0, 0.0};    ///< position [m, grid CRS]
-  double range_m = 0.0;            ///< how far it can still fly [m]
+  int index = 0;                 ///< 0-based UAV index (id − 1)
+  Eigen::Vector2d xy{0.0, 0.0};  ///< position [m, grid CRS]
+  double range_m = 0.0;          ///< how far it can still fly [m]
 };
 
 /// The remaining search value divided among the working UAVs, and the pull of each UAV's share.
@@ -95,18 +95,18 @@ class SearchAllocation {
   AllocationSettings settings_;
   int horizon_ = 8;
   Rng rng_;
-  int block_ = 1;               ///< b, cells per block edge
+  int block_ = 1;  ///< b, cells per block edge
   int brows_ = 0, bcols_ = 0;
-  double mean_prior_ = 1.0;     ///< p̄
+  double mean_prior_ = 1.0;  ///< p̄
   double lambda_m_ = 1.0;
   std::vector<Eigen::Vector2d> block_centre_;  ///< per block [m]
-  std::vector<double> value_;          ///< per block, at the last allocation or refresh
-  std::vector<int> share_of_block_;    ///< per block: share index, −1 none
-  std::vector<int> uav_of_share_;      ///< share → UAV index
-  std::vector<int> share_of_uav_;      ///< UAV index → share, −1 none
-  std::vector<Eigen::Vector2d> centre_;     ///< per share
-  std::vector<std::vector<int>> blocks_;    ///< per share: its blocks
-  std::vector<std::vector<float>> field_;   ///< per share: Φ per block, NaN = not computed
+  std::vector<double> value_;                  ///< per block, at the last allocation or refresh
+  std::vector<int> share_of_block_;            ///< per block: share index, −1 none
+  std::vector<int> uav_of_share_;              ///< share → UAV index
+  std::vector<int> share_of_uav_;              ///< UAV index → share, −1 none
+  std::vector<Eigen::Vector2d> centre_;        ///< per share
+  std::vector<std::vector<int>> blocks_;       ///< per share: its blocks
+  std::vector<std::vector<float>> field_;      ///< per share: Φ per block, NaN = not computed
 };
 
 }  // namespace deroa::planner

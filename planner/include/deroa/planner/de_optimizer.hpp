@@ -47,8 +47,7 @@ struct DeResult {
 /// discrete space cost nothing. Deterministic for a given rng state.
 class DeOptimizer {
  public:
-  DeOptimizer(int horizon, DeParams params)
-      : horizon_(horizon), params_(params), cache_(horizon) {
+  DeOptimizer(int horizon, DeParams params) : horizon_(horizon), params_(params), cache_(horizon) {
     const int p = std::max(1, params_.population);
     population_.assign(static_cast<std::size_t>(p) * horizon_, 0);
     fitness_.assign(static_cast<std::size_t>(p), 0.0);

@@ -21,5 +21,4 @@ class DeroaPlanner final : public TurnPlanner {
   std::vector<std::vector<Turn>> seeds_;
 };
 
-
 }  // namespace deroa::planner

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The paper's section-4 experiments, and the scaling sweep, as independent, seeded runs
-// (OMPL-benchmark style): experiment.yaml, the run list, shards of it and a parallel runner. The records of the runs
-// are run_records.hpp's, the tables experiment_report.hpp's.
+// (OMPL-benchmark style): experiment.yaml, the run list, shards of it and a parallel runner. The
+// records of the runs are run_records.hpp's, the tables experiment_report.hpp's.
 #pragma once
 
 #include <cstdint>
@@ -26,12 +26,12 @@ std::optional<ExperimentKind> parseExperimentKind(const std::string& name);
 /// One experiment, resolved: which planners, fleet sizes, mission times and bases, how many runs.
 struct ExperimentConfig {
   ExperimentKind kind = ExperimentKind::Robustness;
-  MissionConfig mission;                 ///< the base scenario (experiment.yaml `mission:`)
-  std::filesystem::path mission_path;    ///< where it was read from
-  std::uint64_t base_seed = 1000;        ///< run r uses seed base_seed + r (same for all planners)
-  std::vector<std::string> planners;  ///< names of plannerRegistry()
-  std::vector<int> fleet_sizes;          ///< one entry except for feasibility and scaling
-  std::vector<double> times_min;         ///< mission times [min]
+  MissionConfig mission;               ///< the base scenario (experiment.yaml `mission:`)
+  std::filesystem::path mission_path;  ///< where it was read from
+  std::uint64_t base_seed = 1000;      ///< run r uses seed base_seed + r (same for all planners)
+  std::vector<std::string> planners;   ///< names of plannerRegistry()
+  std::vector<int> fleet_sizes;        ///< one entry except for feasibility and scaling
+  std::vector<double> times_min;       ///< mission times [min]
   /// Take-off bases (RunSpec::bases): 1 = the mission's own, k > 1 = k spread over the map.
   /// Only scaling varies it; the other experiments fly {1}.
   std::vector<int> bases = {1};
@@ -85,10 +85,8 @@ void checkExperimentMissions(const ExperimentConfig& config, const PlanningMap& 
 /// `jobs` is, and each run depends only on its own seed, so results do not depend on `jobs`
 /// (except wall_s). `done(k, n)` is called after each run, serialized (under a lock), possibly
 /// from a worker thread.
-std::vector<RunRecord> runExperiment(const PlanningMap& map,
-                                     const ExperimentConfig& config,
-                                     const std::vector<RunSpec>& runs,
-                                     int jobs,
+std::vector<RunRecord> runExperiment(const PlanningMap& map, const ExperimentConfig& config,
+                                     const std::vector<RunSpec>& runs, int jobs,
                                      const std::function<void(int, int)>& done = {});
 
 }  // namespace deroa::planner

@@ -24,5 +24,4 @@ class GreedyPlanner final : public TurnPlanner {
   RewardEvaluator one_step_;
 };
 
-
 }  // namespace deroa::planner

@@ -87,5 +87,4 @@ class LawnmowerPlanner final : public TurnPlanner {
   std::int64_t field_uses_ = 0;
 };
 
-
 }  // namespace deroa::planner

@@ -13,8 +13,7 @@ namespace deroa::planner {
 /// cells (prior normalized to one target). Obstacle cells are excluded. 0 when Σ p = 0.
 double discoveryProbability(const geometry::Raster<float>& prior,
                             const geometry::Raster<std::uint8_t>& obstacle,
-                            const geometry::Raster<std::int32_t>& looks,
-                            double p_d);
+                            const geometry::Raster<std::int32_t>& looks, double p_d);
 
 /// Eq. 9 step by step: P = 1 − Π_i (1 − m_i), where frame i observes the cells `frames[i]`
 /// (row-major indices, distinct within a frame) and m_i = P_d·Σ_{c∈frame i} q_{i−1}(c) is the
@@ -22,27 +21,21 @@ double discoveryProbability(const geometry::Raster<float>& prior,
 /// location posterior after i − 1 misses. Reference for the identity test.
 double discoveryProbabilityStepwise(const geometry::Raster<float>& prior,
                                     const geometry::Raster<std::uint8_t>& obstacle,
-                                    const std::vector<std::vector<int>>& frames,
-                                    double p_d);
+                                    const std::vector<std::vector<int>>& frames, double p_d);
 
 /// The cells (row-major indices, enterable, on the map) observed by one frame.
 /// With `visibility`, only the cells in line of sight from `cell` (terrain occlusion).
 std::vector<int> frameCells(const FootprintTables& tables,
-                            const geometry::Raster<std::uint8_t>& obstacle,
-                            geometry::Cell cell,
-                            int heading,
-                            const LineOfSight* visibility = nullptr);
+                            const geometry::Raster<std::uint8_t>& obstacle, geometry::Cell cell,
+                            int heading, const LineOfSight* visibility = nullptr);
 
 /// Fills result.metrics (except timing) from the tracks, looks and targets. Pass the mission's
 /// `visibility` when occlusion was modelled, so per-UAV recounts see what the frames saw.
-void computeMetrics(MissionResult& result,
-                    const PlanningMap& map,
-                    const FootprintTables& tables,
+void computeMetrics(MissionResult& result, const PlanningMap& map, const FootprintTables& tables,
                     const LineOfSight* visibility = nullptr);
 
 /// Sum of the k largest normalized prior masses q(c) over enterable cells.
 double bestCellsMass(const geometry::Raster<float>& prior,
-                     const geometry::Raster<std::uint8_t>& obstacle,
-                     std::int64_t k);
+                     const geometry::Raster<std::uint8_t>& obstacle, std::int64_t k);
 
 }  // namespace deroa::planner

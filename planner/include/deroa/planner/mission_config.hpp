@@ -34,9 +34,9 @@ enum class AltitudeReference { Agl, Amsl };
 /// PSO settings (planner.pso). Defaults: Clerc–Kennedy constriction (w = 0.7298,
 /// c1 = c2 = 1.49618), a standard choice, not tuned on any experiment.
 struct PsoParams {
-  double inertia = 0.7298;    ///< w
-  double cognitive = 1.49618; ///< c1, pull towards the particle's best
-  double social = 1.49618;    ///< c2, pull towards the swarm's best
+  double inertia = 0.7298;     ///< w
+  double cognitive = 1.49618;  ///< c1, pull towards the particle's best
+  double social = 1.49618;     ///< c2, pull towards the swarm's best
 };
 
 /// mission.yaml `planner:` — the per-UAV optimizer inside the shared DMPC loop and its settings
@@ -72,15 +72,15 @@ struct PlanningLimits {
 struct MissionConfig {
   // --- fleet ---
   int uav_count = 10;
-  std::vector<geometry::Cell> starts;      ///< explicit start cells; empty → spread from base
+  std::vector<geometry::Cell> starts;  ///< explicit start cells; empty → spread from base
   /// Bases the UAVs take off from, UAV i from base i mod their number [m, grid CRS]
   /// (fleet.base_xy for one, fleet.bases for several); none → spread_bases, or the map centre.
   std::vector<Eigen::Vector2d> bases;
   /// fleet.bases: N — N bases at the centres of a near-square grid of N parts of the map.
   int spread_bases = 0;
-  int start_heading = 0;                   ///< 0 = north, clockwise in 45° steps (0..7)
-  double speed_mps = 80.0 / 3.6;           ///< cruise speed [m/s] (80 km/h)
-  double altitude_m = 5000.0;              ///< flight altitude h [m]
+  int start_heading = 0;          ///< 0 = north, clockwise in 45° steps (0..7)
+  double speed_mps = 80.0 / 3.6;  ///< cruise speed [m/s] (80 km/h)
+  double altitude_m = 5000.0;     ///< flight altitude h [m]
   /// What altitude_m is measured from: the ground under the UAV (Agl) or sea level (Amsl).
   /// Matters with an elevation band or terrain model: occlusion, terrain clearance, exported
   /// altitudes and, for AMSL, the footprint height (mean height above the ground).
@@ -92,7 +92,7 @@ struct MissionConfig {
   /// Steepest climb or descent the vehicle flies [deg from the horizontal]: the export raises
   /// waypoints so that no leg between them is steeper (90 = no limit).
   double max_climb_deg = 12.0;
-  double endurance_s = 5.0 * 3600.0;       ///< maximum flight time [s] (5 h)
+  double endurance_s = 5.0 * 3600.0;  ///< maximum flight time [s] (5 h)
   // --- sensor ---
   std::optional<double> sensor_radius_m;  ///< given directly: circular footprint R [m]
   double half_angle_deg = 45.0;           ///< θ; R = h·tan θ = 5 km with the defaults

@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "deroa/geometry/grid_spec.hpp"
 #include "deroa/geometry/polygon.hpp"
@@ -20,8 +20,8 @@ namespace deroa::planner {
 struct ScenarioSummary {
   double altitude_m = 0.0;  ///< planned flight altitude h [m]
   AltitudeReference altitude_reference = AltitudeReference::Agl;
-  double speed_mps = 0.0;      ///< cruise speed [m/s]
-  double duration_s = 0.0;     ///< mission time T [s]
+  double speed_mps = 0.0;   ///< cruise speed [m/s]
+  double duration_s = 0.0;  ///< mission time T [s]
   std::uint64_t seed = 0;
   double max_climb_deg = 12.0;  ///< steepest leg the vehicle flies [deg], 90 = no limit
 };
@@ -31,12 +31,12 @@ struct ScenarioSummary {
 /// grid and the obstacle polygons, so that the mission exports without its bundle). This module
 /// owns both files: it writes them, and reads them back checked.
 struct MissionDocument {
-  std::string source;        ///< the mission folder, for messages
-  geometry::GridSpec spec;   ///< grid and map CRS (WKT)
-  std::string bundle;        ///< the map bundle it was planned on, as given to deroa plan
+  std::string source;       ///< the mission folder, for messages
+  geometry::GridSpec spec;  ///< grid and map CRS (WKT)
+  std::string bundle;       ///< the map bundle it was planned on, as given to deroa plan
   std::vector<geometry::Polygon> obstacles;  ///< the bundle's obstacle polygons [m, map CRS]
   ScenarioSummary summary;
-  nlohmann::json scenario;   ///< mission.json's "scenario", all of it
+  nlohmann::json scenario;  ///< mission.json's "scenario", all of it
   std::vector<UavResult> uavs;
   std::vector<TargetResult> targets;
   /// Eq. 9 for the fleet, from metrics.json (absent in a folder without it).
@@ -47,8 +47,7 @@ struct MissionDocument {
 /// (result.spec carries the CRS), planned on the bundle `bundle`, in folder `source`.
 MissionDocument missionDocument(const MissionResult& result,
                                 const std::vector<geometry::Polygon>& obstacles,
-                                const std::string& bundle,
-                                const std::string& source);
+                                const std::string& bundle, const std::string& source);
 
 /// mission.json and map.json. Times to 1 ms and coordinates to 1 mm, so the text does not
 /// depend on last-bit noise; reading and writing again gives the same bytes.
@@ -66,10 +65,8 @@ std::vector<std::pair<std::string, std::string>> missionFiles(const MissionDocum
 /// position, time) or — terrain-following ones — on the leg between the track waypoints around
 /// it, times increasing, the first and last at the track's ends.
 /// @throws InputError naming the file, the key path, and the UAV and point where one is wrong.
-MissionDocument readMissionDocument(const nlohmann::json& mission,
-                                    const nlohmann::json& map,
-                                    const nlohmann::json* metrics,
-                                    const std::string& source);
+MissionDocument readMissionDocument(const nlohmann::json& mission, const nlohmann::json& map,
+                                    const nlohmann::json* metrics, const std::string& source);
 
 /// The same from a mission folder written by `deroa plan` (metrics.json optional).
 /// @throws InputError naming the folder or file when it is missing or not valid JSON.

@@ -26,8 +26,8 @@ struct MissionSetup {
   /// an obstacle cell, or the first UAV starts more than max(d_1, 2 cells) from it because no
   /// nearer cell has free cells straight ahead (how far [km] and where).
   std::string start_note;
-  double duration_s = 0.0;    ///< mission time T [s]
-  FootprintShape footprint;   ///< the sensor footprint on this map (footprintShape(config, map))
+  double duration_s = 0.0;   ///< mission time T [s]
+  FootprintShape footprint;  ///< the sensor footprint on this map (footprintShape(config, map))
 };
 
 /// Checks `config` (validateConfig) and the mission against `map` — the map itself (equal
@@ -39,9 +39,7 @@ struct MissionSetup {
 /// cycle), enough start cells, and the memory budget of `parallel_runs` such missions at once
 /// (checkPlanningMemory; the map's line of sight must be attached first, its memo counts).
 /// @throws InputError naming `source` and the key.
-MissionSetup setUpMission(const MissionConfig& config,
-                          const PlanningMap& map,
-                          const std::string& source,
-                          int parallel_runs = 1);
+MissionSetup setUpMission(const MissionConfig& config, const PlanningMap& map,
+                          const std::string& source, int parallel_runs = 1);
 
 }  // namespace deroa::planner

@@ -27,5 +27,4 @@ class PlanCache {
   std::uint32_t epoch_ = 0;
 };
 
-
 }  // namespace deroa::planner

@@ -18,8 +18,7 @@ MissionResult planMission(const MissionSetup& setup, const ProgressCallback& pro
 
 /// The same for a config built in code: setUpMission (source config.source, or "mission"),
 /// then planMission.
-MissionResult planMission(const PlanningMap& map,
-                          const MissionConfig& config,
+MissionResult planMission(const PlanningMap& map, const MissionConfig& config,
                           const ProgressCallback& progress = {});
 
 /// The scenario of a mission (fleet, sensor, mission, planner settings, seed) as mission.json

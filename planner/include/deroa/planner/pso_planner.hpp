@@ -36,5 +36,4 @@ class PsoPlanner final : public TurnPlanner {
   std::vector<Turn> decoded_;
 };
 
-
 }  // namespace deroa::planner

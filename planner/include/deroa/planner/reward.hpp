@@ -27,8 +27,7 @@ struct PlannedFootprints {
 /// The footprints of `poses` on a grid of `spec`: every cell of footprint(pose.heading) on the
 /// map, and with `visibility` only those in line of sight from the pose's cell (each asked of
 /// `visibility` once per pose).
-PlannedFootprints plannedFootprints(const std::vector<Pose>& poses,
-                                    const FootprintTables& tables,
+PlannedFootprints plannedFootprints(const std::vector<Pose>& poses, const FootprintTables& tables,
                                     const geometry::GridSpec& spec,
                                     const VisibilityCache* visibility);
 
@@ -87,11 +86,12 @@ struct RewardBreakdown {
   /// 1), Δ = L·cell/λ, the most L steps straight toward a lone block of value can gain (the
   /// relative climb pulls as hard from afar as near); 0.5 without an allocation.
   double s5 = 0.5;
-  double hc = 0.0;         ///< HC(t): soft count of high-probability cells newly observed
-  double dc = 0.0;         ///< ΔC(t): never-observed cells newly observed
-  bool inside = false;     ///< UAV's cell has prior p > τ (Eq. 6 weights) or not (Eq. 7)
-  /// Feasible: β2·S2 + β3·S3 + β4·S4 (+ β5·S5 with an allocation) ≥ 0. Infeasible: −2 + feasible_steps / L ∈ [−2, −1),
-  /// below every feasible plan, and higher for plans that stay feasible longer.
+  double hc = 0.0;      ///< HC(t): soft count of high-probability cells newly observed
+  double dc = 0.0;      ///< ΔC(t): never-observed cells newly observed
+  bool inside = false;  ///< UAV's cell has prior p > τ (Eq. 6 weights) or not (Eq. 7)
+  /// Feasible: β2·S2 + β3·S3 + β4·S4 (+ β5·S5 with an allocation) ≥ 0. Infeasible: −2 +
+  /// feasible_steps / L ∈ [−2, −1), below every feasible plan, and higher for plans that stay
+  /// feasible longer.
   double value = 0.0;
 };
 
@@ -117,10 +117,8 @@ class RewardEvaluator {
   /// Starts a planning call for a UAV at `start`. `neighbours` are the UAVs in range (their
   /// data must outlive the calls to evaluate()); `others_working` says whether any other
   /// working UAV exists at all (for S2).
-  void begin(const Pose& start,
-             const std::vector<const NeighbourPlan*>& neighbours,
-             bool others_working,
-             AllocationView share = {});
+  void begin(const Pose& start, const std::vector<const NeighbourPlan*>& neighbours,
+             bool others_working, AllocationView share = {});
 
   /// Reward of `plan` (params.horizon turns in {−1, 0, +1}).
   RewardBreakdown evaluate(const Turn* plan);
@@ -191,8 +189,8 @@ class RewardEvaluator {
   bool always_connected_ = false;  ///< some neighbour stays within d_2 whatever the plan
   bool others_working_ = false;
   AllocationView share_;
-  double phi_start_ = 0.0;  ///< ln Φ at the start pose
-  double phi_scale_ = 0.0;  ///< Δ of S5; 0 = no S5 this call
+  double phi_start_ = 0.0;           ///< ln Φ at the start pose
+  double phi_scale_ = 0.0;           ///< Δ of S5; 0 = no S5 this call
   std::vector<std::uint32_t> seen_;  ///< epoch stamps: cell counted in this evaluation
   std::uint32_t call_epoch_ = 0;     ///< stamp of the start/neighbour footprints this call
   std::uint32_t eval_epoch_ = 0;

@@ -19,7 +19,8 @@ class Rng {
     state_[0] = seed;
     for (int i = 1; i < kN; ++i) {
       const std::uint64_t x = state_[static_cast<std::size_t>(i - 1)];
-      state_[static_cast<std::size_t>(i)] = 6364136223846793005ULL * (x ^ (x >> 62)) + static_cast<std::uint64_t>(i);
+      state_[static_cast<std::size_t>(i)] =
+          6364136223846793005ULL * (x ^ (x >> 62)) + static_cast<std::uint64_t>(i);
     }
   }
 
@@ -76,11 +77,11 @@ inline int uniformIndex(Rng& rng, int n) {
 
 /// Stream ids for mixSeed: each random process of a mission has its own engine, so changing
 /// one (e.g. the number of targets) does not shift the others.
-constexpr std::uint64_t kTargetStream = 1;     ///< simulated target positions
-constexpr std::uint64_t kSensorStream = 2;     ///< simulated sensor reports
-constexpr std::uint64_t kFaultStream = 3;      ///< random failure times
+constexpr std::uint64_t kTargetStream = 1;      ///< simulated target positions
+constexpr std::uint64_t kSensorStream = 2;      ///< simulated sensor reports
+constexpr std::uint64_t kFaultStream = 3;       ///< random failure times
 constexpr std::uint64_t kAllocationStream = 4;  ///< k-means++ seeds of the area allocation
-constexpr std::uint64_t kUavStreamBase = 100;  ///< + UAV index: each UAV's optimizer
+constexpr std::uint64_t kUavStreamBase = 100;   ///< + UAV index: each UAV's optimizer
 
 /// SplitMix64 finalizer: derives independent stream seeds from (seed, stream id).
 inline std::uint64_t mixSeed(std::uint64_t seed, std::uint64_t stream) {

@@ -48,8 +48,8 @@ SimplifiedPath simplifyTrack(const std::vector<TrackPoint>& track,
 void followTerrain(std::vector<Waypoint>& waypoints, const geometry::Raster<float>& elevation,
                    double tolerance_m);
 
-/// Fills Waypoint::ground_m, leg_max_ground_m and leg_min_ground_m from `elevation` [m AMSL]; leaves
-/// them empty when `elevation` is empty (no DEM). NaN cells (nodata) are skipped.
+/// Fills Waypoint::ground_m, leg_max_ground_m and leg_min_ground_m from `elevation` [m AMSL];
+/// leaves them empty when `elevation` is empty (no DEM). NaN cells (nodata) are skipped.
 void attachGround(std::vector<Waypoint>& waypoints, const geometry::Raster<float>& elevation);
 
 /// Heading changes along a track (the turn count before simplification).

@@ -28,18 +28,13 @@ Eigen::Vector2d positionAt(const TimedPath& path, double t);
 /// inside the interval splits it). `cursor` speeds up monotone queries: pass the same int for
 /// increasing ta0 (start it at 0).
 /// `end_distance`, when given, receives the distance at a1.t.
-double segmentMinDistance(const TimedPoint& a0,
-                          const TimedPoint& a1,
-                          const TimedPath& b,
-                          int& cursor,
-                          double* end_distance = nullptr);
+double segmentMinDistance(const TimedPoint& a0, const TimedPoint& a1, const TimedPath& b,
+                          int& cursor, double* end_distance = nullptr);
 
 /// The squared distance at a1.t of the same two motions: its std::sqrt is segmentMinDistance's
 /// `end_distance` bit for bit, and it is much cheaper (no search over the interval, no square
 /// root). Same `cursor` convention.
-double segmentEndDistanceSquared(const TimedPoint& a0,
-                                 const TimedPoint& a1,
-                                 const TimedPath& b,
+double segmentEndDistanceSquared(const TimedPoint& a0, const TimedPoint& a1, const TimedPath& b,
                                  int& cursor);
 
 /// Smallest distance between two paths over the times both exist [m] (+inf when their time

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <chrono>
 #include <cstdint>
 #include <memory>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "deroa/planner/kinematics.hpp"
 #include "deroa/planner/mission_config.hpp"
@@ -65,10 +65,10 @@ struct PlanRequest {
 /// with the neighbours as intent) and how much work it took.
 struct PlanChoice {
   std::vector<Turn> turns;
-  double value = 0.0;     ///< the planner's own score of `turns` (reward, or 0 for lawnmower)
-  int evaluations = 0;    ///< reward evaluations actually made
-  int cache_hits = 0;     ///< plans whose value came from the cache
-  double reward_ms = 0.0; ///< time inside reward evaluations [ms]
+  double value = 0.0;      ///< the planner's own score of `turns` (reward, or 0 for lawnmower)
+  int evaluations = 0;     ///< reward evaluations actually made
+  int cache_hits = 0;      ///< plans whose value came from the cache
+  double reward_ms = 0.0;  ///< time inside reward evaluations [ms]
 };
 
 /// Fixed inputs every planner may use, valid for the whole mission.
@@ -77,9 +77,9 @@ struct PlannerSetup {
   const WorldModel* world = nullptr;
   const FootprintTables* tables = nullptr;
   const MissionConfig* config = nullptr;
-  RewardParams reward;               ///< the L-step reward's parameters
+  RewardParams reward;                 ///< the L-step reward's parameters
   std::vector<geometry::Cell> starts;  ///< start cells, index = UAV id − 1
-  double duration_s = 0.0;           ///< mission time T [s]
+  double duration_s = 0.0;             ///< mission time T [s]
 };
 
 /// The per-UAV optimizer behind the shared DMPC loop (OMPL-style: one interface, several
@@ -96,7 +96,9 @@ class TurnPlanner {
   virtual ~TurnPlanner() = default;
   virtual PlanChoice plan(const PlanRequest& request, Rng& rng) = 0;
 
-  static nlohmann::json settings(const MissionConfig& /*config*/) { return nlohmann::json::object(); }
+  static nlohmann::json settings(const MissionConfig& /*config*/) {
+    return nlohmann::json::object();
+  }
 };
 
 }  // namespace deroa::planner

@@ -36,8 +36,7 @@ inline constexpr std::uint8_t kHiddenSight = 2;
 /// mission (altitude is fixed per mission). Not thread-safe (the planner is single-threaded).
 class VisibilityCache final : public LineOfSight {
  public:
-  VisibilityCache(std::shared_ptr<const LineOfSight> source,
-                  const geometry::GridSpec& spec,
+  VisibilityCache(std::shared_ptr<const LineOfSight> source, const geometry::GridSpec& spec,
                   int reach_cells);
 
   bool visible(geometry::Cell uav, geometry::Cell target) const override;
@@ -77,8 +76,8 @@ class VisibilityCache final : public LineOfSight {
     return (drow + reach_) * side_ + (dcol + reach_);
   }
 
-  std::int64_t queries() const { return queries_; }      ///< calls to visible()
-  std::int64_t rayCasts() const { return ray_casts_; }   ///< calls passed on to the source
+  std::int64_t queries() const { return queries_; }           ///< calls to visible()
+  std::int64_t rayCasts() const { return ray_casts_; }        ///< calls passed on to the source
   std::int64_t cachedCells() const { return cached_cells_; }  ///< UAV cells with a block
 
  private:

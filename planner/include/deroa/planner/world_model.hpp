@@ -30,8 +30,7 @@ class WorldModel {
  public:
   WorldModel() = default;
   /// `prior` values must lie in [0, 1]. Obstacle cells are never observed.
-  WorldModel(const geometry::Raster<float>& prior,
-             const geometry::Raster<std::uint8_t>& obstacle,
+  WorldModel(const geometry::Raster<float>& prior, const geometry::Raster<std::uint8_t>& obstacle,
              DetectionModel model);
 
   const geometry::GridSpec& spec() const { return spec_; }
