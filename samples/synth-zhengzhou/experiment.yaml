@@ -7,7 +7,7 @@
 # was tuned on these seeds: the planners keep the defaults of planner/README.md.
 mission: mission.yaml
 base_seed: 5000
-planners: [deroa, pso, greedy, lawnmower]
+planners: [deroa, deroa-paper, pso, greedy, lawnmower]
 fleet_size: 10
 feasibility:
   fleet_sizes: [2, 5, 10]

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "deroa/geometry/error.hpp"
 #include "deroa/planner/experiment_report.hpp"
@@ -341,7 +342,7 @@ TEST_F(ExperimentYaml, SampleFileLoadsWithItsValuesForEveryKind) {
   EXPECT_EQ(r.times_min.size(), 6U);
   EXPECT_EQ(r.runs, 25);
   EXPECT_FALSE(r.fault_rate_per_hour.has_value());
-  EXPECT_EQ(r.planners.size(), 4U);
+  EXPECT_EQ(r.planners.size(), 5U);
   EXPECT_EQ(r.mission.fault_mode, FaultMode::Scheduled);
   EXPECT_EQ(loadExperimentConfig(sample, ExperimentKind::Runtime).times_min.back(), 290.0);
   EXPECT_EQ(loadExperimentConfig(sample, ExperimentKind::Quality).times_min.front(), 50.0);
@@ -625,7 +626,9 @@ TEST(ExperimentCli, SmallRobustnessExperimentEndToEndAndShardsMerge) {
 
 /// Runs `cmd` with stdout and stderr into one string; returns the exit status (-1 if killed).
 int shOut(const std::string& cmd, std::string& output) {
-  const fs::path log = fs::temp_directory_path() / "deroa-experiment-cli-output.txt";
+  // One file per test process: ctest runs the tests of this binary side by side.
+  const fs::path log = fs::temp_directory_path() /
+                       ("deroa-experiment-cli-output-" + std::to_string(::getpid()) + ".txt");
   const int status = std::system((cmd + " > " + log.string() + " 2>&1").c_str());
   output = readFile(log);
   fs::remove(log);
@@ -633,8 +636,8 @@ int shOut(const std::string& cmd, std::string& output) {
 }
 
 TEST(ExperimentCli, ThePaperPlannerReproducesTheCommittedDeroaRuns) {
-  // samples/synth-zhengzhou/results/robustness was made with the paper's DEROA when it was the
-  // default planner: deroa-paper must give those runs again, every metric to the last digit.
+  // samples/synth-zhengzhou/results/robustness holds the paper's DEROA (deroa-paper), whose
+  // rows equal those it gave when it was the default: it must give them again, to the last digit.
   const fs::path dir = fs::temp_directory_path() / "deroa-experiment-paper-test";
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -659,7 +662,7 @@ TEST(ExperimentCli, ThePaperPlannerReproducesTheCommittedDeroaRuns) {
   ASSERT_EQ(now.size(), 4U);
   for (RunRecord r : now) {
     const auto same = std::find_if(committed.begin(), committed.end(), [&](const RunRecord& c) {
-      return c.spec.planner == "deroa" && c.spec.uav_count == r.spec.uav_count &&
+      return c.spec.planner == "deroa-paper" && c.spec.uav_count == r.spec.uav_count &&
              c.spec.time_min == r.spec.time_min && c.spec.run == r.spec.run;
     });
     ASSERT_NE(same, committed.end());

@@ -1,7 +1,8 @@
 # The exact configuration of this run (after command-line overrides).
+kind: feasibility
 mission: mission.yaml
 base_seed: 5000
-planners: [deroa, pso, greedy, lawnmower]
+planners: [deroa, deroa-paper, pso, greedy, lawnmower]
 feasibility:
   runs: 10
   times_min: [50]
