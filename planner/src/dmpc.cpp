@@ -70,6 +70,8 @@ struct DmpcCoordinator::Impl {
   std::vector<int> calls_since_refresh;
   std::int64_t frame_cells = 0;
   std::int64_t hidden_frame_cells = 0;
+  std::vector<double> pos_gain_per_minute;  // MissionResult::pos_gain_per_minute
+  std::vector<double> miss_power;           // (1 − P_d)^n by n, grown on demand
 
   Impl(const MissionSetup& s, ObservationSource& o)
       : setup(s), map(*s.map), config(s.config), observations(o), spec(s.map->prior.spec()) {}
@@ -88,6 +90,8 @@ struct DmpcCoordinator::Impl {
       visibility = std::make_unique<VisibilityCache>(map.line_of_sight, spec, reach);
     }
     world = WorldModel(map.prior, map.obstacle, config.detection);
+    pos_gain_per_minute.assign(
+        static_cast<std::size_t>(std::max(1.0, std::ceil(setup.duration_s / 60.0))), 0.0);
     Rng fault_rng(mixSeed(config.seed, kFaultStream));
     const std::vector<double> fail_t = failureTimes(config, setup.duration_s, fault_rng);
     uavs.resize(static_cast<std::size_t>(config.uav_count));
@@ -127,6 +131,9 @@ struct DmpcCoordinator::Impl {
     if (visibility) {
       sight = visibility->from(pose.cell);
     }
+    const auto minute =
+        std::min(pos_gain_per_minute.size() - 1,
+                 static_cast<std::size_t>(std::max(0.0, std::ceil(pose.time_s / 60.0) - 1.0)));
     for (const Offset o : tables.footprint(pose.heading)) {
       const geometry::Cell c{pose.cell.row + o.drow, pose.cell.col + o.dcol};
       if (!spec.contains(c)) {
@@ -141,9 +148,20 @@ struct DmpcCoordinator::Impl {
         ++hidden_frame_cells;  // in the footprint but hidden by terrain: not observed
         continue;
       }
+      pos_gain_per_minute[minute] +=
+          map.prior(c) * config.detection.p_d * missPower(world.looksAt(i));
       world.observe(c, observations.report(c, i, u.id, pose.time_s));
     }
     timing.map_update_ms += msSince(t0);
+  }
+
+  /// (1 − P_d)^n: the chance that n earlier looks all missed a target in the cell.
+  double missPower(int n) {
+    while (static_cast<int>(miss_power.size()) <= n) {
+      miss_power.push_back(miss_power.empty() ? 1.0
+                                              : miss_power.back() * (1.0 - config.detection.p_d));
+    }
+    return miss_power[static_cast<std::size_t>(n)];
   }
 
   void appendPose(Uav& u, const Pose& p) {
@@ -439,6 +457,7 @@ struct DmpcCoordinator::Impl {
     out.looks = world.lookCounts();
     const SearchOutcome found = observations.outcome();
     out.targets = found.targets;
+    out.pos_gain_per_minute = pos_gain_per_minute;
     computeMetrics(out, map, tables, visibility.get());
     Metrics& m = out.metrics;
     m.occlusion_modelled = visibility != nullptr;

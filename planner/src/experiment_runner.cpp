@@ -50,6 +50,7 @@ std::vector<RunSpec> shardRuns(const std::vector<RunSpec>& runs, int shard, int 
 MissionConfig runMission(const ExperimentConfig& c, const RunSpec& run) {
   MissionConfig m = c.mission;
   m.planner.kind = run.planner;
+  m.simulate = true;  // the experiments measure targets found against a ground truth
   m.seed = run.seed;
   m.duration_s = run.time_min * 60.0;
   m.duration_steps.reset();

@@ -53,6 +53,48 @@ double reachBound(const MissionResult& result, const geometry::Raster<std::uint8
   return cells;
 }
 
+/// POS over time (Metrics::pos_over_time) from the per-minute gains of the coordinator; the
+/// bound at minute t is the best-cells mass of the swath cells (first footprint + one leading
+/// edge per step) of the track points flown by then.
+std::vector<PosSample> posOverTime(const MissionResult& result,
+                                   const geometry::Raster<float>& prior,
+                                   const geometry::Raster<std::uint8_t>& obstacle,
+                                   const FootprintTables& tables, int enterable_cells) {
+  const double total = enterableMass(prior, obstacle);
+  std::vector<double> best;  // best[k]: prior mass of the k best cells / total
+  for (int r = 0; r < prior.rows(); ++r) {
+    for (int c = 0; c < prior.cols(); ++c) {
+      if (obstacle(r, c) == 0) best.push_back(total > 0.0 ? prior(r, c) / total : 0.0);
+    }
+  }
+  std::sort(best.begin(), best.end(), std::greater<>());
+  best.insert(best.begin(), 0.0);
+  for (std::size_t k = 1; k < best.size(); ++k) best[k] += best[k - 1];
+  std::vector<std::size_t> flown(result.uavs.size(), 0);  // track points up to the minute
+  std::vector<PosSample> out;
+  double gained = 0.0;
+  for (std::size_t k = 0; k < result.pos_gain_per_minute.size(); ++k) {
+    gained += result.pos_gain_per_minute[k];
+    const double t = 60.0 * static_cast<double>(k + 1);
+    std::int64_t cells = 0;
+    for (std::size_t u = 0; u < result.uavs.size(); ++u) {
+      const auto& track = result.uavs[u].track;
+      while (flown[u] < track.size() && track[flown[u]].time_s <= t) ++flown[u];
+      if (flown[u] > 0) {
+        cells += tables.maxFootprint() +
+                 static_cast<std::int64_t>(flown[u] - 1) * tables.maxLeadingEdge();
+      }
+    }
+    const auto kk = static_cast<std::size_t>(std::min<std::int64_t>(cells, enterable_cells));
+    PosSample s;
+    s.minute = std::min(t, result.duration_s) / 60.0;
+    s.pos = total > 0.0 ? std::min(1.0, gained / total) : 0.0;
+    s.bound = std::min(1.0, best[std::min(kk, best.size() - 1)]);
+    out.push_back(s);
+  }
+  return out;
+}
+
 }  // namespace
 
 double discoveryProbability(const geometry::Raster<float>& prior,
@@ -248,6 +290,7 @@ void computeMetrics(MissionResult& result, const PlanningMap& map, const Footpri
   const double cell_area = prior.spec().cell_size * prior.spec().cell_size;
   m.swath_area_ratio = swept_area / (nt * cell_area);
   m.reach_bound = reachBound(result, obstacle, tables.maxReach()) / nt;
+  m.pos_over_time = posOverTime(result, prior, obstacle, tables, m.enterable_cells);
 
   m.targets_total = static_cast<int>(result.targets.size());
   m.targets_found = 0;

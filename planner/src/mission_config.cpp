@@ -146,6 +146,7 @@ void readMission(const YamlSection& mission, MissionConfig& cfg) {
   }
   mission.read("separation_m", cfg.separation_m, kNonNegative);
   mission.read("comm_range_m", cfg.comm_range_m, kPositive);
+  mission.read("simulate", cfg.simulate);
   mission.read("targets", cfg.target_count, 0);
   mission.read("high_probability_threshold", cfg.high_probability_threshold, kUnit);
   mission.finish();

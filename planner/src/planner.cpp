@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "deroa/geometry/format.hpp"
 #include "deroa/planner/planner_registry.hpp"
 
 namespace deroa::planner {
@@ -26,6 +27,35 @@ const char* faultModeName(FaultMode m) {
 
 double round3(double v) {
   return std::round(v * 1000.0) / 1000.0;
+}
+
+/// The summary's lines on the observation model: POS over time, and the simulated targets.
+std::string outcomeLines(const MissionResult& r) {
+  const Metrics& m = r.metrics;
+  std::string at;
+  std::string pos;
+  std::string bounds;
+  const std::size_t n = m.pos_over_time.size();
+  for (std::size_t q = 1; q <= 4 && n > 0; ++q) {
+    const PosSample& p = m.pos_over_time[std::max<std::size_t>(1, (n * q + 3) / 4) - 1];
+    const char* sep = q > 1 ? " / " : "";
+    at += sep + geometry::formatNumber(p.minute, 4);
+    pos += sep + geometry::formatFixed(p.pos, 4);
+    bounds += sep + geometry::formatFixed(p.bound, 4);
+  }
+  std::string s = "  POS, probability of success so far (Eq. 9), at " + at + " min: " + pos +
+                  "  (best-cells bounds " + bounds + ")\n";
+  if (!r.config.simulate) {
+    return s +
+           "  observations: expected (every look a non-detection; --simulate for a "
+           "Monte-Carlo ground truth)\n";
+  }
+  char line[256];
+  std::snprintf(line, sizeof(line),
+                "  simulated targets found:                              %d of %d  (%d true "
+                "detections, %d false alarms)\n",
+                m.targets_found, m.targets_total, m.true_detections, m.false_alarms);
+  return s + line;
 }
 
 }  // namespace
@@ -68,7 +98,8 @@ nlohmann::json scenarioJson(const MissionResult& r, bool always_name_planner) {
                           c.planner.weights_outside.beta4};
   s["faults"] = faultModeName(c.fault_mode);
   s["fault_rate_per_hour"] = c.fault_rate_per_hour;
-  s["targets"] = c.target_count;
+  s["observations"] = c.simulate ? "simulated" : "expected";
+  s["targets"] = c.simulate ? c.target_count : 0;
   s["seed"] = c.seed;
   return s;
 }
@@ -80,9 +111,12 @@ nlohmann::json plannerJson(const MissionConfig& c) {
 }
 
 MissionResult planMission(const MissionSetup& setup, const ProgressCallback& progress) {
-  SimulatedSearch truth(*setup.map, setup.config);
-  DmpcCoordinator coordinator(setup, truth);
-  return coordinator.run(progress);
+  if (setup.config.simulate) {
+    SimulatedSearch truth(*setup.map, setup.config);
+    return DmpcCoordinator(setup, truth).run(progress);
+  }
+  ExpectedSearch expected;
+  return DmpcCoordinator(setup, expected).run(progress);
 }
 
 MissionResult planMission(const PlanningMap& map, const MissionConfig& config,
@@ -114,6 +148,28 @@ nlohmann::json metricsToJson(const MissionResult& r) {
   j["discovery_probability_eq9"] = {{"fleet", m.discovery_probability},
                                     {"working_uavs", m.discovery_probability_working},
                                     {"bound_best_cells_mass", m.discovery_bound}};
+  j["observations"] = {
+      {"model", r.config.simulate ? "simulated" : "expected"},
+      {"note", r.config.simulate
+                   ? "Monte-Carlo ground truth: targets drawn from the prior, every look reported "
+                     "with P_d where a target is and P_fa elsewhere (one random outcome)"
+                   : "operational plan: every look taken as a non-detection (Eq. 3 with 'not "
+                     "detected'); no targets, no random reports"}};
+  nlohmann::json minutes = nlohmann::json::array();
+  nlohmann::json pos = nlohmann::json::array();
+  nlohmann::json pos_bound = nlohmann::json::array();
+  for (const PosSample& s : m.pos_over_time) {
+    minutes.push_back(s.minute);
+    pos.push_back(s.pos);
+    pos_bound.push_back(s.bound);
+  }
+  j["pos_over_time"] = {
+      {"note",
+       "probability of success so far: Eq. 9 over the fleet's looks up to each minute, "
+       "with the best-cells prior-mass bound of the swaths flown by then"},
+      {"minute", minutes},
+      {"pos", pos},
+      {"bound_best_cells_mass", pos_bound}};
   j["targets"] = {{"total", m.targets_total},
                   {"found", m.targets_found},
                   {"true_detections", m.true_detections},
@@ -161,8 +217,7 @@ std::string summaryText(const MissionResult& r) {
       "non-faulty %6.2f %%)\n"
       "  max target discovery probability (Eq. 9), fleet:      %6.4f    (best-cells mass "
       "bound %6.4f; non-faulty %6.4f)\n"
-      "  simulated targets found:                              %d of %d  (%d true "
-      "detections, %d false alarms)\n"
+      "%s"
       "  turns (+-45 deg) before / after path simplification:  %d / %d\n"
       "  total path length:                                    %.1f km\n"
       "  planning time per UAV per cycle: median %.3f ms, max %.3f ms over %d cycles\n"
@@ -176,9 +231,9 @@ std::string summaryText(const MissionResult& r) {
       100.0 * m.coverage_working, 100.0 * m.coverage_bound_working,
       r.config.high_probability_threshold, 100.0 * m.high_prob_coverage, m.high_prob_cells,
       100.0 * m.high_prob_coverage_working, m.discovery_probability, m.discovery_bound,
-      m.discovery_probability_working, m.targets_found, m.targets_total, m.true_detections,
-      m.false_alarms, m.turns_before, m.turns_after, m.path_length_m / 1000.0, t.cycle_median_ms,
-      t.cycle_max_ms, t.planning_calls, t.de_ms, t.reward_ms, t.map_update_ms, t.mission_ms);
+      m.discovery_probability_working, outcomeLines(r).c_str(), m.turns_before, m.turns_after,
+      m.path_length_m / 1000.0, t.cycle_median_ms, t.cycle_max_ms, t.planning_calls, t.de_ms,
+      t.reward_ms, t.map_update_ms, t.mission_ms);
   std::string out = buf;
   if (r.config.altitude_reference == AltitudeReference::Amsl && !r.config.sensor_radius_m) {
     char line[256];

@@ -121,6 +121,51 @@ TEST_F(PlanCli, SameSeedTwiceGivesByteIdenticalMissionJson) {
   EXPECT_NE(readFile(out / "mission.json"), first);
 }
 
+// By default a plan is operational (every look a non-detection, nothing simulated); --simulate
+// or mission.simulate: true plans against the Monte-Carlo ground truth. metrics.json and the
+// summary say which, and carry the POS curve.
+TEST_F(PlanCli, OperationalByDefaultSimulatedOnRequest) {
+  TempDir dir;
+  const fs::path mission = missionWith(dir, kSmallMission);
+  auto plan = [&](const std::string& name, std::vector<std::string> extra, const fs::path& yaml) {
+    std::vector<std::string> args = {"plan",
+                                     "--map",
+                                     bundle_.string(),
+                                     "--mission",
+                                     yaml.string(),
+                                     "--out",
+                                     (dir.path() / name).string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const RunResult r = deroa(dir, args);
+    EXPECT_EQ(r.exit_code, 0) << describe(r);
+    return std::make_pair(r.out,
+                          nlohmann::json::parse(readFile(dir.path() / name / "metrics.json")));
+  };
+  const auto [out, metrics] = plan("operational", {}, mission);
+  EXPECT_EQ(metrics["observations"]["model"], "expected");
+  EXPECT_EQ(metrics["targets"]["total"], 0);
+  EXPECT_EQ(metrics["targets"]["false_alarms"], 0);
+  EXPECT_NE(out.find("observations: expected"), std::string::npos) << out;
+  EXPECT_NE(out.find("POS, probability of success so far"), std::string::npos) << out;
+  const auto& curve = metrics["pos_over_time"];
+  ASSERT_EQ(curve["minute"].size(), 10u);
+  EXPECT_DOUBLE_EQ(curve["pos"].back().get<double>(),
+                   metrics["discovery_probability_eq9"]["fleet"].get<double>());
+  const auto [sim_out, simulated] = plan("simulated", {"--simulate"}, mission);
+  EXPECT_EQ(simulated["observations"]["model"], "simulated");
+  EXPECT_EQ(simulated["targets"]["total"], 10);
+  EXPECT_NE(sim_out.find("simulated targets found"), std::string::npos) << sim_out;
+  const fs::path keyed = dir.path() / "keyed.yaml";
+  writeFile(keyed, std::string(kSmallMission) + "# the same by key\n");
+  std::string text = readFile(keyed);
+  text.replace(text.find("comm_range_m: 5000}"), 19, "comm_range_m: 5000, simulate: true}");
+  writeFile(keyed, text);
+  const auto [keyed_out, by_key] = plan("keyed", {}, keyed);
+  EXPECT_EQ(by_key["observations"]["model"], "simulated");
+  EXPECT_EQ(readFile(dir.path() / "keyed" / "mission.json"),
+            readFile(dir.path() / "simulated" / "mission.json"));
+}
+
 TEST_F(PlanCli, MissingBundleIsAnErrorNamingIt) {
   TempDir dir;
   const fs::path out = dir.path() / "m";

@@ -4,6 +4,7 @@ deroa_add_test_suite(deroa_planner_tests
   de_optimizer_test.cpp
   determinism_test.cpp
   discovery_test.cpp
+  observation_model_test.cpp
   faults_test.cpp
   footprint_test.cpp
   kinematics_test.cpp

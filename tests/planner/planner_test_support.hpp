@@ -82,6 +82,7 @@ inline MissionConfig smallConfig(int uavs = 4, std::uint64_t seed = 1) {
   c.duration_s = 60.0 * 60.0;
   c.separation_m = 1500.0;
   c.comm_range_m = 20000.0;
+  c.simulate = true;  // targets and random reports, as the experiments fly
   c.target_count = 5;
   c.planner.horizon = 6;
   c.planner.de.population = 10;

@@ -35,6 +35,7 @@ struct PlanOptions {
   std::optional<std::uint64_t> seed;
   std::string planner;          // --planner: overrides planner.kind of mission.yaml
   std::string show_visibility;  // --show-visibility UAV[:STEP]
+  bool simulate = false;        // --simulate: mission.simulate = true
 };
 
 /// --show-visibility "UAV" or "UAV:STEP" (UAV ≥ 1); nullopt otherwise.
@@ -60,6 +61,7 @@ int plan(const Dispatch& d, const PlanOptions& o) {
   planner::MissionConfig config = planner::loadMissionConfig(o.mission);
   if (o.seed) config.seed = *o.seed;
   if (!o.planner.empty()) config.planner.kind = o.planner;
+  if (o.simulate) config.simulate = true;
   const auto terrain = attachTerrain(map, bundle, o.map, config);  // terrain occlusion
   const planner::MissionSetup setup = planner::setUpMission(config, map, o.mission);
   if (!setup.start_note.empty()) {
@@ -152,6 +154,10 @@ void addPlanCommand(CLI::App& app, Dispatch& d) {
                   "Override planner.kind: " + planner::plannerNameList() + " (default " +
                       planner::defaultPlannerName() + ")")
       ->check(CLI::IsMember(planner::plannerNames()));
+  cmd->add_flag("--simulate", o->simulate,
+                "Plan against a simulated ground truth (mission.targets drawn from the prior, "
+                "reports with P_d / P_fa) instead of the expected observation model (every look a "
+                "non-detection); the same as mission.simulate: true");
   cmd->add_option("--show-visibility", o->show_visibility,
                   "paths.png shows the footprint cells seen and hidden by terrain for UAV N at "
                   "track step S (N:S, steps count from 0 at the start), or where terrain hides "

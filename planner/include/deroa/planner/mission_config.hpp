@@ -102,10 +102,15 @@ struct MissionConfig {
   bool occlusion = true;
   // --- mission ---
   std::optional<double> duration_s = 150.0 * 60.0;  ///< mission time T [s]
-  std::optional<int> duration_steps;        ///< or T in straight-step times (cell_size/speed)
-  double separation_m = 2000.0;             ///< d_1, minimum distance between UAVs [m]
-  double comm_range_m = 50000.0;            ///< d_2 (d_c), communication range [m]
-  int target_count = 10;                    ///< M simulated ground-truth targets
+  std::optional<int> duration_steps;  ///< or T in straight-step times (cell_size/speed)
+  double separation_m = 2000.0;       ///< d_1, minimum distance between UAVs [m]
+  double comm_range_m = 50000.0;      ///< d_2 (d_c), communication range [m]
+  /// How looks are reported. false (operational plans): every look is a non-detection (the
+  /// expected observation model of a search plan before anything is found), no targets, no
+  /// random reports. true: the Monte-Carlo ground truth of section 4 (target_count targets
+  /// drawn from the prior, reports drawn with P_d / P_fa), which the experiments use.
+  bool simulate = false;
+  int target_count = 10;                    ///< M simulated ground-truth targets (simulate)
   double high_probability_threshold = 0.6;  ///< τ: "high-probability" cells have p > τ
   PlannerSettings planner;
   // --- faults ---

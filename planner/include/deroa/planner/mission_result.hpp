@@ -94,6 +94,14 @@ struct Timing {
   std::int64_t cache_hits = 0;
 };
 
+/// The probability of success of the search so far (POS: Eq. 9 over the looks made up to a
+/// time), sampled at the end of every minute of the mission, with its best-cells bound then.
+struct PosSample {
+  double minute = 0.0;  ///< mission time [min]
+  double pos = 0.0;     ///< Eq. 9 over the fleet's looks up to `minute`
+  double bound = 0.0;   ///< best-cells prior mass of the cells the swaths could hold by then
+};
+
 /// Mission metrics (section 4.1.3 and DESIGN.md). Fractions in [0, 1].
 struct Metrics {
   int uav_count = 0;
@@ -110,8 +118,9 @@ struct Metrics {
   double discovery_probability_working = 0.0;
   double coverage_bound = 0.0;  ///< swath-limited bound on `coverage`
   double coverage_bound_working = 0.0;
-  double discovery_bound = 0.0;   ///< best-cells prior-mass bound on Eq. 9
-  double swath_area_ratio = 0.0;  ///< N·(πab + 2b·v·T)/area_enterable, continuous form
+  double discovery_bound = 0.0;          ///< best-cells prior-mass bound on Eq. 9
+  std::vector<PosSample> pos_over_time;  ///< one per minute; the last is Eq. 9 at the end
+  double swath_area_ratio = 0.0;         ///< N·(πab + 2b·v·T)/area_enterable, continuous form
   /// Reach bound on `coverage`: the share of enterable cells within (path flown + footprint
   /// reach) of some UAV's start — what the fleet could see at all from where it took off. Far
   /// below the swath bound when a short mission starts from one base.
@@ -142,6 +151,9 @@ struct MissionResult {
   geometry::Raster<float> posterior;     ///< the map after all Bayes updates
   geometry::Raster<std::int32_t> looks;  ///< observations per cell
   std::vector<TargetResult> targets;     ///< ground truth of the simulation
+  /// Per minute k of the mission (times in (60k, 60(k+1)] s, t = 0 in minute 0): the Eq. 9
+  /// gain of its looks, Σ p·P_d·(1 − P_d)^n over them (prior p, n earlier looks of the cell).
+  std::vector<double> pos_gain_per_minute;
   Metrics metrics;
 };
 

@@ -27,6 +27,17 @@ class ObservationSource {
   virtual SearchOutcome outcome() const = 0;
 };
 
+/// The expected observation model of an operational plan: every look is a non-detection, so
+/// the map after a look is the Eq. 3 update with "not detected", and nothing is ever found.
+class ExpectedSearch final : public ObservationSource {
+ public:
+  bool report(geometry::Cell /*cell*/, int /*cell_index*/, int /*uav_id*/,
+              double /*time_s*/) override {
+    return false;
+  }
+  SearchOutcome outcome() const override { return {}; }
+};
+
 /// The Monte-Carlo ground truth of the paper's section 4: `mission.targets` targets drawn from
 /// the prior over the enterable cells (at most one per cell; fewer when fewer cells have
 /// p > 0), and every report drawn with P_d where a target is and P_fa elsewhere. Its random
