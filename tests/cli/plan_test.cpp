@@ -224,6 +224,7 @@ INSTANTIATE_TEST_SUITE_P(
                    "mission: {separation_m: 6000, comm_range_m: 5000}\n", "comm_range"},
         BadMission{"ProbabilityAboveOne", "sensor: {p_d: 1.5}\n", "p_d"},
         BadMission{"HorizonZero", "planner: {horizon: 0}\n", "horizon"},
+        BadMission{"SimulateNotABoolean", "mission: {simulate: maybe}\n", "mission.simulate"},
         BadMission{"PopulationZero", "planner: {population: 0}\n", "population"},
         // Cell (90, 78) lies inside the Andorra la Vella no-fly zone of the sample.
         BadMission{"StartInAnObstacle",
