@@ -53,23 +53,25 @@ double reachBound(const MissionResult& result, const geometry::Raster<std::uint8
   return cells;
 }
 
+/// The swath bound of one UAV's first `points` track points: its first frame sees at most
+/// maxFootprint cells and every step adds at most maxLeadingEdge new ones.
+std::int64_t swathCells(const FootprintTables& tables, std::size_t points) {
+  if (points == 0) return 0;
+  return tables.maxFootprint() + static_cast<std::int64_t>(points - 1) * tables.maxLeadingEdge();
+}
+
+/// The best-cells bound for `cells` swath cells, from bestCellsMass's sums.
+double bestOf(const std::vector<double>& best, std::int64_t cells) {
+  const auto k = static_cast<std::size_t>(
+      std::clamp<std::int64_t>(cells, 0, static_cast<std::int64_t>(best.size()) - 1));
+  return std::min(1.0, best[k]);
+}
+
 /// POS over time (Metrics::pos_over_time) from the per-minute gains of the coordinator; the
 /// bound at minute t is the best-cells mass of the swath cells (first footprint + one leading
 /// edge per step) of the track points flown by then.
-std::vector<PosSample> posOverTime(const MissionResult& result,
-                                   const geometry::Raster<float>& prior,
-                                   const geometry::Raster<std::uint8_t>& obstacle,
-                                   const FootprintTables& tables, int enterable_cells) {
-  const double total = enterableMass(prior, obstacle);
-  std::vector<double> best;  // best[k]: prior mass of the k best cells / total
-  for (int r = 0; r < prior.rows(); ++r) {
-    for (int c = 0; c < prior.cols(); ++c) {
-      if (obstacle(r, c) == 0) best.push_back(total > 0.0 ? prior(r, c) / total : 0.0);
-    }
-  }
-  std::sort(best.begin(), best.end(), std::greater<>());
-  best.insert(best.begin(), 0.0);
-  for (std::size_t k = 1; k < best.size(); ++k) best[k] += best[k - 1];
+std::vector<PosSample> posOverTime(const MissionResult& result, const std::vector<double>& best,
+                                   const FootprintTables& tables, double prior_mass) {
   std::vector<std::size_t> flown(result.uavs.size(), 0);  // track points up to the minute
   std::vector<PosSample> out;
   double gained = 0.0;
@@ -80,16 +82,12 @@ std::vector<PosSample> posOverTime(const MissionResult& result,
     for (std::size_t u = 0; u < result.uavs.size(); ++u) {
       const auto& track = result.uavs[u].track;
       while (flown[u] < track.size() && track[flown[u]].time_s <= t) ++flown[u];
-      if (flown[u] > 0) {
-        cells += tables.maxFootprint() +
-                 static_cast<std::int64_t>(flown[u] - 1) * tables.maxLeadingEdge();
-      }
+      cells += swathCells(tables, flown[u]);
     }
-    const auto kk = static_cast<std::size_t>(std::min<std::int64_t>(cells, enterable_cells));
     PosSample s;
     s.minute = std::min(t, result.duration_s) / 60.0;
-    s.pos = total > 0.0 ? std::min(1.0, gained / total) : 0.0;
-    s.bound = std::min(1.0, best[std::min(kk, best.size() - 1)]);
+    s.pos = prior_mass > 0.0 ? std::min(1.0, gained / prior_mass) : 0.0;
+    s.bound = bestOf(best, cells);
     out.push_back(s);
   }
   return out;
@@ -169,29 +167,19 @@ std::vector<int> frameCells(const FootprintTables& tables,
   return out;
 }
 
-double bestCellsMass(const geometry::Raster<float>& prior,
-                     const geometry::Raster<std::uint8_t>& obstacle, std::int64_t k) {
+std::vector<double> bestCellsMass(const geometry::Raster<float>& prior,
+                                  const geometry::Raster<std::uint8_t>& obstacle) {
   const double total = enterableMass(prior, obstacle);
-  if (!(total > 0.0) || k <= 0) {
-    return 0.0;
-  }
   std::vector<double> v;
   for (int r = 0; r < prior.rows(); ++r) {
     for (int c = 0; c < prior.cols(); ++c) {
-      if (obstacle(r, c) == 0) {
-        v.push_back(prior(r, c) / total);
-      }
+      if (obstacle(r, c) == 0) v.push_back(total > 0.0 ? prior(r, c) / total : 0.0);
     }
   }
-  const auto kk =
-      static_cast<std::size_t>(std::min<std::int64_t>(k, static_cast<std::int64_t>(v.size())));
-  std::partial_sort(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(kk), v.end(),
-                    std::greater<>());
-  double s = 0.0;
-  for (std::size_t i = 0; i < kk; ++i) {
-    s += v[i];
-  }
-  return std::min(1.0, s);
+  std::sort(v.begin(), v.end(), std::greater<>());
+  std::vector<double> sums(v.size() + 1, 0.0);
+  for (std::size_t k = 0; k < v.size(); ++k) sums[k + 1] = sums[k] + v[k];
+  return sums;
 }
 
 void computeMetrics(MissionResult& result, const PlanningMap& map, const FootprintTables& tables,
@@ -263,8 +251,7 @@ void computeMetrics(MissionResult& result, const PlanningMap& map, const Footpri
   m.discovery_probability = discoveryProbability(prior, obstacle, result.looks, p_d);
   m.discovery_probability_working = discoveryProbability(prior, obstacle, looks_working, p_d);
 
-  // Swath bound, discrete form: a UAV's first frame covers at most maxFootprint cells and
-  // every step adds at most maxLeadingEdge new cells.
+  // Swath bound, discrete form (swathCells).
   std::int64_t cells_bound = 0;
   std::int64_t cells_bound_working = 0;
   double swept_area = 0.0;
@@ -274,9 +261,7 @@ void computeMetrics(MissionResult& result, const PlanningMap& map, const Footpri
     if (u.track.empty()) {
       continue;
     }
-    const std::int64_t cells =
-        tables.maxFootprint() +
-        static_cast<std::int64_t>(u.track.size() - 1) * tables.maxLeadingEdge();
+    const std::int64_t cells = swathCells(tables, u.track.size());
     cells_bound += cells;
     if (u.status == UavStatus::Working) {
       cells_bound_working += cells;
@@ -285,12 +270,12 @@ void computeMetrics(MissionResult& result, const PlanningMap& map, const Footpri
   }
   m.coverage_bound = std::min(1.0, static_cast<double>(cells_bound) / nt);
   m.coverage_bound_working = std::min(1.0, static_cast<double>(cells_bound_working) / nt);
-  m.discovery_bound =
-      bestCellsMass(prior, obstacle, std::min<std::int64_t>(cells_bound, m.enterable_cells));
+  const std::vector<double> best = bestCellsMass(prior, obstacle);
+  m.discovery_bound = bestOf(best, cells_bound);
   const double cell_area = prior.spec().cell_size * prior.spec().cell_size;
   m.swath_area_ratio = swept_area / (nt * cell_area);
   m.reach_bound = reachBound(result, obstacle, tables.maxReach()) / nt;
-  m.pos_over_time = posOverTime(result, prior, obstacle, tables, m.enterable_cells);
+  m.pos_over_time = posOverTime(result, best, tables, enterableMass(prior, obstacle));
 
   m.targets_total = static_cast<int>(result.targets.size());
   m.targets_found = 0;

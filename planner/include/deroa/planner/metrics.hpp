@@ -34,8 +34,9 @@ std::vector<int> frameCells(const FootprintTables& tables,
 void computeMetrics(MissionResult& result, const PlanningMap& map, const FootprintTables& tables,
                     const LineOfSight* visibility = nullptr);
 
-/// Sum of the k largest normalized prior masses q(c) over enterable cells.
-double bestCellsMass(const geometry::Raster<float>& prior,
-                     const geometry::Raster<std::uint8_t>& obstacle, std::int64_t k);
+/// Entry k (k = 0 .. enterable cells): the sum of the k largest normalized prior masses q(c)
+/// over enterable cells, largest first (all 0 when the prior has no mass).
+std::vector<double> bestCellsMass(const geometry::Raster<float>& prior,
+                                  const geometry::Raster<std::uint8_t>& obstacle);
 
 }  // namespace deroa::planner

@@ -32,10 +32,10 @@ struct RunRecord {
   double high_prob_coverage_working = 0.0;
   double discovery_probability = 0.0;
   double discovery_probability_working = 0.0;
-  double coverage_swath_bound =
-      0.0;  ///< Metrics::coverage_bound: the most these tracks could cover
-  double discovery_best_cells_bound =
-      0.0;  ///< Metrics::discovery_bound: prior mass of that many best cells
+  /// Metrics::coverage_bound: the most these tracks could cover.
+  double coverage_swath_bound = 0.0;
+  /// Metrics::discovery_bound: prior mass of that many best cells.
+  double discovery_best_cells_bound = 0.0;
   int targets_found = 0;
   int targets_total = 0;
   int faulty = 0;
