@@ -1,4 +1,4 @@
-# The scaling experiment (issue 13): every planner over fleet size x mission time x bases, on
+# The scaling experiment: every planner over fleet size x mission time x bases, on
 # one map bundle per run of the experiment. Two maps, two runs:
 #   deroa map build samples/synth-zhengzhou/region.yaml --out s.map             # 118 km x 121 km
 #   deroa map synth --out big --width-km 400 --height-km 400 --cell-m 1000

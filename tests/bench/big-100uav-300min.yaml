@@ -1,4 +1,4 @@
-# Issue 13, item 5: 100 UAVs x 300 min on a 400 km x 400 km synthetic map of 1 km cells.
+# The large case: 100 UAVs x 300 min on a 400 km x 400 km synthetic map of 1 km cells.
 #   deroa map synth --out big --width-km 400 --height-km 400 --cell-m 1000   # seed 1
 #   deroa map build big/region.yaml --out big.map
 #   /usr/bin/time -v deroa plan --map big.map --mission tests/bench/big-100uav-300min.yaml --out big-plan
