@@ -5,6 +5,7 @@ add_library(deroa_geometry
   src/format.cpp
   src/gdal_scope.cpp
   src/geotiff.cpp
+  src/iso_time.cpp
   src/grid_spec.cpp
   src/input_file.cpp
   src/layered_grid.cpp

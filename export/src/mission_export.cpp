@@ -57,7 +57,7 @@ geometry::Ring extentRing(const geometry::GridSpec& spec) {
 ExportUav exportUav(const planner::UavResult& r) {
   ExportUav u;
   u.id = r.id;
-  u.status = r.status == planner::UavStatus::Working ? "Working" : "Faulty";
+  u.status = planner::uavStatusName(r.status);
   u.failure_time_s = r.failure_time_s;
   u.turns = r.turns_after;
   u.turns_before_simplification = r.turns_before;
@@ -162,7 +162,9 @@ ExportMission prepareExport(const planner::MissionDocument& doc, const ExportOpt
   out.fleet_discovery_probability = doc.fleet_discovery_probability;
   out.obstacles = doc.obstacles;
   out.margin_m = options.margin_m;
-  for (const planner::UavResult& u : doc.uavs) out.uavs.push_back(exportUav(u));
+  for (const planner::UavResult& u : doc.uavs) {
+    if (!u.waypoints.empty()) out.uavs.push_back(exportUav(u));  // UAVs that fly in it
+  }
   const std::vector<geometry::Polygon> no_fly =
       geometry::bufferedUnion(out.obstacles, options.margin_m);
   checkLegs(out, no_fly, mission_file);

@@ -213,6 +213,18 @@ double segmentClearance(const std::vector<Polygon>& polygons, const Eigen::Vecto
   return best;
 }
 
+bool covers(const Polygon& polygon, const Eigen::Vector2d& p) {
+  auto side = [&](const Ring& ring) {
+    CGAL::Polygon_2<Epick> poly;
+    for (const auto& v : ring) poly.push_back({v.x(), v.y()});
+    return poly.bounded_side({p.x(), p.y()});
+  };
+  if (side(polygon.outer) == CGAL::ON_UNBOUNDED_SIDE) return false;
+  return std::none_of(polygon.holes.begin(), polygon.holes.end(), [&](const Ring& h) {
+    return side(h) == CGAL::ON_BOUNDED_SIDE;  // strictly inside a hole
+  });
+}
+
 double area(const Polygon& polygon) {
   auto ring_area = [](const Ring& ring) {
     double twice = 0.0;

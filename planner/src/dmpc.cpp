@@ -12,6 +12,7 @@
 #include "deroa/planner/metrics.hpp"
 #include "deroa/planner/planner_registry.hpp"
 #include "deroa/planner/reward.hpp"
+#include "deroa/planner/sensor_frame.hpp"
 #include "deroa/planner/rng.hpp"
 #include "deroa/planner/simplify.hpp"
 #include "deroa/planner/turn_planner.hpp"
@@ -40,6 +41,7 @@ struct DmpcCoordinator::Impl {
     Pose pose;
     bool flying = true;  // neither faulty nor done
     bool faulty = false;
+    bool landed = false;  // reported landed before a re-plan
     bool stopped_early = false;
     double fail_t = std::numeric_limits<double>::infinity();
     std::vector<TrackPoint> track;
@@ -101,6 +103,18 @@ struct DmpcCoordinator::Impl {
       u.fail_t = fail_t[i];
       u.rng = Rng(mixSeed(config.seed, kUavStreamBase + static_cast<std::uint64_t>(i)));
       u.plan.assign(static_cast<std::size_t>(config.planner.horizon), 0);
+      if (!setup.initial.empty()) {
+        const UavStart& s = setup.initial[i];
+        if (s.status != UavStatus::Working) {
+          u.flying = false;  // lost or landed before the re-plan: no track
+          u.faulty = s.status == UavStatus::Faulty;
+          u.landed = s.status == UavStatus::Landed;
+          if (u.faulty) u.fail_t = s.status_time_s.value_or(s.pose.time_s);
+          continue;
+        }
+        appendPose(u, s.pose, false);  // its last report is already in the map
+        continue;
+      }
       if (u.fail_t <= 0.0) {
         u.flying = false;
         u.faulty = true;
@@ -127,31 +141,17 @@ struct DmpcCoordinator::Impl {
   /// from the observation source and the Bayes update of that report.
   void observeFrame(const Uav& u, const Pose& pose) {
     const auto t0 = Clock::now();
-    std::optional<VisibilityCache::From> sight;
-    if (visibility) {
-      sight = visibility->from(pose.cell);
-    }
     const auto minute =
         std::min(pos_gain_per_minute.size() - 1,
                  static_cast<std::size_t>(std::max(0.0, std::ceil(pose.time_s / 60.0) - 1.0)));
-    for (const Offset o : tables.footprint(pose.heading)) {
-      const geometry::Cell c{pose.cell.row + o.drow, pose.cell.col + o.dcol};
-      if (!spec.contains(c)) {
-        continue;
-      }
-      const int i = c.row * spec.cols + c.col;
-      if (!world.enterableIndex(i)) {
-        continue;
-      }
-      ++frame_cells;
-      if (sight && !sight->visible(c)) {
-        ++hidden_frame_cells;  // in the footprint but hidden by terrain: not observed
-        continue;
-      }
-      pos_gain_per_minute[minute] +=
-          map.prior(c) * config.detection.p_d * missPower(world.looksAt(i));
-      world.observe(c, observations.report(c, i, u.id, pose.time_s));
-    }
+    const FrameCount count = forEachObservedCell(
+        world, tables, visibility.get(), pose, [&](geometry::Cell c, int i) {
+          pos_gain_per_minute[minute] +=
+              map.prior(c) * config.detection.p_d * missPower(world.looksAt(i));
+          world.observe(c, observations.report(c, i, u.id, pose.time_s));
+        });
+    frame_cells += count.enterable;
+    hidden_frame_cells += count.hidden;
     timing.map_update_ms += msSince(t0);
   }
 
@@ -164,11 +164,11 @@ struct DmpcCoordinator::Impl {
     return miss_power[static_cast<std::size_t>(n)];
   }
 
-  void appendPose(Uav& u, const Pose& p) {
+  void appendPose(Uav& u, const Pose& p, bool observe = true) {
     u.pose = p;
     u.track.push_back(trackPoint(p));
     u.track_path.push_back({p.time_s, u.track.back().xy.x(), u.track.back().xy.y()});
-    observeFrame(u, p);
+    if (observe) observeFrame(u, p);
   }
 
   // --- the event loop -----------------------------------------------------------------------
@@ -426,7 +426,7 @@ struct DmpcCoordinator::Impl {
     UavResult r;
     r.id = u.id;
     const bool faulty = u.faulty || u.fail_t <= setup.duration_s;
-    r.status = faulty ? UavStatus::Faulty : UavStatus::Working;
+    r.status = faulty ? UavStatus::Faulty : u.landed ? UavStatus::Landed : UavStatus::Working;
     if (faulty) {
       r.failure_time_s = u.fail_t;
     }

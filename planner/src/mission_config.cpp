@@ -9,6 +9,7 @@
 
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/format.hpp"
+#include "deroa/geometry/iso_time.hpp"
 #include "deroa/geometry/yaml_section.hpp"
 #include "deroa/planner/memory_budget.hpp"
 #include "deroa/planner/mission_result.hpp"
@@ -147,6 +148,15 @@ void readMission(const YamlSection& mission, MissionConfig& cfg) {
   mission.read("separation_m", cfg.separation_m, kNonNegative);
   mission.read("comm_range_m", cfg.comm_range_m, kPositive);
   mission.read("simulate", cfg.simulate);
+  if (const auto start = mission.text("start_time")) {
+    if (!geometry::parseIsoTime(*start)) {
+      mission.failKey("start_time",
+                      "must be an ISO 8601 date-time with a zone, e.g. 2026-12-17T08:30:00Z, "
+                      "found '" +
+                          *start + "'");
+    }
+    cfg.start_time = *start;
+  }
   mission.read("targets", cfg.target_count, 0);
   mission.read("high_probability_threshold", cfg.high_probability_threshold, kUnit);
   mission.finish();

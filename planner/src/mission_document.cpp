@@ -386,13 +386,19 @@ UavResult readUav(const Reader& in, const json& ju, const std::string& where,
   if (u.id < 1) throw InputError(in.file, "key '" + where + "id' must be >= 1 (1-based)");
   const std::string name = "UAV " + std::to_string(u.id);
   const json& status = in.member(ju, "status", where);
-  if (status != "Working" && status != "Faulty") {
+  bool known = false;
+  for (const UavStatus s : {UavStatus::Working, UavStatus::Faulty, UavStatus::Landed}) {
+    if (status == uavStatusName(s)) {
+      u.status = s;
+      known = true;
+    }
+  }
+  if (!known) {
     throw InputError(in.file, "key '" + where +
-                                  "status' must be \"Working\" or \"Faulty\", "
+                                  "status' must be \"Working\", \"Faulty\" or \"Landed\", "
                                   "found " +
                                   status.dump());
   }
-  u.status = status == "Faulty" ? UavStatus::Faulty : UavStatus::Working;
   in.member(ju, "failure_time_s", where);
   u.failure_time_s = in.optionalNumber(ju, "failure_time_s", where);
   u.stopped_early = in.flag(ju, "stopped_early", where, false);
@@ -400,6 +406,11 @@ UavResult readUav(const Reader& in, const json& ju, const std::string& where,
   u.turns_before = in.integer(ju, "turns_before_simplification", where);
   u.path_length_m = in.number(ju, "path_length_m", where);
   const json& wps = in.array(ju, "waypoints", where);
+  // A UAV that does not fly in this mission (failed before take-off, lost or landed before a
+  // re-plan) has neither track nor waypoints.
+  if (u.status != UavStatus::Working && wps.empty() && in.array(ju, "track", where).empty()) {
+    return u;
+  }
   if (wps.empty()) throw InputError(in.file, "key '" + where + "waypoints' is empty");
   u.track = readTrack(in, ju, where, name, spec, duration_s);
   u.waypoints = readWaypoints(in, wps, where, name, spec, u.track);
@@ -512,7 +523,7 @@ json missionJson(const MissionDocument& doc) {
   for (const auto& u : doc.uavs) {
     json ju;
     ju["id"] = u.id;
-    ju["status"] = u.status == UavStatus::Working ? "Working" : "Faulty";
+    ju["status"] = uavStatusName(u.status);
     ju["failure_time_s"] = optionalNumber(u.failure_time_s);
     ju["stopped_early"] = u.stopped_early;
     ju["turns_before_simplification"] = u.turns_before;

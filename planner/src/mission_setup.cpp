@@ -302,4 +302,54 @@ MissionSetup setUpMission(const MissionConfig& config, const PlanningMap& map,
   return setup;
 }
 
+MissionSetup setUpReplan(const MissionConfig& config, const PlanningMap& map,
+                         const std::string& source, std::vector<UavStart> initial) {
+  MissionConfig checked = config;
+  checked.starts.clear();  // the reported states replace them
+  validateConfig(checked, source);
+  checkAgainstMap(checked, map, source);
+  if (static_cast<int>(initial.size()) != config.uav_count) {
+    throw InputError(source, "a re-plan needs the state of every UAV: " +
+                                 std::to_string(initial.size()) + " states for " +
+                                 std::to_string(config.uav_count) + " UAVs");
+  }
+  const geometry::GridSpec& spec = map.prior.spec();
+  MissionSetup setup;
+  setup.config = config;
+  setup.map = &map;
+  setup.source = source;
+  setup.duration_s = missionDurationS(config, spec);
+  std::ostringstream note;
+  for (std::size_t i = 0; i < initial.size(); ++i) {
+    const UavStart& s = initial[i];
+    const std::string uav = "UAV " + std::to_string(i + 1);
+    if (!spec.contains(s.pose.cell)) {
+      throw InputError(source, uav + ": reported cell " + cellText(s.pose.cell) +
+                                   " is off the map");
+    }
+    setup.starts.push_back(s.pose.cell);
+    if (s.status != UavStatus::Working) continue;
+    if (map.obstacle(s.pose.cell) != 0) {
+      note << (note.tellp() > 0 ? "; " : "") << uav << " is in an obstacle / no-fly cell "
+           << cellText(s.pose.cell);
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      if (initial[j].status != UavStatus::Working) continue;
+      const double d = (geometry::cellCenter(spec, s.pose.cell) -
+                        geometry::cellCenter(spec, initial[j].pose.cell))
+                           .norm();
+      if (d < config.separation_m) {
+        note << (note.tellp() > 0 ? "; " : "") << uav << " is " << geometry::formatNumber(d)
+             << " m from UAV " << j + 1 << ", closer than mission.separation_m ("
+             << geometry::formatNumber(config.separation_m) << " m)";
+      }
+    }
+  }
+  setup.start_note = note.str();
+  setup.initial = std::move(initial);
+  setup.footprint = footprintShape(config, map);
+  checkPlanningMemory(config, map, source, 1);
+  return setup;
+}
+
 }  // namespace deroa::planner

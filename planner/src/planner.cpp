@@ -101,6 +101,7 @@ nlohmann::json scenarioJson(const MissionResult& r, bool always_name_planner) {
   s["observations"] = c.simulate ? "simulated" : "expected";
   s["targets"] = c.simulate ? c.target_count : 0;
   s["seed"] = c.seed;
+  if (c.start_time) s["start_time"] = *c.start_time;
   return s;
 }
 

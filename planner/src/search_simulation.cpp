@@ -3,8 +3,10 @@
 
 namespace deroa::planner {
 
-SimulatedSearch::SimulatedSearch(const PlanningMap& map, const MissionConfig& config)
-    : model_(config.detection), sensor_rng_(mixSeed(config.seed, kSensorStream)) {
+SimulatedSearch::SimulatedSearch(const PlanningMap& map, const MissionConfig& config,
+                                 std::optional<std::uint64_t> sensor_seed)
+    : model_(config.detection),
+      sensor_rng_(sensor_seed.value_or(mixSeed(config.seed, kSensorStream))) {
   const geometry::GridSpec& spec = map.prior.spec();
   Rng rng(mixSeed(config.seed, kTargetStream));
   const int n = static_cast<int>(spec.cellCount());

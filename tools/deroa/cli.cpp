@@ -79,6 +79,8 @@ int run(int argc, char** argv) {
   addMapCommands(app, dispatch);
   addPlanCommand(app, dispatch);
   addExportCommand(app, dispatch);
+  addUpdateCommand(app, dispatch);
+  addFlyCommand(app, dispatch);
   addExperimentCommand(app, dispatch);
   geometry::removeTemporariesOnInterrupt();
   try {

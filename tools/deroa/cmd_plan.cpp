@@ -7,19 +7,16 @@
 #include <memory>
 #include <sstream>
 
-#include "deroa/export/formats.hpp"
-#include "deroa/geometry/atomic_file.hpp"
 #include "deroa/geometry/error.hpp"
-#include "deroa/geometry/geotiff.hpp"
+#include "deroa/geometry/input_file.hpp"
 #include "deroa/mapbuild/bundle.hpp"
-#include "deroa/planner/mission_document.hpp"
 #include "deroa/planner/planner.hpp"
 #include "deroa/planner/planner_registry.hpp"
 
 #include "cli.hpp"
 #include "output_folder.hpp"
 #include "planning_map.hpp"
-#include "render_paths.hpp"
+#include "mission_folder.hpp"
 #include "terrain_visibility.hpp"
 
 namespace deroa::cli {
@@ -90,46 +87,16 @@ int plan(const Dispatch& d, const PlanOptions& o) {
         progress(d, s.str());
       });
 
-  const auto& spec = map.prior.spec();
-  geometry::LayeredGrid posterior(spec);
-  posterior.add("posterior", result.posterior);
-  geometry::Raster<float> looks(spec);
-  result.looks.mat().convertTo(looks.mat(), CV_32F);
-  posterior.add("looks", looks);
   std::ostringstream title;
   title << config.uav_count << " UAVs, " << std::fixed << std::setprecision(0)
         << result.duration_s / 60 << " min, seed " << config.seed << ": paths on the prior p";
-  const auto png = renderPathsPng(map, result, title.str(), view);
-
-  // The mission folder's document, and from it the default exports (GeoJSON and one
-  // QGroundControl .plan per UAV); a mission that cannot be exported still keeps its results.
-  const planner::MissionDocument doc =
-      planner::missionDocument(result, map.obstacles, o.map, o.out);
-  const exporter::DefaultExports exports = exporter::defaultPlanExports(doc);
-
-  const fs::path out(o.out);
-  std::error_code ec;
-  if (out.has_parent_path()) fs::create_directories(out.parent_path(), ec);
-  geometry::writeAtomically(out, [&](const fs::path& tmp) {
-    if (!fs::create_directory(tmp, ec) || ec) {
-      throw InputError(o.out, "output location is not writable (" + ec.message() + ")");
-    }
-    for (const auto& [name, text] : planner::missionFiles(doc)) {
-      geometry::writeTextFile(tmp / name, text);
-    }
-    geometry::writeTextFile(tmp / "metrics.json", planner::metricsToJson(result).dump(2) + "\n");
-    for (const auto& f : exports.files) geometry::writeTextFile(tmp / f.name, f.text);
-    geometry::writeTextFile(tmp / "paths.png", std::string(png.begin(), png.end()));
-    geometry::writeGeoTiff(tmp / "posterior.tif", posterior);
-  });
-  std::cout << planner::summaryText(result);
-  std::cerr << terrainClearanceWarning(result, map, terrain.get());
-  std::cout << "wrote " << (out / "mission.json").string()
-            << ", metrics.json, map.json, paths.png, posterior.tif";
-  for (const auto& f : exports.files) std::cout << ", " << f.name;
-  std::cout << "\n";
-  if (!exports.problem.empty())
-    std::cerr << "deroa: warning: not exported: " << exports.problem << "\n";
+  MissionFolder folder;
+  folder.out = o.out;
+  folder.bundle = o.map;
+  folder.mission_yaml = geometry::readInputFile(o.mission, "a mission.yaml");
+  folder.title = title.str();
+  folder.view = view;
+  writeMissionFolder(folder, result, map, terrain.get());
   return kOk;
 }
 

@@ -40,6 +40,9 @@ bool segmentIsClear(const std::vector<Polygon>& polygons, const Eigen::Vector2d&
 double segmentClearance(const std::vector<Polygon>& polygons, const Eigen::Vector2d& a,
                         const Eigen::Vector2d& b);
 
+/// True when `p` lies inside the polygon or on its boundary (not strictly inside a hole).
+bool covers(const Polygon& polygon, const Eigen::Vector2d& p);
+
 /// Area of a polygon, holes subtracted [m²].
 double area(const Polygon& polygon);
 

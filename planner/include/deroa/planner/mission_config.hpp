@@ -110,6 +110,9 @@ struct MissionConfig {
   /// random reports. true: the Monte-Carlo ground truth of section 4 (target_count targets
   /// drawn from the prior, reports drawn with P_d / P_fa), which the experiments use.
   bool simulate = false;
+  /// mission.start_time: when t = 0 is (ISO 8601 with a zone), so that flight logs with
+  /// absolute times (GPX) can be read and exports carry them; empty = mission times only.
+  std::optional<std::string> start_time;
   int target_count = 10;                    ///< M simulated ground-truth targets (simulate)
   double high_probability_threshold = 0.6;  ///< τ: "high-probability" cells have p > τ
   PlannerSettings planner;

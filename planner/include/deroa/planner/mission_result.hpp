@@ -56,13 +56,28 @@ struct Waypoint {
   std::optional<double> leg_min_ground_m;
 };
 
-enum class UavStatus { Working, Faulty };
+/// Working: flying (or flew) its mission to the end. Faulty: failed (simulated) or reported
+/// lost. Landed: reported landed early.
+enum class UavStatus { Working, Faulty, Landed };
+
+/// "Working", "Faulty", "Landed": the names in mission.json and the exports.
+inline const char* uavStatusName(UavStatus s) {
+  switch (s) {
+    case UavStatus::Working: return "Working";
+    case UavStatus::Faulty: return "Faulty";
+    case UavStatus::Landed: return "Landed";
+  }
+  return "Working";
+}
 
 struct UavResult {
   int id = 1;  ///< 1-based, as in the paper's figures
   UavStatus status = UavStatus::Working;
   std::optional<double> failure_time_s;  ///< set when Faulty [s]
-  std::vector<TrackPoint> track;         ///< every cell flown, first = start at t = 0
+  /// Every cell flown, first = the start: the take-off at t = 0, or the last reported state of
+  /// a re-planned UAV. Empty for a UAV that does not fly (failed before take-off, or lost or
+  /// landed before a re-plan).
+  std::vector<TrackPoint> track;
   std::vector<Waypoint> waypoints;       ///< simplified path (start, inflections, end)
   int turns_before = 0;                  ///< ±45° heading changes along the track
   int turns_after = 0;                   ///< direction changes of the simplified path

@@ -1,15 +1,25 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "deroa/geometry/grid_spec.hpp"
+#include "deroa/planner/kinematics.hpp"
 #include "deroa/planner/mission_config.hpp"
 #include "deroa/planner/mission_result.hpp"
 #include "deroa/planner/sensor.hpp"
 
 namespace deroa::planner {
+
+/// Where, when and in what state a UAV begins the planned part of its mission: its take-off
+/// (a plan), or its last reported state (a re-plan from flown tracks, `deroa update`).
+struct UavStart {
+  Pose pose;  ///< cell, heading and mission time
+  UavStatus status = UavStatus::Working;  ///< Faulty (lost) or Landed: not planned
+  std::optional<double> status_time_s;    ///< when it was lost or landed [s]
+};
 
 /// A mission checked against its map, once, with what follows from the pair. The coordinator
 /// and the experiment runner take it as given; nothing downstream checks the config again.
@@ -26,6 +36,10 @@ struct MissionSetup {
   /// an obstacle cell, or the first UAV starts more than max(d_1, 2 cells) from it because no
   /// nearer cell has free cells straight ahead (how far [km] and where).
   std::string start_note;
+  /// Per UAV (index = id − 1) for a re-plan: where it is and whether it still flies. Empty for
+  /// a plan: every UAV takes off from `starts` at t = 0 with fleet.start_heading. A re-planned
+  /// UAV's first frame is not observed again (its last report already was).
+  std::vector<UavStart> initial;
   double duration_s = 0.0;   ///< mission time T [s]
   FootprintShape footprint;  ///< the sensor footprint on this map (footprintShape(config, map))
 };
@@ -41,5 +55,13 @@ struct MissionSetup {
 /// @throws InputError naming `source` and the key.
 MissionSetup setUpMission(const MissionConfig& config, const PlanningMap& map,
                           const std::string& source, int parallel_runs = 1);
+
+/// The same checks of `config` and `map` for a re-plan from reported states `initial` (one per
+/// UAV of config.uav_count): the states replace the start cells, so fleet.starts and the start
+/// placement are not used; states on the map are required, and what a plan would refuse — a
+/// working UAV in an obstacle cell or closer than d_1 to another — goes into start_note.
+/// @throws InputError naming `source` as setUpMission, or a state off the map or the mission.
+MissionSetup setUpReplan(const MissionConfig& config, const PlanningMap& map,
+                         const std::string& source, std::vector<UavStart> initial);
 
 }  // namespace deroa::planner

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "deroa/planner/mission_config.hpp"
@@ -44,7 +46,10 @@ class ExpectedSearch final : public ObservationSource {
 /// streams derive from the mission seed (kTargetStream, kSensorStream).
 class SimulatedSearch final : public ObservationSource {
  public:
-  SimulatedSearch(const PlanningMap& map, const MissionConfig& config);
+  /// `sensor_seed` replaces the sensor stream's seed (deroa fly: each flight of a loop draws
+  /// its own reports from the same targets).
+  SimulatedSearch(const PlanningMap& map, const MissionConfig& config,
+                  std::optional<std::uint64_t> sensor_seed = std::nullopt);
   bool report(geometry::Cell cell, int cell_index, int uav_id, double time_s) override;
   SearchOutcome outcome() const override { return outcome_; }
 

@@ -1,0 +1,385 @@
+// SPDX-License-Identifier: MIT
+#include "deroa/feedback/flight_history.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <tuple>
+
+#include "deroa/geometry/error.hpp"
+#include "deroa/geometry/format.hpp"
+#include "deroa/planner/sensor_frame.hpp"
+
+namespace deroa::feedback {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+/// The grid heading (0 = north, clockwise in 45° steps) nearest to the course a → b.
+int courseHeading(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const double deg = std::atan2(b.x() - a.x(), b.y() - a.y()) * 180.0 / kPi;  // from north
+  return static_cast<int>(std::lround(deg / 45.0) + planner::kHeadingCount) %
+         planner::kHeadingCount;
+}
+
+std::string minutesText(double t_s) {
+  return geometry::formatFixed(t_s / 60.0, 2) + " min";
+}
+
+std::string xyText(const Eigen::Vector2d& p) {
+  return "(" + geometry::formatFixed(p.x(), 1) + ", " + geometry::formatFixed(p.y(), 1) + ")";
+}
+
+/// Reports are the same event when kind, time (to 1 ms), reporter and place agree.
+bool sameEvent(const Report& a, const Report& b) {
+  auto place = [](const Report& r) {
+    return r.point ? std::make_tuple(std::lround(r.point->x() * 10), std::lround(r.point->y() * 10))
+                   : std::make_tuple(0L, 0L);
+  };
+  return a.kind == b.kind && std::lround(a.time_s * 1000) == std::lround(b.time_s * 1000) &&
+         a.uav == b.uav && a.team == b.team && place(a) == place(b) &&
+         a.area.size() == b.area.size() && a.radius_m == b.radius_m;
+}
+
+/// The cells a report names: the point's cell, the cells whose centre is within radius_m of
+/// it, or whose centre lies in one of its areas.
+std::vector<geometry::Cell> reportCells(const Report& r, const geometry::GridSpec& spec) {
+  std::vector<geometry::Cell> out;
+  auto scan = [&](double x0, double y0, double x1, double y1, auto&& keep) {
+    const geometry::Cell a = geometry::cellAtNoBounds(spec, {x0, y1});  // north-west corner
+    const geometry::Cell b = geometry::cellAtNoBounds(spec, {x1, y0});
+    for (int row = std::max(0, a.row); row <= std::min(spec.rows - 1, b.row); ++row) {
+      for (int col = std::max(0, a.col); col <= std::min(spec.cols - 1, b.col); ++col) {
+        if (keep(geometry::cellCenter(spec, {row, col}))) out.push_back({row, col});
+      }
+    }
+  };
+  if (!r.area.empty()) {
+    for (const geometry::Polygon& p : r.area) {
+      double x0 = p.outer.front().x(), x1 = x0, y0 = p.outer.front().y(), y1 = y0;
+      for (const auto& v : p.outer) {
+        x0 = std::min(x0, v.x());
+        x1 = std::max(x1, v.x());
+        y0 = std::min(y0, v.y());
+        y1 = std::max(y1, v.y());
+      }
+      scan(x0, y0, x1, y1, [&](const Eigen::Vector2d& c) { return geometry::covers(p, c); });
+    }
+    std::sort(out.begin(), out.end(), [](geometry::Cell a, geometry::Cell b) {
+      return std::tie(a.row, a.col) < std::tie(b.row, b.col);
+    });
+    out.erase(std::unique(out.begin(), out.end(),
+                          [](geometry::Cell a, geometry::Cell b) {
+                            return a.row == b.row && a.col == b.col;
+                          }),
+              out.end());
+    return out;
+  }
+  if (!r.point) return out;
+  const Eigen::Vector2d p = *r.point;
+  if (r.radius_m > 0.0) {
+    scan(p.x() - r.radius_m, p.y() - r.radius_m, p.x() + r.radius_m, p.y() + r.radius_m,
+         [&](const Eigen::Vector2d& c) { return (c - p).norm() <= r.radius_m; });
+  }
+  if (out.empty()) {
+    if (const auto c = geometry::cellAt(spec, p)) out.push_back(*c);
+  }
+  return out;
+}
+
+/// Merges the tracks of each UAV into one, in time order (identical vertices once).
+std::vector<FlownTrack> mergedByUav(std::vector<FlownTrack> tracks) {
+  std::map<int, FlownTrack> by_uav;
+  for (FlownTrack& t : tracks) {
+    FlownTrack& m = by_uav[t.uav];
+    if (m.points.empty()) {
+      m.uav = t.uav;
+      m.source = t.source;
+    }
+    m.points.insert(m.points.end(), t.points.begin(), t.points.end());
+  }
+  std::vector<FlownTrack> out;
+  for (auto& [id, t] : by_uav) {
+    std::stable_sort(t.points.begin(), t.points.end(),
+                     [](const FlownPoint& a, const FlownPoint& b) { return a.time_s < b.time_s; });
+    t.points.erase(std::unique(t.points.begin(), t.points.end(),
+                               [](const FlownPoint& a, const FlownPoint& b) {
+                                 return a.time_s == b.time_s && a.xy == b.xy;
+                               }),
+                   t.points.end());
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<FlownFrame> flownFrames(const FlownTrack& track, const geometry::GridSpec& spec,
+                                    int first_heading) {
+  std::vector<FlownFrame> frames;
+  const auto& pts = track.points;
+  if (pts.empty()) return frames;
+  int heading = first_heading;
+  for (std::size_t k = 1; k < pts.size(); ++k) {
+    if (pts[k].xy != pts[0].xy) {
+      heading = courseHeading(pts[0].xy, pts[k].xy);
+      break;
+    }
+  }
+  auto frameAt = [&](const Eigen::Vector2d& xy, double t, int h) {
+    const auto cell = geometry::cellAt(spec, xy);
+    if (!cell) return;
+    if (!frames.empty() && frames.back().pose.cell.row == cell->row &&
+        frames.back().pose.cell.col == cell->col) {
+      return;
+    }
+    frames.push_back({planner::Pose{*cell, h, t}, xy});
+  };
+  frameAt(pts[0].xy, pts[0].time_s, heading);
+  const double spacing = spec.cell_size / 3.0;
+  for (std::size_t k = 1; k < pts.size(); ++k) {
+    const FlownPoint& a = pts[k - 1];
+    const FlownPoint& b = pts[k];
+    const double len = (b.xy - a.xy).norm();
+    if (len == 0.0) continue;
+    heading = courseHeading(a.xy, b.xy);
+    int n = std::max(1, static_cast<int>(std::ceil(len / spacing)));
+    if (n % 2 == 0) ++n;
+    for (int j = 1; j <= n; ++j) {
+      const double f = static_cast<double>(j) / n;
+      frameAt(a.xy + f * (b.xy - a.xy), a.time_s + f * (b.time_s - a.time_s), heading);
+    }
+  }
+  return frames;
+}
+
+SearchState initialState(const geometry::Raster<float>& prior,
+                         const std::vector<planner::UavResult>& planned) {
+  SearchState s;
+  s.belief = geometry::Raster<float>(prior.spec(), prior.mat().clone());  // not shared
+  s.looks = geometry::Raster<std::int32_t>(prior.spec(), 0);
+  for (const planner::UavResult& u : planned) {
+    planner::UavStart start;
+    if (!u.track.empty()) {
+      start.pose = {u.track.front().cell, u.track.front().heading, u.track.front().time_s};
+    }
+    start.status = u.track.empty() ? u.status : planner::UavStatus::Working;
+    if (u.track.empty()) start.status_time_s = u.failure_time_s;
+    if (static_cast<int>(s.uavs.size()) < u.id) s.uavs.resize(static_cast<std::size_t>(u.id));
+    s.uavs[static_cast<std::size_t>(u.id - 1)] = start;
+  }
+  s.looked_until_s.resize(s.uavs.size());
+  return s;
+}
+
+UpdateSummary applyUpdate(SearchState& state, const UpdateContext& ctx,
+                          std::vector<FlownTrack> tracks, std::vector<Report> reports,
+                          std::optional<double> now_s, int uav_count) {
+  const planner::WorldModel& world = *ctx.map;
+  const geometry::GridSpec& spec = world.spec();
+  UpdateSummary sum;
+  auto mass = [&] {
+    double m = 0.0;
+    for (int i = 0; i < spec.rows * spec.cols; ++i) {
+      if (world.enterableIndex(i)) m += state.belief.mat()(i / spec.cols, i % spec.cols);
+    }
+    return m;
+  };
+  sum.mass_before = mass();
+
+  // --- what was read, checked against the mission --------------------------------------------
+  tracks = mergedByUav(std::move(tracks));
+  double latest = state.now_s;
+  for (const FlownTrack& t : tracks) {
+    if (t.uav < 1 || t.uav > uav_count) {
+      throw InputError(t.source, "UAV " + std::to_string(t.uav) +
+                                     " is not in the mission, which has UAVs 1 to " +
+                                     std::to_string(uav_count));
+    }
+    for (const FlownPoint& p : t.points) {
+      if (!geometry::cellAt(spec, p.xy)) {
+        throw InputError(t.source, "UAV " + std::to_string(t.uav) + " at " +
+                                       minutesText(p.time_s) + ": position " + xyText(p.xy) +
+                                       " is off the map");
+      }
+      if (p.time_s > ctx.duration_s + 1e-3) {
+        throw InputError(t.source, "UAV " + std::to_string(t.uav) + ": time " +
+                                       minutesText(p.time_s) + " is after the mission end (" +
+                                       minutesText(ctx.duration_s) + ")");
+      }
+      latest = std::max(latest, p.time_s);
+    }
+  }
+  std::stable_sort(reports.begin(), reports.end(),
+                   [](const Report& a, const Report& b) { return a.time_s < b.time_s; });
+  std::vector<Report> fresh;
+  for (Report& r : reports) {
+    if (r.uav && (*r.uav < 1 || *r.uav > uav_count)) {
+      throw InputError(r.source, "UAV " + std::to_string(*r.uav) +
+                                     " is not in the mission, which has UAVs 1 to " +
+                                     std::to_string(uav_count));
+    }
+    const bool positioned = r.kind != ReportKind::Lost && r.kind != ReportKind::Landed;
+    if (positioned && reportCells(r, spec).empty()) {
+      throw InputError(r.source, std::string(reportKindName(r.kind)) +
+                                     " report names no cell of the map (outside it)");
+    }
+    latest = std::max(latest, r.time_s);
+    const auto same = [&](const Report& o) { return sameEvent(o, r); };
+    if (std::any_of(fresh.begin(), fresh.end(), same)) {
+      sum.warnings.push_back(r.source + ": the same " + reportKindName(r.kind) + " report (" +
+                             minutesText(r.time_s) + ") is given twice; applied once");
+      continue;
+    }
+    if (std::any_of(state.reports.begin(), state.reports.end(), same)) {
+      sum.warnings.push_back(r.source + ": this " + std::string(reportKindName(r.kind)) +
+                             " report (" + minutesText(r.time_s) +
+                             ") was applied by an earlier update; not applied again");
+      continue;
+    }
+    fresh.push_back(std::move(r));
+  }
+  const double now = now_s.value_or(latest);
+  if (now < state.now_s) {
+    throw InputError("--now", "update time " + minutesText(now) +
+                                  " is before the previous update's (" +
+                                  minutesText(state.now_s) + ")");
+  }
+  for (const FlownTrack& t : tracks) {
+    if (t.points.back().time_s > now + 1e-3) {
+      throw InputError(t.source, "UAV " + std::to_string(t.uav) + ": track point at " +
+                                     minutesText(t.points.back().time_s) +
+                                     " is in the future of the update time " + minutesText(now));
+    }
+  }
+  for (const Report& r : fresh) {
+    if (r.time_s > now + 1e-3) {
+      throw InputError(r.source, std::string(reportKindName(r.kind)) + " report at " +
+                                     minutesText(r.time_s) +
+                                     " is in the future of the update time " + minutesText(now));
+    }
+  }
+  sum.now_s = now;
+
+  // --- flown looks: non-detections with the fleet's P_d ----------------------------------------
+  float* belief = reinterpret_cast<float*>(state.belief.mat().data);
+  std::int32_t* looks = reinterpret_cast<std::int32_t*>(state.looks.mat().data);
+  auto look = [&](const planner::Pose& pose) {
+    ++sum.frames;
+    const planner::FrameCount count = planner::forEachObservedCell(
+        world, *ctx.footprint, ctx.visibility, pose, [&](geometry::Cell, int i) {
+          belief[i] = static_cast<float>(planner::bayesUpdate(belief[i], false, ctx.detection));
+          ++looks[i];
+          ++sum.looks;
+        });
+    sum.hidden += count.hidden;
+  };
+  state.looked_until_s.resize(static_cast<std::size_t>(uav_count));
+  auto isNew = [&](int uav, double t) {
+    const auto& until = state.looked_until_s[static_cast<std::size_t>(uav - 1)];
+    return !until || t > *until + 1e-6;
+  };
+  auto looked = [&](int uav, double t) {
+    state.looked_until_s[static_cast<std::size_t>(uav - 1)] = t;
+  };
+  std::vector<bool> has_track(static_cast<std::size_t>(uav_count), false);
+  for (const FlownTrack& t : tracks) {
+    planner::UavStart& s = state.uavs[static_cast<std::size_t>(t.uav - 1)];
+    const std::string uav = "UAV " + std::to_string(t.uav);
+    if (s.status != planner::UavStatus::Working && s.status_time_s &&
+        t.points.back().time_s > *s.status_time_s) {
+      sum.warnings.push_back(t.source + ": " + uav + " was reported " +
+                             planner::uavStatusName(s.status) + " at " +
+                             minutesText(*s.status_time_s) + " but its track goes on to " +
+                             minutesText(t.points.back().time_s) + "; the track is still used");
+    }
+    const std::vector<FlownFrame> frames = flownFrames(t, spec, s.pose.heading);
+    std::optional<std::size_t> in_zone;  // the no-fly zone the track is in, if any
+    for (const FlownFrame& f : frames) {
+      std::optional<std::size_t> zone;
+      if (!world.enterable(f.pose.cell) && ctx.no_fly) {
+        for (std::size_t z = 0; z < ctx.no_fly->size() && !zone; ++z) {
+          if (geometry::covers((*ctx.no_fly)[z], f.xy)) zone = z;
+        }
+        if (!zone) zone = ctx.no_fly->size();  // an obstacle cell outside every polygon
+      }
+      if (zone && zone != in_zone && isNew(t.uav, f.pose.time_s)) {
+        sum.warnings.push_back(
+            t.source + ": " + uav + " enters " +
+            (*zone < ctx.no_fly->size() ? "no-fly zone " + std::to_string(*zone + 1)
+                                        : std::string("an obstacle cell")) +
+            " at " + minutesText(f.pose.time_s) + ", " + xyText(f.xy) +
+            "; the track is still used");
+      }
+      in_zone = zone;
+      if (isNew(t.uav, f.pose.time_s)) look(f.pose);
+    }
+    // Up to the last vertex: a later log that starts where this one ended does not look again
+    // at the cell it was in.
+    if (isNew(t.uav, t.points.back().time_s)) looked(t.uav, t.points.back().time_s);
+    has_track[static_cast<std::size_t>(t.uav - 1)] = true;
+    const FlownPoint& last = t.points.back();
+    if (last.time_s >= s.pose.time_s) {
+      s.pose = {*geometry::cellAt(spec, last.xy),
+                frames.empty() ? s.pose.heading : frames.back().pose.heading, last.time_s};
+    }
+    sum.tracks.push_back(t);
+  }
+  // UAVs without a flown track are taken to have flown their plan up to now.
+  for (int id = 1; id <= uav_count; ++id) {
+    planner::UavStart& s = state.uavs[static_cast<std::size_t>(id - 1)];
+    if (has_track[static_cast<std::size_t>(id - 1)] || s.status != planner::UavStatus::Working ||
+        ctx.planned == nullptr) {
+      continue;
+    }
+    const auto it = std::find_if(ctx.planned->begin(), ctx.planned->end(),
+                                 [&](const planner::UavResult& u) { return u.id == id; });
+    if (it == ctx.planned->end() || it->track.empty()) continue;
+    bool moved = false;
+    for (const planner::TrackPoint& p : it->track) {
+      if (!isNew(id, p.time_s) || p.time_s > now) continue;
+      look({p.cell, p.heading, p.time_s});
+      looked(id, p.time_s);
+      s.pose = {p.cell, p.heading, p.time_s};
+      moved = true;
+    }
+    if (moved) {
+      sum.assumed_on_plan.push_back(id);
+      sum.warnings.push_back("UAV " + std::to_string(id) +
+                             ": no flown track; taken to have flown its plan up to " +
+                             minutesText(s.pose.time_s));
+    }
+  }
+
+  // --- reports ---------------------------------------------------------------------------------
+  for (const Report& r : fresh) {
+    if (r.kind == ReportKind::Lost || r.kind == ReportKind::Landed) {
+      planner::UavStart& s = state.uavs[static_cast<std::size_t>(*r.uav - 1)];
+      s.status = r.kind == ReportKind::Lost ? planner::UavStatus::Faulty
+                                            : planner::UavStatus::Landed;
+      s.status_time_s = r.time_s;
+      if (r.point) {
+        if (const auto c = geometry::cellAt(spec, *r.point)) s.pose.cell = *c;
+      }
+      continue;
+    }
+    const bool detected = r.kind != ReportKind::Searched;
+    planner::DetectionModel model = ctx.detection;
+    if (r.kind == ReportKind::Searched) model.p_d = *r.p_d;
+    for (const geometry::Cell c : reportCells(r, spec)) {
+      const int i = world.index(c);
+      if (!world.enterableIndex(i)) continue;
+      const double p = belief[i];
+      belief[i] = static_cast<float>(r.confidence * planner::bayesUpdate(p, detected, model) +
+                                     (1.0 - r.confidence) * p);
+    }
+  }
+  state.reports.insert(state.reports.end(), fresh.begin(), fresh.end());
+  sum.reports = std::move(fresh);
+  state.now_s = now;
+  sum.mass_after = mass();
+  return sum;
+}
+
+}  // namespace deroa::feedback
