@@ -42,6 +42,7 @@ add_library(deroa::octomap ALIAS deroa_octomap)
 add_subdirectory(geometry)
 add_subdirectory(mapbuild)
 add_subdirectory(planner)
+add_subdirectory(feedback)
 add_subdirectory(export)
 add_subdirectory(tools)
 
