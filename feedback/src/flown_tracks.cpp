@@ -8,6 +8,7 @@
 #include "deroa/geometry/crs_transform.hpp"
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/format.hpp"
+
 #include "log_input.hpp"
 
 namespace deroa::feedback {
@@ -45,11 +46,11 @@ std::vector<FlownTrack> finished(std::vector<PendingTrack> pending, const fs::pa
     for (std::size_t k = 0; k < pts.size(); ++k) {
       lon_lat.push_back(pts[k].lon_lat);
       if (k > 0 && pts[k].time_s < pts[k - 1].time_s) {
-        throw InputError(file.string(),
-                         p.where[k] + ": key '" + p.key[k] + "' gives " +
-                             formatNumber(pts[k].time_s, 10) + " s, before the " +
-                             formatNumber(pts[k - 1].time_s, 10) + " s of " + p.where[k - 1] +
-                             "; a track's times must not go backwards");
+        throw InputError(file.string(), p.where[k] + ": key '" + p.key[k] + "' gives " +
+                                            formatNumber(pts[k].time_s, 10) + " s, before the " +
+                                            formatNumber(pts[k - 1].time_s, 10) + " s of " +
+                                            p.where[k - 1] +
+                                            "; a track's times must not go backwards");
       }
     }
   }
@@ -82,7 +83,9 @@ std::vector<PendingTrack> gpxTracks(GDALDataset& ds, const fs::path& file,
     const char* expected = "name a UAV, as \"UAV <id>\" or \"<id>\" with an integer id ≥ 1";
     if (!track_name) fields.fail("name", std::string("is missing; the <trk> must ") + expected);
     const auto uav = detail::parseUavId(*track_name);
-    if (!uav) fields.fail("name", std::string("must ") + expected + ", found " + detail::quoted(*track_name));
+    if (!uav)
+      fields.fail("name",
+                  std::string("must ") + expected + ", found " + detail::quoted(*track_name));
     PendingTrack p;
     p.track.uav = *uav;
     p.track.source = name + ": " + where;
@@ -116,13 +119,14 @@ std::vector<PendingTrack> gpxTracks(GDALDataset& ds, const fs::path& file,
     const std::string shown = f->GetFieldAsString(ti);
     // OGR's zone flag: 0 unknown, 1 local time, 100 UTC, 100 ± n for n quarter hours.
     if (tz < 2) {
-      throw InputError(name, where + ": key 'time' has no zone (Z or ±hh:mm), found " +
-                                 detail::quoted(shown));
+      throw InputError(
+          name, where + ": key 'time' has no zone (Z or ±hh:mm), found " + detail::quoted(shown));
     }
-    const auto unix_s = detail::unixFromCivil(y, mo, d, h, mi, static_cast<double>(s), (tz - 100) * 15);
+    const auto unix_s =
+        detail::unixFromCivil(y, mo, d, h, mi, static_cast<double>(s), (tz - 100) * 15);
     if (!unix_s) {
-      throw InputError(name, where + ": key 'time' is not a valid date-time, found " +
-                                 detail::quoted(shown));
+      throw InputError(
+          name, where + ": key 'time' is not a valid date-time, found " + detail::quoted(shown));
     }
     const double t = detail::missionUnixTime(*unix_s, shown, clock, name, where, "time");
     addVertex(p, pt->getX(), pt->getY(), t, where, "time");
@@ -143,8 +147,8 @@ nlohmann::json arrayOf(const Fields& fields, const char* key, const std::string&
     fields.fail(key, "must be an array with a time per vertex, found " + detail::quoted(text));
   }
   if (a.size() != vertices) {
-    fields.fail(key, "has " + std::to_string(a.size()) + " times for " +
-                         std::to_string(vertices) + " vertices, expected one per vertex");
+    fields.fail(key, "has " + std::to_string(a.size()) + " times for " + std::to_string(vertices) +
+                         " vertices, expected one per vertex");
   }
   return a;
 }
@@ -167,7 +171,8 @@ std::vector<PendingTrack> geoJsonTracks(GDALDataset& ds, const fs::path& file,
     std::vector<Eigen::Vector2d> vertices;
     if (type == wkbLineString) {
       const auto* line = g->toLineString();
-      for (int i = 0; i < line->getNumPoints(); ++i) vertices.emplace_back(line->getX(i), line->getY(i));
+      for (int i = 0; i < line->getNumPoints(); ++i)
+        vertices.emplace_back(line->getX(i), line->getY(i));
     } else if (type == wkbPoint && !g->IsEmpty()) {
       vertices.emplace_back(g->toPoint()->getX(), g->toPoint()->getY());
     } else {
@@ -180,9 +185,7 @@ std::vector<PendingTrack> geoJsonTracks(GDALDataset& ds, const fs::path& file,
     PendingTrack p;
     p.track.uav = *uav;
     p.track.source = name + ": " + where;
-    const auto vertex = [&](std::size_t k) {
-      return where + ", vertex " + std::to_string(k + 1);
-    };
+    const auto vertex = [&](std::size_t k) { return where + ", vertex " + std::to_string(k + 1); };
     for (std::size_t k = 0; k < vertices.size(); ++k) {
       detail::checkLonLat(vertices[k].x(), vertices[k].y(), name, vertex(k), "coordinates");
     }
@@ -225,13 +228,15 @@ std::vector<PendingTrack> csvTracks(GDALDataset& ds, const fs::path& file,
   const auto has = [&](const char* column) { return defn->GetFieldIndex(column) >= 0; };
   for (const char* column : {"uav", "lat", "lon"}) {
     if (!has(column)) {
-      throw InputError(name, std::string("header: key '") + column +
-                                 "' missing; expected the columns uav, lat, lon and time_s or time");
+      throw InputError(name,
+                       std::string("header: key '") + column +
+                           "' missing; expected the columns uav, lat, lon and time_s or time");
     }
   }
   if (!has("time_s") && !has("time")) {
-    throw InputError(name, "header: key 'time_s' missing (and so is 'time'); expected the columns "
-                           "uav, lat, lon and time_s or time");
+    throw InputError(name,
+                     "header: key 'time_s' missing (and so is 'time'); expected the columns "
+                     "uav, lat, lon and time_s or time");
   }
   std::vector<PendingTrack> pending;
   std::vector<int> first_row;

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "deroa/feedback/flight_log.hpp"
+
 #include "log_input.hpp"
 
 namespace deroa::feedback {
@@ -23,9 +24,9 @@ int daysInMonth(long long y, int m) {
 long long daysFromCivil(long long y, int m, int d) {
   y -= m <= 2 ? 1 : 0;
   const long long era = (y >= 0 ? y : y - 399) / 400;
-  const long long yoe = y - era * 400;                                 // [0, 399]
+  const long long yoe = y - era * 400;                                    // [0, 399]
   const long long doy = (153 * (m > 2 ? m - 3 : m + 9) + 2) / 5 + d - 1;  // [0, 365]
-  const long long doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;         // [0, 146096]
+  const long long doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;            // [0, 146096]
   return era * 146097 + doe - 719468;
 }
 
@@ -84,9 +85,10 @@ std::optional<double> unixFromCivil(int year, int month, int day, int hour, int 
                                     double second, int offset_min) {
   if (month < 1 || month > 12 || day < 1 || day > daysInMonth(year, month)) return std::nullopt;
   if (hour < 0 || hour > 23 || minute < 0 || minute > 59) return std::nullopt;
-  if (!(second >= 0.0 && second < 60.0)) return std::nullopt;  // no leap seconds: Unix time has none
-  const long long whole = daysFromCivil(year, month, day) * 86400LL + hour * 3600LL +
-                          minute * 60LL - offset_min * 60LL;
+  if (!(second >= 0.0 && second < 60.0))
+    return std::nullopt;  // no leap seconds: Unix time has none
+  const long long whole =
+      daysFromCivil(year, month, day) * 86400LL + hour * 3600LL + minute * 60LL - offset_min * 60LL;
   return static_cast<double>(whole) + second;
 }
 

@@ -65,9 +65,11 @@ DatasetPtr openLog(const fs::path& file, LogFormat format, const char* what,
   const char* const* options = format == LogFormat::GeoJson ? geojson_options
                                : format == LogFormat::Csv   ? csv_options
                                                             : nullptr;
-  const char* name = format == LogFormat::Gpx ? "GPX" : format == LogFormat::GeoJson ? "GeoJSON" : "CSV";
-  DatasetPtr ds(GDALDataset::FromHandle(GDALOpenEx(file.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY,
-                                                   drivers, options, nullptr)));
+  const char* name = format == LogFormat::Gpx       ? "GPX"
+                     : format == LogFormat::GeoJson ? "GeoJSON"
+                                                    : "CSV";
+  DatasetPtr ds(GDALDataset::FromHandle(
+      GDALOpenEx(file.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, drivers, options, nullptr)));
   if (!ds) {
     throw InputError(file.string(), std::string("cannot be read as ") + name +
                                         " (malformed or not " + name + ")" + gdal.lastError());
@@ -150,7 +152,8 @@ std::optional<double> Fields::number(const char* key, const char* expected) cons
       if (!v) fail(key, std::string("must be ") + expected + ", found " + detail::quoted(*t));
     }
   }
-  if (!std::isfinite(*v)) fail(key, std::string("must be ") + expected + ", found " + formatNumber(*v));
+  if (!std::isfinite(*v))
+    fail(key, std::string("must be ") + expected + ", found " + formatNumber(*v));
   return v;
 }
 

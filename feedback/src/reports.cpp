@@ -6,6 +6,7 @@
 #include "deroa/geometry/crs_transform.hpp"
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/format.hpp"
+
 #include "log_input.hpp"
 
 namespace deroa::feedback {
@@ -69,7 +70,8 @@ bool takeGeometry(const OGRGeometry& g, PendingReport& p, const Fields& fields,
     return true;
   }
   if (type == wkbMultiPolygon) {
-    for (const OGRPolygon* poly : *g.toMultiPolygon()) p.area.push_back(polygonOf(poly, fields, key));
+    for (const OGRPolygon* poly : *g.toMultiPolygon())
+      p.area.push_back(polygonOf(poly, fields, key));
     return !p.area.empty();
   }
   return false;
@@ -92,22 +94,26 @@ PendingReport reportFields(const Fields& fields, const MissionClock& clock) {
   const char* kinds = "detection, clue, searched, lost or landed";
   if (!kind_text) fields.fail("kind", std::string("is missing; expected ") + kinds);
   const auto kind = kindOf(*kind_text);
-  if (!kind) fields.fail("kind", std::string("must be ") + kinds + ", found " + detail::quoted(*kind_text));
+  if (!kind)
+    fields.fail("kind", std::string("must be ") + kinds + ", found " + detail::quoted(*kind_text));
   p.report.kind = *kind;
   const auto t = fields.time("time_s", "time", clock);
   if (!t) {
-    fields.fail("time_s", "is missing (and so is 'time'); expected the report's time, in "
-                          "seconds from the mission start or as an ISO 8601 date-time");
+    fields.fail("time_s",
+                "is missing (and so is 'time'); expected the report's time, in "
+                "seconds from the mission start or as an ISO 8601 date-time");
   }
   p.report.time_s = *t;
   p.report.uav = fields.uav("uav");
   p.report.team = fields.text("team").value_or("");
   if (!p.report.uav && p.report.team.empty()) {
-    fields.fail("uav", "is missing (and so is 'team'); expected who reports: a UAV id or a "
-                       "ground team's name");
+    fields.fail("uav",
+                "is missing (and so is 'team'); expected who reports: a UAV id or a "
+                "ground team's name");
   }
   if ((*kind == ReportKind::Lost || *kind == ReportKind::Landed) && !p.report.uav) {
-    fields.fail("uav", std::string("is missing; a ") + kind_text->c_str() + " report names its UAV");
+    fields.fail("uav",
+                std::string("is missing; a ") + kind_text->c_str() + " report names its UAV");
   }
   const auto confidence = fields.number("confidence", "a probability in (0, 1]");
   if (confidence && !(*confidence > 0 && *confidence <= 1)) {
@@ -136,10 +142,12 @@ void checkPosition(const PendingReport& p, const Fields& fields, const std::stri
   }
   if (r.kind == ReportKind::Searched) {
     if (p.area.empty() && !(r.point_lon_lat && r.radius_m > 0)) {
-      fields.fail(position_key, "gives no area; a searched report needs a polygon, or a point "
-                                "with radius_m > 0");
+      fields.fail(position_key,
+                  "gives no area; a searched report needs a polygon, or a point "
+                  "with radius_m > 0");
     }
-    if (!r.p_d) fields.fail("p_d", "is missing; a searched report needs the searchers' p_d in (0, 1]");
+    if (!r.p_d)
+      fields.fail("p_d", "is missing; a searched report needs the searchers' p_d in (0, 1]");
   }
 }
 
@@ -173,12 +181,14 @@ std::vector<PendingReport> csvReports(GDALDataset& ds, const fs::path& file,
   const auto has = [&](const char* column) { return defn->GetFieldIndex(column) >= 0; };
   const char* columns = "kind, time_s or time, uav or team, and lat/lon or wkt";
   if (!has("kind")) {
-    throw InputError(file.string(), std::string("header: key 'kind' missing; expected the columns ") + columns);
+    throw InputError(file.string(),
+                     std::string("header: key 'kind' missing; expected the columns ") + columns);
   }
   if (!has("time_s") && !has("time")) {
-    throw InputError(file.string(),
-                     std::string("header: key 'time_s' missing (and so is 'time'); expected the columns ") +
-                         columns);
+    throw InputError(
+        file.string(),
+        std::string("header: key 'time_s' missing (and so is 'time'); expected the columns ") +
+            columns);
   }
   std::vector<PendingReport> out;
   int row = 0;
@@ -194,7 +204,8 @@ std::vector<PendingReport> csvReports(GDALDataset& ds, const fs::path& file,
                                            "' is given; a point needs both");
     }
     const auto wkt = fields.text("wkt");
-    if (lat && wkt) fields.fail("wkt", "is given with lat/lon; a report has a point or an area, not both");
+    if (lat && wkt)
+      fields.fail("wkt", "is given with lat/lon; a report has a point or an area, not both");
     if (lat) {
       detail::checkLonLat(*lon, *lat, fields.file(), fields.where(), "lat'/'lon");
       p.report.point_lon_lat = Eigen::Vector2d(*lon, *lat);
@@ -249,7 +260,8 @@ std::vector<Report> finished(std::vector<PendingReport> pending, const fs::path&
       const std::string polygon =
           p.area.size() > 1 ? ", polygon " + std::to_string(i + 1) : std::string();
       p.report.area.push_back(geometry::validatedPolygon(
-          std::move(poly), file.string() + ": " + p.where + ": key '" + p.area_key + "'" + polygon));
+          std::move(poly),
+          file.string() + ": " + p.where + ": key '" + p.area_key + "'" + polygon));
     }
     out.push_back(std::move(p.report));
   }

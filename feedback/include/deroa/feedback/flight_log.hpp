@@ -69,9 +69,9 @@ const char* reportKindName(ReportKind kind);  ///< "detection", "clue", …
 /// One report, positions in the map CRS.
 struct Report {
   ReportKind kind = ReportKind::Detection;
-  double time_s = 0.0;       ///< mission time [s]
-  std::optional<int> uav;    ///< the reporting UAV (required for lost / landed), or
-  std::string team;          ///< a ground team's name (when not a UAV)
+  double time_s = 0.0;                   ///< mission time [s]
+  std::optional<int> uav;                ///< the reporting UAV (required for lost / landed), or
+  std::string team;                      ///< a ground team's name (when not a UAV)
   std::optional<Eigen::Vector2d> point;  ///< [m, map CRS]
   std::optional<Eigen::Vector2d> point_lon_lat;
   std::vector<geometry::Polygon> area;  ///< [m, map CRS]; polygons for areas
