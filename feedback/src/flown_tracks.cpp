@@ -176,7 +176,7 @@ std::vector<PendingTrack> geoJsonTracks(GDALDataset& ds, const fs::path& file,
     } else if (type == wkbPoint && !g->IsEmpty()) {
       vertices.emplace_back(g->toPoint()->getX(), g->toPoint()->getY());
     } else {
-      fields.fail("geometry", std::string("is a ") + OGRGeometryTypeToName(g->getGeometryType()) +
+      fields.fail("geometry", std::string("is a ") + detail::geometryName(*g) +
                                   ", expected a LineString (or a Point for a one-vertex track)");
     }
     if (vertices.empty()) fields.fail("geometry", "has no vertex");
@@ -194,7 +194,7 @@ std::vector<PendingTrack> geoJsonTracks(GDALDataset& ds, const fs::path& file,
       for (std::size_t k = 0; k < a.size(); ++k) {
         if (!a[k].is_number()) {
           fields.fail("times_s", "must hold numbers of seconds, found " +
-                                     detail::quoted(a[k].dump()) + " for vertex " +
+                                     a[k].dump().substr(0, 60) + " for vertex " +
                                      std::to_string(k + 1));
         }
         const double t = detail::missionSeconds(a[k].get<double>(), name, vertex(k), "times_s");
@@ -205,7 +205,7 @@ std::vector<PendingTrack> geoJsonTracks(GDALDataset& ds, const fs::path& file,
       for (std::size_t k = 0; k < a.size(); ++k) {
         if (!a[k].is_string()) {
           fields.fail("coordTimes", "must hold ISO 8601 date-times, found " +
-                                        detail::quoted(a[k].dump()) + " for vertex " +
+                                        a[k].dump().substr(0, 60) + " for vertex " +
                                         std::to_string(k + 1));
         }
         const double t =

@@ -83,6 +83,27 @@ OGRLayer& onlyLayer(GDALDataset& ds, const fs::path& file) {
   return *layer;
 }
 
+std::string geometryName(const OGRGeometry& g) {
+  switch (wkbFlatten(g.getGeometryType())) {
+    case wkbPoint:
+      return "Point";
+    case wkbLineString:
+      return "LineString";
+    case wkbPolygon:
+      return "Polygon";
+    case wkbMultiPoint:
+      return "MultiPoint";
+    case wkbMultiLineString:
+      return "MultiLineString";
+    case wkbMultiPolygon:
+      return "MultiPolygon";
+    case wkbGeometryCollection:
+      return "GeometryCollection";
+    default:
+      return OGRGeometryTypeToName(g.getGeometryType());
+  }
+}
+
 std::string quoted(std::string_view text) {
   std::string out = "\"";
   std::size_t n = 0;
@@ -207,7 +228,7 @@ double missionIsoTime(const std::string& text, const MissionClock& clock, const 
   const auto unix_s = parseIsoTime(text);
   if (!unix_s) {
     throw InputError(file, where + ": " + keyText(key) +
-                               " must be an ISO 8601 date-time with a zone, e.g. "
+                               " must be a valid ISO 8601 date-time with a zone, e.g. "
                                "\"2024-05-01T10:00:00Z\", found " +
                                detail::quoted(text));
   }

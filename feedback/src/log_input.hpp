@@ -43,6 +43,9 @@ DatasetPtr openLog(const std::filesystem::path& file, LogFormat format, const ch
 /// The first layer of a GeoJSON or CSV log. @throws InputError when there is none.
 OGRLayer& onlyLayer(GDALDataset& ds, const std::filesystem::path& file);
 
+/// The GeoJSON name of a geometry's type ("LineString"), for messages.
+std::string geometryName(const OGRGeometry& g);
+
 /// `text` in double quotes for messages, cut after 60 characters, control bytes as '?'.
 std::string quoted(std::string_view text);
 

@@ -163,7 +163,7 @@ std::vector<PendingReport> geoJsonReports(GDALDataset& ds, const fs::path& file,
     p.area_key = "geometry";
     if (const OGRGeometry* g = f->GetGeometryRef()) {
       if (!takeGeometry(*g, p, fields, "geometry")) {
-        fields.fail("geometry", std::string("is a ") + OGRGeometryTypeToName(g->getGeometryType()) +
+        fields.fail("geometry", std::string("is a ") + detail::geometryName(*g) +
                                     ", expected a Point, Polygon or MultiPolygon (or null for "
                                     "lost / landed)");
       }
@@ -221,7 +221,7 @@ std::vector<PendingReport> csvReports(GDALDataset& ds, const fs::path& file,
       const std::unique_ptr<OGRGeometry, GeometryDeleter> g(raw);
       const OGRwkbGeometryType type = wkbFlatten(g->getGeometryType());
       if ((type != wkbPolygon && type != wkbMultiPolygon) || !takeGeometry(*g, p, fields, "wkt")) {
-        fields.fail("wkt", std::string("is a ") + OGRGeometryTypeToName(g->getGeometryType()) +
+        fields.fail("wkt", std::string("is a ") + detail::geometryName(*g) +
                                ", expected a POLYGON or MULTIPOLYGON in lon/lat");
       }
     }
