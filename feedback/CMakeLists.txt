@@ -2,7 +2,6 @@ add_library(deroa_feedback
   src/flight_history.cpp
   src/flight_log_geojson.cpp
   src/flown_tracks.cpp
-  src/iso_time.cpp
   src/log_input.cpp
   src/mission_history.cpp
   src/reports.cpp

@@ -199,9 +199,8 @@ UpdateSummary applyUpdate(SearchState& state, const UpdateContext& ctx,
     }
     for (const FlownPoint& p : t.points) {
       if (!geometry::cellAt(spec, p.xy)) {
-        throw InputError(t.source, "UAV " + std::to_string(t.uav) + " at " +
-                                       minutesText(p.time_s) + ": position " + xyText(p.xy) +
-                                       " is off the map");
+        throw InputError(t.source, "UAV " + std::to_string(t.uav) + " at " + minutesText(p.time_s) +
+                                       ": position " + xyText(p.xy) + " is off the map");
       }
       if (p.time_s > ctx.duration_s + 1e-3) {
         throw InputError(t.source, "UAV " + std::to_string(t.uav) + ": time " +
@@ -243,8 +242,8 @@ UpdateSummary applyUpdate(SearchState& state, const UpdateContext& ctx,
   const double now = now_s.value_or(latest);
   if (now < state.now_s) {
     throw InputError("--now", "update time " + minutesText(now) +
-                                  " is before the previous update's (" +
-                                  minutesText(state.now_s) + ")");
+                                  " is before the previous update's (" + minutesText(state.now_s) +
+                                  ")");
   }
   for (const FlownTrack& t : tracks) {
     if (t.points.back().time_s > now + 1e-3) {
@@ -265,7 +264,9 @@ UpdateSummary applyUpdate(SearchState& state, const UpdateContext& ctx,
   // --- flown looks: non-detections with the fleet's P_d ----------------------------------------
   float* belief = reinterpret_cast<float*>(state.belief.mat().data);
   std::int32_t* looks = reinterpret_cast<std::int32_t*>(state.looks.mat().data);
-  auto look = [&](const planner::Pose& pose) {
+  std::vector<planner::Pose> flown_looks;  // applied in time order with the reports, below
+  auto look = [&](const planner::Pose& pose) { flown_looks.push_back(pose); };
+  auto applyLook = [&](const planner::Pose& pose) {
     ++sum.frames;
     const planner::FrameCount count = planner::forEachObservedCell(
         world, *ctx.footprint, ctx.visibility, pose, [&](geometry::Cell, int i) {
@@ -305,12 +306,12 @@ UpdateSummary applyUpdate(SearchState& state, const UpdateContext& ctx,
         if (!zone) zone = ctx.no_fly->size();  // an obstacle cell outside every polygon
       }
       if (zone && zone != in_zone && isNew(t.uav, f.pose.time_s)) {
-        sum.warnings.push_back(
-            t.source + ": " + uav + " enters " +
-            (*zone < ctx.no_fly->size() ? "no-fly zone " + std::to_string(*zone + 1)
-                                        : std::string("an obstacle cell")) +
-            " at " + minutesText(f.pose.time_s) + ", " + xyText(f.xy) +
-            "; the track is still used");
+        sum.warnings.push_back(t.source + ": " + uav + " enters " +
+                               (*zone < ctx.no_fly->size()
+                                    ? "no-fly zone " + std::to_string(*zone + 1)
+                                    : std::string("an obstacle cell")) +
+                               " at " + minutesText(f.pose.time_s) + ", " + xyText(f.xy) +
+                               "; the track is still used");
       }
       in_zone = zone;
       if (isNew(t.uav, f.pose.time_s)) look(f.pose);
@@ -352,17 +353,18 @@ UpdateSummary applyUpdate(SearchState& state, const UpdateContext& ctx,
     }
   }
 
-  // --- reports ---------------------------------------------------------------------------------
-  for (const Report& r : fresh) {
+  // --- reports, and the looks in time order with them (Jeffrey's rule does not commute with
+  // Bayes updates, so a report applies to the map as it was when it was made) ----------------
+  auto applyReport = [&](const Report& r) {
     if (r.kind == ReportKind::Lost || r.kind == ReportKind::Landed) {
       planner::UavStart& s = state.uavs[static_cast<std::size_t>(*r.uav - 1)];
-      s.status = r.kind == ReportKind::Lost ? planner::UavStatus::Faulty
-                                            : planner::UavStatus::Landed;
+      s.status =
+          r.kind == ReportKind::Lost ? planner::UavStatus::Faulty : planner::UavStatus::Landed;
       s.status_time_s = r.time_s;
       if (r.point) {
         if (const auto c = geometry::cellAt(spec, *r.point)) s.pose.cell = *c;
       }
-      continue;
+      return;
     }
     const bool detected = r.kind != ReportKind::Searched;
     planner::DetectionModel model = ctx.detection;
@@ -374,7 +376,19 @@ UpdateSummary applyUpdate(SearchState& state, const UpdateContext& ctx,
       belief[i] = static_cast<float>(r.confidence * planner::bayesUpdate(p, detected, model) +
                                      (1.0 - r.confidence) * p);
     }
+  };
+  std::stable_sort(
+      flown_looks.begin(), flown_looks.end(),
+      [](const planner::Pose& a, const planner::Pose& b) { return a.time_s < b.time_s; });
+  std::size_t next_look = 0;
+  for (const Report& r : fresh) {
+    for (; next_look < flown_looks.size() && flown_looks[next_look].time_s <= r.time_s;
+         ++next_look) {
+      applyLook(flown_looks[next_look]);
+    }
+    applyReport(r);
   }
+  for (; next_look < flown_looks.size(); ++next_look) applyLook(flown_looks[next_look]);
   state.reports.insert(state.reports.end(), fresh.begin(), fresh.end());
   sum.reports = std::move(fresh);
   state.now_s = now;

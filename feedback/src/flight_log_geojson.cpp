@@ -4,6 +4,7 @@
 
 #include "deroa/feedback/flight_log.hpp"
 #include "deroa/geometry/crs_transform.hpp"
+#include "deroa/geometry/iso_time.hpp"
 
 namespace deroa::feedback {
 
@@ -43,7 +44,8 @@ std::string flownTracksGeoJson(const std::vector<FlownTrack>& tracks, const Miss
     for (const FlownPoint& p : track.points) {
       coordinates.push_back(position(p.lon_lat));
       times.push_back(p.time_s);
-      if (clock.start_unix_s) iso.push_back(formatIsoTime(*clock.start_unix_s + p.time_s));
+      if (clock.start_unix_s)
+        iso.push_back(geometry::formatIsoTime(*clock.start_unix_s + p.time_s));
     }
     // RFC 7946 LineStrings have two positions or more: a one-vertex track is a Point.
     json geometry = track.points.size() == 1
@@ -95,7 +97,7 @@ std::string reportsGeoJson(const std::vector<Report>& reports, const std::string
     json props;
     props["kind"] = reportKindName(r.kind);
     props["time_s"] = r.time_s;
-    if (clock.start_unix_s) props["time"] = formatIsoTime(*clock.start_unix_s + r.time_s);
+    if (clock.start_unix_s) props["time"] = geometry::formatIsoTime(*clock.start_unix_s + r.time_s);
     if (r.uav) props["uav"] = *r.uav;
     if (!r.team.empty()) props["team"] = r.team;
     props["confidence"] = r.confidence;

@@ -8,6 +8,7 @@
 #include "deroa/geometry/crs_transform.hpp"
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/format.hpp"
+#include "deroa/geometry/iso_time.hpp"
 
 #include "log_input.hpp"
 
@@ -123,7 +124,7 @@ std::vector<PendingTrack> gpxTracks(GDALDataset& ds, const fs::path& file,
           name, where + ": key 'time' has no zone (Z or ±hh:mm), found " + detail::quoted(shown));
     }
     const auto unix_s =
-        detail::unixFromCivil(y, mo, d, h, mi, static_cast<double>(s), (tz - 100) * 15);
+        geometry::unixFromCivil(y, mo, d, h, mi, static_cast<double>(s), (tz - 100) * 15);
     if (!unix_s) {
       throw InputError(
           name, where + ": key 'time' is not a valid date-time, found " + detail::quoted(shown));

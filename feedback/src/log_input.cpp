@@ -9,6 +9,7 @@
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/format.hpp"
 #include "deroa/geometry/input_file.hpp"
+#include "deroa/geometry/iso_time.hpp"
 
 namespace deroa::feedback::detail {
 
@@ -225,7 +226,7 @@ double missionSeconds(double t, const std::string& file, const std::string& wher
 
 double missionIsoTime(const std::string& text, const MissionClock& clock, const std::string& file,
                       const std::string& where, const std::string& key) {
-  const auto unix_s = parseIsoTime(text);
+  const auto unix_s = geometry::parseIsoTime(text);
   if (!unix_s) {
     throw InputError(file, where + ": " + keyText(key) +
                                " must be a valid ISO 8601 date-time with a zone, e.g. "
@@ -246,7 +247,7 @@ double missionUnixTime(double unix_s, const std::string& shown, const MissionClo
   if (!std::isfinite(t) || t < 0) {
     throw InputError(file, where + ": " + keyText(key) + " is " + shown + ", " +
                                formatNumber(-t, 10) + " s before the mission start " +
-                               formatIsoTime(*clock.start_unix_s));
+                               geometry::formatIsoTime(*clock.start_unix_s));
   }
   return t;
 }

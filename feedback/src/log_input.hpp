@@ -55,11 +55,6 @@ std::optional<double> parseNumber(std::string_view text);
 /// A UAV id ≥ 1 from "3", "UAV 3", "uav-3", "uav_3" or "UAV3" (any case), nullopt otherwise.
 std::optional<int> parseUavId(std::string_view text);
 
-/// Unix time [s] of a civil date-time `offset_min` minutes ahead of UTC; nullopt when a field is
-/// out of range (month 1–12, day within the month, hour 0–23, minute 0–59, second in [0, 60)).
-std::optional<double> unixFromCivil(int year, int month, int day, int hour, int minute,
-                                    double second, int offset_min);
-
 /// Reads the fields of one feature (or CSV row) by name, as the user wrote them, and words
 /// errors as "<file>: <where>: key '<key>' must be …, found …".
 class Fields {

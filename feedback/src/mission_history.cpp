@@ -73,17 +73,17 @@ json historyJson(const MissionHistory& h) {
   json uavs = json::array();
   for (std::size_t i = 0; i < h.state.uavs.size(); ++i) {
     const planner::UavStart& s = h.state.uavs[i];
-    uavs.push_back({{"id", i + 1},
-                    {"status", planner::uavStatusName(s.status)},
-                    {"status_time_s", s.status_time_s ? json(ms(*s.status_time_s)) : json()},
-                    {"row", s.pose.cell.row},
-                    {"col", s.pose.cell.col},
-                    {"heading", s.pose.heading},
-                    {"time_s", ms(s.pose.time_s)},
-                    {"looked_until_s", h.state.looked_until_s.size() > i &&
-                                               h.state.looked_until_s[i]
-                                           ? json(*h.state.looked_until_s[i])
-                                           : json()}});
+    uavs.push_back(
+        {{"id", i + 1},
+         {"status", planner::uavStatusName(s.status)},
+         {"status_time_s", s.status_time_s ? json(ms(*s.status_time_s)) : json()},
+         {"row", s.pose.cell.row},
+         {"col", s.pose.cell.col},
+         {"heading", s.pose.heading},
+         {"time_s", ms(s.pose.time_s)},
+         {"looked_until_s", h.state.looked_until_s.size() > i && h.state.looked_until_s[i]
+                                ? json(*h.state.looked_until_s[i])
+                                : json()}});
   }
   j["uavs"] = std::move(uavs);
   return j;
@@ -129,11 +129,12 @@ std::optional<MissionHistory> loadHistory(const fs::path& dir, const geometry::G
     throw InputError(name, std::string("key 'format' must be \"") + kFormat + "\"");
   }
   MissionHistory h;
-  h.state.now_s = member(j, "now_s", [](const json& v) { return v.is_number(); }, name,
-                         "a number of seconds")
-                      .get<double>();
-  const json& uavs =
-      member(j, "uavs", [](const json& v) { return v.is_array(); }, name, "an array");
+  h.state.now_s =
+      member(
+          j, "now_s", [](const json& v) { return v.is_number(); }, name, "a number of seconds")
+          .get<double>();
+  const json& uavs = member(
+      j, "uavs", [](const json& v) { return v.is_array(); }, name, "an array");
   if (static_cast<int>(uavs.size()) != uav_count) {
     throw InputError(name, "key 'uavs' lists " + std::to_string(uavs.size()) +
                                " UAVs, the mission has " + std::to_string(uav_count));
@@ -148,7 +149,8 @@ std::optional<MissionHistory> loadHistory(const fs::path& dir, const geometry::G
     s.pose.heading = member(u, "heading", isInt, name, "an integer").get<int>();
     s.pose.time_s = member(u, "time_s", isNum, name, "a number").get<double>();
     const std::string status =
-        member(u, "status", [](const json& v) { return v.is_string(); }, name, "a string")
+        member(
+            u, "status", [](const json& v) { return v.is_string(); }, name, "a string")
             .get<std::string>();
     bool known = false;
     for (const auto st :
@@ -166,13 +168,12 @@ std::optional<MissionHistory> loadHistory(const fs::path& dir, const geometry::G
       s.status_time_s = u["status_time_s"].get<double>();
     }
     h.state.uavs.push_back(s);
-    h.state.looked_until_s.push_back(
-        u.contains("looked_until_s") && u["looked_until_s"].is_number()
-            ? std::optional<double>(u["looked_until_s"].get<double>())
-            : std::nullopt);
+    h.state.looked_until_s.push_back(u.contains("looked_until_s") && u["looked_until_s"].is_number()
+                                         ? std::optional<double>(u["looked_until_s"].get<double>())
+                                         : std::nullopt);
   }
-  const json& updates =
-      member(j, "updates", [](const json& v) { return v.is_array(); }, name, "an array");
+  const json& updates = member(
+      j, "updates", [](const json& v) { return v.is_array(); }, name, "an array");
   for (const json& ju : updates) {
     UpdateRecord r;
     r.index = member(ju, "index", isInt, name, "an integer").get<int>();
@@ -193,16 +194,17 @@ std::optional<MissionHistory> loadHistory(const fs::path& dir, const geometry::G
       h.earlier_files.emplace_back(folder + f, geometry::readInputFile(p, "a history file"));
     }
     // Earlier reports, so that one given again is not applied twice.
-    for (Report& rep : readReports(dir / (folder + "reports.geojson"), spec.crs_wkt, clock)) {
-      h.state.reports.push_back(std::move(rep));
-    }
+    r.summary.reports = readReports(dir / (folder + "reports.geojson"), spec.crs_wkt, clock);
+    h.state.reports.insert(h.state.reports.end(), r.summary.reports.begin(),
+                           r.summary.reports.end());
     h.updates.push_back(std::move(r));
   }
   const fs::path tif = dir / "history" / "belief.tif";
   const geometry::LayeredGrid g = geometry::readGeoTiff(tif);
   if (g.spec() != spec || !g.contains("belief") || !g.contains("flown_looks")) {
-    throw InputError(tif.string(), "does not match the mission's grid or lacks the bands "
-                                   "'belief' and 'flown_looks'");
+    throw InputError(tif.string(),
+                     "does not match the mission's grid or lacks the bands "
+                     "'belief' and 'flown_looks'");
   }
   h.state.belief = g.at("belief");
   h.state.looks = geometry::Raster<std::int32_t>(spec, 0);
@@ -211,9 +213,9 @@ std::optional<MissionHistory> loadHistory(const fs::path& dir, const geometry::G
     for (int c = 0; c < spec.cols; ++c) {
       const float p = h.state.belief.mat()(r, c);
       if (!(p >= 0.0f && p <= 1.0f)) {
-        throw InputError(tif.string(), "band 'belief' holds " + std::to_string(p) +
-                                           " at row " + std::to_string(r) + ", col " +
-                                           std::to_string(c) + ", outside [0, 1]");
+        throw InputError(tif.string(), "band 'belief' holds " + std::to_string(p) + " at row " +
+                                           std::to_string(r) + ", col " + std::to_string(c) +
+                                           ", outside [0, 1]");
       }
     }
   }

@@ -96,15 +96,23 @@ std::optional<double> parseIsoTime(const std::string& text) {
   } else {
     return std::nullopt;  // a time without a zone names no instant
   }
-  if (pos != text.size() || mo < 1 || mo > 12 || d < 1 || d > daysInMonth(y, mo) || h > 23 ||
-      mi > 59 || s > 59) {
+  if (pos != text.size()) return std::nullopt;
+  return unixFromCivil(y, mo, d, h, mi, s + fraction, offset_min);
+}
+
+std::optional<double> unixFromCivil(int year, int month, int day, int hour, int minute,
+                                    double second, int offset_min) {
+  if (month < 1 || month > 12 || day < 1 || day > daysInMonth(year, month) || hour < 0 ||
+      hour > 23 || minute < 0 || minute > 59 || !(second >= 0.0 && second < 60.0)) {
     return std::nullopt;
   }
-  const std::int64_t days = daysFromCivil(y, mo, d);
-  return static_cast<double>(days * 86400 + h * 3600 + mi * 60 + s - offset_min * 60) + fraction;
+  const std::int64_t whole = daysFromCivil(year, month, day) * 86400 + hour * 3600 + minute * 60 -
+                             static_cast<std::int64_t>(offset_min) * 60;
+  return static_cast<double>(whole) + second;
 }
 
 std::string formatIsoTime(double unix_s) {
+  if (!std::isfinite(unix_s) || std::fabs(unix_s) > 1e14) return "(not a time)";
   const auto total_ms = static_cast<std::int64_t>(std::llround(unix_s * 1000.0));
   std::int64_t days = total_ms / 86400000;
   std::int64_t rest = total_ms % 86400000;
@@ -118,8 +126,8 @@ std::string formatIsoTime(double unix_s) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%04lld-%02d-%02dT%02lld:%02lld:%02lld.%03lldZ",
                 static_cast<long long>(y), m, d, static_cast<long long>(rest / 3600000),
-                static_cast<long long>(rest / 60000 % 60),
-                static_cast<long long>(rest / 1000 % 60), static_cast<long long>(rest % 1000));
+                static_cast<long long>(rest / 60000 % 60), static_cast<long long>(rest / 1000 % 60),
+                static_cast<long long>(rest % 1000));
   return buf;
 }
 

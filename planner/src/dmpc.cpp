@@ -12,8 +12,8 @@
 #include "deroa/planner/metrics.hpp"
 #include "deroa/planner/planner_registry.hpp"
 #include "deroa/planner/reward.hpp"
-#include "deroa/planner/sensor_frame.hpp"
 #include "deroa/planner/rng.hpp"
+#include "deroa/planner/sensor_frame.hpp"
 #include "deroa/planner/simplify.hpp"
 #include "deroa/planner/turn_planner.hpp"
 
@@ -144,8 +144,8 @@ struct DmpcCoordinator::Impl {
     const auto minute =
         std::min(pos_gain_per_minute.size() - 1,
                  static_cast<std::size_t>(std::max(0.0, std::ceil(pose.time_s / 60.0) - 1.0)));
-    const FrameCount count = forEachObservedCell(
-        world, tables, visibility.get(), pose, [&](geometry::Cell c, int i) {
+    const FrameCount count =
+        forEachObservedCell(world, tables, visibility.get(), pose, [&](geometry::Cell c, int i) {
           pos_gain_per_minute[minute] +=
               map.prior(c) * config.detection.p_d * missPower(world.looksAt(i));
           world.observe(c, observations.report(c, i, u.id, pose.time_s));

@@ -309,9 +309,9 @@ MissionSetup setUpReplan(const MissionConfig& config, const PlanningMap& map,
   validateConfig(checked, source);
   checkAgainstMap(checked, map, source);
   if (static_cast<int>(initial.size()) != config.uav_count) {
-    throw InputError(source, "a re-plan needs the state of every UAV: " +
-                                 std::to_string(initial.size()) + " states for " +
-                                 std::to_string(config.uav_count) + " UAVs");
+    throw InputError(source,
+                     "a re-plan needs the state of every UAV: " + std::to_string(initial.size()) +
+                         " states for " + std::to_string(config.uav_count) + " UAVs");
   }
   const geometry::GridSpec& spec = map.prior.spec();
   MissionSetup setup;
@@ -324,8 +324,8 @@ MissionSetup setUpReplan(const MissionConfig& config, const PlanningMap& map,
     const UavStart& s = initial[i];
     const std::string uav = "UAV " + std::to_string(i + 1);
     if (!spec.contains(s.pose.cell)) {
-      throw InputError(source, uav + ": reported cell " + cellText(s.pose.cell) +
-                                   " is off the map");
+      throw InputError(source,
+                       uav + ": reported cell " + cellText(s.pose.cell) + " is off the map");
     }
     setup.starts.push_back(s.pose.cell);
     if (s.status != UavStatus::Working) continue;

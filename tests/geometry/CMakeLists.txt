@@ -2,6 +2,7 @@ deroa_add_test_suite(deroa_geometry_tests
   atomic_file_test.cpp
   cell_iterators_test.cpp
   geotiff_test.cpp
+  iso_time_test.cpp
   grid_spec_test.cpp
   input_file_test.cpp
   polygon_test.cpp

@@ -64,8 +64,8 @@ std::pair<int, double> parseFailure(const std::string& text, int uav_count) {
   if (!uav || *uav < 1 || *uav > uav_count || at == std::string::npos ||
       used != text.size() - at - 1 || !(minute >= 0.0)) {
     throw InputError("--fail", "expected UAV@MINUTE with a UAV of 1 to " +
-                                   std::to_string(uav_count) + " and minutes >= 0, found '" +
-                                   text + "'");
+                                   std::to_string(uav_count) + " and minutes >= 0, found '" + text +
+                                   "'");
   }
   return {*uav, minute * 60.0};
 }
@@ -115,9 +115,9 @@ int fly(const FlyOptions& o) {
     if (u.status == planner::UavStatus::Faulty && u.failure_time_s) {
       fail_at[k] = std::min(fail_at[k], *u.failure_time_s);  // the plan's failure happens
     }
-    const std::optional<double> looked =
-        history && k < history->state.looked_until_s.size() ? history->state.looked_until_s[k]
-                                                             : std::nullopt;
+    const std::optional<double> looked = history && k < history->state.looked_until_s.size()
+                                             ? history->state.looked_until_s[k]
+                                             : std::nullopt;
     feedback::FlownTrack track;
     track.uav = u.id;
     const double t0 = u.track.front().time_s;
@@ -139,17 +139,17 @@ int fly(const FlyOptions& o) {
       }
       track.points.push_back({p.time_s, xy, {0.0, 0.0}});
       if (looked && p.time_s <= *looked + 1e-6) continue;  // already in the map
-      planner::forEachObservedCell(
-          sensor.world(), sensor.tables(), sensor.visibility(),
-          planner::Pose{*cell, p.heading, p.time_s}, [&](geometry::Cell c, int i) {
-            if (!truth.report(c, i, u.id, p.time_s)) return;
-            feedback::Report r;
-            r.kind = feedback::ReportKind::Detection;
-            r.time_s = p.time_s;
-            r.uav = u.id;
-            r.point = geometry::cellCenter(spec, c);
-            reports.push_back(r);
-          });
+      planner::forEachObservedCell(sensor.world(), sensor.tables(), sensor.visibility(),
+                                   planner::Pose{*cell, p.heading, p.time_s},
+                                   [&](geometry::Cell c, int i) {
+                                     if (!truth.report(c, i, u.id, p.time_s)) return;
+                                     feedback::Report r;
+                                     r.kind = feedback::ReportKind::Detection;
+                                     r.time_s = p.time_s;
+                                     r.uav = u.id;
+                                     r.point = geometry::cellCenter(spec, c);
+                                     reports.push_back(r);
+                                   });
     }
     if (!lost && fail_at[k] <= until_s && (u.track.back().time_s >= fail_at[k])) lost = true;
     if (lost) {
@@ -167,8 +167,8 @@ int fly(const FlyOptions& o) {
     if (!track.points.empty()) tracks.push_back(std::move(track));
   }
   if (tracks.empty()) {
-    throw InputError(o.mission_dir, "no UAV flies between minute " +
-                                        std::to_string(from_s / 60.0) + " and --until");
+    throw InputError(o.mission_dir, "no UAV flies between minute " + std::to_string(from_s / 60.0) +
+                                        " and --until");
   }
   // WGS 84 positions for the logs, with one PROJ transformation.
   std::vector<Eigen::Vector2d> xy;
@@ -190,13 +190,14 @@ int fly(const FlyOptions& o) {
   const planner::SearchOutcome found = truth.outcome();
   json targets = json::array();
   for (const auto& t : found.targets) {
-    targets.push_back({{"row", t.cell.row},
-                       {"col", t.cell.col},
-                       {"x", t.xy.x()},
-                       {"y", t.xy.y()},
-                       {"found", t.found},
-                       {"first_detection_s", t.first_detection_s ? json(*t.first_detection_s) : json()},
-                       {"found_by", t.found_by ? json(*t.found_by) : json()}});
+    targets.push_back(
+        {{"row", t.cell.row},
+         {"col", t.cell.col},
+         {"x", t.xy.x()},
+         {"y", t.xy.y()},
+         {"found", t.found},
+         {"first_detection_s", t.first_detection_s ? json(*t.first_detection_s) : json()},
+         {"found_by", t.found_by ? json(*t.found_by) : json()}});
   }
   json truth_json = {{"format", "deroa-flight/1"},
                      {"mission", o.mission_dir},
@@ -226,8 +227,9 @@ int fly(const FlyOptions& o) {
   std::cout << std::fixed << std::setprecision(1) << "flew minute " << from_s / 60.0 << " to "
             << until_s / 60.0 << " (seed " << seed << "): " << tracks.size() << " UAVs, "
             << reports.size() << " reports (" << found.true_detections << " true detections, "
-            << found.false_alarms << " false alarms); simulated targets found in this flight: "
-            << found_now << " of " << found.targets.size() << "\n"
+            << found.false_alarms
+            << " false alarms); simulated targets found in this flight: " << found_now << " of "
+            << found.targets.size() << "\n"
             << "wrote " << (out / "flown.geojson").string()
             << ", reports.geojson, truth.json (the ground truth: not for deroa update)\n";
   return kOk;
@@ -238,8 +240,9 @@ int fly(const FlyOptions& o) {
 void addFlyCommand(CLI::App& app, Dispatch& d) {
   auto o = std::make_shared<FlyOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "fly", "Fly a mission folder against a simulated ground truth and write the flown tracks "
-             "and reports that deroa update reads");
+      "fly",
+      "Fly a mission folder against a simulated ground truth and write the flown tracks "
+      "and reports that deroa update reads");
   cmd->add_option("mission", o->mission_dir, "Mission folder (deroa plan or deroa update)")
       ->required();
   cmd->add_option("-o,--out", o->out, "Output folder: flown.geojson, reports.geojson, truth.json")

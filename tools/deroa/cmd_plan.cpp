@@ -14,9 +14,9 @@
 #include "deroa/planner/planner_registry.hpp"
 
 #include "cli.hpp"
+#include "mission_folder.hpp"
 #include "output_folder.hpp"
 #include "planning_map.hpp"
-#include "mission_folder.hpp"
 #include "terrain_visibility.hpp"
 
 namespace deroa::cli {

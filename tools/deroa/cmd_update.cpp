@@ -57,8 +57,8 @@ std::string updateText(const feedback::UpdateRecord& r, int uav_count) {
   o << "), reports:";
   if (kinds.empty()) o << " none";
   for (const auto& [kind, n] : kinds) o << " " << kind << " " << n;
-  o << "\n  probability mass of the enterable cells (sum of p): " << std::setprecision(3)
-    << s.mass_before << " before, " << s.mass_after << " after\n";
+  o << "\n  sum of p over the enterable cells (expected number of targets): " << std::fixed
+    << std::setprecision(2) << s.mass_before << " before, " << s.mass_after << " after\n";
   return o.str();
 }
 
@@ -66,17 +66,15 @@ int update(const UpdateOptions& o) {
   std::vector<fs::path> inputs{o.mission_dir};
   inputs.insert(inputs.end(), o.flown.begin(), o.flown.end());
   inputs.insert(inputs.end(), o.reports.begin(), o.reports.end());
-  const auto output_lock =
-      claimOutputFolder(o.out, "mission.json", "deroa mission folder", inputs);
+  const auto output_lock = claimOutputFolder(o.out, "mission.json", "deroa mission folder", inputs);
   LoadedMission m = loadMission(o.mission_dir, o.map);
   const int uav_count = m.config.uav_count;
   const geometry::GridSpec& spec = m.map.prior.spec();
 
   feedback::MissionHistory history =
       feedback::loadHistory(o.mission_dir, spec, uav_count, m.clock)
-          .value_or(feedback::MissionHistory{{},
-                                             feedback::initialState(m.map.prior, m.plan.uavs),
-                                             {}});
+          .value_or(
+              feedback::MissionHistory{{}, feedback::initialState(m.map.prior, m.plan.uavs), {}});
   std::vector<feedback::FlownTrack> tracks;
   for (const auto& f : o.flown) {
     auto t = feedback::readFlownTracks(f, spec.crs_wkt, m.clock);
@@ -98,8 +96,8 @@ int update(const UpdateOptions& o) {
   record.from = o.mission_dir;
   record.flown = o.flown;
   record.reports = o.reports;
-  record.summary = feedback::applyUpdate(history.state, ctx, std::move(tracks),
-                                         std::move(reports), now, uav_count);
+  record.summary = feedback::applyUpdate(history.state, ctx, std::move(tracks), std::move(reports),
+                                         now, uav_count);
   for (const auto& w : record.summary.warnings) std::cerr << "deroa: warning: " << w << "\n";
   std::cout << updateText(record, uav_count);
   history.updates.push_back(record);

@@ -16,8 +16,8 @@ namespace deroa::cli {
 
 /// What `deroa plan` and `deroa update` write into a mission folder.
 struct MissionFolder {
-  std::string out;     ///< the folder (--out)
-  std::string bundle;  ///< the map bundle the mission was planned on, as given
+  std::string out;           ///< the folder (--out)
+  std::string bundle;        ///< the map bundle the mission was planned on, as given
   std::string mission_yaml;  ///< the mission.yaml text it was planned from (kept as mission.yaml)
   std::string title;         ///< of paths.png
   VisibilityView view;

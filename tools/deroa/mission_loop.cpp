@@ -73,9 +73,10 @@ double missionTime(const std::string& text, const feedback::MissionClock& clock,
     used = 0;
   }
   if (used != text.size() || !std::isfinite(minutes) || minutes < 0.0) {
-    throw InputError(option, "expected minutes since the mission start (a number >= 0) or an "
-                             "ISO 8601 time with a zone, found '" +
-                                 text + "'");
+    throw InputError(option,
+                     "expected minutes since the mission start (a number >= 0) or an "
+                     "ISO 8601 time with a zone, found '" +
+                         text + "'");
   }
   return minutes * 60.0;
 }
@@ -88,8 +89,8 @@ SensorContext::SensorContext(const LoadedMission& m)
   if (m.config.occlusion && m.map.line_of_sight) {
     const int reach =
         static_cast<int>(std::ceil(tables_.maxReach() / m.map.prior.spec().cell_size)) + 1;
-    visibility_ = std::make_unique<planner::VisibilityCache>(m.map.line_of_sight,
-                                                             m.map.prior.spec(), reach);
+    visibility_ =
+        std::make_unique<planner::VisibilityCache>(m.map.line_of_sight, m.map.prior.spec(), reach);
   }
 }
 

@@ -19,9 +19,9 @@ struct LoadedMission {
   planner::MissionDocument plan;  ///< its mission.json (and map.json, metrics.json)
   /// Its mission.yaml with the seed, planner and observation model the folder was planned with.
   planner::MissionConfig config;
-  std::string yaml_text;    ///< mission.yaml as kept in the folder
-  std::string yaml_source;  ///< its path, for messages
-  std::string bundle_path;  ///< the map bundle: --map, or the one mission.json names
+  std::string yaml_text;     ///< mission.yaml as kept in the folder
+  std::string yaml_source;   ///< its path, for messages
+  std::string bundle_path;   ///< the map bundle: --map, or the one mission.json names
   planner::PlanningMap map;  ///< the bundle's map, its own prior, terrain attached
   std::shared_ptr<const geometry::TerrainModel> terrain;
   feedback::MissionClock clock;  ///< from mission.start_time

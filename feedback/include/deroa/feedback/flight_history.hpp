@@ -34,14 +34,14 @@ std::vector<FlownFrame> flownFrames(const FlownTrack& track, const geometry::Gri
 
 /// The search so far: the map after every flown look and report, and where each UAV is.
 struct SearchState {
-  geometry::Raster<float> belief;         ///< target-existence probability per cell
-  geometry::Raster<std::int32_t> looks;   ///< flown looks per cell, over all updates
-  std::vector<planner::UavStart> uavs;    ///< per UAV (index = id − 1)
+  geometry::Raster<float> belief;        ///< target-existence probability per cell
+  geometry::Raster<std::int32_t> looks;  ///< flown looks per cell, over all updates
+  std::vector<planner::UavStart> uavs;   ///< per UAV (index = id − 1)
   /// Per UAV: the time of its last look in the map; none before its first. Frames up to it are
   /// in the map already and are not applied again when a later log repeats them.
   std::vector<std::optional<double>> looked_until_s;
-  double now_s = 0.0;                     ///< time of the latest update; 0 before the first [s]
-  std::vector<Report> reports;            ///< every report applied so far (for duplicates)
+  double now_s = 0.0;           ///< time of the latest update; 0 before the first [s]
+  std::vector<Report> reports;  ///< every report applied so far (for duplicates)
 };
 
 /// The state before anything was flown: the prior, and each UAV at the start of its planned
@@ -52,11 +52,11 @@ SearchState initialState(const geometry::Raster<float>& prior,
 /// What one update did.
 struct UpdateSummary {
   double now_s = 0.0;
-  std::vector<FlownTrack> tracks;  ///< per UAV, merged, in time order: what was read
-  std::vector<Report> reports;     ///< applied, in time order (duplicates left out)
-  int frames = 0;                  ///< sensor frames replayed
-  std::int64_t looks = 0;          ///< cell observations of those frames
-  std::int64_t hidden = 0;         ///< footprint cells hidden by terrain in those frames
+  std::vector<FlownTrack> tracks;    ///< per UAV, merged, in time order: what was read
+  std::vector<Report> reports;       ///< applied, in time order (duplicates left out)
+  int frames = 0;                    ///< sensor frames replayed
+  std::int64_t looks = 0;            ///< cell observations of those frames
+  std::int64_t hidden = 0;           ///< footprint cells hidden by terrain in those frames
   std::vector<int> assumed_on_plan;  ///< UAVs without a flown track, flown on their plan
   std::vector<std::string> warnings;
   double mass_before = 0.0;  ///< Σ p over enterable cells before the update
@@ -69,8 +69,8 @@ struct UpdateContext {
   const std::vector<geometry::Polygon>* no_fly = nullptr;  ///< the bundle's obstacle polygons
   const planner::FootprintTables* footprint = nullptr;
   const planner::VisibilityCache* visibility = nullptr;  ///< terrain occlusion; null = none
-  planner::DetectionModel detection;                      ///< the fleet's sensor
-  double duration_s = 0.0;                                ///< mission time T [s]
+  planner::DetectionModel detection;                     ///< the fleet's sensor
+  double duration_s = 0.0;                               ///< mission time T [s]
   /// The tracks the UAVs were planned to fly from the state (the previous mission folder).
   const std::vector<planner::UavResult>* planned = nullptr;
 };

@@ -63,9 +63,12 @@ enum class UavStatus { Working, Faulty, Landed };
 /// "Working", "Faulty", "Landed": the names in mission.json and the exports.
 inline const char* uavStatusName(UavStatus s) {
   switch (s) {
-    case UavStatus::Working: return "Working";
-    case UavStatus::Faulty: return "Faulty";
-    case UavStatus::Landed: return "Landed";
+    case UavStatus::Working:
+      return "Working";
+    case UavStatus::Faulty:
+      return "Faulty";
+    case UavStatus::Landed:
+      return "Landed";
   }
   return "Working";
 }
@@ -78,10 +81,10 @@ struct UavResult {
   /// a re-planned UAV. Empty for a UAV that does not fly (failed before take-off, or lost or
   /// landed before a re-plan).
   std::vector<TrackPoint> track;
-  std::vector<Waypoint> waypoints;       ///< simplified path (start, inflections, end)
-  int turns_before = 0;                  ///< ±45° heading changes along the track
-  int turns_after = 0;                   ///< direction changes of the simplified path
-  double path_length_m = 0.0;            ///< along the track (cell centre to centre) [m]
+  std::vector<Waypoint> waypoints;  ///< simplified path (start, inflections, end)
+  int turns_before = 0;             ///< ±45° heading changes along the track
+  int turns_after = 0;              ///< direction changes of the simplified path
+  double path_length_m = 0.0;       ///< along the track (cell centre to centre) [m]
   /// True when the UAV stopped before the mission end without failing: no feasible step
   /// existed (boxed in by obstacles, the map edge or neighbours).
   bool stopped_early = false;

@@ -16,7 +16,7 @@ namespace deroa::planner {
 /// Where, when and in what state a UAV begins the planned part of its mission: its take-off
 /// (a plan), or its last reported state (a re-plan from flown tracks, `deroa update`).
 struct UavStart {
-  Pose pose;  ///< cell, heading and mission time
+  Pose pose;                              ///< cell, heading and mission time
   UavStatus status = UavStatus::Working;  ///< Faulty (lost) or Landed: not planned
   std::optional<double> status_time_s;    ///< when it was lost or landed [s]
 };

@@ -77,11 +77,11 @@ inline int uniformIndex(Rng& rng, int n) {
 
 /// Stream ids for mixSeed: each random process of a mission has its own engine, so changing
 /// one (e.g. the number of targets) does not shift the others.
-constexpr std::uint64_t kTargetStream = 1;      ///< simulated target positions
-constexpr std::uint64_t kSensorStream = 2;      ///< simulated sensor reports
-constexpr std::uint64_t kFaultStream = 3;       ///< random failure times
-constexpr std::uint64_t kAllocationStream = 4;  ///< k-means++ seeds of the area allocation
-constexpr std::uint64_t kUavStreamBase = 100;   ///< + UAV index: each UAV's optimizer
+constexpr std::uint64_t kTargetStream = 1;           ///< simulated target positions
+constexpr std::uint64_t kSensorStream = 2;           ///< simulated sensor reports
+constexpr std::uint64_t kFaultStream = 3;            ///< random failure times
+constexpr std::uint64_t kAllocationStream = 4;       ///< k-means++ seeds of the area allocation
+constexpr std::uint64_t kUavStreamBase = 100;        ///< + UAV index: each UAV's optimizer
 constexpr std::uint64_t kFlightStreamBase = 100000;  ///< + UAV index: deroa fly's deviations
 
 /// SplitMix64 finalizer: derives independent stream seeds from (seed, stream id).

@@ -1,15 +1,15 @@
 // SPDX-License-Identifier: MIT
+#include "deroa/geometry/iso_time.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <random>
 
 #include <gtest/gtest.h>
 
-#include "deroa/feedback/flight_log.hpp"
-
 #include "test_support.hpp"
 
-namespace deroa::feedback {
+namespace deroa::geometry {
 namespace {
 
 bool leap(int y) {
@@ -112,4 +112,4 @@ TEST(IsoTime, ZonesShiftToUtc) {
 }
 
 }  // namespace
-}  // namespace deroa::feedback
+}  // namespace deroa::geometry
