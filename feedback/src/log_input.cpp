@@ -80,6 +80,13 @@ DatasetPtr openLog(const fs::path& file, LogFormat format, const char* what,
 OGRLayer& onlyLayer(GDALDataset& ds, const fs::path& file) {
   OGRLayer* layer = ds.GetLayerCount() > 0 ? ds.GetLayer(0) : nullptr;
   if (layer == nullptr) throw InputError(file.string(), "holds no layer of features");
+  // GeoJSON of 2008 could name another CRS; RFC 7946 and every log we read are lon/lat.
+  const OGRSpatialReference* srs = layer->GetSpatialRef();
+  if (srs != nullptr && srs->IsProjected()) {
+    throw InputError(file.string(), std::string("declares the projected CRS ") +
+                                        detail::quoted(srs->GetName() ? srs->GetName() : "") +
+                                        ", expected WGS 84 longitudes and latitudes (RFC 7946)");
+  }
   return *layer;
 }
 

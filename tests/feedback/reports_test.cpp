@@ -225,6 +225,10 @@ TEST(Reports, EveryErrorNamesTheFileTheFeatureOrRowAndTheKey) {
        {"row 1", "'wkt'", "self-intersecting"}},
       {"lat.csv", head + "clue,1,,1,,-95,1,,,,\n", {"row 1", "'lat'", "latitude -95"}},
       {"garbage.geojson", "[1, 2", {"GeoJSON"}},
+      {"utm.geojson",
+       R"({"type":"FeatureCollection","crs":{"type":"name","properties":{"name":"EPSG:32631"}},)"
+       R"("features":[]})",
+       {"projected CRS", "WGS 84"}},
       {"kind.geojson", feature(pt, R"({"time_s":1,"uav":1})"), {"feature 1", "'kind'", "missing"}},
       {"line.geojson",
        feature(R"({"type":"LineString","coordinates":[[1,42],[2,43]]})",
