@@ -39,6 +39,8 @@ std::string geoJsonFile(const ExportMission& m) {
       if (with_z) position.push_back(rounded(*w.altitude_amsl_m, 3));
       coords.push_back(std::move(position));
     }
+    json times = json::array();
+    for (const ExportWaypoint& w : linePoints(u)) times.push_back(rounded(w.time_s, 3));
     json props;
     props["kind"] = "uav_path";
     props["uav"] = u.id;
@@ -60,6 +62,7 @@ std::string geoJsonFile(const ExportMission& m) {
     // mission.json has no per-UAV value: this is the fleet's Eq. 9 figure, named as such.
     props["fleet_discovery_probability_eq9"] =
         m.fleet_discovery_probability ? json(*m.fleet_discovery_probability) : json(nullptr);
+    props["times_s"] = std::move(times);  // planned arrival per vertex [s from the start]
     props["stroke"] = webColor(u.id);
     features.push_back({{"type", "Feature"},
                         {"geometry", {{"type", "LineString"}, {"coordinates", std::move(coords)}}},

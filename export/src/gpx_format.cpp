@@ -2,6 +2,8 @@
 // GPX 1.1 for the fleet.
 #include <sstream>
 
+#include "deroa/geometry/iso_time.hpp"
+
 #include "format_text.hpp"
 
 namespace deroa::exporter::detail {
@@ -16,8 +18,10 @@ std::string gpxFile(const ExportMission& m) {
        "xsi:schemaLocation=\"http://www.topografix.com/GPX/1/1 "
        "http://www.topografix.com/GPX/1/1/gpx.xsd\">\n"
     << "<metadata><name>" << xmlEscape(title(m)) << "</name><desc>"
-    << xmlEscape("UAV search paths; planned altitude " + plannedAltitudeText(m) +
-                 "; ele = flown altitude above mean sea level, left out where unknown")
+    << xmlEscape(
+           "UAV search paths; planned altitude " + plannedAltitudeText(m) +
+           "; ele = flown altitude above mean sea level, left out where unknown; time = planned "
+           "arrival (with mission.start_time)")
     << "</desc></metadata>\n";
   for (const ExportUav& u : m.uavs) {
     s << "<trk><name>UAV " << u.id << "</name><desc>" << xmlEscape(u.status) << "</desc>"
@@ -25,6 +29,8 @@ std::string gpxFile(const ExportMission& m) {
     for (const ExportWaypoint& w : u.waypoints) {
       s << "<trkpt lat=\"" << deg(w.lon_lat.y()) << "\" lon=\"" << deg(w.lon_lat.x()) << "\">";
       if (w.altitude_amsl_m) s << "<ele>" << metres(*w.altitude_amsl_m) << "</ele>";
+      if (m.start_unix_s)
+        s << "<time>" << geometry::formatIsoTime(*m.start_unix_s + w.time_s) << "</time>";
       s << "</trkpt>\n";
     }
     s << "</trkseg>\n</trk>\n";

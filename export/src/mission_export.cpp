@@ -9,6 +9,7 @@
 #include "deroa/geometry/crs_transform.hpp"
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/format.hpp"
+#include "deroa/geometry/iso_time.hpp"
 
 #include "altitudes.hpp"
 
@@ -159,6 +160,7 @@ ExportMission prepareExport(const planner::MissionDocument& doc, const ExportOpt
   out.speed_mps = doc.summary.speed_mps;
   out.duration_s = doc.summary.duration_s;
   out.seed = doc.summary.seed;
+  if (doc.summary.start_time) out.start_unix_s = geometry::parseIsoTime(*doc.summary.start_time);
   out.fleet_discovery_probability = doc.fleet_discovery_probability;
   out.obstacles = doc.obstacles;
   out.margin_m = options.margin_m;

@@ -10,6 +10,7 @@
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/format.hpp"
 #include "deroa/geometry/input_file.hpp"
+#include "deroa/geometry/iso_time.hpp"
 #include "deroa/planner/kinematics.hpp"
 #include "deroa/planner/planner.hpp"
 
@@ -455,6 +456,16 @@ ScenarioSummary readScenario(const Reader& in, const json& scenario) {
                                     geometry::formatNumber(*climb));
     }
     s.max_climb_deg = *climb;
+  }
+  if (scenario.contains("start_time")) {
+    const json& t = scenario["start_time"];
+    if (!t.is_string() || !geometry::parseIsoTime(t.get<std::string>())) {
+      throw InputError(in.file,
+                       "key 'scenario.start_time' must be an ISO 8601 date-time with a "
+                       "zone, found " +
+                           t.dump());
+    }
+    s.start_time = t.get<std::string>();
   }
   s.speed_mps = in.number(scenario, "speed_mps", "scenario.");
   s.duration_s = in.number(scenario, "duration_s", "scenario.");

@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: MIT
 // Replaying flown tracks and reports into the map (applyUpdate), and re-planning from the
 // reported states.
-#include <gtest/gtest.h>
+#include "deroa/feedback/flight_history.hpp"
 
 #include <cmath>
 #include <random>
 
-#include "deroa/feedback/flight_history.hpp"
+#include <gtest/gtest.h>
+
 #include "deroa/planner/planner.hpp"
 #include "deroa/planner/sensor_frame.hpp"
 
@@ -149,8 +150,9 @@ TEST(FlightHistory, MatchesANaivePerCellBayesReferenceOnRandomTracksAndReports) 
     std::vector<Report> reports;
     for (int k = 0; k < 8; ++k) {
       Report r;
-      r.kind = k % 3 == 0 ? ReportKind::Detection : k % 3 == 1 ? ReportKind::Clue
-                                                                : ReportKind::Searched;
+      r.kind = k % 3 == 0   ? ReportKind::Detection
+               : k % 3 == 1 ? ReportKind::Clue
+                            : ReportKind::Searched;
       r.time_s = 200.0 * u01(gen);
       r.team = "team " + std::to_string(k);
       r.point = Eigen::Vector2d(ux(gen), uy(gen));

@@ -90,6 +90,8 @@ struct ExportMission {
   double speed_mps = 0.0;         ///< cruise speed [m/s]
   double duration_s = 0.0;
   std::uint64_t seed = 0;
+  /// Unix time [s] of the mission start (mission.start_time); unset = mission times only.
+  std::optional<double> start_unix_s;
   std::optional<double> fleet_discovery_probability;  ///< Eq. 9, fleet (metrics.json)
   std::vector<ExportUav> uavs;
   std::vector<geometry::Polygon> obstacles;  ///< the map's obstacle polygons [m, map CRS]

@@ -23,7 +23,8 @@ struct ScenarioSummary {
   double speed_mps = 0.0;   ///< cruise speed [m/s]
   double duration_s = 0.0;  ///< mission time T [s]
   std::uint64_t seed = 0;
-  double max_climb_deg = 12.0;  ///< steepest leg the vehicle flies [deg], 90 = no limit
+  double max_climb_deg = 12.0;            ///< steepest leg the vehicle flies [deg], 90 = no limit
+  std::optional<std::string> start_time;  ///< mission.start_time (ISO 8601), when set
 };
 
 /// A planned mission as its folder holds it: mission.json (grid, scenario, each UAV's status,
