@@ -2,6 +2,7 @@ deroa_add_test_suite(deroa_cli_tests
   map_build_test.cpp
   bad_input_test.cpp
   plan_test.cpp
+  loop_test.cpp
   interrupt_test.cpp
 )
 target_include_directories(deroa_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
