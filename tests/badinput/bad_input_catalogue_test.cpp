@@ -260,6 +260,8 @@ TEST_P(BadInputCatalogue, FailsCleanly) {
     const std::string kind = c.command.size() > 1 ? c.command[1] : "";
     const char* marker = kind == "map"          ? "manifest.json"
                          : kind == "plan"       ? "mission.json"
+                         : kind == "update"     ? "mission.json"
+                         : kind == "fly"        ? "flown.geojson"
                          : kind == "experiment" ? "runs.csv"
                                                 : nullptr;
     if (marker != nullptr) writeFile(target / marker, "{}\n");
