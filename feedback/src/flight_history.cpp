@@ -393,6 +393,11 @@ UpdateSummary applyUpdate(SearchState& state, const UpdateContext& ctx,
   sum.reports = std::move(fresh);
   state.now_s = now;
   sum.mass_after = mass();
+  for (int i = 0; i < spec.rows * spec.cols; ++i) {
+    if (!world.enterableIndex(i)) continue;
+    ++sum.enterable_cells;
+    sum.covered_cells += looks[i] > 0 ? 1 : 0;
+  }
   return sum;
 }
 

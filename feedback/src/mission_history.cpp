@@ -40,6 +40,11 @@ json summaryJson(const UpdateSummary& s) {
   j["warnings"] = s.warnings;
   j["mass_before"] = s.mass_before;
   j["mass_after"] = s.mass_after;
+  j["flown_coverage_eq8"] = {
+      {"covered_cells", s.covered_cells},
+      {"enterable_cells", s.enterable_cells},
+      {"coverage",
+       s.enterable_cells > 0 ? static_cast<double>(s.covered_cells) / s.enterable_cells : 0.0}};
   return j;
 }
 
@@ -188,6 +193,10 @@ std::optional<MissionHistory> loadHistory(const fs::path& dir, const geometry::G
     r.summary.warnings = ju.value("warnings", std::vector<std::string>{});
     r.summary.mass_before = ju.value("mass_before", 0.0);
     r.summary.mass_after = ju.value("mass_after", 0.0);
+    if (ju.contains("flown_coverage_eq8") && ju["flown_coverage_eq8"].is_object()) {
+      r.summary.covered_cells = ju["flown_coverage_eq8"].value("covered_cells", 0);
+      r.summary.enterable_cells = ju["flown_coverage_eq8"].value("enterable_cells", 0);
+    }
     const std::string folder = updateFolder(r.index);
     for (const char* f : {"flown.geojson", "reports.geojson"}) {
       const fs::path p = dir / (folder + f);

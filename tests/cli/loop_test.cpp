@@ -37,9 +37,8 @@ class LoopCli : public ::testing::Test {
     scratch_ = new TempDir();
     bundle_ = scratch_->path() / "andorra.map";
     plan_ = scratch_->path() / "m0";
-    RunResult r = deroa(
-        *scratch_,
-        {"map", "build", (kSamples / "andorra/region.yaml").string(), "--out", bundle_.string()});
+    RunResult r = deroa(*scratch_, {"map", "build", (kSamples / "andorra/region.yaml").string(),
+                                    "--out", bundle_.string()});
     ASSERT_EQ(r.exit_code, 0) << describe(r);
     r = deroa(*scratch_, {"plan", "--map", bundle_.string(), "--mission",
                           (kSamples / "andorra/mission.yaml").string(), "--out", plan_.string()});
@@ -81,10 +80,10 @@ TEST_F(LoopCli, PlanFlyUpdateFlyUpdateEndToEnd) {
   ASSERT_EQ(r.exit_code, 0) << describe(r);
   EXPECT_NE(r.out.find("update 1 at minute 10.0"), std::string::npos) << r.out;
   EXPECT_EQ(folderBytes(plan_), before) << "the previous folder was modified";
-  for (const char* f : {"mission.json", "mission.yaml", "metrics.json", "map.json", "paths.png",
-                        "posterior.tif", "mission.geojson", "uav-1.plan", "history/history.json",
-                        "history/belief.tif", "history/update-1/flown.geojson",
-                        "history/update-1/reports.geojson"}) {
+  for (const char* f :
+       {"mission.json", "mission.yaml", "metrics.json", "map.json", "paths.png", "posterior.tif",
+        "mission.geojson", "uav-1.plan", "history/history.json", "history/belief.tif",
+        "history/update-1/flown.geojson", "history/update-1/reports.geojson"}) {
     EXPECT_TRUE(fs::exists(m1 / f)) << f;
   }
   // Each UAV is re-planned from its last flown vertex, as history.json records it.
@@ -123,8 +122,8 @@ TEST_F(LoopCli, PlanFlyUpdateFlyUpdateEndToEnd) {
   // The first flight's log given again (a full GPS log) adds no look twice.
   const fs::path m2b = dir.path() / "m2b";
   r = run({"update", m1.string(), "--flown", (f1 / "flown.geojson").string(), "--flown",
-           (f2 / "flown.geojson").string(), "--reports", (f2 / "reports.geojson").string(),
-           "--out", m2b.string()});
+           (f2 / "flown.geojson").string(), "--reports", (f2 / "reports.geojson").string(), "--out",
+           m2b.string()});
   ASSERT_EQ(r.exit_code, 0) << describe(r);
   EXPECT_EQ(readJson(m2b / "history/history.json")["updates"][1]["looks"],
             h2["updates"][1]["looks"]);
@@ -138,8 +137,8 @@ TEST_F(LoopCli, FlyIsReproducibleFromItsSeed) {
   TempDir dir;
   auto fly = [&](const std::string& name, const std::string& seed) {
     const fs::path out = dir.path() / name;
-    const RunResult r = run({"fly", plan_.string(), "--until", "8", "--seed", seed,
-                             "--wind-mps", "0.5,-0.2", "--out", out.string()});
+    const RunResult r = run({"fly", plan_.string(), "--until", "8", "--seed", seed, "--wind-mps",
+                             "0.5,-0.2", "--out", out.string()});
     EXPECT_EQ(r.exit_code, 0) << describe(r);
     return readFile(out / "flown.geojson") + readFile(out / "reports.geojson") +
            readFile(out / "truth.json");
@@ -191,8 +190,8 @@ TEST_F(LoopCli, ATrackIntoANoFlyZoneWarnsAndIsUsed) {
   const fs::path csv = dir.path() / "flown.csv";
   writeFile(csv, "uav,time_s,lat,lon\n1,0," + start[1].dump() + "," + start[0].dump() + "\n1,300," +
                      std::to_string(lat / n) + "," + std::to_string(lon / n) + "\n");
-  const RunResult r =
-      run({"update", plan_.string(), "--flown", csv.string(), "--out", (dir.path() / "m").string()});
+  const RunResult r = run(
+      {"update", plan_.string(), "--flown", csv.string(), "--out", (dir.path() / "m").string()});
   ASSERT_EQ(r.exit_code, 0) << describe(r);
   EXPECT_NE(r.err.find("UAV 1 enters no-fly zone"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("still used"), std::string::npos) << r.err;
@@ -218,7 +217,8 @@ TEST_P(LoopCliBadUpdate, FailsCleanlyAndKeepsThePreviousFolder) {
     args.insert(args.end(), {"--flown", (dir.path() / "flown.csv").string()});
   }
   if (*c.reports_csv != '\0') {
-    writeFile(dir.path() / "reports.csv", std::string(c.reports_csv) == "EMPTY" ? "" : c.reports_csv);
+    writeFile(dir.path() / "reports.csv",
+              std::string(c.reports_csv) == "EMPTY" ? "" : c.reports_csv);
     args.insert(args.end(), {"--reports", (dir.path() / "reports.csv").string()});
   }
   args.insert(args.end(), c.extra.begin(), c.extra.end());
@@ -232,22 +232,37 @@ TEST_P(LoopCliBadUpdate, FailsCleanlyAndKeepsThePreviousFolder) {
 // Positions near the sample's base (Andorra la Vella), times in mission seconds.
 INSTANTIATE_TEST_SUITE_P(
     Cases, LoopCliBadUpdate,
-    ::testing::Values(
-        BadUpdate{"UnknownUav", "uav,time_s,lat,lon\n9,0,42.5066,1.5449\n", "", {},
-                  {"flown.csv", "UAV 9 is not in the mission"}},
-        BadUpdate{"TimesBackwards",
-                  "uav,time_s,lat,lon\n1,60,42.5066,1.5449\n1,30,42.5070,1.5452\n", "", {},
-                  {"flown.csv", "row 2", "time_s"}},
-        BadUpdate{"TrackOffTheMap", "uav,time_s,lat,lon\n1,0,48.85,2.35\n", "", {},
-                  {"flown.csv", "off the map"}},
-        BadUpdate{"ReportInTheFuture", "",
-                  "kind,time_s,uav,lat,lon\ndetection,900,1,42.5066,1.5449\n", {"--now", "5"},
-                  {"reports.csv", "in the future of the update time"}},
-        BadUpdate{"EmptyReportFile", "", "EMPTY", {}, {"reports.csv", "empty"}},
-        BadUpdate{"IsoNowWithoutStartTime", "uav,time_s,lat,lon\n1,0,42.5066,1.5449\n", "",
-                  {"--now", "2026-12-17T08:10:00Z"}, {"--now", "mission.start_time"}},
-        BadUpdate{"NowNotATime", "uav,time_s,lat,lon\n1,0,42.5066,1.5449\n", "",
-                  {"--now", "soon"}, {"--now", "soon"}}),
+    ::testing::Values(BadUpdate{"UnknownUav",
+                                "uav,time_s,lat,lon\n9,0,42.5066,1.5449\n",
+                                "",
+                                {},
+                                {"flown.csv", "UAV 9 is not in the mission"}},
+                      BadUpdate{"TimesBackwards",
+                                "uav,time_s,lat,lon\n1,60,42.5066,1.5449\n1,30,42.5070,1.5452\n",
+                                "",
+                                {},
+                                {"flown.csv", "row 2", "time_s"}},
+                      BadUpdate{"TrackOffTheMap",
+                                "uav,time_s,lat,lon\n1,0,48.85,2.35\n",
+                                "",
+                                {},
+                                {"flown.csv", "off the map"}},
+                      BadUpdate{"ReportInTheFuture",
+                                "",
+                                "kind,time_s,uav,lat,lon\ndetection,900,1,42.5066,1.5449\n",
+                                {"--now", "5"},
+                                {"reports.csv", "in the future of the update time"}},
+                      BadUpdate{"EmptyReportFile", "", "EMPTY", {}, {"reports.csv", "empty"}},
+                      BadUpdate{"IsoNowWithoutStartTime",
+                                "uav,time_s,lat,lon\n1,0,42.5066,1.5449\n",
+                                "",
+                                {"--now", "2026-12-17T08:10:00Z"},
+                                {"--now", "mission.start_time"}},
+                      BadUpdate{"NowNotATime",
+                                "uav,time_s,lat,lon\n1,0,42.5066,1.5449\n",
+                                "",
+                                {"--now", "soon"},
+                                {"--now", "soon"}}),
     [](const ::testing::TestParamInfo<BadUpdate>& i) { return std::string(i.param.name); });
 
 TEST_F(LoopCli, AFolderWithoutItsMissionYamlIsRefused) {

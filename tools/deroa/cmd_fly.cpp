@@ -12,6 +12,7 @@
 #include "deroa/geometry/atomic_file.hpp"
 #include "deroa/geometry/crs_transform.hpp"
 #include "deroa/geometry/error.hpp"
+#include "deroa/planner/faults.hpp"
 #include "deroa/planner/rng.hpp"
 #include "deroa/planner/search_simulation.hpp"
 #include "deroa/planner/sensor_frame.hpp"
@@ -99,6 +100,11 @@ int fly(const FlyOptions& o) {
     const auto [uav, t] = parseFailure(f, uav_count);
     fail_at[static_cast<std::size_t>(uav - 1)] = std::min(fail_at[uav - 1], t);
   }
+  // The mission's faults (mission.yaml faults:, random ones drawn with this seed) are part of
+  // the ground truth: every flight of a loop has them, whatever the re-plans assumed.
+  planner::Rng fault_rng(planner::mixSeed(seed, planner::kFaultStream));
+  const std::vector<double> mission_faults =
+      planner::failureTimes(truth_config, duration_s, fault_rng);
   std::vector<feedback::FlownTrack> tracks;
   std::vector<feedback::Report> reports;
   json uav_notes = json::array();
@@ -112,9 +118,7 @@ int fly(const FlyOptions& o) {
                        std::log(1.0 - planner::uniform01(rng)) * 3600.0 / o.failure_rate_per_hour;
       fail_at[k] = std::min(fail_at[k], t);
     }
-    if (u.status == planner::UavStatus::Faulty && u.failure_time_s) {
-      fail_at[k] = std::min(fail_at[k], *u.failure_time_s);  // the plan's failure happens
-    }
+    fail_at[k] = std::min(fail_at[k], mission_faults[k]);
     const std::optional<double> looked = history && k < history->state.looked_until_s.size()
                                              ? history->state.looked_until_s[k]
                                              : std::nullopt;

@@ -58,7 +58,10 @@ std::string updateText(const feedback::UpdateRecord& r, int uav_count) {
   if (kinds.empty()) o << " none";
   for (const auto& [kind, n] : kinds) o << " " << kind << " " << n;
   o << "\n  sum of p over the enterable cells (expected number of targets): " << std::fixed
-    << std::setprecision(2) << s.mass_before << " before, " << s.mass_after << " after\n";
+    << std::setprecision(2) << s.mass_before << " before, " << s.mass_after << " after\n"
+    << "  flown grid coverage (Eq. 8 over the flown looks): " << std::setprecision(3)
+    << (s.enterable_cells > 0 ? static_cast<double>(s.covered_cells) / s.enterable_cells : 0.0)
+    << " (" << s.covered_cells << " of " << s.enterable_cells << " enterable cells)\n";
   return o.str();
 }
 

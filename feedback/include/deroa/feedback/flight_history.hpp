@@ -61,6 +61,10 @@ struct UpdateSummary {
   std::vector<std::string> warnings;
   double mass_before = 0.0;  ///< Σ p over enterable cells before the update
   double mass_after = 0.0;
+  /// Enterable cells looked at by the flights so far (all updates), and all enterable cells:
+  /// their ratio is the flown grid coverage, Eq. 8 over the flown looks.
+  int covered_cells = 0;
+  int enterable_cells = 0;
 };
 
 /// What an update needs to know of the mission and the map.
