@@ -2,6 +2,7 @@ add_library(deroa_feedback
   src/flight_history.cpp
   src/flight_log_geojson.cpp
   src/flown_tracks.cpp
+  src/live_events.cpp
   src/log_input.cpp
   src/mission_history.cpp
   src/reports.cpp

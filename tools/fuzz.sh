@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-30}
 build_dir=${DEROA_FUZZ_BUILD_DIR:-build-asan}
-targets=(region_yaml mission_yaml manifest geojson geotiff mission_json flown_tracks reports)
+targets=(region_yaml mission_yaml manifest geojson geotiff mission_json flown_tracks reports live_events)
 if [ ! -x "$build_dir/tests/fuzz/fuzz_${targets[-1]}" ]; then
   DEROA_BUILD_DIR=$build_dir bash tools/build.sh -DCMAKE_CXX_COMPILER=clang++ \
     -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDEROA_SANITIZE=address,undefined -DDEROA_FUZZ=ON

@@ -286,3 +286,75 @@ TEST_F(LoopCli, FlyRefusesABadFailureOption) {
 
 }  // namespace
 }  // namespace deroa::test
+
+namespace deroa::test {
+namespace {
+
+/// `deroa update --follow` with `lines` on stdin.
+RunResult follow(const TempDir& dir, const fs::path& mission, const fs::path& out,
+                 const std::string& lines) {
+  writeFile(dir.path() / "events.jsonl", lines);
+  return runCommand(
+      {"/bin/sh", "-c",
+       std::string(DEROA_BINARY) + " update '" + mission.string() + "' --follow --out '" +
+           out.string() + "' < '" + (dir.path() / "events.jsonl").string() + "'"},
+      dir.path());
+}
+
+TEST_F(LoopCli, FollowReplansAfterEachEventThatChangesTheMapAndSkipsBadLines) {
+  TempDir dir;
+  // UAV 1 flies east from the sample's base; a ground team reports a clue; lines 3 and 6 are bad.
+  const std::string lines =
+      R"({"type": "position", "uav": 1, "time_s": 0, "lat": 42.5066, "lon": 1.5449})"
+      "\n"
+      R"({"type": "position", "uav": 1, "time_s": 20, "lat": 42.5066, "lon": 1.5470})"
+      "\n"
+      "this is not JSON\n"
+      R"({"type": "position", "uav": 1, "time_s": 21, "lat": 42.5066, "lon": 1.5471})"
+      "\n"
+      R"({"type": "clue", "team": "ground 1", "time_s": 25, "lat": 42.5090, "lon": 1.5500, "confidence": 0.6})"
+      "\n"
+      R"({"type": "position", "uav": 9, "time_s": 30, "lat": 42.5066, "lon": 1.5449})"
+      "\n"
+      R"({"type": "position", "uav": 1, "time_s": 40, "lat": 42.5066, "lon": 1.5495})"
+      "\n";
+  const fs::path out = dir.path() / "live";
+  const RunResult r = follow(dir, plan_, out, lines);
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  // Re-plans after lines 1, 2, 5, 7: line 4 stays in the cell of line 2, line 6 names UAV 9.
+  const auto out_lines = splitLines(r.out);
+  ASSERT_EQ(out_lines.size(), 4u) << r.out;
+  std::vector<int> replanned;
+  for (const auto& l : out_lines) {
+    const json j = json::parse(l);
+    replanned.push_back(j["line"].get<int>());
+    EXPECT_GT(j["latency_ms"].get<double>(), 0.0);
+    EXPECT_EQ(j["out"], out.string());
+  }
+  EXPECT_EQ(replanned, (std::vector<int>{1, 2, 5, 7}));
+  EXPECT_NE(r.err.find("stdin line 3: is not a JSON object"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("stdin line 6"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("UAV 9 is not in the mission"), std::string::npos) << r.err;
+  const json h = readJson(out / "history/history.json");
+  ASSERT_EQ(h["updates"].size(), 1u);
+  EXPECT_DOUBLE_EQ(h["updates"][0]["now_s"].get<double>(), 40.0);
+  EXPECT_EQ(h["updates"][0]["reports_applied"]["clue"], 1);
+  EXPECT_NEAR(h["uavs"][0]["time_s"].get<double>(), 40.0, 1e-9);
+
+  // The same events as files give the same mission.
+  writeFile(dir.path() / "flown.csv",
+            "uav,time_s,lat,lon\n1,0,42.5066,1.5449\n1,20,42.5066,1.5470\n1,21,42.5066,1.5471\n"
+            "1,40,42.5066,1.5495\n");
+  writeFile(dir.path() / "reports.csv",
+            "kind,time_s,team,lat,lon,confidence\nclue,25,ground 1,42.5090,1.5500,0.6\n");
+  const fs::path batch = dir.path() / "batch";
+  const RunResult b =
+      run({"update", plan_.string(), "--flown", (dir.path() / "flown.csv").string(), "--reports",
+           (dir.path() / "reports.csv").string(), "--out", batch.string()});
+  ASSERT_EQ(b.exit_code, 0) << describe(b);
+  EXPECT_EQ(readFile(out / "mission.json"), readFile(batch / "mission.json"));
+  EXPECT_EQ(readFile(out / "history/belief.tif"), readFile(batch / "history/belief.tif"));
+}
+
+}  // namespace
+}  // namespace deroa::test

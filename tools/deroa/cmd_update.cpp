@@ -1,13 +1,17 @@
 // SPDX-License-Identifier: MIT
 // deroa update MISSION_DIR --flown F... --reports R... [--now TIME] --out NEW
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <map>
 #include <memory>
+#include <set>
 #include <sstream>
 
+#include "deroa/feedback/live_events.hpp"
 #include "deroa/feedback/mission_history.hpp"
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/input_file.hpp"
@@ -36,6 +40,8 @@ struct UpdateOptions {
   std::string now;  // ISO 8601, or minutes since the mission start
   std::string map;  // overrides the bundle named in mission.json
   std::string out;
+  bool follow = false;                // events as JSON lines on stdin
+  std::optional<double> horizon_min;  // re-plan this far ahead only (default: to the end)
 };
 
 std::string minutes(double t_s) {
@@ -65,6 +71,142 @@ std::string updateText(const feedback::UpdateRecord& r, int uav_count) {
   return o.str();
 }
 
+/// Re-plans every working UAV from its state on the map after the latest update —
+/// operationally (the expected observation model); failures are reported now, not simulated —
+/// for the rest of the mission or `horizon_min` ahead, and writes the folder with the history.
+planner::MissionResult replanAndWrite(const LoadedMission& m,
+                                      const feedback::MissionHistory& history,
+                                      const std::string& out, std::optional<double> horizon_min,
+                                      std::string* quiet_warnings) {
+  planner::MissionConfig config = m.config;
+  config.fault_mode = planner::FaultMode::None;
+  config.scheduled_faults.clear();
+  config.simulate = false;
+  if (horizon_min) {
+    const double end_s = planner::missionDurationS(m.config, m.map.prior.spec());
+    double latest = history.state.now_s;
+    for (const auto& u : history.state.uavs) latest = std::max(latest, u.pose.time_s);
+    config.duration_steps.reset();
+    config.duration_s = std::min(end_s, latest + *horizon_min * 60.0);
+  }
+  planner::PlanningMap map = m.map;
+  map.prior = history.state.belief;
+  const planner::MissionSetup setup =
+      planner::setUpReplan(config, map, m.yaml_source, history.state.uavs);
+  const bool quiet = quiet_warnings != nullptr;
+  if (!setup.start_note.empty() && !quiet) std::cerr << "deroa: note: " << setup.start_note << "\n";
+  planner::MissionResult result = planner::planMission(setup);
+
+  const int index = history.updates.empty() ? 0 : history.updates.back().index;
+  MissionFolder folder;
+  folder.out = out;
+  folder.bundle = m.bundle_path;
+  folder.mission_yaml = m.yaml_text;
+  folder.title = std::to_string(config.uav_count) + " UAVs, re-planned at minute " +
+                 minutes(history.state.now_s) + ": paths on the map after update " +
+                 std::to_string(index);
+  folder.extra_files = feedback::historyTextFiles(history, m.map.prior.spec().crs_wkt, m.clock);
+  folder.extra_rasters.emplace_back("history/belief.tif", feedback::historyBelief(history));
+  folder.quiet = quiet;
+  const std::string warnings = writeMissionFolder(folder, result, map, m.terrain.get());
+  if (quiet) *quiet_warnings = warnings;
+  return result;
+}
+
+/// deroa update --follow: one event per stdin line; after each that changes the map, the
+/// update of everything received so far and a re-plan into --out, and one JSON line on stdout.
+int follow(const UpdateOptions& o, const LoadedMission& m, const feedback::MissionHistory& base) {
+  using Clock = std::chrono::steady_clock;
+  const geometry::GridSpec& spec = m.map.prior.spec();
+  const int uav_count = m.config.uav_count;
+  const SensorContext sensor(m);
+  feedback::UpdateContext ctx = sensor.context();
+  ctx.planned = &m.plan.uavs;
+  std::vector<feedback::FlownTrack> tracks;  // one per UAV, every position received
+  std::vector<feedback::Report> reports;
+  std::set<std::string> warned;
+  std::string line;
+  int line_no = 0;
+  int replans = 0;
+  while (std::getline(std::cin, line)) {
+    ++line_no;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const auto t0 = Clock::now();
+    const std::string where = "stdin line " + std::to_string(line_no);
+    bool changed = true;
+    bool added_track = false, added_report = false;
+    feedback::FlownTrack* added_point = nullptr;
+    try {
+      feedback::LiveEvent ev = feedback::parseLiveEvent(line, where, spec.crs_wkt, m.clock);
+      if (ev.is_position) {
+        const feedback::FlownPoint& p = ev.position.points.front();
+        auto it = std::find_if(tracks.begin(), tracks.end(),
+                               [&](const auto& t) { return t.uav == ev.position.uav; });
+        if (it != tracks.end() && p.time_s < it->points.back().time_s) {
+          throw InputError(where, "UAV " + std::to_string(ev.position.uav) + " at " +
+                                      minutes(p.time_s) + " min is before its previous position (" +
+                                      minutes(it->points.back().time_s) + " min)");
+        }
+        const auto cell = geometry::cellAt(spec, p.xy);
+        if (!cell) throw InputError(where, "the position is off the map");
+        if (it == tracks.end()) {
+          tracks.push_back(ev.position);
+          added_track = true;
+        } else {
+          const auto last = geometry::cellAt(spec, it->points.back().xy);
+          changed = !last || last->row != cell->row || last->col != cell->col;
+          it->points.push_back(p);
+          added_point = &*it;
+        }
+      } else {
+        reports.push_back(ev.report);
+        added_report = true;
+      }
+      if (!changed) continue;
+      feedback::MissionHistory h = base;
+      h.state.belief = geometry::Raster<float>(spec, base.state.belief.mat().clone());
+      h.state.looks = geometry::Raster<std::int32_t>(spec, base.state.looks.mat().clone());
+      feedback::UpdateRecord record;
+      record.index = base.updates.empty() ? 1 : base.updates.back().index + 1;
+      record.from = o.mission_dir;
+      record.flown = {"stdin"};
+      record.reports = {"stdin"};
+      record.summary =
+          feedback::applyUpdate(h.state, ctx, tracks, reports, std::nullopt, uav_count);
+      for (const auto& w : record.summary.warnings) {
+        if (warned.insert(w).second) std::cerr << "deroa: warning: " << w << "\n";
+      }
+      h.updates.push_back(record);
+      std::string folder_warnings;
+      const planner::MissionResult result =
+          replanAndWrite(m, h, o.out, o.horizon_min, &folder_warnings);
+      if (!folder_warnings.empty() && warned.insert(folder_warnings).second) {
+        std::cerr << folder_warnings;
+      }
+      ++replans;
+      int working = 0;
+      for (const auto& u : result.uavs) working += u.status == planner::UavStatus::Working ? 1 : 0;
+      const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+      nlohmann::json j = {{"replan", replans},
+                          {"line", line_no},
+                          {"now_s", record.summary.now_s},
+                          {"working_uavs", working},
+                          {"planned_until_s", result.duration_s},
+                          {"pos_eq9_of_the_plan", result.metrics.discovery_probability},
+                          {"latency_ms", std::round(ms * 10.0) / 10.0},
+                          {"out", o.out}};
+      std::cout << j.dump() << std::endl;
+    } catch (const InputError& e) {
+      // A bad line is refused and the stream goes on: what it added is taken back.
+      if (added_track) tracks.pop_back();
+      if (added_point) added_point->points.pop_back();
+      if (added_report) reports.pop_back();
+      std::cerr << "deroa: warning: " << e.what() << "; line skipped\n";
+    }
+  }
+  return kOk;
+}
+
 int update(const UpdateOptions& o) {
   std::vector<fs::path> inputs{o.mission_dir};
   inputs.insert(inputs.end(), o.flown.begin(), o.flown.end());
@@ -78,6 +220,7 @@ int update(const UpdateOptions& o) {
       feedback::loadHistory(o.mission_dir, spec, uav_count, m.clock)
           .value_or(
               feedback::MissionHistory{{}, feedback::initialState(m.map.prior, m.plan.uavs), {}});
+  if (o.follow) return follow(o, m, history);
   std::vector<feedback::FlownTrack> tracks;
   for (const auto& f : o.flown) {
     auto t = feedback::readFlownTracks(f, spec.crs_wkt, m.clock);
@@ -105,29 +248,7 @@ int update(const UpdateOptions& o) {
   std::cout << updateText(record, uav_count);
   history.updates.push_back(record);
 
-  // Re-plan every working UAV from its state on the map after the update: operational (the
-  // expected observation model), failures are reported now, not simulated.
-  planner::MissionConfig config = m.config;
-  config.fault_mode = planner::FaultMode::None;
-  config.scheduled_faults.clear();
-  config.simulate = false;
-  planner::PlanningMap map = m.map;
-  map.prior = history.state.belief;
-  const planner::MissionSetup setup =
-      planner::setUpReplan(config, map, m.yaml_source, history.state.uavs);
-  if (!setup.start_note.empty()) std::cerr << "deroa: note: " << setup.start_note << "\n";
-  const planner::MissionResult result = planner::planMission(setup);
-
-  MissionFolder folder;
-  folder.out = o.out;
-  folder.bundle = m.bundle_path;
-  folder.mission_yaml = m.yaml_text;
-  folder.title = std::to_string(uav_count) + " UAVs, re-planned at minute " +
-                 minutes(history.state.now_s) + ": paths on the map after update " +
-                 std::to_string(record.index);
-  folder.extra_files = feedback::historyTextFiles(history, spec.crs_wkt, m.clock);
-  folder.extra_rasters.emplace_back("history/belief.tif", feedback::historyBelief(history));
-  writeMissionFolder(folder, result, map, m.terrain.get());
+  replanAndWrite(m, history, o.out, o.horizon_min, nullptr);
   return kOk;
 }
 
@@ -156,6 +277,14 @@ void addUpdateCommand(CLI::App& app, Dispatch& d) {
                   "reports, the map after them)")
       ->required()
       ->check(nonEmptyPath());
+  auto* follow_flag = cmd->add_flag(
+      "--follow", o->follow,
+      "Live mode: events as JSON lines on stdin (README \"Live mode\"); after each that changes "
+      "the map, --out is replaced by the re-planned mission and one JSON line is printed");
+  follow_flag->excludes("--flown")->excludes("--reports")->excludes("--now");
+  cmd->add_option("--horizon-min", o->horizon_min,
+                  "Re-plan this many minutes ahead only (default: to the mission end)")
+      ->check(finiteIn(0.1, 1e6));
   cmd->callback([&d, o] { d.run = [o] { return update(*o); }; });
 }
 

@@ -17,8 +17,9 @@ namespace deroa::cli {
 
 namespace fs = std::filesystem;
 
-void writeMissionFolder(const MissionFolder& folder, const planner::MissionResult& result,
-                        const planner::PlanningMap& map, const geometry::TerrainModel* terrain) {
+std::string writeMissionFolder(const MissionFolder& folder, const planner::MissionResult& result,
+                               const planner::PlanningMap& map,
+                               const geometry::TerrainModel* terrain) {
   const auto& spec = map.prior.spec();
   geometry::LayeredGrid posterior(spec);
   posterior.add("posterior", result.posterior);
@@ -57,15 +58,18 @@ void writeMissionFolder(const MissionFolder& folder, const planner::MissionResul
       geometry::writeGeoTiff(tmp / name, grid);
     }
   });
+  std::string warnings = terrainClearanceWarning(result, map, terrain);
+  if (!exports.problem.empty())
+    warnings += "deroa: warning: not exported: " + exports.problem + "\n";
+  if (folder.quiet) return warnings;
   std::cout << planner::summaryText(result);
-  std::cerr << terrainClearanceWarning(result, map, terrain);
+  std::cerr << warnings;
   std::cout << "wrote " << (out / "mission.json").string()
             << ", mission.yaml, metrics.json, map.json, paths.png, posterior.tif";
   for (const auto& f : exports.files) std::cout << ", " << f.name;
   if (!folder.extra_files.empty()) std::cout << ", history/";
   std::cout << "\n";
-  if (!exports.problem.empty())
-    std::cerr << "deroa: warning: not exported: " << exports.problem << "\n";
+  return "";
 }
 
 }  // namespace deroa::cli

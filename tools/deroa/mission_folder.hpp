@@ -25,12 +25,16 @@ struct MissionFolder {
   std::vector<std::pair<std::string, std::string>> extra_files;
   /// More GeoTIFFs (path inside the folder, bands).
   std::vector<std::pair<std::string, geometry::LayeredGrid>> extra_rasters;
+  /// Print nothing (deroa update --follow prints JSON lines): the warnings are returned instead.
+  bool quiet = false;
 };
 
 /// Writes the folder whole or not at all: mission.yaml, mission.json, map.json, metrics.json,
 /// paths.png, posterior.tif, the default exports (mission.geojson, uav-<id>.plan) and the
-/// extras; then prints the summary, terrain clearance and what was written.
-void writeMissionFolder(const MissionFolder& folder, const planner::MissionResult& result,
-                        const planner::PlanningMap& map, const geometry::TerrainModel* terrain);
+/// extras; then prints the summary, terrain clearance and what was written — or, when quiet,
+/// returns the warnings (one per line) and prints nothing.
+std::string writeMissionFolder(const MissionFolder& folder, const planner::MissionResult& result,
+                               const planner::PlanningMap& map,
+                               const geometry::TerrainModel* terrain);
 
 }  // namespace deroa::cli
