@@ -34,7 +34,8 @@ class EventReader {
   }
   std::optional<std::string> text(const std::string& key) const {
     if (!has(key)) return std::nullopt;
-    if (!j_[key].is_string()) fail(key, "must be a string, found " + detail::quoted(j_[key].dump()));
+    if (!j_[key].is_string())
+      fail(key, "must be a string, found " + detail::quoted(j_[key].dump()));
     return j_[key].get<std::string>();
   }
   std::optional<int> uav() const {
@@ -46,8 +47,10 @@ class EventReader {
     return static_cast<int>(v.get<long long>());
   }
   double time(const MissionClock& clock) const {
-    if (const auto t = number("time_s")) return detail::missionSeconds(*t, where_, "event", "time_s");
-    if (const auto iso = text("time")) return detail::missionIsoTime(*iso, clock, where_, "event", "time");
+    if (const auto t = number("time_s"))
+      return detail::missionSeconds(*t, where_, "event", "time_s");
+    if (const auto iso = text("time"))
+      return detail::missionIsoTime(*iso, clock, where_, "event", "time");
     fail("time_s", "is missing (or give 'time' in ISO 8601)");
   }
   std::optional<Eigen::Vector2d> lonLat(bool required) const {
@@ -116,7 +119,8 @@ LiveEvent parseLiveEvent(const std::string& line, const std::string& where,
   r.team = in.text("team").value_or("");
   if (!r.uav && r.team.empty()) in.fail("uav", "or 'team' must say who reports");
   if ((r.kind == ReportKind::Lost || r.kind == ReportKind::Landed) && !r.uav) {
-    in.fail("uav", "is missing: a " + std::string(reportKindName(r.kind)) + " report names its UAV");
+    in.fail("uav",
+            "is missing: a " + std::string(reportKindName(r.kind)) + " report names its UAV");
   }
   const bool located = r.kind == ReportKind::Detection || r.kind == ReportKind::Clue ||
                        r.kind == ReportKind::Searched;

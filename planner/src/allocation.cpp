@@ -66,7 +66,7 @@ void SearchAllocation::blockValues(std::vector<double>& value) const {
     for (int c = 0; c < spec.cols; ++c) {
       const int i = r * spec.cols + c;
       if (!world_.enterableIndex(i)) continue;
-      value[blockOf({r, c})] += w * world_.probabilityAt(i) + (world_.looksAt(i) == 0 ? 1.0 : 0.0);
+      value[blockOf({r, c})] += w * world_.probabilityAt(i) + (world_.seenAt(i) ? 0.0 : 1.0);
     }
   }
 }
@@ -226,7 +226,7 @@ void SearchAllocation::refresh(int index) {
       for (int c = c0; c < std::min(c0 + block_, spec.cols); ++c) {
         const int i = r * spec.cols + c;
         if (world_.enterableIndex(i)) {
-          v += w * world_.probabilityAt(i) + (world_.looksAt(i) == 0 ? 1.0 : 0.0);
+          v += w * world_.probabilityAt(i) + (world_.seenAt(i) ? 0.0 : 1.0);
         }
       }
     }

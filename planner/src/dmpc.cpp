@@ -92,6 +92,7 @@ struct DmpcCoordinator::Impl {
       visibility = std::make_unique<VisibilityCache>(map.line_of_sight, spec, reach);
     }
     world = WorldModel(map.prior, map.obstacle, config.detection);
+    if (!setup.earlier_looks.empty()) world.markSeenBefore(setup.earlier_looks);
     pos_gain_per_minute.assign(
         static_cast<std::size_t>(std::max(1.0, std::ceil(setup.duration_s / 60.0))), 0.0);
     Rng fault_rng(mixSeed(config.seed, kFaultStream));

@@ -303,7 +303,8 @@ MissionSetup setUpMission(const MissionConfig& config, const PlanningMap& map,
 }
 
 MissionSetup setUpReplan(const MissionConfig& config, const PlanningMap& map,
-                         const std::string& source, std::vector<UavStart> initial) {
+                         const std::string& source, std::vector<UavStart> initial,
+                         const geometry::Raster<std::int32_t>& earlier_looks) {
   MissionConfig checked = config;
   checked.starts.clear();  // the reported states replace them
   validateConfig(checked, source);
@@ -347,6 +348,10 @@ MissionSetup setUpReplan(const MissionConfig& config, const PlanningMap& map,
   }
   setup.start_note = note.str();
   setup.initial = std::move(initial);
+  if (!earlier_looks.empty() && earlier_looks.spec() != spec) {
+    throw InputError(source, "the earlier looks are not on the map's grid");
+  }
+  setup.earlier_looks = earlier_looks;
   setup.footprint = footprintShape(config, map);
   checkPlanningMemory(config, map, source, 1);
   return setup;

@@ -380,7 +380,7 @@ void RewardEvaluator::countLeadingEdge(const Edge& edge, geometry::Cell cell, st
   std::uint32_t* seen = seen_.data();
   const std::uint8_t* blocked = world_.blockedData();
   const float* probability = world_.probabilityData();
-  const std::int32_t* looks = world_.looksData();
+  const std::uint8_t* seen_before = world_.seenData();
   std::optional<VisibilityCache::From> sight;
   if (params_.visibility != nullptr) {
     sight = params_.visibility->from(cell);
@@ -409,7 +409,7 @@ void RewardEvaluator::countLeadingEdge(const Edge& edge, geometry::Cell cell, st
     }
     const double p = probability[i];
     high += inv_tau > 0.0 ? std::min(1.0, p * inv_tau) : (p > 0.0 ? 1.0 : 0.0);
-    if (looks[i] == 0) {
+    if (seen_before[i] == 0) {
       unseen += 1.0;
     }
   }

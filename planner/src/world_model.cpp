@@ -22,6 +22,7 @@ WorldModel::WorldModel(const geometry::Raster<float>& prior,
   const auto n = static_cast<std::size_t>(spec_.cellCount());
   prior_.resize(n);
   looks_.assign(n, 0);
+  seen_.assign(n, 0);
   blocked_.resize(n);
   for (int r = 0; r < spec_.rows; ++r) {
     for (int c = 0; c < spec_.cols; ++c) {
@@ -37,6 +38,15 @@ void WorldModel::observe(geometry::Cell c, bool detected) {
   const int i = index(c);
   probability_[i] = static_cast<float>(bayesUpdate(probability_[i], detected, model_));
   ++looks_[i];
+  seen_[i] = 1;
+}
+
+void WorldModel::markSeenBefore(const geometry::Raster<std::int32_t>& earlier_looks) {
+  for (int r = 0; r < spec_.rows; ++r) {
+    for (int c = 0; c < spec_.cols; ++c) {
+      if (earlier_looks(r, c) > 0) seen_[static_cast<std::size_t>(r * spec_.cols + c)] = 1;
+    }
+  }
 }
 
 geometry::Raster<float> WorldModel::posterior() const {

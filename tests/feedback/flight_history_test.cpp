@@ -232,7 +232,8 @@ TEST(FlightHistory, ARePlanStartsExactlyAtTheReportedStates) {
   applyUpdate(state, f.context(), tracksOf(r, now), {lost}, now, 3);
   planner::PlanningMap map = f.map;
   map.prior = state.belief;
-  const planner::MissionSetup setup = planner::setUpReplan(f.config, map, "m.yaml", state.uavs);
+  const planner::MissionSetup setup =
+      planner::setUpReplan(f.config, map, "m.yaml", state.uavs, state.looks);
   const planner::MissionResult again = planner::planMission(setup);
   ASSERT_EQ(again.uavs.size(), 3u);
   for (const int id : {1, 3}) {

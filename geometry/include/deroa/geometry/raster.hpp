@@ -26,6 +26,7 @@ class Raster {
   cv::Mat_<T>& mat() { return data_; }
   int rows() const { return spec_.rows; }
   int cols() const { return spec_.cols; }
+  bool empty() const { return data_.empty(); }  ///< default-constructed: no cells
 
   T& operator()(Cell c) { return data_(c.row, c.col); }
   const T& operator()(Cell c) const { return data_(c.row, c.col); }

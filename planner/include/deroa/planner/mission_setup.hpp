@@ -40,6 +40,10 @@ struct MissionSetup {
   /// a plan: every UAV takes off from `starts` at t = 0 with fleet.start_heading. A re-planned
   /// UAV's first frame is not observed again (its last report already was).
   std::vector<UavStart> initial;
+  /// A re-plan: looks per cell made before it (the flown looks). Those cells count as seen for
+  /// the planner's unseen-cell terms; the plan's look counts and metrics stay its own. Empty
+  /// for a plan.
+  geometry::Raster<std::int32_t> earlier_looks;
   double duration_s = 0.0;   ///< mission time T [s]
   FootprintShape footprint;  ///< the sensor footprint on this map (footprintShape(config, map))
 };
@@ -57,11 +61,13 @@ MissionSetup setUpMission(const MissionConfig& config, const PlanningMap& map,
                           const std::string& source, int parallel_runs = 1);
 
 /// The same checks of `config` and `map` for a re-plan from reported states `initial` (one per
-/// UAV of config.uav_count): the states replace the start cells, so fleet.starts and the start
-/// placement are not used; states on the map are required, and what a plan would refuse — a
-/// working UAV in an obstacle cell or closer than d_1 to another — goes into start_note.
+/// UAV of config.uav_count) after `earlier_looks` (empty, or on the map's grid): the states replace
+/// the start cells, so fleet.starts and the start placement are not used; states on the map are
+/// required, and what a plan would refuse — a working UAV in an obstacle cell or closer than d_1 to
+/// another — goes into start_note.
 /// @throws InputError naming `source` as setUpMission, or a state off the map or the mission.
 MissionSetup setUpReplan(const MissionConfig& config, const PlanningMap& map,
-                         const std::string& source, std::vector<UavStart> initial);
+                         const std::string& source, std::vector<UavStart> initial,
+                         const geometry::Raster<std::int32_t>& earlier_looks);
 
 }  // namespace deroa::planner

@@ -52,10 +52,18 @@ class WorldModel {
   /// One observation of cell `c` (must be enterable): Bayes update Eq. 3 and look count + 1.
   void observe(geometry::Cell c, bool detected);
 
-  /// The per-cell arrays behind probabilityAt, looksAt and enterableIndex (row-major), for
+  /// Whether a cell has been looked at: by this mission, or before it (markSeenBefore). The
+  /// planner's "unseen cells" are the cells not seen; look counts are this mission's own.
+  bool seenAt(int i) const { return seen_[i] != 0; }
+  /// Cells with earlier_looks > 0 count as seen (a re-plan: the flown looks, already in the
+  /// probabilities it starts from). Same grid as the model.
+  void markSeenBefore(const geometry::Raster<std::int32_t>& earlier_looks);
+
+  /// The per-cell arrays behind probabilityAt, looksAt, seenAt and enterableIndex (row-major), for
   /// loops that must not reload them after every store (the reward's inner loop).
   const float* probabilityData() const { return probability_.data(); }
   const std::int32_t* looksData() const { return looks_.data(); }
+  const std::uint8_t* seenData() const { return seen_.data(); }
   const std::uint8_t* blockedData() const { return blocked_.data(); }
 
   const DetectionModel& detectionModel() const { return model_; }
@@ -70,6 +78,7 @@ class WorldModel {
   std::vector<float> prior_;
   std::vector<float> probability_;
   std::vector<std::int32_t> looks_;
+  std::vector<std::uint8_t> seen_;  ///< 1 = looked at, by this mission or before it
   std::vector<std::uint8_t> blocked_;
 };
 
