@@ -33,6 +33,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// The default look-ahead of --follow re-plans [min]: 10 UAVs on the paper-sized map re-plan in
+/// about 140 ms (README "Live mode"), where the whole remaining mission takes about 0.7 s.
+constexpr double kFollowHorizonMin = 30.0;
+
 struct UpdateOptions {
   std::string mission_dir;
   std::vector<std::string> flown;
@@ -220,7 +224,11 @@ int update(const UpdateOptions& o) {
       feedback::loadHistory(o.mission_dir, spec, uav_count, m.clock)
           .value_or(
               feedback::MissionHistory{{}, feedback::initialState(m.map.prior, m.plan.uavs), {}});
-  if (o.follow) return follow(o, m, history);
+  if (o.follow) {
+    UpdateOptions live = o;
+    if (!live.horizon_min) live.horizon_min = kFollowHorizonMin;
+    return follow(live, m, history);
+  }
   std::vector<feedback::FlownTrack> tracks;
   for (const auto& f : o.flown) {
     auto t = feedback::readFlownTracks(f, spec.crs_wkt, m.clock);
@@ -283,7 +291,8 @@ void addUpdateCommand(CLI::App& app, Dispatch& d) {
       "the map, --out is replaced by the re-planned mission and one JSON line is printed");
   follow_flag->excludes("--flown")->excludes("--reports")->excludes("--now");
   cmd->add_option("--horizon-min", o->horizon_min,
-                  "Re-plan this many minutes ahead only (default: to the mission end)")
+                  "Re-plan this many minutes ahead only (default: to the mission end; with "
+                  "--follow, 30)")
       ->check(finiteIn(0.1, 1e6));
   cmd->callback([&d, o] { d.run = [o] { return update(*o); }; });
 }
