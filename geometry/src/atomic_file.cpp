@@ -198,6 +198,21 @@ void writeAtomically(const fs::path& target, const std::function<void(const fs::
   }
 }
 
+void writeFolderAtomically(const fs::path& dir, const std::function<void(const fs::path&)>& fill) {
+  const fs::path parent = fs::absolute(dir).parent_path();
+  std::error_code ec;
+  fs::create_directories(parent, ec);
+  if (ec || !fs::is_directory(parent, ec)) {
+    throw InputError(dir.string(), "cannot create the output folder " + parent.string());
+  }
+  writeAtomically(dir, [&](const fs::path& tmp) {
+    if (!fs::create_directory(tmp, ec) || ec) {
+      throw InputError(dir.string(), "output location is not writable (" + ec.message() + ")");
+    }
+    fill(tmp);
+  });
+}
+
 OutputLock::OutputLock(OutputLock&& other) noexcept
     : fd_(other.fd_),
       slot_(other.slot_),

@@ -162,16 +162,7 @@ json gridRecord(const GridSpec& spec) {
 
 void writeBundle(const fs::path& dir, const MapBundle& bundle,
                  const std::vector<unsigned char>& preview_png) {
-  const fs::path parent = fs::absolute(dir).parent_path();
-  std::error_code ec;
-  fs::create_directories(parent, ec);
-  if (ec || !fs::is_directory(parent, ec)) {
-    throw InputError(dir.string(), "cannot create the output folder " + parent.string());
-  }
-  geometry::writeAtomically(dir, [&](const fs::path& tmp) {
-    if (!fs::create_directory(tmp, ec) || ec) {
-      throw InputError(dir.string(), "output location is not writable (" + ec.message() + ")");
-    }
+  geometry::writeFolderAtomically(dir, [&](const fs::path& tmp) {
     const fs::path tif = tmp / "layers.tif";
     geometry::writeGeoTiff(tif, bundle.layers);
     writePolygonsGeoJson(tmp / "obstacles.geojson", bundle.obstacles, bundle.layers.spec().crs_wkt);

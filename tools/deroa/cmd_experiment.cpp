@@ -309,12 +309,7 @@ int experiment(const Dispatch& d, const ExperimentOptions& o) {
   });
 
   const fs::path out(o.out);
-  std::error_code ec;
-  if (out.has_parent_path()) fs::create_directories(out.parent_path(), ec);
-  geometry::writeAtomically(out, [&](const fs::path& tmp) {
-    if (!fs::create_directory(tmp, ec) || ec) {
-      throw InputError(o.out, "output location is not writable (" + ec.message() + ")");
-    }
+  geometry::writeFolderAtomically(out, [&](const fs::path& tmp) {
     geometry::writeTextFile(tmp / "experiment.yaml", planner::resolvedExperimentYaml(cfg));
     geometry::writeTextFile(tmp / "experiment.orig.yaml", readText(o.config));
     geometry::writeTextFile(tmp / "mission.yaml", readText(cfg.mission_path));
@@ -385,12 +380,7 @@ int merge(const Dispatch&, const MergeOptions& o) {
   const auto records = planner::mergeRecords(std::move(parts), o.dirs.front());
   const std::size_t expected = planner::experimentRuns(cfg).size();
   const fs::path out(o.out);
-  std::error_code ec;
-  if (out.has_parent_path()) fs::create_directories(out.parent_path(), ec);
-  geometry::writeAtomically(out, [&](const fs::path& tmp) {
-    if (!fs::create_directory(tmp, ec) || ec) {
-      throw InputError(o.out, "output location is not writable (" + ec.message() + ")");
-    }
+  geometry::writeFolderAtomically(out, [&](const fs::path& tmp) {
     geometry::writeTextFile(tmp / "experiment.yaml", yaml);
     geometry::writeTextFile(tmp / "mission.yaml", mission);
     geometry::writeTextFile(tmp / "map.txt", map);

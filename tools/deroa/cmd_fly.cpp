@@ -215,12 +215,7 @@ int fly(const FlyOptions& o) {
                      {"false_alarms", found.false_alarms},
                      {"uavs", uav_notes}};
   const fs::path out(o.out);
-  std::error_code ec;
-  if (out.has_parent_path()) fs::create_directories(out.parent_path(), ec);
-  geometry::writeAtomically(out, [&](const fs::path& tmp) {
-    if (!fs::create_directory(tmp, ec) || ec) {
-      throw InputError(o.out, "output location is not writable (" + ec.message() + ")");
-    }
+  geometry::writeFolderAtomically(out, [&](const fs::path& tmp) {
     geometry::writeTextFile(tmp / "flown.geojson", feedback::flownTracksGeoJson(tracks, m.clock));
     geometry::writeTextFile(tmp / "reports.geojson",
                             feedback::reportsGeoJson(reports, spec.crs_wkt, m.clock));

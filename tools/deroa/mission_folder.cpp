@@ -35,12 +35,7 @@ std::string writeMissionFolder(const MissionFolder& folder, const planner::Missi
   const exporter::DefaultExports exports = exporter::defaultPlanExports(doc);
 
   const fs::path out(folder.out);
-  std::error_code ec;
-  if (out.has_parent_path()) fs::create_directories(out.parent_path(), ec);
-  geometry::writeAtomically(out, [&](const fs::path& tmp) {
-    if (!fs::create_directory(tmp, ec) || ec) {
-      throw InputError(folder.out, "output location is not writable (" + ec.message() + ")");
-    }
+  geometry::writeFolderAtomically(out, [&](const fs::path& tmp) {
     geometry::writeTextFile(tmp / "mission.yaml", folder.mission_yaml);
     for (const auto& [name, text] : planner::missionFiles(doc)) {
       geometry::writeTextFile(tmp / name, text);

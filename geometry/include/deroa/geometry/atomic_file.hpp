@@ -48,6 +48,12 @@ OutputLock lockOutput(const std::filesystem::path& target);
 void writeAtomically(const std::filesystem::path& target,
                      const std::function<void(const std::filesystem::path&)>& write);
 
+/// Writes the folder `dir` whole or not at all: its parent is created when missing, `fill`
+/// fills an empty temporary sibling folder, which then replaces `dir` (writeAtomically).
+/// @throws InputError naming `dir` when the parent cannot be created or the folder not written.
+void writeFolderAtomically(const std::filesystem::path& dir,
+                           const std::function<void(const std::filesystem::path&)>& fill);
+
 /// Installs SIGINT/SIGTERM/SIGHUP handlers that delete the temporaries of writes in progress
 /// and then end the process with the signal as before, so an interrupted run leaves the previous
 /// output intact and no temporary behind; and ignores SIGXFSZ, so that a write past a file
