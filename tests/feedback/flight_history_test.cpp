@@ -304,7 +304,7 @@ TEST(FlightHistory, WarnsOfTheSameEventTwiceAndOfANoFlyEntry) {
   t.uav = 1;
   t.source = "flown.csv";
   const Eigen::Vector2d centre = 0.5 * (box[0] + box[2]);
-  t.points = {{0.0, r.uavs[0].track[0].xy, {}}, {60.0, centre, {}}};
+  t.points = {{0.0, r.uavs[0].track[0].xy, {0.0, 0.0}}, {60.0, centre, {0.0, 0.0}}};
   const UpdateSummary s = applyUpdate(state, f.context(), {t}, {det, det}, 120.0, 3);
   EXPECT_EQ(s.reports.size(), 1u);
   bool twice = false, zone = false;

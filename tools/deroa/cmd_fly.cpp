@@ -119,9 +119,11 @@ int fly(const FlyOptions& o) {
       fail_at[k] = std::min(fail_at[k], t);
     }
     fail_at[k] = std::min(fail_at[k], mission_faults[k]);
-    const std::optional<double> looked = history && k < history->state.looked_until_s.size()
-                                             ? history->state.looked_until_s[k]
-                                             : std::nullopt;
+    // Vertices up to the UAV's last look in the map are flown again but not looked again.
+    double looked_until = -std::numeric_limits<double>::infinity();
+    if (history && k < history->state.looked_until_s.size() && history->state.looked_until_s[k]) {
+      looked_until = *history->state.looked_until_s[k];
+    }
     feedback::FlownTrack track;
     track.uav = u.id;
     const double t0 = u.track.front().time_s;
@@ -142,7 +144,7 @@ int fly(const FlyOptions& o) {
         continue;
       }
       track.points.push_back({p.time_s, xy, {0.0, 0.0}});
-      if (looked && p.time_s <= *looked + 1e-6) continue;  // already in the map
+      if (p.time_s <= looked_until + 1e-6) continue;
       planner::forEachObservedCell(sensor.world(), sensor.tables(), sensor.visibility(),
                                    planner::Pose{*cell, p.heading, p.time_s},
                                    [&](geometry::Cell c, int i) {
