@@ -14,18 +14,12 @@
 #include "deroa/feedback/live_events.hpp"
 #include "deroa/feedback/mission_history.hpp"
 #include "deroa/geometry/error.hpp"
-#include "deroa/geometry/input_file.hpp"
-#include "deroa/geometry/iso_time.hpp"
-#include "deroa/mapbuild/bundle.hpp"
-#include "deroa/planner/mission_document.hpp"
 #include "deroa/planner/planner.hpp"
 
 #include "cli.hpp"
 #include "mission_folder.hpp"
 #include "mission_loop.hpp"
 #include "output_folder.hpp"
-#include "planning_map.hpp"
-#include "terrain_visibility.hpp"
 
 namespace deroa::cli {
 
