@@ -69,7 +69,7 @@ for seed in range(1, seeds + 1):
                      "first_detection_min": round(min(first.values()) / 60, 2) if first else "",
                      "flown_coverage": round(cov["coverage"], 4)})
 with open(os.path.join(out, "runs.csv"), "w", newline="") as f:
-    w = csv.DictWriter(f, fieldnames=list(rows[0]))
+    w = csv.DictWriter(f, fieldnames=list(rows[0]), lineterminator="\n")
     w.writeheader()
     w.writerows(rows)
 print(f"{'strategy':<12} {'targets found (median)':>24} {'first detection [min] (median)':>32} {'flown coverage Eq. 8 (median)':>31}")

@@ -358,3 +358,36 @@ TEST_F(LoopCli, FollowReplansAfterEachEventThatChangesTheMapAndSkipsBadLines) {
 
 }  // namespace
 }  // namespace deroa::test
+
+namespace deroa::test {
+namespace {
+
+TEST_F(LoopCli, TheReplanningExperimentComparesBothStrategiesPerSeed) {
+  TempDir dir;
+  const fs::path out = dir.path() / "gain";
+  const fs::path script = fs::path(DEROA_SAMPLES).parent_path() / "tools/loop-experiment.sh";
+  const RunResult r =
+      runCommand({"/usr/bin/env", std::string("DEROA=") + DEROA_BINARY, "bash", script.string(),
+                  bundle_.string(), (kSamples / "andorra/mission.yaml").string(), out.string(), "1",
+                  "15", "--", "--fail", "1@5"},
+                 dir.path());
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  EXPECT_NE(r.out.find("re-planned"), std::string::npos) << r.out;
+  const auto rows = splitLines(readFile(out / "runs.csv"));
+  ASSERT_EQ(rows.size(), 3u);  // header + 1 seed x 2 strategies
+  EXPECT_EQ(rows[0], "seed,strategy,targets,found,first_detection_min,flown_coverage");
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const auto f = splitFields(rows[i]);
+    ASSERT_EQ(f.size(), 6u) << rows[i];
+    EXPECT_EQ(f[1], i % 2 == 1 ? "unchanged" : "re-planned");
+    const double coverage = std::stod(f[5]);
+    EXPECT_GT(coverage, 0.0);
+    EXPECT_LE(coverage, 1.0);
+  }
+  // The loop flew the mission in two flights (15 min each) and updated after each.
+  EXPECT_TRUE(fs::exists(out / "seed-1/loop-2/history/history.json"));
+  EXPECT_FALSE(fs::exists(out / "seed-1/loop-3"));
+}
+
+}  // namespace
+}  // namespace deroa::test
