@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <tuple>
 
@@ -15,6 +16,8 @@ namespace deroa::feedback {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+/// Times match within 1 ms: mission folders keep times to the millisecond.
+constexpr double kTimeTolS = 1e-3;
 
 /// The grid heading (0 = north, clockwise in 45° steps) nearest to the course a → b.
 int courseHeading(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
@@ -31,15 +34,35 @@ std::string xyText(const Eigen::Vector2d& p) {
   return "(" + geometry::formatFixed(p.x(), 1) + ", " + geometry::formatFixed(p.y(), 1) + ")";
 }
 
-/// Reports are the same event when kind, time (to 1 ms), reporter and place agree.
+/// Reports are the same event when kind, time (within 1 ms), reporter, radius and place (the
+/// point, or every area vertex, within 5 cm) agree.
 bool sameEvent(const Report& a, const Report& b) {
-  auto place = [](const Report& r) {
-    return r.point ? std::make_tuple(std::lround(r.point->x() * 10), std::lround(r.point->y() * 10))
-                   : std::make_tuple(0L, 0L);
+  constexpr double kTol = 0.05;  // [m]
+  auto near = [&](const Eigen::Vector2d& x, const Eigen::Vector2d& y) {
+    return (x - y).norm() <= kTol;
   };
-  return a.kind == b.kind && std::lround(a.time_s * 1000) == std::lround(b.time_s * 1000) &&
-         a.uav == b.uav && a.team == b.team && place(a) == place(b) &&
-         a.area.size() == b.area.size() && a.radius_m == b.radius_m;
+  auto sameRing = [&](const geometry::Ring& x, const geometry::Ring& y) {
+    if (x.size() != y.size()) return false;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      if (!near(x[i], y[i])) return false;
+    }
+    return true;
+  };
+  if (a.kind != b.kind || std::abs(a.time_s - b.time_s) > kTimeTolS || a.uav != b.uav ||
+      a.team != b.team || a.radius_m != b.radius_m || a.point.has_value() != b.point.has_value() ||
+      (a.point && !near(*a.point, *b.point)) || a.area.size() != b.area.size()) {
+    return false;
+  }
+  for (std::size_t k = 0; k < a.area.size(); ++k) {
+    if (!sameRing(a.area[k].outer, b.area[k].outer) ||
+        a.area[k].holes.size() != b.area[k].holes.size()) {
+      return false;
+    }
+    for (std::size_t h = 0; h < a.area[k].holes.size(); ++h) {
+      if (!sameRing(a.area[k].holes[h], b.area[k].holes[h])) return false;
+    }
+  }
+  return true;
 }
 
 /// The cells a report names: the point's cell, the cells whose centre is within radius_m of
@@ -65,6 +88,12 @@ std::vector<geometry::Cell> reportCells(const Report& r, const geometry::GridSpe
         y1 = std::max(y1, v.y());
       }
       scan(x0, y0, x1, y1, [&](const Eigen::Vector2d& c) { return geometry::covers(p, c); });
+    }
+    if (out.empty()) {  // an area smaller than a cell holds no centre: its centroid's cell
+      Eigen::Vector2d sum_xy = Eigen::Vector2d::Zero();
+      for (const auto& v : r.area.front().outer) sum_xy += v;
+      const Eigen::Vector2d centroid = sum_xy / static_cast<double>(r.area.front().outer.size());
+      if (const auto c = geometry::cellAt(spec, centroid)) out.push_back(*c);
     }
     std::sort(out.begin(), out.end(), [](geometry::Cell a, geometry::Cell b) {
       return std::tie(a.row, a.col) < std::tie(b.row, b.col);
@@ -116,7 +145,7 @@ std::vector<FlownTrack> mergedByUav(std::vector<FlownTrack> tracks) {
 }  // namespace
 
 std::vector<FlownFrame> flownFrames(const FlownTrack& track, const geometry::GridSpec& spec,
-                                    int first_heading) {
+                                    int first_heading, std::optional<geometry::Cell> already_in) {
   std::vector<FlownFrame> frames;
   const auto& pts = track.points;
   if (pts.empty()) return frames;
@@ -127,13 +156,12 @@ std::vector<FlownFrame> flownFrames(const FlownTrack& track, const geometry::Gri
       break;
     }
   }
+  std::optional<geometry::Cell> current = already_in;  // the cell of the latest frame
   auto frameAt = [&](const Eigen::Vector2d& xy, double t, int h) {
     const auto cell = geometry::cellAt(spec, xy);
     if (!cell) return;
-    if (!frames.empty() && frames.back().pose.cell.row == cell->row &&
-        frames.back().pose.cell.col == cell->col) {
-      return;
-    }
+    if (current && current->row == cell->row && current->col == cell->col) return;
+    current = cell;
     frames.push_back({planner::Pose{*cell, h, t}, xy});
   };
   frameAt(pts[0].xy, pts[0].time_s, heading);
@@ -178,6 +206,7 @@ UpdateSummary applyUpdate(SearchState& state, const UpdateContext& ctx,
                           std::optional<double> now_s, int uav_count) {
   const planner::WorldModel& world = *ctx.map;
   const geometry::GridSpec& spec = world.spec();
+  constexpr double kInf = std::numeric_limits<double>::infinity();
   UpdateSummary sum;
   auto mass = [&] {
     double m = 0.0;
@@ -187,9 +216,13 @@ UpdateSummary applyUpdate(SearchState& state, const UpdateContext& ctx,
     return m;
   };
   sum.mass_before = mass();
+  auto afterTheEnd = [&](const std::string& source, const std::string& what, double t) {
+    throw InputError(source, what + " " + minutesText(t) + " is after the mission end (" +
+                                 minutesText(ctx.duration_s) + ")");
+  };
 
-  // --- what was read, checked against the mission --------------------------------------------
-  tracks = mergedByUav(std::move(tracks));
+  // --- what was read, checked against the mission (each track before merging, so that a
+  // message names its own file) ----------------------------------------------------------------
   double latest = state.now_s;
   for (const FlownTrack& t : tracks) {
     if (t.uav < 1 || t.uav > uav_count) {
@@ -202,14 +235,13 @@ UpdateSummary applyUpdate(SearchState& state, const UpdateContext& ctx,
         throw InputError(t.source, "UAV " + std::to_string(t.uav) + " at " + minutesText(p.time_s) +
                                        ": position " + xyText(p.xy) + " is off the map");
       }
-      if (p.time_s > ctx.duration_s + 1e-3) {
-        throw InputError(t.source, "UAV " + std::to_string(t.uav) + ": time " +
-                                       minutesText(p.time_s) + " is after the mission end (" +
-                                       minutesText(ctx.duration_s) + ")");
+      if (p.time_s > ctx.duration_s + kTimeTolS) {
+        afterTheEnd(t.source, "UAV " + std::to_string(t.uav) + ": time", p.time_s);
       }
       latest = std::max(latest, p.time_s);
     }
   }
+  tracks = mergedByUav(std::move(tracks));
   std::stable_sort(reports.begin(), reports.end(),
                    [](const Report& a, const Report& b) { return a.time_s < b.time_s; });
   std::vector<Report> fresh;
@@ -218,6 +250,9 @@ UpdateSummary applyUpdate(SearchState& state, const UpdateContext& ctx,
       throw InputError(r.source, "UAV " + std::to_string(*r.uav) +
                                      " is not in the mission, which has UAVs 1 to " +
                                      std::to_string(uav_count));
+    }
+    if (r.time_s > ctx.duration_s + kTimeTolS) {
+      afterTheEnd(r.source, std::string(reportKindName(r.kind)) + " report at", r.time_s);
     }
     const bool positioned = r.kind != ReportKind::Lost && r.kind != ReportKind::Landed;
     if (positioned && reportCells(r, spec).empty()) {
@@ -240,20 +275,21 @@ UpdateSummary applyUpdate(SearchState& state, const UpdateContext& ctx,
     fresh.push_back(std::move(r));
   }
   const double now = now_s.value_or(latest);
+  if (now > ctx.duration_s + kTimeTolS) afterTheEnd("--now", "update time", now);
   if (now < state.now_s) {
     throw InputError("--now", "update time " + minutesText(now) +
                                   " is before the previous update's (" + minutesText(state.now_s) +
                                   ")");
   }
   for (const FlownTrack& t : tracks) {
-    if (t.points.back().time_s > now + 1e-3) {
+    if (t.points.back().time_s > now + kTimeTolS) {
       throw InputError(t.source, "UAV " + std::to_string(t.uav) + ": track point at " +
                                      minutesText(t.points.back().time_s) +
                                      " is in the future of the update time " + minutesText(now));
     }
   }
   for (const Report& r : fresh) {
-    if (r.time_s > now + 1e-3) {
+    if (r.time_s > now + kTimeTolS) {
       throw InputError(r.source, std::string(reportKindName(r.kind)) + " report at " +
                                      minutesText(r.time_s) +
                                      " is in the future of the update time " + minutesText(now));
@@ -261,41 +297,54 @@ UpdateSummary applyUpdate(SearchState& state, const UpdateContext& ctx,
   }
   sum.now_s = now;
 
-  // --- flown looks: non-detections with the fleet's P_d ----------------------------------------
-  float* belief = reinterpret_cast<float*>(state.belief.mat().data);
-  std::int32_t* looks = reinterpret_cast<std::int32_t*>(state.looks.mat().data);
-  std::vector<planner::Pose> flown_looks;  // applied in time order with the reports, below
-  auto look = [&](const planner::Pose& pose) { flown_looks.push_back(pose); };
-  auto applyLook = [&](const planner::Pose& pose) {
-    ++sum.frames;
-    const planner::FrameCount count = planner::forEachObservedCell(
-        world, *ctx.footprint, ctx.visibility, pose, [&](geometry::Cell, int i) {
-          belief[i] = static_cast<float>(planner::bayesUpdate(belief[i], false, ctx.detection));
-          ++looks[i];
-          ++sum.looks;
-        });
-    sum.hidden += count.hidden;
+  // When each UAV's flight ended, if it was reported lost or landed (before or now).
+  std::vector<double> flight_end(static_cast<std::size_t>(uav_count), kInf);
+  for (int id = 1; id <= uav_count; ++id) {
+    const planner::UavStart& s = state.uavs[static_cast<std::size_t>(id - 1)];
+    if (s.status != planner::UavStatus::Working) {
+      flight_end[static_cast<std::size_t>(id - 1)] = s.status_time_s.value_or(s.pose.time_s);
+    }
+  }
+  for (const Report& r : fresh) {
+    if (r.kind == ReportKind::Lost || r.kind == ReportKind::Landed) {
+      double& end = flight_end[static_cast<std::size_t>(*r.uav - 1)];
+      end = std::min(end, r.time_s);
+    }
+  }
+
+  // --- the looks flown since each UAV's last one in the map ------------------------------------
+  struct Look {
+    int uav;
+    planner::Pose pose;
   };
+  std::vector<Look> flown_looks;  // applied in time order with the reports, below
   state.looked_until_s.resize(static_cast<std::size_t>(uav_count));
-  auto isNew = [&](int uav, double t) {
-    const auto& until = state.looked_until_s[static_cast<std::size_t>(uav - 1)];
-    return !until || t > *until + 1e-6;
+  auto until = [&](int uav) -> std::optional<double>& {
+    return state.looked_until_s[static_cast<std::size_t>(uav - 1)];
   };
-  auto looked = [&](int uav, double t) {
-    state.looked_until_s[static_cast<std::size_t>(uav - 1)] = t;
-  };
+  auto isNew = [&](int uav, double t) { return !until(uav) || t > *until(uav) + kTimeTolS; };
   std::vector<bool> has_track(static_cast<std::size_t>(uav_count), false);
   for (const FlownTrack& t : tracks) {
     planner::UavStart& s = state.uavs[static_cast<std::size_t>(t.uav - 1)];
     const std::string uav = "UAV " + std::to_string(t.uav);
-    if (s.status != planner::UavStatus::Working && s.status_time_s &&
-        t.points.back().time_s > *s.status_time_s) {
-      sum.warnings.push_back(t.source + ": " + uav + " was reported " +
-                             planner::uavStatusName(s.status) + " at " +
-                             minutesText(*s.status_time_s) + " but its track goes on to " +
+    const double end = flight_end[static_cast<std::size_t>(t.uav - 1)];
+    if (t.points.back().time_s > end + kTimeTolS) {
+      sum.warnings.push_back(t.source + ": " + uav + " was reported lost or landed at " +
+                             minutesText(end) + " but its track goes on to " +
                              minutesText(t.points.back().time_s) + "; the track is still used");
     }
-    const std::vector<FlownFrame> frames = flownFrames(t, spec, s.pose.heading);
+    const auto old = std::count_if(t.points.begin(), t.points.end(), [&](const FlownPoint& p) {
+      return until(t.uav) && p.time_s < *until(t.uav) - kTimeTolS;
+    });
+    if (old > 0) {
+      sum.warnings.push_back(t.source + ": " + uav + ": " + std::to_string(old) +
+                             " vertices before " + minutesText(*until(t.uav)) +
+                             " are in the map already (an earlier log, or its plan when it "
+                             "had no log); not applied again");
+    }
+    const std::optional<geometry::Cell> already_in =
+        until(t.uav) ? std::optional<geometry::Cell>(s.pose.cell) : std::nullopt;
+    const std::vector<FlownFrame> frames = flownFrames(t, spec, s.pose.heading, already_in);
     std::optional<std::size_t> in_zone;  // the no-fly zone the track is in, if any
     for (const FlownFrame& f : frames) {
       std::optional<std::size_t> zone;
@@ -314,34 +363,35 @@ UpdateSummary applyUpdate(SearchState& state, const UpdateContext& ctx,
                                "; the track is still used");
       }
       in_zone = zone;
-      if (isNew(t.uav, f.pose.time_s)) look(f.pose);
+      if (isNew(t.uav, f.pose.time_s)) flown_looks.push_back({t.uav, f.pose});
     }
     // Up to the last vertex: a later log that starts where this one ended does not look again
     // at the cell it was in.
-    if (isNew(t.uav, t.points.back().time_s)) looked(t.uav, t.points.back().time_s);
-    has_track[static_cast<std::size_t>(t.uav - 1)] = true;
     const FlownPoint& last = t.points.back();
+    if (isNew(t.uav, last.time_s)) until(t.uav) = last.time_s;
+    has_track[static_cast<std::size_t>(t.uav - 1)] = true;
     if (last.time_s >= s.pose.time_s) {
       s.pose = {*geometry::cellAt(spec, last.xy),
                 frames.empty() ? s.pose.heading : frames.back().pose.heading, last.time_s};
     }
     sum.tracks.push_back(t);
   }
-  // UAVs without a flown track are taken to have flown their plan up to now.
-  for (int id = 1; id <= uav_count; ++id) {
+  // Working UAVs without a flown track are taken to have flown their plan up to now, or to when
+  // they were reported lost or landed.
+  for (int id = 1; id <= uav_count && ctx.planned != nullptr; ++id) {
     planner::UavStart& s = state.uavs[static_cast<std::size_t>(id - 1)];
-    if (has_track[static_cast<std::size_t>(id - 1)] || s.status != planner::UavStatus::Working ||
-        ctx.planned == nullptr) {
+    if (has_track[static_cast<std::size_t>(id - 1)] || s.status != planner::UavStatus::Working) {
       continue;
     }
     const auto it = std::find_if(ctx.planned->begin(), ctx.planned->end(),
                                  [&](const planner::UavResult& u) { return u.id == id; });
     if (it == ctx.planned->end() || it->track.empty()) continue;
+    const double end = std::min(now, flight_end[static_cast<std::size_t>(id - 1)]);
     bool moved = false;
     for (const planner::TrackPoint& p : it->track) {
-      if (!isNew(id, p.time_s) || p.time_s > now) continue;
-      look({p.cell, p.heading, p.time_s});
-      looked(id, p.time_s);
+      if (!isNew(id, p.time_s) || p.time_s > end + kTimeTolS) continue;
+      flown_looks.push_back({id, {p.cell, p.heading, p.time_s}});
+      until(id) = p.time_s;
       s.pose = {p.cell, p.heading, p.time_s};
       moved = true;
     }
@@ -352,12 +402,45 @@ UpdateSummary applyUpdate(SearchState& state, const UpdateContext& ctx,
                              minutesText(s.pose.time_s));
     }
   }
+  std::stable_sort(flown_looks.begin(), flown_looks.end(),
+                   [](const Look& a, const Look& b) { return a.pose.time_s < b.pose.time_s; });
 
-  // --- reports, and the looks in time order with them (Jeffrey's rule does not commute with
-  // Bayes updates, so a report applies to the map as it was when it was made) ----------------
+  // A UAV's detection or clue is the outcome of its look at that time: the cells it names get
+  // that report's update, not also a "not detected" from the same frame.
+  std::vector<std::vector<int>> reported_cells(flown_looks.size());
+  for (const Report& r : fresh) {
+    if (!r.uav || (r.kind != ReportKind::Detection && r.kind != ReportKind::Clue)) continue;
+    std::optional<std::size_t> frame;  // the UAV's latest look at or before the report
+    for (std::size_t k = 0; k < flown_looks.size(); ++k) {
+      if (flown_looks[k].pose.time_s > r.time_s + kTimeTolS) break;
+      if (flown_looks[k].uav == *r.uav) frame = k;
+    }
+    if (!frame) continue;
+    for (const geometry::Cell c : reportCells(r, spec)) {
+      reported_cells[*frame].push_back(world.index(c));
+    }
+  }
+
+  // --- reports, and the looks in time order with them: a report updates the map as it was when
+  // it was made (a report taken as genuine with probability c does not commute with Eq. 3) -----
+  float* belief = reinterpret_cast<float*>(state.belief.mat().data);
+  std::int32_t* looks = reinterpret_cast<std::int32_t*>(state.looks.mat().data);
+  auto applyLook = [&](std::size_t k) {
+    ++sum.frames;
+    const std::vector<int>& outcome = reported_cells[k];
+    const planner::FrameCount count = planner::forEachObservedCell(
+        world, *ctx.footprint, ctx.visibility, flown_looks[k].pose, [&](geometry::Cell, int i) {
+          ++looks[i];
+          ++sum.looks;
+          if (std::find(outcome.begin(), outcome.end(), i) != outcome.end()) return;
+          belief[i] = static_cast<float>(planner::bayesUpdate(belief[i], false, ctx.detection));
+        });
+    sum.hidden += count.hidden;
+  };
   auto applyReport = [&](const Report& r) {
     if (r.kind == ReportKind::Lost || r.kind == ReportKind::Landed) {
       planner::UavStart& s = state.uavs[static_cast<std::size_t>(*r.uav - 1)];
+      if (s.status != planner::UavStatus::Working) return;  // the earliest end stands
       s.status =
           r.kind == ReportKind::Lost ? planner::UavStatus::Faulty : planner::UavStatus::Landed;
       s.status_time_s = r.time_s;
@@ -377,18 +460,15 @@ UpdateSummary applyUpdate(SearchState& state, const UpdateContext& ctx,
                                      (1.0 - r.confidence) * p);
     }
   };
-  std::stable_sort(
-      flown_looks.begin(), flown_looks.end(),
-      [](const planner::Pose& a, const planner::Pose& b) { return a.time_s < b.time_s; });
   std::size_t next_look = 0;
   for (const Report& r : fresh) {
-    for (; next_look < flown_looks.size() && flown_looks[next_look].time_s <= r.time_s;
+    for (; next_look < flown_looks.size() && flown_looks[next_look].pose.time_s <= r.time_s;
          ++next_look) {
-      applyLook(flown_looks[next_look]);
+      applyLook(next_look);
     }
     applyReport(r);
   }
-  for (; next_look < flown_looks.size(); ++next_look) applyLook(flown_looks[next_look]);
+  for (; next_look < flown_looks.size(); ++next_look) applyLook(next_look);
   state.reports.insert(state.reports.end(), fresh.begin(), fresh.end());
   sum.reports = std::move(fresh);
   state.now_s = now;

@@ -85,7 +85,7 @@ LiveEvent parseLiveEvent(const std::string& line, const std::string& where,
   json j;
   try {
     j = json::parse(line);
-  } catch (const json::parse_error&) {
+  } catch (const json::exception&) {  // not JSON, or a number beyond double's range
     throw InputError(where, "is not a JSON object: " + detail::quoted(line));
   }
   if (!j.is_object()) throw InputError(where, "is not a JSON object: " + detail::quoted(line));

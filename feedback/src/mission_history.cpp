@@ -118,16 +118,37 @@ geometry::LayeredGrid historyBelief(const MissionHistory& h) {
   return g;
 }
 
+namespace {
+
+MissionHistory readHistory(const fs::path& dir, const fs::path& file,
+                           const geometry::GridSpec& spec, int uav_count,
+                           const MissionClock& clock);
+
+}  // namespace
+
 std::optional<MissionHistory> loadHistory(const fs::path& dir, const geometry::GridSpec& spec,
                                           int uav_count, const MissionClock& clock) {
   const fs::path file = dir / "history" / "history.json";
   std::error_code ec;
   if (!fs::exists(file, ec)) return std::nullopt;
+  try {
+    return readHistory(dir, file, spec, uav_count, clock);
+  } catch (const nlohmann::json::exception& e) {
+    // A key of the wrong type (json::value, get): the file is damaged.
+    throw InputError(file.string(), std::string("is damaged: ") + e.what());
+  }
+}
+
+namespace {
+
+MissionHistory readHistory(const fs::path& dir, const fs::path& file,
+                           const geometry::GridSpec& spec, int uav_count,
+                           const MissionClock& clock) {
   const std::string name = file.string();
   json j;
   try {
     j = json::parse(geometry::readInputFile(file, "a history.json"));
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
     throw InputError(name, std::string("is not valid JSON: ") + e.what());
   }
   if (!j.is_object() || j.value("format", "") != kFormat) {
@@ -230,5 +251,7 @@ std::optional<MissionHistory> loadHistory(const fs::path& dir, const geometry::G
   }
   return h;
 }
+
+}  // namespace
 
 }  // namespace deroa::feedback

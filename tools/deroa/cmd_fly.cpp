@@ -111,19 +111,18 @@ int fly(const FlyOptions& o) {
   for (const planner::UavResult& u : m.plan.uavs) {
     if (u.track.empty()) continue;
     const std::size_t k = static_cast<std::size_t>(u.id - 1);
-    planner::Rng rng(
-        planner::mixSeed(seed, planner::kFlightStreamBase + static_cast<std::uint64_t>(k)));
-    if (o.failure_rate_per_hour > 0.0) {  // exponential failure time from now on
-      const double t = u.track.front().time_s -
-                       std::log(1.0 - planner::uniform01(rng)) * 3600.0 / o.failure_rate_per_hour;
-      fail_at[k] = std::min(fail_at[k], t);
+    // The logged positions draw their own noise in each flight; a random failure time is drawn
+    // from the mission start, the same in every flight of a loop.
+    planner::Rng rng(planner::mixSeed(
+        planner::mixSeed(seed, planner::kFlightStreamBase + static_cast<std::uint64_t>(k)),
+        static_cast<std::uint64_t>(std::llround(from_s * 1000.0))));
+    planner::Rng fail_rng(
+        planner::mixSeed(seed, planner::kFlightFailureStreamBase + static_cast<std::uint64_t>(k)));
+    if (o.failure_rate_per_hour > 0.0) {
+      fail_at[k] = std::min(fail_at[k], -std::log(1.0 - planner::uniform01(fail_rng)) * 3600.0 /
+                                            o.failure_rate_per_hour);
     }
     fail_at[k] = std::min(fail_at[k], mission_faults[k]);
-    // Vertices up to the UAV's last look in the map are flown again but not looked again.
-    double looked_until = -std::numeric_limits<double>::infinity();
-    if (history && k < history->state.looked_until_s.size() && history->state.looked_until_s[k]) {
-      looked_until = *history->state.looked_until_s[k];
-    }
     feedback::FlownTrack track;
     track.uav = u.id;
     const double t0 = u.track.front().time_s;
@@ -138,20 +137,29 @@ int fly(const FlyOptions& o) {
       const Eigen::Vector2d drift{o.wind_mps[0] * (p.time_s - t0), o.wind_mps[1] * (p.time_s - t0)};
       const Eigen::Vector2d noise{o.noise_m * normal(rng), o.noise_m * normal(rng)};
       const Eigen::Vector2d xy = p.xy + drift + noise;
-      const auto cell = geometry::cellAt(spec, xy);
-      if (!cell) {
+      if (!geometry::cellAt(spec, xy)) {
         ++off_map;  // drifted off the map: no log there
         continue;
       }
       track.points.push_back({p.time_s, xy, {0.0, 0.0}});
-      if (p.time_s <= looked_until + 1e-6) continue;
-      planner::forEachObservedCell(sensor.world(), sensor.tables(), sensor.visibility(),
-                                   planner::Pose{*cell, p.heading, p.time_s},
+    }
+    // The sensor looks at the frames deroa update will find in this log (the same walk), from
+    // after the UAV's last look in the map.
+    const planner::UavStart* state =
+        history && k < history->state.uavs.size() ? &history->state.uavs[k] : nullptr;
+    const std::optional<double> looked_until =
+        state ? history->state.looked_until_s[k] : std::optional<double>();
+    const std::vector<feedback::FlownFrame> frames = feedback::flownFrames(
+        track, spec, state ? state->pose.heading : u.track.front().heading,
+        looked_until ? std::optional<geometry::Cell>(state->pose.cell) : std::nullopt);
+    for (const feedback::FlownFrame& f : frames) {
+      if (looked_until && f.pose.time_s <= *looked_until + 1e-3) continue;
+      planner::forEachObservedCell(sensor.world(), sensor.tables(), sensor.visibility(), f.pose,
                                    [&](geometry::Cell c, int i) {
-                                     if (!truth.report(c, i, u.id, p.time_s)) return;
+                                     if (!truth.report(c, i, u.id, f.pose.time_s)) return;
                                      feedback::Report r;
                                      r.kind = feedback::ReportKind::Detection;
-                                     r.time_s = p.time_s;
+                                     r.time_s = f.pose.time_s;
                                      r.uav = u.id;
                                      r.point = geometry::cellCenter(spec, c);
                                      reports.push_back(r);

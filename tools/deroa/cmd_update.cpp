@@ -171,8 +171,12 @@ int follow(const UpdateOptions& o, const LoadedMission& m, const feedback::Missi
       record.reports = {"stdin"};
       record.summary =
           feedback::applyUpdate(h.state, ctx, tracks, reports, std::nullopt, uav_count);
+      // Each re-plan replays everything: say a warning once (by its text up to the first ';',
+      // since "flown its plan up to <time>" moves on with every event).
       for (const auto& w : record.summary.warnings) {
-        if (warned.insert(w).second) std::cerr << "deroa: warning: " << w << "\n";
+        if (warned.insert(w.substr(0, w.find(';'))).second) {
+          std::cerr << "deroa: warning: " << w << "\n";
+        }
       }
       h.updates.push_back(record);
       std::string folder_warnings;

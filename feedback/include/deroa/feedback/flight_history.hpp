@@ -28,9 +28,12 @@ struct FlownFrame {
 /// cell, found by walking every segment in sub-steps of at most a third of a cell (an odd count,
 /// so a diagonal from centre to centre never samples the corner between two side cells). For a
 /// track through cell centres, as `deroa plan` flies them, these are exactly its track points.
-/// Vertices off the map give no frame. `first_heading` is used when the track never moves.
+/// Vertices off the map give no frame. `first_heading` is used when the track never moves;
+/// `already_in`, the cell the UAV's previous log ended in, gives no new frame until the track
+/// leaves it (one log split in two looks as often as the whole).
 std::vector<FlownFrame> flownFrames(const FlownTrack& track, const geometry::GridSpec& spec,
-                                    int first_heading);
+                                    int first_heading,
+                                    std::optional<geometry::Cell> already_in = std::nullopt);
 
 /// The search so far: the map after every flown look and report, and where each UAV is.
 struct SearchState {
@@ -79,21 +82,25 @@ struct UpdateContext {
   const std::vector<planner::UavResult>* planned = nullptr;
 };
 
-/// Applies flown tracks and reports to `state` (README "Updating a mission"):
-/// - every frame of a track after the UAV's looked_until_s (earlier ones are in the map) is a look
-///   of every footprint cell in line of sight with no detection: Eq. 3 with the fleet's P_d;
+/// Applies flown tracks and reports to `state` (README "The search loop"), in time order:
+/// - every frame of a track after the UAV's looked_until_s (earlier ones are in the map) is a
+///   look of every footprint cell in line of sight with no detection: Eq. 3 with the fleet's P_d
+///   — except the cells the same UAV reports a detection or clue in at that frame (the report is
+///   that look's outcome);
 /// - a detection or clue with confidence c moves each cell it names (the point's cell, the
-///   cells within radius_m or with their centre in the area) to c·P(H|D) + (1 − c)·p (Eq. 3
-///   with detection, taken as true with probability c: Jeffrey's rule); searched areas do the
-///   same with "not detected" and the report's p_d; lost / landed end the UAV's flight;
-/// - a working UAV's new state is its last flown vertex (heading: its last course); one without
-///   a flown track is taken to have flown its plan up to now (a warning), and is re-planned
-///   from there.
+///   cells within radius_m or with their centre in the area, else the area's centroid cell) to
+///   c·P(H|D) + (1 − c)·p: Eq. 3 with "detected" for a report that is genuine with probability c
+///   and void otherwise; searched areas do the same with "not detected" and the report's p_d;
+///   lost / landed end the UAV's flight (the earliest report stands);
+/// - a working UAV's new state is its last flown vertex (heading: that of its last cell entry);
+///   one without a flown track is taken to have flown its plan up to now or its reported end (a
+///   warning), and is re-planned from there.
 /// `now_s` (default: the latest time read, at least state.now_s) must not precede state.now_s.
-/// @throws InputError naming the input (`source` of the track or report): a UAV the mission
-///         does not have, a vertex off the map, times after now or after the mission end, a
-///         report outside the map. Warnings (in the summary): a track entering a no-fly zone
-///         (UAV, time, zone), the same event twice, a track after its UAV was lost or landed.
+/// @throws InputError naming the input (`source` of the track or report, or "--now"): a UAV the
+///         mission does not have, a vertex off the map, times after now or after the mission
+///         end, a report outside the map. Warnings (in the summary): a track entering a no-fly
+///         zone (UAV, time, zone), the same event twice, a report an earlier update applied,
+///         vertices already in the map, a track after its UAV was reported lost or landed.
 UpdateSummary applyUpdate(SearchState& state, const UpdateContext& context,
                           std::vector<FlownTrack> tracks, std::vector<Report> reports,
                           std::optional<double> now_s, int uav_count);

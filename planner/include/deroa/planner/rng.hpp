@@ -82,7 +82,8 @@ constexpr std::uint64_t kSensorStream = 2;           ///< simulated sensor repor
 constexpr std::uint64_t kFaultStream = 3;            ///< random failure times
 constexpr std::uint64_t kAllocationStream = 4;       ///< k-means++ seeds of the area allocation
 constexpr std::uint64_t kUavStreamBase = 100;        ///< + UAV index: each UAV's optimizer
-constexpr std::uint64_t kFlightStreamBase = 100000;  ///< + UAV index: deroa fly's deviations
+constexpr std::uint64_t kFlightStreamBase = 100000;  ///< + UAV index: deroa fly's position noise
+constexpr std::uint64_t kFlightFailureStreamBase = 200000;  ///< + UAV index: its random failure
 
 /// SplitMix64 finalizer: derives independent stream seeds from (seed, stream id).
 inline std::uint64_t mixSeed(std::uint64_t seed, std::uint64_t stream) {
