@@ -2,7 +2,7 @@
 # Re-plan latency of deroa update --follow: plans the paper-sized sample mission (10 UAVs,
 # 150 min), flies its first FLY_MIN minutes with deroa fly, feeds the positions and reports as
 # JSON lines in time order, and prints the median and 90th percentile of latency_ms over the
-# first EVENTS re-plans, for each --horizon-min given (and the full remaining mission).
+# first EVENTS re-plans, for each --horizon-min given and for the whole remaining mission.
 #
 #   tests/bench/follow_latency.sh [EVENTS] [FLY_MIN] [HORIZONS...]    (defaults 100 30 30 60)
 set -euo pipefail
@@ -39,7 +39,7 @@ for e in ev[: 3 * int(sys.argv[2])]:
 PY
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
 for h in "${horizons[@]}" full; do
-  opt=(); [ "$h" = full ] || opt=(--horizon-min "$h")
+  opt=(--horizon-min "$h"); [ "$h" = full ] && opt=(--horizon-min 100000)  # beyond the end
   rm -rf "$work/live"
   # head stops reading after EVENTS lines: deroa then ends on SIGPIPE, which is expected here.
   { "$deroa" update "$work/m0" --follow --out "$work/live" "${opt[@]}" < "$work/events.jsonl" 2> /dev/null || true; } |
