@@ -49,8 +49,11 @@ int limitClimb(std::vector<ExportWaypoint>& w, double gradient) {
 
 void resolveAltitudes(const ExportMission& m, ExportUav& u, const ExportOptions& options,
                       const std::string& mission_file) {
-  u.home_amsl_m =
-      options.home_altitude_amsl_m ? options.home_altitude_amsl_m : u.waypoints.front().ground_m;
+  // A UAV re-planned in the air took off elsewhere: the ground under its first waypoint is not
+  // its home, so only --home-alt-m gives altitudes above home.
+  u.home_amsl_m = options.home_altitude_amsl_m ? options.home_altitude_amsl_m
+                  : u.airborne_start           ? std::nullopt
+                                               : u.waypoints.front().ground_m;
   const std::size_t n = u.waypoints.size();
   std::vector<bool> has_ground(n, false);
   for (std::size_t k = 0; k < n; ++k) {

@@ -106,10 +106,15 @@ void requireAutopilotAltitudes(const ExportMission& m, const ExportOptions& o) {
   for (const ExportUav& u : m.uavs) {
     for (const ExportWaypoint& w : u.waypoints) {
       if (o.altitude_frame == AltitudeFrame::RelativeToHome && !w.altitude_above_home_m) {
-        throw InputError(mission_file, "UAV " + std::to_string(u.id) +
-                                           ": altitudes above the take-off point need its "
-                                           "altitude, unknown without a DEM value there: give "
-                                           "--home-alt-m");
+        throw InputError(
+            mission_file,
+            "UAV " + std::to_string(u.id) +
+                (u.airborne_start ? ": its plan starts in the air (re-planned), so altitudes "
+                                    "above its take-off point need that point's altitude: give "
+                                    "--home-alt-m (the launch site, m AMSL) or --altitude-frame "
+                                    "amsl"
+                                  : ": altitudes above the take-off point need its altitude, "
+                                    "unknown without a DEM value there: give --home-alt-m"));
       }
       if (o.altitude_frame == AltitudeFrame::Amsl && !w.altitude_amsl_m) {
         throw InputError(mission_file, "UAV " + std::to_string(u.id) +

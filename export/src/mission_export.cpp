@@ -63,6 +63,7 @@ ExportUav exportUav(const planner::UavResult& r) {
   u.turns = r.turns_after;
   u.turns_before_simplification = r.turns_before;
   u.path_length_m = r.path_length_m;
+  u.airborne_start = !r.waypoints.empty() && r.waypoints.front().time_s > 0.0;
   for (const planner::Waypoint& p : r.waypoints) {
     ExportWaypoint w;
     w.xy = p.xy;

@@ -54,10 +54,12 @@ std::string planFile(const ExportMission& m, const ExportUav& u, const ExportOpt
   const double lon0 = rounded(u.waypoints.front().lon_lat.x(), kDegreeDecimals);
   json items = json::array();
   int jump = 1;
-  items.push_back(simpleItem(jump++, kCmdNavTakeoff,
-                             {fixed_wing ? kFixedWingTakeoffPitchDeg : 0.0, 0.0, 0.0, kNaN, lat0,
-                              lon0, rounded(autopilotAltitude(u.waypoints.front(), o), 3)},
-                             true, o));
+  if (!u.airborne_start) {  // a UAV re-planned in the air flies on from where it is
+    items.push_back(simpleItem(jump++, kCmdNavTakeoff,
+                               {fixed_wing ? kFixedWingTakeoffPitchDeg : 0.0, 0.0, 0.0, kNaN, lat0,
+                                lon0, rounded(autopilotAltitude(u.waypoints.front(), o), 3)},
+                               true, o));
+  }
   for (const ExportWaypoint& w : u.waypoints) {
     items.push_back(
         simpleItem(jump++, kCmdNavWaypoint,

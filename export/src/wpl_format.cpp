@@ -34,8 +34,10 @@ std::string wplFile(const ExportMission& m, const ExportUav& u, const ExportOpti
   // Row 0 is home, always AMSL; 0 when the take-off altitude is unknown.
   s += wplLine(i++, true, kFrameGlobal, kCmdNavWaypoint, {0, 0, 0, 0}, lat0, lon0,
                u.home_amsl_m.value_or(0.0));
-  s += wplLine(i++, false, frame, kCmdNavTakeoff, {pitch, 0, 0, 0}, lat0, lon0,
-               autopilotAltitude(u.waypoints.front(), o));
+  if (!u.airborne_start) {  // a UAV re-planned in the air flies on from where it is
+    s += wplLine(i++, false, frame, kCmdNavTakeoff, {pitch, 0, 0, 0}, lat0, lon0,
+                 autopilotAltitude(u.waypoints.front(), o));
+  }
   for (const ExportWaypoint& w : u.waypoints) {
     s += wplLine(i++, false, frame, kCmdNavWaypoint, {0, acceptanceRadiusM(m), 0, 0}, w.lon_lat.y(),
                  w.lon_lat.x(), autopilotAltitude(w, o));

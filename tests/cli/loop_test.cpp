@@ -82,7 +82,7 @@ TEST_F(LoopCli, PlanFlyUpdateFlyUpdateEndToEnd) {
   EXPECT_EQ(folderBytes(plan_), before) << "the previous folder was modified";
   for (const char* f :
        {"mission.json", "mission.yaml", "metrics.json", "map.json", "paths.png", "posterior.tif",
-        "mission.geojson", "uav-1.plan", "history/history.json", "history/belief.tif",
+        "mission.geojson", "history/history.json", "history/belief.tif",
         "history/update-1/flown.geojson", "history/update-1/reports.geojson"}) {
     EXPECT_TRUE(fs::exists(m1 / f)) << f;
   }
@@ -166,9 +166,21 @@ TEST_F(LoopCli, ALostUavIsNotRePlanned) {
   EXPECT_EQ(mission["uavs"][1]["status"], "Faulty");
   EXPECT_TRUE(mission["uavs"][1]["track"].empty());
   EXPECT_NEAR(mission["uavs"][1]["failure_time_s"].get<double>(), 300.0, 1e-6);
-  EXPECT_TRUE(fs::exists(m / "uav-1.plan"));
-  EXPECT_FALSE(fs::exists(m / "uav-2.plan"));
-  EXPECT_TRUE(fs::exists(m / "uav-3.plan"));
+  // The re-planned UAVs are in the air: their .plan needs the launch site's altitude.
+  EXPECT_FALSE(fs::exists(m / "uav-1.plan"));
+  EXPECT_NE(r.err.find("its plan starts in the air"), std::string::npos) << r.err;
+  const fs::path x = dir.path() / "x";
+  r = run({"export", m.string(), "--format", "plan", "--home-alt-m", "1050", "--out", x.string()});
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  EXPECT_FALSE(fs::exists(x / "uav-2.plan"));  // lost: nothing to fly
+  for (const char* name : {"uav-1.plan", "uav-3.plan"}) {
+    const json plan = readJson(x / name);
+    const json& items = plan["mission"]["items"];
+    ASSERT_GE(items.size(), 2u);
+    for (const auto& item : items) EXPECT_NE(item["command"], 22) << name << ": a take-off item";
+    EXPECT_EQ(items.front()["command"], 16) << name;
+    EXPECT_EQ(items.back()["command"], 20) << name;  // return to launch
+  }
 }
 
 TEST_F(LoopCli, ATrackIntoANoFlyZoneWarnsAndIsUsed) {

@@ -58,6 +58,10 @@ struct ExportUav {
   /// [m]; +infinity when the map has none.
   double min_clearance_m = 0.0;
   std::optional<double> home_amsl_m;  ///< take-off point altitude [m AMSL]; empty = unknown
+  /// The plan starts in the air (a re-plan by deroa update: its first waypoint is after t = 0):
+  /// no take-off item, and the take-off point is not its first waypoint, so altitudes above
+  /// it need --home-alt-m.
+  bool airborne_start = false;
   /// Lowest height of the straight legs above the highest ground they cross (elevation band)
   /// [m]; empty without a DEM.
   std::optional<double> min_ground_clearance_m;
