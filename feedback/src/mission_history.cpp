@@ -178,14 +178,8 @@ MissionHistory readHistory(const fs::path& dir, const fs::path& file,
         member(
             u, "status", [](const json& v) { return v.is_string(); }, name, "a string")
             .get<std::string>();
-    bool known = false;
-    for (const auto st :
-         {planner::UavStatus::Working, planner::UavStatus::Faulty, planner::UavStatus::Landed}) {
-      if (status == planner::uavStatusName(st)) {
-        s.status = st;
-        known = true;
-      }
-    }
+    const std::optional<planner::UavStatus> known = planner::uavStatusFromName(status);
+    if (known) s.status = *known;
     if (!known || !spec.contains(s.pose.cell) || s.pose.heading < 0 || s.pose.heading > 7) {
       throw InputError(name, "uavs[" + std::to_string(i) +
                                  "]: status, cell or heading is not one of a UAV on this map");

@@ -387,13 +387,9 @@ UavResult readUav(const Reader& in, const json& ju, const std::string& where,
   if (u.id < 1) throw InputError(in.file, "key '" + where + "id' must be >= 1 (1-based)");
   const std::string name = "UAV " + std::to_string(u.id);
   const json& status = in.member(ju, "status", where);
-  bool known = false;
-  for (const UavStatus s : {UavStatus::Working, UavStatus::Faulty, UavStatus::Landed}) {
-    if (status == uavStatusName(s)) {
-      u.status = s;
-      known = true;
-    }
-  }
+  const std::optional<UavStatus> known =
+      status.is_string() ? uavStatusFromName(status.get<std::string>()) : std::nullopt;
+  if (known) u.status = *known;
   if (!known) {
     throw InputError(in.file, "key '" + where +
                                   "status' must be \"Working\", \"Faulty\" or \"Landed\", "

@@ -73,6 +73,14 @@ inline const char* uavStatusName(UavStatus s) {
   return "Working";
 }
 
+/// The status a uavStatusName names; nullopt for any other text.
+inline std::optional<UavStatus> uavStatusFromName(const std::string& name) {
+  for (const UavStatus s : {UavStatus::Working, UavStatus::Faulty, UavStatus::Landed}) {
+    if (name == uavStatusName(s)) return s;
+  }
+  return std::nullopt;
+}
+
 struct UavResult {
   int id = 1;  ///< 1-based, as in the paper's figures
   UavStatus status = UavStatus::Working;
