@@ -25,6 +25,7 @@ add_library(deroa_planner
   src/statistics.cpp
   src/trajectory.cpp
   src/visibility.cpp
+  src/target_motion.cpp
   src/world_model.cpp
 )
 add_library(deroa::planner ALIAS deroa_planner)

@@ -62,6 +62,8 @@ struct DmpcCoordinator::Impl {
   geometry::GridSpec spec;
   FootprintTables tables;
   WorldModel world;
+  BeliefForecast forecast;  // moving targets or the pos objective: the map ahead
+  int forecast_frames = 0;  // frames a plan's steps may fall in
   std::vector<Uav> uavs;
   Timing timing;
   std::vector<double> cycle_ms;
@@ -92,6 +94,7 @@ struct DmpcCoordinator::Impl {
       visibility = std::make_unique<VisibilityCache>(map.line_of_sight, spec, reach);
     }
     world = WorldModel(map.prior, map.obstacle, config.detection);
+    world.setMotion(setup.motion);
     if (!setup.earlier_looks.empty()) world.markSeenBefore(setup.earlier_looks);
     pos_gain_per_minute.assign(
         static_cast<std::size_t>(std::max(1.0, std::ceil(setup.duration_s / 60.0))), 0.0);
@@ -142,6 +145,7 @@ struct DmpcCoordinator::Impl {
   /// from the observation source and the Bayes update of that report.
   void observeFrame(const Uav& u, const Pose& pose) {
     const auto t0 = Clock::now();
+    world.advanceTo(pose.time_s);
     const auto minute =
         std::min(pos_gain_per_minute.size() - 1,
                  static_cast<std::size_t>(std::max(0.0, std::ceil(pose.time_s / 60.0) - 1.0)));
@@ -282,6 +286,7 @@ struct DmpcCoordinator::Impl {
                     const std::vector<const NeighbourPlan*>& neighbours, bool others_working) {
     const auto t_plan = Clock::now();
     const AllocationView share = shareOf(u);
+    if (reward.evaluator().params().forecast != nullptr) forecast.update(world, forecast_frames);
     reward.evaluator().begin(u.pose, neighbours, others_working, share);
     PlanRequest request;
     request.uav_index = u.id - 1;
@@ -382,6 +387,16 @@ struct DmpcCoordinator::Impl {
       params.attraction_weight = config.planner.allocation.weight;
       calls_since_refresh.assign(uavs.size(), 0);
     }
+    params.detection_objective = planningObjective(config) == Objective::Pos;
+    if (world.motion() != nullptr || params.detection_objective) {
+      params.forecast = &forecast;
+      if (world.motion() != nullptr) {
+        // The longest plan: L diagonal steps.
+        const double plan_s =
+            config.planner.horizon * stepLength(1, spec.cell_size) / config.speed_mps;
+        forecast_frames = static_cast<int>(std::ceil(plan_s / world.motion()->stepS())) + 1;
+      }
+    }
     RewardEvaluator evaluator(world, tables, params);
     TimedReward reward(evaluator);
     PlannerSetup planner_setup;
@@ -459,7 +474,7 @@ struct DmpcCoordinator::Impl {
     const SearchOutcome found = observations.outcome();
     out.targets = found.targets;
     out.pos_gain_per_minute = pos_gain_per_minute;
-    computeMetrics(out, map, tables, visibility.get());
+    computeMetrics(out, map, tables, visibility.get(), world.motion(), setup.initial.empty());
     Metrics& m = out.metrics;
     m.occlusion_modelled = visibility != nullptr;
     m.frame_cells = frame_cells;

@@ -182,8 +182,107 @@ std::vector<double> bestCellsMass(const geometry::Raster<float>& prior,
   return sums;
 }
 
+DetectionOverTime detectionOverTime(const MissionResult& result, const PlanningMap& map,
+                                    const FootprintTables& tables, const LineOfSight* visibility,
+                                    const TargetMotion* motion, bool first_frames_observed) {
+  DetectionOverTime out;
+  const auto& prior = map.prior;
+  const auto& obstacle = map.obstacle;
+  const int cols = prior.cols();
+  const double p_d = result.config.detection.p_d;
+  const double total = enterableMass(prior, obstacle);
+  const std::size_t minutes =
+      static_cast<std::size_t>(std::max(1.0, std::ceil(result.duration_s / 60.0)));
+  out.per_minute.resize(minutes);
+  if (!(total > 0.0)) return out;
+  // q: the target's unnormalized location posterior after the misses so far; u: the same
+  // without looks (the bound's mass).
+  std::vector<float> q(static_cast<std::size_t>(prior.spec().cellCount()), 0.0f);
+  for (int r = 0; r < prior.rows(); ++r) {
+    for (int c = 0; c < cols; ++c) {
+      if (obstacle(r, c) == 0) q[static_cast<std::size_t>(r * cols + c)] = prior(r, c) / total;
+    }
+  }
+  std::vector<float> u = q;
+  struct Frame {
+    double t = 0.0;
+    std::size_t uav = 0;
+    std::size_t point = 0;
+  };
+  std::vector<Frame> frames;
+  for (std::size_t k = 0; k < result.uavs.size(); ++k) {
+    const auto& track = result.uavs[k].track;
+    for (std::size_t i = first_frames_observed ? 0 : 1; i < track.size(); ++i) {
+      frames.push_back({track[i].time_s, k, i});
+    }
+  }
+  std::stable_sort(frames.begin(), frames.end(),
+                   [](const Frame& a, const Frame& b) { return a.t < b.t; });
+  // The best-cells mass of u at the current step, summed over the largest max|footprint|.
+  std::vector<float> scratch;
+  auto bestMass = [&] {
+    scratch.clear();
+    for (std::size_t i = 0; i < u.size(); ++i) {
+      if (obstacle(static_cast<int>(i) / cols, static_cast<int>(i) % cols) == 0)
+        scratch.push_back(u[i]);
+    }
+    const auto k = std::min(scratch.size(), static_cast<std::size_t>(tables.maxFootprint()));
+    std::nth_element(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(k),
+                     scratch.end(), std::greater<>());
+    double sum = 0.0;
+    for (std::size_t i = 0; i < k; ++i) sum += scratch[i];
+    return sum;
+  };
+  int step = 0;
+  double best_now = motion != nullptr ? bestMass() : 0.0;
+  double found = 0.0;
+  double bound = 0.0;
+  double t_prev = 0.0;
+  double area = 0.0;  // ∫ (1 − P(t)) dt so far
+  std::vector<double> found_by(minutes, 0.0);
+  std::vector<double> bound_by(minutes, 0.0);
+  for (const Frame& f : frames) {
+    if (motion != nullptr) {
+      for (const int target = motion->stepAt(f.t); step < target;) {
+        ++step;
+        motion->predict(q, step);
+        out.escaped_mass += motion->predict(u, step);
+        best_now = bestMass();
+      }
+    }
+    area += (1.0 - found) * (f.t - t_prev);
+    t_prev = f.t;
+    const TrackPoint& p = result.uavs[f.uav].track[f.point];
+    for (const int i : frameCells(tables, obstacle, p.cell, p.heading, visibility)) {
+      float& v = q[static_cast<std::size_t>(i)];
+      found += p_d * v;
+      v *= static_cast<float>(1.0 - p_d);
+    }
+    bound += p_d * best_now;
+    const auto minute =
+        std::min(minutes - 1, static_cast<std::size_t>(std::max(0.0, std::ceil(f.t / 60.0) - 1.0)));
+    found_by[minute] = found;
+    bound_by[minute] = bound;
+  }
+  area += (1.0 - found) * std::max(0.0, result.duration_s - t_prev);
+  out.final_probability = std::clamp(found, 0.0, 1.0);
+  out.expected_time_s = area;
+  double last_found = 0.0;
+  double last_bound = 0.0;
+  for (std::size_t k = 0; k < minutes; ++k) {
+    last_found = std::max(last_found, found_by[k]);
+    last_bound = std::max(last_bound, bound_by[k]);
+    PosSample& s = out.per_minute[k];
+    s.minute = std::min(60.0 * static_cast<double>(k + 1), result.duration_s) / 60.0;
+    s.pos = std::min(1.0, last_found);
+    s.bound = std::min(1.0, last_bound);
+  }
+  return out;
+}
+
 void computeMetrics(MissionResult& result, const PlanningMap& map, const FootprintTables& tables,
-                    const LineOfSight* visibility) {
+                    const LineOfSight* visibility, const TargetMotion* motion,
+                    bool first_frames_observed) {
   Metrics& m = result.metrics;
   const auto& prior = map.prior;
   const auto& obstacle = map.obstacle;
@@ -276,6 +375,13 @@ void computeMetrics(MissionResult& result, const PlanningMap& map, const Footpri
   m.swath_area_ratio = swept_area / (nt * cell_area);
   m.reach_bound = reachBound(result, obstacle, tables.maxReach()) / nt;
   m.pos_over_time = posOverTime(result, best, tables, enterableMass(prior, obstacle));
+  const DetectionOverTime detection =
+      detectionOverTime(result, map, tables, visibility, motion, first_frames_observed);
+  m.targets_move = motion != nullptr;
+  m.cumulative_detection_probability = detection.final_probability;
+  m.expected_time_to_detection_s = detection.expected_time_s;
+  m.escaped_mass = detection.escaped_mass;
+  if (motion != nullptr) m.pos_over_time = detection.per_minute;
 
   m.targets_total = static_cast<int>(result.targets.size());
   m.targets_found = 0;

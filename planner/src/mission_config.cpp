@@ -188,11 +188,97 @@ void readPlanner(const YamlSection& planner, MissionConfig& cfg) {
   planner.read("crossover_rate", p.de.crossover_rate, kUnit);
   planner.read("reset_rate", p.de.reset_rate, kUnit);
   planner.read("steps_per_cycle", p.steps_per_cycle, 1);
+  if (const auto objective = planner.text("objective")) {
+    if (*objective == "auto") {
+      p.objective = Objective::Auto;
+    } else if (*objective == "reward") {
+      p.objective = Objective::Reward;
+    } else if (*objective == "pos") {
+      p.objective = Objective::Pos;
+    } else {
+      planner.failKey("objective", "must be auto, reward or pos, found '" + *objective + "'");
+    }
+  }
   const YamlSection weights = planner.child("weights");
   readWeights(weights, "inside", p.weights_inside);
   readWeights(weights, "outside", p.weights_outside);
   weights.finish();
   planner.finish();
+}
+
+/// targets.motion.drift: one velocity {east_mps, north_mps} or a table of them from given minutes.
+void readDrift(const YamlSection& motion, MotionConfig& m) {
+  const YAML::Node n = motion.get("drift");
+  if (!n || n.IsNull()) return;
+  const NumberRange any{-kInf, kInf, false};
+  if (n.IsMap()) {
+    const YamlSection d = motion.child("drift");
+    DriftSegment seg;
+    d.read("east_mps", seg.east_mps, any);
+    d.read("north_mps", seg.north_mps, any);
+    d.finish();
+    m.drift.push_back(seg);
+    return;
+  }
+  if (!n.IsSequence() || n.size() == 0) {
+    motion.failKey("drift",
+                   "must be {east_mps, north_mps} or a list of {from_min, east_mps, north_mps}");
+  }
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const YamlSection d = motion.item("drift", i);
+    DriftSegment seg;
+    const auto from = d.number("from_min", kNonNegative);
+    if (!from) d.fail("needs 'from_min' (the table's rows start at given minutes)");
+    seg.from_s = *from * 60.0;
+    d.read("east_mps", seg.east_mps, any);
+    d.read("north_mps", seg.north_mps, any);
+    d.finish();
+    if (i == 0 && seg.from_s != 0.0) {
+      d.failKey("from_min", "of the first row must be 0, found " + formatNumber(*from));
+    }
+    if (i > 0 && !(seg.from_s > m.drift.back().from_s)) {
+      d.failKey("from_min", "must be after the row before (" +
+                                formatNumber(m.drift.back().from_s / 60.0) + "), found " +
+                                formatNumber(*from) + ": the table's times must increase");
+    }
+    m.drift.push_back(seg);
+  }
+}
+
+void readTargets(const YamlSection& targets, MissionConfig& cfg) {
+  MotionConfig& m = cfg.motion;
+  const YAML::Node node = targets.get("motion");
+  if (node && node.IsScalar()) {
+    if (node.Scalar() != "static") {
+      targets.failKey("motion",
+                      "must be static or a mapping of drift, diffusion, roads, "
+                      "step_min, found '" +
+                          node.Scalar() + "'");
+    }
+  } else {
+    const YamlSection motion = targets.child("motion");
+    readDrift(motion, m);
+    const YamlSection diffusion = motion.child("diffusion");
+    if (diffusion.has("speed_mps") && diffusion.has("coefficient_m2_per_s")) {
+      diffusion.failKey("coefficient_m2_per_s", "cannot be given together with 'speed_mps'");
+    }
+    if (const auto v = diffusion.number("speed_mps", kNonNegative)) m.diffusion_speed_mps = *v;
+    diffusion.read("coefficient_m2_per_s", m.diffusion_m2_per_s, kNonNegative);
+    diffusion.finish();
+    if (motion.has("roads")) {
+      if (!m.drift.empty()) motion.failKey("roads", "cannot be combined with 'drift'");
+      const YamlSection roads = motion.child("roads");
+      RoadMotion r;
+      roads.read("speed_mps", r.speed_mps, kNonNegative);
+      roads.read("leave_per_km", r.leave_per_km, kUnit);
+      roads.read("min_buffer", r.min_buffer, {0.0, 1.0, true});
+      roads.finish();
+      m.roads = r;
+    }
+    if (const auto step = motion.number("step_min", kPositive)) m.step_s = *step * 60.0;
+    motion.finish();
+  }
+  targets.finish();
 }
 
 void readFaults(const YamlSection& faults, MissionConfig& cfg) {
@@ -237,6 +323,7 @@ MissionConfig parseSections(const YamlSection& top) {
   readFleet(top.child("fleet"), cfg);
   readSensor(top.child("sensor"), cfg);
   readMission(top.child("mission"), cfg);
+  readTargets(top.child("targets"), cfg);
   readPlanner(top.child("planner"), cfg);
   readFaults(top.child("faults"), cfg);
   const YamlSection limits = top.child("limits");

@@ -284,6 +284,47 @@ std::string startPlacementNote(const MissionConfig& config, const PlanningMap& m
   return "";
 }
 
+/// targets.motion on `map`: a drift that crosses the map in one time step is refused (the
+/// prediction would drop everything at once), road motion needs road cells in the map's
+/// road_buffer band.
+std::shared_ptr<const TargetMotion> targetMotion(const MissionConfig& config,
+                                                 const PlanningMap& map,
+                                                 const std::string& source) {
+  const MotionConfig& m = config.motion;
+  const geometry::GridSpec& spec = map.prior.spec();
+  const double step_s = m.step_s.value_or(straightStepS(config, spec));
+  for (std::size_t i = 0; i < m.drift.size(); ++i) {
+    const std::string key = m.drift.size() == 1 ? std::string("targets.motion.drift")
+                                                : "targets.motion.drift[" + std::to_string(i) + "]";
+    const double east = std::abs(m.drift[i].east_mps) * step_s;
+    const double north = std::abs(m.drift[i].north_mps) * step_s;
+    if (east >= spec.cols * spec.cell_size || north >= spec.rows * spec.cell_size) {
+      throw InputError(source, "key '" + key + "' moves a target " +
+                                   geometry::formatNumber(std::max(east, north)) +
+                                   " m in one time step of " + geometry::formatNumber(step_s) +
+                                   " s, across the whole map (" +
+                                   geometry::formatNumber(spec.cols * spec.cell_size) + " x " +
+                                   geometry::formatNumber(spec.rows * spec.cell_size) +
+                                   " m): lower it or set a shorter targets.motion.step_min");
+    }
+  }
+  auto motion =
+      std::make_shared<const TargetMotion>(m, spec, map.road_buffer, straightStepS(config, spec));
+  if (m.roads) {
+    const std::vector<std::uint8_t>& road = motion->roadCells();
+    if (std::find(road.begin(), road.end(), 1) == road.end()) {
+      throw InputError(
+          source, std::string("key 'targets.motion.roads' needs road cells, but the map ") +
+                      (map.road_buffer.empty()
+                           ? "has no road_buffer band (an imported map; build it from a region "
+                             "with a roads layer)"
+                           : "has no cell with road_buffer >= targets.motion.roads.min_buffer (" +
+                                 geometry::formatNumber(m.roads->min_buffer) + ")"));
+    }
+  }
+  return motion;
+}
+
 }  // namespace
 
 MissionSetup setUpMission(const MissionConfig& config, const PlanningMap& map,
@@ -298,6 +339,7 @@ MissionSetup setUpMission(const MissionConfig& config, const PlanningMap& map,
   setup.start_note = startPlacementNote(config, map, setup.starts);
   setup.duration_s = missionDurationS(config, map.prior.spec());
   setup.footprint = footprintShape(config, map);
+  setup.motion = targetMotion(config, map, source);
   checkPlanningMemory(config, map, source, parallel_runs);
   return setup;
 }
@@ -353,6 +395,7 @@ MissionSetup setUpReplan(const MissionConfig& config, const PlanningMap& map,
   }
   setup.earlier_looks = earlier_looks;
   setup.footprint = footprintShape(config, map);
+  setup.motion = targetMotion(config, map, source);
   checkPlanningMemory(config, map, source, 1);
   return setup;
 }

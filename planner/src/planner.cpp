@@ -113,7 +113,7 @@ nlohmann::json plannerJson(const MissionConfig& c) {
 
 MissionResult planMission(const MissionSetup& setup, const ProgressCallback& progress) {
   if (setup.config.simulate) {
-    SimulatedSearch truth(*setup.map, setup.config);
+    SimulatedSearch truth(*setup.map, setup.config, std::nullopt, setup.motion);
     return DmpcCoordinator(setup, truth).run(progress);
   }
   ExpectedSearch expected;
@@ -166,11 +166,25 @@ nlohmann::json metricsToJson(const MissionResult& r) {
   }
   j["pos_over_time"] = {
       {"note",
-       "probability of success so far: Eq. 9 over the fleet's looks up to each minute, "
-       "with the best-cells prior-mass bound of the swaths flown by then"},
+       m.targets_move
+           ? "cumulative detection probability P(t) of one target moving by targets.motion, up "
+             "to each minute, with its bound: the sum over frames of P_d times the unsearched "
+             "predicted mass of the frame's best max|footprint| cells"
+           : "probability of success so far: Eq. 9 over the fleet's looks up to each minute, "
+             "with the best-cells prior-mass bound of the swaths flown by then"},
       {"minute", minutes},
       {"pos", pos},
       {"bound_best_cells_mass", pos_bound}};
+  j["detection"] = {
+      {"targets_move", m.targets_move},
+      {"cumulative_probability", m.cumulative_detection_probability},
+      {"expected_time_to_detection_s", m.expected_time_to_detection_s},
+      {"expected_time_bound_mission_s", r.duration_s},
+      {"escaped_mass", m.escaped_mass},
+      {"note",
+       "P(T) = 1 - prod_k (1 - P(frame k detects | none before)), one target located by the "
+       "normalized prior, every frame in time order (Eq. 9 for static targets); expected time "
+       "= E[min(T_d, T)] = integral of 1 - P(t) over the mission, so at most T"}};
   j["targets"] = {{"total", m.targets_total},
                   {"found", m.targets_found},
                   {"true_detections", m.true_detections},

@@ -83,6 +83,7 @@ PlannedFootprints plannedFootprints(const std::vector<Pose>& poses, const Footpr
   PlannedFootprints out;
   for (const Pose& p : poses) {
     out.poses.push_back(p.cell);
+    out.times.push_back(p.time_s);
     forEachFootprintCell(tables, spec, visibility, p, [&](int i) { out.cells.push_back(i); });
     out.ends.push_back(static_cast<int>(out.cells.size()));
   }
@@ -153,6 +154,10 @@ void RewardEvaluator::begin(const Pose& start, const std::vector<const Neighbour
   }
   call_epoch_ = ++eval_epoch_;
   memo_cells_.clear();
+  if (params_.detection_objective) {
+    const double peak = params_.forecast != nullptr ? params_.forecast->peak() : 1.0;
+    detection_scale_ = params_.horizon * std::max(1, tables_.maxLeadingEdge()) * peak;
+  }
   stampFootprints();
   base_cursor_.assign(neighbours_.size(), 0);
   for (std::size_t n = 0; n < neighbours_.size(); ++n) {
@@ -171,8 +176,11 @@ void RewardEvaluator::begin(const Pose& start, const std::vector<const Neighbour
 /// neighbours' plans will observe. Planned poses too far from the start for any plan of this
 /// call to reach their cells are left out (evaluate never reads those cells).
 void RewardEvaluator::stampFootprints() {
-  forEachFootprintCell(tables_, world_.spec(), params_.visibility, start_,
-                       [&](int i) { seen_[static_cast<std::size_t>(i)] = call_epoch_; });
+  const CellShift at_start = beliefAt(start_.time_s).shift;
+  forEachFootprintCell(tables_, world_.spec(), params_.visibility, start_, [&](int i) {
+    const int s = stampIndex(i, at_start);
+    if (s >= 0) seen_[static_cast<std::size_t>(s)] = call_epoch_;
+  });
   for (const NeighbourPlan* nb : neighbours_) {
     if (!nb->planned) {
       continue;
@@ -182,13 +190,29 @@ void RewardEvaluator::stampFootprints() {
     for (std::size_t k = 0; k < f.poses.size(); ++k) {
       const int last = f.ends[k];
       if (chebyshev(f.poses[k], start_.cell) <= stamp_reach_) {
+        const CellShift shift = beliefAt(f.times[k]).shift;
         for (int c = first; c < last; ++c) {
-          seen_[static_cast<std::size_t>(f.cells[static_cast<std::size_t>(c)])] = call_epoch_;
+          const int cell = stampIndex(f.cells[static_cast<std::size_t>(c)], shift);
+          if (cell >= 0) seen_[static_cast<std::size_t>(cell)] = call_epoch_;
         }
       }
       first = last;
     }
   }
+}
+
+RewardEvaluator::StepBelief RewardEvaluator::beliefAt(double t_s) const {
+  if (params_.forecast == nullptr) return {world_.probabilityData(), {}};
+  const int j = params_.forecast->frameAt(t_s);
+  return {params_.forecast->frame(j), params_.forecast->shift(j)};
+}
+
+int RewardEvaluator::stampIndex(int i, CellShift s) const {
+  if (s.drow == 0 && s.dcol == 0) return i;
+  const int cols = world_.cols();
+  const int r = i / cols - s.drow;
+  const int c = i % cols - s.dcol;
+  return r >= 0 && r < world_.rows() && c >= 0 && c < cols ? r * cols + c : -1;
 }
 
 /// Decides per neighbour, from the distance of its path to the start, which per-step checks
@@ -370,16 +394,19 @@ bool RewardEvaluator::stepFeasible(const Pose& pose, Turn turn) {
 /// sight, in the edge's order. They are stamped `epoch`, and recorded for the prefix memo when
 /// `record`. The hot loop of the reward: offsets come as grid-index differences, and only an
 /// edge that may leave the map is checked cell by cell.
-void RewardEvaluator::countLeadingEdge(const Edge& edge, geometry::Cell cell, std::uint32_t epoch,
-                                       bool record, double& hc, double& dc) {
+void RewardEvaluator::countLeadingEdge(const Edge& edge, geometry::Cell cell,
+                                       const StepBelief& belief, std::uint32_t epoch, bool record,
+                                       double& hc, double& dc) {
   const int rows = world_.rows();
   const int cols = world_.cols();
   const std::uint32_t pre = call_epoch_;
   const double inv_tau = params_.threshold > 0.0 ? 1.0 / params_.threshold : 0.0;
+  const bool raw = params_.detection_objective;
+  const bool shifted = belief.shift.drow != 0 || belief.shift.dcol != 0;
   // Raw arrays: the stores to seen_ would otherwise make the compiler reload every vector.
   std::uint32_t* seen = seen_.data();
   const std::uint8_t* blocked = world_.blockedData();
-  const float* probability = world_.probabilityData();
+  const float* probability = belief.probability;
   const std::uint8_t* seen_before = world_.seenData();
   std::optional<VisibilityCache::From> sight;
   if (params_.visibility != nullptr) {
@@ -397,18 +424,26 @@ void RewardEvaluator::countLeadingEdge(const Edge& edge, geometry::Cell cell, st
       continue;
     }
     const int i = base + e.linear;
-    if (seen[i] == epoch || seen[i] == pre || blocked[i] != 0) {
+    // The stamp of the cell the mass came from (itself without drift); none off the map.
+    const int s = shifted ? stampIndex(i, belief.shift) : i;
+    if ((s >= 0 && (seen[s] == epoch || seen[s] == pre)) || blocked[i] != 0) {
       continue;
     }
     if (sight && !sight->visible({r, c}, e.memo)) {
       continue;  // hidden by terrain from this pose
     }
-    seen[i] = epoch;
-    if (record) {
-      memo_cells_.push_back(i);
+    if (s >= 0) {
+      seen[s] = epoch;
+      if (record) {
+        memo_cells_.push_back(s);
+      }
     }
     const double p = probability[i];
-    high += inv_tau > 0.0 ? std::min(1.0, p * inv_tau) : (p > 0.0 ? 1.0 : 0.0);
+    if (raw) {
+      high += p;
+    } else {
+      high += inv_tau > 0.0 ? std::min(1.0, p * inv_tau) : (p > 0.0 ? 1.0 : 0.0);
+    }
     if (seen_before[i] == 0) {
       unseen += 1.0;
     }
@@ -498,7 +533,8 @@ RewardBreakdown RewardEvaluator::evaluate(const Turn* plan) {
     if (turn != 0) {
       ++out.turns;
     }
-    countLeadingEdge(edge(pose.heading, turn), next.cell, epoch, k < memo_depth_, hc, dc);
+    countLeadingEdge(edge(pose.heading, turn), next.cell, beliefAt(next.time_s), epoch,
+                     k < memo_depth_, hc, dc);
     ++out.steps;
     pose = next;
     prev = cur;
@@ -530,7 +566,11 @@ RewardBreakdown RewardEvaluator::evaluate(const Turn* plan) {
     out.value = -2.0 + static_cast<double>(out.feasible_steps) / horizon;
     return out;
   }
-  out.value = w.beta2 * out.s2 + w.beta3 * out.s3 + w.beta4 * out.s4;
+  if (params_.detection_objective) {
+    out.value = detection_scale_ > 0.0 ? std::min(1.0, hc / detection_scale_) : 0.0;
+  } else {
+    out.value = w.beta2 * out.s2 + w.beta3 * out.s3 + w.beta4 * out.s4;
+  }
   if (phi_scale_ > 0.0) {
     const double phi = share_.allocation->attraction(share_.uav_index, pose.cell);
     const double climb = phi > 0.0 ? std::log(phi) - phi_start_ : -phi_scale_;

@@ -4,10 +4,14 @@
 namespace deroa::planner {
 
 SimulatedSearch::SimulatedSearch(const PlanningMap& map, const MissionConfig& config,
-                                 std::optional<std::uint64_t> sensor_seed)
+                                 std::optional<std::uint64_t> sensor_seed,
+                                 std::shared_ptr<const TargetMotion> motion)
     : model_(config.detection),
-      sensor_rng_(sensor_seed.value_or(mixSeed(config.seed, kSensorStream))) {
+      sensor_rng_(sensor_seed.value_or(mixSeed(config.seed, kSensorStream))),
+      motion_(motion && !motion->isStatic() ? std::move(motion) : nullptr),
+      motion_rng_(mixSeed(config.seed, kTargetMotionStream)) {
   const geometry::GridSpec& spec = map.prior.spec();
+  grid_cols_ = spec.cols;
   Rng rng(mixSeed(config.seed, kTargetStream));
   const int n = static_cast<int>(spec.cellCount());
   std::vector<double> w(static_cast<std::size_t>(n), 0.0);
@@ -43,11 +47,33 @@ SimulatedSearch::SimulatedSearch(const PlanningMap& map, const MissionConfig& co
     t.xy = geometry::cellCenter(spec, t.cell);
     outcome_.targets.push_back(t);
     target_at_[static_cast<std::size_t>(pick)] = static_cast<int>(outcome_.targets.size());
+    cell_now_.push_back(pick);
+  }
+}
+
+void SimulatedSearch::moveTo(double time_s) {
+  const int step = motion_->stepAt(time_s);
+  for (; moved_to_ < step; ++moved_to_) {
+    for (std::size_t t = 0; t < cell_now_.size(); ++t) {
+      int& at = cell_now_[t];
+      if (at < 0) continue;
+      const geometry::Cell c{at / grid_cols_, at % grid_cols_};
+      const std::optional<geometry::Cell> next = motion_->move(c, moved_to_ + 1, motion_rng_);
+      at = next ? next->row * grid_cols_ + next->col : -1;
+    }
   }
 }
 
 bool SimulatedSearch::report(geometry::Cell /*cell*/, int cell_index, int uav_id, double time_s) {
-  const int target = target_at_[static_cast<std::size_t>(cell_index)];
+  int target = 0;
+  if (motion_) {
+    moveTo(time_s);
+    for (std::size_t t = 0; t < cell_now_.size() && target == 0; ++t) {
+      if (cell_now_[t] == cell_index) target = static_cast<int>(t) + 1;
+    }
+  } else {
+    target = target_at_[static_cast<std::size_t>(cell_index)];
+  }
   const double draw = uniform01(sensor_rng_);
   const bool detected = target > 0 ? draw < model_.p_d : draw < model_.p_fa;
   if (detected && target > 0) {

@@ -39,6 +39,66 @@ void WorldModel::observe(geometry::Cell c, bool detected) {
   probability_[i] = static_cast<float>(bayesUpdate(probability_[i], detected, model_));
   ++looks_[i];
   seen_[i] = 1;
+  ++version_;
+}
+
+void WorldModel::setMotion(std::shared_ptr<const TargetMotion> motion) {
+  motion_ = motion && !motion->isStatic() ? std::move(motion) : nullptr;
+}
+
+void WorldModel::advanceTo(double t_s) {
+  if (!motion_) return;
+  const int target = motion_->stepAt(t_s);
+  while (step_ < target) {
+    ++step_;
+    escaped_ += motion_->predict(probability_, step_);
+    for (float& p : probability_) {
+      if (p > 1.0f) {
+        clipped_ += p - 1.0f;
+        p = 1.0f;
+      }
+    }
+    ++version_;
+  }
+}
+
+void BeliefForecast::update(const WorldModel& world, int frames) {
+  const bool same = world_ == &world && version_ == world.version() && frames <= frames_;
+  if (same) return;
+  world_ = &world;
+  version_ = world.version();
+  step_ = world.step();
+  frames_ = world.motion() ? std::max(0, frames) : 0;
+  ahead_.resize(static_cast<std::size_t>(frames_));
+  shifts_.assign(static_cast<std::size_t>(frames_) + 1, CellShift{});
+  const float* from = world.probabilityData();
+  const std::size_t n = static_cast<std::size_t>(world.spec().cellCount());
+  peak_ = n > 0 ? *std::max_element(from, from + n) : 0.0;
+  for (int j = 1; j <= frames_; ++j) {
+    std::vector<float>& f = ahead_[static_cast<std::size_t>(j - 1)];
+    f.assign(from, from + n);
+    world.motion()->predict(f, step_ + j);
+    for (float& p : f) {
+      p = std::min(p, 1.0f);
+      peak_ = std::max(peak_, static_cast<double>(p));
+    }
+    from = f.data();
+    shifts_[static_cast<std::size_t>(j)] = world.motion()->driftShift(step_, step_ + j);
+  }
+}
+
+const float* BeliefForecast::frame(int j) const {
+  const int k = std::clamp(j, 0, frames_);
+  return k == 0 ? world_->probabilityData() : ahead_[static_cast<std::size_t>(k - 1)].data();
+}
+
+int BeliefForecast::frameAt(double t_s) const {
+  if (frames_ == 0) return 0;
+  return std::clamp(world_->motion()->stepAt(t_s) - step_, 0, frames_);
+}
+
+CellShift BeliefForecast::shift(int j) const {
+  return shifts_[static_cast<std::size_t>(std::clamp(j, 0, frames_))];
 }
 
 void WorldModel::markSeenBefore(const geometry::Raster<std::int32_t>& earlier_looks) {

@@ -9,6 +9,7 @@ planner::PlanningMap planningMap(const mapbuild::MapBundle& bundle) {
   map.obstacle = geometry::Raster<std::uint8_t>(bundle.layers.spec());
   bundle.layers.at("obstacle").mat().convertTo(map.obstacle.mat(), CV_8U);
   map.obstacles = bundle.obstacles;
+  if (bundle.layers.contains("road_buffer")) map.road_buffer = bundle.layers.at("road_buffer");
   return map;
 }
 

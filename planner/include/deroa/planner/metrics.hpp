@@ -30,9 +30,25 @@ std::vector<int> frameCells(const FootprintTables& tables,
                             int heading, const LineOfSight* visibility = nullptr);
 
 /// Fills result.metrics (except timing) from the tracks, looks and targets. Pass the mission's
-/// `visibility` when occlusion was modelled, so per-UAV recounts see what the frames saw.
+/// `visibility` when occlusion was modelled, so per-UAV recounts see what the frames saw, and
+/// its target `motion` (null = static). `first_frames_observed` is false for a re-plan (each
+/// UAV's first track point was observed before it).
 void computeMetrics(MissionResult& result, const PlanningMap& map, const FootprintTables& tables,
-                    const LineOfSight* visibility = nullptr);
+                    const LineOfSight* visibility = nullptr, const TargetMotion* motion = nullptr,
+                    bool first_frames_observed = true);
+
+/// The cumulative detection probability over time of one target located by the normalized
+/// prior and moving by `motion` (null: static): every frame of the tracks in time order, the
+/// target's location posterior predicted through the time steps between them.
+struct DetectionOverTime {
+  std::vector<PosSample> per_minute;  ///< as Metrics::pos_over_time (moving-target bound)
+  double final_probability = 0.0;     ///< P(T)
+  double expected_time_s = 0.0;       ///< E[min(T_d, T)]
+  double escaped_mass = 0.0;          ///< unsearched mass off the map by T
+};
+DetectionOverTime detectionOverTime(const MissionResult& result, const PlanningMap& map,
+                                    const FootprintTables& tables, const LineOfSight* visibility,
+                                    const TargetMotion* motion, bool first_frames_observed);
 
 /// Entry k (k = 0 .. enterable cells): the sum of the k largest normalized prior masses q(c)
 /// over enterable cells, largest first (all 0 when the prior has no mass).

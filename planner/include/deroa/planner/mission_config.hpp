@@ -13,6 +13,7 @@
 #include "deroa/planner/allocation.hpp"
 #include "deroa/planner/de_optimizer.hpp"
 #include "deroa/planner/sensor.hpp"
+#include "deroa/planner/target_motion.hpp"
 #include "deroa/planner/world_model.hpp"
 
 namespace deroa::planner {
@@ -39,6 +40,11 @@ struct PsoParams {
   double social = 1.49618;     ///< c2, pull towards the swarm's best
 };
 
+/// What a plan's steps are scored by (planner.objective): the paper's S1–S4 reward (Eq. 4–7), or
+/// the detection probability the plan adds over its horizon on the predicted belief (pos); auto
+/// is pos when targets move (targets.motion), the reward otherwise.
+enum class Objective { Auto, Reward, Pos };
+
 /// mission.yaml `planner:` — the per-UAV optimizer inside the shared DMPC loop and its settings
 /// (planner/README.md, "Planners").
 struct PlannerSettings {
@@ -52,6 +58,7 @@ struct PlannerSettings {
   AllocationSettings allocation;                 ///< planner.allocation (cooperative kinds)
   RewardWeights weights_inside{0.2, 0.3, 0.5};   ///< UAV in a cell with prior p > τ (Eq. 6)
   RewardWeights weights_outside{0.2, 0.1, 0.7};  ///< otherwise (Eq. 7)
+  Objective objective = Objective::Auto;
 };
 
 /// "UAV `uav` fails at `time_s`" (UAV ids are 1-based, as in the paper's figures).
@@ -115,6 +122,8 @@ struct MissionConfig {
   std::optional<std::string> start_time;
   int target_count = 10;                    ///< M simulated ground-truth targets (simulate)
   double high_probability_threshold = 0.6;  ///< τ: "high-probability" cells have p > τ
+  /// targets.motion: how targets move between looks (static by default).
+  MotionConfig motion;
   PlannerSettings planner;
   // --- faults ---
   FaultMode fault_mode = FaultMode::None;
@@ -169,6 +178,12 @@ double terrainFollowingM(const MissionConfig& config);
 
 /// Mission time T [s] on a grid (duration_steps needs the cell size).
 double missionDurationS(const MissionConfig& config, const geometry::GridSpec& spec);
+
+/// The objective a mission plans with (planner.objective, auto resolved).
+inline Objective planningObjective(const MissionConfig& config) {
+  if (config.planner.objective != Objective::Auto) return config.planner.objective;
+  return config.motion.isStatic() ? Objective::Reward : Objective::Pos;
+}
 
 /// Straight-step time cell_size / speed [s].
 inline double straightStepS(const MissionConfig& config, const geometry::GridSpec& spec) {

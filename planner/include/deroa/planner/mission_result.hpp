@@ -23,6 +23,9 @@ struct PlanningMap {
   std::vector<geometry::Polygon> obstacles;  ///< obstacle polygons, grid CRS [m] (may be empty)
   /// Ground elevation [m AMSL] per cell (bundle band "elevation"); empty without a DEM.
   geometry::Raster<float> elevation;
+  /// The bundle's road_buffer band (Eq. 1, 1 on a road), for road motion of targets; empty when
+  /// the bundle has none.
+  geometry::Raster<float> road_buffer;
   /// Line of sight at the mission altitude (terrain occlusion); null = every footprint cell is
   /// seen. Used only when MissionConfig::occlusion is set.
   std::shared_ptr<const LineOfSight> line_of_sight;
@@ -144,9 +147,22 @@ struct Metrics {
   double discovery_probability_working = 0.0;
   double coverage_bound = 0.0;  ///< swath-limited bound on `coverage`
   double coverage_bound_working = 0.0;
-  double discovery_bound = 0.0;          ///< best-cells prior-mass bound on Eq. 9
-  std::vector<PosSample> pos_over_time;  ///< one per minute; the last is Eq. 9 at the end
-  double swath_area_ratio = 0.0;         ///< N·(πab + 2b·v·T)/area_enterable, continuous form
+  double discovery_bound = 0.0;  ///< best-cells prior-mass bound on Eq. 9
+  /// One per minute; the last is Eq. 9 at the end. With moving targets: the cumulative
+  /// detection probability P(t) of the moving target instead, bounded by Σ over frames of
+  /// P_d × the unsearched predicted mass of the frame's best max|footprint| cells.
+  std::vector<PosSample> pos_over_time;
+  bool targets_move = false;  ///< targets.motion is not static
+  /// P(T) = 1 − Π_k (1 − P(frame k detects | no detection before)) over every frame in time
+  /// order, one target located by the normalized prior and moving by targets.motion between
+  /// frames (= Eq. 9 for static targets).
+  double cumulative_detection_probability = 0.0;
+  /// E[min(T_d, T)] = ∫_0^T (1 − P(t)) dt: the expected time to detection, counting a target
+  /// not found by the mission end as found at T [s] (≤ T; T when P(T) = 0).
+  double expected_time_to_detection_s = 0.0;
+  /// Share of the one target's prior mass carried off the map by the motion by T (unsearched).
+  double escaped_mass = 0.0;
+  double swath_area_ratio = 0.0;  ///< N·(πab + 2b·v·T)/area_enterable, continuous form
   /// Reach bound on `coverage`: the share of enterable cells within (path flown + footprint
   /// reach) of some UAV's start — what the fleet could see at all from where it took off. Far
   /// below the swath bound when a short mission starts from one base.

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -46,6 +47,8 @@ struct MissionSetup {
   geometry::Raster<std::int32_t> earlier_looks;
   double duration_s = 0.0;   ///< mission time T [s]
   FootprintShape footprint;  ///< the sensor footprint on this map (footprintShape(config, map))
+  /// How targets move on this map (targets.motion); static when not given.
+  std::shared_ptr<const TargetMotion> motion;
 };
 
 /// Checks `config` (validateConfig) and the mission against `map` — the map itself (equal

@@ -20,8 +20,9 @@ namespace deroa::planner {
 /// grid indices (row·cols + col) of its footprint cells on the map, in line of sight from it.
 struct PlannedFootprints {
   std::vector<geometry::Cell> poses;
-  std::vector<int> ends;   ///< pose k's cells are cells[k == 0 ? 0 : ends[k − 1], ends[k])
-  std::vector<int> cells;  ///< all poses' cells, pose after pose
+  std::vector<double> times;  ///< mission time of each pose [s]
+  std::vector<int> ends;      ///< pose k's cells are cells[k == 0 ? 0 : ends[k − 1], ends[k])
+  std::vector<int> cells;     ///< all poses' cells, pose after pose
 };
 
 /// The footprints of `poses` on a grid of `spec`: every cell of footprint(pose.heading) on the
@@ -60,6 +61,13 @@ struct RewardParams {
   bool memoize_prefixes = true;
   /// β5, the weight of S5 (the pull of the UAV's share, cooperative planners only; 0 = none).
   double attraction_weight = 0.0;
+  /// The belief predicted ahead (moving targets, or the pos objective; null = the map as it is):
+  /// each step is scored on the frame of its time, and a cell counts once per plan where the
+  /// mass it holds then came from (the drift shift undone).
+  const BeliefForecast* forecast = nullptr;
+  /// planner.objective pos: a step gains the probability of the cells it newly observes (HC is
+  /// Σ p, ΔC unused) and a feasible plan's value is HC / (L·max|leading edge|·peak p) (+ β5·S5).
+  bool detection_objective = false;
 };
 
 /// The share of one UAV in the cooperative allocation: the reward's S5 is read from it.
@@ -148,8 +156,17 @@ class RewardEvaluator {
   const Edge& edge(int heading_before, Turn turn) const {
     return edges_[static_cast<std::size_t>(heading_before * 3 + turn + 1)];
   }
-  void countLeadingEdge(const Edge& edge, geometry::Cell cell, std::uint32_t epoch, bool record,
-                        double& hc, double& dc);
+  /// Step `cell` is scored on: the frame's probabilities and the drift shift since frame 0.
+  struct StepBelief {
+    const float* probability = nullptr;
+    CellShift shift;
+  };
+  StepBelief beliefAt(double t_s) const;
+  /// Where the cell with grid index i at a frame with drift shift s is stamped (the cell its
+  /// mass came from), −1 when that lies off the map.
+  int stampIndex(int i, CellShift s) const;
+  void countLeadingEdge(const Edge& edge, geometry::Cell cell, const StepBelief& belief,
+                        std::uint32_t epoch, bool record, double& hc, double& dc);
   bool stepClear(int step, const TimedPoint& a0, const TimedPoint& a1, double step_m,
                  double travelled, bool& connected);
 
@@ -195,6 +212,7 @@ class RewardEvaluator {
   std::uint32_t call_epoch_ = 0;     ///< stamp of the start/neighbour footprints this call
   std::uint32_t eval_epoch_ = 0;
   double s4_norm_ = 1.0;
+  double detection_scale_ = 0.0;  ///< L·max|leading edge|·peak p (detection objective)
   /// d_2² with a relative 10⁻⁹ of room each way: squared end distances outside decide S2
   /// without a square root (rounding is ~10⁻¹⁶).
   double comm_sq_below_ = 0.0;

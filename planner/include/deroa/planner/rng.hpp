@@ -81,6 +81,7 @@ constexpr std::uint64_t kTargetStream = 1;           ///< simulated target posit
 constexpr std::uint64_t kSensorStream = 2;           ///< simulated sensor reports
 constexpr std::uint64_t kFaultStream = 3;            ///< random failure times
 constexpr std::uint64_t kAllocationStream = 4;       ///< k-means++ seeds of the area allocation
+constexpr std::uint64_t kTargetMotionStream = 5;     ///< simulated targets' moves
 constexpr std::uint64_t kUavStreamBase = 100;        ///< + UAV index: each UAV's optimizer
 constexpr std::uint64_t kFlightStreamBase = 100000;  ///< + UAV index: deroa fly's position noise
 constexpr std::uint64_t kFlightFailureStreamBase = 200000;  ///< + UAV index: its random failure

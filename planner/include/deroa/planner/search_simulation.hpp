@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -43,21 +44,32 @@ class ExpectedSearch final : public ObservationSource {
 /// The Monte-Carlo ground truth of the paper's section 4: `mission.targets` targets drawn from
 /// the prior over the enterable cells (at most one per cell; fewer when fewer cells have
 /// p > 0), and every report drawn with P_d where a target is and P_fa elsewhere. Its random
-/// streams derive from the mission seed (kTargetStream, kSensorStream).
+/// streams derive from the mission seed (kTargetStream, kSensorStream). With a moving `motion`
+/// the targets move by it (kTargetMotionStream), through every time step up to the latest
+/// report time asked so far; a target that leaves the map is never seen again.
 class SimulatedSearch final : public ObservationSource {
  public:
   /// `sensor_seed` replaces the sensor stream's seed (deroa fly: each flight of a loop draws
   /// its own reports from the same targets).
   SimulatedSearch(const PlanningMap& map, const MissionConfig& config,
-                  std::optional<std::uint64_t> sensor_seed = std::nullopt);
+                  std::optional<std::uint64_t> sensor_seed = std::nullopt,
+                  std::shared_ptr<const TargetMotion> motion = nullptr);
   bool report(geometry::Cell cell, int cell_index, int uav_id, double time_s) override;
   SearchOutcome outcome() const override { return outcome_; }
 
  private:
+  /// The targets' cells now, moved to step moved_to_ (−1: left the map).
+  void moveTo(double time_s);
+
   DetectionModel model_;
   Rng sensor_rng_;
   std::vector<int> target_at_;  ///< per cell: index into outcome_.targets + 1, 0 = none
   SearchOutcome outcome_;
+  std::shared_ptr<const TargetMotion> motion_;  ///< null: static targets (target_at_)
+  Rng motion_rng_;
+  std::vector<int> cell_now_;  ///< moving targets: grid index per target, −1 = off the map
+  int moved_to_ = 0;
+  int grid_cols_ = 0;
 };
 
 }  // namespace deroa::planner

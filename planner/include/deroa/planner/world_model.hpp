@@ -2,9 +2,11 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "deroa/geometry/raster.hpp"
+#include "deroa/planner/target_motion.hpp"
 
 namespace deroa::planner {
 
@@ -32,6 +34,23 @@ class WorldModel {
   /// `prior` values must lie in [0, 1]. Obstacle cells are never observed.
   WorldModel(const geometry::Raster<float>& prior, const geometry::Raster<std::uint8_t>& obstacle,
              DetectionModel model);
+
+  /// Targets move by `motion` between looks (null or static: they do not).
+  void setMotion(std::shared_ptr<const TargetMotion> motion);
+  /// The motion, or null when targets are static.
+  const TargetMotion* motion() const { return motion_.get(); }
+  /// Predicts the map through every whole time step up to `t_s` (never backwards: a look
+  /// reported for an earlier time is applied to the map as it is, at most one step late).
+  void advanceTo(double t_s);
+  /// Time steps predicted so far (0 for static targets).
+  int step() const { return step_; }
+  /// Probability mass carried off the map by the motion so far (Σ p, expected targets).
+  double escaped() const { return escaped_; }
+  /// Mass lost to clamping p at 1 where motion crowded more than one expected target into a
+  /// cell (road motion can).
+  double clipped() const { return clipped_; }
+  /// Changes with every look and every prediction step (BeliefForecast's cache key).
+  std::uint64_t version() const { return version_; }
 
   const geometry::GridSpec& spec() const { return spec_; }
   int rows() const { return spec_.rows; }
@@ -80,6 +99,41 @@ class WorldModel {
   std::vector<std::int32_t> looks_;
   std::vector<std::uint8_t> seen_;  ///< 1 = looked at, by this mission or before it
   std::vector<std::uint8_t> blocked_;
+  std::shared_ptr<const TargetMotion> motion_;
+  int step_ = 0;
+  double escaped_ = 0.0;
+  double clipped_ = 0.0;
+  std::uint64_t version_ = 0;
+};
+
+/// The map predicted ahead of its current step, for planners scoring a plan's step k on the
+/// belief at that step's time: frame j is the map after j more prediction steps (frame 0 = the
+/// map now). Without motion every frame is the map itself (no copies).
+class BeliefForecast {
+ public:
+  /// Makes frames 0..frames of `world` (kept when the world has not changed since).
+  void update(const WorldModel& world, int frames);
+  /// Frame j, j clamped to [0, frames()].
+  const float* frame(int j) const;
+  int frames() const { return frames_; }
+  /// The world's step frame 0 is at.
+  int step() const { return step_; }
+  /// The drift shift from frame 0 to frame j (the cell mass at frame j came from, minus this).
+  CellShift shift(int j) const;
+  /// The frame a look at mission time t_s is scored on: its time step ahead of frame 0, clamped
+  /// to [0, frames()] (0 without motion).
+  int frameAt(double t_s) const;
+  /// The largest probability in frames 0..frames() (the detection objective's scale).
+  double peak() const { return peak_; }
+
+ private:
+  const WorldModel* world_ = nullptr;
+  std::uint64_t version_ = 0;
+  int step_ = 0;
+  int frames_ = 0;
+  double peak_ = 0.0;
+  std::vector<std::vector<float>> ahead_;  ///< frames 1..frames_
+  std::vector<CellShift> shifts_;          ///< per frame 0..frames_
 };
 
 }  // namespace deroa::planner
