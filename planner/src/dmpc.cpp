@@ -64,6 +64,7 @@ struct DmpcCoordinator::Impl {
   WorldModel world;
   BeliefForecast forecast;  // moving targets or the pos objective: the map ahead
   int forecast_frames = 0;  // frames a plan's steps may fall in
+  int forecast_reach = 0;   // cells a plan's footprints may reach from its start [Chebyshev]
   std::vector<Uav> uavs;
   Timing timing;
   std::vector<double> cycle_ms;
@@ -286,7 +287,9 @@ struct DmpcCoordinator::Impl {
                     const std::vector<const NeighbourPlan*>& neighbours, bool others_working) {
     const auto t_plan = Clock::now();
     const AllocationView share = shareOf(u);
-    if (reward.evaluator().params().forecast != nullptr) forecast.update(world, forecast_frames);
+    if (reward.evaluator().params().forecast != nullptr) {
+      forecast.update(world, forecast_frames, u.pose.cell, forecast_reach);
+    }
     reward.evaluator().begin(u.pose, neighbours, others_working, share);
     PlanRequest request;
     request.uav_index = u.id - 1;
@@ -390,6 +393,8 @@ struct DmpcCoordinator::Impl {
     params.detection_objective = planningObjective(config) == Objective::Pos;
     if (world.motion() != nullptr || params.detection_objective) {
       params.forecast = &forecast;
+      forecast_reach = config.planner.horizon +
+                       static_cast<int>(std::ceil(tables.maxReach() / spec.cell_size)) + 1;
       if (world.motion() != nullptr) {
         // The longest plan: L diagonal steps.
         const double plan_s =

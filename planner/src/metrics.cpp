@@ -265,6 +265,11 @@ DetectionOverTime detectionOverTime(const MissionResult& result, const PlanningM
     bound_by[minute] = bound;
   }
   area += (1.0 - found) * std::max(0.0, result.duration_s - t_prev);
+  if (motion != nullptr) {
+    for (const int end = motion->stepAt(result.duration_s); step < end;) {
+      out.escaped_mass += motion->predict(u, ++step);
+    }
+  }
   out.final_probability = std::clamp(found, 0.0, 1.0);
   out.expected_time_s = area;
   double last_found = 0.0;

@@ -95,6 +95,16 @@ TargetMotion::TargetMotion(const MotionConfig& config, const geometry::GridSpec&
                        ? *config_.diffusion_speed_mps * *config_.diffusion_speed_mps * step_s_ / 4.0
                        : config_.diffusion_m2_per_s;
   kernel_ = diffusionKernel(2.0 * d * step_s_ / (cell * cell));
+  int drift_cells = 0;
+  for (const DriftSegment& seg : config_.drift) {
+    drift_cells = std::max(
+        drift_cells,
+        static_cast<int>(
+            std::ceil(std::max(std::abs(seg.east_mps), std::abs(seg.north_mps)) * step_s_ / cell)) +
+            1);
+  }
+  reach_per_step_ =
+      static_cast<int>(kernel_.size()) / 2 + drift_cells + (config_.roads ? road_substeps_ + 1 : 0);
 }
 
 int TargetMotion::stepAt(double t_s) const {
@@ -129,116 +139,120 @@ CellShift TargetMotion::driftShift(int k) const {
   return driftShift(k - 1, k);
 }
 
-void TargetMotion::roadSubStep(const std::vector<float>& in, std::vector<float>& out) const {
-  out = in;
-  for (std::size_t i = 0; i < in.size(); ++i) {
-    const std::vector<int>& next = road_next_[i];
-    if (road_[i] == 0 || next.empty() || in[i] == 0.0f) continue;
-    const double moved = in[i] * road_move_;
-    out[i] -= static_cast<float>(moved);
-    const auto each = static_cast<float>(moved / static_cast<double>(next.size()));
-    for (const int j : next) out[static_cast<std::size_t>(j)] += each;
-  }
-}
-
-double TargetMotion::diffuse(std::vector<float>& mass) const {
-  const int rows = spec_.rows;
+void TargetMotion::step(std::vector<double>& local, int k, const CellRect& w) const {
+  const int width = w.width();
+  const int height = w.height();
   const int cols = spec_.cols;
-  const int taps = static_cast<int>(kernel_.size());
-  const int half = taps / 2;
-  double escaped = 0.0;
-  // Separable: along the rows into `across`, then along the columns into `out`. Mass on a road
-  // cell stays where the road step put it.
-  std::vector<double> across(mass.size(), 0.0);
-  std::vector<double> out(mass.size(), 0.0);
-  for (int r = 0; r < rows; ++r) {
-    for (int c = 0; c < cols; ++c) {
-      const std::size_t i = static_cast<std::size_t>(r * cols + c);
-      const double m = mass[i];
-      if (m == 0.0) continue;
-      if (!road_.empty() && road_[i] != 0) {
-        out[i] += m;
-        continue;
+  auto localOf = [&](int grid) {  // −1 outside the window
+    const int r = grid / cols - w.row0;
+    const int c = grid % cols - w.col0;
+    return r >= 0 && r < height && c >= 0 && c < width ? r * width + c : -1;
+  };
+  auto isRoad = [&](int r, int c) {
+    return !road_.empty() && road_[static_cast<std::size_t>((r + w.row0) * cols + c + w.col0)] != 0;
+  };
+  std::vector<double> next(local.size(), 0.0);
+  // 1. Roads: leave, then the sub-steps along the road.
+  auto spread = [&](int r, int c, double moved, const std::vector<int>& to) {
+    local[static_cast<std::size_t>(r * width + c)] -= moved;
+    const double each = moved / static_cast<double>(to.size());
+    for (const int j : to) {
+      const int l = localOf(j);
+      if (l >= 0) next[static_cast<std::size_t>(l)] += each;
+    }
+  };
+  if (!road_.empty()) {
+    for (int sub = 0; sub <= road_substeps_; ++sub) {
+      const bool leaving = sub == 0;
+      if (leaving && !(road_leave_ > 0.0)) continue;
+      std::fill(next.begin(), next.end(), 0.0);
+      for (int r = 0; r < height; ++r) {
+        for (int c = 0; c < width; ++c) {
+          const double m = local[static_cast<std::size_t>(r * width + c)];
+          if (m == 0.0 || !isRoad(r, c)) continue;
+          const auto g = static_cast<std::size_t>((r + w.row0) * cols + c + w.col0);
+          const std::vector<int>& to = leaving ? off_road_next_[g] : road_next_[g];
+          if (!to.empty()) spread(r, c, m * (leaving ? road_leave_ : road_move_), to);
+        }
       }
-      for (int t = 0; t < taps; ++t) {
-        const int cc = c + t - half;
-        const double w = m * kernel_[static_cast<std::size_t>(t)];
-        if (cc < 0 || cc >= cols) {
-          escaped += w;
-        } else {
-          across[static_cast<std::size_t>(r * cols + cc)] += w;
+      for (std::size_t i = 0; i < local.size(); ++i) local[i] += next[i];
+    }
+  }
+  // 2. Diffusion off the roads: separable, along the rows into `next`, then along the columns;
+  // mass on a road cell stays where the road step put it.
+  if (!kernel_.empty()) {
+    const int taps = static_cast<int>(kernel_.size());
+    const int half = taps / 2;
+    std::fill(next.begin(), next.end(), 0.0);
+    for (int r = 0; r < height; ++r) {
+      for (int c = 0; c < width; ++c) {
+        const std::size_t i = static_cast<std::size_t>(r * width + c);
+        const double m = local[i];
+        if (m == 0.0 || isRoad(r, c)) continue;
+        local[i] = 0.0;
+        const int lo = std::max(0, half - c);
+        const int hi = std::min(taps, width - c + half);
+        for (int t = lo; t < hi; ++t) {
+          next[i + static_cast<std::size_t>(t) - static_cast<std::size_t>(half)] +=
+              m * kernel_[static_cast<std::size_t>(t)];
+        }
+      }
+    }
+    // `local` keeps the road cells' own mass; the rest spreads along the columns onto it.
+    for (int r = 0; r < height; ++r) {
+      for (int c = 0; c < width; ++c) {
+        const double m = next[static_cast<std::size_t>(r * width + c)];
+        if (m == 0.0) continue;
+        const int lo = std::max(0, half - r);
+        const int hi = std::min(taps, height - r + half);
+        for (int t = lo; t < hi; ++t) {
+          local[static_cast<std::size_t>((r + t - half) * width + c)] +=
+              m * kernel_[static_cast<std::size_t>(t)];
         }
       }
     }
   }
-  for (int r = 0; r < rows; ++r) {
-    for (int c = 0; c < cols; ++c) {
-      const double m = across[static_cast<std::size_t>(r * cols + c)];
-      if (m == 0.0) continue;
-      for (int t = 0; t < taps; ++t) {
-        const int rr = r + t - half;
-        const double w = m * kernel_[static_cast<std::size_t>(t)];
-        if (rr < 0 || rr >= rows) {
-          escaped += w;
-        } else {
-          out[static_cast<std::size_t>(rr * cols + c)] += w;
-        }
+  // 3. Drift by whole cells.
+  const CellShift d = driftShift(k);
+  if (d.drow != 0 || d.dcol != 0) {
+    std::fill(next.begin(), next.end(), 0.0);
+    for (int r = std::max(0, -d.drow); r < std::min(height, height - d.drow); ++r) {
+      for (int c = std::max(0, -d.dcol); c < std::min(width, width - d.dcol); ++c) {
+        next[static_cast<std::size_t>((r + d.drow) * width + c + d.dcol)] =
+            local[static_cast<std::size_t>(r * width + c)];
       }
     }
+    local.swap(next);
   }
-  for (std::size_t i = 0; i < mass.size(); ++i) mass[i] = static_cast<float>(out[i]);
-  return escaped;
 }
 
-double TargetMotion::shift(std::vector<float>& mass, CellShift s) const {
-  if (s.drow == 0 && s.dcol == 0) return 0.0;
-  const int rows = spec_.rows;
+void TargetMotion::predict(std::vector<float>& mass, int k, const CellRect& w) const {
+  if (static_) return;
   const int cols = spec_.cols;
-  std::vector<float> out(mass.size(), 0.0f);
-  double escaped = 0.0;
-  for (int r = 0; r < rows; ++r) {
-    for (int c = 0; c < cols; ++c) {
-      const float m = mass[static_cast<std::size_t>(r * cols + c)];
-      if (m == 0.0f) continue;
-      const int rr = r + s.drow;
-      const int cc = c + s.dcol;
-      if (rr < 0 || rr >= rows || cc < 0 || cc >= cols) {
-        escaped += m;
-      } else {
-        out[static_cast<std::size_t>(rr * cols + cc)] = m;
-      }
+  std::vector<double> local(static_cast<std::size_t>(w.width()) * w.height());
+  for (int r = 0; r < w.height(); ++r) {
+    for (int c = 0; c < w.width(); ++c) {
+      local[static_cast<std::size_t>(r * w.width() + c)] =
+          mass[static_cast<std::size_t>((r + w.row0) * cols + c + w.col0)];
     }
   }
-  mass.swap(out);
-  return escaped;
+  step(local, k, w);
+  for (int r = 0; r < w.height(); ++r) {
+    for (int c = 0; c < w.width(); ++c) {
+      mass[static_cast<std::size_t>((r + w.row0) * cols + c + w.col0)] =
+          static_cast<float>(std::max(0.0, local[static_cast<std::size_t>(r * w.width() + c)]));
+    }
+  }
 }
 
 double TargetMotion::predict(std::vector<float>& mass, int k) const {
   if (static_) return 0.0;
-  double escaped = 0.0;
-  if (!road_.empty()) {
-    if (road_leave_ > 0.0) {
-      std::vector<float> out = mass;
-      for (std::size_t i = 0; i < mass.size(); ++i) {
-        const std::vector<int>& off = off_road_next_[i];
-        if (road_[i] == 0 || off.empty() || mass[i] == 0.0f) continue;
-        const double left = mass[i] * road_leave_;
-        out[i] -= static_cast<float>(left);
-        const auto each = static_cast<float>(left / static_cast<double>(off.size()));
-        for (const int j : off) out[static_cast<std::size_t>(j)] += each;
-      }
-      mass.swap(out);
-    }
-    std::vector<float> next;
-    for (int s = 0; s < road_substeps_; ++s) {
-      roadSubStep(mass, next);
-      mass.swap(next);
-    }
-  }
-  if (!kernel_.empty()) escaped += diffuse(mass);
-  escaped += shift(mass, driftShift(k));
-  for (float& m : mass) m = std::max(m, 0.0f);  // float rounding of in-place subtractions
-  return escaped;
+  double before = 0.0;
+  for (const float m : mass) before += m;
+  predict(mass, k, CellRect{0, 0, spec_.rows, spec_.cols});
+  double after = 0.0;
+  for (const float m : mass) after += m;
+  return std::max(0.0, before - after);
 }
 
 std::optional<geometry::Cell> TargetMotion::move(geometry::Cell cell, int k, Rng& rng) const {

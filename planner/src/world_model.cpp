@@ -62,28 +62,52 @@ void WorldModel::advanceTo(double t_s) {
   }
 }
 
-void BeliefForecast::update(const WorldModel& world, int frames) {
-  const bool same = world_ == &world && version_ == world.version() && frames <= frames_;
-  if (same) return;
+void BeliefForecast::update(const WorldModel& world, int frames, geometry::Cell center, int reach) {
   world_ = &world;
-  version_ = world.version();
   step_ = world.step();
-  frames_ = world.motion() ? std::max(0, frames) : 0;
+  const TargetMotion* motion = world.motion();
+  frames_ = motion != nullptr ? std::max(0, frames) : 0;
   ahead_.resize(static_cast<std::size_t>(frames_));
   shifts_.assign(static_cast<std::size_t>(frames_) + 1, CellShift{});
-  const float* from = world.probabilityData();
-  const std::size_t n = static_cast<std::size_t>(world.spec().cellCount());
-  peak_ = n > 0 ? *std::max_element(from, from + n) : 0.0;
-  for (int j = 1; j <= frames_; ++j) {
-    std::vector<float>& f = ahead_[static_cast<std::size_t>(j - 1)];
-    f.assign(from, from + n);
-    world.motion()->predict(f, step_ + j);
-    for (float& p : f) {
-      p = std::min(p, 1.0f);
-      peak_ = std::max(peak_, static_cast<double>(p));
+  const geometry::GridSpec& spec = world.spec();
+  const auto n = static_cast<std::size_t>(spec.cellCount());
+  // Frame j is exact within reach + (frames − j)·(reach per step) of the centre.
+  auto around = [&](int radius) {
+    return CellRect{std::max(0, center.row - radius), std::max(0, center.col - radius),
+                    std::min(spec.rows, center.row + radius + 1),
+                    std::min(spec.cols, center.col + radius + 1)};
+  };
+  const CellRect near = around(reach);
+  auto peakOf = [&](const float* f) {
+    double peak = 0.0;
+    for (int r = near.row0; r < near.row1; ++r) {
+      for (int c = near.col0; c < near.col1; ++c) {
+        peak = std::max(peak, static_cast<double>(f[r * spec.cols + c]));
+      }
     }
+    return peak;
+  };
+  peak_ = peakOf(world.probabilityData());
+  const int per_step = motion != nullptr ? motion->reachPerStep() : 0;
+  const float* from = world.probabilityData();
+  for (int j = 1; j <= frames_; ++j) {
+    const CellRect w = around(reach + (frames_ - j + 1) * per_step);
+    std::vector<float>& f = ahead_[static_cast<std::size_t>(j - 1)];
+    f.resize(n);
+    for (int r = w.row0; r < w.row1; ++r) {
+      std::copy(from + r * spec.cols + w.col0, from + r * spec.cols + w.col1,
+                f.begin() + r * spec.cols + w.col0);
+    }
+    motion->predict(f, step_ + j, w);
+    for (int r = w.row0; r < w.row1; ++r) {
+      for (int c = w.col0; c < w.col1; ++c) {
+        float& p = f[static_cast<std::size_t>(r * spec.cols + c)];
+        p = std::min(p, 1.0f);
+      }
+    }
+    peak_ = std::max(peak_, peakOf(f.data()));
     from = f.data();
-    shifts_[static_cast<std::size_t>(j)] = world.motion()->driftShift(step_, step_ + j);
+    shifts_[static_cast<std::size_t>(j)] = motion->driftShift(step_, step_ + j);
   }
 }
 

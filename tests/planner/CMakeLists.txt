@@ -18,6 +18,7 @@ deroa_add_test_suite(deroa_planner_tests
   amsl_footprint_test.cpp
   planner_contract_test.cpp
   statistics_test.cpp
+  target_motion_test.cpp
   timing_test.cpp
   trajectory_test.cpp
 )

@@ -45,6 +45,16 @@ struct CellShift {
   friend bool operator==(CellShift a, CellShift b) { return a.drow == b.drow && a.dcol == b.dcol; }
 };
 
+/// Rows [row0, row1) × columns [col0, col1) of a grid.
+struct CellRect {
+  int row0 = 0;
+  int col0 = 0;
+  int row1 = 0;
+  int col1 = 0;
+  int width() const { return col1 - col0; }
+  int height() const { return row1 - row0; }
+};
+
 /// The Markov transition of a target's position on the grid over one time step dt, and the
 /// same motion for a simulated target. One prediction step applies, in this order:
 ///   1. roads: on road cells, the share leaving the road (1 − (1 − leave_per_km)^(v·dt/1 km))
@@ -79,6 +89,11 @@ class TargetMotion {
   /// One step k (≥ 1) of prediction of `mass` (row-major, spec's size) in place. Returns the
   /// mass that left the map.
   double predict(std::vector<float>& mass, int k) const;
+  /// The same on the cells of `window` only, as if the map ended at its edges: exact on the
+  /// window shrunk by reachPerStep() on every side (what lies beyond is not read or written).
+  void predict(std::vector<float>& mass, int k, const CellRect& window) const;
+  /// The farthest a step moves mass [cells, Chebyshev].
+  int reachPerStep() const { return reach_per_step_; }
   /// A simulated target at `cell` through step k: its cell after, or nullopt when it left the
   /// map.
   std::optional<geometry::Cell> move(geometry::Cell cell, int k, Rng& rng) const;
@@ -87,9 +102,8 @@ class TargetMotion {
   const std::vector<std::uint8_t>& roadCells() const { return road_; }
 
  private:
-  void roadSubStep(const std::vector<float>& in, std::vector<float>& out) const;
-  double diffuse(std::vector<float>& mass) const;
-  double shift(std::vector<float>& mass, CellShift s) const;
+  /// One step on `local`, the window's cells (row-major, window.width() wide).
+  void step(std::vector<double>& local, int k, const CellRect& window) const;
   /// Integrated drift X(t) [m] east, north.
   void driftAt(double t_s, double& east_m, double& north_m) const;
 
@@ -105,6 +119,7 @@ class TargetMotion {
   int road_substeps_ = 0;
   double road_move_ = 0.0;   ///< share moving to road neighbours per sub-step
   double road_leave_ = 0.0;  ///< share leaving the road per step
+  int reach_per_step_ = 0;
 };
 
 }  // namespace deroa::planner

@@ -108,11 +108,13 @@ class WorldModel {
 
 /// The map predicted ahead of its current step, for planners scoring a plan's step k on the
 /// belief at that step's time: frame j is the map after j more prediction steps (frame 0 = the
-/// map now). Without motion every frame is the map itself (no copies).
+/// map now). Without motion every frame is the map itself (no copies). Frames are predicted only
+/// near where a plan can look: they are valid within Chebyshev distance `reach` of `center`
+/// (frame 0 everywhere), and must not be read elsewhere.
 class BeliefForecast {
  public:
-  /// Makes frames 0..frames of `world` (kept when the world has not changed since).
-  void update(const WorldModel& world, int frames);
+  /// Makes frames 0..frames of `world` around `center`.
+  void update(const WorldModel& world, int frames, geometry::Cell center, int reach);
   /// Frame j, j clamped to [0, frames()].
   const float* frame(int j) const;
   int frames() const { return frames_; }
@@ -123,12 +125,12 @@ class BeliefForecast {
   /// The frame a look at mission time t_s is scored on: its time step ahead of frame 0, clamped
   /// to [0, frames()] (0 without motion).
   int frameAt(double t_s) const;
-  /// The largest probability in frames 0..frames() (the detection objective's scale).
+  /// The largest probability within `reach` of `center` in frames 0..frames() (the detection
+  /// objective's scale).
   double peak() const { return peak_; }
 
  private:
   const WorldModel* world_ = nullptr;
-  std::uint64_t version_ = 0;
   int step_ = 0;
   int frames_ = 0;
   double peak_ = 0.0;
