@@ -1,0 +1,20 @@
+# Moving-target benchmark case 7 (tools/moving-target-benchmark.py): a mixture of
+# 3 Gaussian(s) drifting north by one cell every two steps, 1 UAV(s) from cell
+# [36, 7], one cell per step in any direction, a perfect one-cell sensor, 20 steps.
+seed: 7
+fleet:
+  count: 1
+  starts: [[36, 7]]
+  speed_kmh: 36
+  altitude_m: 50
+  max_turn_deg: 180
+  step_time: uniform
+  endurance_h: 1
+sensor: {radius_m: 0, p_d: 1, p_fa: 0, occlusion: false}
+mission:
+  duration_steps: 20
+  separation_m: 0
+  comm_range_m: 100000
+targets:
+  motion:
+    drift: {east_mps: 0, north_mps: 5}
