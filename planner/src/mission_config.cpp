@@ -278,6 +278,22 @@ void readTargets(const YamlSection& targets, MissionConfig& cfg) {
     if (const auto step = motion.number("step_min", kPositive)) m.step_s = *step * 60.0;
     motion.finish();
   }
+  if (targets.has("last_known")) {
+    const YamlSection lk = targets.child("last_known");
+    LastKnownPosition p;
+    if (const auto xy = lk.numbers<2>("xy")) p.xy = Eigen::Vector2d((*xy)[0], (*xy)[1]);
+    if (const auto ll = lk.numbers<2>("lat_lon")) {
+      if (p.xy) lk.failKey("lat_lon", "cannot be given together with 'xy'");
+      if (std::abs((*ll)[0]) > 90.0 || std::abs((*ll)[1]) > 180.0) {
+        lk.failKey("lat_lon", "must be [latitude, longitude] in degrees");
+      }
+      p.lat_lon = Eigen::Vector2d((*ll)[0], (*ll)[1]);
+    }
+    if (!p.xy && !p.lat_lon) lk.fail("needs 'xy' (map metres) or 'lat_lon' (degrees)");
+    lk.read("minutes_before_start", p.before_start_s, kNonNegative, 60.0);
+    lk.finish();
+    cfg.last_known = p;
+  }
   targets.finish();
 }
 

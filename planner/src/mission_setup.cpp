@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "deroa/geometry/crs_transform.hpp"
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/format.hpp"
 #include "deroa/planner/kinematics.hpp"
@@ -326,6 +327,38 @@ std::shared_ptr<const TargetMotion> targetMotion(const MissionConfig& config,
 }
 
 }  // namespace
+
+void applyLastKnown(PlanningMap& map, const MissionConfig& config, const std::string& source) {
+  if (!config.last_known) return;
+  const LastKnownPosition& lk = *config.last_known;
+  const geometry::GridSpec& spec = map.prior.spec();
+  Eigen::Vector2d xy = lk.xy.value_or(Eigen::Vector2d::Zero());
+  const char* key = lk.xy ? "targets.last_known.xy" : "targets.last_known.lat_lon";
+  if (lk.lat_lon) {
+    xy = geometry::fromLonLat({Eigen::Vector2d((*lk.lat_lon)[1], (*lk.lat_lon)[0])}, spec.crs_wkt)
+             .front();
+  }
+  const geometry::Cell cell = geometry::cellAtNoBounds(spec, xy);
+  if (!spec.contains(cell)) {
+    throw InputError(source, std::string("key '") + key + "' (" + geometry::formatNumber(xy.x()) +
+                                 ", " + geometry::formatNumber(xy.y()) +
+                                 " m in the map CRS) lies off the map");
+  }
+  MotionConfig before = config.motion;
+  if (before.drift.size() > 1) before.drift.resize(1);
+  const TargetMotion motion(before, spec, map.road_buffer, straightStepS(config, spec));
+  std::vector<float> mass(static_cast<std::size_t>(spec.cellCount()), 0.0f);
+  mass[static_cast<std::size_t>(cell.row * spec.cols + cell.col)] = 1.0f;
+  const int steps = motion.stepAt(lk.before_start_s);
+  for (int k = 1; k <= steps; ++k) motion.predict(mass, k);
+  geometry::Raster<float> prior(spec, 0.0f);
+  for (int r = 0; r < spec.rows; ++r) {
+    for (int c = 0; c < spec.cols; ++c) {
+      if (map.obstacle(r, c) == 0) prior(r, c) = mass[static_cast<std::size_t>(r * spec.cols + c)];
+    }
+  }
+  map.prior = prior;
+}
 
 MissionSetup setUpMission(const MissionConfig& config, const PlanningMap& map,
                           const std::string& source, int parallel_runs) {

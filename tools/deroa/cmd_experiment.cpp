@@ -282,6 +282,7 @@ int experiment(const Dispatch& d, const ExperimentOptions& o) {
                                              {o.map, o.config, cfg.mission_path});
   const mapbuild::MapBundle bundle = mapbuild::readBundle(o.map);
   planner::PlanningMap map = planningMap(bundle);
+  planner::applyLastKnown(map, cfg.mission, cfg.mission_path.string());
   // Terrain occlusion as in deroa plan: every run shares the base mission's altitude.
   attachTerrain(map, bundle, o.map, cfg.mission);
   std::vector<planner::RunSpec> runs = planner::experimentRuns(cfg);

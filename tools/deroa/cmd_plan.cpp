@@ -59,6 +59,7 @@ int plan(const Dispatch& d, const PlanOptions& o) {
   if (o.seed) config.seed = *o.seed;
   if (!o.planner.empty()) config.planner.kind = o.planner;
   if (o.simulate) config.simulate = true;
+  planner::applyLastKnown(map, config, o.mission);
   const auto terrain = attachTerrain(map, bundle, o.map, config);  // terrain occlusion
   const planner::MissionSetup setup = planner::setUpMission(config, map, o.mission);
   if (!setup.start_note.empty()) {

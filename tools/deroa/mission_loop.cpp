@@ -47,6 +47,7 @@ LoadedMission loadMission(const std::string& dir, const std::string& map_overrid
   }
   const mapbuild::MapBundle bundle = mapbuild::readBundle(m.bundle_path);
   m.map = planningMap(bundle);
+  planner::applyLastKnown(m.map, m.config, dir + "/mission.yaml");
   if (m.map.prior.spec() != m.plan.spec) {
     throw InputError(m.bundle_path, "its grid is not the grid of the mission in " + dir +
                                         " (another map bundle?)");

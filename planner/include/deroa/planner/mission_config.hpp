@@ -74,6 +74,13 @@ struct PlanningLimits {
   double max_memory_gb = 4.0;
 };
 
+/// targets.last_known: where and how long before the mission start the target was last seen.
+struct LastKnownPosition {
+  std::optional<Eigen::Vector2d> xy;       ///< [m, map CRS]
+  std::optional<Eigen::Vector2d> lat_lon;  ///< [deg, WGS 84]
+  double before_start_s = 0.0;             ///< time from the sighting to t = 0 [s]
+};
+
 /// Everything in mission.yaml, in SI units. Defaults follow the paper (section 4.1.2).
 /// The YAML schema and its units are listed in planner/README.md.
 struct MissionConfig {
@@ -124,6 +131,9 @@ struct MissionConfig {
   double high_probability_threshold = 0.6;  ///< τ: "high-probability" cells have p > τ
   /// targets.motion: how targets move between looks (static by default).
   MotionConfig motion;
+  /// targets.last_known: the belief at t = 0 is this sighting moved by `motion` since
+  /// (applyLastKnown), instead of the map's prior.
+  std::optional<LastKnownPosition> last_known;
   PlannerSettings planner;
   // --- faults ---
   FaultMode fault_mode = FaultMode::None;

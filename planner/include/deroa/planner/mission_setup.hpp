@@ -51,6 +51,13 @@ struct MissionSetup {
   std::shared_ptr<const TargetMotion> motion;
 };
 
+/// targets.last_known: replaces map.prior by the belief at t = 0 of one target seen at the
+/// position `before_start` earlier and moving by targets.motion since (the first drift row's
+/// velocity before the mission): a point mass at its cell, predicted through those time steps,
+/// 0 in obstacle cells. Leaves the map as it is without last_known.
+/// @throws InputError naming `source` and the key when the position is off the map.
+void applyLastKnown(PlanningMap& map, const MissionConfig& config, const std::string& source);
+
 /// Checks `config` (validateConfig) and the mission against `map` — the map itself (equal
 /// specs, p ∈ [0,1] without NaN, an enterable cell), start cells on the map, not in
 /// obstacles, at least d_1 apart and with a feasible first step, the base position on the
