@@ -4,11 +4,13 @@
 //   deroa_planner_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // Map: samples/synth-zhengzhou built in memory (118 × 121 cells of 1 km, no terrain model, as
 // `deroa experiment` plans); mission: samples/synth-zhengzhou/mission.yaml (10 UAVs, 150 min).
+#include <array>
 #include <string>
 #include <vector>
 
 #include <benchmark/benchmark.h>
 
+#include "deroa/geometry/geotiff.hpp"
 #include "deroa/mapbuild/config.hpp"
 #include "deroa/mapbuild/map_builder.hpp"
 #include "deroa/planner/de_optimizer.hpp"
@@ -253,6 +255,48 @@ BENCHMARK(BM_Mission)
     ->DenseRange(0, static_cast<int>(plannerRegistry().size()) - 1)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// Moving targets on the paper-sized mission: 0 = static targets (the baseline), 1 = diffusion at
+// 1 m/s planned with the paper's reward (what prediction and forecasts cost), 2 = the same with
+// the default objective for moving targets (pos), 3 = a drift of 2 m/s east, 1 m/s north (pos).
+void BM_MovingTargetMission(benchmark::State& state) {
+  const PlanningMap& map = paperMap();
+  MissionConfig config = paperMission();
+  const auto kind = state.range(0);
+  if (kind == 1 || kind == 2) config.motion.diffusion_speed_mps = 1.0;
+  if (kind == 3) config.motion.drift = {{0.0, 2.0, 1.0}};
+  if (kind <= 1) config.planner.objective = Objective::Reward;
+  state.SetLabel(std::array<const char*, 4>{"static", "diffusion, reward", "diffusion, pos",
+                                            "drift, pos"}[static_cast<std::size_t>(kind)]);
+  MissionResult result;
+  for (auto _ : state) {
+    result = planMission(map, config);
+    benchmark::ClobberMemory();
+  }
+  state.counters["P_T"] = result.metrics.cumulative_detection_probability;
+  state.counters["coverage"] = result.metrics.coverage;
+}
+BENCHMARK(BM_MovingTargetMission)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// One whole plan of a 40 × 40, 20-step case of the moving-target benchmark
+// (samples/moving-targets/case-01-5uav: 5 UAVs, drift, the default planner).
+void BM_MovingTargetBenchmarkCase(benchmark::State& state) {
+  const std::string dir = std::string(DEROA_SAMPLES) + "/moving-targets/case-01-" +
+                          std::to_string(state.range(0)) + "uav";
+  const deroa::geometry::LayeredGrid belief = deroa::geometry::readGeoTiff(dir + "/belief.tif");
+  PlanningMap map;
+  map.prior = belief.at(belief.names().front());
+  map.obstacle = deroa::geometry::Raster<std::uint8_t>(belief.spec(), 0);
+  const MissionConfig config = loadMissionConfig(dir + "/mission.yaml");
+  const MissionSetup setup = setUpMission(config, map, dir);
+  MissionResult result;
+  for (auto _ : state) {
+    result = planMission(setup);
+    benchmark::ClobberMemory();
+  }
+  state.counters["P_T"] = result.metrics.cumulative_detection_probability;
+}
+BENCHMARK(BM_MovingTargetBenchmarkCase)->Arg(1)->Arg(5)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
