@@ -6,7 +6,7 @@
 namespace deroa::planner {
 
 DeroaPlanner::DeroaPlanner(const PlannerSetup& setup)
-    : de_(setup.config->planner.horizon, setup.config->planner.de),
+    : de_(setup.config->planner.horizon, setup.config->planner.de, setup.config->turns),
       seeds_(2, std::vector<Turn>(static_cast<std::size_t>(setup.config->planner.horizon), 0)) {}
 
 nlohmann::json DeroaPlanner::budget(const MissionConfig& c) {

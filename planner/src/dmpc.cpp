@@ -60,6 +60,7 @@ struct DmpcCoordinator::Impl {
   const MissionConfig& config;
   ObservationSource& observations;
   geometry::GridSpec spec;
+  StepTiming step_timing;
   FootprintTables tables;
   WorldModel world;
   std::vector<Uav> uavs;
@@ -76,7 +77,12 @@ struct DmpcCoordinator::Impl {
   std::vector<double> miss_power;           // (1 − P_d)^n by n, grown on demand
 
   Impl(const MissionSetup& s, ObservationSource& o)
-      : setup(s), map(*s.map), config(s.config), observations(o), spec(s.map->prior.spec()) {}
+      : setup(s),
+        map(*s.map),
+        config(s.config),
+        observations(o),
+        spec(s.map->prior.spec()),
+        step_timing(stepTiming(config, spec)) {}
 
   TrackPoint trackPoint(const Pose& p) const {
     return {p.cell, p.heading, p.time_s, geometry::cellCenter(spec, p.cell)};
@@ -86,7 +92,7 @@ struct DmpcCoordinator::Impl {
 
   /// Sensor tables, line of sight, the shared map and the fleet at its start cells.
   void setUp() {
-    tables = FootprintTables(setup.footprint, spec.cell_size);
+    tables = FootprintTables(setup.footprint, spec.cell_size, config.turns);
     if (config.occlusion && map.line_of_sight) {
       const int reach = static_cast<int>(std::ceil(tables.maxReach() / spec.cell_size)) + 1;
       visibility = std::make_unique<VisibilityCache>(map.line_of_sight, spec, reach);
@@ -179,7 +185,7 @@ struct DmpcCoordinator::Impl {
     std::vector<Pose> out;
     Pose p = start;
     for (const Turn t : plan) {
-      const Pose next = stepPose(p, t, spec.cell_size, config.speed_mps);
+      const Pose next = stepPose(p, t, step_timing);
       if (next.time_s > setup.duration_s || !world.enterable(next.cell)) {
         break;
       }
@@ -310,7 +316,7 @@ struct DmpcCoordinator::Impl {
     int executed = 0;
     bool ended = false;
     auto tryStep = [&](Turn turn) {
-      const Pose next = stepPose(u.pose, turn, spec.cell_size, config.speed_mps);
+      const Pose next = stepPose(u.pose, turn, step_timing);
       if (next.time_s > setup.duration_s) {
         ended = true;
         return false;
@@ -335,7 +341,7 @@ struct DmpcCoordinator::Impl {
       ++executed;
     }
     if (executed == 0 && !ended) {
-      for (const Turn turn : {0, -1, 1}) {
+      for (const Turn turn : config.turns) {
         if (tryStep(turn)) {
           chosen.assign(static_cast<std::size_t>(L), 0);
           chosen[0] = turn;

@@ -94,6 +94,12 @@ struct TableSpec {
   std::string bound_title;
 };
 
+/// What one turn may be: "±45°", or "up to ±90°" for vehicles that turn more.
+std::string turnSizes(const TurnSet& turns) {
+  const std::string deg = std::to_string(turns.maxTurnDeg()) + "°";
+  return turns.maxTurn() == 1 ? "±" + deg : "up to ±" + deg;
+}
+
 /// How many bases the runs of RunSpec::bases `b` take off from: b, or for 1 the mission's own.
 int basesFlown(const MissionConfig& m, int b) {
   if (b > 1) return b;
@@ -247,8 +253,8 @@ std::string experimentMarkdown(const ExperimentConfig& c, const std::vector<RunR
     << m.planner.de.generations << " + 1) fitness calls per UAV per cycle; PSO swarm "
     << m.planner.de.population << " × (iterations " << m.planner.de.generations
     << " + 1): the same fitness calls (each optimizer's plan cache answers "
-    << "repeats, so runs.csv's reward_evaluations differ). GS scores 3 one-step turns; the "
-    << "lawnmower makes none.\n\n"
+    << "repeats, so runs.csv's reward_evaluations differ). GS scores " << m.turns.size()
+    << " one-step turns; the lawnmower makes none.\n\n"
     << "Cells: ours as mean ± (sample variance, n − 1); p = two-sided Welch t-test of DEROA vs "
        "that planner, **bold** when p < 0.05 (α = 0.05). Limits: the most any run of the row "
        "could reach with the tracks it flew — swath limit = (first footprint + one leading "
@@ -301,7 +307,8 @@ std::string experimentMarkdown(const ExperimentConfig& c, const std::vector<RunR
               .withLimit(cov_bound, kSwath));
       tables.emplace_back("High-probability coverage (prior p > 0.6)", hp);
       tables.emplace_back("Non-faulty UAV task coverage", covw);
-      tables.emplace_back("Turns (±45°) before simplification, fleet", turns, false, false);
+      tables.emplace_back("Turns (" + turnSizes(m.turns) + ") before simplification, fleet", turns,
+                          false, false);
       tables.emplace_back("Turns after path simplification, fleet", turns_after, false, false);
       break;
   }

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include <algorithm>
+#include <string>
 
 #include "deroa/planner/greedy_planner.hpp"
 
@@ -14,13 +15,14 @@ RewardParams oneStep(RewardParams p) {
 
 GreedyPlanner::GreedyPlanner(const PlannerSetup& setup)
     : horizon_(setup.config->planner.horizon),
-      cell_size_m_(setup.world->spec().cell_size),
-      speed_mps_(setup.config->speed_mps),
+      turns_(setup.config->turns),
+      timing_(stepTiming(*setup.config, setup.world->spec())),
       one_step_(*setup.world, *setup.tables, oneStep(setup.reward)) {}
 
-nlohmann::json GreedyPlanner::budget(const MissionConfig& /*config*/) {
-  return {{"fitness_calls_per_cycle", 3},
-          {"note", "GS: the 3 turns scored with the 1-step reward"}};
+nlohmann::json GreedyPlanner::budget(const MissionConfig& config) {
+  const int turns = config.turns.size();
+  return {{"fitness_calls_per_cycle", turns},
+          {"note", "GS: the " + std::to_string(turns) + " turns scored with the 1-step reward"}};
 }
 
 PlanChoice GreedyPlanner::plan(const PlanRequest& request, Rng& /*rng*/) {
@@ -32,12 +34,12 @@ PlanChoice GreedyPlanner::plan(const PlanRequest& request, Rng& /*rng*/) {
   // step is one (ties prefer straight, then left).
   double best = -1e300;
   bool best_opens = false;
-  for (const Turn t : {0, -1, 1}) {
+  for (const Turn t : turns_) {
     const double v = one_step_.value(&t);
     ++out.evaluations;
-    const Pose next = stepPose(request.pose, t, cell_size_m_, speed_mps_);
-    const bool opens = one_step_.stepFeasible(next, 0) || one_step_.stepFeasible(next, -1) ||
-                       one_step_.stepFeasible(next, 1);
+    const Pose next = stepPose(request.pose, t, timing_);
+    const bool opens = std::any_of(turns_.begin(), turns_.end(),
+                                   [&](Turn t2) { return one_step_.stepFeasible(next, t2); });
     if ((opens && !best_opens) || (opens == best_opens && v > best)) {
       best = v;
       best_opens = opens;

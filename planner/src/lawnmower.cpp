@@ -248,7 +248,7 @@ PlanChoice LawnmowerPlanner::plan(const PlanRequest& request, Rng& /*rng*/) {
   }
   RewardEvaluator& ev = request.reward->evaluator();
   const geometry::GridSpec& spec = setup_.map->prior.spec();
-  const double speed = setup_.config->speed_mps;
+  const StepTiming timing = stepTiming(*setup_.config, spec);
   Guide g = u.guide;  // look-ahead copy: only executed steps advance the real guide
   Pose pose = request.pose;
   for (int k = 0; k < horizon_; ++k) {
@@ -260,7 +260,7 @@ PlanChoice LawnmowerPlanner::plan(const PlanRequest& request, Rng& /*rng*/) {
       if (!ev.stepFeasible(pose, t)) {
         continue;
       }
-      const Pose next = stepPose(pose, t, spec.cell_size, speed);
+      const Pose next = stepPose(pose, t, timing);
       const long long dr = next.cell.row - goal.row;
       const long long dc = next.cell.col - goal.col;
       long long score = dr * dr + dc * dc;  // squared distance [cells²]
@@ -288,7 +288,7 @@ PlanChoice LawnmowerPlanner::plan(const PlanRequest& request, Rng& /*rng*/) {
       }
     }
     out.turns[static_cast<std::size_t>(k)] = best;
-    pose = stepPose(pose, best, spec.cell_size, speed);
+    pose = stepPose(pose, best, timing);
     advance(u, g, pose);
   }
   return out;

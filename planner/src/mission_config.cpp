@@ -94,6 +94,23 @@ void readFleet(const YamlSection& fleet, MissionConfig& cfg) {
     cfg.start_heading = static_cast<int>(std::lround(steps)) % kHeadingCount;
   }
   fleet.read("speed_kmh", cfg.speed_mps, kPositive, 1.0 / 3.6);
+  if (const auto deg = fleet.number("max_turn_deg")) {
+    if (*deg != 45.0 && *deg != 90.0 && *deg != 135.0 && *deg != 180.0) {
+      fleet.failKey("max_turn_deg",
+                    "must be 45, 90, 135 or 180 (the largest heading change of one step), found " +
+                        formatNumber(*deg));
+    }
+    cfg.turns = TurnSet(static_cast<int>(*deg / 45.0));
+  }
+  if (const auto rule = fleet.text("step_time")) {
+    if (*rule != "distance" && *rule != "uniform") {
+      fleet.failKey("step_time",
+                    "must be distance (a diagonal step takes sqrt(2) longer) or uniform (every "
+                    "step takes cell_size / speed), found '" +
+                        *rule + "'");
+    }
+    cfg.step_time = *rule == "uniform" ? StepTime::Uniform : StepTime::Distance;
+  }
   fleet.read("altitude_m", cfg.altitude_m, kPositive);
   if (const auto ref = fleet.text("altitude_reference")) {
     if (*ref != "agl" && *ref != "amsl") {

@@ -46,11 +46,12 @@ int clearRun(const PlanningMap& map, geometry::Cell c, int heading, int max_step
   return n;
 }
 
-/// "" when a first step (turn −1, 0 or +1 into a free on-map cell) exists from `c`, else why
-/// not: each of the three cells and what is wrong with it.
-std::string firstStepProblem(const PlanningMap& map, geometry::Cell c, int heading) {
+/// "" when a first step (a turn of `turns` into a free on-map cell) exists from `c`, else why
+/// not: each cell a first step reaches and what is wrong with it.
+std::string firstStepProblem(const PlanningMap& map, geometry::Cell c, int heading,
+                             const TurnSet& turns) {
   std::string why;
-  for (const Turn t : {-1, 0, 1}) {
+  for (Turn t = turns.lowest(); t <= turns.highest(); ++t) {
     const geometry::Cell n = stepCell(c, turnedHeading(heading, t));
     if (freeCell(map, n)) {
       return "";
@@ -59,6 +60,16 @@ std::string firstStepProblem(const PlanningMap& map, geometry::Cell c, int headi
            (map.prior.spec().contains(n) ? " is an obstacle" : " is off the map");
   }
   return why;
+}
+
+/// "-45, 0 or +45": the heading changes of `turns` [deg], for messages.
+std::string turnAnglesText(const TurnSet& turns) {
+  std::string text;
+  for (Turn t = turns.lowest(); t <= turns.highest(); ++t) {
+    if (t > turns.lowest()) text += t == turns.highest() ? " or " : ", ";
+    text += (t > 0 ? "+" : "") + std::to_string(45 * t);
+  }
+  return text;
 }
 
 /// The key a base came from, for messages.
@@ -140,12 +151,12 @@ void checkAgainstMap(const MissionConfig& config, const PlanningMap& map,
     if (map.obstacle(c) != 0) {
       throw InputError(source, "key '" + key + "' = " + cellText(c) + " is inside an obstacle");
     }
-    const std::string stuck = firstStepProblem(map, c, config.start_heading);
+    const std::string stuck = firstStepProblem(map, c, config.start_heading, config.turns);
     if (!stuck.empty()) {
       throw InputError(source, "key '" + key + "' = " + cellText(c) +
                                    " has no feasible first step with 'fleet.start_heading_deg' = " +
                                    std::to_string(45 * config.start_heading) + " (a step turns " +
-                                   "-45, 0 or +45 deg): " + stuck +
+                                   turnAnglesText(config.turns) + " deg): " + stuck +
                                    "; choose another cell or heading");
     }
     for (std::size_t j = 0; j < i; ++j) {
@@ -230,12 +241,15 @@ std::vector<geometry::Cell> startCells(const MissionConfig& config, const Planni
   for (int i = 0; i < config.uav_count; ++i) {
     const std::size_t b = static_cast<std::size_t>(i) % bases.size();
     bool placed = false;
-    for (; next[b] < by_base[b].size() && !placed; ++next[b]) {
+    for (; next[b] < by_base[b].size(); ++next[b]) {
       const Eigen::Vector2d p = geometry::cellCenter(spec, by_base[b][next[b]].cell);
       placed = std::all_of(chosen.begin(), chosen.end(), [&](geometry::Cell c) {
         return (geometry::cellCenter(spec, c) - p).norm() >= config.separation_m;
       });
-      if (placed) chosen.push_back(by_base[b][next[b]].cell);
+      if (placed) {
+        chosen.push_back(by_base[b][next[b]].cell);
+        break;  // the cell stays next: with d_1 = 0 the base's next UAV starts there too
+      }
     }
     if (!placed) {
       throw InputError(source, "key '" + baseKey(config, b) + "': cannot place " +

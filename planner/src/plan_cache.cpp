@@ -5,10 +5,10 @@
 
 namespace deroa::planner {
 
-PlanCache::PlanCache(int horizon) : horizon_(horizon) {
+PlanCache::PlanCache(int horizon, TurnSet turns) : horizon_(horizon), turns_(turns) {
   std::int64_t space = 1;
   for (int i = 0; i < horizon_ && space <= (1 << 20); ++i) {
-    space *= 3;
+    space *= turns_.size();
   }
   if (space <= (1 << 20)) {
     stamp_.assign(static_cast<std::size_t>(space), 0U);
@@ -27,7 +27,7 @@ void PlanCache::nextCall() {
 std::size_t PlanCache::code(const Turn* plan) const {
   std::size_t code = 0;
   for (int j = 0; j < horizon_; ++j) {
-    code = code * 3 + static_cast<std::size_t>(plan[j] + 1);
+    code = code * static_cast<std::size_t>(turns_.size()) + turns_.digit(plan[j]);
   }
   return code;
 }

@@ -70,6 +70,9 @@ nlohmann::json scenarioJson(const MissionResult& r, bool always_name_planner) {
   s["uav_count"] = c.uav_count;
   s["duration_s"] = round3(r.duration_s);
   s["speed_mps"] = c.speed_mps;
+  // Only when not the default: files of default missions stay as they were.
+  if (c.turns.maxTurn() != 1) s["max_turn_deg"] = c.turns.maxTurnDeg();
+  if (c.step_time == StepTime::Uniform) s["step_time"] = "uniform";
   s["altitude_m"] = c.altitude_m;
   s["altitude_reference"] = c.altitude_reference == AltitudeReference::Amsl ? "amsl" : "agl";
   s["terrain_following_m"] = terrainFollowingM(c);

@@ -7,21 +7,24 @@
 namespace deroa::planner {
 
 namespace {
-constexpr double kPositionBound = 1.5;  // x ∈ [−1.5, 1.5]: each turn owns a width-1 interval
 constexpr double kVelocityBound = 1.0;
-
-Turn decode(double x) {
-  const int r = static_cast<int>(x + (x >= 0.0 ? 0.5 : -0.5));
-  return std::clamp(r, -1, 1);
-}
 }  // namespace
+
+Turn PsoPlanner::decode(double x) const {
+  const int r = static_cast<int>(x + (x >= 0.0 ? 0.5 : -0.5));
+  return turns_.clamp(r);
+}
 
 PsoPlanner::PsoPlanner(const PlannerSetup& setup)
     : horizon_(setup.config->planner.horizon),
       particles_(std::max(1, setup.config->planner.de.population)),
       iterations_(setup.config->planner.de.generations),
       params_(setup.config->planner.pso),
-      cache_(setup.config->planner.horizon) {
+      turns_(setup.config->turns),
+      // x ∈ [lowest − 0.5, highest + 0.5]: each turn owns a width-1 interval.
+      x_low_(turns_.lowest() - 0.5),
+      x_high_(turns_.highest() + 0.5),
+      cache_(setup.config->planner.horizon, turns_) {
   const std::size_t n = static_cast<std::size_t>(particles_) * horizon_;
   x_.assign(n, 0.0);
   v_.assign(n, 0.0);
@@ -67,6 +70,8 @@ PlanChoice PsoPlanner::plan(const PlanRequest& request, Rng& rng) {
     cache_.store(code, v);
     return v;
   };
+  const double x_centre = 0.5 * (x_low_ + x_high_);
+  const double x_half = 0.5 * (x_high_ - x_low_);
   int gbest = 0;
   for (int i = 0; i < P; ++i) {
     double* x = &x_[static_cast<std::size_t>(i) * L];
@@ -76,10 +81,10 @@ PlanChoice PsoPlanner::plan(const PlanRequest& request, Rng& rng) {
         x[j] = 0.0;  // keep straight
         v[j] = 0.0;
       } else if (i == 1) {
-        x[j] = std::clamp((*request.previous)[static_cast<std::size_t>(j)], -1, 1);
+        x[j] = turns_.clamp((*request.previous)[static_cast<std::size_t>(j)]);
         v[j] = 0.0;
       } else {
-        x[j] = (2.0 * uniform01(rng) - 1.0) * kPositionBound;
+        x[j] = x_centre + (2.0 * uniform01(rng) - 1.0) * x_half;
         v[j] = (2.0 * uniform01(rng) - 1.0) * kVelocityBound;
       }
     }
@@ -103,7 +108,7 @@ PlanChoice PsoPlanner::plan(const PlanRequest& request, Rng& rng) {
         const double r2 = uniform01(rng);
         v[j] = std::clamp(w * v[j] + c1 * r1 * (pb[j] - x[j]) + c2 * r2 * (gb[j] - x[j]),
                           -kVelocityBound, kVelocityBound);
-        x[j] = std::clamp(x[j] + v[j], -kPositionBound, kPositionBound);
+        x[j] = std::clamp(x[j] + v[j], x_low_, x_high_);
       }
       const double f = eval(x);
       if (f >= pbest_f_[i]) {

@@ -19,6 +19,7 @@ RewardParams rewardParams(const MissionConfig& config, double end_time_s,
   rp.comm_range_m = config.comm_range_m;
   rp.threshold = config.high_probability_threshold;
   rp.speed_mps = config.speed_mps;
+  rp.step_time = config.step_time;
   rp.end_time_s = end_time_s;
   rp.horizon = config.planner.horizon;
   rp.inside = config.planner.weights_inside;
@@ -34,7 +35,10 @@ TimedPoint pointOf(const geometry::GridSpec& spec, const Pose& pose) {
   return {pose.time_s, xy.x(), xy.y()};
 }
 
-constexpr int kMaxMemoDepth = 7;
+/// The prefix memo keeps at most this many prefixes of its deepest level: 3^7, i.e. prefixes
+/// of up to 7 turns for ±45°, 4 for ±90°, 3 for ±135° and 180°.
+constexpr int kMaxMemoLevel = 2187;
+constexpr int kMaxMemoDepth = 7;  // of three turns, the fewest a TurnSet has
 
 /// Distance checks skipped on a bound [m] keep this much room above d_1: far beyond the
 /// rounding of coordinates in metres, so a skipped exact check could not have found d < d_1.
@@ -91,7 +95,10 @@ PlannedFootprints plannedFootprints(const std::vector<Pose>& poses, const Footpr
 
 RewardEvaluator::RewardEvaluator(const WorldModel& world, const FootprintTables& tables,
                                  RewardParams params)
-    : world_(world), tables_(tables), params_(params) {
+    : world_(world),
+      tables_(tables),
+      params_(params),
+      timing_{world.spec().cell_size, params.speed_mps, params.step_time} {
   seen_.assign(static_cast<std::size_t>(world_.spec().cellCount()), 0U);
   s4_norm_ = 2.0 * params_.horizon * std::max(1, tables_.maxLeadingEdge());
   const double comm_sq = params_.comm_range_m * params_.comm_range_m;
@@ -105,8 +112,8 @@ RewardEvaluator::RewardEvaluator(const WorldModel& world, const FootprintTables&
   }
   stamp_reach_ = params_.horizon + 2 * footprint_reach;
   for (int h = 0; h < kHeadingCount; ++h) {
-    for (Turn turn = -1; turn <= 1; ++turn) {
-      Edge& e = edges_[static_cast<std::size_t>(h * 3 + turn + 1)];
+    for (const Turn turn : tables_.turns()) {
+      Edge& e = edges_[static_cast<std::size_t>(h * kHeadingCount + turnedHeading(h, turn))];
       for (const Offset o : tables_.leadingEdge(h, turn)) {
         const int memo =
             params_.visibility != nullptr ? params_.visibility->memoIndex(o.drow, o.dcol) : -1;
@@ -116,13 +123,19 @@ RewardEvaluator::RewardEvaluator(const WorldModel& world, const FootprintTables&
     }
   }
   // Prefixes of up to L − 1 turns (the full plan is the optimizers' own cache), at most
-  // 3^7 = 2187 nodes on the deepest level.
-  memo_depth_ = params_.memoize_prefixes ? std::clamp(params_.horizon - 1, 0, kMaxMemoDepth) : 0;
+  // kMaxMemoLevel nodes on the deepest level.
+  const int base = tables_.turns().size();
+  memo_depth_ = 0;
+  for (int level = base;
+       params_.memoize_prefixes && memo_depth_ < params_.horizon - 1 && level <= kMaxMemoLevel;
+       level *= base) {
+    ++memo_depth_;
+  }
   memo_offset_.assign(static_cast<std::size_t>(memo_depth_) + 1, 0);
   int nodes = 0;
   int level = 1;
   for (int k = 1; k <= memo_depth_; ++k) {
-    level *= 3;
+    level *= base;
     memo_offset_[static_cast<std::size_t>(k)] = nodes;
     nodes += level;
   }
@@ -343,7 +356,7 @@ bool RewardEvaluator::stepClear(int step, const TimedPoint& a0, const TimedPoint
 
 bool RewardEvaluator::stepFeasible(const Pose& pose, Turn turn) {
   const geometry::GridSpec& spec = world_.spec();
-  const Pose next = stepPose(pose, turn, spec.cell_size, params_.speed_mps);
+  const Pose next = stepPose(pose, turn, timing_);
   if (!world_.enterable(next.cell)) {
     return false;
   }
@@ -441,10 +454,12 @@ RewardBreakdown RewardEvaluator::evaluate(const Turn* plan) {
   std::array<std::size_t, kMaxMemoDepth + 1> node{};
   int k0 = 0;
   {
+    const TurnSet& turns = tables_.turns();
+    const auto base = static_cast<std::size_t>(turns.size());
     std::size_t code = 0;
     bool chain = true;
     for (int k = 1; k <= memo_depth_; ++k) {
-      code = code * 3 + static_cast<std::size_t>(plan[k - 1] + 1);
+      code = code * base + turns.digit(plan[k - 1]);
       node[static_cast<std::size_t>(k)] =
           static_cast<std::size_t>(memo_offset_[static_cast<std::size_t>(k)]) + code;
       chain = chain && memo_[node[static_cast<std::size_t>(k)]].stamp == pre;
@@ -476,7 +491,7 @@ RewardBreakdown RewardEvaluator::evaluate(const Turn* plan) {
   for (int k = k0; k < horizon; ++k) {
     const Turn turn = plan[k];
     const int cells_begin = static_cast<int>(memo_cells_.size());
-    const Pose next = stepPose(pose, turn, spec.cell_size, params_.speed_mps);
+    const Pose next = stepPose(pose, turn, timing_);
     if (next.time_s > params_.end_time_s) {
       break;  // the mission ends before this step: the rest of the plan is never flown
     }
@@ -495,10 +510,8 @@ RewardBreakdown RewardEvaluator::evaluate(const Turn* plan) {
     if (connected) {
       ++connected_steps;
     }
-    if (turn != 0) {
-      ++out.turns;
-    }
-    countLeadingEdge(edge(pose.heading, turn), next.cell, epoch, k < memo_depth_, hc, dc);
+    out.turns += std::abs(turn);
+    countLeadingEdge(edge(pose.heading, next.heading), next.cell, epoch, k < memo_depth_, hc, dc);
     ++out.steps;
     pose = next;
     prev = cur;
@@ -519,7 +532,7 @@ RewardBreakdown RewardEvaluator::evaluate(const Turn* plan) {
   out.feasible_steps = out.steps;
   out.hc = hc;
   out.dc = dc;
-  out.s3 = 1.0 - static_cast<double>(out.turns) / horizon;
+  out.s3 = 1.0 - static_cast<double>(out.turns) / (tables_.turns().maxTurn() * horizon);
   out.s4 = std::min(1.0, (hc + dc) / s4_norm_);
   if (n_neighbours == 0) {
     out.s2 = others_working_ ? 0.0 : 1.0;

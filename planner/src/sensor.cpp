@@ -49,8 +49,8 @@ bool offsetInFootprint(const FootprintShape& shape, double cell_size_m, int head
   return (along * along) / (a * a) + (across * across) / (b * b) <= 1.0 + kBoundaryTolerance;
 }
 
-FootprintTables::FootprintTables(const FootprintShape& shape, double cell_size_m)
-    : shape_(shape), cell_size_m_(cell_size_m) {
+FootprintTables::FootprintTables(const FootprintShape& shape, double cell_size_m, TurnSet turns)
+    : shape_(shape), cell_size_m_(cell_size_m), turns_(turns) {
   const int reach =
       static_cast<int>(std::ceil(std::max(shape.semi_major_m, shape.semi_minor_m) / cell_size_m)) +
       1;
@@ -67,10 +67,10 @@ FootprintTables::FootprintTables(const FootprintShape& shape, double cell_size_m
   }
   for (int h = 0; h < kHeadingCount; ++h) {
     const auto& before = footprint_[h];  // sorted (row-major generation order)
-    for (Turn turn = -1; turn <= 1; ++turn) {
+    for (const Turn turn : turns_) {
       const int h2 = turnedHeading(h, turn);
       const Offset move{kHeadingDRow[h2], kHeadingDCol[h2]};
-      auto& lead = leading_[h][turn + 1];
+      auto& lead = leading_[h][h2];
       for (const Offset o : footprint_[h2]) {
         // Offset relative to the old cell: o + move.
         const Offset old_frame{o.drow + move.drow, o.dcol + move.dcol};

@@ -79,7 +79,7 @@ struct CycleScene {
       n.path.push_back({0.0, xy.x(), xy.y()});
       std::vector<Pose> poses;
       for (int k = 0; k < config.planner.horizon; ++k) {
-        p = stepPose(p, 0, spec.cell_size, config.speed_mps);
+        p = stepPose(p, 0, stepTiming(config, spec));
         const auto q = deroa::geometry::cellCenter(spec, p.cell);
         n.path.push_back({p.time_s, q.x(), q.y()});
         poses.push_back(p);

@@ -56,7 +56,7 @@ RewardBreakdown naiveReward(const WorldModel& world, const FootprintTables& tabl
   bool feasible = true;
   int connected = 0;
   for (Turn t : plan) {
-    const Pose next = stepPose(pose, t, spec.cell_size, rp.speed_mps);
+    const Pose next = stepPose(pose, t, {spec.cell_size, rp.speed_mps, rp.step_time});
     if (next.time_s > rp.end_time_s) {
       break;
     }
@@ -163,7 +163,7 @@ TEST(PlannerReward, FastPathEqualsNaiveReferenceOnRandomInputs) {
         n.path.push_back({p.time_s - 45.0, xy.x() + 500, xy.y()});
         n.path.push_back({p.time_s, xy.x(), xy.y()});
         for (int k = 0; k < 5; ++k) {
-          p = stepPose(p, uniformIndex(rng, 3) - 1, 1000.0, rp.speed_mps);
+          p = stepPose(p, uniformIndex(rng, 3) - 1, {1000.0, rp.speed_mps});
           const auto q = geometry::cellCenter(world.spec(), p.cell);
           n.path.push_back({p.time_s, q.x(), q.y()});
           planned[j].push_back(p);

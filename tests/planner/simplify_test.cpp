@@ -16,7 +16,7 @@ std::vector<TrackPoint> trackFrom(const geometry::GridSpec& spec, Pose p,
                                   const std::vector<Turn>& turns) {
   std::vector<TrackPoint> t{{p.cell, p.heading, p.time_s, geometry::cellCenter(spec, p.cell)}};
   for (Turn turn : turns) {
-    p = stepPose(p, turn, spec.cell_size, 20.0);
+    p = stepPose(p, turn, {spec.cell_size, 20.0});
     t.push_back({p.cell, p.heading, p.time_s, geometry::cellCenter(spec, p.cell)});
   }
   return t;

@@ -19,14 +19,14 @@ struct DeParams {
   double mutation_factor = 0.8;  ///< F
   double crossover_rate = 0.7;   ///< CR ∈ [0, 1]
   /// Probability that a crossed-over gene takes a uniformly random turn instead of the DE
-  /// mutant (random-reset mutation). With only three values per gene the difference vectors
+  /// mutant (random-reset mutation). With only a few values per gene the difference vectors
   /// vanish once the population agrees, so plain DE stagnates; this keeps it exploring.
   double reset_rate = 0.1;
 };
 
 /// The best plan found and how much work it took.
 struct DeResult {
-  std::vector<Turn> best;  ///< L turns in {−1, 0, +1}
+  std::vector<Turn> best;  ///< L turns of the optimizer's TurnSet
   double value = 0.0;      ///< fitness of `best`
   int evaluations = 0;     ///< fitness calls actually made (cache hits excluded)
   int cache_hits = 0;
@@ -34,20 +34,24 @@ struct DeResult {
 
 /// DE/rand/1/bin over discrete turn sequences, maximizing a fitness.
 ///
+/// Genes are turns of a TurnSet ({−1, 0, +1} for the paper), taken as integers on a line
+/// (with 180° turns −3 and +4 are neighbours in angle but not on the line; DE does not mind).
 /// - Initialization: the caller's seed plans first (we pass "keep straight" and the previous
-///   cycle's plan shifted by the executed steps — a warm start), the rest uniform in {−1,0,1}.
+///   cycle's plan shifted by the executed steps — a warm start), clamped to the set, the rest
+///   uniform over the set.
 /// - Mutation: v = x_r1 + F·(x_r2 − x_r3) with r1, r2, r3 distinct and ≠ i (drawn with
 ///   replacement when P < 4), rounded to the nearest integer (halves away from 0) and clamped
-///   to {−1, 0, +1}.
+///   to the set.
 /// - Random reset: a crossed-over gene is, with probability reset_rate, a uniform random turn
 ///   instead of v_j (see DeParams::reset_rate).
 /// - Binomial crossover: u_j = v_j if uniform01 < CR or j = j_rand (forced index), else x_j.
 /// - Greedy selection, in place: u replaces x_i when f(u) ≥ f(x_i).
-/// Fitness values are cached per plan (base-3 code) when 3^L ≤ 2^20, so duplicates in the
-/// discrete space cost nothing. Deterministic for a given rng state.
+/// Fitness values are cached per plan (PlanCache: base-|set| code) when |set|^L ≤ 2^20, so
+/// duplicates in the discrete space cost nothing. Deterministic for a given rng state.
 class DeOptimizer {
  public:
-  DeOptimizer(int horizon, DeParams params) : horizon_(horizon), params_(params), cache_(horizon) {
+  DeOptimizer(int horizon, DeParams params, TurnSet turns = TurnSet())
+      : horizon_(horizon), params_(params), turns_(turns), cache_(horizon, turns) {
     const int p = std::max(1, params_.population);
     population_.assign(static_cast<std::size_t>(p) * horizon_, 0);
     fitness_.assign(static_cast<std::size_t>(p), 0.0);
@@ -80,11 +84,11 @@ class DeOptimizer {
       Turn* x = &population_[static_cast<std::size_t>(i) * L];
       if (i < static_cast<int>(seeds.size())) {
         for (int j = 0; j < L; ++j) {
-          x[j] = j < static_cast<int>(seeds[i].size()) ? std::clamp(seeds[i][j], -1, 1) : 0;
+          x[j] = j < static_cast<int>(seeds[i].size()) ? turns_.clamp(seeds[i][j]) : 0;
         }
       } else {
         for (int j = 0; j < L; ++j) {
-          x[j] = uniformIndex(rng, 3) - 1;
+          x[j] = turns_.fromDigit(uniformIndex(rng, turns_.size()));
         }
       }
       fitness_[i] = eval(x);
@@ -119,12 +123,12 @@ class DeOptimizer {
         for (int j = 0; j < L; ++j) {
           if (j == j_rand || uniform01(rng) < CR) {
             if (params_.reset_rate > 0.0 && uniform01(rng) < params_.reset_rate) {
-              trial_[j] = uniformIndex(rng, 3) - 1;
+              trial_[j] = turns_.fromDigit(uniformIndex(rng, turns_.size()));
             } else {
               const double v = x1[j] + F * (x2[j] - x3[j]);
-              // Round half away from zero, then clamp to {−1, 0, +1}.
+              // Round half away from zero, then clamp to the set.
               const int rounded = static_cast<int>(v + (v >= 0.0 ? 0.5 : -0.5));
-              trial_[j] = std::clamp(rounded, -1, 1);
+              trial_[j] = turns_.clamp(rounded);
             }
           } else {
             trial_[j] = x[j];
@@ -152,6 +156,7 @@ class DeOptimizer {
  private:
   int horizon_;
   DeParams params_;
+  TurnSet turns_;
   PlanCache cache_;
   std::vector<Turn> population_;
   std::vector<double> fitness_;

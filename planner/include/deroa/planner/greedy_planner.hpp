@@ -10,7 +10,8 @@ namespace deroa::planner {
 /// the same reward (S1–S4, weights of Eq. 6–7) evaluated with horizon L = 1. Ties prefer
 /// straight, then left. A turn after which no step is feasible (a dead end at the map edge, an
 /// obstacle or a neighbour) is taken only when every turn is one, so GS does not box itself
-/// in. The shared intent is that turn followed by straight flight.
+/// in. The shared intent is that turn followed by straight flight. With larger turns
+/// (fleet.max_turn_deg) ties prefer the smaller turn, left first (TurnSet's order).
 class GreedyPlanner final : public TurnPlanner {
  public:
   explicit GreedyPlanner(const PlannerSetup& setup);
@@ -19,8 +20,8 @@ class GreedyPlanner final : public TurnPlanner {
 
  private:
   int horizon_;
-  double cell_size_m_;
-  double speed_mps_;
+  TurnSet turns_;
+  StepTiming timing_;
   RewardEvaluator one_step_;
 };
 

@@ -31,7 +31,8 @@ struct SweepSegment {
 /// look-ahead point 3 cells ahead on the sweep column; a U-turn thus takes several steps. Among
 /// the turns that pass RewardEvaluator::stepFeasible (map, obstacles, d_1 at equal times) it
 /// picks the one closest to the guidance target. After the last segment the pattern is flown
-/// again in reverse order. Makes no reward evaluations.
+/// again in reverse order. Makes no reward evaluations. It turns ±45° per step also when
+/// fleet.max_turn_deg allows more.
 class LawnmowerPlanner final : public TurnPlanner {
  public:
   explicit LawnmowerPlanner(const PlannerSetup& setup);

@@ -81,6 +81,10 @@ struct MissionConfig {
   int start_heading = 0;          ///< 0 = north, clockwise in 45° steps (0..7)
   double speed_mps = 80.0 / 3.6;  ///< cruise speed [m/s] (80 km/h)
   double altitude_m = 5000.0;     ///< flight altitude h [m]
+  /// The turns of one step (fleet.max_turn_deg; default ±45°, the paper).
+  TurnSet turns;
+  /// What a step's duration follows (fleet.step_time).
+  StepTime step_time = StepTime::Distance;
   /// What altitude_m is measured from: the ground under the UAV (Agl) or sea level (Amsl).
   /// Matters with an elevation band or terrain model: occlusion, terrain clearance, exported
   /// altitudes and, for AMSL, the footprint height (mean height above the ground).
@@ -173,6 +177,11 @@ double missionDurationS(const MissionConfig& config, const geometry::GridSpec& s
 /// Straight-step time cell_size / speed [s].
 inline double straightStepS(const MissionConfig& config, const geometry::GridSpec& spec) {
   return spec.cell_size / config.speed_mps;
+}
+
+/// How long the mission's steps take on a grid of `spec`.
+inline StepTiming stepTiming(const MissionConfig& config, const geometry::GridSpec& spec) {
+  return {spec.cell_size, config.speed_mps, config.step_time};
 }
 
 }  // namespace deroa::planner

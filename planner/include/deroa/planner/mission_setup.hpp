@@ -30,7 +30,7 @@ struct MissionSetup {
   /// Start cell of each UAV (index = id − 1): `fleet.starts` as given, or spread from the base
   /// position (map centre when unset): free cells with 3 free on-map cells straight ahead
   /// along the start heading, in order of distance from the base (ties: row, then col), each
-  /// at least d_1 from the cells already chosen.
+  /// at least d_1 from the cells already chosen (d_1 = 0: all UAVs of a base on its nearest).
   std::vector<geometry::Cell> starts;
   /// For the CLI to print, "" when all is as expected: with automatic starts, the base lies in
   /// an obstacle cell, or the first UAV starts more than max(d_1, 2 cells) from it because no

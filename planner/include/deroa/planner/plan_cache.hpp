@@ -8,11 +8,12 @@
 
 namespace deroa::planner {
 
-/// The values of the L-step plans scored in one planning call, by base-3 plan code: repeated
-/// plans are answered without a reward evaluation. Disabled when 3^L > 2^20 (L > 12).
+/// The values of the L-step plans scored in one planning call, by plan code (base
+/// turns.size(), TurnSet::digit): repeated plans are answered without a reward evaluation.
+/// Disabled when size^L > 2^20 (three turns: L > 12).
 class PlanCache {
  public:
-  explicit PlanCache(int horizon);
+  PlanCache(int horizon, TurnSet turns);
   /// Forgets every value: the next planning call starts empty.
   void nextCall();
   bool enabled() const { return !stamp_.empty(); }
@@ -22,6 +23,7 @@ class PlanCache {
 
  private:
   int horizon_;
+  TurnSet turns_;
   std::vector<std::uint32_t> stamp_;
   std::vector<double> value_;
   std::uint32_t epoch_ = 0;

@@ -49,6 +49,8 @@ struct RewardParams {
   double speed_mps = 80.0 / 3.6;  ///< [m/s]
   double end_time_s = 0.0;        ///< steps ending after this time are not flown [s]
   int horizon = 8;                ///< L
+  /// What a step's duration follows, with speed_mps and the map's cell size.
+  StepTime step_time = StepTime::Distance;
   RewardWeights inside{0.2, 0.3, 0.5};
   RewardWeights outside{0.2, 0.1, 0.7};
   /// Terrain occlusion: leading-edge cells count only when visible from the new pose (null =
@@ -68,7 +70,7 @@ struct AllocationView {
   int uav_index = 0;
 };
 
-/// The reward parameters of a mission: d_1, d_2, τ, speed, L and the β weights of the config,
+/// The reward parameters of a mission: d_1, d_2, τ, speed, step time, L, β weights of the config,
 /// steps ending after `end_time_s` not flown, terrain occlusion from `visibility` (may be null).
 RewardParams rewardParams(const MissionConfig& config, double end_time_s,
                           const VisibilityCache* visibility);
@@ -78,9 +80,9 @@ struct RewardBreakdown {
   bool feasible = false;   ///< S1: no obstacle, no map edge, no neighbour closer than d_1
   int feasible_steps = 0;  ///< steps before the first infeasible one (= steps when feasible)
   int steps = 0;           ///< steps that end before the mission end (≤ L)
-  int turns = 0;           ///< non-zero turns among those steps
+  int turns = 0;           ///< Σ|turn| of those steps [45°]: the turns taken when m = 1
   double s2 = 0.0;         ///< communication ∈ [0, 1]
-  double s3 = 0.0;         ///< energy, Eq. 4: 1 − turns / L
+  double s3 = 0.0;         ///< energy, Eq. 4: 1 − turns / (m·L), m = the largest turn [45°]
   double s4 = 0.0;         ///< high-probability coverage, Eq. 5, ∈ [0, 1]
   /// Progress up the share's attraction Φ: 0.5 + 0.5·clamp((ln Φ(end) − ln Φ(start)) / Δ, −1,
   /// 1), Δ = L·cell/λ, the most L steps straight toward a lone block of value can gain (the
@@ -96,6 +98,7 @@ struct RewardBreakdown {
 };
 
 /// Evaluates L-step turn plans of one UAV against the shared map and the neighbours' plans.
+/// Plans are made of the turns the footprint tables hold leading edges for (tables.turns()).
 ///
 /// S4 (Eq. 5), made concrete: N = cells newly observed by the plan = cells of the footprints at
 /// the plan's poses 1..L, minus the footprint at the start pose (seen already), minus the
@@ -120,7 +123,7 @@ class RewardEvaluator {
   void begin(const Pose& start, const std::vector<const NeighbourPlan*>& neighbours,
              bool others_working, AllocationView share = {});
 
-  /// Reward of `plan` (params.horizon turns in {−1, 0, +1}).
+  /// Reward of `plan` (params.horizon turns of tables.turns()).
   RewardBreakdown evaluate(const Turn* plan);
   double value(const Turn* plan) { return evaluate(plan).value; }
 
@@ -145,8 +148,8 @@ class RewardEvaluator {
     std::vector<EdgeCell> cells;  ///< FootprintTables::leadingEdge, in its order
     int reach = 0;                ///< largest |drow|, |dcol|
   };
-  const Edge& edge(int heading_before, Turn turn) const {
-    return edges_[static_cast<std::size_t>(heading_before * 3 + turn + 1)];
+  const Edge& edge(int heading_before, int heading_after) const {
+    return edges_[static_cast<std::size_t>(heading_before * kHeadingCount + heading_after)];
   }
   void countLeadingEdge(const Edge& edge, geometry::Cell cell, std::uint32_t epoch, bool record,
                         double& hc, double& dc);
@@ -156,10 +159,11 @@ class RewardEvaluator {
   const WorldModel& world_;
   const FootprintTables& tables_;
   RewardParams params_;
+  StepTiming timing_;
   /// Chebyshev distance [cells] from the start beyond which a neighbour's planned pose cannot
   /// share a footprint cell with any plan of this call (L steps + two footprint reaches).
   int stamp_reach_ = 0;
-  std::array<Edge, kHeadingCount * 3> edges_;
+  std::array<Edge, kHeadingCount * kHeadingCount> edges_;  ///< by heading before and after
   Pose start_;
   std::vector<const NeighbourPlan*> neighbours_;
   std::vector<int> base_cursor_;

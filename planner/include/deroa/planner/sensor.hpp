@@ -50,18 +50,21 @@ FootprintShape footprintFromOptics(double altitude_m, double half_angle_deg, dou
 /// offsets, relative to the new cell, of cells in footprint(h') that were not in footprint(h)
 /// at the old cell. The footprint after a step is (footprint before) ∪ (leading edge) minus
 /// what fell behind, so summing leading edges visits every newly observed cell exactly once
-/// per step — that is what the reward evaluation uses.
+/// per step — that is what the reward evaluation uses. They are kept for the turns of `turns`
+/// only, per (heading before, heading after).
 class FootprintTables {
  public:
   FootprintTables() = default;
-  FootprintTables(const FootprintShape& shape, double cell_size_m);
+  FootprintTables(const FootprintShape& shape, double cell_size_m, TurnSet turns = TurnSet());
 
   const std::vector<Offset>& footprint(int heading) const { return footprint_[heading]; }
-  /// Turn τ ∈ {−1, 0, +1} from `heading_before`.
+  /// Turn τ ∈ turns() from `heading_before`.
   const std::vector<Offset>& leadingEdge(int heading_before, Turn turn) const {
-    return leading_[heading_before][turn + 1];
+    return leading_[heading_before][turnedHeading(heading_before, turn)];
   }
-  /// Largest leading-edge size over all (heading, turn) pairs [cells].
+  /// The turns the leading edges are kept for.
+  const TurnSet& turns() const { return turns_; }
+  /// Largest leading-edge size over all headings and the turns of turns() [cells].
   int maxLeadingEdge() const { return max_leading_; }
   /// Largest footprint size over all headings [cells].
   int maxFootprint() const { return max_footprint_; }
@@ -74,7 +77,9 @@ class FootprintTables {
   FootprintShape shape_;
   double cell_size_m_ = 1.0;
   std::array<std::vector<Offset>, kHeadingCount> footprint_;
-  std::array<std::array<std::vector<Offset>, 3>, kHeadingCount> leading_;
+  TurnSet turns_;
+  /// [heading before][heading after]; empty for heading changes not in turns_.
+  std::array<std::array<std::vector<Offset>, kHeadingCount>, kHeadingCount> leading_;
   int max_leading_ = 0;
   int max_footprint_ = 0;
   double max_reach_m_ = 0.0;
