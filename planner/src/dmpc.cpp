@@ -390,21 +390,22 @@ struct DmpcCoordinator::Impl {
   void fly(const ProgressCallback& progress) {
     const PlannerEntry& entry = plannerEntry(config.planner.kind);
     RewardParams params = rewardParams(config, setup.duration_s, visibility.get());
-    if (entry.cooperative) {
+    params.detection_objective = planningObjective(config) == Objective::Pos;
+    // The detection objective follows the predicted mass itself (its gains are scaled by the
+    // peak within reach, so every plan has a gradient towards it): no share to pull towards.
+    if (entry.cooperative && !params.detection_objective) {
       allocation = std::make_unique<SearchAllocation>(world, config.planner.allocation,
                                                       config.planner.horizon, config.seed);
       params.attraction_weight = config.planner.allocation.weight;
       calls_since_refresh.assign(uavs.size(), 0);
     }
-    params.detection_objective = planningObjective(config) == Objective::Pos;
     if (world.motion() != nullptr || params.detection_objective) {
       params.forecast = &forecast;
       forecast_reach = config.planner.horizon +
                        static_cast<int>(std::ceil(tables.maxReach() / spec.cell_size)) + 1;
       if (world.motion() != nullptr) {
         // The longest plan: L diagonal steps.
-        const double plan_s =
-            config.planner.horizon * stepLength(1, spec.cell_size) / config.speed_mps;
+        const double plan_s = config.planner.horizon * step_timing.seconds(1);
         forecast_frames = static_cast<int>(std::ceil(plan_s / world.motion()->stepS())) + 1;
       }
     }

@@ -31,7 +31,7 @@ PlannerEntry entry(std::string name, std::string title, std::uint32_t colour,
 const std::vector<PlannerEntry>& plannerRegistry() {
   static const std::vector<PlannerEntry> planners = {
       entry<DeroaPlanner>("deroa", "DEROA", 0xDC2828, Allocation::On),
-      entry<DeroaPlanner>("deroa-paper", "DEROA-paper", 0x8C1E8C),
+      entry<DeroaPaperPlanner>("deroa-paper", "DEROA-paper", 0x8C1E8C),
       entry<PsoPlanner>("pso", "PSO", 0x1478C8, Allocation::On),
       entry<GreedyPlanner>("greedy", "GS", 0x28A028, Allocation::On),
       entry<LawnmowerPlanner>("lawnmower", "Lawnmower", 0x787878),

@@ -11,7 +11,8 @@
 // step (fleet.max_turn_deg 180, fleet.step_time uniform), on the map, out of obstacles; the
 // sensor is the mission's footprint. Each step expands the UAVs one after the other (a beam
 // over partial joint moves) and keeps the B best partial plans; states with equal positions and
-// value are kept once.
+// value are kept once. Then rounds of best response: each UAV's whole path searched again by a
+// beam over its own moves with the other UAVs' looks fixed, kept when P improves.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -32,9 +33,10 @@ namespace {
 using namespace deroa;
 
 struct State {
-  std::vector<geometry::Cell> at;  // per UAV
-  std::vector<float> q;            // target posterior, unnormalized, after the misses so far
-  double found = 0.0;              // P so far
+  std::vector<geometry::Cell> at;     // per UAV
+  std::vector<geometry::Cell> paths;  // every move so far, UAV after UAV within each step
+  std::vector<float> q;               // target posterior, unnormalized, after the misses so far
+  double found = 0.0;                 // P so far
 };
 
 struct Child {
@@ -118,14 +120,16 @@ int main(int argc, char** argv) {
         }
       }
     }
+    const State start0 = start;  // the target's prior, before any look
     start.at = setup.starts;
     for (const geometry::Cell c : start.at) {
       const std::vector<int> f = frame(tables, map, c);
       start.found += gainOf(start.q, f, p_d);
       look(start.q, f, p_d);
     }
-    std::vector<State> states{start};
     const int uavs = config.uav_count;
+    // Joint beam: the UAVs expanded one after the other within each step.
+    std::vector<State> states{start};
     for (int k = 1; k <= steps; ++k) {
       if (!motion.isStatic()) {
         for (State& s : states) motion.predict(s.q, motion.stepAt(k * step_s));
@@ -157,14 +161,117 @@ int main(int argc, char** argv) {
           if (!kept.insert(key).second) continue;
           look(s.q, frame(tables, map, ch.cell), p_d);
           s.found = ch.found;
+          s.paths.push_back(ch.cell);
           next.push_back(std::move(s));
         }
         if (next.empty()) break;  // boxed in
         states.swap(next);
       }
     }
-    double best = 0.0;
-    for (const State& s : states) best = std::max(best, s.found);
+    const State* top = &states.front();
+    for (const State& s : states) {
+      if (s.found > top->found) top = &s;
+    }
+    // The joint plan as paths, paths[u][k] = UAV u's cell at step k.
+    std::vector<std::vector<geometry::Cell>> paths(static_cast<std::size_t>(uavs));
+    for (int u = 0; u < uavs; ++u) paths[static_cast<std::size_t>(u)].push_back(start.at[u]);
+    for (std::size_t i = 0; i < top->paths.size(); ++i) {
+      paths[i % static_cast<std::size_t>(uavs)].push_back(top->paths[i]);
+    }
+    double best = top->found;
+    // Iterated best response: each UAV's whole path re-planned by a beam search of its own moves
+    // with the others' looks fixed, kept when the fleet's P improves.
+    auto replay = [&](const std::vector<std::vector<geometry::Cell>>& ps) {
+      State s = start;
+      s.found = 0.0;
+      s.q = start0.q;
+      for (std::size_t k = 0; k < ps.front().size(); ++k) {
+        if (k > 0 && !motion.isStatic()) {
+          motion.predict(s.q, motion.stepAt(static_cast<double>(k) * step_s));
+        }
+        for (const auto& p : ps) {
+          const std::vector<int> f = frame(tables, map, p[k]);
+          s.found += gainOf(s.q, f, p_d);
+          look(s.q, f, p_d);
+        }
+      }
+      return s.found;
+    };
+    for (int round = 0; round < 3 && uavs > 1; ++round) {
+      bool improved = false;
+      for (int u = 0; u < uavs; ++u) {
+        std::vector<std::vector<geometry::Cell>> trial = paths;
+        struct Walk {
+          std::vector<geometry::Cell> path;
+          std::vector<float> q;
+          double found = 0.0;
+        };
+        auto othersLook = [&](Walk& w, std::size_t k, bool before) {
+          for (int v = 0; v < uavs; ++v) {
+            if (v == u || (v < u) != before) continue;
+            const std::vector<int> f = frame(tables, map, paths[static_cast<std::size_t>(v)][k]);
+            w.found += gainOf(w.q, f, p_d);
+            look(w.q, f, p_d);
+          }
+        };
+        Walk w0{{paths[static_cast<std::size_t>(u)][0]}, start0.q, 0.0};
+        othersLook(w0, 0, true);
+        {
+          const std::vector<int> f = frame(tables, map, w0.path[0]);
+          w0.found += gainOf(w0.q, f, p_d);
+          look(w0.q, f, p_d);
+        }
+        othersLook(w0, 0, false);
+        std::vector<Walk> walks{w0};
+        for (std::size_t k = 1; k < paths.front().size(); ++k) {
+          for (Walk& w : walks) {
+            if (!motion.isStatic()) {
+              motion.predict(w.q, motion.stepAt(static_cast<double>(k) * step_s));
+            }
+            othersLook(w, k, true);
+          }
+          std::vector<Child> children;
+          for (std::size_t p = 0; p < walks.size(); ++p) {
+            for (int h = 0; h < planner::kHeadingCount; ++h) {
+              const geometry::Cell c{walks[p].path.back().row + planner::kHeadingDRow[h],
+                                     walks[p].path.back().col + planner::kHeadingDCol[h]};
+              if (!spec.contains(c) || map.obstacle(c) != 0) continue;
+              children.push_back(
+                  {p, c, walks[p].found + gainOf(walks[p].q, frame(tables, map, c), p_d)});
+            }
+          }
+          std::stable_sort(children.begin(), children.end(),
+                           [](const Child& a, const Child& b) { return a.found > b.found; });
+          std::vector<Walk> next;
+          std::unordered_set<std::string> kept;
+          for (const Child& ch : children) {
+            if (next.size() >= beam) break;
+            const std::string key = std::to_string(ch.cell.row * spec.cols + ch.cell.col) + "/" +
+                                    std::to_string(ch.found);
+            if (!kept.insert(key).second) continue;
+            Walk w = walks[ch.parent];
+            w.path.push_back(ch.cell);
+            look(w.q, frame(tables, map, ch.cell), p_d);
+            w.found = ch.found;
+            othersLook(w, k, false);
+            next.push_back(std::move(w));
+          }
+          walks.swap(next);
+        }
+        const Walk* bw = &walks.front();
+        for (const Walk& w : walks) {
+          if (w.found > bw->found) bw = &w;
+        }
+        trial[static_cast<std::size_t>(u)] = bw->path;
+        const double value = replay(trial);
+        if (value > best + 1e-12) {
+          best = value;
+          paths = trial;
+          improved = true;
+        }
+      }
+      if (!improved) break;
+    }
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     std::printf("{\"pos\": %.9f, \"beam\": %zu, \"steps\": %d, \"uavs\": %d, \"ms\": %.1f}\n", best,

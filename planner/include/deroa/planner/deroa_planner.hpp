@@ -9,16 +9,32 @@
 namespace deroa::planner {
 
 /// DEROA's optimizer (section 3.1): DE over L-step turn plans, seeded with "keep straight" and
-/// the previous plan shifted (warm start).
-class DeroaPlanner final : public TurnPlanner {
+/// the previous plan shifted (warm start). The default `deroa` adds, for the detection objective
+/// (planner.objective pos, moving targets), a third seed: the best plan of a beam search over
+/// the horizon (kBeamWidth plans kept per depth, each scored with a straight tail), which DE
+/// then refines — with 8 turns per step DE alone samples too little of the K^L plans.
+class DeroaPlanner : public TurnPlanner {
  public:
-  explicit DeroaPlanner(const PlannerSetup& setup);
+  explicit DeroaPlanner(const PlannerSetup& setup, bool beam_seed = true);
   static nlohmann::json budget(const MissionConfig& config);
   PlanChoice plan(const PlanRequest& request, Rng& rng) override;
 
+  static constexpr int kBeamWidth = 16;
+
  private:
+  std::vector<Turn> beamSeed(TimedReward& reward, std::int64_t& evaluations);
+
   DeOptimizer de_;
+  TurnSet turns_;
+  bool beam_seed_ = false;
   std::vector<std::vector<Turn>> seeds_;
+};
+
+/// The paper's DEROA: DE only, whatever the objective.
+class DeroaPaperPlanner final : public DeroaPlanner {
+ public:
+  explicit DeroaPaperPlanner(const PlannerSetup& setup) : DeroaPlanner(setup, false) {}
+  static nlohmann::json budget(const MissionConfig& config);
 };
 
 }  // namespace deroa::planner
