@@ -5,6 +5,7 @@ deroa_add_test_suite(deroa_planner_tests
   determinism_test.cpp
   discovery_test.cpp
   observation_model_test.cpp
+  plan_cache_test.cpp
   faults_test.cpp
   footprint_test.cpp
   kinematics_test.cpp

@@ -38,6 +38,20 @@ TEST(PlannerConfig, DefaultsFollowThePaper) {
   EXPECT_DOUBLE_EQ(c.planner.weights_inside.beta3, 0.3);
   EXPECT_DOUBLE_EQ(c.planner.weights_outside.beta4, 0.7);
   EXPECT_EQ(c.fault_mode, FaultMode::None);
+  EXPECT_EQ(c.turns.maxTurnDeg(), 45);
+  EXPECT_EQ(c.step_time, StepTime::Distance);
+}
+
+TEST(PlannerConfig, ReadsTheVehicleKeys) {
+  for (const int deg : {45, 90, 135, 180}) {
+    const MissionConfig c = parseMissionConfig(
+        "fleet: {max_turn_deg: " + std::to_string(deg) + ", step_time: uniform}\n", "m.yaml");
+    EXPECT_EQ(c.turns.maxTurnDeg(), deg);
+    EXPECT_EQ(c.step_time, StepTime::Uniform);
+  }
+  EXPECT_EQ(parseMissionConfig("fleet: {step_time: distance}\n", "m.yaml").step_time,
+            StepTime::Distance);
+  EXPECT_EQ(parseMissionConfig("mission: {separation_m: 0}\n", "m.yaml").separation_m, 0.0);
 }
 
 TEST(PlannerConfig, ReadsEveryKey) {
@@ -155,6 +169,12 @@ TEST(PlannerConfig, BadValuesNameTheKey) {
   expectBad("fleet: {start_heading_deg: 30}\n", {"fleet.start_heading_deg", "45"});
   expectBad("fleet: {max_climb_deg: 0}\n", {"fleet.max_climb_deg", "> 0 and <= 90"});
   expectBad("fleet: {max_climb_deg: 95}\n", {"fleet.max_climb_deg", "found 95"});
+  expectBad("fleet: {max_turn_deg: 60}\n", {"mission.yaml:1:23", "fleet.max_turn_deg", "found 60"});
+  expectBad("fleet: {max_turn_deg: 0}\n", {"fleet.max_turn_deg", "45, 90, 135 or 180"});
+  expectBad("fleet: {max_turn_deg: 225}\n", {"fleet.max_turn_deg"});
+  expectBad("fleet: {max_turn_deg: left}\n", {"fleet.max_turn_deg", "number"});
+  expectBad("fleet: {step_time: fast}\n", {"fleet.step_time", "distance", "uniform", "'fast'"});
+  expectBad("mission: {separation_m: -1}\n", {"mission.separation_m"});
   expectBad("fleet: {count: 2, starts: [[1, 1]]}\n", {"fleet.starts", "fleet.count"});
   expectBad("fleet: {starts: [[1, 1], [2]]}\n", {"fleet.starts[1]"});
   expectBad("faults: {mode: sometimes}\n", {"faults.mode", "sometimes"});

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "deroa/planner/de_optimizer.hpp"
 
+#include <set>
+
 #include <gtest/gtest.h>
 
 #include "deroa/planner/reward.hpp"
@@ -10,11 +12,12 @@
 namespace deroa::planner {
 namespace {
 
-/// All 3^L plans, the best value and how many plans reach it.
-std::pair<double, int> bruteForce(RewardEvaluator& ev, int L, std::vector<Turn>* argmax) {
+/// All |turns|^L plans, the best value and how many plans reach it.
+std::pair<double, int> bruteForce(RewardEvaluator& ev, int L, std::vector<Turn>* argmax,
+                                  const TurnSet& turns = TurnSet()) {
   int total = 1;
   for (int i = 0; i < L; ++i) {
-    total *= 3;
+    total *= turns.size();
   }
   double best = -1e300;
   int count = 0;
@@ -22,8 +25,8 @@ std::pair<double, int> bruteForce(RewardEvaluator& ev, int L, std::vector<Turn>*
   for (int code = 0; code < total; ++code) {
     int c = code;
     for (int j = L - 1; j >= 0; --j) {
-      plan[static_cast<std::size_t>(j)] = c % 3 - 1;
-      c /= 3;
+      plan[static_cast<std::size_t>(j)] = turns.fromDigit(c % turns.size());
+      c /= turns.size();
     }
     const double v = ev.value(plan.data());
     if (v > best + 1e-12) {
@@ -78,14 +81,13 @@ TEST(PlannerDe, FindsTheKnownOptimumOfAStraightCorridor) {
   }
 }
 
-TEST(PlannerDe, ReachesTheBruteForceOptimumOnRandomSmallProblems) {
-  const int L = 5;
+/// How many of 20 random small problems DE solves to the brute-force optimum with `turns`.
+int bruteForceHits(int L, const TurnSet& turns) {
   int hits = 0;
-  const int trials = 20;
-  for (int trial = 0; trial < trials; ++trial) {
+  for (int trial = 0; trial < 20; ++trial) {
     PlanningMap map = test::randomMap(16, 16, 100 + trial, 4, 2);
     WorldModel world(map.prior, map.obstacle, {0.9, 0.05});
-    const FootprintTables tables({1500, 1500}, 1000.0);
+    const FootprintTables tables({1500, 1500}, 1000.0, turns);
     RewardParams rp;
     rp.horizon = L;
     rp.end_time_s = 1e9;
@@ -97,16 +99,25 @@ TEST(PlannerDe, ReachesTheBruteForceOptimumOnRandomSmallProblems) {
     } while (!world.enterable(start.cell));
     start.heading = uniformIndex(rng, 8);
     ev.begin(start, {}, false);
-    const double best = bruteForce(ev, L, nullptr).first;
-    DeOptimizer de(L, {20, 40, 0.8, 0.7, 0.1});
+    const double best = bruteForce(ev, L, nullptr, turns).first;
+    DeOptimizer de(L, {20, 40, 0.8, 0.7, 0.1}, turns);
     const std::vector<Turn> straight(L, 0);
     const DeResult r = de.optimize({straight}, rng, [&](const Turn* x) { return ev.value(x); });
     EXPECT_LE(r.value, best + 1e-12);
-    EXPECT_GE(r.value, ev.value(straight.data()));  // never worse than a seed
-    EXPECT_NEAR(ev.value(r.best.data()), r.value, 1e-12);
+    EXPECT_GE(r.value, ev.value(straight.data()));         // never worse than a seed
+    EXPECT_NEAR(ev.value(r.best.data()), r.value, 1e-12);  // a cache hit is the plan's value
     hits += std::abs(r.value - best) < 1e-12 ? 1 : 0;
   }
-  EXPECT_GE(hits, trials - 2);
+  return hits;
+}
+
+TEST(PlannerDe, ReachesTheBruteForceOptimumOnRandomSmallProblems) {
+  EXPECT_GE(bruteForceHits(5, TurnSet(1)), 18);
+}
+
+TEST(PlannerDe, ReachesTheBruteForceOptimumWithLargerTurns) {
+  EXPECT_GE(bruteForceHits(4, TurnSet(2)), 18);
+  EXPECT_GE(bruteForceHits(4, TurnSet(4)), 16);
 }
 
 TEST(PlannerDe, TinyPopulationsAndZeroGenerationsWork) {
@@ -127,6 +138,21 @@ TEST(PlannerDe, TinyPopulationsAndZeroGenerationsWork) {
   const DeResult r =
       de.optimize({{0, 1, 0}}, rng, [](const Turn* x) { return x[1] == 1 ? 1.0 : 0.0; });
   EXPECT_EQ(r.value, 1.0);  // the seed survives with G = 0
+}
+
+TEST(PlannerDe, GenesStayInTheTurnSet) {
+  for (int m = 1; m <= 4; ++m) {
+    const TurnSet turns(m);
+    DeOptimizer de(6, {12, 10, 2.0, 0.9, 0.3}, turns);  // F = 2: mutants far outside the set
+    Rng rng(static_cast<std::uint64_t>(m));
+    std::set<Turn> seen;
+    de.optimize({{9, -9, 0, 4, -4, 1}}, rng, [&](const Turn* x) {
+      seen.insert(x, x + 6);
+      return static_cast<double>(x[0] - x[5]);
+    });
+    EXPECT_EQ(*seen.begin(), turns.lowest()) << "max turn " << turns.maxTurnDeg();
+    EXPECT_EQ(*seen.rbegin(), turns.highest()) << "max turn " << turns.maxTurnDeg();
+  }
 }
 
 }  // namespace

@@ -33,6 +33,32 @@ std::set<Offset> bruteFootprint(double a, double b, double cell, int heading) {
   return out;
 }
 
+/// Every leading edge of `t` against the naive set difference of brute-force footprints.
+void checkLeadingEdges(const FootprintShape& s, double cell, const FootprintTables& t) {
+  for (int h = 0; h < kHeadingCount; ++h) {
+    for (const Turn turn : t.turns()) {
+      const int h2 = turnedHeading(h, turn);
+      const int mr = kHeadingDRow[h2];
+      const int mc = kHeadingDCol[h2];
+      // Reference in absolute coordinates: old cell at (0,0), new cell at (mr, mc).
+      std::set<Offset> before;
+      for (const Offset o : bruteFootprint(s.semi_major_m, s.semi_minor_m, cell, h)) {
+        before.insert(o);
+      }
+      std::set<Offset> expected;
+      for (const Offset o : bruteFootprint(s.semi_major_m, s.semi_minor_m, cell, h2)) {
+        if (before.count({o.drow + mr, o.dcol + mc}) == 0) {
+          expected.insert(o);
+        }
+      }
+      const auto& lead = t.leadingEdge(h, turn);
+      EXPECT_EQ(std::set<Offset>(lead.begin(), lead.end()), expected)
+          << "heading " << h << " turn " << turn << " max turn " << t.turns().maxTurnDeg();
+      EXPECT_LE(static_cast<int>(lead.size()), t.maxLeadingEdge());
+    }
+  }
+}
+
 TEST(PlannerFootprint, TablesMatchBruteForceForRadiiTiltsAndHeadings) {
   const double cell = 1000.0;
   struct Case {
@@ -76,30 +102,32 @@ TEST(PlannerFootprint, LeadingEdgesAreExactlyTheNewCells) {
   const double cell = 1000.0;
   for (const FootprintShape s : {FootprintShape{5000, 5000}, FootprintShape{3000, 1500},
                                  FootprintShape{400, 400}, FootprintShape{2200, 2200}}) {
-    const FootprintTables t(s, cell);
-    for (int h = 0; h < kHeadingCount; ++h) {
-      for (Turn turn = -1; turn <= 1; ++turn) {
-        const int h2 = turnedHeading(h, turn);
-        const int mr = kHeadingDRow[h2];
-        const int mc = kHeadingDCol[h2];
-        // Reference in absolute coordinates: old cell at (0,0), new cell at (mr, mc).
-        std::set<Offset> before;
-        for (const Offset o : bruteFootprint(s.semi_major_m, s.semi_minor_m, cell, h)) {
-          before.insert(o);
-        }
-        std::set<Offset> expected;
-        for (const Offset o : bruteFootprint(s.semi_major_m, s.semi_minor_m, cell, h2)) {
-          if (before.count({o.drow + mr, o.dcol + mc}) == 0) {
-            expected.insert(o);
-          }
-        }
-        const auto& lead = t.leadingEdge(h, turn);
-        EXPECT_EQ(std::set<Offset>(lead.begin(), lead.end()), expected)
-            << "heading " << h << " turn " << turn;
-        EXPECT_LE(static_cast<int>(lead.size()), t.maxLeadingEdge());
-      }
+    for (int m = 1; m <= 4; ++m) {
+      const FootprintTables t(s, cell, TurnSet(m));
+      checkLeadingEdges(s, cell, t);
     }
   }
+}
+
+TEST(PlannerFootprint, LargestLeadingEdgeIsOverTheAllowedTurnsOnly) {
+  // A long ellipse: turning across it uncovers far more than flying along it. With ±45° the
+  // largest edge (S4's normalizer) stays the one of turns −1, 0, +1.
+  const FootprintShape s{5000, 2000};
+  int previous = 0;
+  for (int m = 1; m <= 4; ++m) {
+    const FootprintTables t(s, 1000.0, TurnSet(m));
+    std::size_t largest = 0;
+    for (int h = 0; h < kHeadingCount; ++h) {
+      for (const Turn turn : t.turns()) {
+        largest = std::max(largest, t.leadingEdge(h, turn).size());
+      }
+    }
+    EXPECT_EQ(t.maxLeadingEdge(), static_cast<int>(largest)) << "max turn " << 45 * m;
+    EXPECT_GE(t.maxLeadingEdge(), previous);
+    previous = t.maxLeadingEdge();
+  }
+  EXPECT_GT(FootprintTables(s, 1000.0, TurnSet(2)).maxLeadingEdge(),
+            FootprintTables(s, 1000.0).maxLeadingEdge());
 }
 
 TEST(PlannerFootprint, RejectsHorizonReachingOptics) {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include <cmath>
 #include <limits>
+#include <set>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 
@@ -45,10 +47,11 @@ double checkKinematics(const PlanningMap& map, const MissionConfig& cfg, const M
       }
       const auto& q = u.track[k - 1];
       const int dh = ((p.heading - q.heading) % 8 + 8) % 8;
-      EXPECT_TRUE(dh == 0 || dh == 1 || dh == 7) << "turn of more than 45 degrees";
+      EXPECT_LE(std::min(dh, 8 - dh), cfg.turns.maxTurn()) << "turn beyond fleet.max_turn_deg";
       EXPECT_EQ(p.cell.row - q.cell.row, kHeadingDRow[p.heading]);
       EXPECT_EQ(p.cell.col - q.cell.col, kHeadingDCol[p.heading]);
-      const double expected = (p.heading % 2 == 1 ? std::sqrt(2.0) : 1.0) * straight;
+      const bool longer = p.heading % 2 == 1 && cfg.step_time == StepTime::Distance;
+      const double expected = (longer ? std::sqrt(2.0) : 1.0) * straight;
       EXPECT_NEAR(p.time_s - q.time_s, expected, 1e-6) << "dishonest step time";
       length += (p.xy - q.xy).norm();
     }
@@ -58,7 +61,7 @@ double checkKinematics(const PlanningMap& map, const MissionConfig& cfg, const M
       EXPECT_LE(u.track.back().time_s, *u.failure_time_s);
     } else if (!u.stopped_early) {
       // Flies until no further step fits into the mission.
-      EXPECT_GT(u.track.back().time_s + std::sqrt(2.0) * straight, r.duration_s);
+      EXPECT_GT(u.track.back().time_s + stepTiming(cfg, spec).seconds(1), r.duration_s);
     }
   }
   // Separation d_1 between working UAVs at equal times: each UAV's timestamps against the
@@ -125,6 +128,52 @@ TEST(PlannerKinematics, TiltedSensorStepsPerCycleAndDurationInSteps) {
   const MissionResult r = planMission(map, cfg);
   EXPECT_NEAR(r.duration_s, 80 * 1000.0 / cfg.speed_mps, 1e-9);
   checkKinematics(map, cfg, r);
+}
+
+TEST(PlannerKinematics, UniformStepTimeMakesDiagonalsAsQuickAsStraightSteps) {
+  const StepTiming distance{1000.0, 20.0, StepTime::Distance};
+  const StepTiming uniform{1000.0, 20.0, StepTime::Uniform};
+  const Pose start{{10, 10}, 0, 100.0};
+  EXPECT_DOUBLE_EQ(stepPose(start, 0, distance).time_s, 150.0);
+  EXPECT_DOUBLE_EQ(stepPose(start, 1, distance).time_s, 100.0 + 50.0 * std::sqrt(2.0));
+  for (Turn t = -3; t <= 4; ++t) {
+    EXPECT_DOUBLE_EQ(stepPose(start, t, uniform).time_s, 150.0) << "turn " << t;
+  }
+  const PlanningMap map = test::randomMap(35, 35, 4, 5, 3);
+  MissionConfig cfg = test::smallConfig(4, 4);
+  cfg.step_time = StepTime::Uniform;
+  cfg.separation_m = 2500.0;
+  const MissionResult r = planMission(map, cfg);
+  checkKinematics(map, cfg, r);
+  int diagonals = 0;
+  for (const auto& u : r.uavs) {
+    for (const auto& p : u.track) diagonals += p.heading % 2;
+  }
+  EXPECT_GT(diagonals, 0) << "no diagonal step was checked";
+  EXPECT_EQ(test::missionJsonOf(r)["scenario"]["step_time"], "uniform");
+}
+
+TEST(PlannerKinematics, TurnSetsHoldTheTurnsOfEachLargestTurn) {
+  const std::vector<std::vector<Turn>> sets{
+      {0, -1, 1}, {0, -1, 1, -2, 2}, {0, -1, 1, -2, 2, -3, 3}, {0, -1, 1, -2, 2, -3, 3, 4}};
+  for (int m = 1; m <= 4; ++m) {
+    const TurnSet turns(m);
+    EXPECT_EQ(std::vector<Turn>(turns.begin(), turns.end()), sets[static_cast<std::size_t>(m - 1)]);
+    EXPECT_EQ(turns.maxTurnDeg(), 45 * m);
+    std::set<int> headings;
+    for (int d = 0; d < turns.size(); ++d) {
+      const Turn t = turns.fromDigit(d);
+      EXPECT_EQ(turns.digit(t), static_cast<std::size_t>(d));
+      EXPECT_EQ(turns.clamp(t), t);
+      headings.insert(turnedHeading(0, t));
+    }
+    EXPECT_EQ(static_cast<int>(headings.size()), turns.size()) << "two turns, one heading";
+    EXPECT_EQ(turns.clamp(-9), turns.lowest());
+    EXPECT_EQ(turns.clamp(9), m);
+  }
+  EXPECT_EQ(TurnSet().maxTurn(), 1);
+  EXPECT_THROW(TurnSet(0), std::invalid_argument);
+  EXPECT_THROW(TurnSet(5), std::invalid_argument);
 }
 
 }  // namespace

@@ -27,6 +27,20 @@ TimedPath pathOf(const UavResult& u) {
   return p;
 }
 
+/// The heading change from a to b in 45° steps, 0..4.
+int headingChange(int a, int b) {
+  const int d = ((b - a) % kHeadingCount + kHeadingCount) % kHeadingCount;
+  return std::min(d, kHeadingCount - d);
+}
+
+int reversals(const UavResult& u) {
+  int n = 0;
+  for (std::size_t k = 1; k < u.track.size(); ++k) {
+    n += headingChange(u.track[k - 1].heading, u.track[k].heading) == 4 ? 1 : 0;
+  }
+  return n;
+}
+
 class PlannerContract : public ::testing::TestWithParam<std::string> {};
 
 void checkContract(const PlanningMap& map, const MissionConfig& cfg, const MissionResult& r) {
@@ -43,8 +57,8 @@ void checkContract(const PlanningMap& map, const MissionConfig& cfg, const Missi
         continue;
       }
       const auto& q = u.track[k - 1];
-      const int dh = ((p.heading - q.heading) % 8 + 8) % 8;
-      EXPECT_TRUE(dh == 0 || dh == 1 || dh == 7) << "turn of more than 45 degrees";
+      EXPECT_LE(headingChange(q.heading, p.heading), cfg.turns.maxTurn())
+          << "UAV " << u.id << " turned beyond fleet.max_turn_deg at step " << k;
       EXPECT_EQ(p.cell.row - q.cell.row, kHeadingDRow[p.heading]);
       EXPECT_EQ(p.cell.col - q.cell.col, kHeadingDCol[p.heading]);
     }
@@ -74,6 +88,69 @@ TEST_P(PlannerContract, ConstraintsHoldOverRandomSeeds) {
     const MissionResult r = planMission(map, cfg);
     checkContract(map, cfg, r);
     EXPECT_EQ(r.config.planner.kind, GetParam());
+  }
+}
+
+TEST_P(PlannerContract, TurnsStayWithinTheLargestTurn) {
+  const PlanningMap map = test::randomMap(40, 45, 17, 6, 5);
+  for (const int m : {1, 2, 3, 4}) {
+    MissionConfig cfg = test::smallConfig(4, 17);
+    cfg.planner.kind = GetParam();
+    cfg.turns = TurnSet(m);
+    cfg.separation_m = 2500.0;
+    SCOPED_TRACE(GetParam() + " max turn " + std::to_string(45 * m));
+    const MissionResult r = planMission(map, cfg);
+    checkContract(map, cfg, r);
+    int largest = 0;
+    for (const auto& u : r.uavs) {
+      for (std::size_t k = 1; k < u.track.size(); ++k) {
+        largest = std::max(largest, headingChange(u.track[k - 1].heading, u.track[k].heading));
+      }
+    }
+    if (GetParam() != "lawnmower" && m > 1) {  // the lawnmower turns ±45° only, by design
+      EXPECT_GT(largest, 1) << "never turned more than 45 degrees";
+    }
+  }
+}
+
+TEST_P(PlannerContract, ReversalLeadsOutOfADeadEndCorridor) {
+  // A corridor one cell wide from west to east, closed at both ends: with ±45° the UAV flies to
+  // an end and is boxed in; a multirotor (180°) reverses there and sweeps back.
+  const geometry::GridSpec spec = test::makeSpec(3, 30);
+  PlanningMap map;
+  map.prior = geometry::Raster<float>(spec, 0.0F);
+  map.obstacle = geometry::Raster<std::uint8_t>(spec, 1);
+  for (int c = 0; c < 30; ++c) {
+    map.obstacle(1, c) = 0;
+    map.prior(1, c) = 0.5F;
+  }
+  MissionConfig cfg = test::smallConfig(1, 3);
+  cfg.planner.kind = GetParam();
+  cfg.starts = {{1, 15}};
+  cfg.start_heading = 2;      // east
+  cfg.sensor_radius_m = 0.0;  // the cell below: only flying back sees the other half
+  cfg.duration_s = 40.0 * 60.0;
+  const MissionResult boxed = planMission(map, cfg);
+  EXPECT_TRUE(boxed.uavs[0].stopped_early);
+  cfg.turns = TurnSet(4);
+  const MissionResult r = planMission(map, cfg);
+  checkContract(map, cfg, r);
+  EXPECT_FALSE(r.uavs[0].stopped_early);
+  EXPECT_GE(reversals(r.uavs[0]), 1);
+  EXPECT_GT(r.metrics.coverage, boxed.metrics.coverage + 0.2);  // boxed: the east half
+}
+
+TEST_P(PlannerContract, FleetWithoutSeparationStartsFromOneCell) {
+  const PlanningMap map = test::randomMap(30, 30, 6, 4, 2);
+  MissionConfig cfg = test::smallConfig(5, 6);
+  cfg.planner.kind = GetParam();
+  cfg.separation_m = 0.0;
+  cfg.turns = TurnSet(4);
+  const MissionResult r = planMission(map, cfg);
+  checkContract(map, cfg, r);
+  for (const auto& u : r.uavs) {
+    EXPECT_EQ(u.track.front().cell, r.uavs.front().track.front().cell) << "UAV " << u.id;
+    EXPECT_GT(u.track.size(), 10U) << "UAV " << u.id;
   }
 }
 

@@ -79,7 +79,7 @@ RewardBreakdown naiveReward(const WorldModel& world, const FootprintTables& tabl
       break;
     }
     connected += conn ? 1 : 0;
-    out.turns += t != 0 ? 1 : 0;
+    out.turns += std::abs(t);
     for (int i : cellsOf(next)) {
       if (pre.count(i) || seen.count(i)) {
         continue;
@@ -94,7 +94,7 @@ RewardBreakdown naiveReward(const WorldModel& world, const FootprintTables& tabl
   }
   out.feasible = feasible;
   out.feasible_steps = out.steps;
-  out.s3 = 1.0 - static_cast<double>(out.turns) / rp.horizon;
+  out.s3 = 1.0 - static_cast<double>(out.turns) / (tables.turns().maxTurn() * rp.horizon);
   out.s4 = std::min(1.0, (out.hc + out.dc) / (2.0 * rp.horizon * tables.maxLeadingEdge()));
   out.s2 = nbrs.empty() ? (others_working ? 0.0 : 1.0)
                         : (out.steps > 0 ? static_cast<double>(connected) / out.steps : 1.0);
@@ -104,11 +104,12 @@ RewardBreakdown naiveReward(const WorldModel& world, const FootprintTables& tabl
   return out;
 }
 
-std::vector<Turn> randomPlan(Rng& rng, int L) {
+/// Mostly straight (60 %), the other turns of `turns` equally likely.
+std::vector<Turn> randomPlan(Rng& rng, int L, const TurnSet& turns) {
   std::vector<Turn> p(static_cast<std::size_t>(L));
   for (auto& t : p) {
     const double u = uniform01(rng);
-    t = u < 0.6 ? 0 : (u < 0.8 ? -1 : 1);
+    t = u < 0.6 ? 0 : turns.begin()[1 + static_cast<int>((u - 0.6) / 0.4 * (turns.size() - 1))];
   }
   return p;
 }
@@ -123,135 +124,153 @@ void lookAtRandomCells(WorldModel& world, Rng& rng) {
   }
 }
 
-TEST(PlannerReward, FastPathEqualsNaiveReferenceOnRandomInputs) {
-  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
-    PlanningMap map = test::randomMap(30, 34, seed, 4, 3);
-    WorldModel world(map.prior, map.obstacle, {0.9, 0.05});
-    Rng rng(seed * 77);
-    lookAtRandomCells(world, rng);
-    const double radius = seed % 2 == 0 ? 2500.0 : 1200.0;
-    const FootprintTables tables(
-        seed % 3 == 0 ? FootprintShape{3000, 1500} : FootprintShape{radius, radius}, 1000.0);
-    RewardParams rp;
-    rp.horizon = 7;
-    rp.separation_m = 2500.0;
-    rp.comm_range_m = 6000.0;
-    rp.end_time_s = 1e9;
-    if (seed == 4) {
-      rp.end_time_s = 200.0;  // truncation by the mission end
+/// Random calls and plans of `turns` on a random map, each evaluated fast and naively.
+void checkAgainstNaiveReward(const TurnSet& turns, std::uint64_t seed) {
+  SCOPED_TRACE("max turn " + std::to_string(turns.maxTurnDeg()) + " seed " + std::to_string(seed));
+  PlanningMap map = test::randomMap(30, 34, seed, 4, 3);
+  WorldModel world(map.prior, map.obstacle, {0.9, 0.05});
+  Rng rng(seed * 77);
+  lookAtRandomCells(world, rng);
+  const double radius = seed % 2 == 0 ? 2500.0 : 1200.0;
+  const FootprintTables tables(
+      seed % 3 == 0 ? FootprintShape{3000, 1500} : FootprintShape{radius, radius}, 1000.0, turns);
+  RewardParams rp;
+  rp.horizon = 7;
+  rp.separation_m = 2500.0;
+  rp.comm_range_m = 6000.0;
+  rp.end_time_s = 1e9;
+  if (seed == 4) {
+    rp.end_time_s = 200.0;  // truncation by the mission end
+  }
+  if (seed == 5) {
+    rp.step_time = StepTime::Uniform;
+  }
+  RewardEvaluator ev(world, tables, rp);
+  for (int call = 0; call < 20; ++call) {
+    Pose start;
+    do {
+      start.cell = {uniformIndex(rng, 30), uniformIndex(rng, 34)};
+    } while (!world.enterable(start.cell));
+    start.heading = uniformIndex(rng, 8);
+    start.time_s = 30.0 * uniform01(rng);
+    std::vector<NeighbourPlan> nbrs(static_cast<std::size_t>(uniformIndex(rng, 4)));
+    std::vector<std::vector<Pose>> planned(nbrs.size());
+    for (std::size_t j = 0; j < nbrs.size(); ++j) {
+      NeighbourPlan& n = nbrs[j];
+      // Mostly close by (S1 live); sometimes far enough for only S2, or for the reward to
+      // skip the neighbour's planned footprints.
+      const int spread = uniform01(rng) < 0.7 ? 4 : 20;
+      Pose p{{start.cell.row + uniformIndex(rng, 2 * spread + 1) - spread,
+              start.cell.col + uniformIndex(rng, 2 * spread + 1) - spread},
+             uniformIndex(rng, 8),
+             start.time_s + 40.0 * uniform01(rng)};
+      const auto xy = geometry::cellCenter(world.spec(), p.cell);
+      n.path.push_back({p.time_s - 45.0, xy.x() + 500, xy.y()});
+      n.path.push_back({p.time_s, xy.x(), xy.y()});
+      for (int k = 0; k < 5; ++k) {
+        p = stepPose(p, uniformIndex(rng, 3) - 1, {1000.0, rp.speed_mps});
+        const auto q = geometry::cellCenter(world.spec(), p.cell);
+        n.path.push_back({p.time_s, q.x(), q.y()});
+        planned[j].push_back(p);
+      }
+      n.planned = std::make_shared<const PlannedFootprints>(
+          plannedFootprints(planned[j], tables, world.spec(), nullptr));
     }
-    RewardEvaluator ev(world, tables, rp);
-    for (int call = 0; call < 20; ++call) {
-      Pose start;
-      do {
-        start.cell = {uniformIndex(rng, 30), uniformIndex(rng, 34)};
-      } while (!world.enterable(start.cell));
-      start.heading = uniformIndex(rng, 8);
-      start.time_s = 30.0 * uniform01(rng);
-      std::vector<NeighbourPlan> nbrs(static_cast<std::size_t>(uniformIndex(rng, 4)));
-      std::vector<std::vector<Pose>> planned(nbrs.size());
-      for (std::size_t j = 0; j < nbrs.size(); ++j) {
-        NeighbourPlan& n = nbrs[j];
-        // Mostly close by (S1 live); sometimes far enough for only S2, or for the reward to
-        // skip the neighbour's planned footprints.
-        const int spread = uniform01(rng) < 0.7 ? 4 : 20;
-        Pose p{{start.cell.row + uniformIndex(rng, 2 * spread + 1) - spread,
-                start.cell.col + uniformIndex(rng, 2 * spread + 1) - spread},
-               uniformIndex(rng, 8),
-               start.time_s + 40.0 * uniform01(rng)};
-        const auto xy = geometry::cellCenter(world.spec(), p.cell);
-        n.path.push_back({p.time_s - 45.0, xy.x() + 500, xy.y()});
-        n.path.push_back({p.time_s, xy.x(), xy.y()});
-        for (int k = 0; k < 5; ++k) {
-          p = stepPose(p, uniformIndex(rng, 3) - 1, {1000.0, rp.speed_mps});
-          const auto q = geometry::cellCenter(world.spec(), p.cell);
-          n.path.push_back({p.time_s, q.x(), q.y()});
-          planned[j].push_back(p);
-        }
-        n.planned = std::make_shared<const PlannedFootprints>(
-            plannedFootprints(planned[j], tables, world.spec(), nullptr));
+    std::vector<const NeighbourPlan*> ptrs;
+    for (const auto& n : nbrs) {
+      ptrs.push_back(&n);
+    }
+    const bool others = uniform01(rng) < 0.5;
+    ev.begin(start, ptrs, others);
+    for (int k = 0; k < 30; ++k) {
+      const auto plan = randomPlan(rng, rp.horizon, turns);
+      const RewardBreakdown fast = ev.evaluate(plan.data());
+      const RewardBreakdown ref =
+          naiveReward(world, tables, rp, start, plan, nbrs, planned, others);
+      ASSERT_EQ(fast.feasible, ref.feasible) << "seed " << seed << " call " << call;
+      ASSERT_EQ(fast.steps, ref.steps);
+      ASSERT_EQ(fast.turns, ref.turns);
+      ASSERT_NEAR(fast.hc, ref.hc, 1e-9);
+      ASSERT_NEAR(fast.dc, ref.dc, 1e-9);
+      ASSERT_NEAR(fast.s2, ref.s2, 1e-12);
+      ASSERT_NEAR(fast.value, ref.value, 1e-9);
+      if (fast.feasible) {
+        ASSERT_GE(fast.value, 0.0);
+        ASSERT_LE(fast.value, 1.0 + 1e-12);
+      } else {
+        ASSERT_LT(fast.value, -1.0);
       }
-      std::vector<const NeighbourPlan*> ptrs;
-      for (const auto& n : nbrs) {
-        ptrs.push_back(&n);
-      }
-      const bool others = uniform01(rng) < 0.5;
-      ev.begin(start, ptrs, others);
-      for (int k = 0; k < 30; ++k) {
-        const auto plan = randomPlan(rng, rp.horizon);
-        const RewardBreakdown fast = ev.evaluate(plan.data());
-        const RewardBreakdown ref =
-            naiveReward(world, tables, rp, start, plan, nbrs, planned, others);
-        ASSERT_EQ(fast.feasible, ref.feasible) << "seed " << seed << " call " << call;
-        ASSERT_EQ(fast.steps, ref.steps);
-        ASSERT_EQ(fast.turns, ref.turns);
-        ASSERT_NEAR(fast.hc, ref.hc, 1e-9);
-        ASSERT_NEAR(fast.dc, ref.dc, 1e-9);
-        ASSERT_NEAR(fast.s2, ref.s2, 1e-12);
-        ASSERT_NEAR(fast.value, ref.value, 1e-9);
-        if (fast.feasible) {
-          ASSERT_GE(fast.value, 0.0);
-          ASSERT_LE(fast.value, 1.0 + 1e-12);
-        } else {
-          ASSERT_LT(fast.value, -1.0);
-        }
-      }
+    }
+  }
+}
+
+TEST(PlannerReward, FastPathEqualsNaiveReferenceOnRandomInputs) {
+  for (const int m : {1, 2, 4}) {
+    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+      checkAgainstNaiveReward(TurnSet(m), seed);
     }
   }
 }
 
 // The prefix memo changes nothing: plans that share their first turns (as DE's population
 // does), scored with and without it, give the same breakdown to the last bit.
+void checkPrefixMemo(const TurnSet& turns, std::uint64_t seed) {
+  SCOPED_TRACE("max turn " + std::to_string(turns.maxTurnDeg()) + " seed " + std::to_string(seed));
+  PlanningMap map = test::randomMap(30, 34, seed, 4, 3);
+  WorldModel world(map.prior, map.obstacle, {0.9, 0.05});
+  Rng rng(seed * 91);
+  lookAtRandomCells(world, rng);
+  const FootprintTables tables(FootprintShape{2500, 1500}, 1000.0, turns);
+  RewardParams rp;
+  rp.horizon = 8;
+  rp.separation_m = 2500.0;
+  rp.comm_range_m = 6000.0;
+  rp.end_time_s = seed == 2 ? 250.0 : 1e9;
+  RewardParams plain = rp;
+  plain.memoize_prefixes = false;
+  RewardEvaluator memo(world, tables, rp);
+  RewardEvaluator reference(world, tables, plain);
+  for (int call = 0; call < 15; ++call) {
+    Pose start;
+    do {
+      start.cell = {uniformIndex(rng, 30), uniformIndex(rng, 34)};
+    } while (!world.enterable(start.cell));
+    start.heading = uniformIndex(rng, 8);
+    NeighbourPlan n;
+    const auto xy = geometry::cellCenter(world.spec(), start.cell);
+    n.path = {{start.time_s, xy.x() + 3000.0, xy.y()},
+              {start.time_s + 300.0, xy.x(), xy.y() + 3000.0}};
+    const std::vector<const NeighbourPlan*> nbrs{&n};
+    memo.begin(start, nbrs, true);
+    reference.begin(start, nbrs, true);
+    std::vector<std::vector<Turn>> plans{randomPlan(rng, rp.horizon, turns)};
+    for (int k = 0; k < 200; ++k) {
+      std::vector<Turn> p =
+          plans[static_cast<std::size_t>(uniformIndex(rng, static_cast<int>(plans.size())))];
+      const int from = uniformIndex(rng, rp.horizon);  // keep a prefix, redraw the rest
+      for (int j = from; j < rp.horizon; ++j)
+        p[static_cast<std::size_t>(j)] = turns.fromDigit(uniformIndex(rng, turns.size()));
+      plans.push_back(p);
+      const RewardBreakdown a = memo.evaluate(p.data());
+      const RewardBreakdown b = reference.evaluate(p.data());
+      ASSERT_EQ(a.feasible, b.feasible) << "seed " << seed << " call " << call << " plan " << k;
+      ASSERT_EQ(a.feasible_steps, b.feasible_steps);
+      ASSERT_EQ(a.steps, b.steps);
+      ASSERT_EQ(a.turns, b.turns);
+      ASSERT_EQ(a.hc, b.hc);
+      ASSERT_EQ(a.dc, b.dc);
+      ASSERT_EQ(a.s2, b.s2);
+      ASSERT_EQ(a.s3, b.s3);
+      ASSERT_EQ(a.s4, b.s4);
+      ASSERT_EQ(a.value, b.value);
+    }
+  }
+}
+
 TEST(PlannerReward, PrefixMemoGivesBitIdenticalResults) {
-  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
-    PlanningMap map = test::randomMap(30, 34, seed, 4, 3);
-    WorldModel world(map.prior, map.obstacle, {0.9, 0.05});
-    Rng rng(seed * 91);
-    lookAtRandomCells(world, rng);
-    const FootprintTables tables(FootprintShape{2500, 1500}, 1000.0);
-    RewardParams rp;
-    rp.horizon = 8;
-    rp.separation_m = 2500.0;
-    rp.comm_range_m = 6000.0;
-    rp.end_time_s = seed == 2 ? 250.0 : 1e9;
-    RewardParams plain = rp;
-    plain.memoize_prefixes = false;
-    RewardEvaluator memo(world, tables, rp);
-    RewardEvaluator reference(world, tables, plain);
-    for (int call = 0; call < 15; ++call) {
-      Pose start;
-      do {
-        start.cell = {uniformIndex(rng, 30), uniformIndex(rng, 34)};
-      } while (!world.enterable(start.cell));
-      start.heading = uniformIndex(rng, 8);
-      NeighbourPlan n;
-      const auto xy = geometry::cellCenter(world.spec(), start.cell);
-      n.path = {{start.time_s, xy.x() + 3000.0, xy.y()},
-                {start.time_s + 300.0, xy.x(), xy.y() + 3000.0}};
-      const std::vector<const NeighbourPlan*> nbrs{&n};
-      memo.begin(start, nbrs, true);
-      reference.begin(start, nbrs, true);
-      std::vector<std::vector<Turn>> plans{randomPlan(rng, rp.horizon)};
-      for (int k = 0; k < 200; ++k) {
-        std::vector<Turn> p =
-            plans[static_cast<std::size_t>(uniformIndex(rng, static_cast<int>(plans.size())))];
-        const int from = uniformIndex(rng, rp.horizon);  // keep a prefix, redraw the rest
-        for (int j = from; j < rp.horizon; ++j)
-          p[static_cast<std::size_t>(j)] = uniformIndex(rng, 3) - 1;
-        plans.push_back(p);
-        const RewardBreakdown a = memo.evaluate(p.data());
-        const RewardBreakdown b = reference.evaluate(p.data());
-        ASSERT_EQ(a.feasible, b.feasible) << "seed " << seed << " call " << call << " plan " << k;
-        ASSERT_EQ(a.feasible_steps, b.feasible_steps);
-        ASSERT_EQ(a.steps, b.steps);
-        ASSERT_EQ(a.turns, b.turns);
-        ASSERT_EQ(a.hc, b.hc);
-        ASSERT_EQ(a.dc, b.dc);
-        ASSERT_EQ(a.s2, b.s2);
-        ASSERT_EQ(a.s3, b.s3);
-        ASSERT_EQ(a.s4, b.s4);
-        ASSERT_EQ(a.value, b.value);
-      }
+  for (const int m : {1, 2, 4}) {
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+      checkPrefixMemo(TurnSet(m), seed);
     }
   }
 }

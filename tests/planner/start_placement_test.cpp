@@ -74,6 +74,51 @@ TEST(PlannerStartPlacement, ExplicitStartFacingTheMapEdgeIsRefused) {
   EXPECT_EQ(test::validationError(c, map), "");
 }
 
+TEST(PlannerStartPlacement, LargerTurnsGiveAStartAtTheMapEdgeAFirstStep) {
+  const PlanningMap map = openMap(10, 10);
+  MissionConfig c = fastConfig(1);
+  c.starts = {{0, 5}};  // the top row heading north
+  const std::string e = test::validationError(c, map);
+  EXPECT_NE(e.find("(a step turns -45, 0 or +45 deg)"), std::string::npos) << e;
+  c.turns = TurnSet(2);  // east and west are on the map
+  EXPECT_EQ(test::validationError(c, map), "");
+  c.starts = {{0, 0}};
+  EXPECT_EQ(test::validationError(c, map), "");  // east
+  c.turns = TurnSet(4);
+  EXPECT_EQ(test::validationError(c, map), "");
+  PlanningMap pocket = openMap(10, 10);
+  block(pocket, 3, 5, 3, 7);
+  pocket.obstacle(5, 5) = 0;  // open to the south only
+  c.starts = {{5, 5}};
+  c.turns = TurnSet(2);
+  const std::string p = test::validationError(c, pocket);
+  EXPECT_NE(p.find("(a step turns -90, -45, 0, +45 or +90 deg)"), std::string::npos) << p;
+  EXPECT_NE(p.find("[5, 4] is an obstacle, [4, 4] is an obstacle"), std::string::npos) << p;
+  c.turns = TurnSet(4);
+  EXPECT_EQ(test::validationError(c, pocket), "");  // a reversal to [6, 5]
+}
+
+TEST(PlannerStartPlacement, WithoutSeparationTheFleetStartsFromTheBaseCell) {
+  const PlanningMap map = openMap(30, 30);
+  auto distinctCells = [](const std::vector<geometry::Cell>& cells) {
+    std::set<std::pair<int, int>> out;
+    for (const geometry::Cell c : cells) out.insert({c.row, c.col});
+    return out.size();
+  };
+  MissionConfig c = fastConfig(5);
+  c.separation_m = 0.0;
+  const MissionSetup setup = setUpMission(c, map, "m.yaml");
+  EXPECT_EQ(distinctCells(setup.starts), 1U);
+  EXPECT_EQ(setup.start_note, "");
+  c.separation_m = 300.0;
+  EXPECT_EQ(distinctCells(setUpMission(c, map, "m.yaml").starts), 5U);
+  // Explicit starts may share a cell too, and only then.
+  c.starts = {{5, 5}, {5, 5}, {9, 9}, {5, 5}, {9, 9}};
+  EXPECT_NE(test::validationError(c, map).find("mission.separation_m"), std::string::npos);
+  c.separation_m = 0.0;
+  EXPECT_EQ(test::validationError(c, map), "");
+}
+
 TEST(PlannerStartPlacement, ExplicitStartFacingAnObstacleWallIsRefused) {
   PlanningMap map = openMap(10, 10);
   block(map, 4, 4, 0, 9);
