@@ -90,7 +90,7 @@ struct UavResult {
   /// landed before a re-plan).
   std::vector<TrackPoint> track;
   std::vector<Waypoint> waypoints;  ///< simplified path (start, inflections, end)
-  int turns_before = 0;             ///< ±45° heading changes along the track
+  int turns_before = 0;             ///< heading changes along the track
   int turns_after = 0;              ///< direction changes of the simplified path
   double path_length_m = 0.0;       ///< along the track (cell centre to centre) [m]
   /// True when the UAV stopped before the mission end without failing: no feasible step

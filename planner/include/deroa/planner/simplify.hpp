@@ -13,7 +13,7 @@ namespace deroa::planner {
 /// The simplified path of one track and its turn counts.
 struct SimplifiedPath {
   std::vector<Waypoint> waypoints;
-  int turns_before = 0;  ///< heading changes along the track (each ±45°)
+  int turns_before = 0;  ///< heading changes along the track (any size)
   int turns_after = 0;   ///< interior waypoints left (each a direction change)
 };
 
