@@ -25,6 +25,29 @@ const char* faultModeName(FaultMode m) {
   return "none";
 }
 
+/// targets.motion in one line, e.g. "drift 0.5/0 m/s (east/north), diffusion D = 2.25 m^2/s".
+std::string motionText(const MotionConfig& m) {
+  std::string out;
+  auto add = [&](const std::string& part) { out += (out.empty() ? "" : ", ") + part; };
+  if (m.drift.size() == 1) {
+    add("drift " + geometry::formatNumber(m.drift[0].east_mps) + "/" +
+        geometry::formatNumber(m.drift[0].north_mps) + " m/s (east/north)");
+  } else if (!m.drift.empty()) {
+    add("drift table of " + std::to_string(m.drift.size()) + " rows");
+  }
+  if (m.diffusion_speed_mps) {
+    add("random walk at " + geometry::formatNumber(*m.diffusion_speed_mps) + " m/s");
+  } else if (m.diffusion_m2_per_s > 0.0) {
+    add("diffusion D = " + geometry::formatNumber(m.diffusion_m2_per_s) + " m^2/s");
+  }
+  if (m.roads) {
+    add("roads at " + geometry::formatNumber(m.roads->speed_mps) + " m/s, leaving " +
+        geometry::formatNumber(m.roads->leave_per_km) + " per km");
+  }
+  if (m.step_s) add("time step " + geometry::formatNumber(*m.step_s) + " s");
+  return out;
+}
+
 double round3(double v) {
   return std::round(v * 1000.0) / 1000.0;
 }
@@ -43,8 +66,17 @@ std::string outcomeLines(const MissionResult& r) {
     pos += sep + geometry::formatFixed(p.pos, 4);
     bounds += sep + geometry::formatFixed(p.bound, 4);
   }
-  std::string s = "  POS, probability of success so far (Eq. 9), at " + at + " min: " + pos +
-                  "  (best-cells bounds " + bounds + ")\n";
+  std::string s =
+      (m.targets_move ? "  P(t), cumulative detection probability of the moving target, at "
+                      : "  POS, probability of success so far (Eq. 9), at ") +
+      at + " min: " + pos + (m.targets_move ? "  (bounds " : "  (best-cells bounds ") + bounds +
+      ")\n";
+  char expected[256];
+  std::snprintf(expected, sizeof(expected),
+                "  expected time to detection E[min(T_d, T)]:            %.1f min  (<= T = %.1f "
+                "min; escaped off the map: %.4f of the mass)\n",
+                m.expected_time_to_detection_s / 60.0, r.duration_s / 60.0, m.escaped_mass);
+  s += expected;
   if (!r.config.simulate) {
     return s +
            "  observations: expected (every look a non-detection; --simulate for a "
@@ -73,6 +105,11 @@ nlohmann::json scenarioJson(const MissionResult& r, bool always_name_planner) {
   // Only when not the default: files of default missions stay as they were.
   if (c.turns.maxTurn() != 1) s["max_turn_deg"] = c.turns.maxTurnDeg();
   if (c.step_time == StepTime::Uniform) s["step_time"] = "uniform";
+  if (!c.motion.isStatic()) s["targets_motion"] = motionText(c.motion);
+  if (c.last_known) s["targets_last_known_before_start_s"] = c.last_known->before_start_s;
+  if (c.planner.objective != Objective::Auto) {
+    s["objective"] = c.planner.objective == Objective::Pos ? "pos" : "reward";
+  }
   s["altitude_m"] = c.altitude_m;
   s["altitude_reference"] = c.altitude_reference == AltitudeReference::Amsl ? "amsl" : "agl";
   s["terrain_following_m"] = terrainFollowingM(c);
