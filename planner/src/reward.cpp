@@ -267,7 +267,10 @@ void RewardEvaluator::classifyNeighbours() {
     if (!path.empty()) {
       start_gap_[n] = (positionAt(path, start_.time_s) - s0).norm();
     }
-    sep_needed_[n] = path.empty() || dmin[n] > params_.separation_m + reach ? 0 : 1;
+    // d_1 = 0 constrains nothing (a distance is never below 0).
+    sep_needed_[n] =
+        path.empty() || params_.separation_m <= 0.0 || dmin[n] > params_.separation_m + reach ? 0
+                                                                                              : 1;
     always_connected_ =
         always_connected_ || (!path.empty() && dmax + reach <= params_.comm_range_m);
   }
@@ -281,7 +284,7 @@ void RewardEvaluator::classifyNeighbours() {
       continue;
     }
     const double room = dmin[n] - params_.separation_m - kSeparationMargin;
-    if (room < reach) {
+    if (room < reach && params_.separation_m > 0.0) {
       const int first_step = std::max(1, static_cast<int>(std::floor(room / step_reach)) + 1);
       separation_watch_.push_back({n, first_step});
     } else {
