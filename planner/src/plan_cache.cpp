@@ -24,12 +24,24 @@ void PlanCache::nextCall() {
   }
 }
 
-std::size_t PlanCache::code(const Turn* plan) const {
+namespace {
+/// The plan's digits (turn − lowest) read as a number in base `base`.
+inline std::size_t planCode(const Turn* plan, int horizon, Turn lowest, std::size_t base) {
   std::size_t code = 0;
-  for (int j = 0; j < horizon_; ++j) {
-    code = code * static_cast<std::size_t>(turns_.size()) + turns_.digit(plan[j]);
+  for (int j = 0; j < horizon; ++j) {
+    code = code * base + static_cast<std::size_t>(plan[j] - lowest);
   }
   return code;
+}
+}  // namespace
+
+std::size_t PlanCache::code(const Turn* plan) const {
+  // The paper's three turns with a constant base: its multiplications compile to shifts and
+  // adds, which matters on the optimizers' hot path.
+  if (turns_.size() == 3) {
+    return planCode(plan, horizon_, turns_.lowest(), 3);
+  }
+  return planCode(plan, horizon_, turns_.lowest(), static_cast<std::size_t>(turns_.size()));
 }
 
 bool PlanCache::lookup(std::size_t code, double& value) const {

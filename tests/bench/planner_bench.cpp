@@ -106,7 +106,7 @@ std::vector<std::vector<Turn>> randomPlans(int count, int horizon) {
 }
 
 // DE alone (L = 8, P = 24, G = 24, the defaults) on a fitness that costs almost nothing: the
-// optimizer's own bookkeeping (mutation, crossover, selection, base-3 cache) per cycle.
+// optimizer's own bookkeeping (mutation, crossover, selection, plan cache) per cycle.
 void BM_DeOptimizerAlone(benchmark::State& state) {
   const MissionConfig& c = paperMission();
   DeOptimizer de(c.planner.horizon, c.planner.de);

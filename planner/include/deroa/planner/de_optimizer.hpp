@@ -66,6 +66,7 @@ class DeOptimizer {
   DeResult optimize(const std::vector<std::vector<Turn>>& seeds, Rng& rng, Fitness&& fitness) {
     const int L = horizon_;
     const int P = std::max(1, params_.population);
+    const TurnSet turns = turns_;  // a local: stores to the genes cannot change it
     cache_.nextCall();
     DeResult result;
     auto eval = [&](const Turn* x) -> double {
@@ -84,11 +85,11 @@ class DeOptimizer {
       Turn* x = &population_[static_cast<std::size_t>(i) * L];
       if (i < static_cast<int>(seeds.size())) {
         for (int j = 0; j < L; ++j) {
-          x[j] = j < static_cast<int>(seeds[i].size()) ? turns_.clamp(seeds[i][j]) : 0;
+          x[j] = j < static_cast<int>(seeds[i].size()) ? turns.clamp(seeds[i][j]) : 0;
         }
       } else {
         for (int j = 0; j < L; ++j) {
-          x[j] = turns_.fromDigit(uniformIndex(rng, turns_.size()));
+          x[j] = turns.fromDigit(uniformIndex(rng, turns.size()));
         }
       }
       fitness_[i] = eval(x);
@@ -123,12 +124,12 @@ class DeOptimizer {
         for (int j = 0; j < L; ++j) {
           if (j == j_rand || uniform01(rng) < CR) {
             if (params_.reset_rate > 0.0 && uniform01(rng) < params_.reset_rate) {
-              trial_[j] = turns_.fromDigit(uniformIndex(rng, turns_.size()));
+              trial_[j] = turns.fromDigit(uniformIndex(rng, turns.size()));
             } else {
               const double v = x1[j] + F * (x2[j] - x3[j]);
               // Round half away from zero, then clamp to the set.
               const int rounded = static_cast<int>(v + (v >= 0.0 ? 0.5 : -0.5));
-              trial_[j] = turns_.clamp(rounded);
+              trial_[j] = turns.clamp(rounded);
             }
           } else {
             trial_[j] = x[j];
