@@ -207,6 +207,11 @@ nlohmann::json metricsToJson(const MissionResult& r) {
 std::string summaryText(const MissionResult& r) {
   const Metrics& m = r.metrics;
   const Timing& t = m.timing;
+  const TurnSet& turns = r.config.turns;
+  const std::string turns_label =
+      "turns (" +
+      (turns.maxTurn() == 1 ? std::string("+-45") : "up to " + std::to_string(turns.maxTurnDeg())) +
+      " deg) before / after path simplification:";
   char buf[4096];
   std::snprintf(
       buf, sizeof(buf),
@@ -222,7 +227,7 @@ std::string summaryText(const MissionResult& r) {
       "  max target discovery probability (Eq. 9), fleet:      %6.4f    (best-cells mass "
       "bound %6.4f; non-faulty %6.4f)\n"
       "%s"
-      "  turns (+-45 deg) before / after path simplification:  %d / %d\n"
+      "  %-53s %d / %d\n"
       "  total path length:                                    %.1f km\n"
       "  planning time per UAV per cycle: median %.3f ms, max %.3f ms over %d cycles\n"
       "  time split: DE %.1f ms, reward %.1f ms, map update %.1f ms; whole mission %.1f ms\n",
@@ -235,9 +240,9 @@ std::string summaryText(const MissionResult& r) {
       100.0 * m.coverage_working, 100.0 * m.coverage_bound_working,
       r.config.high_probability_threshold, 100.0 * m.high_prob_coverage, m.high_prob_cells,
       100.0 * m.high_prob_coverage_working, m.discovery_probability, m.discovery_bound,
-      m.discovery_probability_working, outcomeLines(r).c_str(), m.turns_before, m.turns_after,
-      m.path_length_m / 1000.0, t.cycle_median_ms, t.cycle_max_ms, t.planning_calls, t.de_ms,
-      t.reward_ms, t.map_update_ms, t.mission_ms);
+      m.discovery_probability_working, outcomeLines(r).c_str(), turns_label.c_str(), m.turns_before,
+      m.turns_after, m.path_length_m / 1000.0, t.cycle_median_ms, t.cycle_max_ms, t.planning_calls,
+      t.de_ms, t.reward_ms, t.map_update_ms, t.mission_ms);
   std::string out = buf;
   if (r.config.altitude_reference == AltitudeReference::Amsl && !r.config.sensor_radius_m) {
     char line[256];

@@ -39,6 +39,8 @@ MissionDocument plannedDocument(std::uint64_t seed) {
   cfg.duration_s = 20.0 * 60.0;
   cfg.fault_mode = FaultMode::Random;
   cfg.fault_rate_per_hour = 1.5;
+  if (seed >= 5) cfg.turns = TurnSet(4);  // reversals on the tracks
+  if (seed == 6) cfg.step_time = StepTime::Uniform;
   const MissionResult r = planMission(map, cfg);
   return missionDocument(r, map.obstacles, "test.map", "folder");
 }

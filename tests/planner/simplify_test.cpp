@@ -47,6 +47,20 @@ TEST(PlannerSimplify, WaypointsAtInflectionPoints) {
   EXPECT_EQ(s.waypoints[2].cell, t[8].cell);
 }
 
+TEST(PlannerSimplify, ReversalAndRightAngleStayWaypoints) {
+  const auto spec = test::makeSpec(20, 20);
+  const geometry::Raster<std::uint8_t> free(spec, 0);
+  // North 4, back south 2 (a reversal), then east 3 (a 90° turn).
+  const auto t = trackFrom(spec, Pose{{15, 5}, 0, 0.0}, {0, 0, 0, 0, 4, 0, -2, 0, 0});
+  const auto s = simplifyTrack(t, free, {});
+  EXPECT_EQ(s.turns_before, 2);
+  EXPECT_EQ(s.turns_after, 2);
+  ASSERT_EQ(s.waypoints.size(), 4U);
+  EXPECT_EQ(s.waypoints[1].cell, t[4].cell);
+  EXPECT_EQ(s.waypoints[2].cell, t[6].cell);
+  EXPECT_EQ(s.waypoints[3].cell, t.back().cell);
+}
+
 TEST(PlannerSimplify, ZigZagMergedWhenClearButKeptNextToObstacles) {
   const auto spec = test::makeSpec(20, 20);
   geometry::Raster<std::uint8_t> mask(spec, 0);

@@ -34,8 +34,8 @@ struct DeResult {
 
 /// DE/rand/1/bin over discrete turn sequences, maximizing a fitness.
 ///
-/// Genes are turns of a TurnSet ({−1, 0, +1} for the paper), taken as integers on a line
-/// (with 180° turns −3 and +4 are neighbours in angle but not on the line; DE does not mind).
+/// Genes are turns of a TurnSet ({−1, 0, +1} for the paper) taken as integers, so with 180°
+/// turns −3 and +4, 45° apart as headings, are the two ends of the gene range.
 /// - Initialization: the caller's seed plans first (we pass "keep straight" and the previous
 ///   cycle's plan shifted by the executed steps — a warm start), clamped to the set, the rest
 ///   uniform over the set.
