@@ -425,7 +425,21 @@ UpdateSummary applyUpdate(SearchState& state, const UpdateContext& ctx,
   // it was made (a report taken as genuine with probability c does not commute with Eq. 3) -----
   float* belief = reinterpret_cast<float*>(state.belief.mat().data);
   std::int32_t* looks = reinterpret_cast<std::int32_t*>(state.looks.mat().data);
+  // Moving targets: the map stands at the time step of the previous update and is predicted
+  // forward before each look or report (both come in time order).
+  int belief_step = ctx.motion != nullptr ? ctx.motion->stepAt(state.now_s) : 0;
+  std::vector<float> moving;
+  auto advanceTo = [&](double t_s) {
+    if (ctx.motion == nullptr || ctx.motion->stepAt(t_s) <= belief_step) return;
+    const auto n = static_cast<std::size_t>(spec.rows) * static_cast<std::size_t>(spec.cols);
+    moving.assign(belief, belief + n);
+    for (const int to = ctx.motion->stepAt(t_s); belief_step < to;) {
+      ctx.motion->predict(moving, ++belief_step);
+    }
+    for (std::size_t i = 0; i < n; ++i) belief[i] = std::min(moving[i], 1.0f);
+  };
   auto applyLook = [&](std::size_t k) {
+    advanceTo(flown_looks[k].pose.time_s);
     ++sum.frames;
     const std::vector<int>& outcome = reported_cells[k];
     const planner::FrameCount count = planner::forEachObservedCell(
@@ -449,6 +463,7 @@ UpdateSummary applyUpdate(SearchState& state, const UpdateContext& ctx,
       }
       return;
     }
+    advanceTo(r.time_s);
     const bool detected = r.kind != ReportKind::Searched;
     planner::DetectionModel model = ctx.detection;
     if (r.kind == ReportKind::Searched) model.p_d = *r.p_d;
@@ -469,6 +484,7 @@ UpdateSummary applyUpdate(SearchState& state, const UpdateContext& ctx,
     applyReport(r);
   }
   for (; next_look < flown_looks.size(); ++next_look) applyLook(next_look);
+  advanceTo(now);
   state.reports.insert(state.reports.end(), fresh.begin(), fresh.end());
   sum.reports = std::move(fresh);
   state.now_s = now;

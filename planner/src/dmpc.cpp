@@ -101,7 +101,7 @@ struct DmpcCoordinator::Impl {
       visibility = std::make_unique<VisibilityCache>(map.line_of_sight, spec, reach);
     }
     world = WorldModel(map.prior, map.obstacle, config.detection);
-    world.setMotion(setup.motion);
+    world.setMotion(setup.motion, setup.belief_step);
     if (!setup.earlier_looks.empty()) world.markSeenBefore(setup.earlier_looks);
     pos_gain_per_minute.assign(
         static_cast<std::size_t>(std::max(1.0, std::ceil(setup.duration_s / 60.0))), 0.0);
@@ -486,7 +486,8 @@ struct DmpcCoordinator::Impl {
     const SearchOutcome found = observations.outcome();
     out.targets = found.targets;
     out.pos_gain_per_minute = pos_gain_per_minute;
-    computeMetrics(out, map, tables, visibility.get(), world.motion(), setup.initial.empty());
+    computeMetrics(out, map, tables, visibility.get(), world.motion(), setup.initial.empty(),
+                   setup.belief_step);
     Metrics& m = out.metrics;
     m.occlusion_modelled = visibility != nullptr;
     m.frame_cells = frame_cells;

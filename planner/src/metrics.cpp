@@ -184,7 +184,8 @@ std::vector<double> bestCellsMass(const geometry::Raster<float>& prior,
 
 DetectionOverTime detectionOverTime(const MissionResult& result, const PlanningMap& map,
                                     const FootprintTables& tables, const LineOfSight* visibility,
-                                    const TargetMotion* motion, bool first_frames_observed) {
+                                    const TargetMotion* motion, bool first_frames_observed,
+                                    int first_step) {
   DetectionOverTime out;
   const auto& prior = map.prior;
   const auto& obstacle = map.obstacle;
@@ -233,7 +234,7 @@ DetectionOverTime detectionOverTime(const MissionResult& result, const PlanningM
     for (std::size_t i = 0; i < k; ++i) sum += scratch[i];
     return sum;
   };
-  int step = 0;
+  int step = first_step;
   double best_now = motion != nullptr ? bestMass() : 0.0;
   double found = 0.0;
   double bound = 0.0;
@@ -287,7 +288,7 @@ DetectionOverTime detectionOverTime(const MissionResult& result, const PlanningM
 
 void computeMetrics(MissionResult& result, const PlanningMap& map, const FootprintTables& tables,
                     const LineOfSight* visibility, const TargetMotion* motion,
-                    bool first_frames_observed) {
+                    bool first_frames_observed, int first_step) {
   Metrics& m = result.metrics;
   const auto& prior = map.prior;
   const auto& obstacle = map.obstacle;
@@ -381,7 +382,7 @@ void computeMetrics(MissionResult& result, const PlanningMap& map, const Footpri
   m.reach_bound = reachBound(result, obstacle, tables.maxReach()) / nt;
   m.pos_over_time = posOverTime(result, best, tables, enterableMass(prior, obstacle));
   const DetectionOverTime detection =
-      detectionOverTime(result, map, tables, visibility, motion, first_frames_observed);
+      detectionOverTime(result, map, tables, visibility, motion, first_frames_observed, first_step);
   m.targets_move = motion != nullptr;
   m.cumulative_detection_probability = detection.final_probability;
   m.expected_time_to_detection_s = detection.expected_time_s;

@@ -299,9 +299,8 @@ std::string startPlacementNote(const MissionConfig& config, const PlanningMap& m
   return "";
 }
 
-/// targets.motion on `map`: a drift that crosses the map in one time step is refused (the
-/// prediction would drop everything at once), road motion needs road cells in the map's
-/// road_buffer band.
+}  // namespace
+
 std::shared_ptr<const TargetMotion> targetMotion(const MissionConfig& config,
                                                  const PlanningMap& map,
                                                  const std::string& source) {
@@ -339,8 +338,6 @@ std::shared_ptr<const TargetMotion> targetMotion(const MissionConfig& config,
   }
   return motion;
 }
-
-}  // namespace
 
 void applyLastKnown(PlanningMap& map, const MissionConfig& config, const std::string& source) {
   if (!config.last_known) return;
@@ -393,7 +390,8 @@ MissionSetup setUpMission(const MissionConfig& config, const PlanningMap& map,
 
 MissionSetup setUpReplan(const MissionConfig& config, const PlanningMap& map,
                          const std::string& source, std::vector<UavStart> initial,
-                         const geometry::Raster<std::int32_t>& earlier_looks) {
+                         const geometry::Raster<std::int32_t>& earlier_looks,
+                         double belief_time_s) {
   MissionConfig checked = config;
   checked.starts.clear();  // the reported states replace them
   validateConfig(checked, source);
@@ -443,6 +441,7 @@ MissionSetup setUpReplan(const MissionConfig& config, const PlanningMap& map,
   setup.earlier_looks = earlier_looks;
   setup.footprint = footprintShape(config, map);
   setup.motion = targetMotion(config, map, source);
+  setup.belief_step = setup.motion->stepAt(belief_time_s);
   checkPlanningMemory(config, map, source, 1);
   return setup;
 }

@@ -42,8 +42,9 @@ void WorldModel::observe(geometry::Cell c, bool detected) {
   ++version_;
 }
 
-void WorldModel::setMotion(std::shared_ptr<const TargetMotion> motion) {
+void WorldModel::setMotion(std::shared_ptr<const TargetMotion> motion, int step) {
   motion_ = motion && !motion->isStatic() ? std::move(motion) : nullptr;
+  step_ = motion_ ? step : 0;
 }
 
 void WorldModel::advanceTo(double t_s) {

@@ -114,6 +114,37 @@ TEST(FlightHistory, TracksEqualToThePlanGiveThePlansExpectedMap) {
   }
 }
 
+TEST(FlightHistory, MovingTargetsArePredictedBetweenTheLooksAsThePlannerDoes) {
+  // Every UAV flies one step per time step (uniform step time: no look lags the map), so
+  // replaying the plan's tracks with the motion must give nearly the plan's own map.
+  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+    Fixture f = makeFixture(seed);
+    f.config.step_time = planner::StepTime::Uniform;
+    f.config.motion.drift = {{0.0, 4.0, -1.5}};
+    f.config.motion.diffusion_speed_mps = 1.0;
+    f.setup = planner::setUpMission(f.config, f.map, "m.yaml");
+    const planner::MissionResult r = planner::planMission(f.setup);
+    double last = 0.0;
+    for (const auto& u : r.uavs) last = std::max(last, u.track.back().time_s);
+    SearchState state = initialState(f.map.prior, r.uavs);
+    UpdateContext ctx = f.context();
+    ctx.motion = f.setup.motion.get();
+    applyUpdate(state, ctx, tracksOf(r), {}, last, f.config.uav_count);
+    // Without the motion the looks land on the wrong mass.
+    SearchState unmoved = initialState(f.map.prior, r.uavs);
+    applyUpdate(unmoved, f.context(), tracksOf(r), {}, last, f.config.uav_count);
+    double off_moving = 0.0;
+    double off_static = 0.0;
+    for (int i = 0; i < 40 * 40; ++i) {
+      off_moving += std::abs(state.belief(i / 40, i % 40) - r.posterior(i / 40, i % 40));
+      off_static += std::abs(unmoved.belief(i / 40, i % 40) - r.posterior(i / 40, i % 40));
+    }
+    // A flown frame is timed when the track enters the cell, half a step before the plan's
+    // frame at its centre: a look can fall one prediction step earlier, nothing more.
+    EXPECT_LT(off_moving, 0.2 * off_static) << "seed " << seed;
+  }
+}
+
 TEST(FlightHistory, AnUpdateInTwoPartsEqualsOneWithEverything) {
   Fixture f = makeFixture(4);
   const planner::MissionResult r = planner::planMission(f.setup);

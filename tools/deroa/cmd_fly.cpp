@@ -88,10 +88,12 @@ int fly(const FlyOptions& o) {
   // the bundle's prior), its own sensor draws for each flight.
   planner::MissionConfig truth_config = m.config;
   truth_config.seed = seed;
+  // Moving targets move from t = 0 by the mission's motion, the same way for every flight.
   planner::SimulatedSearch truth(
       m.map, truth_config,
       planner::mixSeed(planner::mixSeed(seed, planner::kSensorStream),
-                       static_cast<std::uint64_t>(std::llround(from_s * 1000.0))));
+                       static_cast<std::uint64_t>(std::llround(from_s * 1000.0))),
+      planner::targetMotion(m.config, m.map, m.yaml_source));
   const SensorContext sensor(m);
 
   std::vector<double> fail_at(static_cast<std::size_t>(uav_count),

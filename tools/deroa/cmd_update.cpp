@@ -89,8 +89,8 @@ planner::MissionResult replanAndWrite(const LoadedMission& m,
   }
   planner::PlanningMap map = m.map;
   map.prior = history.state.belief;
-  const planner::MissionSetup setup =
-      planner::setUpReplan(config, map, m.yaml_source, history.state.uavs, history.state.looks);
+  const planner::MissionSetup setup = planner::setUpReplan(
+      config, map, m.yaml_source, history.state.uavs, history.state.looks, history.state.now_s);
   const bool quiet = quiet_warnings != nullptr;
   if (!setup.start_note.empty() && !quiet) std::cerr << "deroa: note: " << setup.start_note << "\n";
   planner::MissionResult result = planner::planMission(setup);

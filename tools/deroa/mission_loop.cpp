@@ -86,6 +86,7 @@ SensorContext::SensorContext(const LoadedMission& m)
     : mission_(m),
       world_(m.map.prior, m.map.obstacle, m.config.detection),
       tables_(planner::footprintShape(m.config, m.map), m.map.prior.spec().cell_size),
+      motion_(planner::targetMotion(m.config, m.map, m.yaml_source)),
       duration_s_(planner::missionDurationS(m.config, m.map.prior.spec())) {
   if (m.config.occlusion && m.map.line_of_sight) {
     const int reach =
@@ -103,6 +104,7 @@ feedback::UpdateContext SensorContext::context() const {
   c.visibility = visibility_.get();
   c.detection = mission_.config.detection;
   c.duration_s = duration_s_;
+  c.motion = motion_->isStatic() ? nullptr : motion_.get();
   return c;
 }
 

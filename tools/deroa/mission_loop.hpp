@@ -53,6 +53,7 @@ class SensorContext {
   planner::WorldModel world_;
   planner::FootprintTables tables_;
   std::unique_ptr<planner::VisibilityCache> visibility_;
+  std::shared_ptr<const planner::TargetMotion> motion_;
   double duration_s_ = 0.0;
 };
 

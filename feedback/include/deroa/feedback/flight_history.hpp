@@ -80,6 +80,9 @@ struct UpdateContext {
   double duration_s = 0.0;                               ///< mission time T [s]
   /// The tracks the UAVs were planned to fly from the state (the previous mission folder).
   const std::vector<planner::UavResult>* planned = nullptr;
+  /// How the targets move (null: static): the map is predicted through the time steps between
+  /// the looks and reports, and up to `now`, so it always stands at the step of state.now_s.
+  const planner::TargetMotion* motion = nullptr;
 };
 
 /// Applies flown tracks and reports to `state` (README "The search loop"), in time order:

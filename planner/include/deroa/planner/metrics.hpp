@@ -32,10 +32,11 @@ std::vector<int> frameCells(const FootprintTables& tables,
 /// Fills result.metrics (except timing) from the tracks, looks and targets. Pass the mission's
 /// `visibility` when occlusion was modelled, so per-UAV recounts see what the frames saw, and
 /// its target `motion` (null = static). `first_frames_observed` is false for a re-plan (each
-/// UAV's first track point was observed before it).
+/// UAV's first track point was observed before it), and `first_step` the motion's step its
+/// prior stands at (MissionSetup::belief_step).
 void computeMetrics(MissionResult& result, const PlanningMap& map, const FootprintTables& tables,
                     const LineOfSight* visibility = nullptr, const TargetMotion* motion = nullptr,
-                    bool first_frames_observed = true);
+                    bool first_frames_observed = true, int first_step = 0);
 
 /// The cumulative detection probability over time of one target located by the normalized
 /// prior and moving by `motion` (null: static): every frame of the tracks in time order, the
@@ -48,7 +49,8 @@ struct DetectionOverTime {
 };
 DetectionOverTime detectionOverTime(const MissionResult& result, const PlanningMap& map,
                                     const FootprintTables& tables, const LineOfSight* visibility,
-                                    const TargetMotion* motion, bool first_frames_observed);
+                                    const TargetMotion* motion, bool first_frames_observed,
+                                    int first_step = 0);
 
 /// Entry k (k = 0 .. enterable cells): the sum of the k largest normalized prior masses q(c)
 /// over enterable cells, largest first (all 0 when the prior has no mass).

@@ -49,7 +49,16 @@ struct MissionSetup {
   FootprintShape footprint;  ///< the sensor footprint on this map (footprintShape(config, map))
   /// How targets move on this map (targets.motion); static when not given.
   std::shared_ptr<const TargetMotion> motion;
+  /// The motion's time step the map's prior stands at: 0 for a plan; for a re-plan the step of
+  /// the update's time (the flown looks were applied to the map predicted up to then).
+  int belief_step = 0;
 };
+
+/// targets.motion on `map`: a drift that crosses the map in one time step is refused (the
+/// prediction would drop everything at once), road motion needs road cells in the map's
+/// road_buffer band. @throws InputError naming `source` and the key.
+std::shared_ptr<const TargetMotion> targetMotion(const MissionConfig& config,
+                                                 const PlanningMap& map, const std::string& source);
 
 /// targets.last_known: replaces map.prior by the belief at t = 0 of one target seen at the
 /// position `before_start` earlier and moving by targets.motion since (the first drift row's
@@ -78,6 +87,7 @@ MissionSetup setUpMission(const MissionConfig& config, const PlanningMap& map,
 /// @throws InputError naming `source` as setUpMission, or a state off the map or the mission.
 MissionSetup setUpReplan(const MissionConfig& config, const PlanningMap& map,
                          const std::string& source, std::vector<UavStart> initial,
-                         const geometry::Raster<std::int32_t>& earlier_looks);
+                         const geometry::Raster<std::int32_t>& earlier_looks,
+                         double belief_time_s = 0.0);
 
 }  // namespace deroa::planner

@@ -35,8 +35,9 @@ class WorldModel {
   WorldModel(const geometry::Raster<float>& prior, const geometry::Raster<std::uint8_t>& obstacle,
              DetectionModel model);
 
-  /// Targets move by `motion` between looks (null or static: they do not).
-  void setMotion(std::shared_ptr<const TargetMotion> motion);
+  /// Targets move by `motion` between looks (null or static: they do not); the map stands at
+  /// time step `step` of it.
+  void setMotion(std::shared_ptr<const TargetMotion> motion, int step = 0);
   /// The motion, or null when targets are static.
   const TargetMotion* motion() const { return motion_.get(); }
   /// Predicts the map through every whole time step up to `t_s` (never backwards: a look
