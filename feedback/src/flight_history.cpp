@@ -433,10 +433,8 @@ UpdateSummary applyUpdate(SearchState& state, const UpdateContext& ctx,
     if (ctx.motion == nullptr || ctx.motion->stepAt(t_s) <= belief_step) return;
     const auto n = static_cast<std::size_t>(spec.rows) * static_cast<std::size_t>(spec.cols);
     moving.assign(belief, belief + n);
-    for (const int to = ctx.motion->stepAt(t_s); belief_step < to;) {
-      ctx.motion->predict(moving, ++belief_step);
-    }
-    for (std::size_t i = 0; i < n; ++i) belief[i] = std::min(moving[i], 1.0f);
+    planner::predictProbabilities(*ctx.motion, moving, belief_step, ctx.motion->stepAt(t_s));
+    std::copy(moving.begin(), moving.end(), belief);
   };
   auto applyLook = [&](std::size_t k) {
     advanceTo(flown_looks[k].pose.time_s);

@@ -153,9 +153,7 @@ struct DmpcCoordinator::Impl {
   void observeFrame(const Uav& u, const Pose& pose) {
     const auto t0 = Clock::now();
     world.advanceTo(pose.time_s);
-    const auto minute =
-        std::min(pos_gain_per_minute.size() - 1,
-                 static_cast<std::size_t>(std::max(0.0, std::ceil(pose.time_s / 60.0) - 1.0)));
+    const std::size_t minute = minuteOf(pose.time_s, pos_gain_per_minute.size());
     const FrameCount count =
         forEachObservedCell(world, tables, visibility.get(), pose, [&](geometry::Cell c, int i) {
           pos_gain_per_minute[minute] +=

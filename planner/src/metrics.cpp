@@ -260,8 +260,7 @@ DetectionOverTime detectionOverTime(const MissionResult& result, const PlanningM
       v *= static_cast<float>(1.0 - p_d);
     }
     bound += p_d * best_now;
-    const auto minute =
-        std::min(minutes - 1, static_cast<std::size_t>(std::max(0.0, std::ceil(f.t / 60.0) - 1.0)));
+    const std::size_t minute = minuteOf(f.t, minutes);
     found_by[minute] = found;
     bound_by[minute] = bound;
   }

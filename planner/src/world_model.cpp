@@ -39,7 +39,6 @@ void WorldModel::observe(geometry::Cell c, bool detected) {
   probability_[i] = static_cast<float>(bayesUpdate(probability_[i], detected, model_));
   ++looks_[i];
   seen_[i] = 1;
-  ++version_;
 }
 
 void WorldModel::setMotion(std::shared_ptr<const TargetMotion> motion, int step) {
@@ -47,20 +46,15 @@ void WorldModel::setMotion(std::shared_ptr<const TargetMotion> motion, int step)
   step_ = motion_ ? step : 0;
 }
 
-void WorldModel::advanceTo(double t_s) {
-  if (!motion_) return;
-  const int target = motion_->stepAt(t_s);
-  while (step_ < target) {
-    ++step_;
-    escaped_ += motion_->predict(probability_, step_);
-    for (float& p : probability_) {
-      if (p > 1.0f) {
-        clipped_ += p - 1.0f;
-        p = 1.0f;
-      }
-    }
-    ++version_;
+void predictProbabilities(const TargetMotion& motion, std::vector<float>& p, int& step, int to) {
+  while (step < to) {
+    motion.predict(p, ++step);
+    for (float& v : p) v = std::min(v, 1.0f);
   }
+}
+
+void WorldModel::advanceTo(double t_s) {
+  if (motion_) predictProbabilities(*motion_, probability_, step_, motion_->stepAt(t_s));
 }
 
 void BeliefForecast::update(const WorldModel& world, int frames, geometry::Cell center, int reach) {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -28,6 +30,13 @@ double discoveryProbabilityStepwise(const geometry::Raster<float>& prior,
 std::vector<int> frameCells(const FootprintTables& tables,
                             const geometry::Raster<std::uint8_t>& obstacle, geometry::Cell cell,
                             int heading, const LineOfSight* visibility = nullptr);
+
+/// The minute of a look at `t_s` among `minutes` (times in (60k, 60(k+1)] s are minute k, t = 0
+/// minute 0, the last minute takes what is later): MissionResult::pos_gain_per_minute's index.
+inline std::size_t minuteOf(double t_s, std::size_t minutes) {
+  return std::min(minutes - 1,
+                  static_cast<std::size_t>(std::max(0.0, std::ceil(t_s / 60.0) - 1.0)));
+}
 
 /// Fills result.metrics (except timing) from the tracks, looks and targets. Pass the mission's
 /// `visibility` when occlusion was modelled, so per-UAV recounts see what the frames saw, and

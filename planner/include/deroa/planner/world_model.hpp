@@ -45,13 +45,6 @@ class WorldModel {
   void advanceTo(double t_s);
   /// Time steps predicted so far (0 for static targets).
   int step() const { return step_; }
-  /// Probability mass carried off the map by the motion so far (Σ p, expected targets).
-  double escaped() const { return escaped_; }
-  /// Mass lost to clamping p at 1 where motion crowded more than one expected target into a
-  /// cell (road motion can).
-  double clipped() const { return clipped_; }
-  /// Changes with every look and every prediction step (BeliefForecast's cache key).
-  std::uint64_t version() const { return version_; }
 
   const geometry::GridSpec& spec() const { return spec_; }
   int rows() const { return spec_.rows; }
@@ -102,10 +95,12 @@ class WorldModel {
   std::vector<std::uint8_t> blocked_;
   std::shared_ptr<const TargetMotion> motion_;
   int step_ = 0;
-  double escaped_ = 0.0;
-  double clipped_ = 0.0;
-  std::uint64_t version_ = 0;
 };
+
+/// Predicts a map of existence probabilities (row-major) from time step `step` through step
+/// `to`, one step at a time, each clamped at 1 (motion can crowd more than one expected target
+/// into a cell, e.g. on a road); `step` ends at `to` (unchanged when already there).
+void predictProbabilities(const TargetMotion& motion, std::vector<float>& p, int& step, int to);
 
 /// The map predicted ahead of its current step, for planners scoring a plan's step k on the
 /// belief at that step's time: frame j is the map after j more prediction steps (frame 0 = the
@@ -119,8 +114,6 @@ class BeliefForecast {
   /// Frame j, j clamped to [0, frames()].
   const float* frame(int j) const;
   int frames() const { return frames_; }
-  /// The world's step frame 0 is at.
-  int step() const { return step_; }
   /// The drift shift from frame 0 to frame j (the cell mass at frame j came from, minus this).
   CellShift shift(int j) const;
   /// The frame a look at mission time t_s is scored on: its time step ahead of frame 0, clamped
