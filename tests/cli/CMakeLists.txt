@@ -5,6 +5,7 @@ deroa_add_test_suite(deroa_cli_tests
   loop_test.cpp
   interrupt_test.cpp
   moving_target_test.cpp
+  sample_data_test.cpp
 )
 target_include_directories(deroa_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(deroa_cli_tests PRIVATE GDAL::GDAL Eigen3::Eigen)
