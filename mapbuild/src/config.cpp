@@ -7,6 +7,7 @@
 #include "deroa/geometry/format.hpp"
 #include "deroa/geometry/yaml_section.hpp"
 
+#include "evidence_config.hpp"
 #include "terrain_config.hpp"
 
 namespace deroa::mapbuild {
@@ -151,6 +152,8 @@ void readWeights(const YamlSection& n, RegionConfig& cfg) {
   n.read("flatness", w.flatness, kNonNegative);
   n.read("shelter", w.shelter, kNonNegative);
   n.read("vegetation", w.vegetation, kNonNegative);
+  n.read("history", w.history, kNonNegative);
+  n.read("last_known", w.last_known, kNonNegative);
   n.finish();
 }
 
@@ -159,9 +162,11 @@ void readDropFactors(const YamlSection& root, RegionConfig& cfg) {
   for (std::size_t i = 0; i < items.size(); ++i) {
     const std::string at = "drop_factors[" + std::to_string(i) + "]";
     const std::string f = root.textAt(items[i], at);
-    if (f != "road" && f != "flatness" && f != "shelter" && f != "vegetation") {
+    if (f != "road" && f != "flatness" && f != "shelter" && f != "vegetation" && f != "history" &&
+        f != "last_known") {
       root.failAt(items[i], at,
-                  "names an unknown factor '" + f + "' (road, flatness, shelter, vegetation)");
+                  "names an unknown factor '" + f +
+                      "' (road, flatness, shelter, vegetation, history, last_known)");
     }
     cfg.drop_factors.push_back(f);
   }
@@ -183,7 +188,14 @@ RegionConfig regionConfigFrom(const YamlSection& root, const fs::path& yaml) {
   const YamlSection flatness = root.child("flatness");
   flatness.read("max_slope_deg", cfg.max_slope_deg, {0.0, 90.0, true});
   flatness.finish();
+  cfg.history = detail::historyConfig(root, base);
+  cfg.last_known = detail::lastKnownConfig(root, base);
   readWeights(root.child("weights"), cfg);
+  const std::string combine = root.text("combine").value_or("sum");
+  if (combine != "sum" && combine != "product") {
+    root.failKey("combine", "must be 'sum' (Eq. 2) or 'product', found '" + combine + "'");
+  }
+  cfg.combine = combine == "product" ? Combine::Product : Combine::Sum;
   readDropFactors(root, cfg);
   // A factor that is dropped and has no weight of its own in 'weights' gets none: the weights
   // the user wrote for the kept factors must sum to 1, not those plus defaults never written.
@@ -193,10 +205,12 @@ RegionConfig regionConfigFrom(const YamlSection& root, const fs::path& yaml) {
     FusionWeights& w = cfg.weights;
     for (const auto& f : cfg.drop_factors) {
       if (n.has(f)) continue;
-      (f == "road"       ? w.road
-       : f == "flatness" ? w.flatness
-       : f == "shelter"  ? w.shelter
-                         : w.vegetation) = 0.0;
+      (f == "road"         ? w.road
+       : f == "flatness"   ? w.flatness
+       : f == "shelter"    ? w.shelter
+       : f == "history"    ? w.history
+       : f == "last_known" ? w.last_known
+                           : w.vegetation) = 0.0;
     }
   }
   if (root.has("terrain")) {

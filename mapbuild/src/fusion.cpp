@@ -3,16 +3,40 @@
 
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include "deroa/geometry/error.hpp"
 
 namespace deroa::mapbuild {
 
-void validateWeights(const FusionWeights& w, const std::string& source) {
-  const std::pair<const char*, double> all[] = {{"road", w.road},
-                                                {"flatness", w.flatness},
-                                                {"shelter", w.shelter},
-                                                {"vegetation", w.vegetation}};
+namespace {
+
+std::pair<const geometry::Raster<float>*, double> weighted(const Factors& f, const FusionWeights& w,
+                                                           int i) {
+  switch (i) {
+    case 0:
+      return {&f.road_buffer, w.road};
+    case 1:
+      return {&f.flatness, w.flatness};
+    case 2:
+      return {&f.shelter, w.shelter};
+    case 3:
+      return {&f.vegetation, w.vegetation};
+    case 4:
+      return {&f.history, w.history};
+    default:
+      return {&f.last_known, w.last_known};
+  }
+}
+constexpr int kFactorCount = 6;
+
+}  // namespace
+
+void validateWeights(const FusionWeights& w, const std::string& source, Combine combine) {
+  const std::pair<const char*, double> all[] = {
+      {"road", w.road},       {"flatness", w.flatness},
+      {"shelter", w.shelter}, {"vegetation", w.vegetation},
+      {"history", w.history}, {"last_known", w.last_known}};
   double sum = 0.0;
   for (const auto& [name, value] : all) {
     if (!std::isfinite(value) || value < 0.0) {
@@ -21,23 +45,51 @@ void validateWeights(const FusionWeights& w, const std::string& source) {
     }
     sum += value;
   }
-  if (std::abs(sum - 1.0) > 1e-6) {
+  if (combine == Combine::Sum && std::abs(sum - 1.0) > 1e-6) {
     std::ostringstream msg;
     msg << "weights must sum to 1 (Eq. 2), found road " << w.road << " + flatness " << w.flatness
-        << " + shelter " << w.shelter << " + vegetation " << w.vegetation << " = " << sum;
+        << " + shelter " << w.shelter << " + vegetation " << w.vegetation;
+    if (w.history > 0.0) msg << " + history " << w.history;
+    if (w.last_known > 0.0) msg << " + last_known " << w.last_known;
+    msg << " = " << sum;
     throw InputError(source, msg.str());
   }
 }
 
 geometry::Raster<float> fuse(const Factors& f, const FusionWeights& w,
-                             const geometry::Raster<std::uint8_t>& obstacle) {
+                             const geometry::Raster<std::uint8_t>& obstacle, Combine combine) {
   geometry::Raster<float> prior(f.road_buffer.spec());
   cv::Mat& p = prior.mat();
-  cv::addWeighted(f.road_buffer.mat(), w.road, f.flatness.mat(), w.flatness, 0.0, p);
-  cv::scaleAdd(f.shelter.mat(), w.shelter, p, p);
-  cv::scaleAdd(f.vegetation.mat(), w.vegetation, p, p);
-  cv::min(p, 1.0, p);  // rounding only: the weights sum to 1 and the factors are in [0,1]
-  p.setTo(0.0f, obstacle.mat());
+  if (combine == Combine::Sum) {
+    cv::addWeighted(f.road_buffer.mat(), w.road, f.flatness.mat(), w.flatness, 0.0, p);
+    cv::scaleAdd(f.shelter.mat(), w.shelter, p, p);
+    cv::scaleAdd(f.vegetation.mat(), w.vegetation, p, p);
+    if (w.history > 0.0) cv::scaleAdd(f.history.mat(), w.history, p, p);
+    if (w.last_known > 0.0) cv::scaleAdd(f.last_known.mat(), w.last_known, p, p);
+    cv::min(p, 1.0, p);  // rounding only: the weights sum to 1 and the factors are in [0,1]
+    p.setTo(0.0f, obstacle.mat());
+    return prior;
+  }
+  // Two independent pieces of evidence multiply: where (the other factors, Eq. 2 with their
+  // weights renormalized) and how far (the rings). A weighted sum for "where" keeps one factor
+  // at 0 (no road within 9 σ, a steep slope) from ruling a cell out.
+  cv::Mat where(p.size(), CV_64F, cv::Scalar(0.0));
+  cv::Mat term;
+  double where_weight = 0.0;
+  for (int i = 0; i < kFactorCount - 1; ++i) {
+    const auto [factor, weight] = weighted(f, w, i);
+    if (!(weight > 0.0)) continue;
+    factor->mat().convertTo(term, CV_64F);
+    cv::scaleAdd(term, weight, where, where);
+    where_weight += weight;
+  }
+  f.last_known.mat().convertTo(term, CV_64F);
+  if (w.last_known != 1.0) cv::pow(term, w.last_known, term);
+  cv::Mat product = where.mul(term, where_weight > 0.0 ? 1.0 / where_weight : 0.0);
+  product.setTo(0.0, obstacle.mat());
+  double best = 0.0;
+  cv::minMaxLoc(product, nullptr, &best);
+  product.convertTo(p, CV_32F, best > 0.0 ? 1.0 / best : 0.0);
   return prior;
 }
 

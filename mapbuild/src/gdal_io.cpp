@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <memory>
 
 #include <cpl_string.h>
@@ -15,6 +16,7 @@
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/gdal_scope.hpp"
 #include "deroa/geometry/input_file.hpp"
+#include "deroa/geometry/iso_time.hpp"
 #include "deroa/mapbuild/layer_reader.hpp"
 
 namespace deroa::mapbuild {
@@ -590,6 +592,242 @@ void writePolygonsGeoJson(const fs::path& path, const std::vector<Polygon>& poly
                   gdal.lastError());
     }
   });
+}
+
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// A time field of a feature: an OGR date-time (with a zone), a date (00:00 UTC) or ISO 8601
+// text. nullopt when the field is unset.
+std::optional<double> timeOfField(const OGRFeature& f, int index, const std::string& where,
+                                  const std::string& key) {
+  if (index < 0 || !f.IsFieldSetAndNotNull(index)) return std::nullopt;
+  const OGRFieldType type = f.GetFieldDefnRef(index)->GetType();
+  const std::string shown = f.GetFieldAsString(index);
+  const auto bad = [&](const std::string& problem) -> InputError {
+    return InputError(where,
+                      "key '" + key + "' " + problem + ", found '" + shown.substr(0, 60) + "'");
+  };
+  if (type == OFTDateTime || type == OFTDate) {
+    int y = 0, mo = 0, d = 0, h = 0, mi = 0, tz = 0;
+    float sec = 0.0f;
+    f.GetFieldAsDateTime(index, &y, &mo, &d, &h, &mi, &sec, &tz);
+    // OGR's zone flag: 0 unknown, 1 local time, 100 UTC, 100 ± n for n quarter hours.
+    if (type == OFTDateTime && tz < 2) throw bad("has no zone (Z or ±hh:mm)");
+    const int offset_min = type == OFTDate ? 0 : (tz - 100) * 15;
+    const auto t = geometry::unixFromCivil(y, mo, d, h, mi, sec, offset_min);
+    if (!t) throw bad("is not a valid date-time");
+    return t;
+  }
+  if (type == OFTString) {
+    if (const auto t = geometry::parseIsoTime(shown)) return t;
+    throw bad("must be an ISO 8601 date-time with a zone (2025-07-14T09:31:05Z)");
+  }
+  throw bad("must be an ISO 8601 date-time, not a " +
+            std::string(OGRFieldDefn::GetFieldTypeName(type)));
+}
+
+// The times of a list field, one per vertex: a string list, or text holding a JSON-like list
+// of strings (nested for multi-part tracks, flattened here in vertex order).
+std::vector<double> vertexTimes(const OGRFeature& f, int index, const std::string& where,
+                                const std::string& key) {
+  std::vector<std::string> texts;
+  const OGRFieldType type = f.GetFieldDefnRef(index)->GetType();
+  if (type == OFTStringList) {
+    for (char** p = f.GetFieldAsStringList(index); p != nullptr && *p != nullptr; ++p) {
+      texts.emplace_back(*p);
+    }
+  } else {
+    // ["2025-…Z", …] or [["…", …], […]]: every quoted string in order.
+    const std::string text = f.GetFieldAsString(index);
+    for (std::size_t i = text.find('"'); i != std::string::npos; i = text.find('"', i + 1)) {
+      const std::size_t end = text.find('"', i + 1);
+      if (end == std::string::npos) break;
+      texts.push_back(text.substr(i + 1, end - i - 1));
+      i = end;
+    }
+  }
+  std::vector<double> out;
+  for (std::size_t k = 0; k < texts.size(); ++k) {
+    const auto t = geometry::parseIsoTime(texts[k]);
+    if (!t) {
+      throw InputError(where, "key '" + key + "' vertex " + std::to_string(k + 1) +
+                                  ": must be an ISO 8601 date-time with a zone, found '" +
+                                  texts[k].substr(0, 60) + "'");
+    }
+    out.push_back(*t);
+  }
+  return out;
+}
+
+double weightOfField(const OGRFeature& f, const std::string& field, const std::string& where) {
+  if (field.empty()) return 1.0;
+  const int index = f.GetFieldIndex(field.c_str());
+  if (index < 0 || !f.IsFieldSetAndNotNull(index)) {
+    throw InputError(where, "key '" + field + "' (weight_field) is missing");
+  }
+  const OGRFieldType type = f.GetFieldDefnRef(index)->GetType();
+  const double w = f.GetFieldAsDouble(index);
+  if ((type != OFTReal && type != OFTInteger && type != OFTInteger64) || !std::isfinite(w) ||
+      w < 0.0) {
+    throw InputError(where, "key '" + field + "' (weight_field) must be a number >= 0, found '" +
+                                std::string(f.GetFieldAsString(index)).substr(0, 60) + "'");
+  }
+  return w;
+}
+
+void appendVertices(const OGRGeometry* g, std::vector<std::vector<Eigen::Vector2d>>& parts,
+                    bool lines) {
+  const OGRwkbGeometryType type = wkbFlatten(g->getGeometryType());
+  if (lines && type == wkbLineString) {
+    const auto* ls = g->toLineString();
+    std::vector<Eigen::Vector2d> part;
+    for (int i = 0; i < ls->getNumPoints(); ++i) part.emplace_back(ls->getX(i), ls->getY(i));
+    parts.push_back(std::move(part));
+  } else if (!lines && type == wkbPoint) {
+    parts.push_back({{g->toPoint()->getX(), g->toPoint()->getY()}});
+  } else if (OGR_GT_IsSubClassOf(type, wkbGeometryCollection)) {
+    for (const auto* part : *g->toGeometryCollection()) appendVertices(part, parts, lines);
+  } else {
+    throw std::invalid_argument(OGRGeometryTypeToName(type));
+  }
+}
+
+bool meets(const std::vector<Eigen::Vector2d>& vertices, const std::array<double, 4>& window) {
+  std::array<double, 4> box{kInfinity, kInfinity, -kInfinity, -kInfinity};
+  for (const auto& v : vertices) {
+    box = {std::min(box[0], v.x()), std::min(box[1], v.y()), std::max(box[2], v.x()),
+           std::max(box[3], v.y())};
+  }
+  return boxesMeet(box, window);
+}
+
+// GPX track points as tracks, one per <trkseg>, each point's time from its <time>.
+std::vector<HistoryFeature> gpxTrackSegments(OGRLayer& points, OGRCoordinateTransformation* ct,
+                                             const HistoryLayer& layer, bool read_times) {
+  const std::string name = layer.vector.path.string();
+  std::map<std::pair<GIntBig, GIntBig>, HistoryFeature> segments;
+  points.ResetReading();
+  for (auto& f : points) {
+    const auto key =
+        std::make_pair(f->GetFieldAsInteger64("track_fid"), f->GetFieldAsInteger64("track_seg_id"));
+    HistoryFeature& seg = segments[key];
+    if (seg.where.empty()) {
+      seg.where = name + ": track " + std::to_string(key.first + 1) + ", segment " +
+                  std::to_string(key.second + 1);
+    }
+    OGRGeometry* g = f->GetGeometryRef();
+    if (g == nullptr || g->IsEmpty()) continue;
+    if (ct && g->transform(ct) != OGRERR_NONE) {
+      throw InputError(seg.where, "cannot be reprojected to the grid CRS");
+    }
+    seg.vertices.emplace_back(g->toPoint()->getX(), g->toPoint()->getY());
+    if (read_times) {
+      const std::string where = seg.where + ", point " + std::to_string(seg.vertices.size());
+      const auto t = timeOfField(*f, f->GetFieldIndex("time"), where, "time");
+      if (!t && !layer.default_time_s) {
+        throw InputError(where, "key 'time' is missing (and history layer has no default_time)");
+      }
+      seg.vertex_times_s.push_back(t ? *t : *layer.default_time_s);
+    }
+  }
+  std::vector<HistoryFeature> out;
+  for (auto& [key, seg] : segments) {
+    if (seg.vertices.size() >= 2) out.push_back(std::move(seg));
+  }
+  return out;
+}
+
+}  // namespace
+
+HistoryRead readHistory(const HistoryLayer& layer, const std::string& grid_wkt,
+                        const std::array<double, 4>& window, bool read_times) {
+  GdalScope gdal;
+  const VectorSource& src = layer.vector;
+  const std::string name = src.path.string();
+  const bool tracks = layer.kind == HistoryLayer::Kind::Tracks;
+  DatasetPtr ds = openDataset(src.path, GDAL_OF_VECTOR, gdal, "vector layer");
+  const bool gpx = std::string(ds->GetDriver()->GetDescription()) == "GPX";
+  VectorSource chosen = src;
+  if (gpx && chosen.layer.empty()) chosen.layer = tracks ? "track_points" : "waypoints";
+  OGRLayer* ogr_layer = pickLayer(*ds, chosen, gdal);
+  TransformPtr ct = transformTo(*ogr_layer->GetSpatialRef(), grid_wkt, name);
+  HistoryRead out;
+  out.features_in_layer = static_cast<long>(ogr_layer->GetFeatureCount(TRUE));
+  std::vector<HistoryFeature> all;
+  if (gpx && chosen.layer == "track_points") {
+    all = gpxTrackSegments(*ogr_layer, ct.get(), layer, read_times);
+  } else {
+    const int time_index = ogr_layer->GetLayerDefn()->GetFieldIndex(layer.time_field.c_str());
+    const int vertex_index =
+        ogr_layer->GetLayerDefn()->GetFieldIndex(layer.vertex_times_field.c_str());
+    ogr_layer->ResetReading();
+    for (auto& f : *ogr_layer) {
+      const std::string where = name + ": feature " + std::to_string(f->GetFID());
+      OGRGeometry* g = f->GetGeometryRef();
+      if (g == nullptr || g->IsEmpty()) continue;
+      if (ct && g->transform(ct.get()) != OGRERR_NONE) {
+        throw InputError(where, "cannot be reprojected to the grid CRS");
+      }
+      std::vector<std::vector<Eigen::Vector2d>> parts;
+      try {
+        appendVertices(g, parts, tracks);
+      } catch (const std::invalid_argument& e) {
+        throw InputError(where, std::string("is a ") + e.what() + "; a " +
+                                    (tracks ? "tracks layer needs LineString features"
+                                            : "sightings layer needs Point features"));
+      }
+      HistoryFeature base;
+      base.where = where;
+      base.weight = weightOfField(*f, layer.weight_field, where);
+      std::vector<double> times;
+      if (read_times) {
+        base.time_s = timeOfField(*f, time_index, where, layer.time_field);
+        if (tracks && vertex_index >= 0 && f->IsFieldSetAndNotNull(vertex_index)) {
+          times = vertexTimes(*f, vertex_index, where, layer.vertex_times_field);
+        }
+        if (!base.time_s && times.empty()) {
+          if (!layer.default_time_s) {
+            throw InputError(where, "key '" + layer.time_field +
+                                        "' is missing; the layer decays (half_life_days), so "
+                                        "every feature needs a time, or give default_time");
+          }
+          base.time_s = layer.default_time_s;
+        }
+      }
+      std::size_t vertices = 0;
+      for (const auto& part : parts) vertices += part.size();
+      if (!times.empty() && times.size() != vertices) {
+        throw InputError(where, "key '" + layer.vertex_times_field + "' has " +
+                                    std::to_string(times.size()) + " times for " +
+                                    std::to_string(vertices) + " vertices, expected one each");
+      }
+      std::size_t first = 0;
+      for (auto& part : parts) {
+        HistoryFeature feature = base;
+        if (!times.empty()) {
+          feature.vertex_times_s.assign(times.begin() + static_cast<long>(first),
+                                        times.begin() + static_cast<long>(first + part.size()));
+        }
+        first += part.size();
+        feature.vertices = std::move(part);
+        if (tracks && feature.vertices.size() < 2) continue;
+        all.push_back(std::move(feature));
+      }
+    }
+  }
+  for (auto& f : all) {
+    if (meets(f.vertices, window)) out.features.push_back(std::move(f));
+  }
+  if (out.features.empty()) {
+    throw InputError(name, "key '" + src.yaml_key + "': none of the layer's " +
+                               std::to_string(out.features_in_layer) + " features (" +
+                               (tracks ? "tracks" : "sightings") +
+                               ") lies within reach of the region (the region grown by 4 σ); "
+                               "check the layer's CRS and extent");
+  }
+  return out;
 }
 
 std::vector<Polygon> readPolygonsGeoJson(const fs::path& path) {

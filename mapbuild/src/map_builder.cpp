@@ -10,11 +10,15 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "deroa/geometry/crs_transform.hpp"
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/format.hpp"
+#include "deroa/geometry/iso_time.hpp"
 #include "deroa/geometry/memory.hpp"
+#include "deroa/mapbuild/distance_rings.hpp"
 #include "deroa/mapbuild/factors.hpp"
 #include "deroa/mapbuild/fusion.hpp"
+#include "deroa/mapbuild/history_density.hpp"
 #include "deroa/mapbuild/layer_reader.hpp"
 #include "deroa/mapbuild/terrain_build.hpp"
 
@@ -29,6 +33,9 @@ namespace {
 
 // Fine grids for DEM slope and land-cover fractions stay under this many cells.
 constexpr std::int64_t kMaxFineCells = 64'000'000;
+// History features up to this many σ outside the region still raise the density inside it
+// (beyond, a feature adds under 3.4e-4 of its peak).
+constexpr double kHistoryHaloSigmas = 4.0;
 
 const fs::path* layerPath(const RegionConfig& cfg, const std::string& key) {
   if (key == "roads" && cfg.roads) return &cfg.roads->path;
@@ -234,44 +241,72 @@ GridSpec regionGrid(const RegionConfig& cfg) {
 
 namespace {
 
-/// The weights Eq. 2 fuses with: region.yaml's, a dropped factor at 0 and the rest
-/// renormalized (with a note). Weights first: they are the cheapest thing to get wrong.
+/// The weights the factors are fused with: region.yaml's, a dropped factor at 0 and, for the
+/// sum, the rest renormalized (with a note). Weights first: they are the cheapest thing to get
+/// wrong.
 FusionWeights usedWeights(const RegionConfig& cfg, std::vector<std::string>& notes) {
   const std::string source = cfg.file.string();
-  validateWeights(cfg.weights, source);
+  validateWeights(cfg.weights, source, cfg.combine);
   FusionWeights w = cfg.weights;
   const std::set<std::string> drop(cfg.drop_factors.begin(), cfg.drop_factors.end());
-  const std::pair<const char*, bool> fed[] = {{"road", cfg.roads.has_value()},
-                                              {"flatness", cfg.dem || cfg.slope},
-                                              {"shelter", cfg.shelter || cfg.landcover},
-                                              {"vegetation", cfg.vegetation || cfg.landcover}};
+  const std::pair<const char*, bool> fed[] = {
+      {"road", cfg.roads.has_value()},           {"flatness", cfg.dem || cfg.slope},
+      {"shelter", cfg.shelter || cfg.landcover}, {"vegetation", cfg.vegetation || cfg.landcover},
+      {"history", !cfg.history.layers.empty()},  {"last_known", cfg.last_known.has_value()}};
   auto weight_of = [&](const std::string& f) -> double& {
     if (f == "road") return w.road;
     if (f == "flatness") return w.flatness;
     if (f == "shelter") return w.shelter;
+    if (f == "history") return w.history;
+    if (f == "last_known") return w.last_known;
     return w.vegetation;
   };
-  for (const auto& [factor, has_layer] : fed) {
-    if (drop.count(factor)) {
-      weight_of(factor) = 0.0;
-    } else if (!has_layer && weight_of(factor) > 0.0) {
-      throw InputError(source, std::string("weights.") + factor + " is " +
-                                   geometry::formatNumber(weight_of(factor)) +
-                                   " but no layer feeds that factor; add the layer or list '" +
-                                   factor + "' under drop_factors");
+  // What is known about the target must count: a section without a weight is a mistake.
+  for (const char* name : {"history", "last_known"}) {
+    const bool given =
+        name == std::string("history") ? !cfg.history.layers.empty() : cfg.last_known.has_value();
+    if (given && !drop.count(name) && !(weight_of(name) > 0.0)) {
+      throw InputError(
+          source, std::string("'") + name + "' is given but weights." + name +
+                      " is 0, so it would not count; give it a weight" +
+                      (cfg.combine == Combine::Sum ? " (and lower the others so that they sum to 1)"
+                                                   : " (an exponent: 1 takes it as it is)"));
     }
   }
-  const double kept = w.road + w.flatness + w.shelter + w.vegetation;
+  for (const auto& [factor, has_layer] : fed) {
+    const std::string name = factor;
+    if (drop.count(name)) {
+      weight_of(name) = 0.0;
+    } else if (!has_layer && weight_of(name) > 0.0) {
+      throw InputError(source, "weights." + name + " is " +
+                                   geometry::formatNumber(weight_of(name)) +
+                                   " but no layer feeds that factor; add the layer or list '" +
+                                   name + "' under drop_factors");
+    }
+  }
+  const double kept = w.road + w.flatness + w.shelter + w.vegetation + w.history + w.last_known;
   if (kept <= 0.0) throw InputError(source, "every factor with a weight was dropped");
-  if (!drop.empty()) {
-    w = {w.road / kept, w.flatness / kept, w.shelter / kept, w.vegetation / kept};
+  if (cfg.combine == Combine::Product && !(w.last_known > 0.0 && kept > w.last_known)) {
+    throw InputError(source, w.last_known > 0.0
+                                 ? "combine: product multiplies the last_known rings with the "
+                                   "other factors, but no other factor has a weight"
+                                 : "combine: product multiplies the distance rings of "
+                                   "'last_known' with the other factors; give last_known (with "
+                                   "a weight) or use combine: sum");
+  }
+  if (!drop.empty() && cfg.combine == Combine::Sum) {
+    w = {w.road / kept,       w.flatness / kept, w.shelter / kept,
+         w.vegetation / kept, w.history / kept,  w.last_known / kept};
     std::string names;
     for (const auto& f : drop) names += (names.empty() ? "" : ", ") + f;
-    notes.push_back("dropped factor(s) " + names + "; weights renormalized to road " +
-                    geometry::formatNumber(w.road) + ", flatness " +
-                    geometry::formatNumber(w.flatness) + ", shelter " +
-                    geometry::formatNumber(w.shelter) + ", vegetation " +
-                    geometry::formatNumber(w.vegetation));
+    std::string note = "dropped factor(s) " + names + "; weights renormalized to road " +
+                       geometry::formatNumber(w.road) + ", flatness " +
+                       geometry::formatNumber(w.flatness) + ", shelter " +
+                       geometry::formatNumber(w.shelter) + ", vegetation " +
+                       geometry::formatNumber(w.vegetation);
+    if (w.history > 0.0) note += ", history " + geometry::formatNumber(w.history);
+    if (w.last_known > 0.0) note += ", last_known " + geometry::formatNumber(w.last_known);
+    notes.push_back(note);
   }
   return w;
 }
@@ -314,6 +349,7 @@ class MapBuild {
                {"weights_given", weightsJson(cfg_.weights)},
                {"weights_used", weightsJson(w_)},
                {"drop_factors", cfg_.drop_factors}};
+    if (knowsTarget()) params_["combine"] = cfg_.combine == Combine::Sum ? "sum" : "product";
     if (cfg_.roads && w_.road > 0.0) roads();
     // The terrain stage checks the DEM's values, before the slope reads it too.
     if (cfg_.dem) terrain();
@@ -323,6 +359,8 @@ class MapBuild {
     }
     if (cfg_.shelter && w_.shelter > 0.0) coverRaster(*cfg_.shelter, "shelter", factors_.shelter);
     if (cfg_.landcover && (w_.vegetation > 0.0 || w_.shelter > 0.0)) landcover();
+    if (w_.history > 0.0) history();
+    if (w_.last_known > 0.0) lastKnown();
     const Raster<std::uint8_t> obstacle = obstacles();
     stage("fusion");
     fuseIntoBundle(obstacle);
@@ -334,11 +372,23 @@ class MapBuild {
     if (progress_) progress_(name);
   }
 
-  static json weightsJson(const FusionWeights& w) {
-    return {{"road", w.road},
-            {"flatness", w.flatness},
-            {"shelter", w.shelter},
-            {"vegetation", w.vegetation}};
+  /// Whether region.yaml says anything about the target itself (history, last known position,
+  /// or the product rule); without, the manifest keeps the layout of Eq. 2 alone.
+  bool knowsTarget() const {
+    return !cfg_.history.layers.empty() || cfg_.last_known || cfg_.combine == Combine::Product ||
+           cfg_.weights.history > 0.0 || cfg_.weights.last_known > 0.0;
+  }
+
+  json weightsJson(const FusionWeights& w) const {
+    json j = {{"road", w.road},
+              {"flatness", w.flatness},
+              {"shelter", w.shelter},
+              {"vegetation", w.vegetation}};
+    if (knowsTarget()) {
+      j["history"] = w.history;
+      j["last_known"] = w.last_known;
+    }
+    return j;
   }
 
   /// Roads and the Gaussian buffer (Eq. 1), burnt on a grid grown by a halo so roads just
@@ -385,7 +435,7 @@ class MapBuild {
         {"normalization", by_line ? "min(1, Eq. 1 * sqrt(2 pi) * sigma_cells): 1 on an isolated "
                                     "straight road"
                                   : "Eq. 1 divided by its maximum over the region"}};
-    for (const auto& line : lines.lines) out_.roads.push_back(line);
+    for (const auto& line : lines.lines) out_.marks.roads.push_back(line);
   }
 
   /// Elevation band and terrain voxel model (terrain occlusion), from the DEM.
@@ -477,6 +527,167 @@ class MapBuild {
                             {"nodata_cells_set_to_0", filled}};
   }
 
+  /// The history factor: per layer, the kernel density (Eq. 1's Gaussian sum over the cells the
+  /// features leave their weight in, each weight decayed by its age at history.as_of), divided
+  /// by its maximum in the region; then the layers' weighted mean.
+  void history() {
+    stage("history");
+    const HistoryConfig& h = cfg_.history;
+    double weight_sum = 0.0;
+    for (const HistoryLayer& layer : h.layers) weight_sum += layer.weight;
+    factors_.history = Raster<float>(spec_, 0.0f);
+    json layers = json::array();
+    for (const HistoryLayer& layer : h.layers) {
+      const double sigma_cells = layer.sigma_m / spec_.cell_size;
+      const int halo = static_cast<int>(std::ceil(kHistoryHaloSigmas * sigma_cells));
+      const GridSpec grown = geometry::grownBy(spec_, halo);
+      const bool decays = layer.half_life_s.has_value();
+      const HistoryRead read = readHistory(
+          layer, spec_.crs_wkt, {grown.minX(), grown.minY(), grown.maxX(), grown.maxY()}, decays);
+      const bool tracks = layer.kind == HistoryLayer::Kind::Tracks;
+      double oldest = std::numeric_limits<double>::infinity();
+      double newest = -oldest;
+      const auto decayed = [&](double weight, double t, const std::string& where) {
+        if (!decays) return weight;
+        if (t > *h.as_of_s) {
+          throw InputError(where, "key '" + layer.time_field + "' gives " +
+                                      geometry::formatIsoTime(t) + ", after history.as_of " +
+                                      geometry::formatIsoTime(*h.as_of_s) +
+                                      " (the time the map is for)");
+        }
+        oldest = std::min(oldest, t);
+        newest = std::max(newest, t);
+        return weight * decayFactor(*h.as_of_s - t, *layer.half_life_s);
+      };
+      std::vector<HistoryDeposit> deposits;
+      for (const HistoryFeature& f : read.features) {
+        const auto& v = f.vertices;
+        if (!tracks) {
+          deposits.push_back({v[0], v[0], decayed(f.weight, f.time_s.value_or(0.0), f.where)});
+          out_.marks.history_points.push_back(v[0]);
+          continue;
+        }
+        for (std::size_t k = 0; k + 1 < v.size(); ++k) {
+          // A segment counts at the time it was walked: the middle of its vertices' times.
+          const double t = f.vertex_times_s.empty()
+                               ? f.time_s.value_or(0.0)
+                               : 0.5 * (f.vertex_times_s[k] + f.vertex_times_s[k + 1]);
+          deposits.push_back({v[k], v[k + 1], decayed(f.weight, t, f.where)});
+        }
+        out_.marks.history_tracks.push_back(v);
+      }
+      const cv::Mat cells = depositedWeights(grown, deposits);
+      const BufferMethod method = autoBufferMethod(sigma_cells, grown.rows, grown.cols);
+      cv::Mat density =
+          gaussianBuffer(cells, sigma_cells, method, cv::Rect(halo, halo, spec_.cols, spec_.rows));
+      double peak = 0.0;
+      cv::minMaxLoc(density, nullptr, &peak);
+      if (!(peak > 0.0)) {
+        throw InputError(layer.vector.path.string(),
+                         "key '" + layer.vector.yaml_key +
+                             "': its features leave no weight inside the region (all weights "
+                             "0, or every feature too far out)");
+      }
+      cv::Mat share;
+      density.convertTo(share, CV_32F, layer.weight / weight_sum / peak);
+      factors_.history.mat() += share;
+      inputs_.push_back(inputRecord("history", layer.vector.path));
+      json record = {
+          {"kind", tracks ? "tracks" : "sightings"},
+          {"path", layer.vector.path.string()},
+          {"sigma_m", layer.sigma_m},
+          {"weight", layer.weight},
+          {"features_in_layer", read.features_in_layer},
+          {"features_used", read.features.size()},
+          {"density_peak", peak},
+          {"method", method == BufferMethod::Direct ? "direct separable" : "separable FFT"}};
+      if (decays) {
+        record["half_life_days"] = *layer.half_life_s / 86400.0;
+        record["oldest"] = geometry::formatIsoTime(oldest);
+        record["newest"] = geometry::formatIsoTime(newest);
+      }
+      layers.push_back(std::move(record));
+    }
+    cv::min(factors_.history.mat(), 1.0f, factors_.history.mat());  // rounding only
+    params_["history"] = {{"layers", layers},
+                          {"normalization",
+                           "each layer's density divided by its maximum in the region, then "
+                           "the layers' mean weighted by their 'weight'"},
+                          {"deposit",
+                           "a point its weight in its cell, a track weight x length in the cell "
+                           "/ cell size in each cell it crosses"}};
+    if (h.as_of_s) params_["history"]["as_of"] = geometry::formatIsoTime(*h.as_of_s);
+  }
+
+  /// The last-known-position factor: the distance rings' probability mass per cell (the
+  /// lost-person statistics of the subject's category, or the radii given), divided by its
+  /// maximum.
+  void lastKnown() {
+    stage("last known position");
+    const LastKnownConfig& lk = *cfg_.last_known;
+    const std::string source = cfg_.file.string();
+    Eigen::Vector2d xy = lk.xy.value_or(Eigen::Vector2d::Zero());
+    if (lk.lat_lon) {
+      xy = geometry::fromLonLat({{(*lk.lat_lon)[1], (*lk.lat_lon)[0]}}, spec_.crs_wkt, source)[0];
+    }
+    if (!(xy.x() >= spec_.minX() && xy.x() <= spec_.maxX() && xy.y() >= spec_.minY() &&
+          xy.y() <= spec_.maxY())) {
+      throw InputError(source, std::string("key 'last_known.") + (lk.xy ? "xy" : "lat_lon") +
+                                   "' lies outside the region: x " +
+                                   geometry::formatNumber(xy.x()) + ", y " +
+                                   geometry::formatNumber(xy.y()) + " m, the grid spans x " +
+                                   geometry::formatNumber(spec_.minX()) + "–" +
+                                   geometry::formatNumber(spec_.maxX()) + ", y " +
+                                   geometry::formatNumber(spec_.minY()) + "–" +
+                                   geometry::formatNumber(spec_.maxY()));
+    }
+    RingQuantiles quantiles;
+    json origin;
+    if (lk.radii_m.empty()) {
+      RingTable table = builtinRingTable();
+      if (!lk.table.empty()) {
+        table = extendedBy(std::move(table), loadRingTable(lk.table));
+        inputs_.push_back(inputRecord("lost_person_table", lk.table));
+      }
+      const RingRow& row =
+          lookupRing(table, lk.category, lk.terrain, source, "last_known.category");
+      quantiles = row.quantiles;
+      origin = {{"category", row.category}, {"terrain", row.terrain}, {"source", row.source}};
+    } else {
+      quantiles = {lk.quantiles, lk.radii_m};
+      validateRingQuantiles(quantiles, source, "last_known.radii_km");
+      origin = {{"source", "last_known.radii_km of region.yaml"}};
+    }
+    const DistanceRings rings(quantiles);
+    const cv::Mat mass = ringCellMass(rings, spec_, xy).mat();
+    double peak = 0.0;
+    cv::minMaxLoc(mass, nullptr, &peak);
+    factors_.last_known = Raster<float>(spec_);
+    mass.convertTo(factors_.last_known.mat(), CV_32F, peak > 0.0 ? 1.0 / peak : 0.0);
+    json ring_list = json::array();
+    for (std::size_t i = 0; i < quantiles.radii_m.size(); ++i) {
+      ring_list.push_back(
+          {{"share", quantiles.probabilities[i]}, {"radius_m", quantiles.radii_m[i]}});
+      out_.marks.rings.emplace_back(quantiles.probabilities[i], quantiles.radii_m[i]);
+    }
+    out_.marks.last_known = xy;
+    const double inside = cv::sum(mass)[0];
+    params_["last_known"] = {{"xy", {xy.x(), xy.y()}},
+                             {"rings", ring_list},
+                             {"model", origin},
+                             {"mass_inside_region", inside},
+                             {"density",
+                              "radial CDF through the ring quantiles (monotone cubic in ln r vs "
+                              "probit), uniform in bearing; per cell its integral, divided by the "
+                              "maximum"}};
+    if (lk.time_s) params_["last_known"]["time"] = geometry::formatIsoTime(*lk.time_s);
+    if (inside < 0.9) {
+      out_.notes.push_back("last_known: only " + geometry::formatNumber(100.0 * inside, 3) +
+                           " % of the distance-ring probability lies inside the region; the "
+                           "rest is beyond its edges");
+    }
+  }
+
   /// No-fly polygons grown by the safety buffer; every cell they touch is an obstacle.
   Raster<std::uint8_t> obstacles() {
     if (cfg_.no_fly) {
@@ -507,7 +718,12 @@ class MapBuild {
          {&factors_.road_buffer, &factors_.flatness, &factors_.shelter, &factors_.vegetation}) {
       if (f->mat().empty()) *f = Raster<float>(spec_, 0.0f);
     }
-    const Raster<float> prior = fuse(factors_, w_, obstacle);
+    const Raster<float> prior = fuse(factors_, w_, obstacle, cfg_.combine);
+    if (cfg_.combine == Combine::Product && !(cv::countNonZero(prior.mat() > 0.0f) > 0)) {
+      throw InputError(cfg_.file.string(),
+                       "combine: product gives 0 in every enterable cell (some factor with a "
+                       "weight is 0 wherever the others are not)");
+    }
     Raster<float> obstacle_f(spec_);
     obstacle.mat().convertTo(obstacle_f.mat(), CV_32F);
     geometry::LayeredGrid layers(spec_);
@@ -517,6 +733,8 @@ class MapBuild {
     layers.add("shelter", factors_.shelter);
     layers.add("vegetation", factors_.vegetation);
     layers.add("obstacle", obstacle_f);
+    if (w_.history > 0.0) layers.add(kHistoryBand, factors_.history);
+    if (w_.last_known > 0.0) layers.add(kLastKnownBand, factors_.last_known);
     if (cfg_.dem) layers.add(kElevationBand, terrain_.elevation);
     json manifest = {{"format", "deroa-map-bundle"},
                      {"format_version", 1},
@@ -527,16 +745,27 @@ class MapBuild {
                      {"bands", layers.names()},
                      {"inputs", inputs_},
                      {"parameters", params_},
-                     {"fusion",
-                      "prior = road*road_buffer + flatness*flatness + shelter*shelter "
-                      "+ vegetation*vegetation (Eq. 2, weights_used), 0 in obstacle "
-                      "cells"},
+                     {"fusion", fusionText()},
                      {"statistics", bundleStatistics(layers)}};
     if (terrain_.model) manifest["terrain"] = terrain_.manifest;
     if (cfg_.dem) manifest["parameters"]["elevation"] = terrain_.parameters;
     out_.bundle.layers = std::move(layers);
     out_.bundle.manifest = std::move(manifest);
     out_.bundle.terrain = terrain_.model;
+  }
+
+  std::string fusionText() const {
+    if (cfg_.combine == Combine::Product) {
+      return "prior = last_known_band^last_known * (road*road_buffer + flatness*flatness + "
+             "shelter*shelter + vegetation*vegetation + history*history) / (road + flatness + "
+             "shelter + vegetation + history) (weights_used), 0 in obstacle cells, divided by "
+             "its maximum over the enterable cells";
+    }
+    std::string text =
+        "prior = road*road_buffer + flatness*flatness + shelter*shelter + vegetation*vegetation";
+    if (w_.history > 0.0) text += " + history*history";
+    if (w_.last_known > 0.0) text += " + last_known*last_known";
+    return text + " (Eq. 2, weights_used), 0 in obstacle cells";
   }
 
   const RegionConfig& cfg_;

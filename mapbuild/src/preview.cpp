@@ -105,10 +105,19 @@ MapPicture renderProbability(const geometry::Raster<float>& p,
   return pic;
 }
 
+namespace {
+
+// The part of the picture the grid covers: marks are drawn clipped to it.
+cv::Rect mapArea(const MapPicture& pic, const geometry::GridSpec& spec) {
+  return {kMargin, kTitleHeight, static_cast<int>(std::lround(spec.cols * pic.scale)),
+          static_cast<int>(std::lround(spec.rows * pic.scale))};
+}
+
+}  // namespace
+
 void drawLines(MapPicture& pic, const geometry::GridSpec& spec, const std::vector<Polyline>& lines,
                const cv::Scalar& bgr, int thickness) {
-  const cv::Rect clip(kMargin, kTitleHeight, static_cast<int>(std::lround(spec.cols * pic.scale)),
-                      static_cast<int>(std::lround(spec.rows * pic.scale)));
+  const cv::Rect clip = mapArea(pic, spec);
   cv::Mat roi = pic.image(clip);
   for (const auto& line : lines) {
     std::vector<cv::Point> pts;
@@ -139,12 +148,35 @@ std::vector<unsigned char> encodePng(const cv::Mat& image) {
 }
 
 std::vector<unsigned char> previewPng(const geometry::LayeredGrid& layers,
-                                      const std::vector<Polyline>& roads,
+                                      const PreviewMarks& marks,
                                       const std::vector<geometry::Polygon>& obstacles,
                                       const std::string& title) {
+  const geometry::GridSpec& spec = layers.spec();
   MapPicture pic = renderProbability(layers.at("prior"), layers.at("obstacle"), title);
-  drawLines(pic, layers.spec(), roads, {110, 60, 30}, 1);
-  drawPolygons(pic, layers.spec(), obstacles, {0, 0, 0});
+  drawLines(pic, spec, marks.roads, {110, 60, 30}, 1);
+  const cv::Scalar history_colour(160, 30, 150);  // purple: apart from roads and the red scale
+  drawLines(pic, spec, marks.history_tracks, history_colour, 1);
+  const cv::Rect clip = mapArea(pic, spec);
+  cv::Mat map = pic.image(clip);
+  for (const auto& p : marks.history_points) {
+    cv::circle(map, pic.toPixel(spec, p) - clip.tl(), 3, history_colour, cv::FILLED, cv::LINE_AA);
+  }
+  drawPolygons(pic, spec, obstacles, {0, 0, 0});
+  if (marks.last_known) {
+    const cv::Point centre = pic.toPixel(spec, *marks.last_known) - clip.tl();
+    const cv::Scalar ring_colour(40, 40, 40), lkp_colour(255, 90, 0);  // grey; blue
+    for (const auto& [share, radius_m] : marks.rings) {
+      const int r = static_cast<int>(std::lround(radius_m / spec.cell_size * pic.scale));
+      cv::circle(map, centre, r, ring_colour, 1, cv::LINE_AA);
+      const cv::Point label =
+          centre + cv::Point(static_cast<int>(r * 0.7071) + 2, -static_cast<int>(r * 0.7071) - 2);
+      cv::putText(map, cv::format("%.0f%%", 100.0 * share), label, cv::FONT_HERSHEY_SIMPLEX, 0.4,
+                  ring_colour, 1, cv::LINE_AA);
+    }
+    cv::drawMarker(map, centre, lkp_colour, cv::MARKER_CROSS, 14, 2, cv::LINE_AA);
+    cv::putText(map, "LKP", centre + cv::Point(8, 14), cv::FONT_HERSHEY_SIMPLEX, 0.45, lkp_colour,
+                1, cv::LINE_AA);
+  }
   return encodePng(pic.image);
 }
 

@@ -147,11 +147,16 @@ cv::Mat gaussianBuffer(const cv::Mat& road_mask, double sigma_cells, BufferMetho
   // Columns first, as rows of the transposed 8-bit mask (a cheap transpose), keeping the
   // cropped rows; then the rows of that result transposed back, keeping the cropped columns.
   // One float transpose in all, and no pass touches cells outside the crop it keeps.
-  cv::Mat mask8;
-  road_mask.convertTo(mask8, CV_8U);
-  cv::Mat columns_done =
-      convolveRowsFft(transposed<std::uint8_t>(mask8), sigma_cells, crop.y, crop.height);
-  mask8.release();
+  // A 0/1 road mask transposes as bytes; weighted cells (history densities) as floats.
+  cv::Mat columns_done;
+  if (road_mask.depth() == CV_8U) {
+    columns_done =
+        convolveRowsFft(transposed<std::uint8_t>(road_mask), sigma_cells, crop.y, crop.height);
+  } else {
+    cv::Mat weights;
+    road_mask.convertTo(weights, CV_32F);
+    columns_done = convolveRowsFft(transposed<float>(weights), sigma_cells, crop.y, crop.height);
+  }
   cv::Mat rows_in = transposed<float>(columns_done);
   columns_done.release();
   cv::Mat both = convolveRowsFft(rows_in, sigma_cells, crop.x, crop.width);

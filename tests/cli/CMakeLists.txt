@@ -4,6 +4,7 @@ deroa_add_test_suite(deroa_cli_tests
   plan_test.cpp
   loop_test.cpp
   interrupt_test.cpp
+  known_target_test.cpp
   moving_target_test.cpp
   sample_data_test.cpp
 )

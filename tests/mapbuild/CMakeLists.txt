@@ -4,6 +4,8 @@ deroa_add_test_suite(deroa_mapbuild_tests
   factors_test.cpp
   fusion_test.cpp
   gaussian_buffer_test.cpp
+  history_build_test.cpp
+  history_density_test.cpp
   map_builder_test.cpp
   road_burning_test.cpp
   sha256_test.cpp

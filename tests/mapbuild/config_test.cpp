@@ -234,5 +234,84 @@ TEST(RegionConfig, WithoutWeightsTheDefaultsStayForDroppedFactors) {
   EXPECT_NO_THROW(validateWeights(cfg.weights, file.string()));
 }
 
+TEST(RegionConfig, HistoryAndLastKnownAreRead) {
+  test::TempDir dir;
+  const fs::path file = dir / "region.yaml";
+  test::writeFile(file, std::string(kRegion) + R"(history:
+  as_of: 2026-06-01T00:00:00Z
+  layers:
+    - {kind: tracks, path: walks.gpx, sigma_m: 300, half_life_days: 365}
+    - kind: sightings
+      path: /data/seen.geojson
+      radius_m: 400
+      weight: 2
+      weight_field: confidence
+      half_life_days: 30
+      default_time: 2025-01-01T00:00:00+01:00
+last_known:
+  lat_lon: [42.5, 1.52]
+  time: 2026-05-31T16:30:00Z
+  category: hiker
+  terrain: temperate-mountainous
+weights: {road: 0.3, flatness: 0.1, shelter: 0.05, vegetation: 0.05, history: 0.2, last_known: 0.3}
+combine: product
+)");
+  const RegionConfig cfg = loadRegionConfig(file);
+  ASSERT_EQ(cfg.history.layers.size(), 2u);
+  EXPECT_DOUBLE_EQ(*cfg.history.as_of_s, 1780272000.0);
+  const HistoryLayer& tracks = cfg.history.layers[0];
+  EXPECT_EQ(tracks.kind, HistoryLayer::Kind::Tracks);
+  EXPECT_EQ(tracks.vector.path, dir.path() / "walks.gpx");
+  EXPECT_DOUBLE_EQ(tracks.sigma_m, 300.0);
+  EXPECT_DOUBLE_EQ(*tracks.half_life_s, 365.0 * 86400.0);
+  EXPECT_EQ(tracks.vector.yaml_key, "history.layers[0]");
+  const HistoryLayer& seen = cfg.history.layers[1];
+  EXPECT_EQ(seen.kind, HistoryLayer::Kind::Sightings);
+  EXPECT_EQ(seen.vector.path, fs::path("/data/seen.geojson"));
+  EXPECT_DOUBLE_EQ(seen.sigma_m, 200.0);  // radius / 2
+  EXPECT_DOUBLE_EQ(seen.weight, 2.0);
+  EXPECT_EQ(seen.weight_field, "confidence");
+  EXPECT_DOUBLE_EQ(*seen.default_time_s, 1735686000.0);  // 2024-12-31T23:00:00Z
+  ASSERT_TRUE(cfg.last_known);
+  EXPECT_DOUBLE_EQ((*cfg.last_known->lat_lon)[0], 42.5);
+  EXPECT_EQ(cfg.last_known->category, "hiker");
+  EXPECT_EQ(cfg.last_known->terrain, "temperate-mountainous");
+  EXPECT_DOUBLE_EQ(cfg.weights.last_known, 0.3);
+  EXPECT_EQ(cfg.combine, Combine::Product);
+}
+
+TEST(RegionConfig, BadHistoryAndLastKnownNameTheKey) {
+  test::TempDir dir;
+  const std::string base(kRegion);
+  const std::string layer = "history:\n  layers:\n    - {kind: sightings, path: s.geojson, ";
+  expectConfigError(dir, base + layer + "sigma_m: 100, half_life_days: 10}\n",
+                    {"history.layers[0].half_life_days", "history.as_of"});
+  expectConfigError(dir, base + "history:\n  as_of: yesterday\n  layers: []\n",
+                    {"history.as_of", "ISO 8601"});
+  expectConfigError(dir, base + layer + "}\n", {"history.layers[0]", "sigma_m"});
+  expectConfigError(dir, base + "history:\n  layers:\n    - {kind: lines, path: a, sigma_m: 1}\n",
+                    {"history.layers[0].kind", "tracks", "sightings"});
+  expectConfigError(dir, base + layer + "sigma_m: 100, default_time: 2025-01-01T00:00:00Z}\n",
+                    {"history.layers[0].default_time", "half_life_days"});
+  expectConfigError(dir, base + layer + "sigma_m: -3}\n", {"history.layers[0].sigma_m"});
+  expectConfigError(dir, base + "last_known: {xy: [380000, 4705000]}\n",
+                    {"last_known", "category", "radii_km"});
+  expectConfigError(dir, base + "last_known: {xy: [1, 2], lat_lon: [42, 1], category: hiker}\n",
+                    {"last_known", "exactly one"});
+  expectConfigError(dir, base + "last_known: {lat_lon: [142, 1], category: hiker}\n",
+                    {"last_known.lat_lon", "90"});
+  expectConfigError(dir, base + "last_known: {xy: [1, 2], category: hiker}\n",
+                    {"last_known", "terrain"});
+  expectConfigError(dir, base + "last_known: {xy: [1, 2], radii_km: [1, 2, 3]}\n",
+                    {"last_known.radii_km", "3 radii for 4 quantiles"});
+  expectConfigError(dir,
+                    base +
+                        "last_known: {xy: [1, 2], category: c, terrain: t, "
+                        "radii_km: [1, 2]}\n",
+                    {"last_known", "not both"});
+  expectConfigError(dir, base + "combine: mean\n", {"combine", "sum", "product"});
+  expectConfigError(dir, base + "drop_factors: [hist]\n", {"drop_factors[0]", "last_known"});
+}
+
 }  // namespace
 }  // namespace deroa::mapbuild

@@ -107,5 +107,89 @@ TEST(Fusion, RandomLayersMatchEq2AndObstacleCellsAreZero) {
   }
 }
 
+// Six random factors; the sum adds history and last_known with their weights, the product
+// multiplies the factors raised to their weights and scales the best enterable cell to 1.
+Factors randomFactors(const GridSpec& spec, std::mt19937_64& rng) {
+  Factors f{Raster<float>(spec), Raster<float>(spec), Raster<float>(spec),
+            Raster<float>(spec), Raster<float>(spec), Raster<float>(spec)};
+  for (Raster<float>* layer :
+       {&f.road_buffer, &f.flatness, &f.shelter, &f.vegetation, &f.history, &f.last_known}) {
+    for (int r = 0; r < spec.rows; ++r) {
+      for (int c = 0; c < spec.cols; ++c) (*layer)(r, c) = float(test::uniform01(rng));
+    }
+  }
+  return f;
+}
+
+TEST(Fusion, TheSumAddsHistoryAndLastKnownWithTheirWeights) {
+  const GridSpec spec = smallGrid();
+  std::mt19937_64 rng(3);
+  const Factors f = randomFactors(spec, rng);
+  const FusionWeights w{0.3, 0.1, 0.05, 0.05, 0.2, 0.3};
+  EXPECT_NO_THROW(validateWeights(w, "x"));
+  const auto prior = fuse(f, w, Raster<std::uint8_t>(spec, 0));
+  for (int r = 0; r < spec.rows; ++r) {
+    for (int c = 0; c < spec.cols; ++c) {
+      const double p = 0.3 * f.road_buffer(r, c) + 0.1 * f.flatness(r, c) + 0.05 * f.shelter(r, c) +
+                       0.05 * f.vegetation(r, c) + 0.2 * f.history(r, c) + 0.3 * f.last_known(r, c);
+      ASSERT_NEAR(prior(r, c), p, 1e-6);
+    }
+  }
+}
+
+TEST(Fusion, TheProductMatchesAHandComputation) {
+  // By hand: weights road 0.6, flatness 0.2 (renormalized: 0.75, 0.25), last_known exponent 2.
+  // Cell A: road 0.5, flatness 1, rings 1:   (0.75·0.5 + 0.25·1) · 1²   = 0.625
+  // Cell B: road 1, flatness 0, rings 0.5:   (0.75·1 + 0.25·0) · 0.5²   = 0.1875
+  // Cell C: road 0, flatness 0, rings 1:     0 (a cell no factor but the rings favours)
+  // Cell D: the best by the factors, but an obstacle. Scaled by 1 / 0.625.
+  GridSpec spec = smallGrid();
+  spec.rows = 1;
+  spec.cols = 4;
+  Factors f{Raster<float>(spec, 0.0f), Raster<float>(spec, 0.0f), Raster<float>(spec, 0.0f),
+            Raster<float>(spec, 0.0f), Raster<float>(spec, 0.0f), Raster<float>(spec, 0.0f)};
+  const float road[4] = {0.5f, 1.0f, 0.0f, 1.0f}, flat[4] = {1.0f, 0.0f, 0.0f, 1.0f},
+              rings[4] = {1.0f, 0.5f, 1.0f, 1.0f};
+  for (int c = 0; c < 4; ++c) {
+    f.road_buffer(0, c) = road[c];
+    f.flatness(0, c) = flat[c];
+    f.last_known(0, c) = rings[c];
+  }
+  Raster<std::uint8_t> obstacle(spec, 0);
+  obstacle(0, 3) = 1;
+  const FusionWeights w{0.6, 0.2, 0.0, 0.0, 0.0, 2.0};
+  EXPECT_NO_THROW(validateWeights(w, "x", Combine::Product));  // need not sum to 1
+  expectWeightError(w, "sum");                                 // as a sum they are refused
+  const auto prior = fuse(f, w, obstacle, Combine::Product);
+  EXPECT_NEAR(prior(0, 0), 1.0, 1e-6);
+  EXPECT_NEAR(prior(0, 1), 0.1875 / 0.625, 1e-6);
+  EXPECT_EQ(prior(0, 2), 0.0f);
+  EXPECT_EQ(prior(0, 3), 0.0f);
+}
+
+TEST(Fusion, TheProductOfRandomLayersIsRingsTimesTheRenormalizedSum) {
+  const GridSpec spec = smallGrid();
+  std::mt19937_64 rng(29);
+  const Factors f = randomFactors(spec, rng);
+  const FusionWeights w{0.8, 0.3, 0.0, 0.1, 0.5, 1.0};
+  const auto prior = fuse(f, w, Raster<std::uint8_t>(spec, 0), Combine::Product);
+  cv::Mat expected(spec.rows, spec.cols, CV_64F);
+  for (int r = 0; r < spec.rows; ++r) {
+    for (int c = 0; c < spec.cols; ++c) {
+      const double where = (0.8 * f.road_buffer(r, c) + 0.3 * f.flatness(r, c) +
+                            0.1 * f.vegetation(r, c) + 0.5 * f.history(r, c)) /
+                           1.7;
+      expected.at<double>(r, c) = where * f.last_known(r, c);
+    }
+  }
+  double best = 0.0;
+  cv::minMaxLoc(expected, nullptr, &best);
+  for (int r = 0; r < spec.rows; ++r) {
+    for (int c = 0; c < spec.cols; ++c) {
+      ASSERT_NEAR(prior(r, c), expected.at<double>(r, c) / best, 1e-5);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace deroa::mapbuild

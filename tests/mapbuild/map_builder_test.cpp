@@ -71,7 +71,7 @@ TEST(BuildMap, SampleRegionGivesSixValidBandsAndAFullManifest) {
   const auto& obstacle = built.bundle.layers.at("obstacle").mat();
   EXPECT_GT(cv::countNonZero(obstacle), 0) << "the sample's no-fly zones mark no cell";
   EXPECT_FALSE(built.bundle.obstacles.empty());
-  EXPECT_FALSE(built.roads.empty());
+  EXPECT_FALSE(built.marks.roads.empty());
   double hi = 0;
   cv::minMaxLoc(built.bundle.layers.at("road_buffer").mat(), nullptr, &hi);
   EXPECT_GT(hi, 0.9);  // cells on roads (line normalization: 1 on a straight road)

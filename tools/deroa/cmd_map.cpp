@@ -50,6 +50,42 @@ void printTerrain(std::ostream& out, const fs::path& dir, const json& manifest) 
       << (*t)["z_range"][0].get<double>() << " .. " << (*t)["z_range"][1].get<double>() << "\n";
 }
 
+// What the manifest says about the target: the fusion rule, history layers, last known position.
+void printKnownTarget(std::ostream& out, const json& parameters) {
+  if (!parameters.contains("combine")) return;
+  out << "fusion                " << parameters["combine"].get<std::string>()
+      << (parameters["combine"] == "sum" ? " (Eq. 2)" : " (rings x where)") << "\n";
+  if (parameters.contains("history")) {
+    for (const json& layer : parameters["history"]["layers"]) {
+      out << "history layer         " << layer["kind"].get<std::string>() << ", "
+          << layer["features_used"].get<long>() << " features, sigma "
+          << layer["sigma_m"].get<double>() << " m";
+      if (layer.contains("half_life_days")) {
+        out << ", half-life " << layer["half_life_days"].get<double>() << " d, "
+            << layer["oldest"].get<std::string>().substr(0, 10) << " .. "
+            << layer["newest"].get<std::string>().substr(0, 10);
+      }
+      out << ": " << fs::path(layer["path"].get<std::string>()).filename().string() << "\n";
+    }
+  }
+  if (parameters.contains("last_known")) {
+    const json& lk = parameters["last_known"];
+    out << "last known position   x " << lk["xy"][0].get<double>() << ", y "
+        << lk["xy"][1].get<double>();
+    if (lk["model"].contains("category")) {
+      out << ", " << lk["model"]["category"].get<std::string>() << " ("
+          << lk["model"]["terrain"].get<std::string>() << ")";
+    }
+    out << "\n  rings               ";
+    for (const json& ring : lk["rings"]) {
+      out << 100.0 * ring["share"].get<double>() << " % within "
+          << ring["radius_m"].get<double>() / 1000.0 << " km; ";
+    }
+    out << "ring probability inside the region " << 100.0 * lk["mass_inside_region"].get<double>()
+        << " %\n";
+  }
+}
+
 void printSummary(const fs::path& dir, const mapbuild::MapBundle& bundle) {
   const auto& spec = bundle.layers.spec();
   // Built and imported bundles carry their statistics; compute them for older ones.
@@ -80,6 +116,7 @@ void printSummary(const fs::path& dir, const mapbuild::MapBundle& bundle) {
   out << "obstacle cells (share of all cells)  " << 100.0 * stats["obstacle_share"].get<double>()
       << " % (" << bundle.obstacles.size() << " obstacle polygons)\n";
   printTerrain(out, dir, bundle.manifest);
+  if (bundle.manifest.contains("parameters")) printKnownTarget(out, bundle.manifest["parameters"]);
   std::cout << out.str();
 }
 
@@ -94,17 +131,20 @@ int mapBuild(const Dispatch& d, const std::string& config_path, const std::strin
   if (cfg.landcover) inputs.push_back(cfg.landcover->path);
   if (cfg.no_fly) inputs.push_back(cfg.no_fly->vector.path);
   if (cfg.terrain.buildings) inputs.push_back(cfg.terrain.buildings->vector.path);
+  for (const auto& layer : cfg.history.layers) inputs.push_back(layer.vector.path);
+  if (cfg.last_known && !cfg.last_known->table.empty()) inputs.push_back(cfg.last_known->table);
   const auto output_lock = claimOutputFolder(out_dir, "manifest.json", "deroa map bundle", inputs);
   const auto built =
       mapbuild::buildMap(cfg, [&](const std::string& s) { progress(d, "map build: " + s); });
   progress(d, "map build: writing " + out_dir);
   const auto& spec = built.bundle.layers.spec();
   std::ostringstream title;
-  title << cfg.name << ": prior p (Eq. 2), " << spec.rows << " x " << spec.cols << " cells of "
-        << spec.cell_size << " m";
+  title << cfg.name << ": prior p ("
+        << (cfg.combine == mapbuild::Combine::Product ? "product of the factors" : "Eq. 2") << "), "
+        << spec.rows << " x " << spec.cols << " cells of " << spec.cell_size << " m";
   mapbuild::writeBundle(
       out_dir, built.bundle,
-      mapbuild::previewPng(built.bundle.layers, built.roads, built.bundle.obstacles, title.str()));
+      mapbuild::previewPng(built.bundle.layers, built.marks, built.bundle.obstacles, title.str()));
   for (const auto& note : built.notes) std::cout << "note: " << note << "\n";
   printSummary(out_dir, built.bundle);
   std::string bands;  // from the bundle itself, so the list cannot go stale (e.g. elevation)

@@ -17,7 +17,11 @@ namespace deroa::mapbuild {
 /// Band names of a built bundle, in band order.
 inline const std::vector<std::string> kBundleBands = {"prior",   "road_buffer", "flatness",
                                                       "shelter", "vegetation",  "obstacle"};
-/// Optional band after those: mean ground elevation per cell [m AMSL], when a DEM was given.
+/// Optional bands after those, in this order: the history factor and the last-known-position
+/// factor [0, 1] when region.yaml gives them, and the highest ground elevation per cell
+/// [m AMSL] when it gives a DEM.
+inline const std::string kHistoryBand = "history";
+inline const std::string kLastKnownBand = "last_known";
 inline const std::string kElevationBand = "elevation";
 
 /// A map bundle: the directory `deroa map build` writes and `deroa plan` reads.

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 namespace deroa::mapbuild {
 
 /// A vector layer: a file (GeoJSON, Shapefile, GeoPackage, ... any OGR format), optionally one
@@ -75,12 +77,61 @@ struct TerrainConfig {
   std::optional<BuildingSource> buildings;
 };
 
-/// Fusion weights of Eq. 2 (ω_r, ω_s, ω_c, ω_v); ≥ 0, summing to 1.
+/// One history layer: where targets went (tracks) or were seen (sightings) before, turned into
+/// a kernel density with its own σ and, optionally, a time decay.
+struct HistoryLayer {
+  enum class Kind { Tracks, Sightings };
+  Kind kind = Kind::Sightings;
+  VectorSource vector;
+  double sigma_m = 250.0;  ///< Gaussian kernel σ [m]
+  double weight = 1.0;     ///< its share of the history factor (relative to the other layers)
+  /// Weight halves every half-life before history.as_of [s]; unset = no decay (times unread).
+  std::optional<double> half_life_s;
+  std::string time_field = "time";  ///< a feature's time (ISO 8601 or an OGR date-time)
+  /// A track's time per vertex: a list attribute (GeoJSON `coordTimes`); GPX tracks carry
+  /// theirs in <trkpt><time>.
+  std::string vertex_times_field = "coordTimes";
+  std::string weight_field;  ///< a numeric attribute ≥ 0 multiplying the feature; "" = 1
+  /// Unix time [s] given to features without a time when the layer decays; unset = an error.
+  std::optional<double> default_time_s;
+};
+
+struct HistoryConfig {
+  std::optional<double> as_of_s;     ///< history.as_of as Unix time [s]: when the decay is 0
+  std::vector<HistoryLayer> layers;  ///< empty = no history factor
+};
+
+/// The last known position (initial planning point) of a missing subject and how far such
+/// subjects are found from it (distance rings from a category of lost-person statistics).
+struct LastKnownConfig {
+  std::optional<Eigen::Vector2d> xy;                      ///< [m, grid CRS], or
+  std::optional<std::array<double, 2>> lat_lon;           ///< [deg, WGS 84]
+  std::optional<double> time_s;                           ///< when the subject was there, Unix [s]
+  std::string category;                                   ///< row of the table, e.g. "hiker"
+  std::string terrain;                                    ///< e.g. "temperate-mountainous"
+  std::vector<double> radii_m;                            ///< instead of a category: ring radii [m]
+  std::vector<double> quantiles{0.25, 0.50, 0.75, 0.95};  ///< the shares found within radii_m
+  std::filesystem::path table;  ///< a table extending the built-in one; "" = built-in only
+};
+
+/// How the factors make the prior.
+enum class Combine {
+  Sum,  ///< Eq. 2: Σ ω_f·p_f, the weights summing to 1
+  /// Independent evidence: the distance rings (how far) times Eq. 2 of the other factors
+  /// (where), renormalized to 1 at the best enterable cell
+  Product,
+};
+
+/// Fusion weights (ω_r, ω_s, ω_c, ω_v of Eq. 2, and the history and last-known factors); ≥ 0.
+/// With Combine::Sum they sum to 1; with Combine::Product last_known is the rings' exponent and
+/// the others are renormalized among themselves.
 struct FusionWeights {
   double road = 0.7;
   double flatness = 0.1;
   double shelter = 0.1;
   double vegetation = 0.1;
+  double history = 0.0;
+  double last_known = 0.0;
 };
 
 /// The whole of region.yaml. Every field has a documented default (see mapbuild/README.md).
@@ -100,6 +151,8 @@ struct RegionConfig {
   std::optional<RasterSource> shelter;
   std::optional<LandcoverSource> landcover;
   std::optional<NoFlySource> no_fly;
+  HistoryConfig history;                      ///< `history:` section
+  std::optional<LastKnownConfig> last_known;  ///< `last_known:` section
 
   double sigma_m = 2500.0;         ///< Gaussian buffer σ [m]; `radius_m: r` sets σ = r / 2
   std::optional<double> radius_m;  ///< as given in the YAML, for the manifest
@@ -109,6 +162,7 @@ struct RegionConfig {
   std::string normalize = "line";
   double max_slope_deg = 30.0;  ///< flatness p_s = 1 − slope / max_slope, clamped to [0,1]
   FusionWeights weights;
+  Combine combine = Combine::Sum;
   /// Factors without a layer, dropped on purpose. With a 'weights' section, a dropped factor
   /// not listed in it has weight 0 (not its default); the weights are renormalized at build.
   std::vector<std::string> drop_factors;

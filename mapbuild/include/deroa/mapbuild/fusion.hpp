@@ -8,20 +8,28 @@
 
 namespace deroa::mapbuild {
 
-/// Throws InputError naming `source` unless every weight is finite and ≥ 0 and they sum to 1
-/// (within 1e-6).
-void validateWeights(const FusionWeights& weights, const std::string& source);
+/// Throws InputError naming `source` unless every weight is finite and ≥ 0 and, with
+/// Combine::Sum, they sum to 1 (within 1e-6).
+void validateWeights(const FusionWeights& weights, const std::string& source,
+                     Combine combine = Combine::Sum);
 
-/// The factor layers of Eq. 2, each in [0,1] on the same grid.
+/// The factor layers, each in [0,1] on the same grid. history and last_known may be empty when
+/// their weight is 0.
 struct Factors {
-  geometry::Raster<float> road_buffer;  ///< p_rb, normalized
-  geometry::Raster<float> flatness;     ///< p_s
-  geometry::Raster<float> shelter;      ///< p_c
-  geometry::Raster<float> vegetation;   ///< p_v
+  geometry::Raster<float> road_buffer;   ///< p_rb, normalized
+  geometry::Raster<float> flatness;      ///< p_s
+  geometry::Raster<float> shelter;       ///< p_c
+  geometry::Raster<float> vegetation;    ///< p_v
+  geometry::Raster<float> history{};     ///< p_h, kernel density of past tracks and sightings
+  geometry::Raster<float> last_known{};  ///< p_l, distance rings around the last known position
 };
 
-/// Eq. 2: p_t = ω_r·p_rb + ω_s·p_s + ω_c·p_c + ω_v·p_v, then p_t = 0 in obstacle cells.
+/// The prior, 0 in obstacle cells. Sum (Eq. 2): p_t = ω_r·p_rb + ω_s·p_s + ω_c·p_c + ω_v·p_v
+/// + ω_h·p_h + ω_l·p_l. Product: p_t ∝ p_l^ω_l · (ω_r·p_rb + ω_s·p_s + ω_c·p_c + ω_v·p_v +
+/// ω_h·p_h) / (ω_r + ω_s + ω_c + ω_v + ω_h), divided by its maximum over the enterable cells
+/// (all 0 when that maximum is 0).
 geometry::Raster<float> fuse(const Factors& factors, const FusionWeights& weights,
-                             const geometry::Raster<std::uint8_t>& obstacle);
+                             const geometry::Raster<std::uint8_t>& obstacle,
+                             Combine combine = Combine::Sum);
 
 }  // namespace deroa::mapbuild

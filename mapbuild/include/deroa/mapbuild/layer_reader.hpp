@@ -53,6 +53,28 @@ std::vector<geometry::Building> readBuildings(const BuildingSource& src,
                                               const std::string& grid_wkt,
                                               const std::array<double, 4>& window);
 
+/// One feature of a history layer (a sighting, or one part of a track), in the grid CRS.
+struct HistoryFeature {
+  std::vector<Eigen::Vector2d> vertices;  ///< one for a sighting, ≥ 2 for a track part
+  std::vector<double> vertex_times_s;     ///< Unix time [s] per vertex when read, else empty
+  std::optional<double> time_s;           ///< the feature's own time, when read
+  double weight = 1.0;                    ///< its weight_field value (1 without one)
+  std::string where;                      ///< "<file>: feature 12" for messages
+};
+struct HistoryRead {
+  std::vector<HistoryFeature> features;  ///< those meeting the window
+  long features_in_layer = 0;
+};
+/// The features of a history layer meeting `window` (grid CRS), reprojected. A GPX file gives
+/// its track points grouped by track segment (tracks; each point's <time>) or its waypoints
+/// (sightings) unless `layer.vector.layer` names another. Times are read when `read_times`:
+/// the feature's `time_field`, and for tracks `vertex_times_field` (a list, one time per vertex),
+/// either in ISO 8601 with a zone (a date alone counts as 00:00 UTC).
+/// @throws InputError naming the file, feature and key: no CRS, a geometry of the wrong kind, a
+///         time or weight that does not parse, a weight < 0, no feature within `window`.
+HistoryRead readHistory(const HistoryLayer& layer, const std::string& grid_wkt,
+                        const std::array<double, 4>& window, bool read_times);
+
 enum class Resampling { Nearest, Bilinear, Average, Mode, Max };
 
 /// One band of a raster file, warped onto `spec` (reprojected as needed). Nodata and cells

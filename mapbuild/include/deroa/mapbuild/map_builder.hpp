@@ -7,6 +7,7 @@
 
 #include "deroa/mapbuild/bundle.hpp"
 #include "deroa/mapbuild/config.hpp"
+#include "deroa/mapbuild/preview.hpp"
 #include "deroa/mapbuild/road_buffer.hpp"
 
 namespace deroa::mapbuild {
@@ -16,7 +17,7 @@ using ProgressCallback = std::function<void(const std::string& stage)>;
 
 struct BuiltMap {
   MapBundle bundle;
-  std::vector<Polyline> roads;     ///< road lines used, in the grid CRS (for the preview)
+  PreviewMarks marks;              ///< roads, history and the last known position, for the preview
   std::vector<std::string> notes;  ///< things the user should know (dropped factors, fills)
 };
 

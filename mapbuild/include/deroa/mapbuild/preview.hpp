@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -34,9 +36,20 @@ void drawLines(MapPicture& picture, const geometry::GridSpec& spec,
 void drawPolygons(MapPicture& picture, const geometry::GridSpec& spec,
                   const std::vector<geometry::Polygon>& polygons, const cv::Scalar& bgr);
 
-/// The bundle preview: prior with roads and obstacle outlines, PNG-encoded.
+/// What the bundle preview draws over the prior (grid CRS).
+struct PreviewMarks {
+  std::vector<Polyline> roads;
+  std::vector<Polyline> history_tracks;         ///< past trajectories (history layers)
+  std::vector<Eigen::Vector2d> history_points;  ///< past sightings
+  std::optional<Eigen::Vector2d> last_known;    ///< the last known position
+  /// Its distance rings: (share of subjects found within, radius [m]).
+  std::vector<std::pair<double, double>> rings;
+};
+
+/// The bundle preview: prior with roads, history, the last known position with its rings and
+/// obstacle outlines, PNG-encoded.
 std::vector<unsigned char> previewPng(const geometry::LayeredGrid& layers,
-                                      const std::vector<Polyline>& roads,
+                                      const PreviewMarks& marks,
                                       const std::vector<geometry::Polygon>& obstacles,
                                       const std::string& title);
 

@@ -23,9 +23,10 @@ enum class BufferMethod {
 
 /// Eq. 1 of the DEROA paper: p_rb(i,j) = Σ_(m,n)∈Ω_r 1/(2πσ²) exp(−((i−m)²+(j−n)²)/(2σ²)),
 /// with σ in cells, summing over the road cells of `road_mask` (cells beyond its edge count as
-/// no road). Returns the values for the cells of `crop` (empty = the whole mask): CV_64F from
-/// Direct, CV_32F from Fft (single-precision transforms, error below 1e-6 of the maximum).
-/// Contributions below 3e-18 of a road cell's peak (beyond 9σ) are left out.
+/// no road); a mask of weights (any depth: the history densities) weighs each cell by its value.
+/// Returns the values for the cells of `crop` (empty = the whole mask): CV_64F from Direct, CV_32F
+/// from Fft (single-precision transforms, error below 1e-6 of the maximum). Contributions below
+/// 3e-18 of a road cell's peak (beyond 9σ) are left out.
 cv::Mat gaussianBuffer(const cv::Mat& road_mask, double sigma_cells,
                        BufferMethod method = BufferMethod::Auto, cv::Rect crop = {});
 
