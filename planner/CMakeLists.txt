@@ -17,6 +17,7 @@ add_library(deroa_planner
   src/planner.cpp
   src/planner_registry.cpp
   src/pso.cpp
+  src/return_field.cpp
   src/reward.cpp
   src/run_records.cpp
   src/search_simulation.cpp

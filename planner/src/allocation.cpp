@@ -120,7 +120,10 @@ std::vector<int> SearchAllocation::balancedShares(const std::vector<int>& live,
   const int n = static_cast<int>(uavs.size());
   double total = 0.0;
   for (const int b : live) total += value_[b];
-  const double target = total / n;
+  double capacity = 0.0;
+  for (const AllocatedUav& u : uavs) capacity += u.capacity;
+  std::vector<double> target(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) target[k] = total * uavs[k].capacity / capacity;
   std::vector<double> scale(static_cast<std::size_t>(n), 1.0);
   std::vector<int> assign(live.size(), -1);
   for (int round = 0; round < kKMeansRounds; ++round) {
@@ -145,7 +148,7 @@ std::vector<int> SearchAllocation::balancedShares(const std::vector<int>& live,
     for (int k = 0; k < n; ++k) {
       if (mass[k] > 0.0) {
         centre[k] = sum[k] / mass[k];
-        scale[k] *= std::sqrt(target / mass[k]);
+        scale[k] *= std::sqrt(target[k] / mass[k]);
       } else {
         scale[k] *= 2.0;  // an empty share reaches further next round
       }

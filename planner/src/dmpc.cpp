@@ -5,12 +5,14 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <optional>
 
 #include "deroa/planner/faults.hpp"
 #include "deroa/planner/kinematics.hpp"
 #include "deroa/planner/metrics.hpp"
 #include "deroa/planner/planner_registry.hpp"
+#include "deroa/planner/return_field.hpp"
 #include "deroa/planner/reward.hpp"
 #include "deroa/planner/rng.hpp"
 #include "deroa/planner/sensor_frame.hpp"
@@ -36,10 +38,25 @@ double median(std::vector<double> v) {
 }  // namespace
 
 struct DmpcCoordinator::Impl {
+  /// What the UAVs of one group share: their config (groupConfig), step timing, footprint
+  /// tables, and the reward and planner built on them.
+  struct Vehicle {
+    MissionConfig config;
+    StepTiming timing;
+    FootprintTables tables;
+    std::unique_ptr<RewardEvaluator> evaluator;
+    std::unique_ptr<TimedReward> reward;
+    std::unique_ptr<TurnPlanner> planner;
+  };
+
   struct Uav {
     int id = 1;
+    int group = 0;
     Pose pose;
-    bool flying = true;  // neither faulty nor done
+    int sortie = 1;
+    double sortie_start_s = 0.0;              // take-off time of the current sortie
+    std::shared_ptr<const ReturnField> home;  // fleet.return_to_base: the way back
+    bool flying = true;                       // neither faulty nor done
     bool faulty = false;
     bool landed = false;  // reported landed before a re-plan
     bool stopped_early = false;
@@ -60,8 +77,7 @@ struct DmpcCoordinator::Impl {
   const MissionConfig& config;
   ObservationSource& observations;
   geometry::GridSpec spec;
-  StepTiming step_timing;
-  FootprintTables tables;
+  std::vector<Vehicle> vehicles;  // one per group
   WorldModel world;
   BeliefForecast forecast;  // moving targets or the pos objective: the map ahead
   int forecast_frames = 0;  // frames a plan's steps may fall in
@@ -80,26 +96,35 @@ struct DmpcCoordinator::Impl {
   std::vector<double> miss_power;           // (1 − P_d)^n by n, grown on demand
 
   Impl(const MissionSetup& s, ObservationSource& o)
-      : setup(s),
-        map(*s.map),
-        config(s.config),
-        observations(o),
-        spec(s.map->prior.spec()),
-        step_timing(stepTiming(config, spec)) {}
+      : setup(s), map(*s.map), config(s.config), observations(o), spec(s.map->prior.spec()) {}
 
-  TrackPoint trackPoint(const Pose& p) const {
-    return {p.cell, p.heading, p.time_s, geometry::cellCenter(spec, p.cell)};
+  Vehicle& vehicle(const Uav& u) { return vehicles[static_cast<std::size_t>(u.group)]; }
+  const Vehicle& vehicle(const Uav& u) const { return vehicles[static_cast<std::size_t>(u.group)]; }
+
+  TrackPoint trackPoint(const Uav& u, const Pose& p, bool sensing) const {
+    return {p.cell, p.heading, p.time_s, geometry::cellCenter(spec, p.cell), u.sortie, sensing};
   }
 
   // --- set-up -------------------------------------------------------------------------------
 
   /// Sensor tables, line of sight, the shared map and the fleet at its start cells.
   void setUp() {
-    tables = FootprintTables(setup.footprint, spec.cell_size, config.turns);
+    double max_reach_m = 0.0;
+    for (int g = 0; g < groupCount(config); ++g) {
+      Vehicle v;
+      v.config = groupConfig(config, g);
+      v.timing = stepTiming(v.config, spec);
+      v.tables = FootprintTables(setup.footprints[static_cast<std::size_t>(g)], spec.cell_size,
+                                 v.config.turns);
+      max_reach_m = std::max(max_reach_m, v.tables.maxReach());
+      vehicles.push_back(std::move(v));
+    }
     if (config.occlusion && map.line_of_sight) {
-      const int reach = static_cast<int>(std::ceil(tables.maxReach() / spec.cell_size)) + 1;
+      const int reach = static_cast<int>(std::ceil(max_reach_m / spec.cell_size)) + 1;
       visibility = std::make_unique<VisibilityCache>(map.line_of_sight, spec, reach);
     }
+    // One field per home cell: UAVs of a base with d_1 = 0 share it.
+    std::map<std::pair<int, int>, std::shared_ptr<const ReturnField>> fields;
     world = WorldModel(map.prior, map.obstacle, config.detection);
     world.setMotion(setup.motion, setup.belief_step);
     if (!setup.earlier_looks.empty()) world.markSeenBefore(setup.earlier_looks);
@@ -111,6 +136,15 @@ struct DmpcCoordinator::Impl {
     for (std::size_t i = 0; i < uavs.size(); ++i) {
       Uav& u = uavs[i];
       u.id = static_cast<int>(i) + 1;
+      u.group = groupOfUav(config, static_cast<int>(i));
+      if (config.return_to_base) {
+        const geometry::Cell home = setup.homes[i];
+        auto& field = fields[{home.row, home.col}];
+        if (!field) {
+          field = std::make_shared<const ReturnField>(map.obstacle, home, config.step_time);
+        }
+        u.home = field;
+      }
       u.fail_t = fail_t[i];
       u.rng = Rng(mixSeed(config.seed, kUavStreamBase + static_cast<std::uint64_t>(i)));
       u.plan.assign(static_cast<std::size_t>(config.planner.horizon), 0);
@@ -135,7 +169,7 @@ struct DmpcCoordinator::Impl {
     }
     for (auto& u : uavs) {
       if (u.flying) {
-        share(u, rollout(u.pose, u.plan));
+        share(u, rollout(u, u.plan));
       }
     }
   }
@@ -154,8 +188,8 @@ struct DmpcCoordinator::Impl {
     const auto t0 = Clock::now();
     world.advanceTo(pose.time_s);
     const std::size_t minute = minuteOf(pose.time_s, pos_gain_per_minute.size());
-    const FrameCount count =
-        forEachObservedCell(world, tables, visibility.get(), pose, [&](geometry::Cell c, int i) {
+    const FrameCount count = forEachObservedCell(
+        world, vehicle(u).tables, visibility.get(), pose, [&](geometry::Cell c, int i) {
           pos_gain_per_minute[minute] +=
               map.prior(c) * config.detection.p_d * missPower(world.looksAt(i));
           world.observe(c, observations.report(c, i, u.id, pose.time_s));
@@ -176,19 +210,63 @@ struct DmpcCoordinator::Impl {
 
   void appendPose(Uav& u, const Pose& p, bool observe = true) {
     u.pose = p;
-    u.track.push_back(trackPoint(p));
+    u.track.push_back(trackPoint(u, p, observe || u.track.empty() || p.time_s <= setup.duration_s));
     u.track_path.push_back({p.time_s, u.track.back().xy.x(), u.track.back().xy.y()});
     if (observe) observeFrame(u, p);
   }
 
+  // --- return to base -----------------------------------------------------------------------
+
+  /// Time to fly home from `c` at the UAV's speed [s].
+  double homeS(const Uav& u, geometry::Cell c) const {
+    return u.home->distance(c) * spec.cell_size / vehicle(u).config.speed_mps;
+  }
+
+  /// Whether `u` may be at `next` and still come home within its endurance less the reserve.
+  bool keepsWayHome(const Uav& u, const Pose& next) const {
+    if (!u.home) return true;
+    const MissionConfig& v = vehicle(u).config;
+    return next.time_s - u.sortie_start_s + homeS(u, next.cell) <= v.endurance_s - v.reserve_s;
+  }
+
+  /// Flies `u` home down its return field, sensing while the mission lasts, and lands it; then
+  /// it takes off again after the turnaround if the mission leaves time for a sortie worth
+  /// flying (out and back at least one step), or stays down.
+  void flyHome(Uav& u) {
+    const Vehicle& v = vehicle(u);
+    while (const std::optional<int> h = u.home->headingHome(u.pose.cell)) {
+      Pose next;
+      next.heading = *h;
+      next.cell = {u.pose.cell.row + kHeadingDRow[*h], u.pose.cell.col + kHeadingDCol[*h]};
+      next.time_s = u.pose.time_s + v.timing.seconds(*h);
+      if (next.time_s > u.fail_t) {
+        u.flying = false;
+        u.faulty = true;
+        fleet_changed = true;
+        return;
+      }
+      appendPose(u, next, next.time_s <= setup.duration_s);
+    }
+    const double takeoff_s = u.pose.time_s + v.config.turnaround_s;
+    const double sortie_min_s = 2.0 * std::sqrt(2.0) * straightStepS(v.config, spec);
+    if (takeoff_s + sortie_min_s > setup.duration_s || takeoff_s >= u.fail_t) {
+      u.flying = false;  // landed for good
+      return;
+    }
+    ++u.sortie;
+    u.sortie_start_s = takeoff_s;
+    appendPose(u, Pose{u.home->home(), config.start_heading, takeoff_s});
+    u.plan.assign(static_cast<std::size_t>(config.planner.horizon), 0);
+  }
+
   // --- the event loop -----------------------------------------------------------------------
 
-  /// Poses of `plan` from `start`, stopping at the mission end or the first unenterable cell.
-  std::vector<Pose> rollout(const Pose& start, const std::vector<Turn>& plan) const {
+  /// Poses of `plan` from `u`'s pose, stopping at the mission end or the first unenterable cell.
+  std::vector<Pose> rollout(const Uav& u, const std::vector<Turn>& plan) const {
     std::vector<Pose> out;
-    Pose p = start;
+    Pose p = u.pose;
     for (const Turn t : plan) {
-      const Pose next = stepPose(p, t, step_timing);
+      const Pose next = stepPose(p, t, vehicle(u).timing);
       if (next.time_s > setup.duration_s || !world.enterable(next.cell)) {
         break;
       }
@@ -213,7 +291,7 @@ struct DmpcCoordinator::Impl {
       }
       if (!other.future_footprints) {
         other.future_footprints = std::make_shared<const PlannedFootprints>(
-            plannedFootprints(other.future, tables, spec, visibility.get()));
+            plannedFootprints(other.future, vehicle(other).tables, spec, visibility.get()));
       }
       out.planned = other.future_footprints;
     } else {
@@ -261,8 +339,13 @@ struct DmpcCoordinator::Impl {
     std::vector<AllocatedUav> fleet;
     for (const Uav& o : uavs) {
       if (!o.flying) continue;
+      // A share grows with how fast a UAV searches: its speed times its swath.
+      const MissionConfig& v = vehicle(o).config;
+      const double swath_m =
+          2.0 * setup.footprints[static_cast<std::size_t>(o.group)].semi_minor_m + spec.cell_size;
       fleet.push_back({o.id - 1, o.track.back().xy,
-                       config.speed_mps * std::max(0.0, setup.duration_s - o.pose.time_s)});
+                       v.speed_mps * std::max(0.0, setup.duration_s - o.pose.time_s),
+                       config.groups.empty() ? 1.0 : v.speed_mps * swath_m});
     }
     allocation->allocate(fleet, keep);
     std::fill(calls_since_refresh.begin(), calls_since_refresh.end(), 0);
@@ -287,8 +370,10 @@ struct DmpcCoordinator::Impl {
   }
 
   /// The planner's choice for `u` (its L turns), timed into `timing`.
-  PlanChoice choose(Uav& u, TurnPlanner& planner, TimedReward& reward,
-                    const std::vector<const NeighbourPlan*>& neighbours, bool others_working) {
+  PlanChoice choose(Uav& u, const std::vector<const NeighbourPlan*>& neighbours,
+                    bool others_working) {
+    TurnPlanner& planner = *vehicle(u).planner;
+    TimedReward& reward = *vehicle(u).reward;
     const auto t_plan = Clock::now();
     const AllocationView share = shareOf(u);
     if (reward.evaluator().params().forecast != nullptr) {
@@ -317,14 +402,20 @@ struct DmpcCoordinator::Impl {
 
   /// Flies up to steps_per_cycle steps of `chosen`, each re-checked (map, obstacles, d_1); if
   /// the plan cannot even start, any feasible single step instead. Keeps the rest as the plan.
-  void execute(Uav& u, std::vector<Turn> chosen, RewardEvaluator& evaluator) {
+  void execute(Uav& u, std::vector<Turn> chosen) {
     const int L = config.planner.horizon;
+    RewardEvaluator& evaluator = *vehicle(u).evaluator;
     int executed = 0;
     bool ended = false;
+    bool homeward = false;  // a step would leave too little flight time to come home
     auto tryStep = [&](Turn turn) {
-      const Pose next = stepPose(u.pose, turn, step_timing);
+      const Pose next = stepPose(u.pose, turn, vehicle(u).timing);
       if (next.time_s > setup.duration_s) {
         ended = true;
+        return false;
+      }
+      if (!keepsWayHome(u, next)) {
+        homeward = true;
         return false;
       }
       if (next.time_s > u.fail_t) {
@@ -347,7 +438,7 @@ struct DmpcCoordinator::Impl {
       ++executed;
     }
     if (executed == 0 && !ended) {
-      for (const Turn turn : config.turns) {
+      for (const Turn turn : vehicle(u).config.turns) {
         if (tryStep(turn)) {
           chosen.assign(static_cast<std::size_t>(L), 0);
           chosen[0] = turn;
@@ -358,17 +449,19 @@ struct DmpcCoordinator::Impl {
           break;
         }
       }
-      if (executed == 0 && !ended) {
+      if (executed == 0 && !ended && !homeward && !u.home) {
         u.flying = false;
         u.stopped_early = true;  // boxed in: no feasible step exists
       }
     }
-    if (ended && u.flying && !u.faulty) {
+    if (u.home && executed == 0 && u.flying && !u.faulty) {
+      flyHome(u);  // the mission's end, the battery, or boxed in: home, and maybe out again
+    } else if (ended && u.flying && !u.faulty) {
       u.flying = false;  // the next step would pass the mission end
     }
     u.plan.assign(static_cast<std::size_t>(L), 0);
     std::copy(chosen.begin() + executed, chosen.end(), u.plan.begin());
-    share(u, u.flying ? rollout(u.pose, u.plan) : std::vector<Pose>{});
+    share(u, u.flying ? rollout(u, u.plan) : std::vector<Pose>{});
   }
 
   void reportProgress(const ProgressCallback& progress) const {
@@ -387,41 +480,47 @@ struct DmpcCoordinator::Impl {
   /// The DMPC loop: the UAV with the earliest clock plans and flies next until none flies.
   void fly(const ProgressCallback& progress) {
     const PlannerEntry& entry = plannerEntry(config.planner.kind);
-    RewardParams params = rewardParams(config, setup.duration_s, visibility.get());
-    params.detection_objective = planningObjective(config) == Objective::Pos;
+    const bool detection_objective = planningObjective(config) == Objective::Pos;
     // The detection objective follows the predicted mass itself (its gains are scaled by the
     // peak within reach, so every plan has a gradient towards it): no share to pull towards.
-    if (entry.cooperative && !params.detection_objective) {
+    if (entry.cooperative && !detection_objective) {
       allocation = std::make_unique<SearchAllocation>(world, config.planner.allocation,
                                                       config.planner.horizon, config.seed);
-      params.attraction_weight = config.planner.allocation.weight;
       calls_since_refresh.assign(uavs.size(), 0);
     }
-    if (world.motion() != nullptr || params.detection_objective) {
-      params.forecast = &forecast;
-      forecast_reach = config.planner.horizon +
-                       static_cast<int>(std::ceil(tables.maxReach() / spec.cell_size)) + 1;
+    const bool forecasting = world.motion() != nullptr || detection_objective;
+    for (const Vehicle& v : vehicles) {
+      forecast_reach =
+          std::max(forecast_reach,
+                   config.planner.horizon +
+                       static_cast<int>(std::ceil(v.tables.maxReach() / spec.cell_size)) + 1);
       if (world.motion() != nullptr) {
-        // The longest plan: L diagonal steps.
-        const double plan_s = config.planner.horizon * step_timing.seconds(1);
-        forecast_frames = static_cast<int>(std::ceil(plan_s / world.motion()->stepS())) + 1;
+        // The longest plan: L diagonal steps of the slowest vehicle.
+        const double plan_s = config.planner.horizon * v.timing.seconds(1);
+        forecast_frames = std::max(
+            forecast_frames, static_cast<int>(std::ceil(plan_s / world.motion()->stepS())) + 1);
       }
     }
-    RewardEvaluator evaluator(world, tables, params);
-    TimedReward reward(evaluator);
-    PlannerSetup planner_setup;
-    planner_setup.map = &map;
-    planner_setup.world = &world;
-    planner_setup.tables = &tables;
-    planner_setup.config = &config;
-    planner_setup.reward = params;
-    planner_setup.starts = setup.starts;
-    planner_setup.duration_s = setup.duration_s;
-    const std::unique_ptr<TurnPlanner> planner = entry.make(planner_setup);
+    for (Vehicle& v : vehicles) {
+      RewardParams params = rewardParams(v.config, setup.duration_s, visibility.get());
+      params.detection_objective = detection_objective;
+      if (allocation) params.attraction_weight = config.planner.allocation.weight;
+      if (forecasting) params.forecast = &forecast;
+      v.evaluator = std::make_unique<RewardEvaluator>(world, v.tables, params);
+      v.reward = std::make_unique<TimedReward>(*v.evaluator);
+      PlannerSetup planner_setup;
+      planner_setup.map = &map;
+      planner_setup.world = &world;
+      planner_setup.tables = &v.tables;
+      planner_setup.config = &v.config;
+      planner_setup.reward = params;
+      planner_setup.starts = setup.starts;
+      planner_setup.duration_s = setup.duration_s;
+      v.planner = entry.make(planner_setup);
+    }
 
     std::vector<NeighbourPlan> scratch(uavs.size());
     std::vector<const NeighbourPlan*> neighbours;
-    const double straight_s = straightStepS(config, spec);
     int calls_since_progress = 0;
     while (Uav* cur = nextUav()) {
       Uav& u = *cur;
@@ -431,13 +530,18 @@ struct DmpcCoordinator::Impl {
         fleet_changed = true;
         continue;
       }
-      if (u.pose.time_s + straight_s > setup.duration_s * (1.0 + 1e-12)) {
-        u.flying = false;  // no further step fits into the mission
+      if (u.pose.time_s + straightStepS(vehicle(u).config, spec) >
+          setup.duration_s * (1.0 + 1e-12)) {
+        if (u.home) {
+          flyHome(u);  // the mission is over: home
+        } else {
+          u.flying = false;  // no further step fits into the mission
+        }
         continue;
       }
       const bool others_working = neighboursOf(u, scratch, neighbours);
-      const PlanChoice best = choose(u, *planner, reward, neighbours, others_working);
-      execute(u, best.turns, evaluator);
+      const PlanChoice best = choose(u, neighbours, others_working);
+      execute(u, best.turns);
       if (progress && ++calls_since_progress >= 200) {
         calls_since_progress = 0;
         reportProgress(progress);
@@ -456,17 +560,46 @@ struct DmpcCoordinator::Impl {
     if (faulty) {
       r.failure_time_s = u.fail_t;
     }
+    r.group = u.group;
     r.track = u.track;
     r.stopped_early = u.stopped_early;
     for (std::size_t k = 1; k < r.track.size(); ++k) {
+      if (r.track[k].sortie != r.track[k - 1].sortie) continue;  // on the ground between them
       r.path_length_m += stepLength(r.track[k].heading, spec.cell_size);
     }
-    SimplifiedPath s = simplifyTrack(r.track, map.obstacle, map.obstacles);
-    r.waypoints = std::move(s.waypoints);
-    followTerrain(r.waypoints, map.elevation, terrainFollowingM(config));
-    attachGround(r.waypoints, map.elevation);
-    r.turns_before = s.turns_before;
-    r.turns_after = s.turns_after;
+    const double follow_m = terrainFollowingM(vehicle(u).config);
+    if (!u.home) {
+      SimplifiedPath s = simplifyTrack(r.track, map.obstacle, map.obstacles);
+      r.waypoints = std::move(s.waypoints);
+      followTerrain(r.waypoints, map.elevation, follow_m);
+      attachGround(r.waypoints, map.elevation);
+      r.turns_before = s.turns_before;
+      r.turns_after = s.turns_after;
+      return r;
+    }
+    // Each sortie is simplified on its own: a flight from home back to it.
+    for (std::size_t first = 0; first < r.track.size();) {
+      std::size_t last = first;
+      while (last + 1 < r.track.size() && r.track[last + 1].sortie == r.track[first].sortie) {
+        ++last;
+      }
+      const std::vector<TrackPoint> part(r.track.begin() + static_cast<std::ptrdiff_t>(first),
+                                         r.track.begin() + static_cast<std::ptrdiff_t>(last + 1));
+      SimplifiedPath s = simplifyTrack(part, map.obstacle, map.obstacles);
+      for (Waypoint& w : s.waypoints) w.track_index += static_cast<int>(first);
+      followTerrain(s.waypoints, map.elevation, follow_m);
+      attachGround(s.waypoints, map.elevation);
+      Sortie sortie;
+      sortie.first = static_cast<int>(first);
+      sortie.last = static_cast<int>(last);
+      sortie.landed = r.track[last].cell == u.home->home();
+      sortie.waypoints = s.waypoints;
+      r.waypoints.insert(r.waypoints.end(), s.waypoints.begin(), s.waypoints.end());
+      r.turns_before += s.turns_before;
+      r.turns_after += s.turns_after;
+      r.sorties.push_back(std::move(sortie));
+      first = last + 1;
+    }
     return r;
   }
 
@@ -476,6 +609,7 @@ struct DmpcCoordinator::Impl {
     out.spec = spec;
     out.duration_s = setup.duration_s;
     out.footprint = setup.footprint;
+    out.footprints = setup.footprints;
     for (const auto& u : uavs) {
       out.uavs.push_back(uavResult(u));
     }
@@ -484,8 +618,10 @@ struct DmpcCoordinator::Impl {
     const SearchOutcome found = observations.outcome();
     out.targets = found.targets;
     out.pos_gain_per_minute = pos_gain_per_minute;
-    computeMetrics(out, map, tables, visibility.get(), world.motion(), setup.initial.empty(),
-                   setup.belief_step);
+    std::vector<const FootprintTables*> group_tables;
+    for (const Vehicle& v : vehicles) group_tables.push_back(&v.tables);
+    computeMetrics(out, map, FleetFootprints(group_tables), visibility.get(), world.motion(),
+                   setup.initial.empty(), setup.belief_step);
     Metrics& m = out.metrics;
     m.occlusion_modelled = visibility != nullptr;
     m.frame_cells = frame_cells;

@@ -53,11 +53,18 @@ double reachBound(const MissionResult& result, const geometry::Raster<std::uint8
   return cells;
 }
 
-/// The swath bound of one UAV's first `points` track points: its first frame sees at most
-/// maxFootprint cells and every step adds at most maxLeadingEdge new ones.
-std::int64_t swathCells(const FootprintTables& tables, std::size_t points) {
-  if (points == 0) return 0;
-  return tables.maxFootprint() + static_cast<std::int64_t>(points - 1) * tables.maxLeadingEdge();
+/// The swath bound of one UAV's first `points` track points: the first frame of each sortie
+/// sees at most maxFootprint cells and every further sensing step adds at most maxLeadingEdge
+/// new ones (frames on the way home after the mission end see nothing).
+std::int64_t swathCells(const FootprintTables& tables, const std::vector<TrackPoint>& track,
+                        std::size_t points) {
+  std::int64_t cells = 0;
+  for (std::size_t k = 0; k < points && k < track.size(); ++k) {
+    if (!track[k].sensing) continue;
+    const bool takeoff = k == 0 || track[k].sortie != track[k - 1].sortie;
+    cells += takeoff ? tables.maxFootprint() : tables.maxLeadingEdge();
+  }
+  return cells;
 }
 
 /// The best-cells bound for `cells` swath cells, from bestCellsMass's sums.
@@ -71,7 +78,7 @@ double bestOf(const std::vector<double>& best, std::int64_t cells) {
 /// bound at minute t is the best-cells mass of the swath cells (first footprint + one leading
 /// edge per step) of the track points flown by then.
 std::vector<PosSample> posOverTime(const MissionResult& result, const std::vector<double>& best,
-                                   const FootprintTables& tables, double prior_mass) {
+                                   const FleetFootprints& tables, double prior_mass) {
   std::vector<std::size_t> flown(result.uavs.size(), 0);  // track points up to the minute
   std::vector<PosSample> out;
   double gained = 0.0;
@@ -82,7 +89,7 @@ std::vector<PosSample> posOverTime(const MissionResult& result, const std::vecto
     for (std::size_t u = 0; u < result.uavs.size(); ++u) {
       const auto& track = result.uavs[u].track;
       while (flown[u] < track.size() && track[flown[u]].time_s <= t) ++flown[u];
-      cells += swathCells(tables, flown[u]);
+      cells += swathCells(tables.of(result.uavs[u]), track, flown[u]);
     }
     PosSample s;
     s.minute = std::min(t, result.duration_s) / 60.0;
@@ -94,6 +101,18 @@ std::vector<PosSample> posOverTime(const MissionResult& result, const std::vecto
 }
 
 }  // namespace
+
+int FleetFootprints::maxFootprint() const {
+  int most = 0;
+  for (const FootprintTables* t : groups_) most = std::max(most, t->maxFootprint());
+  return most;
+}
+
+double FleetFootprints::maxReach() const {
+  double most = 0.0;
+  for (const FootprintTables* t : groups_) most = std::max(most, t->maxReach());
+  return most;
+}
 
 double discoveryProbability(const geometry::Raster<float>& prior,
                             const geometry::Raster<std::uint8_t>& obstacle,
@@ -183,7 +202,7 @@ std::vector<double> bestCellsMass(const geometry::Raster<float>& prior,
 }
 
 DetectionOverTime detectionOverTime(const MissionResult& result, const PlanningMap& map,
-                                    const FootprintTables& tables, const LineOfSight* visibility,
+                                    const FleetFootprints& tables, const LineOfSight* visibility,
                                     const TargetMotion* motion, bool first_frames_observed,
                                     int first_step) {
   DetectionOverTime out;
@@ -214,7 +233,7 @@ DetectionOverTime detectionOverTime(const MissionResult& result, const PlanningM
   for (std::size_t k = 0; k < result.uavs.size(); ++k) {
     const auto& track = result.uavs[k].track;
     for (std::size_t i = first_frames_observed ? 0 : 1; i < track.size(); ++i) {
-      frames.push_back({track[i].time_s, k, i});
+      if (track[i].sensing) frames.push_back({track[i].time_s, k, i});
     }
   }
   std::stable_sort(frames.begin(), frames.end(),
@@ -254,7 +273,8 @@ DetectionOverTime detectionOverTime(const MissionResult& result, const PlanningM
     area += (1.0 - found) * (f.t - t_prev);
     t_prev = f.t;
     const TrackPoint& p = result.uavs[f.uav].track[f.point];
-    for (const int i : frameCells(tables, obstacle, p.cell, p.heading, visibility)) {
+    for (const int i :
+         frameCells(tables.of(result.uavs[f.uav]), obstacle, p.cell, p.heading, visibility)) {
       float& v = q[static_cast<std::size_t>(i)];
       found += p_d * v;
       v *= static_cast<float>(1.0 - p_d);
@@ -285,7 +305,7 @@ DetectionOverTime detectionOverTime(const MissionResult& result, const PlanningM
   return out;
 }
 
-void computeMetrics(MissionResult& result, const PlanningMap& map, const FootprintTables& tables,
+void computeMetrics(MissionResult& result, const PlanningMap& map, const FleetFootprints& tables,
                     const LineOfSight* visibility, const TargetMotion* motion,
                     bool first_frames_observed, int first_step) {
   Metrics& m = result.metrics;
@@ -314,7 +334,8 @@ void computeMetrics(MissionResult& result, const PlanningMap& map, const Footpri
       continue;
     }
     for (const auto& p : u.track) {
-      for (const int i : frameCells(tables, obstacle, p.cell, p.heading, visibility)) {
+      if (!p.sensing) continue;
+      for (const int i : frameCells(tables.of(u), obstacle, p.cell, p.heading, visibility)) {
         ++looks_working(i / cols, i % cols);
       }
     }
@@ -359,13 +380,16 @@ void computeMetrics(MissionResult& result, const PlanningMap& map, const Footpri
   std::int64_t cells_bound = 0;
   std::int64_t cells_bound_working = 0;
   double swept_area = 0.0;
-  const double a = result.footprint.semi_major_m;
-  const double b = result.footprint.semi_minor_m;
   for (const auto& u : result.uavs) {
     if (u.track.empty()) {
       continue;
     }
-    const std::int64_t cells = swathCells(tables, u.track.size());
+    const FootprintShape& shape = result.footprints.empty()
+                                      ? result.footprint
+                                      : result.footprints[static_cast<std::size_t>(u.group)];
+    const double a = shape.semi_major_m;
+    const double b = shape.semi_minor_m;
+    const std::int64_t cells = swathCells(tables.of(u), u.track, u.track.size());
     cells_bound += cells;
     if (u.status == UavStatus::Working) {
       cells_bound_working += cells;

@@ -76,7 +76,45 @@ void readBases(const YamlSection& fleet, MissionConfig& cfg) {
   }
 }
 
+std::optional<TurnSet> readMaxTurn(const YamlSection& section) {
+  const auto deg = section.number("max_turn_deg");
+  if (!deg) return std::nullopt;
+  if (*deg != 45.0 && *deg != 90.0 && *deg != 135.0 && *deg != 180.0) {
+    section.failKey("max_turn_deg",
+                    "must be 45, 90, 135 or 180 (the largest heading change of one step), found " +
+                        formatNumber(*deg));
+  }
+  return TurnSet(static_cast<int>(*deg / 45.0));
+}
+
+std::optional<VehicleType> readVehicle(const YamlSection& section) {
+  const auto text = section.text("vehicle");
+  if (!text) return std::nullopt;
+  if (*text != "multirotor" && *text != "fixed-wing") {
+    section.failKey("vehicle", "must be multirotor or fixed-wing, found '" + *text + "'");
+  }
+  return *text == "fixed-wing" ? VehicleType::FixedWing : VehicleType::Multirotor;
+}
+
+/// The flight-time keys a fleet and each of its groups may give.
+void readFlightTime(const YamlSection& section, double& endurance_s, double& reserve_s,
+                    double& turnaround_s) {
+  section.read("endurance_h", endurance_s, kPositive, 3600.0);
+  section.read("reserve_min", reserve_s, kNonNegative, 60.0);
+  section.read("turnaround_min", turnaround_s, kNonNegative, 60.0);
+}
+
 void readFleet(const YamlSection& fleet, MissionConfig& cfg) {
+  if (fleet.has("groups")) {
+    for (const char* key : {"count", "starts"}) {
+      if (fleet.has(key)) {
+        fleet.failKey(key, std::string("cannot be given together with 'fleet.groups' (") +
+                               (key == std::string("count") ? "each group has its count"
+                                                            : "groups start from their bases") +
+                               ")");
+      }
+    }
+  }
   fleet.read("count", cfg.uav_count, 1);
   cfg.starts = readStarts(fleet);
   if (const auto base = fleet.numbers<2>("base_xy")) {
@@ -94,14 +132,9 @@ void readFleet(const YamlSection& fleet, MissionConfig& cfg) {
     cfg.start_heading = static_cast<int>(std::lround(steps)) % kHeadingCount;
   }
   fleet.read("speed_kmh", cfg.speed_mps, kPositive, 1.0 / 3.6);
-  if (const auto deg = fleet.number("max_turn_deg")) {
-    if (*deg != 45.0 && *deg != 90.0 && *deg != 135.0 && *deg != 180.0) {
-      fleet.failKey("max_turn_deg",
-                    "must be 45, 90, 135 or 180 (the largest heading change of one step), found " +
-                        formatNumber(*deg));
-    }
-    cfg.turns = TurnSet(static_cast<int>(*deg / 45.0));
-  }
+  if (const auto turns = readMaxTurn(fleet)) cfg.turns = *turns;
+  if (const auto vehicle = readVehicle(fleet)) cfg.vehicle = *vehicle;
+  fleet.read("return_to_base", cfg.return_to_base);
   if (const auto rule = fleet.text("step_time")) {
     if (*rule != "distance" && *rule != "uniform") {
       fleet.failKey("step_time",
@@ -126,8 +159,7 @@ void readFleet(const YamlSection& fleet, MissionConfig& cfg) {
     cfg.terrain_following_m = *v;
   }
   fleet.read("max_climb_deg", cfg.max_climb_deg, {0.0, 90.0, true});
-  fleet.read("endurance_h", cfg.endurance_s, kPositive, 3600.0);
-  fleet.finish();
+  readFlightTime(fleet, cfg.endurance_s, cfg.reserve_s, cfg.turnaround_s);
   if (!cfg.starts.empty() && static_cast<int>(cfg.starts.size()) != cfg.uav_count) {
     fleet.failKey("starts", "lists " + std::to_string(cfg.starts.size()) +
                                 " cells but 'fleet.count' is " + std::to_string(cfg.uav_count));
@@ -350,11 +382,68 @@ void readFaults(const YamlSection& faults, MissionConfig& cfg) {
   faults.finish();
 }
 
+/// fleet.groups, after fleet: and sensor: (their values are each group's defaults).
+void readGroups(const YamlSection& fleet, MissionConfig& cfg) {
+  if (!fleet.has("groups")) return;
+  const std::vector<YAML::Node> items = fleet.list("groups", "vehicle groups");
+  cfg.uav_count = 0;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const YamlSection g = fleet.item("groups", i);
+    VehicleGroup group;
+    group.name = g.text("name").value_or("group " + std::to_string(i + 1));
+    if (!g.has("count")) g.fail("needs a 'count' (its number of UAVs, >= 1)");
+    g.read("count", group.count, 1, 100000);
+    group.vehicle = readVehicle(g).value_or(cfg.vehicle);
+    group.speed_mps = cfg.speed_mps;
+    g.read("speed_kmh", group.speed_mps, kPositive, 1.0 / 3.6);
+    group.altitude_m = cfg.altitude_m;
+    g.read("altitude_m", group.altitude_m, kPositive);
+    group.turns = readMaxTurn(g).value_or(cfg.turns);
+    group.endurance_s = cfg.endurance_s;
+    group.reserve_s = cfg.reserve_s;
+    group.turnaround_s = cfg.turnaround_s;
+    readFlightTime(g, group.endurance_s, group.reserve_s, group.turnaround_s);
+    group.sensor_radius_m = cfg.sensor_radius_m;
+    group.half_angle_deg = cfg.half_angle_deg;
+    group.tilt_deg = cfg.tilt_deg;
+    if (g.has("sensor")) {
+      const YamlSection sensor = g.child("sensor");
+      for (const char* shared : {"p_d", "p_fa", "occlusion"}) {
+        if (sensor.has(shared)) {
+          sensor.failKey(shared,
+                         "is the whole fleet's: give it under 'sensor:' (groups differ "
+                         "in their footprint: radius_m or half_angle_deg and tilt_deg)");
+        }
+      }
+      if (const auto r = sensor.number("radius_m", kNonNegative)) {
+        group.sensor_radius_m = *r;
+        for (const char* k : {"half_angle_deg", "tilt_deg"}) {
+          if (sensor.has(k)) sensor.failKey(k, "cannot be combined with 'radius_m'");
+        }
+      } else if (sensor.has("half_angle_deg") || sensor.has("tilt_deg")) {
+        group.sensor_radius_m.reset();
+      }
+      sensor.read("half_angle_deg", group.half_angle_deg, {0.0, 90.0});
+      sensor.read("tilt_deg", group.tilt_deg, {-90.0, 90.0});
+      sensor.finish();
+    }
+    if (const auto base = g.numbers<2>("base_xy")) {
+      group.bases = {Eigen::Vector2d((*base)[0], (*base)[1])};
+    }
+    g.finish();
+    cfg.uav_count += group.count;
+    cfg.groups.push_back(std::move(group));
+  }
+}
+
 MissionConfig parseSections(const YamlSection& top) {
   MissionConfig cfg;
   if (const auto seed = top.unsignedInteger("seed")) cfg.seed = *seed;
-  readFleet(top.child("fleet"), cfg);
+  const YamlSection fleet = top.child("fleet");
+  readFleet(fleet, cfg);
   readSensor(top.child("sensor"), cfg);
+  readGroups(fleet, cfg);
+  fleet.finish();
   readMission(top.child("mission"), cfg);
   readTargets(top.child("targets"), cfg);
   readPlanner(top.child("planner"), cfg);
@@ -412,10 +501,6 @@ void validateConfig(const MissionConfig& c, const std::string& source) {
   if (c.sensor_radius_m && !(*c.sensor_radius_m >= 0.0)) {
     bad("sensor.radius_m", "must be >= 0");
   }
-  if (!c.sensor_radius_m &&
-      !(c.half_angle_deg + std::abs(c.tilt_deg) < 90.0 && c.half_angle_deg >= 0.0)) {
-    bad("sensor.half_angle_deg", "with |tilt_deg| must lie in [0, 90)");
-  }
   for (auto [key, v] : {std::pair<const char*, double>{"sensor.p_d", c.detection.p_d},
                         {"sensor.p_fa", c.detection.p_fa},
                         {"mission.high_probability_threshold", c.high_probability_threshold},
@@ -443,10 +528,29 @@ void validateConfig(const MissionConfig& c, const std::string& source) {
   if (c.duration_steps && *c.duration_steps < 1) {
     bad("mission.duration_steps", "must be >= 1");
   }
-  if (c.duration_s && *c.duration_s > c.endurance_s) {
-    bad("mission.duration_min", "(" + formatNumber(*c.duration_s / 60.0) +
-                                    " min) exceeds the endurance 'fleet.endurance_h' (" +
-                                    formatNumber(c.endurance_s / 3600.0) + " h)");
+  for (int g = 0; g < groupCount(c); ++g) {
+    const MissionConfig v = groupConfig(c, g);
+    const std::string fleet =
+        c.groups.empty() ? "fleet." : "fleet.groups[" + std::to_string(g) + "].";
+    if (!(v.reserve_s < v.endurance_s)) {
+      bad(fleet + "reserve_min",
+          "(" + formatNumber(v.reserve_s / 60.0) + " min) must be smaller than the endurance '" +
+              fleet + "endurance_h' (" + formatNumber(v.endurance_s / 3600.0) + " h)");
+    }
+    if (!(v.turnaround_s >= 0.0)) bad(fleet + "turnaround_min", "must be >= 0");
+    if (!v.sensor_radius_m &&
+        !(v.half_angle_deg + std::abs(v.tilt_deg) < 90.0 && v.half_angle_deg >= 0.0)) {
+      bad(c.groups.empty() ? "sensor.half_angle_deg" : fleet + "sensor.half_angle_deg",
+          "with |tilt_deg| must lie in [0, 90)");
+    }
+    // Returning UAVs fly sorties for as long as the mission lasts; others fly it in one go.
+    if (!c.return_to_base && c.duration_s && *c.duration_s > v.endurance_s) {
+      bad("mission.duration_min", "(" + formatNumber(*c.duration_s / 60.0) +
+                                      " min) exceeds the endurance '" + fleet + "endurance_h' (" +
+                                      formatNumber(v.endurance_s / 3600.0) +
+                                      " h); with 'fleet.return_to_base: true' the UAVs fly "
+                                      "several sorties instead");
+    }
   }
   if (!(c.separation_m >= 0.0)) {
     bad("mission.separation_m", "must be >= 0");
@@ -514,6 +618,37 @@ void validateConfig(const MissionConfig& c, const std::string& source) {
   if (c.fault_mode == FaultMode::Random && !(c.fault_rate_per_hour > 0.0)) {
     bad("faults.rate_per_hour", "must be > 0 when 'faults.mode' is random");
   }
+}
+
+int groupOfUav(const MissionConfig& config, int index) {
+  int first = 0;
+  for (std::size_t g = 0; g < config.groups.size(); ++g) {
+    first += config.groups[g].count;
+    if (index < first) return static_cast<int>(g);
+  }
+  return 0;
+}
+
+MissionConfig groupConfig(const MissionConfig& config, int group) {
+  if (config.groups.empty()) return config;
+  MissionConfig c = config;
+  const VehicleGroup& g = config.groups[static_cast<std::size_t>(group)];
+  c.group = group;
+  c.vehicle = g.vehicle;
+  c.speed_mps = g.speed_mps;
+  c.altitude_m = g.altitude_m;
+  c.turns = g.turns;
+  c.endurance_s = g.endurance_s;
+  c.reserve_s = g.reserve_s;
+  c.turnaround_s = g.turnaround_s;
+  c.sensor_radius_m = g.sensor_radius_m;
+  c.half_angle_deg = g.half_angle_deg;
+  c.tilt_deg = g.tilt_deg;
+  if (!g.bases.empty()) {
+    c.bases = g.bases;
+    c.spread_bases = 0;
+  }
+  return c;
 }
 
 FootprintShape footprintShape(const MissionConfig& config) {

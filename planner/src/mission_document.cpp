@@ -55,13 +55,17 @@ UavResult asWritten(UavResult u) {
     p.time_s = round3(p.time_s);
     p.xy = round3(p.xy);
   }
-  for (Waypoint& w : u.waypoints) {
-    w.time_s = round3(w.time_s);
-    w.xy = round3(w.xy);
-    w.ground_m = round3(w.ground_m);
-    w.leg_max_ground_m = round3(w.leg_max_ground_m);
-    w.leg_min_ground_m = round3(w.leg_min_ground_m);
-  }
+  const auto rounded = [](std::vector<Waypoint>& waypoints) {
+    for (Waypoint& w : waypoints) {
+      w.time_s = round3(w.time_s);
+      w.xy = round3(w.xy);
+      w.ground_m = round3(w.ground_m);
+      w.leg_max_ground_m = round3(w.leg_max_ground_m);
+      w.leg_min_ground_m = round3(w.leg_min_ground_m);
+    }
+  };
+  rounded(u.waypoints);
+  for (Sortie& s : u.sorties) rounded(s.waypoints);
   return u;
 }
 
@@ -82,12 +86,11 @@ json ringJson(const geometry::Ring& r) {
 json trackJson(const std::vector<TrackPoint>& track) {
   json out = json::array();
   for (const auto& p : track) {
-    out.push_back({{"t_s", round3(p.time_s)},
-                   {"row", p.cell.row},
-                   {"col", p.cell.col},
-                   {"heading", p.heading},
-                   {"x", round3(p.xy.x())},
-                   {"y", round3(p.xy.y())}});
+    json jp = {{"t_s", round3(p.time_s)}, {"row", p.cell.row},     {"col", p.cell.col},
+               {"heading", p.heading},    {"x", round3(p.xy.x())}, {"y", round3(p.xy.y())}};
+    if (p.sortie != 1) jp["sortie"] = p.sortie;
+    if (!p.sensing) jp["sensing"] = false;
+    out.push_back(std::move(jp));
   }
   return out;
 }
@@ -242,6 +245,21 @@ std::vector<TrackPoint> readTrack(const Reader& in, const json& ju, const std::s
     p.heading = in.integer(points[k], "heading", wk);
     p.time_s = in.number(points[k], "t_s", wk);
     p.xy = {in.number(points[k], "x", wk), in.number(points[k], "y", wk)};
+    p.sensing = in.flag(points[k], "sensing", wk, true);
+    if (points[k].contains("sortie")) p.sortie = in.integer(points[k], "sortie", wk);
+    const int sortie_before = k == 0 ? 1 : track.back().sortie;
+    if (p.sortie != sortie_before && p.sortie != sortie_before + 1) {
+      throw InputError(in.file, at + "sortie " + std::to_string(p.sortie) + " does not follow " +
+                                    std::to_string(sortie_before) + " (sorties count up by one)");
+    }
+    // A new sortie takes off where the last one landed: no step between them.
+    const bool takeoff = k > 0 && p.sortie != sortie_before;
+    if (takeoff && p.cell != track.back().cell) {
+      throw InputError(in.file, at + "sortie " + std::to_string(p.sortie) + " takes off at " +
+                                    cellText(p.cell) + ", not where sortie " +
+                                    std::to_string(sortie_before) + " landed (" +
+                                    cellText(track.back().cell) + ")");
+    }
     if (!spec.contains(p.cell)) {
       throw InputError(in.file, at + "cell " + cellText(p.cell) + " is off the map (" +
                                     std::to_string(spec.rows) + " x " + std::to_string(spec.cols) +
@@ -261,12 +279,12 @@ std::vector<TrackPoint> readTrack(const Reader& in, const json& ju, const std::s
                                             : " is not after the previous point's " +
                                                   secondsText(track.back().time_s)));
     }
-    if (p.time_s > duration_s + kTimeToleranceS) {
+    if (p.sensing && p.time_s > duration_s + kTimeToleranceS) {
       throw InputError(in.file, at + "time " + secondsText(p.time_s) +
                                     " is after the end of the mission (scenario.duration_s " +
                                     secondsText(duration_s) + ")");
     }
-    if (k > 0) {
+    if (k > 0 && !takeoff) {
       const geometry::Cell q = track.back().cell;
       const int dr = p.cell.row - q.row;
       const int dc = p.cell.col - q.col;
@@ -380,6 +398,44 @@ std::vector<Waypoint> readWaypoints(const Reader& in, const json& wps, const std
   return out;
 }
 
+/// A returning UAV (fleet.return_to_base): its track and, per sortie, the track points it
+/// spans (in order, together the whole track) and its waypoints, checked as a track's.
+UavResult withSorties(const Reader& in, const json& ju, const std::string& where,
+                      const std::string& name, const geometry::GridSpec& spec, double duration_s,
+                      UavResult u) {
+  u.track = readTrack(in, ju, where, name, spec, duration_s);
+  const json& sorties = in.array(ju, "sorties", where);
+  if (sorties.empty()) throw InputError(in.file, "key '" + where + "sorties' is empty");
+  int next = 0;
+  for (std::size_t k = 0; k < sorties.size(); ++k) {
+    const std::string sk = where + "sorties[" + std::to_string(k) + "].";
+    Sortie s;
+    s.first = in.integer(sorties[k], "first", sk);
+    s.last = in.integer(sorties[k], "last", sk);
+    s.landed = in.flag(sorties[k], "landed", sk, false);
+    if (s.first != next || s.last < s.first || s.last >= static_cast<int>(u.track.size()) ||
+        u.track[static_cast<std::size_t>(s.first)].sortie != static_cast<int>(k) + 1 ||
+        u.track[static_cast<std::size_t>(s.last)].sortie != static_cast<int>(k) + 1) {
+      throw InputError(in.file, "key '" + sk + "first'/'last' (" + std::to_string(s.first) + ", " +
+                                    std::to_string(s.last) +
+                                    ") are not the track points of sortie " +
+                                    std::to_string(k + 1) + " following the previous one");
+    }
+    const std::vector<TrackPoint> part(u.track.begin() + s.first, u.track.begin() + s.last + 1);
+    s.waypoints = readWaypoints(in, in.array(sorties[k], "waypoints", sk), sk, name, spec, part);
+    for (Waypoint& w : s.waypoints) w.track_index += s.first;
+    u.waypoints.insert(u.waypoints.end(), s.waypoints.begin(), s.waypoints.end());
+    u.sorties.push_back(std::move(s));
+    next = u.sorties.back().last + 1;
+  }
+  if (next != static_cast<int>(u.track.size())) {
+    throw InputError(in.file, "key '" + where + "sorties' ends at track point " +
+                                  std::to_string(next - 1) + " of " +
+                                  std::to_string(u.track.size() - 1));
+  }
+  return u;
+}
+
 UavResult readUav(const Reader& in, const json& ju, const std::string& where,
                   const geometry::GridSpec& spec, double duration_s) {
   UavResult u;
@@ -402,6 +458,9 @@ UavResult readUav(const Reader& in, const json& ju, const std::string& where,
   u.turns_after = in.integer(ju, "turns_after_simplification", where);
   u.turns_before = in.integer(ju, "turns_before_simplification", where);
   u.path_length_m = in.number(ju, "path_length_m", where);
+  if (ju.contains("group")) u.group = in.integer(ju, "group", where);
+  if (u.group < 0) throw InputError(in.file, "key '" + where + "group' must be >= 0");
+  if (ju.contains("sorties")) return withSorties(in, ju, where, name, spec, duration_s, u);
   const json& wps = in.array(ju, "waypoints", where);
   // A UAV that does not fly in this mission (failed before take-off, lost or landed before a
   // re-plan) has neither track nor waypoints.
@@ -465,6 +524,30 @@ ScenarioSummary readScenario(const Reader& in, const json& scenario) {
   }
   s.speed_mps = in.number(scenario, "speed_mps", "scenario.");
   s.duration_s = in.number(scenario, "duration_s", "scenario.");
+  const auto vehicle = [&](const json& j, const std::string& key) {
+    if (!j.contains("vehicle")) return VehicleType::Multirotor;
+    const json& v = j["vehicle"];
+    if (v != "multirotor" && v != "fixed-wing") {
+      throw InputError(in.file, "key '" + key +
+                                    "vehicle' must be \"multirotor\" or "
+                                    "\"fixed-wing\", found " +
+                                    v.dump());
+    }
+    return v == "fixed-wing" ? VehicleType::FixedWing : VehicleType::Multirotor;
+  };
+  s.vehicle = vehicle(scenario, "scenario.");
+  s.return_to_base = in.flag(scenario, "return_to_base", "scenario.", false);
+  if (scenario.contains("groups")) {
+    const json& groups = in.array(scenario, "groups", "scenario.");
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      const std::string key = "scenario.groups[" + std::to_string(g) + "].";
+      const json& name = in.member(groups[g], "name", key);
+      if (!name.is_string()) throw InputError(in.file, "key '" + key + "name' must be a string");
+      s.groups.push_back({name.get<std::string>(), vehicle(groups[g], key),
+                          in.number(groups[g], "speed_mps", key),
+                          in.number(groups[g], "altitude_m", key)});
+    }
+  }
   const json& seed = in.member(scenario, "seed", "scenario.");
   if (!seed.is_number_unsigned() && !seed.is_number_integer()) {
     throw InputError(in.file, "key 'scenario.seed' must be an integer");
@@ -484,6 +567,13 @@ json readJson(const fs::path& file) {
 
 }  // namespace
 
+GroupSummary vehicleOf(const ScenarioSummary& summary, const UavResult& u) {
+  if (static_cast<std::size_t>(u.group) < summary.groups.size()) {
+    return summary.groups[static_cast<std::size_t>(u.group)];
+  }
+  return {"", summary.vehicle, summary.speed_mps, summary.altitude_m};
+}
+
 MissionDocument missionDocument(const MissionResult& result,
                                 const std::vector<geometry::Polygon>& obstacles,
                                 const std::string& bundle, const std::string& source) {
@@ -500,6 +590,13 @@ MissionDocument missionDocument(const MissionResult& result,
   doc.summary.seed = c.seed;
   doc.summary.max_climb_deg = c.max_climb_deg;
   doc.scenario = scenarioJson(result, false);
+  doc.summary.vehicle = c.vehicle;
+  doc.summary.return_to_base = c.return_to_base;
+  for (int g = 0; g < static_cast<int>(c.groups.size()); ++g) {
+    const MissionConfig v = groupConfig(c, g);
+    doc.summary.groups.push_back(
+        {c.groups[static_cast<std::size_t>(g)].name, v.vehicle, v.speed_mps, v.altitude_m});
+  }
   for (const UavResult& u : result.uavs) doc.uavs.push_back(asWritten(u));
   for (const TargetResult& t : result.targets) doc.targets.push_back(asWritten(t));
   doc.fleet_discovery_probability = result.metrics.discovery_probability;
@@ -536,8 +633,23 @@ json missionJson(const MissionDocument& doc) {
     ju["turns_before_simplification"] = u.turns_before;
     ju["turns_after_simplification"] = u.turns_after;
     ju["path_length_m"] = round3(u.path_length_m);
+    if (u.group != 0) ju["group"] = u.group;
     ju["track"] = trackJson(u.track);
-    ju["waypoints"] = waypointsJson(u.waypoints);
+    if (u.sorties.empty()) {
+      ju["waypoints"] = waypointsJson(u.waypoints);
+    } else {
+      json sorties = json::array();
+      for (const Sortie& s : u.sorties) {
+        // Waypoints by their index in the sortie's own part of the track.
+        std::vector<Waypoint> own = s.waypoints;
+        for (Waypoint& w : own) w.track_index -= s.first;
+        sorties.push_back({{"first", s.first},
+                           {"last", s.last},
+                           {"landed", s.landed},
+                           {"waypoints", waypointsJson(own)}});
+      }
+      ju["sorties"] = std::move(sorties);
+    }
     uavs.push_back(std::move(ju));
   }
   j["uavs"] = std::move(uavs);
@@ -632,6 +744,14 @@ MissionDocument readMissionDocument(const json& mission, const json& map, const 
                                             " is given twice (uavs[" + std::to_string(at->second) +
                                             "] and uavs[" + std::to_string(i) +
                                             "]); ids must be unique");
+    }
+  }
+  for (std::size_t i = 0; i < doc.uavs.size(); ++i) {
+    const int g = doc.uavs[i].group;
+    if (g != 0 && g >= static_cast<int>(doc.summary.groups.size())) {
+      throw InputError(in_mission.file, "key 'uavs[" + std::to_string(i) + "].group' is " +
+                                            std::to_string(g) + ", but scenario.groups has " +
+                                            std::to_string(doc.summary.groups.size()));
     }
   }
   doc.targets = readTargets(in_mission, mission);

@@ -188,6 +188,48 @@ void checkAgainstMap(const MissionConfig& config, const PlanningMap& map,
       }
     }
   }
+  // A UAV that returns lands at its base: that base has to be a place it can land.
+  for (std::size_t g = 0; g < config.groups.size(); ++g) {
+    for (const Eigen::Vector2d& b : config.groups[g].bases) {
+      const std::string key = "fleet.groups[" + std::to_string(g) + "].base_xy";
+      const auto cell = geometry::cellAt(spec, b);
+      if (!cell) {
+        throw InputError(source, "key '" + key + "' = [" + geometry::formatNumber(b.x()) + ", " +
+                                     geometry::formatNumber(b.y()) + "] is off the map");
+      }
+      if (config.return_to_base && map.obstacle(*cell) != 0) {
+        throw InputError(source, "key '" + key + "' = [" + geometry::formatNumber(b.x()) + ", " +
+                                     geometry::formatNumber(b.y()) +
+                                     "] lies in an obstacle / no-fly cell, where its UAVs "
+                                     "would land (fleet.return_to_base)");
+      }
+    }
+  }
+  if (config.return_to_base) {
+    for (std::size_t i = 0; i < config.bases.size(); ++i) {
+      const auto cell = geometry::cellAt(spec, config.bases[i]);
+      if (cell && map.obstacle(*cell) != 0) {
+        throw InputError(source, "key '" + baseKey(config, i) +
+                                     "' lies in an obstacle / no-fly cell, where the UAVs would "
+                                     "land (fleet.return_to_base)");
+      }
+    }
+    // Out one step and back, at least, within what the battery leaves to fly.
+    for (int g = 0; g < groupCount(config); ++g) {
+      const MissionConfig v = groupConfig(config, g);
+      const double need_s = 2.0 * std::sqrt(2.0) * straightStepS(v, spec);
+      if (v.endurance_s - v.reserve_s < need_s) {
+        const std::string fleet =
+            config.groups.empty() ? "fleet." : "fleet.groups[" + std::to_string(g) + "].";
+        throw InputError(source, "key '" + fleet + "endurance_h' (" +
+                                     geometry::formatNumber(v.endurance_s / 60.0) +
+                                     " min, less the reserve of " +
+                                     geometry::formatNumber(v.reserve_s / 60.0) +
+                                     " min) is too short to fly one step out and back (" +
+                                     geometry::formatNumber(need_s / 60.0) + " min)");
+      }
+    }
+  }
   for (std::size_t i = 0; i < config.bases.size(); ++i) {
     const Eigen::Vector2d& b = config.bases[i];
     if (!geometry::cellAt(spec, b)) {
@@ -223,8 +265,26 @@ std::vector<geometry::Cell> startCells(const MissionConfig& config, const Planni
       }
     }
   }
-  // Per base, the free cells by distance from it (ties: row, then col).
-  const std::vector<Eigen::Vector2d> bases = basesOf(config, spec);
+  // Per base, the free cells by distance from it (ties: row, then col). A fleet's UAV i takes
+  // off from base i mod their number; in a mixed fleet, of its group's bases.
+  std::vector<Eigen::Vector2d> bases;
+  std::vector<std::string> keys;
+  std::vector<std::size_t> base_of_uav;
+  for (int g = 0; g < groupCount(config); ++g) {
+    const MissionConfig v = groupConfig(config, g);
+    const std::vector<Eigen::Vector2d> own = basesOf(v, spec);
+    const std::size_t offset = bases.size();
+    for (std::size_t b = 0; b < own.size(); ++b) {
+      bases.push_back(own[b]);
+      keys.push_back(config.groups.empty() || config.groups[g].bases.empty()
+                         ? baseKey(config, b)
+                         : "fleet.groups[" + std::to_string(g) + "].base_xy");
+    }
+    const int count = config.groups.empty() ? config.uav_count : config.groups[g].count;
+    for (int i = 0; i < count; ++i) {
+      base_of_uav.push_back(offset + static_cast<std::size_t>(i) % own.size());
+    }
+  }
   std::vector<std::vector<Candidate>> by_base(bases.size());
   for (std::size_t b = 0; b < bases.size(); ++b) {
     for (const geometry::Cell c : free) {
@@ -240,7 +300,7 @@ std::vector<geometry::Cell> startCells(const MissionConfig& config, const Planni
   std::vector<geometry::Cell> chosen;
   std::vector<std::size_t> next(bases.size(), 0);
   for (int i = 0; i < config.uav_count; ++i) {
-    const std::size_t b = static_cast<std::size_t>(i) % bases.size();
+    const std::size_t b = base_of_uav[static_cast<std::size_t>(i)];
     bool placed = false;
     for (; next[b] < by_base[b].size(); ++next[b]) {
       const Eigen::Vector2d p = geometry::cellCenter(spec, by_base[b][next[b]].cell);
@@ -253,7 +313,7 @@ std::vector<geometry::Cell> startCells(const MissionConfig& config, const Planni
       }
     }
     if (!placed) {
-      throw InputError(source, "key '" + baseKey(config, b) + "': cannot place " +
+      throw InputError(source, "key '" + keys[b] + "': cannot place " +
                                    std::to_string(config.uav_count) +
                                    " UAVs on free cells at least 'mission.separation_m' apart "
                                    "with " +
@@ -267,8 +327,8 @@ std::vector<geometry::Cell> startCells(const MissionConfig& config, const Planni
 /// MissionSetup::start_note: the first base where something is off.
 std::string startPlacementNote(const MissionConfig& config, const PlanningMap& map,
                                const std::vector<geometry::Cell>& starts) {
-  if (!config.starts.empty() || config.uav_count < 1) {
-    return "";
+  if (!config.starts.empty() || config.uav_count < 1 || !config.groups.empty()) {
+    return "";  // groups: their bases are checked in checkAgainstMap
   }
   const geometry::GridSpec& spec = map.prior.spec();
   const std::vector<Eigen::Vector2d> bases = basesOf(config, spec);
@@ -297,6 +357,15 @@ std::string startPlacementNote(const MissionConfig& config, const PlanningMap& m
     return s.str();
   }
   return "";
+}
+
+/// MissionSetup::footprints (one per group) and footprint (the first group's).
+void setFootprints(MissionSetup& setup) {
+  setup.footprints.clear();
+  for (int g = 0; g < groupCount(setup.config); ++g) {
+    setup.footprints.push_back(footprintShape(groupConfig(setup.config, g), *setup.map));
+  }
+  setup.footprint = setup.footprints.front();
 }
 
 }  // namespace
@@ -382,7 +451,8 @@ MissionSetup setUpMission(const MissionConfig& config, const PlanningMap& map,
   setup.starts = startCells(config, map, source);
   setup.start_note = startPlacementNote(config, map, setup.starts);
   setup.duration_s = missionDurationS(config, map.prior.spec());
-  setup.footprint = footprintShape(config, map);
+  setup.homes = setup.starts;
+  setFootprints(setup);
   setup.motion = targetMotion(config, map, source);
   checkPlanningMemory(config, map, source, parallel_runs);
   return setup;
@@ -439,7 +509,8 @@ MissionSetup setUpReplan(const MissionConfig& config, const PlanningMap& map,
     throw InputError(source, "the earlier looks are not on the map's grid");
   }
   setup.earlier_looks = earlier_looks;
-  setup.footprint = footprintShape(config, map);
+  setup.homes = startCells(config, map, source);
+  setFootprints(setup);
   setup.motion = targetMotion(config, map, source);
   setup.belief_step = setup.motion->stepAt(belief_time_s);
   checkPlanningMemory(config, map, source, 1);

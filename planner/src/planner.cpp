@@ -120,6 +120,31 @@ nlohmann::json scenarioJson(const MissionResult& r, bool always_name_planner) {
   if (r.footprint.height_is_mean_above_ground) {
     s["footprint_mean_height_above_ground_m"] = round3(r.footprint.height_m);
   }
+  if (c.vehicle != VehicleType::Multirotor) s["vehicle"] = vehicleTypeName(c.vehicle);
+  if (c.return_to_base) {
+    s["return_to_base"] = true;
+    s["reserve_s"] = c.reserve_s;
+    s["turnaround_s"] = c.turnaround_s;
+  }
+  if (!c.groups.empty()) {
+    nlohmann::json groups = nlohmann::json::array();
+    for (int g = 0; g < groupCount(c); ++g) {
+      const MissionConfig v = groupConfig(c, g);
+      const FootprintShape& f = r.footprints.at(static_cast<std::size_t>(g));
+      groups.push_back({{"name", c.groups[static_cast<std::size_t>(g)].name},
+                        {"count", c.groups[static_cast<std::size_t>(g)].count},
+                        {"vehicle", vehicleTypeName(v.vehicle)},
+                        {"speed_mps", v.speed_mps},
+                        {"altitude_m", v.altitude_m},
+                        {"max_turn_deg", v.turns.maxTurnDeg()},
+                        {"endurance_s", v.endurance_s},
+                        {"reserve_s", v.reserve_s},
+                        {"turnaround_s", v.turnaround_s},
+                        {"footprint_semi_major_m", f.semi_major_m},
+                        {"footprint_semi_minor_m", f.semi_minor_m}});
+    }
+    s["groups"] = std::move(groups);
+  }
   s["p_d"] = c.detection.p_d;
   s["p_fa"] = c.detection.p_fa;
   s["separation_m"] = c.separation_m;
@@ -312,6 +337,40 @@ std::string summaryText(const MissionResult& r) {
     const std::size_t second_line_end = out.find('\n', out.find('\n') + 1);
     out.insert(second_line_end + 1, line);
   }
+  if (!r.config.groups.empty()) {
+    std::string lines;
+    for (int g = 0; g < groupCount(r.config); ++g) {
+      const MissionConfig v = groupConfig(r.config, g);
+      const FootprintShape& f = r.footprints.at(static_cast<std::size_t>(g));
+      char line[512];
+      std::snprintf(line, sizeof(line),
+                    "  group %d '%s': %d %s, %.0f km/h, %.0f m, footprint %.0f x %.0f m, turns "
+                    "up to %d deg, endurance %.0f min (reserve %.0f min, turnaround %.0f min)\n",
+                    g + 1, r.config.groups[static_cast<std::size_t>(g)].name.c_str(),
+                    r.config.groups[static_cast<std::size_t>(g)].count, vehicleTypeName(v.vehicle),
+                    v.speed_mps * 3.6, v.altitude_m, f.semi_major_m, f.semi_minor_m,
+                    v.turns.maxTurnDeg(), v.endurance_s / 60.0, v.reserve_s / 60.0,
+                    v.turnaround_s / 60.0);
+      lines += line;
+    }
+    const std::size_t second_line_end = out.find('\n', out.find('\n') + 1);
+    out.insert(second_line_end + 1, lines);
+  }
+  if (r.config.return_to_base) {
+    int sorties = 0, landed = 0, flying = 0;
+    for (const auto& u : r.uavs) {
+      sorties += static_cast<int>(u.sorties.size());
+      if (u.track.empty()) continue;
+      (!u.sorties.empty() && u.sorties.back().landed ? landed : flying) += 1;
+    }
+    char line[320];
+    std::snprintf(line, sizeof(line),
+                  "  return to base: every step keeps the flight home (around obstacles) within "
+                  "the endurance less the reserve; %d sorties, %d UAVs landed at their bases, %d "
+                  "not (lost)\n",
+                  sorties, landed, flying);
+    out += line;
+  }
   if (m.occlusion_modelled) {
     char line[256];
     std::snprintf(line, sizeof(line),
@@ -331,25 +390,42 @@ std::string summaryText(const MissionResult& r) {
   }
   if (added > 0) {
     char line[256];
-    std::snprintf(line, sizeof(line),
-                  "  terrain following: %d waypoints added along legs to keep them within %.0f m "
-                  "of %.0f m above the ground (fleet.terrain_following_m; cliffs between "
-                  "neighbouring cells can exceed it: deroa export prints the heights flown)\n",
-                  added, terrainFollowingM(r.config), r.config.altitude_m);
+    if (r.config.groups.empty()) {
+      std::snprintf(line, sizeof(line),
+                    "  terrain following: %d waypoints added along legs to keep them within %.0f "
+                    "m of %.0f m above the ground (fleet.terrain_following_m; cliffs between "
+                    "neighbouring cells can exceed it: deroa export prints the heights flown)\n",
+                    added, terrainFollowingM(r.config), r.config.altitude_m);
+    } else {
+      std::snprintf(line, sizeof(line),
+                    "  terrain following: %d waypoints added along legs to keep them within "
+                    "fleet.terrain_following_m (default: a fifth of the group's altitude) of "
+                    "their altitude above the ground\n",
+                    added);
+    }
     out += line;
   }
   for (const auto& u : r.uavs) {
     char line[256];
+    std::string label = std::to_string(u.id);
+    if (!r.config.groups.empty()) {
+      label += " (" + r.config.groups[static_cast<std::size_t>(u.group)].name + ")";
+    }
+    if (!u.sorties.empty()) {
+      label += ", " + std::to_string(u.sorties.size()) +
+               (u.sorties.size() == 1 ? " sortie" : " sorties") +
+               (u.sorties.back().landed ? ", landed at base" : "");
+    }
     if (u.status == UavStatus::Faulty) {
       std::snprintf(line, sizeof(line),
-                    "  UAV %d: Faulty at %.1f min, %zu track cells, %.1f km, turns %d -> %d\n",
-                    u.id, u.failure_time_s.value_or(0.0) / 60.0, u.track.size(),
+                    "  UAV %s: Faulty at %.1f min, %zu track cells, %.1f km, turns %d -> %d\n",
+                    label.c_str(), u.failure_time_s.value_or(0.0) / 60.0, u.track.size(),
                     u.path_length_m / 1000.0, u.turns_before, u.turns_after);
     } else {
       std::snprintf(line, sizeof(line),
-                    "  UAV %d: Working%s, %zu track cells, %.1f km, turns %d -> %d\n", u.id,
-                    u.stopped_early ? " (stopped early: boxed in)" : "", u.track.size(),
-                    u.path_length_m / 1000.0, u.turns_before, u.turns_after);
+                    "  UAV %s: Working%s, %zu track cells, %.1f km, turns %d -> %d\n",
+                    label.c_str(), u.stopped_early ? " (stopped early: boxed in)" : "",
+                    u.track.size(), u.path_length_m / 1000.0, u.turns_before, u.turns_after);
     }
     out += line;
   }

@@ -26,6 +26,9 @@ struct AllocatedUav {
   int index = 0;                 ///< 0-based UAV index (id − 1)
   Eigen::Vector2d xy{0.0, 0.0};  ///< position [m, grid CRS]
   double range_m = 0.0;          ///< how far it can still fly [m]
+  /// How fast it searches relative to the others (speed × swath width in a mixed fleet, 1 in
+  /// a fleet of one vehicle): shares hold value in proportion to it.
+  double capacity = 1.0;
 };
 
 /// The remaining search value divided among the working UAVs, and the pull of each UAV's share.
@@ -40,12 +43,12 @@ struct AllocatedUav {
 ///
 /// Shares. Blocks out of every UAV's reach (its remaining flight range) are left out; the rest
 /// are split into as many compact shares as there are working UAVs, each holding about the same
-/// value: k-means on block centres weighted by value, with multiplicatively weighted distances
-/// d/s_k adjusted until the shares balance (s_k ← s_k·(V̄/V_k)^½), a block going only to a share
-/// whose UAV can reach it. Shares keep their UAV from one allocation to the next (the previous
-/// centres seed the next k-means); after a failure, and at the first allocation, k-means++
-/// centres are matched to UAVs by the Hungarian method on distance, so the fleet fans out from
-/// its base.
+/// value (in proportion to the UAV's capacity in a mixed fleet): k-means on block centres weighted
+/// by value, with multiplicatively weighted distances d/s_k adjusted until the shares balance (s_k
+/// ← s_k·(V̄/V_k)^½), a block going only to a share whose UAV can reach it. Shares keep their UAV
+/// from one allocation to the next (the previous centres seed the next k-means); after a failure,
+/// and at the first allocation, k-means++ centres are matched to UAVs by the Hungarian method on
+/// distance, so the fleet fans out from its base.
 ///
 /// Attraction. UAV k's pull at x is Φ_k(x) = Σ_{blocks j of its share} V_j·exp(−|x − x_j|/λ),
 /// λ = attraction_km, or by default max(2·L·cell, ½·√(area per UAV)). The reward's S5 rewards a

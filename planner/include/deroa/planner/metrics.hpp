@@ -38,12 +38,30 @@ inline std::size_t minuteOf(double t_s, std::size_t minutes) {
                   static_cast<std::size_t>(std::max(0.0, std::ceil(t_s / 60.0) - 1.0)));
 }
 
+/// The footprint tables of each group's vehicles (index = UavResult::group); a fleet without
+/// groups has one, and converts from it.
+class FleetFootprints {
+ public:
+  FleetFootprints(const FootprintTables& tables) : groups_{&tables} {}  // NOLINT: one group
+  explicit FleetFootprints(std::vector<const FootprintTables*> groups)
+      : groups_(std::move(groups)) {}
+  const FootprintTables& of(const UavResult& u) const {
+    return *groups_[static_cast<std::size_t>(u.group)];
+  }
+  /// The largest footprint and reach of any group.
+  int maxFootprint() const;
+  double maxReach() const;
+
+ private:
+  std::vector<const FootprintTables*> groups_;
+};
+
 /// Fills result.metrics (except timing) from the tracks, looks and targets. Pass the mission's
 /// `visibility` when occlusion was modelled, so per-UAV recounts see what the frames saw, and
 /// its target `motion` (null = static). `first_frames_observed` is false for a re-plan (each
 /// UAV's first track point was observed before it), and `first_step` the motion's step its
 /// prior stands at (MissionSetup::belief_step).
-void computeMetrics(MissionResult& result, const PlanningMap& map, const FootprintTables& tables,
+void computeMetrics(MissionResult& result, const PlanningMap& map, const FleetFootprints& tables,
                     const LineOfSight* visibility = nullptr, const TargetMotion* motion = nullptr,
                     bool first_frames_observed = true, int first_step = 0);
 
@@ -57,7 +75,7 @@ struct DetectionOverTime {
   double escaped_mass = 0.0;          ///< unsearched mass off the map by T
 };
 DetectionOverTime detectionOverTime(const MissionResult& result, const PlanningMap& map,
-                                    const FootprintTables& tables, const LineOfSight* visibility,
+                                    const FleetFootprints& tables, const LineOfSight* visibility,
                                     const TargetMotion* motion, bool first_frames_observed,
                                     int first_step = 0);
 

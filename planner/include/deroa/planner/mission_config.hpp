@@ -81,6 +81,33 @@ struct LastKnownPosition {
   double before_start_s = 0.0;             ///< time from the sighting to t = 0 [s]
 };
 
+/// The kind of aircraft: how it takes off, lands and turns (exports), nothing else.
+enum class VehicleType { Multirotor, FixedWing };
+
+/// "multirotor", "fixed-wing": the names in mission.yaml, mission.json and the exports.
+inline const char* vehicleTypeName(VehicleType t) {
+  return t == VehicleType::FixedWing ? "fixed-wing" : "multirotor";
+}
+
+/// One group of identical vehicles of a mixed fleet (fleet.groups). A key a group does not give
+/// keeps the fleet's (fleet: and sensor:) value.
+struct VehicleGroup {
+  std::string name;  ///< default "group <k>" (1-based)
+  int count = 1;
+  VehicleType vehicle = VehicleType::Multirotor;
+  double speed_mps = 80.0 / 3.6;
+  double altitude_m = 5000.0;
+  TurnSet turns;
+  double endurance_s = 5.0 * 3600.0;
+  double reserve_s = 0.0;
+  double turnaround_s = 600.0;
+  std::optional<double> sensor_radius_m;
+  double half_angle_deg = 45.0;
+  double tilt_deg = 0.0;
+  /// Where the group takes off [m, grid CRS]; empty = the fleet's bases.
+  std::vector<Eigen::Vector2d> bases;
+};
+
 /// Everything in mission.yaml, in SI units. Defaults follow the paper (section 4.1.2).
 /// The YAML schema and its units are listed in planner/README.md.
 struct MissionConfig {
@@ -110,7 +137,19 @@ struct MissionConfig {
   /// Steepest climb or descent the vehicle flies [deg from the horizontal]: the export raises
   /// waypoints so that no leg between them is steeper (90 = no limit).
   double max_climb_deg = 12.0;
-  double endurance_s = 5.0 * 3600.0;  ///< maximum flight time [s] (5 h)
+  double endurance_s = 5.0 * 3600.0;              ///< maximum flight time [s] (5 h)
+  VehicleType vehicle = VehicleType::Multirotor;  ///< fleet.vehicle
+  /// fleet.return_to_base: every UAV keeps the time to fly back to its take-off cell (around
+  /// obstacles) within its endurance minus the reserve, lands there at the end, and flies
+  /// further sorties after a turnaround while the mission lasts. false: the plan ends where
+  /// the mission time runs out (the paper's missions).
+  bool return_to_base = false;
+  double reserve_s = 0.0;       ///< fleet.reserve_min: flight time kept back on landing [s]
+  double turnaround_s = 600.0;  ///< fleet.turnaround_min: on the ground between sorties [s]
+  /// fleet.groups: a mixed fleet, UAVs numbered group by group; empty = one group, the fleet
+  /// above. groupConfig gives a group's vehicles as a config of their own.
+  std::vector<VehicleGroup> groups;
+  int group = 0;  ///< in a groupConfig: which group (0-based); 0 for a fleet without groups
   // --- sensor ---
   std::optional<double> sensor_radius_m;  ///< given directly: circular footprint R [m]
   double half_angle_deg = 45.0;           ///< θ; R = h·tan θ = 5 km with the defaults
@@ -198,6 +237,19 @@ inline Objective planningObjective(const MissionConfig& config) {
   if (config.planner.objective != Objective::Auto) return config.planner.objective;
   return config.motion.isStatic() ? Objective::Reward : Objective::Pos;
 }
+
+/// How many groups the fleet has (1 without fleet.groups).
+inline int groupCount(const MissionConfig& config) {
+  return config.groups.empty() ? 1 : static_cast<int>(config.groups.size());
+}
+
+/// The group of UAV `index` (0-based): groups take the ids in order.
+int groupOfUav(const MissionConfig& config, int index);
+
+/// The config of group `group`'s vehicles: the fleet and sensor fields replaced by the group's
+/// (speed, altitude, turns, endurance, reserve, turnaround, sensor, bases, vehicle), `group`
+/// set, the groups list kept; uav_count stays the whole fleet's. Without groups, the config.
+MissionConfig groupConfig(const MissionConfig& config, int group);
 
 /// Straight-step time cell_size / speed [s].
 inline double straightStepS(const MissionConfig& config, const geometry::GridSpec& spec) {

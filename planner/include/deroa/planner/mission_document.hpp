@@ -16,8 +16,20 @@
 
 namespace deroa::planner {
 
+/// The vehicles of one group of a mixed fleet, as the exports use them.
+struct GroupSummary {
+  std::string name;
+  VehicleType vehicle = VehicleType::Multirotor;
+  double speed_mps = 0.0;   ///< cruise speed [m/s]
+  double altitude_m = 0.0;  ///< flight altitude [m]
+};
+
 /// What the readers of a mission use of its scenario (the whole is MissionDocument::scenario).
 struct ScenarioSummary {
+  VehicleType vehicle = VehicleType::Multirotor;  ///< the fleet's (without groups)
+  bool return_to_base = false;
+  /// Per group (UavResult::group); empty without groups (then the fields here hold).
+  std::vector<GroupSummary> groups;
   double altitude_m = 0.0;  ///< planned flight altitude h [m]
   AltitudeReference altitude_reference = AltitudeReference::Agl;
   double speed_mps = 0.0;   ///< cruise speed [m/s]
@@ -31,6 +43,9 @@ struct ScenarioSummary {
 /// cell track and simplified waypoints, the simulated targets) and map.json (the map CRS, the
 /// grid and the obstacle polygons, so that the mission exports without its bundle). This module
 /// owns both files: it writes them, and reads them back checked.
+/// The vehicle UAV `u` is: its group's, or the fleet's.
+GroupSummary vehicleOf(const ScenarioSummary& summary, const UavResult& u);
+
 struct MissionDocument {
   std::string source;       ///< the mission folder, for messages
   geometry::GridSpec spec;  ///< grid and map CRS (WKT)

@@ -37,6 +37,9 @@ struct TrackPoint {
   int heading = 0;               ///< 0 = north, clockwise in 45° steps
   double time_s = 0.0;           ///< mission time of arrival [s]
   Eigen::Vector2d xy{0.0, 0.0};  ///< world centre of the cell [m, grid CRS]
+  int sortie = 1;                ///< which flight of the UAV (fleet.return_to_base), from 1
+  /// Whether the sensor's frame here counts: false on the way home after the mission end.
+  bool sensing = true;
 };
 
 /// A waypoint of the simplified path (a kept track point or a shortcut end).
@@ -84,8 +87,19 @@ inline std::optional<UavStatus> uavStatusFromName(const std::string& name) {
   return std::nullopt;
 }
 
+/// One flight of a UAV from its take-off cell back to it (fleet.return_to_base).
+struct Sortie {
+  int first = 0;                    ///< track index of the take-off
+  int last = 0;                     ///< track index of the landing (or of the last point flown)
+  bool landed = false;              ///< it came home (not lost on the way)
+  std::vector<Waypoint> waypoints;  ///< its simplified path
+};
+
 struct UavResult {
-  int id = 1;  ///< 1-based, as in the paper's figures
+  int id = 1;     ///< 1-based, as in the paper's figures
+  int group = 0;  ///< its fleet.groups entry (0 without groups)
+  /// With fleet.return_to_base: its flights in order (their waypoints make up `waypoints`).
+  std::vector<Sortie> sorties;
   UavStatus status = UavStatus::Working;
   std::optional<double> failure_time_s;  ///< set when Faulty [s]
   /// Every cell flown, first = the start: the take-off at t = 0, or the last reported state of
@@ -187,8 +201,9 @@ struct Metrics {
 struct MissionResult {
   MissionConfig config;
   geometry::GridSpec spec;
-  double duration_s = 0.0;  ///< T [s]
-  FootprintShape footprint;
+  double duration_s = 0.0;                 ///< T [s]
+  FootprintShape footprint;                ///< the first group's (the fleet's without groups)
+  std::vector<FootprintShape> footprints;  ///< per group (MissionSetup::footprints)
   std::vector<UavResult> uavs;
   geometry::Raster<float> posterior;     ///< the map after all Bayes updates
   geometry::Raster<std::int32_t> looks;  ///< observations per cell

@@ -47,6 +47,11 @@ struct MissionSetup {
   geometry::Raster<std::int32_t> earlier_looks;
   double duration_s = 0.0;   ///< mission time T [s]
   FootprintShape footprint;  ///< the sensor footprint on this map (footprintShape(config, map))
+  /// Per group (fleet.groups; one without), its vehicles' footprint on this map.
+  std::vector<FootprintShape> footprints;
+  /// Where each UAV takes off and, with fleet.return_to_base, lands (index = id − 1): the start
+  /// cells of the plan, also for a re-plan.
+  std::vector<geometry::Cell> homes;
   /// How targets move on this map (targets.motion); static when not given.
   std::shared_ptr<const TargetMotion> motion;
   /// The motion's time step the map's prior stands at: 0 for a plan; for a re-plan the step of
