@@ -133,7 +133,7 @@ void readFleet(const YamlSection& fleet, MissionConfig& cfg) {
   }
   fleet.read("speed_kmh", cfg.speed_mps, kPositive, 1.0 / 3.6);
   if (const auto turns = readMaxTurn(fleet)) cfg.turns = *turns;
-  if (const auto vehicle = readVehicle(fleet)) cfg.vehicle = *vehicle;
+  cfg.vehicle = readVehicle(fleet);
   fleet.read("return_to_base", cfg.return_to_base);
   if (const auto rule = fleet.text("step_time")) {
     if (*rule != "distance" && *rule != "uniform") {
@@ -393,7 +393,7 @@ void readGroups(const YamlSection& fleet, MissionConfig& cfg) {
     group.name = g.text("name").value_or("group " + std::to_string(i + 1));
     if (!g.has("count")) g.fail("needs a 'count' (its number of UAVs, >= 1)");
     g.read("count", group.count, 1, 100000);
-    group.vehicle = readVehicle(g).value_or(cfg.vehicle);
+    group.vehicle = readVehicle(g).value_or(cfg.vehicle.value_or(VehicleType::Multirotor));
     group.speed_mps = cfg.speed_mps;
     g.read("speed_kmh", group.speed_mps, kPositive, 1.0 / 3.6);
     group.altitude_m = cfg.altitude_m;

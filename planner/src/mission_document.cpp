@@ -524,8 +524,8 @@ ScenarioSummary readScenario(const Reader& in, const json& scenario) {
   }
   s.speed_mps = in.number(scenario, "speed_mps", "scenario.");
   s.duration_s = in.number(scenario, "duration_s", "scenario.");
-  const auto vehicle = [&](const json& j, const std::string& key) {
-    if (!j.contains("vehicle")) return VehicleType::Multirotor;
+  const auto vehicle = [&](const json& j, const std::string& key) -> std::optional<VehicleType> {
+    if (!j.contains("vehicle")) return std::nullopt;
     const json& v = j["vehicle"];
     if (v != "multirotor" && v != "fixed-wing") {
       throw InputError(in.file, "key '" + key +
@@ -594,8 +594,9 @@ MissionDocument missionDocument(const MissionResult& result,
   doc.summary.return_to_base = c.return_to_base;
   for (int g = 0; g < static_cast<int>(c.groups.size()); ++g) {
     const MissionConfig v = groupConfig(c, g);
-    doc.summary.groups.push_back(
-        {c.groups[static_cast<std::size_t>(g)].name, v.vehicle, v.speed_mps, v.altitude_m});
+    doc.summary.groups.push_back({c.groups[static_cast<std::size_t>(g)].name,
+                                  c.groups[static_cast<std::size_t>(g)].vehicle, v.speed_mps,
+                                  v.altitude_m});
   }
   for (const UavResult& u : result.uavs) doc.uavs.push_back(asWritten(u));
   for (const TargetResult& t : result.targets) doc.targets.push_back(asWritten(t));

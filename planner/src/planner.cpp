@@ -120,7 +120,7 @@ nlohmann::json scenarioJson(const MissionResult& r, bool always_name_planner) {
   if (r.footprint.height_is_mean_above_ground) {
     s["footprint_mean_height_above_ground_m"] = round3(r.footprint.height_m);
   }
-  if (c.vehicle != VehicleType::Multirotor) s["vehicle"] = vehicleTypeName(c.vehicle);
+  if (c.vehicle) s["vehicle"] = vehicleTypeName(*c.vehicle);
   if (c.return_to_base) {
     s["return_to_base"] = true;
     s["reserve_s"] = c.reserve_s;
@@ -133,7 +133,7 @@ nlohmann::json scenarioJson(const MissionResult& r, bool always_name_planner) {
       const FootprintShape& f = r.footprints.at(static_cast<std::size_t>(g));
       groups.push_back({{"name", c.groups[static_cast<std::size_t>(g)].name},
                         {"count", c.groups[static_cast<std::size_t>(g)].count},
-                        {"vehicle", vehicleTypeName(v.vehicle)},
+                        {"vehicle", vehicleTypeName(c.groups[static_cast<std::size_t>(g)].vehicle)},
                         {"speed_mps", v.speed_mps},
                         {"altitude_m", v.altitude_m},
                         {"max_turn_deg", v.turns.maxTurnDeg()},
@@ -347,7 +347,8 @@ std::string summaryText(const MissionResult& r) {
                     "  group %d '%s': %d %s, %.0f km/h, %.0f m, footprint %.0f x %.0f m, turns "
                     "up to %d deg, endurance %.0f min (reserve %.0f min, turnaround %.0f min)\n",
                     g + 1, r.config.groups[static_cast<std::size_t>(g)].name.c_str(),
-                    r.config.groups[static_cast<std::size_t>(g)].count, vehicleTypeName(v.vehicle),
+                    r.config.groups[static_cast<std::size_t>(g)].count,
+                    vehicleTypeName(r.config.groups[static_cast<std::size_t>(g)].vehicle),
                     v.speed_mps * 3.6, v.altitude_m, f.semi_major_m, f.semi_minor_m,
                     v.turns.maxTurnDeg(), v.endurance_s / 60.0, v.reserve_s / 60.0,
                     v.turnaround_s / 60.0);

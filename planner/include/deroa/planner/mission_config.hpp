@@ -137,8 +137,9 @@ struct MissionConfig {
   /// Steepest climb or descent the vehicle flies [deg from the horizontal]: the export raises
   /// waypoints so that no leg between them is steeper (90 = no limit).
   double max_climb_deg = 12.0;
-  double endurance_s = 5.0 * 3600.0;              ///< maximum flight time [s] (5 h)
-  VehicleType vehicle = VehicleType::Multirotor;  ///< fleet.vehicle
+  double endurance_s = 5.0 * 3600.0;  ///< maximum flight time [s] (5 h)
+  /// fleet.vehicle; unset = not stated (the exports then use their --vehicle)
+  std::optional<VehicleType> vehicle;
   /// fleet.return_to_base: every UAV keeps the time to fly back to its take-off cell (around
   /// obstacles) within its endurance minus the reserve, lands there at the end, and flies
   /// further sorties after a turnaround while the mission lasts. false: the plan ends where

@@ -19,14 +19,14 @@ namespace deroa::planner {
 /// The vehicles of one group of a mixed fleet, as the exports use them.
 struct GroupSummary {
   std::string name;
-  VehicleType vehicle = VehicleType::Multirotor;
-  double speed_mps = 0.0;   ///< cruise speed [m/s]
-  double altitude_m = 0.0;  ///< flight altitude [m]
+  std::optional<VehicleType> vehicle;  ///< unset: the mission does not say
+  double speed_mps = 0.0;              ///< cruise speed [m/s]
+  double altitude_m = 0.0;             ///< flight altitude [m]
 };
 
 /// What the readers of a mission use of its scenario (the whole is MissionDocument::scenario).
 struct ScenarioSummary {
-  VehicleType vehicle = VehicleType::Multirotor;  ///< the fleet's (without groups)
+  std::optional<VehicleType> vehicle;  ///< the fleet's (without groups); unset: not stated
   bool return_to_base = false;
   /// Per group (UavResult::group); empty without groups (then the fields here hold).
   std::vector<GroupSummary> groups;
