@@ -194,12 +194,12 @@ void checkAgainstMap(const MissionConfig& config, const PlanningMap& map,
       const std::string key = "fleet.groups[" + std::to_string(g) + "].base_xy";
       const auto cell = geometry::cellAt(spec, b);
       if (!cell) {
-        throw InputError(source, "key '" + key + "' = [" + geometry::formatNumber(b.x()) + ", " +
-                                     geometry::formatNumber(b.y()) + "] is off the map");
+        throw InputError(source, "key '" + key + "' = [" + geometry::formatCoordinate(b.x()) +
+                                     ", " + geometry::formatCoordinate(b.y()) + "] is off the map");
       }
       if (config.return_to_base && map.obstacle(*cell) != 0) {
-        throw InputError(source, "key '" + key + "' = [" + geometry::formatNumber(b.x()) + ", " +
-                                     geometry::formatNumber(b.y()) +
+        throw InputError(source, "key '" + key + "' = [" + geometry::formatCoordinate(b.x()) +
+                                     ", " + geometry::formatCoordinate(b.y()) +
                                      "] lies in an obstacle / no-fly cell, where its UAVs "
                                      "would land (fleet.return_to_base)");
       }

@@ -3,6 +3,7 @@ deroa_add_test_suite(deroa_planner_tests
   config_test.cpp
   de_optimizer_test.cpp
   determinism_test.cpp
+  fleet_groups_test.cpp
   discovery_test.cpp
   observation_model_test.cpp
   plan_cache_test.cpp
