@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
@@ -124,6 +126,17 @@ ExperimentKind kindOf(const YamlSection& root, std::optional<ExperimentKind> ask
   return *kind;
 }
 
+/// The longest mission time a fleet flies [min]: the shortest endurance of its vehicles, or no
+/// limit when they return to base and fly several sorties.
+double longestTimeMin(const MissionConfig& mission) {
+  if (mission.return_to_base) return std::numeric_limits<double>::infinity();
+  double shortest = mission.endurance_s;
+  for (int g = 0; g < groupCount(mission); ++g) {
+    shortest = std::min(shortest, groupConfig(mission, g).endurance_s);
+  }
+  return shortest / 60.0;
+}
+
 /// The mission times of a section: `times_min: [..]` or `time_min: t`, each > 0 and within the
 /// mission's endurance.
 std::vector<double> timesOf(const YamlSection& e, double endurance_min) {
@@ -183,7 +196,7 @@ ExperimentConfig parseExperiment(const YamlSection& root, const std::filesystem:
     }
     if (!root.has(name))
       throw InputError(root.source(), "section '" + std::string(name) + "' is missing");
-    c.times_min = timesOf(e, c.mission.endurance_s / 60.0);
+    c.times_min = timesOf(e, longestTimeMin(c.mission));
     e.read("runs", c.runs, 1);
     if (scaling && !e.has("fleet_sizes")) {
       e.failKey("fleet_sizes", "is required: the fleet sizes to sweep, e.g. [2, 10, 30, 100]");
@@ -255,10 +268,16 @@ void validateExperimentConfig(const ExperimentConfig& c, const std::string& sour
     }
   }
   distinct(c.fleet_sizes, section + ".fleet_sizes");
+  if (!c.mission.groups.empty() &&
+      (c.fleet_sizes.size() != 1 || c.fleet_sizes.front() != c.mission.uav_count)) {
+    bad(section + ".fleet_sizes",
+        "must be the mission's own fleet of " + std::to_string(c.mission.uav_count) +
+            " UAVs: a mixed fleet's size is the sum of its fleet.groups counts");
+  }
   if (c.times_min.empty()) {
     bad(section + ".times_min", "must list at least one mission time");
   }
-  const double endurance_min = c.mission.endurance_s / 60.0;
+  const double endurance_min = longestTimeMin(c.mission);
   for (const double t : c.times_min) {
     if (!(t > 0.0) || !(t <= endurance_min)) {
       bad(section + ".times_min",
