@@ -1,6 +1,7 @@
 deroa_add_test_suite(deroa_mapbuild_tests
   bundle_test.cpp
   config_test.cpp
+  distance_rings_test.cpp
   factors_test.cpp
   fusion_test.cpp
   gaussian_buffer_test.cpp
