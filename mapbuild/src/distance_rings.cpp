@@ -77,7 +77,7 @@ std::optional<std::string> radiiProblem(const std::vector<double>& p,
   }
   for (std::size_t i = 0; i < r_m.size(); ++i) {
     if (!(r_m[i] > 0.0 && std::isfinite(r_m[i]))) {
-      return "has radius " + at(i) + " = " + km(r_m[i]) + "; each must be > 0";
+      return "has radius " + at(i) + " = " + km(r_m[i]) + "; each must be a finite number > 0";
     }
     if (i > 0 && !(r_m[i] > r_m[i - 1])) {
       return "has radii that do not increase strictly: " + at(i) + " = " + km(r_m[i]) + " after " +
@@ -218,13 +218,13 @@ const GaussRule& gaussLegendre(int n) {
 
 // λ = K·s / d_min (K the steepness bound below, s the cell size, d_min the cell's distance from
 // the LKP) measures how much the area density changes over a cell. An n×n Gauss–Legendre rule
-// is used while λ ≤ kGaussLambda[n]: against the exact angular integral, over 1000 random
-// tables, cell sizes from 1e-3 to 10 median radii and random cells, its relative error stayed
-// below 1e-5 there, 10× below what the doc promises. Cells within one cell size of the LKP, and
-// cells a knot circle crosses (the density has a kink there, where Gauss–Legendre is only
-// first order), get the exact integral.
-constexpr std::array<double, kMaxGaussPoints + 1> kGaussLambda = {0.0, 0.015, 0.3, 1.25, 2.5,
-                                                                  5.0, 5.0,   6.3, 8.0};
+// is used while λ ≤ kGaussLambda[n]. The bounds were measured against the exact integral (a
+// sweep, not kept, over 4000 random tables of 2–6 knots, cell sizes from 1e-3 to 10 median radii
+// and 3000 random cells each): up to them the relative error stayed below 1e-5, 10× below what
+// the doc promises. Cells within one cell size of the LKP, and cells a knot circle crosses (the
+// density has a kink there, where Gauss–Legendre is only first order), get the exact integral.
+constexpr std::array<double, kMaxGaussPoints + 1> kGaussLambda = {0.0, 0.0125, 0.25, 1.0, 2.0,
+                                                                  5.0, 7.9,    12.5, 19.0};
 
 // Beyond |z| = 8 the rings hold less than 1e-15 of their mass.
 constexpr double kZSpan = 8.0;
@@ -242,14 +242,13 @@ class CellIntegrator {
     for (double z = -kZSpan; z <= kZSpan; z += 0.5) {
       break_radii_.push_back(rings.radiusAt(normalCdf(z)));
     }
-    std::sort(break_radii_.begin(), break_radii_.end());
     // Gauss–Legendre serves cells at d_min ≥ s, all within the farthest grid corner.
     const double reach = std::hypot(std::max(lkp.x() - grid.minX(), grid.maxX() - lkp.x()),
                                     std::max(lkp.y() - grid.minY(), grid.maxY() - lkp.y()));
     steepness_ = steepness(rings, grid.cell_size, reach);
   }
 
-  /// Mass of the cell whose centre lies at `offset` from the LKP [m].
+  /// Mass of the cell whose centre lies at (x, y) from the LKP [m].
   double cellMass(double x, double y) const {
     const double h = 0.5 * cell_size_;
     const double ax = std::abs(x), ay = std::abs(y);
@@ -266,6 +265,15 @@ class CellIntegrator {
     if (n > kMaxGaussPoints) return exactMass(x - h, x + h, y - h, y + h, d_min);
     return gaussMass(x, y, n);
   }
+
+ private:
+  // Edges passing closer than this (times the cell size) to the LKP give a triangle of
+  // negligible width (its mass is about the offset times the mean of 1/(2πR)), and only the
+  // F form meets them: the survival form is used only when the LKP is farther from the cell.
+  static constexpr double kNegligibleOffset = 1e-12;
+  // Per panel of an edge; the panels are smooth, so this is met after a bisection or two.
+  static constexpr double kRelativeTolerance = 1e-11;
+  static constexpr unsigned kMaxBisections = 10;
 
   /// n×n Gauss–Legendre over the cell centred at (x, y) from the LKP.
   double gaussMass(double x, double y, int n) const {
@@ -302,15 +310,6 @@ class CellIntegrator {
     return -cells([&](double r) { return rings_.survival(r); });
   }
 
- private:
-  // Edges passing closer than this (times the cell size) to the LKP give a triangle of
-  // negligible width (its mass is about the offset times the mean of 1/(2πR)), and only the
-  // F form meets them: the survival form is used only when the LKP is farther from the cell.
-  static constexpr double kNegligibleOffset = 1e-12;
-  // Per panel of an edge; the panels are smooth, so this is met after a bisection or two.
-  static constexpr double kRelativeTolerance = 1e-11;
-  static constexpr unsigned kMaxBisections = 10;
-
   /// (1/2π)∫ G(√(c² + t²)) c / (c² + t²) dt over t ∈ [a, b]: the signed triangle term of the
   /// edge {c} × [a, b] in edge coordinates (c its offset from the LKP). Integrated in
   /// t = |c| sinh w, where ρ = |c| cosh w and dθ = dw / cosh w: w follows ln ρ far out and stays
@@ -330,9 +329,9 @@ class CellIntegrator {
     std::sort(cuts.begin(), cuts.end());
     double sum = 0.0;
     for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
-      // Each panel mapped onto [−1, 1] here: Boost 1.74 compares its unscaled error estimate
-      // with a tolerance scaled by the interval, so on a short interval it never stops short
-      // of its depth limit.
+      // Each panel mapped onto [−1, 1] here: Boost 1.74 floors its error estimate at 2ε of the
+      // unscaled [−1, 1] integral but scales the tolerance by the interval, so on a short
+      // interval the test can never pass and it bisects to its depth limit.
       const double mid = 0.5 * (cuts[i] + cuts[i + 1]), half = 0.5 * (cuts[i + 1] - cuts[i]);
       const auto integrand = [&](double x) {
         const double ch = std::cosh(mid + half * x);
@@ -366,7 +365,7 @@ class CellIntegrator {
   const DistanceRings& rings_;
   double cell_size_;
   std::vector<double> knot_radii2_;  // [m²]
-  std::vector<double> break_radii_;  // [m], ascending
+  std::vector<double> break_radii_;  // [m]
   double steepness_ = 0.0;
 };
 

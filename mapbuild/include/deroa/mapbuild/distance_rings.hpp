@@ -62,10 +62,11 @@ class DistanceRings {
 };
 
 /// The probability mass of every cell of `grid`: the integral of areaDensity over the cell
-/// square for rings centred on `lkp` [m, grid CRS]. Accurate to a relative 1e-4 per cell (by
-/// Gauss–Legendre far from the LKP, by exact angular integration of F near it and across the
-/// knot circles). The masses sum to F(distance to the nearest edge) or more, 1 when the grid
-/// covers the rings.
+/// square for rings centred on `lkp` [m, grid CRS]. Accurate to a relative 1e-4 in every cell
+/// holding more than 1e-9 of the mass: n×n Gauss–Legendre (n = 1…8, by the cell's size against
+/// its distance and the density's steepness) away from the LKP, the angular integral of F over
+/// the cell's edges near it and where a knot circle crosses the cell. The masses sum to the
+/// probability of the grid's area, 1 when it covers the rings.
 geometry::Raster<double> ringCellMass(const DistanceRings& rings, const geometry::GridSpec& grid,
                                       const Eigen::Vector2d& lkp);
 
