@@ -7,6 +7,7 @@ packages=(
   libgdal-dev gdal-bin            # raster/vector I/O and reprojection; gdalinfo/ogrinfo for tests
   libopencv-dev                   # only core, imgproc, imgcodecs are linked
   libcgal-dev libgmp-dev libmpfr-dev
+  libboost-dev                    # Boost.Math (headers): the lost-person distance rings
   libeigen3-dev
   liboctomap-dev
   libyaml-cpp-dev
