@@ -2,6 +2,7 @@
 // Inside the export library only.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 #include "deroa/export/mission_export.hpp"
@@ -15,6 +16,10 @@ namespace deroa::exporter::detail {
 ///         ground it crosses.
 void resolveAltitudes(const ExportMission& m, ExportUav& u, const ExportOptions& options,
                       const std::string& mission_file);
+
+/// Who flies a leg, for messages: "UAV 3", or "UAV 3, sortie 2" (0-based `sortie`) in a mission
+/// of sorties.
+std::string flightName(const ExportMission& m, const ExportUav& u, std::size_t sortie);
 
 /// How the exported altitudes were chosen, one line for stdout.
 std::string altitudeSummary(const ExportMission& m);

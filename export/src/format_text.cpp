@@ -88,6 +88,19 @@ std::vector<ExportWaypoint> linePoints(const ExportUav& u) {
   return p;
 }
 
+std::vector<ExportWaypoint> linePoints(const ExportUav& u, const ExportSortie& f) {
+  const auto at = [&](std::size_t k) {
+    return u.waypoints.begin() + static_cast<std::ptrdiff_t>(k);
+  };
+  std::vector<ExportWaypoint> p(at(f.begin), at(f.end));
+  if (p.size() == 1) p.push_back(p.front());
+  return p;
+}
+
+const planner::GroupSummary& groupOf(const ExportMission& m, const ExportUav& u) {
+  return m.groups.at(static_cast<std::size_t>(u.group));
+}
+
 double acceptanceRadiusM(const ExportMission& m) {
   return 0.5 * m.spec.cell_size;
 }
@@ -122,7 +135,55 @@ void requireAutopilotAltitudes(const ExportMission& m, const ExportOptions& o) {
                                            "unknown without a DEM: give --home-alt-m");
       }
     }
+    const bool lands = std::any_of(u.sorties.begin(), u.sorties.end(),
+                                   [](const ExportSortie& f) { return f.landed; });
+    if (o.altitude_frame == AltitudeFrame::Amsl && lands && !u.home_amsl_m) {
+      throw InputError(mission_file, "UAV " + std::to_string(u.id) +
+                                         ": landing at home with --altitude-frame amsl needs the "
+                                         "altitude of home, unknown without a DEM: give "
+                                         "--home-alt-m");
+    }
   }
+}
+
+std::vector<AutopilotItem> autopilotItems(const ExportMission& m, const ExportUav& u,
+                                          const ExportSortie& f, const ExportOptions& o) {
+  const bool fixed_wing = u.vehicle == planner::VehicleType::FixedWing;
+  const ExportWaypoint& home = u.waypoints[f.begin];
+  const ExportWaypoint& last = u.waypoints[f.end - 1];
+  std::vector<AutopilotItem> items;
+  // A UAV re-planned in the air flies on from where it is; later sorties take off again.
+  if (!(f.begin == 0 && u.airborne_start)) {
+    items.push_back({kCmdNavTakeoff,
+                     {fixed_wing ? kFixedWingTakeoffPitchDeg : 0.0, 0.0, 0.0, kNaN},
+                     home.lon_lat.y(),
+                     home.lon_lat.x(),
+                     autopilotAltitude(home, o)});
+  }
+  for (std::size_t k = f.begin; k < f.end; ++k) {
+    const ExportWaypoint& w = u.waypoints[k];
+    items.push_back({kCmdNavWaypoint,
+                     {0.0, acceptanceRadiusM(m), 0.0, kNaN},
+                     w.lon_lat.y(),
+                     w.lon_lat.x(),
+                     autopilotAltitude(w, o)});
+  }
+  if (!f.landed) {
+    items.push_back({kCmdNavReturnToLaunch, {0.0, 0.0, 0.0, 0.0}, 0.0, 0.0, 0.0, false});
+    return items;
+  }
+  if (fixed_wing) {  // PX4 and ArduPilot find the landing of a mission (and of RTL) by this mark
+    items.push_back({kCmdDoLandStart,
+                     {0.0, 0.0, 0.0, 0.0},
+                     last.lon_lat.y(),
+                     last.lon_lat.x(),
+                     autopilotAltitude(last, o)});
+  }
+  // On the ground at home: 0 above it, or its own altitude (requireAutopilotAltitudes).
+  const double ground =
+      o.altitude_frame == AltitudeFrame::Amsl ? u.home_amsl_m.value_or(kNaN) : 0.0;
+  items.push_back({kCmdNavLand, {0.0, 0.0, 0.0, kNaN}, last.lon_lat.y(), last.lon_lat.x(), ground});
+  return items;
 }
 
 bool allAmslKnown(const ExportMission& m) {
@@ -133,7 +194,18 @@ bool allAmslKnown(const ExportMission& m) {
 }
 
 std::string plannedAltitudeText(const ExportMission& m) {
-  return metres(m.altitude_m) +
+  std::string planned = metres(m.altitude_m) + " m";
+  if (!m.groups.empty()) {
+    planned.clear();
+    for (const planner::GroupSummary& g : m.groups) {
+      planned += (planned.empty() ? "" : ", ") + metres(g.altitude_m) + " m (" + g.name + ")";
+    }
+  }
+  return planned + (m.altitude_is_amsl ? " above mean sea level" : " above ground level");
+}
+
+std::string plannedAltitudeText(const ExportMission& m, const ExportUav& u) {
+  return metres(u.altitude_m) +
          (m.altitude_is_amsl ? " m above mean sea level" : " m above ground level");
 }
 

@@ -2,6 +2,7 @@
 // What the format writers share (inside the export library only).
 #pragma once
 
+#include <array>
 #include <limits>
 #include <optional>
 #include <string>
@@ -19,8 +20,10 @@ inline constexpr int kDegreeDecimals = 9;  // 1e-9 deg ≈ 0.1 mm: far below the
 // MAVLink numbers (common.xml).
 inline constexpr int kCmdNavWaypoint = 16;
 inline constexpr int kCmdNavReturnToLaunch = 20;
+inline constexpr int kCmdNavLand = 21;
 inline constexpr int kCmdNavTakeoff = 22;
-inline constexpr int kFrameGlobal = 0;             // MAV_FRAME_GLOBAL: altitude AMSL
+inline constexpr int kCmdDoLandStart = 189;  // marks where a fixed wing's landing sequence starts
+inline constexpr int kFrameGlobal = 0;       // MAV_FRAME_GLOBAL: altitude AMSL
 inline constexpr int kFrameGlobalRelativeAlt = 3;  // MAV_FRAME_GLOBAL_RELATIVE_ALT: above home
 inline constexpr int kAutopilotArduPilot = 3;      // MAV_AUTOPILOT_ARDUPILOTMEGA
 inline constexpr int kAutopilotPx4 = 12;           // MAV_AUTOPILOT_PX4
@@ -48,6 +51,11 @@ std::string title(const ExportMission& m);
 
 /// A LineString needs two positions; a UAV that never left its start repeats it.
 std::vector<ExportWaypoint> linePoints(const ExportUav& u);
+/// The same for one sortie of it.
+std::vector<ExportWaypoint> linePoints(const ExportUav& u, const ExportSortie& f);
+
+/// The group of UAV `u`; only for a mission with groups.
+const planner::GroupSummary& groupOf(const ExportMission& m, const ExportUav& u);
 
 /// Half a cell [m]: a waypoint is reached within it.
 double acceptanceRadiusM(const ExportMission& m);
@@ -57,19 +65,39 @@ double acceptanceRadiusM(const ExportMission& m);
 double autopilotAltitude(const ExportWaypoint& w, const ExportOptions& o);
 int autopilotFrame(const ExportOptions& o);
 
-/// Autopilot files need every altitude in their frame.
+/// Autopilot files need every altitude in their frame, and a landing in AMSL that of home.
 /// @throws InputError naming mission.json, the UAV and the option that would give it.
 void requireAutopilotAltitudes(const ExportMission& m, const ExportOptions& o);
+
+/// One MAVLink mission item of an autopilot file, before the format's rounding and syntax.
+struct AutopilotItem {
+  int command = 0;
+  std::array<double, 4> params{};  ///< param 1 to 4; NaN = not given (yaw)
+  double lat = 0.0;                ///< [deg]; 0 without a position
+  double lon = 0.0;                ///< [deg]; 0 without a position
+  double altitude = 0.0;           ///< [m] in the options' frame; 0 without a position
+  bool has_position = true;        ///< false for RTL
+};
+
+/// What sortie `f` of UAV `u` flies: the take-off (unless re-planned in the air), its waypoints,
+/// then the landing at its last waypoint when it comes home — NAV_LAND, after DO_LAND_START for
+/// a fixed wing —, else RTL.
+std::vector<AutopilotItem> autopilotItems(const ExportMission& m, const ExportUav& u,
+                                          const ExportSortie& f, const ExportOptions& o);
 
 /// True when every waypoint of every UAV has an altitude above mean sea level.
 bool allAmslKnown(const ExportMission& m);
 
+/// The planned altitude and its reference: the fleet's (per group with groups), or UAV `u`'s.
 std::string plannedAltitudeText(const ExportMission& m);
+std::string plannedAltitudeText(const ExportMission& m, const ExportUav& u);
 nlohmann::json optionalJson(const std::optional<double>& v);
 
-/// One writer per format.
-std::string planFile(const ExportMission& m, const ExportUav& u, const ExportOptions& o);
-std::string wplFile(const ExportMission& m, const ExportUav& u, const ExportOptions& o);
+/// One writer per format; the autopilot files are per sortie.
+std::string planFile(const ExportMission& m, const ExportUav& u, const ExportSortie& f,
+                     const ExportOptions& o);
+std::string wplFile(const ExportMission& m, const ExportUav& u, const ExportSortie& f,
+                    const ExportOptions& o);
 std::string geoJsonFile(const ExportMission& m);
 std::string kmlFile(const ExportMission& m);
 std::string gpxFile(const ExportMission& m);

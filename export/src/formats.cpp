@@ -32,18 +32,23 @@ std::vector<ExportFile> renderFormat(const ExportMission& mission, ExportFormat 
     detail::requireAutopilotAltitudes(mission, options);
   }
   std::vector<ExportFile> files;
+  // One file per sortie with fleet.return_to_base (each takes off and lands), else per UAV.
+  auto perSortie = [&](const std::string& extension, auto write) {
+    for (const auto& u : mission.uavs) {
+      for (std::size_t s = 0; s < u.sorties.size(); ++s) {
+        const std::string name =
+            "uav-" + std::to_string(u.id) +
+            (mission.return_to_base ? "-sortie-" + std::to_string(s + 1) : std::string());
+        files.push_back({name + extension, write(mission, u, u.sorties[s], options)});
+      }
+    }
+  };
   switch (format) {
     case ExportFormat::Plan:
-      for (const auto& u : mission.uavs) {
-        files.push_back(
-            {"uav-" + std::to_string(u.id) + ".plan", detail::planFile(mission, u, options)});
-      }
+      perSortie(".plan", detail::planFile);
       break;
     case ExportFormat::Wpl:
-      for (const auto& u : mission.uavs) {
-        files.push_back(
-            {"uav-" + std::to_string(u.id) + ".waypoints", detail::wplFile(mission, u, options)});
-      }
+      perSortie(".waypoints", detail::wplFile);
       break;
     case ExportFormat::Kml:
       files.push_back({"mission.kml", detail::kmlFile(mission)});

@@ -46,7 +46,7 @@ std::string geoJsonFile(const ExportMission& m) {
     props["uav"] = u.id;
     props["status"] = u.status;
     props["failure_time_s"] = u.failure_time_s ? json(*u.failure_time_s) : json(nullptr);
-    props["altitude_m"] = m.altitude_m;
+    props["altitude_m"] = u.altitude_m;
     props["altitude_reference"] =
         m.altitude_is_amsl ? "above mean sea level" : "above ground level";
     props["z"] = with_z ? json("flown altitude above mean sea level [m]") : json(nullptr);
@@ -64,6 +64,20 @@ std::string geoJsonFile(const ExportMission& m) {
         m.fleet_discovery_probability ? json(*m.fleet_discovery_probability) : json(nullptr);
     props["times_s"] = std::move(times);  // planned arrival per vertex [s from the start]
     props["stroke"] = webColor(u.id);
+    if (!m.groups.empty()) {
+      props["group"] = groupOf(m, u).name;
+      props["vehicle"] = planner::vehicleTypeName(u.vehicle);
+      props["speed_mps"] = u.speed_mps;
+    }
+    if (m.return_to_base) {
+      json sortie = json::array();  // per vertex, like times_s
+      for (std::size_t f = 0; f < u.sorties.size(); ++f) {
+        for (std::size_t k = u.sorties[f].begin; k < u.sorties[f].end; ++k) sortie.push_back(f + 1);
+      }
+      if (sortie.size() == 1) sortie.push_back(sortie.front());
+      props["sortie_per_vertex"] = std::move(sortie);
+      props["sorties"] = u.sorties.size();
+    }
     features.push_back({{"type", "Feature"},
                         {"geometry", {{"type", "LineString"}, {"coordinates", std::move(coords)}}},
                         {"properties", std::move(props)}});

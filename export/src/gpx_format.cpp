@@ -24,16 +24,24 @@ std::string gpxFile(const ExportMission& m) {
            "arrival (with mission.start_time)")
     << "</desc></metadata>\n";
   for (const ExportUav& u : m.uavs) {
-    s << "<trk><name>UAV " << u.id << "</name><desc>" << xmlEscape(u.status) << "</desc>"
-      << "<type>uav path</type>\n<trkseg>\n";
-    for (const ExportWaypoint& w : u.waypoints) {
-      s << "<trkpt lat=\"" << deg(w.lon_lat.y()) << "\" lon=\"" << deg(w.lon_lat.x()) << "\">";
-      if (w.altitude_amsl_m) s << "<ele>" << metres(*w.altitude_amsl_m) << "</ele>";
-      if (m.start_unix_s)
-        s << "<time>" << geometry::formatIsoTime(*m.start_unix_s + w.time_s) << "</time>";
-      s << "</trkpt>\n";
+    const std::string group = m.groups.empty() ? std::string()
+                                               : "; group " + groupOf(m, u).name + ", " +
+                                                     planner::vehicleTypeName(u.vehicle);
+    s << "<trk><name>UAV " << u.id << "</name><desc>" << xmlEscape(u.status + group) << "</desc>"
+      << "<type>uav path</type>\n";
+    for (const ExportSortie& f : u.sorties) {  // one segment per sortie
+      s << "<trkseg>\n";
+      for (std::size_t k = f.begin; k < f.end; ++k) {
+        const ExportWaypoint& w = u.waypoints[k];
+        s << "<trkpt lat=\"" << deg(w.lon_lat.y()) << "\" lon=\"" << deg(w.lon_lat.x()) << "\">";
+        if (w.altitude_amsl_m) s << "<ele>" << metres(*w.altitude_amsl_m) << "</ele>";
+        if (m.start_unix_s)
+          s << "<time>" << geometry::formatIsoTime(*m.start_unix_s + w.time_s) << "</time>";
+        s << "</trkpt>\n";
+      }
+      s << "</trkseg>\n";
     }
-    s << "</trkseg>\n</trk>\n";
+    s << "</trk>\n";
   }
   s << "</gpx>\n";
   return s.str();

@@ -55,52 +55,77 @@ geometry::Ring extentRing(const geometry::GridSpec& spec) {
   return r;
 }
 
-ExportUav exportUav(const planner::UavResult& r) {
+ExportWaypoint exportWaypoint(const planner::Waypoint& p) {
+  ExportWaypoint w;
+  w.xy = p.xy;
+  w.time_s = p.time_s;
+  w.ground_m = p.ground_m;
+  w.leg_max_ground_m = p.leg_max_ground_m;
+  w.leg_min_ground_m = p.leg_min_ground_m;
+  return w;
+}
+
+/// @throws InputError naming `mission_file` for a sortie without waypoints (nothing to fly).
+ExportUav exportUav(const planner::MissionDocument& doc, const planner::UavResult& r,
+                    const ExportOptions& options, const std::string& mission_file) {
   ExportUav u;
   u.id = r.id;
   u.status = planner::uavStatusName(r.status);
+  u.group = r.group;
+  const planner::GroupSummary vehicle = planner::vehicleOf(doc.summary, r);
+  u.vehicle = options.vehicle.value_or(vehicle.vehicle.value_or(planner::VehicleType::FixedWing));
+  u.speed_mps = vehicle.speed_mps;
+  u.altitude_m = vehicle.altitude_m;
   u.failure_time_s = r.failure_time_s;
   u.turns = r.turns_after;
   u.turns_before_simplification = r.turns_before;
   u.path_length_m = r.path_length_m;
   u.airborne_start = !r.waypoints.empty() && r.waypoints.front().time_s > 0.0;
-  for (const planner::Waypoint& p : r.waypoints) {
-    ExportWaypoint w;
-    w.xy = p.xy;
-    w.time_s = p.time_s;
-    w.ground_m = p.ground_m;
-    w.leg_max_ground_m = p.leg_max_ground_m;
-    w.leg_min_ground_m = p.leg_min_ground_m;
-    u.waypoints.push_back(w);
+  for (const planner::Sortie& s : r.sorties) {
+    if (s.waypoints.empty()) {
+      throw InputError(mission_file, "UAV " + std::to_string(r.id) + ": sortie " +
+                                         std::to_string(u.sorties.size() + 1) +
+                                         " has no waypoints; nothing exported");
+    }
+    ExportSortie flight{u.waypoints.size(), u.waypoints.size() + s.waypoints.size(), s.landed};
+    for (const planner::Waypoint& p : s.waypoints) u.waypoints.push_back(exportWaypoint(p));
+    u.sorties.push_back(flight);
+  }
+  if (r.sorties.empty()) {
+    for (const planner::Waypoint& p : r.waypoints) u.waypoints.push_back(exportWaypoint(p));
+    u.sorties.push_back({0, u.waypoints.size(), false});
   }
   return u;
 }
 
-/// Every simplified leg against the obstacles grown by the margin (`no_fly`), and each UAV's
-/// smallest distance to the unbuffered obstacles.
+/// Every simplified leg of every sortie against the obstacles grown by the margin (`no_fly`),
+/// and each UAV's smallest distance to the unbuffered obstacles.
 /// @throws InputError naming `mission_file`, the UAV and the leg that crosses one.
 void checkLegs(ExportMission& m, const std::vector<geometry::Polygon>& no_fly,
                const std::string& mission_file) {
   for (ExportUav& u : m.uavs) {
     u.min_clearance_m = std::numeric_limits<double>::infinity();
-    const std::size_t n = u.waypoints.size();
-    for (std::size_t k = 0; k + 1 < std::max<std::size_t>(n, 2); ++k) {
-      const Eigen::Vector2d& a = u.waypoints[k].xy;
-      const Eigen::Vector2d& b = u.waypoints[std::min(k + 1, n - 1)].xy;
-      if (!no_fly.empty() && !geometry::segmentIsClear(no_fly, a, b)) {
-        const std::string leg =
-            n == 1
-                ? "waypoint 1 " + xyText(a)
-                : "leg " + std::to_string(k + 1) + " (waypoint " + std::to_string(k + 1) + " " +
-                      xyText(a) + " to waypoint " + std::to_string(k + 2) + " " + xyText(b) + ")";
-        throw InputError(mission_file, "UAV " + std::to_string(u.id) + ": " + leg +
-                                           " crosses an obstacle grown by the safety margin of " +
-                                           geometry::formatNumber(m.margin_m) +
-                                           " m; nothing exported");
-      }
-      if (!m.obstacles.empty()) {
-        u.min_clearance_m =
-            std::min(u.min_clearance_m, geometry::segmentClearance(m.obstacles, a, b));
+    for (std::size_t s = 0; s < u.sorties.size(); ++s) {
+      const ExportWaypoint* w = u.waypoints.data() + u.sorties[s].begin;
+      const std::size_t n = u.sorties[s].end - u.sorties[s].begin;
+      for (std::size_t k = 0; k + 1 < std::max<std::size_t>(n, 2); ++k) {
+        const Eigen::Vector2d& a = w[k].xy;
+        const Eigen::Vector2d& b = w[std::min(k + 1, n - 1)].xy;
+        if (!no_fly.empty() && !geometry::segmentIsClear(no_fly, a, b)) {
+          const std::string leg =
+              n == 1
+                  ? "waypoint 1 " + xyText(a)
+                  : "leg " + std::to_string(k + 1) + " (waypoint " + std::to_string(k + 1) + " " +
+                        xyText(a) + " to waypoint " + std::to_string(k + 2) + " " + xyText(b) + ")";
+          throw InputError(mission_file, detail::flightName(m, u, s) + ": " + leg +
+                                             " crosses an obstacle grown by the safety margin of " +
+                                             geometry::formatNumber(m.margin_m) +
+                                             " m; nothing exported");
+        }
+        if (!m.obstacles.empty()) {
+          u.min_clearance_m =
+              std::min(u.min_clearance_m, geometry::segmentClearance(m.obstacles, a, b));
+        }
       }
     }
   }
@@ -160,13 +185,18 @@ ExportMission prepareExport(const planner::MissionDocument& doc, const ExportOpt
   out.max_climb_deg = doc.summary.max_climb_deg;
   out.speed_mps = doc.summary.speed_mps;
   out.duration_s = doc.summary.duration_s;
+  // Sorties make files of their own even in a mission.json whose scenario does not say so.
+  out.return_to_base = doc.summary.return_to_base ||
+                       std::any_of(doc.uavs.begin(), doc.uavs.end(),
+                                   [](const planner::UavResult& u) { return !u.sorties.empty(); });
+  out.groups = doc.summary.groups;
   out.seed = doc.summary.seed;
   if (doc.summary.start_time) out.start_unix_s = geometry::parseIsoTime(*doc.summary.start_time);
   out.fleet_discovery_probability = doc.fleet_discovery_probability;
   out.obstacles = doc.obstacles;
   out.margin_m = options.margin_m;
-  for (const planner::UavResult& u : doc.uavs) {
-    if (!u.waypoints.empty()) out.uavs.push_back(exportUav(u));  // UAVs that fly in it
+  for (const planner::UavResult& u : doc.uavs) {  // the UAVs that fly in it
+    if (!u.waypoints.empty()) out.uavs.push_back(exportUav(doc, u, options, mission_file));
   }
   const std::vector<geometry::Polygon> no_fly =
       geometry::bufferedUnion(out.obstacles, options.margin_m);
@@ -183,8 +213,22 @@ std::string clearanceSummary(const ExportMission& mission) {
   s << "obstacle check: every leg clear of the obstacles grown by " << mission.margin_m << " m ("
     << mission.obstacles.size() << " obstacle polygons)\n";
   for (const auto& u : mission.uavs) {
-    const std::size_t n = u.waypoints.size();
-    s << "  UAV " << u.id << " (" << u.status << "): " << n << " waypoints, " << (n > 0 ? n - 1 : 0)
+    std::size_t legs = 0;
+    int landed = 0;
+    for (const ExportSortie& f : u.sorties) {
+      legs += std::max<std::size_t>(f.end - f.begin, 1) - 1;
+      landed += f.landed ? 1 : 0;
+    }
+    s << "  UAV " << u.id << " (" << u.status;
+    if (!mission.groups.empty()) {
+      s << ", group " << mission.groups[static_cast<std::size_t>(u.group)].name << ", "
+        << planner::vehicleTypeName(u.vehicle);
+    }
+    if (mission.return_to_base) {
+      s << ", " << u.sorties.size() << (u.sorties.size() == 1 ? " sortie, " : " sorties, ")
+        << landed << " landed at home";
+    }
+    s << "): " << u.waypoints.size() << " waypoints, " << legs
       << " legs, minimum clearance to the nearest obstacle ";
     if (std::isinf(u.min_clearance_m)) {
       s << "n/a (no obstacles)";
@@ -199,8 +243,9 @@ std::string clearanceSummary(const ExportMission& mission) {
     }
     if (u.steepest_leg_deg && std::abs(*u.steepest_leg_deg) > 0.05) {
       s << "; steepest leg " << std::abs(*u.steepest_leg_deg) << " deg "
-        << (*u.steepest_leg_deg > 0 ? "climbing" : "descending") << " (leg " << u.steepest_leg
-        << "; limit " << mission.max_climb_deg << " deg, fleet.max_climb_deg";
+        << (*u.steepest_leg_deg > 0 ? "climbing" : "descending") << " (leg " << u.steepest_leg;
+      if (mission.return_to_base) s << " of sortie " << u.steepest_leg_sortie;
+      s << "; limit " << mission.max_climb_deg << " deg, fleet.max_climb_deg";
       if (u.raised_for_climb > 0) s << ", " << u.raised_for_climb << " waypoints raised for it";
       s << ")";
     }

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// QGroundControl .plan (JSON), one per UAV.
+// QGroundControl .plan (JSON), one per UAV (per sortie with fleet.return_to_base).
 #include <array>
 #include <cmath>
 
@@ -48,33 +48,30 @@ json fencePolygon(const geometry::Ring& ring, bool inclusion) {
 
 }  // namespace
 
-std::string planFile(const ExportMission& m, const ExportUav& u, const ExportOptions& o) {
-  const bool fixed_wing = o.vehicle == VehicleKind::FixedWing;
-  const double lat0 = rounded(u.waypoints.front().lon_lat.y(), kDegreeDecimals);
-  const double lon0 = rounded(u.waypoints.front().lon_lat.x(), kDegreeDecimals);
+std::string planFile(const ExportMission& m, const ExportUav& u, const ExportSortie& f,
+                     const ExportOptions& o) {
+  const double lat0 = rounded(u.waypoints[f.begin].lon_lat.y(), kDegreeDecimals);
+  const double lon0 = rounded(u.waypoints[f.begin].lon_lat.x(), kDegreeDecimals);
   json items = json::array();
   int jump = 1;
-  if (!u.airborne_start) {  // a UAV re-planned in the air flies on from where it is
-    items.push_back(simpleItem(jump++, kCmdNavTakeoff,
-                               {fixed_wing ? kFixedWingTakeoffPitchDeg : 0.0, 0.0, 0.0, kNaN, lat0,
-                                lon0, rounded(autopilotAltitude(u.waypoints.front(), o), 3)},
-                               true, o));
-  }
-  for (const ExportWaypoint& w : u.waypoints) {
+  for (const AutopilotItem& it : autopilotItems(m, u, f, o)) {
+    const auto& p = it.params;
     items.push_back(
-        simpleItem(jump++, kCmdNavWaypoint,
-                   {0.0, acceptanceRadiusM(m), 0.0, kNaN, rounded(w.lon_lat.y(), kDegreeDecimals),
-                    rounded(w.lon_lat.x(), kDegreeDecimals), rounded(autopilotAltitude(w, o), 3)},
-                   true, o));
+        it.has_position
+            ? simpleItem(jump++, it.command,
+                         {p[0], p[1], p[2], p[3], rounded(it.lat, kDegreeDecimals),
+                          rounded(it.lon, kDegreeDecimals), rounded(it.altitude, 3)},
+                         true, o)
+            : simpleItem(jump++, it.command, {p[0], p[1], p[2], p[3], 0.0, 0.0, 0.0}, false, o));
   }
-  items.push_back(simpleItem(jump++, kCmdNavReturnToLaunch, {0, 0, 0, 0, 0, 0, 0}, false, o));
 
   json mission;
   mission["version"] = 2;
   mission["firmwareType"] = o.firmware == Firmware::Px4 ? kAutopilotPx4 : kAutopilotArduPilot;
-  mission["vehicleType"] = fixed_wing ? kTypeFixedWing : kTypeQuadrotor;
-  mission["cruiseSpeed"] = m.speed_mps;
-  mission["hoverSpeed"] = m.speed_mps;
+  mission["vehicleType"] =
+      u.vehicle == planner::VehicleType::FixedWing ? kTypeFixedWing : kTypeQuadrotor;
+  mission["cruiseSpeed"] = u.speed_mps;
+  mission["hoverSpeed"] = u.speed_mps;
   mission["globalPlanAltitudeMode"] = o.altitude_frame == AltitudeFrame::Amsl ? 2 : 1;
   // QGC needs a number here; 0 when the take-off altitude is unknown (no DEM, no --home-alt-m).
   mission["plannedHomePosition"] = {lat0, lon0, rounded(u.home_amsl_m.value_or(0.0), 3)};

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// QGC WPL 110 (MAVLink waypoint text), one per UAV.
+// QGC WPL 110 (MAVLink waypoint text), one per UAV (per sortie with fleet.return_to_base).
 #include <array>
+#include <cmath>
 
 #include "deroa/geometry/format.hpp"
 
@@ -23,26 +24,22 @@ std::string wplLine(int index, bool current, int frame, int command, const std::
 
 }  // namespace
 
-std::string wplFile(const ExportMission& m, const ExportUav& u, const ExportOptions& o) {
-  const double lat0 = u.waypoints.front().lon_lat.y();
-  const double lon0 = u.waypoints.front().lon_lat.x();
-  const double pitch = o.vehicle == VehicleKind::FixedWing ? kFixedWingTakeoffPitchDeg : 0.0;
-  // Plain text has no null: yaw (param 4) is 0, which autopilots ignore for fixed wings.
+std::string wplFile(const ExportMission& m, const ExportUav& u, const ExportSortie& f,
+                    const ExportOptions& o) {
+  const ExportWaypoint& home = u.waypoints[f.begin];
   std::string s = "QGC WPL 110\n";
   int i = 0;
-  const int frame = autopilotFrame(o);
   // Row 0 is home, always AMSL; 0 when the take-off altitude is unknown.
-  s += wplLine(i++, true, kFrameGlobal, kCmdNavWaypoint, {0, 0, 0, 0}, lat0, lon0,
-               u.home_amsl_m.value_or(0.0));
-  if (!u.airborne_start) {  // a UAV re-planned in the air flies on from where it is
-    s += wplLine(i++, false, frame, kCmdNavTakeoff, {pitch, 0, 0, 0}, lat0, lon0,
-                 autopilotAltitude(u.waypoints.front(), o));
+  s += wplLine(i++, true, kFrameGlobal, kCmdNavWaypoint, {0, 0, 0, 0}, home.lon_lat.y(),
+               home.lon_lat.x(), u.home_amsl_m.value_or(0.0));
+  const int frame = autopilotFrame(o);
+  for (const AutopilotItem& it : autopilotItems(m, u, f, o)) {
+    std::array<double, 4> p = it.params;
+    // Plain text has no null: an unset yaw (param 4) is 0, which autopilots ignore for fixed
+    // wings.
+    for (double& v : p) v = std::isnan(v) ? 0.0 : v;
+    s += wplLine(i++, false, frame, it.command, p, it.lat, it.lon, it.altitude);
   }
-  for (const ExportWaypoint& w : u.waypoints) {
-    s += wplLine(i++, false, frame, kCmdNavWaypoint, {0, acceptanceRadiusM(m), 0, 0}, w.lon_lat.y(),
-                 w.lon_lat.x(), autopilotAltitude(w, o));
-  }
-  s += wplLine(i++, false, frame, kCmdNavReturnToLaunch, {0, 0, 0, 0}, 0, 0, 0);
   return s;
 }
 

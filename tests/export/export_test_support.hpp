@@ -55,6 +55,51 @@ inline fs::path sampleMissionDir() {
   return cache / "mission";
 }
 
+/// A mission planned by `deroa plan` on the sample map from the mission.yaml text `yaml`, cached
+/// under `name` like sampleMissionDir (one plan per binary build).
+inline fs::path plannedMissionDir(const std::string& name, const std::string& yaml) {
+  const fs::path sample = sampleMissionDir();
+  if (sample.empty()) return {};
+  const fs::path cache = sample.parent_path().string() + "-" + name;
+  if (fs::exists(cache / "mission" / "mission.json")) return cache / "mission";
+  const fs::path work = cache.string() + ".work-" + std::to_string(::getpid());
+  std::error_code ec;
+  fs::remove_all(work, ec);
+  fs::create_directories(work);
+  writeFile(work / "mission.yaml", yaml);
+  RunResult plan = runCommand(
+      {DEROA_BINARY, "--quiet", "plan", "--map", (sample.parent_path() / "andorra.map").string(),
+       "--mission", (work / "mission.yaml").string(), "--out", (work / "mission").string()},
+      work);
+  if (plan.exit_code != 0) {
+    ADD_FAILURE() << name << ": plan failed: " << describe(plan);
+    return {};
+  }
+  fs::rename(work, cache, ec);  // fails harmlessly when another process won
+  fs::remove_all(work, ec);
+  return cache / "mission";
+}
+
+/// A mixed fleet that comes home (fleet.groups, fleet.return_to_base) on the sample map: two
+/// fixed wings from the fleet's base and three multirotors from their own, each flying
+/// several sorties in the hour.
+inline fs::path mixedFleetMissionDir() {
+  return plannedMissionDir("mixed", R"(seed: 5
+fleet:
+  base_xy: [380500, 4707000]
+  return_to_base: true
+  reserve_min: 3
+  turnaround_min: 5
+  groups:
+    - {name: fixed-wing, count: 2, vehicle: fixed-wing, speed_kmh: 80, altitude_m: 400,
+       endurance_h: 0.5, sensor: {radius_m: 300}}
+    - {name: multirotor, count: 3, vehicle: multirotor, speed_kmh: 40, altitude_m: 150,
+       endurance_h: 0.3, max_turn_deg: 90, sensor: {radius_m: 100}, base_xy: [383000, 4709000]}
+sensor: {p_d: 0.9, p_fa: 0.05}
+mission: {duration_min: 60, separation_m: 150, comm_range_m: 5000}
+)");
+}
+
 inline nlohmann::json readJsonFile(const fs::path& path) {
   return nlohmann::json::parse(readFile(path));
 }

@@ -21,14 +21,17 @@ struct ExportCommandOptions {
   std::string format;
   std::string out;
   std::string firmware = "px4";
-  std::string vehicle = "fixed-wing";
+  std::string vehicle;  // empty: each UAV's from the mission
   std::string altitude_frame = "relative";
   ExportOptions exporter;
 };
 
 int exportMission(ExportCommandOptions o) {
   o.exporter.firmware = o.firmware == "ardupilot" ? Firmware::ArduPilot : Firmware::Px4;
-  o.exporter.vehicle = o.vehicle == "multirotor" ? VehicleKind::Multirotor : VehicleKind::FixedWing;
+  if (!o.vehicle.empty()) {
+    o.exporter.vehicle = o.vehicle == "multirotor" ? planner::VehicleType::Multirotor
+                                                   : planner::VehicleType::FixedWing;
+  }
   o.exporter.altitude_frame =
       o.altitude_frame == "amsl" ? AltitudeFrame::Amsl : AltitudeFrame::RelativeToHome;
   const std::filesystem::path out = std::filesystem::path(o.out.empty() ? o.mission_dir : o.out);
@@ -53,8 +56,9 @@ void addExportCommand(CLI::App& app, Dispatch& d) {
       "devices (every leg is checked against the obstacles first)");
   cmd->add_option("mission", o->mission_dir, "Mission folder written by deroa plan")->required();
   cmd->add_option("-f,--format", o->format,
-                  "plan: one QGroundControl .plan per UAV; wpl: one QGC WPL 110 .waypoints per "
-                  "UAV; kml, geojson, gpx, csv: one file for the fleet")
+                  "plan: one QGroundControl .plan per UAV (per sortie with "
+                  "fleet.return_to_base); wpl: one QGC WPL 110 .waypoints likewise; kml, geojson, "
+                  "gpx, csv: one file for the fleet")
       ->required()
       ->check(CLI::IsMember(exportFormatNames()));
   cmd->add_option("-o,--out", o->out,
@@ -70,9 +74,10 @@ void addExportCommand(CLI::App& app, Dispatch& d) {
       ->capture_default_str()
       ->check(CLI::IsMember({"px4", "ardupilot"}));
   cmd->add_option("--vehicle", o->vehicle,
-                  "Vehicle of .plan/.waypoints files: fixed-wing (vehicleType 1, take-off pitch "
-                  "15 deg) or multirotor (vehicleType 2)")
-      ->capture_default_str()
+                  "Vehicle of every UAV's .plan/.waypoints files: fixed-wing (vehicleType 1, "
+                  "take-off pitch 15 deg, lands after DO_LAND_START) or multirotor (vehicleType "
+                  "2); default: each UAV's vehicle from the mission (its group's, or "
+                  "fleet.vehicle), fixed-wing where the mission names none")
       ->check(CLI::IsMember({"fixed-wing", "multirotor"}));
   cmd->add_option("--altitude-frame", o->altitude_frame,
                   "Altitudes of .plan/.waypoints items: relative (above each UAV's take-off "

@@ -113,7 +113,8 @@ void addPlanCommand(CLI::App& app, Dispatch& d) {
       ->required();
   cmd->add_option("-o,--out", o->out,
                   "Output folder: mission.json, metrics.json, map.json, paths.png, posterior.tif, "
-                  "mission.geojson, uav-<id>.plan")
+                  "mission.geojson, uav-<id>.plan (uav-<id>-sortie-<k>.plan with "
+                  "fleet.return_to_base)")
       ->required()
       ->check(nonEmptyPath());
   cmd->add_option("--seed", o->seed, "Override the seed of mission.yaml")

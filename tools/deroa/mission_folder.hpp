@@ -30,9 +30,9 @@ struct MissionFolder {
 };
 
 /// Writes the folder whole or not at all: mission.yaml, mission.json, map.json, metrics.json,
-/// paths.png, posterior.tif, the default exports (mission.geojson, uav-<id>.plan) and the
-/// extras; then prints the summary, terrain clearance and what was written — or, when quiet,
-/// returns the warnings (one per line) and prints nothing.
+/// paths.png, posterior.tif, the default exports (mission.geojson, uav-<id>.plan or
+/// uav-<id>-sortie-<k>.plan) and the extras; then prints the summary, terrain clearance and
+/// what was written — or, when quiet, returns the warnings (one per line) and prints nothing.
 std::string writeMissionFolder(const MissionFolder& folder, const planner::MissionResult& result,
                                const planner::PlanningMap& map,
                                const geometry::TerrainModel* terrain);

@@ -2,8 +2,11 @@
 #include "render_paths.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 
@@ -111,6 +114,87 @@ void drawFootprintVisibility(mapbuild::MapPicture& pic, const planner::PlanningM
               {20, 20, 20}, 1, cv::LINE_AA);
 }
 
+// How the paths of a mixed fleet's groups tell apart (the UAVs by colour).
+enum class LineStyle { Solid, Dashed, Dotted };
+
+LineStyle groupLineStyle(int group) {
+  return static_cast<LineStyle>(group % 3);
+}
+
+// OpenCV draws no dashes: the polyline is cut into pieces, the pattern running on over corners.
+void drawStyledLine(cv::Mat& image, const std::vector<cv::Point>& pts, const cv::Scalar& color,
+                    int thick, LineStyle style) {
+  if (style == LineStyle::Solid) {
+    cv::polylines(image, pts, false, color, thick, cv::LINE_AA);
+    return;
+  }
+  const double on = style == LineStyle::Dashed ? 9.0 : 1.0;  // [px]
+  const double period = on + (style == LineStyle::Dashed ? 6.0 : 4.0);
+  double phase = 0.0;  // how far into the current period [px]
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+    const cv::Point2d a = pts[i];
+    const cv::Point2d d = cv::Point2d(pts[i + 1]) - a;
+    const double length = std::hypot(d.x, d.y);
+    for (double t = 0.0; t < length;) {
+      const bool drawn = phase < on;
+      const double step = std::min(length - t, (drawn ? on : period) - phase);
+      if (drawn) {
+        const cv::Point2d from = a + d * (t / length), to = a + d * ((t + step) / length);
+        cv::line(image,
+                 {static_cast<int>(std::lround(from.x)), static_cast<int>(std::lround(from.y))},
+                 {static_cast<int>(std::lround(to.x)), static_cast<int>(std::lround(to.y))}, color,
+                 thick, cv::LINE_AA);
+      }
+      t += step;
+      phase += step;
+      if (phase >= period) phase = 0.0;
+    }
+  }
+}
+
+// A home base: a small house-like triangle, black on white so it reads on every colour.
+void drawHome(cv::Mat& image, cv::Point at) {
+  const std::vector<cv::Point> triangle = {at + cv::Point(0, -7), at + cv::Point(6, 4),
+                                           at + cv::Point(-6, 4)};
+  cv::fillConvexPoly(image, triangle, {255, 255, 255}, cv::LINE_AA);
+  cv::polylines(image, triangle, true, {0, 0, 0}, 2, cv::LINE_AA);
+}
+
+// Mixed fleets: each group's line style and vehicle, and the home mark, in a box at the
+// bottom left of the map.
+void drawGroupLegend(mapbuild::MapPicture& pic, const geometry::GridSpec& spec,
+                     const std::vector<planner::VehicleGroup>& groups) {
+  std::vector<std::string> lines;
+  for (const planner::VehicleGroup& g : groups) {
+    lines.push_back(g.name + " (" + planner::vehicleTypeName(g.vehicle) + ")");
+  }
+  lines.push_back("home base");
+  constexpr int kRow = 18, kSample = 34;  // [px]
+  int width = 0;
+  for (const std::string& l : lines) {
+    int baseline = 0;
+    width = std::max(width, cv::getTextSize(l, cv::FONT_HERSHEY_SIMPLEX, 0.45, 1, &baseline).width);
+  }
+  // Above the footprint line that drawFootprintVisibility writes along the bottom edge.
+  const int bottom = static_cast<int>(std::lround(pic.offset.y + spec.rows * pic.scale)) - 24;
+  const cv::Rect box(static_cast<int>(pic.offset.x) + 6,
+                     bottom - kRow * static_cast<int>(lines.size()) - 6, width + kSample + 20,
+                     kRow * static_cast<int>(lines.size()) + 6);
+  cv::rectangle(pic.image, box, {255, 255, 255}, cv::FILLED);
+  cv::rectangle(pic.image, box, {40, 40, 40}, 1);
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const int y = box.y + 6 + kRow * static_cast<int>(i) + kRow / 2;
+    const cv::Point from(box.x + 6, y), to(box.x + 6 + kSample, y);
+    if (i < groups.size()) {
+      drawStyledLine(pic.image, {from, to}, {60, 60, 60}, 2, groupLineStyle(static_cast<int>(i)));
+    } else {
+      drawHome(pic.image, (from + to) / 2);
+    }
+    cv::putText(pic.image, lines[i], to + cv::Point(8, 5), cv::FONT_HERSHEY_SIMPLEX, 0.45,
+                {20, 20, 20}, 1, cv::LINE_AA);
+  }
+}
+
 }  // namespace
 
 std::vector<unsigned char> renderPathsPng(const planner::PlanningMap& map,
@@ -123,12 +207,20 @@ std::vector<unsigned char> renderPathsPng(const planner::PlanningMap& map,
   mapbuild::drawPolygons(pic, spec, map.obstacles, {0, 0, 0});
   drawFootprintVisibility(pic, map, result, view);
   const int thick = pic.scale >= 4 ? 2 : 1;
+  const bool groups = !result.config.groups.empty();
   for (const auto& uav : result.uavs) {
     if (uav.track.empty()) continue;
     mapbuild::Polyline line;
     for (const auto& p : uav.track) line.push_back(p.xy);
     const cv::Scalar color = uavColor(uav.id);
-    mapbuild::drawLines(pic, spec, {line}, color, thick);
+    if (groups) {
+      std::vector<cv::Point> pixels;
+      for (const auto& v : line) pixels.push_back(pic.toPixel(spec, v));
+      // Dashes and dots need the width to show.
+      drawStyledLine(pic.image, pixels, color, 2, groupLineStyle(uav.group));
+    } else {
+      mapbuild::drawLines(pic, spec, {line}, color, thick);
+    }
     const cv::Point start = pic.toPixel(spec, line.front());
     const cv::Point end = pic.toPixel(spec, line.back());
     cv::circle(pic.image, start, 6, color, 2, cv::LINE_AA);
@@ -151,6 +243,14 @@ std::vector<unsigned char> renderPathsPng(const planner::PlanningMap& map,
       cv::putText(pic.image, "Faulty", at, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 255}, 1,
                   cv::LINE_AA);
     }
+  }
+  if (groups) {
+    for (const auto& uav : result.uavs) {  // the take-off cells at the start, where they return
+      if (!uav.track.empty() && uav.track.front().time_s == 0.0) {
+        drawHome(pic.image, pic.toPixel(spec, uav.track.front().xy));
+      }
+    }
+    drawGroupLegend(pic, spec, result.config.groups);
   }
   return mapbuild::encodePng(pic.image);
 }

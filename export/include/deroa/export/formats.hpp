@@ -22,9 +22,10 @@ struct ExportFile {
   std::string text;
 };
 
-/// Renders one format: one file per UAV for plan (uav-<id>.plan) and wpl
-/// (uav-<id>.waypoints), one file for the whole fleet otherwise (mission.kml, mission.geojson,
-/// mission.gpx, mission.csv). Nothing touches the disk.
+/// Renders one format: one file per UAV for plan (uav-<id>.plan) and wpl (uav-<id>.waypoints),
+/// per sortie with fleet.return_to_base (uav-<id>-sortie-<k>.plan, k from 1); one file for the
+/// whole fleet otherwise (mission.kml, mission.geojson, mission.gpx, mission.csv). Nothing
+/// touches the disk.
 /// @throws InputError for plan and wpl when an altitude in options.altitude_frame is unknown
 ///         (no DEM value and no --home-alt-m), naming the UAV and the option to give.
 std::vector<ExportFile> renderFormat(const ExportMission& mission, ExportFormat format,
@@ -35,9 +36,9 @@ std::vector<ExportFile> renderFormat(const ExportMission& mission, ExportFormat 
 /// @throws InputError naming `dir` when it cannot be created or written.
 void writeAllOrNothing(const std::filesystem::path& dir, const std::vector<ExportFile>& files);
 
-/// What `deroa plan` writes by default besides its own outputs: mission.geojson and one .plan
-/// per UAV, or what of them can be made plus a one-line reason (no CRS, a leg crossing an
-/// obstacle, .plan altitudes unknown).
+/// What `deroa plan` writes by default besides its own outputs: mission.geojson and the .plan
+/// files (one per UAV, or per sortie), or what of them can be made plus a one-line reason (no
+/// CRS, a leg crossing an obstacle, .plan altitudes unknown).
 struct DefaultExports {
   std::vector<ExportFile> files;
   std::string problem;  ///< empty when `files` holds every default export
