@@ -65,9 +65,8 @@ ExportWaypoint exportWaypoint(const planner::Waypoint& p) {
   return w;
 }
 
-/// @throws InputError naming `mission_file` for a sortie without waypoints (nothing to fly).
 ExportUav exportUav(const planner::MissionDocument& doc, const planner::UavResult& r,
-                    const ExportOptions& options, const std::string& mission_file) {
+                    const ExportOptions& options) {
   ExportUav u;
   u.id = r.id;
   u.status = planner::uavStatusName(r.status);
@@ -81,12 +80,7 @@ ExportUav exportUav(const planner::MissionDocument& doc, const planner::UavResul
   u.turns_before_simplification = r.turns_before;
   u.path_length_m = r.path_length_m;
   u.airborne_start = !r.waypoints.empty() && r.waypoints.front().time_s > 0.0;
-  for (const planner::Sortie& s : r.sorties) {
-    if (s.waypoints.empty()) {
-      throw InputError(mission_file, "UAV " + std::to_string(r.id) + ": sortie " +
-                                         std::to_string(u.sorties.size() + 1) +
-                                         " has no waypoints; nothing exported");
-    }
+  for (const planner::Sortie& s : r.sorties) {  // never empty (readMissionDocument checks)
     ExportSortie flight{u.waypoints.size(), u.waypoints.size() + s.waypoints.size(), s.landed};
     for (const planner::Waypoint& p : s.waypoints) u.waypoints.push_back(exportWaypoint(p));
     u.sorties.push_back(flight);
@@ -183,7 +177,6 @@ ExportMission prepareExport(const planner::MissionDocument& doc, const ExportOpt
   out.altitude_frame = options.altitude_frame;
   out.home_from_option = options.home_altitude_amsl_m.has_value();
   out.max_climb_deg = doc.summary.max_climb_deg;
-  out.speed_mps = doc.summary.speed_mps;
   out.duration_s = doc.summary.duration_s;
   // Sorties make files of their own even in a mission.json whose scenario does not say so.
   out.return_to_base = doc.summary.return_to_base ||
@@ -196,7 +189,7 @@ ExportMission prepareExport(const planner::MissionDocument& doc, const ExportOpt
   out.obstacles = doc.obstacles;
   out.margin_m = options.margin_m;
   for (const planner::UavResult& u : doc.uavs) {  // the UAVs that fly in it
-    if (!u.waypoints.empty()) out.uavs.push_back(exportUav(doc, u, options, mission_file));
+    if (!u.waypoints.empty()) out.uavs.push_back(exportUav(doc, u, options));
   }
   const std::vector<geometry::Polygon> no_fly =
       geometry::bufferedUnion(out.obstacles, options.margin_m);

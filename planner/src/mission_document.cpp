@@ -423,6 +423,11 @@ UavResult withSorties(const Reader& in, const json& ju, const std::string& where
     }
     const std::vector<TrackPoint> part(u.track.begin() + s.first, u.track.begin() + s.last + 1);
     s.waypoints = readWaypoints(in, in.array(sorties[k], "waypoints", sk), sk, name, spec, part);
+    if (s.waypoints.empty()) {
+      throw InputError(in.file, "key '" + sk +
+                                    "waypoints' is empty: a sortie flies from its "
+                                    "take-off to its landing");
+    }
     for (Waypoint& w : s.waypoints) w.track_index += s.first;
     u.waypoints.insert(u.waypoints.end(), s.waypoints.begin(), s.waypoints.end());
     u.sorties.push_back(std::move(s));

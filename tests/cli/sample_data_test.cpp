@@ -28,30 +28,6 @@ const fs::path kAndorra = fs::path(DEROA_SAMPLES) / "andorra";
 constexpr double kXMin = 371000, kYMin = 4698000, kXMax = 389000, kYMax = 4716000;
 constexpr double kTrackMarginM = 200 - 0.05;
 
-struct Dataset {
-  GDALDatasetH h = nullptr;
-  explicit Dataset(const fs::path& path) {
-    registerGdal();
-    h = GDALOpenEx(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, nullptr, nullptr);
-  }
-  ~Dataset() {
-    if (h) GDALClose(h);
-  }
-  Dataset(const Dataset&) = delete;
-  Dataset& operator=(const Dataset&) = delete;
-};
-
-struct Feature {
-  OGRFeatureH h;
-  explicit Feature(OGRFeatureH f) : h(f) {}
-  ~Feature() {
-    if (h) OGR_F_Destroy(h);
-  }
-  Feature(const Feature&) = delete;
-  Feature& operator=(const Feature&) = delete;
-  int index(const char* name) const { return OGR_F_GetFieldIndex(h, name); }
-};
-
 /// WGS 84 (lon, lat) → EPSG:32631 (x, y) by OSR, in place.
 class ToUtm31n {
  public:

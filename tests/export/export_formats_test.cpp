@@ -20,33 +20,6 @@ namespace {
 using nlohmann::json;
 constexpr double kDegTol = 1e-7;
 
-struct Dataset {
-  GDALDatasetH h = nullptr;
-  explicit Dataset(const fs::path& path) {
-    registerGdal();
-    h = GDALOpenEx(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, nullptr, nullptr);
-  }
-  ~Dataset() {
-    if (h) GDALClose(h);
-  }
-  Dataset(const Dataset&) = delete;
-  Dataset& operator=(const Dataset&) = delete;
-};
-
-struct Feature {
-  OGRFeatureH h;
-  explicit Feature(OGRFeatureH f) : h(f) {}
-  ~Feature() {
-    if (h) OGR_F_Destroy(h);
-  }
-  Feature(const Feature&) = delete;
-  Feature& operator=(const Feature&) = delete;
-  std::string field(const char* name) const {
-    const int i = OGR_F_GetFieldIndex(h, name);
-    return i < 0 ? std::string("<no field ") + name + ">" : OGR_F_GetFieldAsString(h, i);
-  }
-};
-
 class ExportFormats : public ::testing::Test {
  protected:
   void SetUp() override {

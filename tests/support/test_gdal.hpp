@@ -13,6 +13,7 @@
 #include <cpl_conv.h>
 #include <cpl_error.h>
 #include <gdal.h>
+#include <ogr_api.h>
 #include <ogr_srs_api.h>
 
 namespace deroa::test {
@@ -24,6 +25,36 @@ inline void registerGdal() {
   }();
   (void)once;
 }
+
+/// A vector dataset opened read-only (h is null when it cannot be opened), closed on scope exit.
+struct Dataset {
+  GDALDatasetH h = nullptr;
+  explicit Dataset(const std::filesystem::path& path) {
+    registerGdal();
+    h = GDALOpenEx(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, nullptr, nullptr);
+  }
+  ~Dataset() {
+    if (h) GDALClose(h);
+  }
+  Dataset(const Dataset&) = delete;
+  Dataset& operator=(const Dataset&) = delete;
+};
+
+/// An OGR feature, destroyed on scope exit; fields read by name.
+struct Feature {
+  OGRFeatureH h;
+  explicit Feature(OGRFeatureH f) : h(f) {}
+  ~Feature() {
+    if (h) OGR_F_Destroy(h);
+  }
+  Feature(const Feature&) = delete;
+  Feature& operator=(const Feature&) = delete;
+  int index(const char* name) const { return OGR_F_GetFieldIndex(h, name); }
+  std::string field(const char* name) const {
+    const int i = index(name);
+    return i < 0 ? std::string("<no field ") + name + ">" : OGR_F_GetFieldAsString(h, i);
+  }
+};
 
 /// WKT of an EPSG code (e.g. 32631), via OSR.
 inline std::string epsgWkt(int code) {

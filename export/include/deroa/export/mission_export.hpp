@@ -107,7 +107,6 @@ struct ExportMission {
   AltitudeFrame altitude_frame = AltitudeFrame::RelativeToHome;  ///< of the autopilot files
   bool home_from_option = false;  ///< take-off altitude given by the user, not the DEM
   double max_climb_deg = 12.0;    /// steepest climb or descent of a leg [deg], 90 = no limit
-  double speed_mps = 0.0;         ///< cruise speed [m/s] (of a fleet without groups)
   double duration_s = 0.0;
   /// fleet.return_to_base: every UAV flies sorties, one autopilot file each.
   bool return_to_base = false;
