@@ -441,7 +441,8 @@ UpdateSummary applyUpdate(SearchState& state, const UpdateContext& ctx,
     ++sum.frames;
     const std::vector<int>& outcome = reported_cells[k];
     const planner::FrameCount count = planner::forEachObservedCell(
-        world, *ctx.footprint, ctx.visibility, flown_looks[k].pose, [&](geometry::Cell, int i) {
+        world, *ctx.footprints.at(static_cast<std::size_t>(flown_looks[k].uav - 1)), ctx.visibility,
+        flown_looks[k].pose, [&](geometry::Cell, int i) {
           ++looks[i];
           ++sum.looks;
           if (std::find(outcome.begin(), outcome.end(), i) != outcome.end()) return;

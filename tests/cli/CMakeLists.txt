@@ -5,6 +5,7 @@ deroa_add_test_suite(deroa_cli_tests
   loop_test.cpp
   interrupt_test.cpp
   known_target_test.cpp
+  mixed_fleet_test.cpp
   moving_target_test.cpp
   sample_data_test.cpp
 )

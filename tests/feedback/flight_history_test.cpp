@@ -41,7 +41,7 @@ struct Fixture {
     UpdateContext ctx;
     ctx.map = &geometry_world;
     ctx.no_fly = &map.obstacles;
-    ctx.footprint = &tables;
+    ctx.footprints.assign(static_cast<std::size_t>(config.uav_count), &tables);
     ctx.detection = config.detection;
     ctx.duration_s = setup.duration_s;
     return ctx;

@@ -156,7 +156,7 @@ int fly(const FlyOptions& o) {
         looked_until ? std::optional<geometry::Cell>(state->pose.cell) : std::nullopt);
     for (const feedback::FlownFrame& f : frames) {
       if (looked_until && f.pose.time_s <= *looked_until + 1e-3) continue;
-      planner::forEachObservedCell(sensor.world(), sensor.tables(), sensor.visibility(), f.pose,
+      planner::forEachObservedCell(sensor.world(), sensor.tables(u.id), sensor.visibility(), f.pose,
                                    [&](geometry::Cell c, int i) {
                                      if (!truth.report(c, i, u.id, f.pose.time_s)) return;
                                      feedback::Report r;

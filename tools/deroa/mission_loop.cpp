@@ -85,22 +85,33 @@ double missionTime(const std::string& text, const feedback::MissionClock& clock,
 SensorContext::SensorContext(const LoadedMission& m)
     : mission_(m),
       world_(m.map.prior, m.map.obstacle, m.config.detection),
-      tables_(planner::footprintShape(m.config, m.map), m.map.prior.spec().cell_size),
       motion_(planner::targetMotion(m.config, m.map, m.yaml_source)),
       duration_s_(planner::missionDurationS(m.config, m.map.prior.spec())) {
+  double reach_m = 0.0;
+  for (int g = 0; g < planner::groupCount(m.config); ++g) {
+    tables_.emplace_back(planner::footprintShape(planner::groupConfig(m.config, g), m.map),
+                         m.map.prior.spec().cell_size);
+    reach_m = std::max(reach_m, tables_.back().maxReach());
+  }
+  for (int i = 0; i < m.config.uav_count; ++i) {
+    group_of_uav_.push_back(planner::groupOfUav(m.config, i));
+  }
   if (m.config.occlusion && m.map.line_of_sight) {
-    const int reach =
-        static_cast<int>(std::ceil(tables_.maxReach() / m.map.prior.spec().cell_size)) + 1;
+    const int reach = static_cast<int>(std::ceil(reach_m / m.map.prior.spec().cell_size)) + 1;
     visibility_ =
         std::make_unique<planner::VisibilityCache>(m.map.line_of_sight, m.map.prior.spec(), reach);
   }
+}
+
+const planner::FootprintTables& SensorContext::tables(int uav_id) const {
+  return tables_[static_cast<std::size_t>(group_of_uav_.at(static_cast<std::size_t>(uav_id - 1)))];
 }
 
 feedback::UpdateContext SensorContext::context() const {
   feedback::UpdateContext c;
   c.map = &world_;
   c.no_fly = &mission_.map.obstacles;
-  c.footprint = &tables_;
+  for (const int g : group_of_uav_) c.footprints.push_back(&tables_[static_cast<std::size_t>(g)]);
   c.visibility = visibility_.get();
   c.detection = mission_.config.detection;
   c.duration_s = duration_s_;

@@ -45,13 +45,15 @@ class SensorContext {
   explicit SensorContext(const LoadedMission& mission);
   feedback::UpdateContext context() const;
   const planner::WorldModel& world() const { return world_; }
-  const planner::FootprintTables& tables() const { return tables_; }
+  /// The footprint tables of UAV `uav_id`'s vehicle.
+  const planner::FootprintTables& tables(int uav_id) const;
   const planner::VisibilityCache* visibility() const { return visibility_.get(); }
 
  private:
   const LoadedMission& mission_;
   planner::WorldModel world_;
-  planner::FootprintTables tables_;
+  std::vector<planner::FootprintTables> tables_;  ///< per group
+  std::vector<int> group_of_uav_;                 ///< index id − 1
   std::unique_ptr<planner::VisibilityCache> visibility_;
   std::shared_ptr<const planner::TargetMotion> motion_;
   double duration_s_ = 0.0;

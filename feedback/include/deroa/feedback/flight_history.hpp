@@ -74,7 +74,8 @@ struct UpdateSummary {
 struct UpdateContext {
   const planner::WorldModel* map = nullptr;  ///< obstacles and grid (its probabilities unused)
   const std::vector<geometry::Polygon>* no_fly = nullptr;  ///< the bundle's obstacle polygons
-  const planner::FootprintTables* footprint = nullptr;
+  /// Per UAV (index id − 1): its vehicle's footprint tables (its group's in a mixed fleet).
+  std::vector<const planner::FootprintTables*> footprints;
   const planner::VisibilityCache* visibility = nullptr;  ///< terrain occlusion; null = none
   planner::DetectionModel detection;                     ///< the fleet's sensor
   double duration_s = 0.0;                               ///< mission time T [s]
