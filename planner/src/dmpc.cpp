@@ -234,6 +234,15 @@ struct DmpcCoordinator::Impl {
   /// flying (out and back at least one step), or stays down.
   void flyHome(Uav& u) {
     const Vehicle& v = vehicle(u);
+    const std::size_t n = u.track.size();
+    const bool just_took_off = n == 1 || u.track[n - 2].sortie != u.sortie;
+    if (just_took_off && u.pose.cell == u.home->home()) {
+      // Boxed in at home before its first step (by neighbours): it stays down, as a UAV
+      // without a feasible step does (taking off again at once would never end).
+      u.flying = false;
+      u.stopped_early = true;
+      return;
+    }
     while (const std::optional<int> h = u.home->headingHome(u.pose.cell)) {
       Pose next;
       next.heading = *h;
@@ -246,6 +255,10 @@ struct DmpcCoordinator::Impl {
         return;
       }
       appendPose(u, next, next.time_s <= setup.duration_s);
+    }
+    if (u.pose.cell != u.home->home()) {
+      u.flying = false;  // no way home from here (a re-plan from a cell cut off): it stays put
+      return;
     }
     const double takeoff_s = u.pose.time_s + v.config.turnaround_s;
     const double sortie_min_s = 2.0 * std::sqrt(2.0) * straightStepS(v.config, spec);

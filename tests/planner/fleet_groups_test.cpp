@@ -92,7 +92,7 @@ MissionConfig randomReturningFleet(std::uint64_t seed, const geometry::GridSpec&
   Rng rng(seed * 7919);
   MissionConfig c = smallConfig(1, seed);
   c.return_to_base = true;
-  c.turnaround_s = 60.0 * (2 + uniformIndex(rng, 8));
+  c.turnaround_s = 60.0 * uniformIndex(rng, 8);  // 0 too: no immediate take-off loops
   c.duration_s = 60.0 * (60 + uniformIndex(rng, 60));
   c.planner.kind = uniformIndex(rng, 2) == 0 ? "deroa" : "greedy";
   const int groups = 1 + uniformIndex(rng, 3);
