@@ -76,10 +76,7 @@ class ExportSorties : public ::testing::Test {
   /// Runs `deroa export` into a fresh folder and returns that folder.
   fs::path exportTo(const std::string& format, std::vector<std::string> extra = {}) {
     const fs::path out = scratch / (format + std::to_string(exports++));
-    std::vector<std::string> args{"export", mission_dir.string(), "--format", format,
-                                  "--out",  out.string()};
-    args.insert(args.end(), extra.begin(), extra.end());
-    last = deroa(scratch, args);
+    last = runExport(scratch, mission_dir, format, out, extra);
     EXPECT_EQ(last.exit_code, 0) << describe(last);
     return out;
   }

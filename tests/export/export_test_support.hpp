@@ -100,6 +100,16 @@ mission: {duration_min: 60, separation_m: 150, comm_range_m: 5000}
 )");
 }
 
+/// `deroa export MISSION --format FORMAT --out OUT EXTRA…` run in `scratch`.
+inline RunResult runExport(const TempDir& scratch, const fs::path& mission,
+                           const std::string& format, const fs::path& out,
+                           const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> args{"export", mission.string(), "--format",
+                                format,   "--out",          out.string()};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return deroa(scratch, args);
+}
+
 inline nlohmann::json readJsonFile(const fs::path& path) {
   return nlohmann::json::parse(readFile(path));
 }
