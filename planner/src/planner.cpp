@@ -338,6 +338,12 @@ std::string summaryText(const MissionResult& r) {
     out.insert(second_line_end + 1, line);
   }
   if (!r.config.groups.empty()) {
+    // The footprint line names the first group's only: point to the groups instead.
+    const std::size_t from = out.find("  footprint: semi-major");
+    const std::size_t to = out.find("; P_d", from);
+    if (from != std::string::npos && to != std::string::npos) {
+      out.replace(from, to - from, "  footprint: per group (below)");
+    }
     std::string lines;
     for (int g = 0; g < groupCount(r.config); ++g) {
       const MissionConfig v = groupConfig(r.config, g);
