@@ -633,7 +633,6 @@ MissionConfig groupConfig(const MissionConfig& config, int group) {
   if (config.groups.empty()) return config;
   MissionConfig c = config;
   const VehicleGroup& g = config.groups[static_cast<std::size_t>(group)];
-  c.group = group;
   c.vehicle = g.vehicle;
   c.speed_mps = g.speed_mps;
   c.altitude_m = g.altitude_m;

@@ -150,7 +150,6 @@ struct MissionConfig {
   /// fleet.groups: a mixed fleet, UAVs numbered group by group; empty = one group, the fleet
   /// above. groupConfig gives a group's vehicles as a config of their own.
   std::vector<VehicleGroup> groups;
-  int group = 0;  ///< in a groupConfig: which group (0-based); 0 for a fleet without groups
   // --- sensor ---
   std::optional<double> sensor_radius_m;  ///< given directly: circular footprint R [m]
   double half_angle_deg = 45.0;           ///< θ; R = h·tan θ = 5 km with the defaults
@@ -248,8 +247,8 @@ inline int groupCount(const MissionConfig& config) {
 int groupOfUav(const MissionConfig& config, int index);
 
 /// The config of group `group`'s vehicles: the fleet and sensor fields replaced by the group's
-/// (speed, altitude, turns, endurance, reserve, turnaround, sensor, bases, vehicle), `group`
-/// set, the groups list kept; uav_count stays the whole fleet's. Without groups, the config.
+/// (speed, altitude, turns, endurance, reserve, turnaround, sensor, bases, vehicle), the groups
+/// list kept; uav_count stays the whole fleet's. Without groups, the config.
 MissionConfig groupConfig(const MissionConfig& config, int group);
 
 /// Straight-step time cell_size / speed [s].
