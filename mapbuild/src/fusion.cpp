@@ -9,29 +9,6 @@
 
 namespace deroa::mapbuild {
 
-namespace {
-
-std::pair<const geometry::Raster<float>*, double> weighted(const Factors& f, const FusionWeights& w,
-                                                           int i) {
-  switch (i) {
-    case 0:
-      return {&f.road_buffer, w.road};
-    case 1:
-      return {&f.flatness, w.flatness};
-    case 2:
-      return {&f.shelter, w.shelter};
-    case 3:
-      return {&f.vegetation, w.vegetation};
-    case 4:
-      return {&f.history, w.history};
-    default:
-      return {&f.last_known, w.last_known};
-  }
-}
-constexpr int kFactorCount = 6;
-
-}  // namespace
-
 void validateWeights(const FusionWeights& w, const std::string& source, Combine combine) {
   const std::pair<const char*, double> all[] = {
       {"road", w.road},       {"flatness", w.flatness},
@@ -76,8 +53,13 @@ geometry::Raster<float> fuse(const Factors& f, const FusionWeights& w,
   cv::Mat where(p.size(), CV_64F, cv::Scalar(0.0));
   cv::Mat term;
   double where_weight = 0.0;
-  for (int i = 0; i < kFactorCount - 1; ++i) {
-    const auto [factor, weight] = weighted(f, w, i);
+  const std::pair<const geometry::Raster<float>*, double> where_factors[] = {
+      {&f.road_buffer, w.road},
+      {&f.flatness, w.flatness},
+      {&f.shelter, w.shelter},
+      {&f.vegetation, w.vegetation},
+      {&f.history, w.history}};
+  for (const auto& [factor, weight] : where_factors) {
     if (!(weight > 0.0)) continue;
     factor->mat().convertTo(term, CV_64F);
     cv::scaleAdd(term, weight, where, where);

@@ -630,16 +630,15 @@ class MapBuild {
     if (lk.lat_lon) {
       xy = geometry::fromLonLat({{(*lk.lat_lon)[1], (*lk.lat_lon)[0]}}, spec_.crs_wkt, source)[0];
     }
-    if (!(xy.x() >= spec_.minX() && xy.x() <= spec_.maxX() && xy.y() >= spec_.minY() &&
-          xy.y() <= spec_.maxY())) {
+    if (!geometry::cellAt(spec_, xy)) {
+      using geometry::formatCoordinate;
       throw InputError(source, std::string("key 'last_known.") + (lk.xy ? "xy" : "lat_lon") +
-                                   "' lies outside the region: x " +
-                                   geometry::formatNumber(xy.x()) + ", y " +
-                                   geometry::formatNumber(xy.y()) + " m, the grid spans x " +
-                                   geometry::formatNumber(spec_.minX()) + "–" +
-                                   geometry::formatNumber(spec_.maxX()) + ", y " +
-                                   geometry::formatNumber(spec_.minY()) + "–" +
-                                   geometry::formatNumber(spec_.maxY()));
+                                   "' lies outside the region: x " + formatCoordinate(xy.x()) +
+                                   ", y " + formatCoordinate(xy.y()) + " m, the grid spans x " +
+                                   formatCoordinate(spec_.minX()) + "–" +
+                                   formatCoordinate(spec_.maxX()) + ", y " +
+                                   formatCoordinate(spec_.minY()) + "–" +
+                                   formatCoordinate(spec_.maxY()));
     }
     RingQuantiles quantiles;
     json origin;

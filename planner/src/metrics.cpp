@@ -53,17 +53,19 @@ double reachBound(const MissionResult& result, const geometry::Raster<std::uint8
   return cells;
 }
 
-/// The swath bound of one UAV's first `points` track points: the first frame of each sortie
-/// sees at most maxFootprint cells and every further sensing step adds at most maxLeadingEdge
-/// new ones (frames on the way home after the mission end see nothing).
-std::int64_t swathCells(const FootprintTables& tables, const std::vector<TrackPoint>& track,
-                        std::size_t points) {
+/// The swath bound of one UAV's track point k, and of its whole track: the first frame of each
+/// sortie sees at most maxFootprint cells and every further sensing step adds at most
+/// maxLeadingEdge new ones (frames on the way home after the mission end see nothing).
+std::int64_t swathCellsAt(const FootprintTables& tables, const std::vector<TrackPoint>& track,
+                          std::size_t k) {
+  if (!track[k].sensing) return 0;
+  const bool takeoff = k == 0 || track[k].sortie != track[k - 1].sortie;
+  return takeoff ? tables.maxFootprint() : tables.maxLeadingEdge();
+}
+
+std::int64_t swathCells(const FootprintTables& tables, const std::vector<TrackPoint>& track) {
   std::int64_t cells = 0;
-  for (std::size_t k = 0; k < points && k < track.size(); ++k) {
-    if (!track[k].sensing) continue;
-    const bool takeoff = k == 0 || track[k].sortie != track[k - 1].sortie;
-    cells += takeoff ? tables.maxFootprint() : tables.maxLeadingEdge();
-  }
+  for (std::size_t k = 0; k < track.size(); ++k) cells += swathCellsAt(tables, track, k);
   return cells;
 }
 
@@ -82,14 +84,15 @@ std::vector<PosSample> posOverTime(const MissionResult& result, const std::vecto
   std::vector<std::size_t> flown(result.uavs.size(), 0);  // track points up to the minute
   std::vector<PosSample> out;
   double gained = 0.0;
+  std::int64_t cells = 0;  // swath cells of the points flown so far, all UAVs
   for (std::size_t k = 0; k < result.pos_gain_per_minute.size(); ++k) {
     gained += result.pos_gain_per_minute[k];
     const double t = 60.0 * static_cast<double>(k + 1);
-    std::int64_t cells = 0;
     for (std::size_t u = 0; u < result.uavs.size(); ++u) {
       const auto& track = result.uavs[u].track;
-      while (flown[u] < track.size() && track[flown[u]].time_s <= t) ++flown[u];
-      cells += swathCells(tables.of(result.uavs[u]), track, flown[u]);
+      for (; flown[u] < track.size() && track[flown[u]].time_s <= t; ++flown[u]) {
+        cells += swathCellsAt(tables.of(result.uavs[u]), track, flown[u]);
+      }
     }
     PosSample s;
     s.minute = std::min(t, result.duration_s) / 60.0;
@@ -389,7 +392,7 @@ void computeMetrics(MissionResult& result, const PlanningMap& map, const FleetFo
                                       : result.footprints[static_cast<std::size_t>(u.group)];
     const double a = shape.semi_major_m;
     const double b = shape.semi_minor_m;
-    const std::int64_t cells = swathCells(tables.of(u), u.track, u.track.size());
+    const std::int64_t cells = swathCells(tables.of(u), u.track);
     cells_bound += cells;
     if (u.status == UavStatus::Working) {
       cells_bound_working += cells;

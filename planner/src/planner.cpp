@@ -288,11 +288,17 @@ std::string summaryText(const MissionResult& r) {
       "turns (" +
       (turns.maxTurn() == 1 ? std::string("+-45") : "up to " + std::to_string(turns.maxTurnDeg())) +
       " deg) before / after path simplification:";
+  // A mixed fleet's footprints are on its group lines, below.
+  const std::string footprint_text =
+      r.config.groups.empty()
+          ? "semi-major " + geometry::formatFixed(r.footprint.semi_major_m, 0) + " m, semi-minor " +
+                geometry::formatFixed(r.footprint.semi_minor_m, 0) + " m"
+          : std::string("per group (below)");
   char buf[4096];
   std::snprintf(
       buf, sizeof(buf),
       "%s mission: %d UAVs (%d faulty), T = %.1f min, grid %d x %d cells of %.0f m, seed %llu\n"
-      "  footprint: semi-major %.0f m, semi-minor %.0f m; P_d %.3g, P_fa %.3g; d_1 %.0f m, "
+      "  footprint: %s; P_d %.3g, P_fa %.3g; d_1 %.0f m, "
       "d_2 %.0f m\n"
       "  grid coverage rate C = N_c/N_t (Eq. 8), fleet:        %6.2f %%  (%d of %d enterable "
       "cells; swath bound %6.2f %%, reach bound %6.2f %%)\n"
@@ -309,11 +315,10 @@ std::string summaryText(const MissionResult& r) {
       "  time split: DE %.1f ms, reward %.1f ms, map update %.1f ms; whole mission %.1f ms\n",
       plannerEntry(r.config.planner.kind).title.c_str(), m.uav_count, m.faulty_count,
       r.duration_s / 60.0, r.spec.rows, r.spec.cols, r.spec.cell_size,
-      static_cast<unsigned long long>(r.config.seed), r.footprint.semi_major_m,
-      r.footprint.semi_minor_m, r.config.detection.p_d, r.config.detection.p_fa,
-      r.config.separation_m, r.config.comm_range_m, 100.0 * m.coverage, m.covered_cells,
-      m.enterable_cells, 100.0 * m.coverage_bound, 100.0 * m.reach_bound,
-      100.0 * m.coverage_working, 100.0 * m.coverage_bound_working,
+      static_cast<unsigned long long>(r.config.seed), footprint_text.c_str(),
+      r.config.detection.p_d, r.config.detection.p_fa, r.config.separation_m, r.config.comm_range_m,
+      100.0 * m.coverage, m.covered_cells, m.enterable_cells, 100.0 * m.coverage_bound,
+      100.0 * m.reach_bound, 100.0 * m.coverage_working, 100.0 * m.coverage_bound_working,
       r.config.high_probability_threshold, 100.0 * m.high_prob_coverage, m.high_prob_cells,
       100.0 * m.high_prob_coverage_working, m.discovery_probability, m.discovery_bound,
       m.discovery_probability_working, outcomeLines(r).c_str(), turns_label.c_str(), m.turns_before,
@@ -338,12 +343,6 @@ std::string summaryText(const MissionResult& r) {
     out.insert(second_line_end + 1, line);
   }
   if (!r.config.groups.empty()) {
-    // The footprint line names the first group's only: point to the groups instead.
-    const std::size_t from = out.find("  footprint: semi-major");
-    const std::size_t to = out.find("; P_d", from);
-    if (from != std::string::npos && to != std::string::npos) {
-      out.replace(from, to - from, "  footprint: per group (below)");
-    }
     std::string lines;
     for (int g = 0; g < groupCount(r.config); ++g) {
       const MissionConfig v = groupConfig(r.config, g);
