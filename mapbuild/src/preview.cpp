@@ -7,16 +7,25 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "deroa/geometry/crs_transform.hpp"
 #include "deroa/geometry/error.hpp"
+#include "deroa/geometry/format.hpp"
+#include "deroa/mapbuild/layer_reader.hpp"
 
 namespace deroa::mapbuild {
 
 namespace {
 
-constexpr int kTargetLongSide = 900;  // [px]
-constexpr int kMargin = 10;
-constexpr int kTitleHeight = 34;
-constexpr int kBarWidth = 90;
+constexpr int kTargetLongSide = 900;     // [px]
+constexpr int kTitleHeight = 34;         // the title line
+constexpr int kLeft = 86;                // map-CRS y labels
+constexpr int kTop = kTitleHeight + 22;  // longitude labels
+constexpr int kRightBand = 78;           // latitude labels
+constexpr int kBarWidth = 90;            // the colour bar and its labels
+constexpr int kBelow = 24;               // map-CRS x labels
+constexpr int kFooter = 58;              // scale bar, north arrow, CRS note
+constexpr double kFont = 0.42;
+const cv::Scalar kInk(30, 30, 30);
 
 // YlOrRd-like ramp: light yellow (p = 0) to dark red (p = 1), BGR.
 cv::Vec3b rampColor(double p) {
@@ -40,6 +49,212 @@ cv::Vec3b rampColor(double p) {
   return {38, 0, 128};
 }
 
+cv::Size textSize(const std::string& text, double font = kFont) {
+  int baseline = 0;
+  return cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, font, 1, &baseline);
+}
+
+void putText(cv::Mat& image, const std::string& text, cv::Point at, double font = kFont,
+             const cv::Scalar& bgr = kInk) {
+  cv::putText(image, text, at, cv::FONT_HERSHEY_SIMPLEX, font, bgr, 1, cv::LINE_AA);
+}
+
+// Hershey fonts have no degree sign: the number, a small ring raised, the hemisphere letter.
+void putDegrees(cv::Mat& image, const std::string& number, char hemisphere, cv::Point at) {
+  putText(image, number, at);
+  const int x = at.x + textSize(number).width + 3;
+  cv::circle(image, {x, at.y - 8}, 2, kInk, 1, cv::LINE_AA);
+  putText(image, std::string(1, hemisphere), {x + 4, at.y});
+}
+int degreesWidth(const std::string& number) {
+  return textSize(number).width + 7 + textSize("N").width;
+}
+
+// A round step (1, 2 or 5 × 10^k) giving about `count` intervals over `range`.
+double niceStep(double range, double count) {
+  const double raw = range / count;
+  const double decade = std::pow(10.0, std::floor(std::log10(raw)));
+  for (const double f : {1.0, 2.0, 5.0}) {
+    if (f * decade >= raw) return f * decade;
+  }
+  return 10.0 * decade;
+}
+
+// The largest round length (1, 2 or 5 × 10^k) not above `v`.
+double roundDown(double v) {
+  const double decade = std::pow(10.0, std::floor(std::log10(v)));
+  for (const double f : {5.0, 2.0}) {
+    if (f * decade <= v) return f * decade;
+  }
+  return decade;
+}
+
+// Digits after the point that a multiple of `step` needs.
+int decimalsOf(double step) {
+  return std::max(0, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
+}
+
+std::string fixed(double v, int decimals) {
+  return cv::format("%.*f", decimals, v);
+}
+
+// Multiples of `step` in [lo, hi].
+std::vector<double> multiplesIn(double lo, double hi, double step) {
+  std::vector<double> out;
+  for (double k = std::ceil(lo / step - 1e-9); k * step <= hi + 1e-9 * step; k += 1.0) {
+    out.push_back(k * step);
+  }
+  return out;
+}
+
+// Ticks of the map CRS: x along the bottom edge, y along the left one, about every 120 px.
+void drawGridTicks(MapPicture& pic, const geometry::GridSpec& spec, const cv::Rect& area) {
+  const double m_per_px = spec.cell_size / pic.scale;
+  const double step = niceStep(std::max(area.width, area.height) * m_per_px,
+                               std::max(area.width, area.height) / 120.0);
+  const int decimals = decimalsOf(step);
+  for (const double x : multiplesIn(spec.minX(), spec.maxX(), step)) {
+    const int px = area.x + static_cast<int>(std::lround((x - spec.minX()) / m_per_px));
+    cv::line(pic.image, {px, area.br().y}, {px, area.br().y + 5}, kInk, 1);
+    const std::string label = fixed(x, decimals);
+    putText(pic.image, label, {px - textSize(label).width / 2, area.br().y + 18});
+    pic.ticks.push_back({MapPicture::Tick::Axis::X, x, px});
+  }
+  for (const double y : multiplesIn(spec.minY(), spec.maxY(), step)) {
+    const int py = area.y + static_cast<int>(std::lround((spec.maxY() - y) / m_per_px));
+    cv::line(pic.image, {area.x - 5, py}, {area.x, py}, kInk, 1);
+    const std::string label = fixed(y, decimals);
+    putText(pic.image, label, {area.x - 8 - textSize(label).width, py + 4});
+    pic.ticks.push_back({MapPicture::Tick::Axis::Y, y, py});
+  }
+}
+
+// Where along an edge a coordinate that varies monotonically along it takes each multiple of
+// `step`: the edge is sampled every few pixels through PROJ and the crossings interpolated.
+struct EdgeCrossing {
+  double value = 0.0;
+  double at = 0.0;  // [px] along the edge
+};
+std::vector<EdgeCrossing> crossings(const std::vector<double>& along,
+                                    const std::vector<double>& values, double step) {
+  std::vector<EdgeCrossing> out;
+  for (std::size_t i = 0; i + 1 < values.size(); ++i) {
+    const double a = values[i], b = values[i + 1];
+    for (const double v : multiplesIn(std::min(a, b), std::max(a, b), step)) {
+      if (a == b) continue;
+      const double t = (v - a) / (b - a);
+      if (t < 0.0 || t >= 1.0) continue;  // each crossing once, at its sample interval
+      out.push_back({v, along[i] + t * (along[i + 1] - along[i])});
+    }
+  }
+  if (!values.empty() && std::fmod(values.back(), step) == 0.0) {
+    out.push_back({values.back(), along.back()});
+  }
+  return out;
+}
+
+// Longitude ticks along the top edge and latitude ticks along the right one (WGS 84).
+// Returns false when the map has no CRS that PROJ can convert.
+bool drawLonLatTicks(MapPicture& pic, const geometry::GridSpec& spec, const cv::Rect& area) {
+  const double m_per_px = spec.cell_size / pic.scale;
+  std::vector<Eigen::Vector2d> top, right;
+  std::vector<double> along_top, along_right;
+  for (int px = 0; px <= area.width; px += 4) {
+    along_top.push_back(px);
+    top.emplace_back(spec.minX() + px * m_per_px, spec.maxY());
+  }
+  for (int py = 0; py <= area.height; py += 4) {
+    along_right.push_back(py);
+    right.emplace_back(spec.maxX(), spec.maxY() - py * m_per_px);
+  }
+  std::vector<Eigen::Vector2d> top_ll, right_ll;
+  try {
+    top_ll = geometry::toLonLat(top, spec.crs_wkt);
+    right_ll = geometry::toLonLat(right, spec.crs_wkt);
+  } catch (const InputError&) {
+    return false;
+  }
+  std::vector<double> lon, lat;
+  for (const auto& v : top_ll) lon.push_back(v.x());
+  for (const auto& v : right_ll) lat.push_back(v.y());
+  auto span = [](const std::vector<double>& v) {
+    const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+    return std::max(*hi - *lo, 1e-9);
+  };
+  const double lon_step = niceStep(span(lon), std::max(2.0, area.width / 150.0));
+  const double lat_step = niceStep(span(lat), std::max(2.0, area.height / 120.0));
+  for (const EdgeCrossing& c : crossings(along_top, lon, lon_step)) {
+    const int px = area.x + static_cast<int>(std::lround(c.at));
+    cv::line(pic.image, {px, area.y - 5}, {px, area.y}, kInk, 1);
+    const std::string number = fixed(std::abs(c.value), decimalsOf(lon_step));
+    putDegrees(pic.image, number, c.value < 0 ? 'W' : 'E',
+               {px - degreesWidth(number) / 2, area.y - 8});
+    pic.ticks.push_back({MapPicture::Tick::Axis::Lon, c.value, px});
+  }
+  for (const EdgeCrossing& c : crossings(along_right, lat, lat_step)) {
+    const int py = area.y + static_cast<int>(std::lround(c.at));
+    cv::line(pic.image, {area.br().x, py}, {area.br().x + 5, py}, kInk, 1);
+    const std::string number = fixed(std::abs(c.value), decimalsOf(lat_step));
+    putDegrees(pic.image, number, c.value < 0 ? 'S' : 'N', {area.br().x + 8, py + 4});
+    pic.ticks.push_back({MapPicture::Tick::Axis::Lat, c.value, py});
+  }
+  return true;
+}
+
+// A bar of alternating black and white quarters standing for a round length about a quarter
+// of the map's width, labelled at its ends.
+void drawScaleBar(MapPicture& pic, const geometry::GridSpec& spec, cv::Point at) {
+  const double m_per_px = spec.cell_size / pic.scale;
+  const double metres = roundDown(spec.width() / 4.0);
+  const int length = static_cast<int>(std::lround(metres / m_per_px));
+  const cv::Rect bar(at, cv::Size(std::max(1, length), 7));
+  for (int q = 0; q < 4; ++q) {
+    const int x0 = bar.x + q * bar.width / 4, x1 = bar.x + (q + 1) * bar.width / 4;
+    cv::rectangle(pic.image, cv::Rect(x0, bar.y, std::max(1, x1 - x0), bar.height),
+                  q % 2 == 0 ? cv::Scalar(0, 0, 0) : cv::Scalar(255, 255, 255), cv::FILLED);
+  }
+  cv::rectangle(pic.image, bar, {0, 0, 0}, 1);
+  const bool km = metres >= 1000.0;
+  const std::string end =
+      km ? geometry::formatNumber(metres / 1000.0) + " km" : geometry::formatNumber(metres) + " m";
+  putText(pic.image, "0", {bar.x - 3, bar.br().y + 15});
+  putText(pic.image, end, {bar.br().x - textSize(end).width / 2, bar.br().y + 15});
+  pic.scale_bar = {metres, bar};
+}
+
+// An arrow pointing to true north at the map centre (the meridian through it), or to grid north
+// when the map has no CRS; "N" at its tip.
+void drawNorthArrow(MapPicture& pic, const geometry::GridSpec& spec, cv::Point centre) {
+  double angle = 0.0;  // clockwise from grid north [rad]
+  bool true_north = false;
+  try {
+    const Eigen::Vector2d c(0.5 * (spec.minX() + spec.maxX()), 0.5 * (spec.minY() + spec.maxY()));
+    const Eigen::Vector2d ll = geometry::toLonLat({c}, spec.crs_wkt).front();
+    const Eigen::Vector2d north =
+        geometry::fromLonLat({Eigen::Vector2d(ll.x(), ll.y() + 0.01)}, spec.crs_wkt).front();
+    angle = std::atan2(north.x() - c.x(), north.y() - c.y());
+    true_north = true;
+  } catch (const InputError&) {
+  }
+  const double half = 16.0;
+  const cv::Point2d d(std::sin(angle), -std::cos(angle));  // picture y points down
+  const cv::Point tip(static_cast<int>(std::lround(centre.x + half * d.x)),
+                      static_cast<int>(std::lround(centre.y + half * d.y)));
+  const cv::Point tail(static_cast<int>(std::lround(centre.x - half * d.x)),
+                       static_cast<int>(std::lround(centre.y - half * d.y)));
+  const cv::Point2d n(-d.y, d.x);  // across the arrow
+  const std::vector<cv::Point> head = {
+      tip,
+      cv::Point(static_cast<int>(std::lround(tip.x - 9 * d.x + 5 * n.x)),
+                static_cast<int>(std::lround(tip.y - 9 * d.y + 5 * n.y))),
+      cv::Point(static_cast<int>(std::lround(tip.x - 9 * d.x - 5 * n.x)),
+                static_cast<int>(std::lround(tip.y - 9 * d.y - 5 * n.y)))};
+  cv::line(pic.image, tail, tip, {0, 0, 0}, 2, cv::LINE_AA);
+  cv::fillConvexPoly(pic.image, head, {0, 0, 0}, cv::LINE_AA);
+  putText(pic.image, "N", {tip.x + 7, tip.y + 6}, 0.5, {0, 0, 0});
+  pic.north = {tail, tip, angle * 180.0 / CV_PI, true_north};
+}
+
 }  // namespace
 
 cv::Point MapPicture::toPixel(const geometry::GridSpec& spec, const Eigen::Vector2d& world) const {
@@ -49,14 +264,16 @@ cv::Point MapPicture::toPixel(const geometry::GridSpec& spec, const Eigen::Vecto
 }
 
 MapPicture renderProbability(const geometry::Raster<float>& p,
-                             const geometry::Raster<float>& obstacle, const std::string& title) {
+                             const geometry::Raster<float>& obstacle, const std::string& title,
+                             const std::string& colour_label, double threshold) {
+  const geometry::GridSpec& spec = p.spec();
   const int long_side = std::max(p.rows(), p.cols());
   MapPicture pic;
   pic.scale = std::max(0.125, std::floor(kTargetLongSide / static_cast<double>(long_side) * 8) / 8);
   if (pic.scale >= 1.0) pic.scale = std::floor(pic.scale);
   const int w = std::max(1, static_cast<int>(std::lround(p.cols() * pic.scale)));
   const int h = std::max(1, static_cast<int>(std::lround(p.rows() * pic.scale)));
-  pic.offset = {static_cast<double>(kMargin), static_cast<double>(kTitleHeight)};
+  pic.offset = {static_cast<double>(kLeft), static_cast<double>(kTop)};
 
   // Colour at the coarser of cell and picture resolution: huge grids are averaged down first.
   cv::Mat_<float> prob = p.mat(), blocked = obstacle.mat();
@@ -76,40 +293,100 @@ MapPicture renderProbability(const geometry::Raster<float>& p,
   cv::Mat map_img;
   cv::resize(cells, map_img, cv::Size(w, h), 0, 0, cv::INTER_NEAREST);
 
-  pic.image = cv::Mat(h + kTitleHeight + kMargin, w + kMargin + kBarWidth, CV_8UC3,
-                      cv::Scalar(255, 255, 255));
-  map_img.copyTo(pic.image(cv::Rect(kMargin, kTitleHeight, w, h)));
-  cv::putText(pic.image, title, {kMargin, 22}, cv::FONT_HERSHEY_SIMPLEX, 0.55, {0, 0, 0}, 1,
-              cv::LINE_AA);
-
-  // Colour bar with ticks; the high-probability threshold 0.6 marked.
-  const int bx = kMargin + w + 14;
   const int bar_h = std::max(60, std::min(h, 400));
+  const int height = kTop + std::max(h + kBelow + kFooter, bar_h + 30);
+  pic.image =
+      cv::Mat(height, kLeft + w + kRightBand + kBarWidth, CV_8UC3, cv::Scalar(255, 255, 255));
+  const cv::Rect area(kLeft, kTop, w, h);
+  map_img.copyTo(pic.image(area));
+  cv::rectangle(pic.image, area.tl() - cv::Point(1, 1), area.br(), kInk, 1);
+  putText(pic.image, title, {kLeft, 22}, 0.55, {0, 0, 0});
+  drawGridTicks(pic, spec, area);
+  const bool lon_lat = drawLonLatTicks(pic, spec, area);
+
+  // Colour bar with ticks; the high-probability threshold marked.
+  const int bx = kLeft + w + kRightBand + 6;
   for (int y = 0; y < bar_h; ++y) {
     const cv::Vec3b c = rampColor(1.0 - static_cast<double>(y) / (bar_h - 1));
-    cv::line(pic.image, {bx, kTitleHeight + y}, {bx + 16, kTitleHeight + y},
-             cv::Scalar(c[0], c[1], c[2]));
+    cv::line(pic.image, {bx, kTop + y}, {bx + 16, kTop + y}, cv::Scalar(c[0], c[1], c[2]));
   }
-  cv::rectangle(pic.image, {bx, kTitleHeight}, {bx + 16, kTitleHeight + bar_h - 1}, {0, 0, 0});
+  cv::rectangle(pic.image, {bx, kTop}, {bx + 16, kTop + bar_h - 1}, {0, 0, 0});
   for (int k = 0; k <= 5; ++k) {
     const double v = k / 5.0;
-    const int y = kTitleHeight + static_cast<int>(std::lround((1.0 - v) * (bar_h - 1)));
+    const int y = kTop + static_cast<int>(std::lround((1.0 - v) * (bar_h - 1)));
     cv::line(pic.image, {bx + 16, y}, {bx + 20, y}, {0, 0, 0});
-    cv::putText(pic.image, cv::format("%.1f", v), {bx + 23, y + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.4,
-                {0, 0, 0}, 1, cv::LINE_AA);
+    putText(pic.image, cv::format("%.1f", v), {bx + 23, y + 4}, 0.4);
   }
-  const int y06 = kTitleHeight + static_cast<int>(std::lround(0.4 * (bar_h - 1)));
-  cv::line(pic.image, {bx - 3, y06}, {bx + 19, y06}, {255, 0, 0}, 2);
-  cv::putText(pic.image, "p", {bx + 2, kTitleHeight + bar_h + 16}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
-              {0, 0, 0}, 1, cv::LINE_AA);
+  const int y_tau =
+      kTop + static_cast<int>(std::lround((1.0 - std::clamp(threshold, 0.0, 1.0)) * (bar_h - 1)));
+  cv::line(pic.image, {bx - 3, y_tau}, {bx + 19, y_tau}, {255, 0, 0}, 2);
+  putText(pic.image, colour_label, {bx, kTop + bar_h + 16}, 0.45, {0, 0, 0});
+
+  // The footer: scale bar, the CRS, and the north arrow under the latitude labels.
+  const int footer = kTop + h + kBelow;
+  drawScaleBar(pic, spec, {kLeft, footer + 8});
+  const std::string crs =
+      "x, y [m]: " + crsName(spec.crs_wkt) + (lon_lat ? "; latitude, longitude: WGS 84" : "");
+  const int crs_x = std::max(pic.scale_bar.bar.br().x + 40, kLeft + w / 3);
+  putText(pic.image, crs, {crs_x, footer + 16}, 0.4);
+  drawNorthArrow(pic, spec, {kLeft + w + kRightBand / 2, footer + 26});
+  const std::string north = pic.north.true_north
+                                ? cv::format("north arrow: true north, %.2f deg from grid north",
+                                             pic.north.grid_angle_deg)
+                                : std::string("north arrow: grid north (the map has no CRS)");
+  putText(pic.image, north, {crs_x, footer + 36}, 0.4);
+  pic.footer_bottom = footer + kFooter;
   return pic;
+}
+
+void drawLegend(MapPicture& pic, const std::vector<LegendEntry>& entries) {
+  if (entries.empty()) return;
+  constexpr int kRow = 22, kSample = 30, kGap = 18;  // [px]
+  const int left = 10, right = pic.image.cols - 10;
+  // Lay the entries out first: the picture grows by the rows they need.
+  std::vector<cv::Point> at;
+  cv::Point cursor(left, 0);
+  for (const LegendEntry& e : entries) {
+    const int width = kSample + 6 + textSize(e.label).width;
+    if (cursor.x > left && cursor.x + width > right) cursor = {left, cursor.y + kRow};
+    at.push_back(cursor);
+    cursor.x += width + kGap;
+  }
+  const int top = pic.footer_bottom + 4;
+  const int needed = top + cursor.y + kRow + 8;
+  if (needed > pic.image.rows) {
+    cv::copyMakeBorder(pic.image, pic.image, 0, needed - pic.image.rows, 0, 0, cv::BORDER_CONSTANT,
+                       cv::Scalar(255, 255, 255));
+  }
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const cv::Rect sample(at[i].x, top + at[i].y + 3, kSample, kRow - 8);
+    if (entries[i].draw) entries[i].draw(pic.image, sample);
+    putText(pic.image, entries[i].label, {sample.br().x + 6, sample.y + sample.height - 2});
+    pic.legend.emplace_back(entries[i].label, sample);
+  }
+  pic.footer_bottom = needed;
+}
+
+LegendEntry lineEntry(const std::string& label, const cv::Scalar& bgr, int thickness) {
+  return {label, [bgr, thickness](cv::Mat& image, const cv::Rect& r) {
+            const int y = r.y + r.height / 2;
+            cv::line(image, {r.x, y}, {r.br().x, y}, bgr, thickness, cv::LINE_AA);
+          }};
+}
+
+LegendEntry boxEntry(const std::string& label, const cv::Scalar& bgr) {
+  return {label, [bgr](cv::Mat& image, const cv::Rect& r) {
+            cv::rectangle(image, r, bgr, cv::FILLED);
+            cv::rectangle(image, r, kInk, 1);
+          }};
 }
 
 namespace {
 
 // The part of the picture the grid covers: marks are drawn clipped to it.
 cv::Rect mapArea(const MapPicture& pic, const geometry::GridSpec& spec) {
-  return {kMargin, kTitleHeight, static_cast<int>(std::lround(spec.cols * pic.scale)),
+  return {static_cast<int>(pic.offset.x), static_cast<int>(pic.offset.y),
+          static_cast<int>(std::lround(spec.cols * pic.scale)),
           static_cast<int>(std::lround(spec.rows * pic.scale))};
 }
 
@@ -177,6 +454,29 @@ std::vector<unsigned char> previewPng(const geometry::LayeredGrid& layers,
     cv::putText(map, "LKP", centre + cv::Point(8, 14), cv::FONT_HERSHEY_SIMPLEX, 0.45, lkp_colour,
                 1, cv::LINE_AA);
   }
+  std::vector<LegendEntry> legend{boxEntry("obstacle cells (not entered)", {128, 128, 128})};
+  if (!obstacles.empty()) legend.push_back(lineEntry("no-fly zones", {0, 0, 0}, 2));
+  if (!marks.roads.empty()) legend.push_back(lineEntry("roads", {110, 60, 30}, 1));
+  if (!marks.history_tracks.empty()) {
+    legend.push_back(lineEntry("past tracks (history)", history_colour, 1));
+  }
+  if (!marks.history_points.empty()) {
+    legend.push_back(
+        {"past sightings (history)", [history_colour](cv::Mat& image, const cv::Rect& r) {
+           cv::circle(image, (r.tl() + r.br()) / 2, 3, history_colour, cv::FILLED, cv::LINE_AA);
+         }});
+  }
+  if (marks.last_known) {
+    legend.push_back({"last known position (LKP)", [](cv::Mat& image, const cv::Rect& r) {
+                        cv::drawMarker(image, (r.tl() + r.br()) / 2, {255, 90, 0}, cv::MARKER_CROSS,
+                                       12, 2, cv::LINE_AA);
+                      }});
+    if (!marks.rings.empty()) {
+      legend.push_back(
+          lineEntry("LKP distance rings: share of subjects found within", {40, 40, 40}, 1));
+    }
+  }
+  drawLegend(pic, legend);
   return encodePng(pic.image);
 }
 

@@ -76,17 +76,14 @@ double bestOf(const std::vector<double>& best, std::int64_t cells) {
   return std::min(1.0, best[k]);
 }
 
-/// POS over time (Metrics::pos_over_time) from the per-minute gains of the coordinator; the
-/// bound at minute t is the best-cells mass of the swath cells (first footprint + one leading
-/// edge per step) of the track points flown by then.
-std::vector<PosSample> posOverTime(const MissionResult& result, const std::vector<double>& best,
-                                   const FleetFootprints& tables, double prior_mass) {
+/// Entry k: the swath cells (first footprint + one leading edge per step) of the track points
+/// the fleet has flown by the end of minute k, for `minutes` minutes.
+std::vector<std::int64_t> swathCellsByMinute(const MissionResult& result,
+                                             const FleetFootprints& tables, std::size_t minutes) {
   std::vector<std::size_t> flown(result.uavs.size(), 0);  // track points up to the minute
-  std::vector<PosSample> out;
-  double gained = 0.0;
-  std::int64_t cells = 0;  // swath cells of the points flown so far, all UAVs
-  for (std::size_t k = 0; k < result.pos_gain_per_minute.size(); ++k) {
-    gained += result.pos_gain_per_minute[k];
+  std::vector<std::int64_t> out;
+  std::int64_t cells = 0;
+  for (std::size_t k = 0; k < minutes; ++k) {
     const double t = 60.0 * static_cast<double>(k + 1);
     for (std::size_t u = 0; u < result.uavs.size(); ++u) {
       const auto& track = result.uavs[u].track;
@@ -94,10 +91,83 @@ std::vector<PosSample> posOverTime(const MissionResult& result, const std::vecto
         cells += swathCellsAt(tables.of(result.uavs[u]), track, flown[u]);
       }
     }
+    out.push_back(cells);
+  }
+  return out;
+}
+
+double sampleMinute(const MissionResult& result, std::size_t k) {
+  return std::min(60.0 * static_cast<double>(k + 1), result.duration_s) / 60.0;
+}
+
+/// POS over time (Metrics::pos_over_time) from the per-minute gains of the coordinator; the
+/// bound at minute t is the best-cells mass of the swath cells flown by then.
+std::vector<PosSample> posOverTime(const MissionResult& result, const std::vector<double>& best,
+                                   const std::vector<std::int64_t>& swath, double prior_mass) {
+  std::vector<PosSample> out;
+  double gained = 0.0;
+  for (std::size_t k = 0; k < result.pos_gain_per_minute.size(); ++k) {
+    gained += result.pos_gain_per_minute[k];
     PosSample s;
-    s.minute = std::min(t, result.duration_s) / 60.0;
+    s.minute = sampleMinute(result, k);
     s.pos = prior_mass > 0.0 ? std::min(1.0, gained / prior_mass) : 0.0;
-    s.bound = bestOf(best, cells);
+    s.bound = bestOf(best, swath[k]);
+    out.push_back(s);
+  }
+  return out;
+}
+
+/// Coverage over time (Metrics::coverage_over_time): each looked-at cell counts from the minute
+/// of the first frame that saw it (a cell looked at only before this plan, as a re-plan's first
+/// frames, from minute 0), so the last sample is Metrics::coverage exactly.
+std::vector<CoverageSample> coverageOverTime(const MissionResult& result, const PlanningMap& map,
+                                             const FleetFootprints& tables,
+                                             const LineOfSight* visibility,
+                                             const std::vector<std::int64_t>& swath, double tau) {
+  const std::size_t minutes = swath.size();
+  if (minutes == 0) return {};
+  const auto& obstacle = map.obstacle;
+  const int cols = obstacle.cols();
+  std::vector<std::size_t> first_seen(static_cast<std::size_t>(obstacle.spec().cellCount()),
+                                      minutes);
+  for (const auto& u : result.uavs) {
+    for (const auto& p : u.track) {
+      if (!p.sensing) continue;
+      const std::size_t k = minuteOf(p.time_s, minutes);
+      for (const int i : frameCells(tables.of(u), obstacle, p.cell, p.heading, visibility)) {
+        auto& seen = first_seen[static_cast<std::size_t>(i)];
+        seen = std::min(seen, k);
+      }
+    }
+  }
+  std::vector<std::int64_t> new_cells(minutes, 0), new_high(minutes, 0);
+  std::int64_t enterable = 0, high = 0;
+  for (int i = 0; i < static_cast<int>(first_seen.size()); ++i) {
+    const int r = i / cols, c = i % cols;
+    if (obstacle(r, c) != 0) continue;
+    ++enterable;
+    const bool is_high = map.prior(r, c) > tau;
+    high += is_high ? 1 : 0;
+    if (result.looks(r, c) == 0) continue;
+    const std::size_t seen = first_seen[static_cast<std::size_t>(i)];
+    const std::size_t k = seen == minutes ? 0 : seen;
+    ++new_cells[k];
+    new_high[k] += is_high ? 1 : 0;
+  }
+  std::vector<CoverageSample> out;
+  std::int64_t cells = 0, high_cells = 0;
+  const double nt = static_cast<double>(std::max<std::int64_t>(1, enterable));
+  for (std::size_t k = 0; k < minutes; ++k) {
+    cells += new_cells[k];
+    high_cells += new_high[k];
+    CoverageSample s;
+    s.minute = sampleMinute(result, k);
+    s.coverage = static_cast<double>(cells) / nt;
+    s.coverage_bound = std::min(1.0, static_cast<double>(swath[k]) / nt);
+    if (high > 0) {
+      s.high_prob_coverage = static_cast<double>(high_cells) / static_cast<double>(high);
+      s.high_prob_bound = std::min(1.0, static_cast<double>(swath[k]) / static_cast<double>(high));
+    }
     out.push_back(s);
   }
   return out;
@@ -406,7 +476,10 @@ void computeMetrics(MissionResult& result, const PlanningMap& map, const FleetFo
   const double cell_area = prior.spec().cell_size * prior.spec().cell_size;
   m.swath_area_ratio = swept_area / (nt * cell_area);
   m.reach_bound = reachBound(result, obstacle, tables.maxReach()) / nt;
-  m.pos_over_time = posOverTime(result, best, tables, enterableMass(prior, obstacle));
+  const std::vector<std::int64_t> swath =
+      swathCellsByMinute(result, tables, result.pos_gain_per_minute.size());
+  m.pos_over_time = posOverTime(result, best, swath, enterableMass(prior, obstacle));
+  m.coverage_over_time = coverageOverTime(result, map, tables, visibility, swath, tau);
   const DetectionOverTime detection =
       detectionOverTime(result, map, tables, visibility, motion, first_frames_observed, first_step);
   m.targets_move = motion != nullptr;

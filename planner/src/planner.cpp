@@ -240,6 +240,26 @@ nlohmann::json metricsToJson(const MissionResult& r) {
       {"minute", minutes},
       {"pos", pos},
       {"bound_best_cells_mass", pos_bound}};
+  nlohmann::json cov_minutes = nlohmann::json::array(), cov = nlohmann::json::array(),
+                 cov_bound = nlohmann::json::array(), high = nlohmann::json::array(),
+                 high_bound = nlohmann::json::array();
+  for (const CoverageSample& s : m.coverage_over_time) {
+    cov_minutes.push_back(s.minute);
+    cov.push_back(s.coverage);
+    cov_bound.push_back(s.coverage_bound);
+    high.push_back(s.high_prob_coverage);
+    high_bound.push_back(s.high_prob_bound);
+  }
+  j["coverage_over_time"] = {
+      {"note",
+       "Eq. 8 and the high-probability coverage over the fleet's looks up to each minute, with "
+       "their swath bounds: the swath cells flown by then over the enterable cells and over the "
+       "high-probability cells"},
+      {"minute", cov_minutes},
+      {"coverage", cov},
+      {"bound_swath", cov_bound},
+      {"high_prob_coverage", high},
+      {"high_prob_bound_swath", high_bound}};
   j["detection"] = {
       {"targets_move", m.targets_move},
       {"cumulative_probability", m.cumulative_detection_probability},

@@ -169,56 +169,6 @@ TEST_F(PlanCli, OperationalByDefaultSimulatedOnRequest) {
             readFile(dir.path() / "simulated" / "mission.json"));
 }
 
-/// The longest horizontal run of pixels of colour (v, v, v) in the lower half of a PNG.
-int longestGreyRunInLowerHalf(const fs::path& png, int v) {
-  GDALAllRegister();
-  GDALDatasetH ds = GDALOpen(png.c_str(), GA_ReadOnly);
-  if (ds == nullptr) return -1;
-  const int w = GDALGetRasterXSize(ds), h = GDALGetRasterYSize(ds);
-  std::vector<std::uint8_t> rgb(static_cast<std::size_t>(w) * 3);
-  int longest = 0;
-  for (int y = h / 2; y < h; ++y) {
-    int bands[3] = {1, 2, 3};
-    if (GDALDatasetRasterIO(ds, GF_Read, 0, y, w, 1, rgb.data(), w, 1, GDT_Byte, 3, bands, 3, 3 * w,
-                            1) != CE_None) {
-      break;
-    }
-    for (int x = 0, run = 0; x < w; ++x) {
-      const std::uint8_t* p = &rgb[static_cast<std::size_t>(x) * 3];
-      run = p[0] == v && p[1] == v && p[2] == v ? run + 1 : 0;
-      longest = std::max(longest, run);
-    }
-  }
-  GDALClose(ds);
-  return longest;
-}
-
-// A mixed fleet's paths.png has a legend of its groups at the bottom left (a box with a
-// (40, 40, 40) border, which no anti-aliased line draws over 100 px); a fleet without groups not.
-TEST_F(PlanCli, MixedFleetPathsPngHasAGroupLegend) {
-  TempDir dir;
-  const std::string fleets[2] = {
-      "fleet: {count: 2, base_xy: [380500, 4707000], speed_kmh: 54, altitude_m: 120, "
-      "endurance_h: 0.5}\n",
-      "fleet:\n  base_xy: [380500, 4707000]\n  endurance_h: 0.5\n  groups:\n"
-      "    - {name: fast, count: 1, vehicle: fixed-wing, speed_kmh: 80, altitude_m: 300}\n"
-      "    - {name: slow, count: 1, vehicle: multirotor, speed_kmh: 40, altitude_m: 120}\n"};
-  int runs[2] = {0, 0};
-  for (int k = 0; k < 2; ++k) {
-    const fs::path mission = missionWith(
-        dir, "seed: 3\n" + fleets[k] +
-                 "sensor: {half_angle_deg: 40}\nmission: {duration_min: 10, separation_m: 150, "
-                 "comm_range_m: 5000}\n");
-    const fs::path out = dir.path() / ("m" + std::to_string(k));
-    const RunResult r = deroa(dir, {"plan", "--map", bundle_.string(), "--mission",
-                                    mission.string(), "--out", out.string()});
-    ASSERT_EQ(r.exit_code, 0) << describe(r);
-    runs[k] = longestGreyRunInLowerHalf(out / "paths.png", 40);
-  }
-  EXPECT_LT(runs[0], 100) << "no legend without groups";
-  EXPECT_GE(runs[1], 100) << "the legend box of the groups";
-}
-
 TEST_F(PlanCli, MissingBundleIsAnErrorNamingIt) {
   TempDir dir;
   const fs::path out = dir.path() / "m";

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The two observation models (mission.simulate) and the POS curve of metrics.json.
 #include <cmath>
+#include <set>
 
 #include <gtest/gtest.h>
 
@@ -102,6 +103,55 @@ TEST(ObservationModel, PosOverTimeClimbsWithinItsBoundToEquationNine) {
                 discoveryProbability(map.prior, map.obstacle, r.looks, cfg.detection.p_d), 1e-9);
     EXPECT_NEAR(curve.back().bound, r.metrics.discovery_bound, 1e-12);
     EXPECT_GT(curve.front().pos, 0.0);  // the first frames are looks too
+  }
+}
+
+// Coverage over time against a naive recount: at minute k, the enterable cells of every sensing
+// frame flown by then (all of them again, per minute) over N_t, and over the high-probability
+// cells; each within its swath bound, the last equal to Eq. 8 and the high-probability coverage.
+TEST(ObservationModel, CoverageOverTimeMatchesANaiveRecountWithinItsBounds) {
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const PlanningMap map = test::randomMap(24, 31, seed, 4, 2);
+    MissionConfig cfg = test::smallConfig(1 + static_cast<int>(seed % 3), seed);
+    cfg.duration_s = 60.0 * (20.0 + 6.5 * static_cast<double>(seed));
+    if (seed == 2) {
+      cfg.fault_mode = FaultMode::Scheduled;
+      cfg.scheduled_faults = {{1, 500.0}};
+    }
+    const MissionResult r = planMission(map, cfg);
+    const FootprintTables tables(r.footprint, map.prior.spec().cell_size);
+    const auto& curve = r.metrics.coverage_over_time;
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    ASSERT_EQ(curve.size(), r.metrics.pos_over_time.size());
+    const int cols = map.prior.cols();
+    for (std::size_t k = 0; k < curve.size(); ++k) {
+      std::set<int> seen;
+      for (const auto& u : r.uavs) {
+        for (const auto& p : u.track) {
+          if (!p.sensing || p.time_s > 60.0 * static_cast<double>(k + 1) + 1e-9) continue;
+          for (const int i : frameCells(tables, map.obstacle, p.cell, p.heading)) seen.insert(i);
+        }
+      }
+      int high = 0, high_seen = 0, enterable = 0;
+      for (int i = 0; i < static_cast<int>(map.prior.spec().cellCount()); ++i) {
+        if (map.obstacle(i / cols, i % cols) != 0) continue;
+        ++enterable;
+        const bool is_high = map.prior(i / cols, i % cols) > cfg.high_probability_threshold;
+        high += is_high ? 1 : 0;
+        high_seen += is_high && seen.count(i) > 0 ? 1 : 0;
+      }
+      EXPECT_NEAR(curve[k].coverage, static_cast<double>(seen.size()) / enterable, 1e-12)
+          << "minute " << curve[k].minute;
+      if (high > 0) {
+        EXPECT_NEAR(curve[k].high_prob_coverage, static_cast<double>(high_seen) / high, 1e-12);
+      }
+      EXPECT_LE(curve[k].coverage, curve[k].coverage_bound + 1e-12);
+      EXPECT_LE(curve[k].high_prob_coverage, curve[k].high_prob_bound + 1e-12);
+      EXPECT_DOUBLE_EQ(curve[k].minute, r.metrics.pos_over_time[k].minute);
+    }
+    EXPECT_DOUBLE_EQ(curve.back().coverage, r.metrics.coverage);
+    EXPECT_DOUBLE_EQ(curve.back().high_prob_coverage, r.metrics.high_prob_coverage);
+    EXPECT_DOUBLE_EQ(curve.back().coverage_bound, r.metrics.coverage_bound);
   }
 }
 

@@ -6,8 +6,10 @@ add_library(deroa_cli STATIC
   cmd_fly.cpp
   cmd_plan.cpp
   cmd_update.cpp
+  line_plot.cpp
   mission_folder.cpp
   mission_loop.cpp
+  mission_plots.cpp
   output_folder.cpp
   planning_map.cpp
   render_paths.cpp

@@ -33,6 +33,7 @@
 #include "deroa/planner/statistics.hpp"
 
 #include "cli.hpp"
+#include "line_plot.hpp"
 #include "output_folder.hpp"
 #include "planning_map.hpp"
 #include "render_paths.hpp"
@@ -81,91 +82,34 @@ struct PlotAxis {
   std::function<std::optional<double>(const planner::RunRecord&)> x;
 };
 
-/// Metric vs `axis`, one line per planner, error bars ±1 standard deviation.
+/// Metric vs `axis`, one line per planner (in registry order), error bars ±1 standard deviation.
 std::vector<unsigned char> linePlot(const planner::ExperimentConfig& c,
                                     const std::vector<planner::RunRecord>& records,
                                     const PlotAxis& axis, const std::string& title,
                                     double (*metric)(const planner::RunRecord&)) {
-  const int w = 760;
-  const int h = 480;
-  const int l = 80;
-  const int r = 170;
-  const int t = 40;
-  const int b = 60;
-  cv::Mat img(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
-  struct Pt {
-    double x, m, sd;
-  };
-  std::map<std::string, std::vector<Pt>> series;
-  double lo = 1e300;
-  double hi = -1e300;
-  for (const std::string& k : c.planners) {
+  std::vector<PlotSeries> series;
+  for (const planner::PlannerEntry& e : planner::plannerRegistry()) {
+    if (std::find(c.planners.begin(), c.planners.end(), e.name) == c.planners.end()) continue;
+    PlotSeries line{e.name, {}, {}, {}, plannerColor(e.name), false, true};
     for (const double xv : axis.xs) {
       std::vector<double> v;
       for (const auto& rec : records) {
-        const std::optional<double> at = rec.spec.planner == k ? axis.x(rec) : std::nullopt;
-        if (at && std::abs(*at - xv) < 1e-9) {
-          v.push_back(metric(rec));
-        }
+        const std::optional<double> at = rec.spec.planner == e.name ? axis.x(rec) : std::nullopt;
+        if (at && std::abs(*at - xv) < 1e-9) v.push_back(metric(rec));
       }
-      if (v.empty()) {
-        continue;
-      }
-      const double m = planner::mean(v);
-      const double sd = std::sqrt(planner::sampleVariance(v));
-      series[k].push_back({xv, m, sd});
-      lo = std::min(lo, m - sd);
-      hi = std::max(hi, m + sd);
+      if (v.empty()) continue;
+      line.x.push_back(xv);
+      line.y.push_back(planner::mean(v));
+      line.spread.push_back(std::sqrt(planner::sampleVariance(v)));
     }
+    if (!line.x.empty()) series.push_back(std::move(line));
   }
-  if (!(hi > lo)) {
-    hi = lo + 1.0;
-  }
-  lo = std::min(lo, 0.0);
-  auto scaled = [&](double x) { return axis.log ? std::log10(x) : x; };
-  const double x0 = scaled(axis.xs.front());
-  const double x1 = axis.xs.size() > 1 ? scaled(axis.xs.back()) : x0 + 1.0;
-  auto px = [&](double x) {
-    return l + static_cast<int>((scaled(x) - x0) / (x1 - x0) * (w - l - r));
-  };
-  auto py = [&](double y) { return h - b - static_cast<int>((y - lo) / (hi - lo) * (h - t - b)); };
-  cv::rectangle(img, {l, t}, {w - r, h - b}, {0, 0, 0}, 1);
-  for (int i = 0; i <= 4; ++i) {
-    const double y = lo + (hi - lo) * i / 4.0;
-    std::ostringstream s;
-    s << std::setprecision(3) << y;
-    cv::putText(img, s.str(), {5, py(y) + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 0, 0}, 1);
-    cv::line(img, {l, py(y)}, {w - r, py(y)}, {230, 230, 230}, 1);
-  }
-  for (const double xv : axis.xs) {
-    std::ostringstream s;
-    s << xv;
-    cv::putText(img, s.str(), {px(xv) - 10, h - b + 18}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 0, 0},
-                1);
-  }
-  cv::putText(img, axis.label, {w / 2 - 80, h - 15}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1);
-  cv::putText(img, title, {l, 25}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1);
-  int legend = 0;
-  for (const planner::PlannerEntry& e : planner::plannerRegistry()) {  // legend in registry order
-    if (series.count(e.name) == 0) continue;
-    const std::string& k = e.name;
-    const std::vector<Pt>& pts = series[k];
-    const cv::Scalar col = plannerColor(k);
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-      const cv::Point p{px(pts[i].x), py(pts[i].m)};
-      cv::line(img, {p.x, py(pts[i].m - pts[i].sd)}, {p.x, py(pts[i].m + pts[i].sd)}, col, 1);
-      cv::line(img, {p.x - 4, py(pts[i].m - pts[i].sd)}, {p.x + 4, py(pts[i].m - pts[i].sd)}, col);
-      cv::line(img, {p.x - 4, py(pts[i].m + pts[i].sd)}, {p.x + 4, py(pts[i].m + pts[i].sd)}, col);
-      cv::circle(img, p, 3, col, cv::FILLED);
-      if (i > 0) {
-        cv::line(img, {px(pts[i - 1].x), py(pts[i - 1].m)}, p, col, 2, cv::LINE_AA);
-      }
-    }
-    const int y = t + 20 + 22 * legend++;
-    cv::line(img, {w - r + 15, y}, {w - r + 45, y}, col, 2);
-    cv::putText(img, k, {w - r + 52, y + 5}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1);
-  }
-  return mapbuild::encodePng(img);
+  PlotAxes axes;
+  axes.title = title;
+  axes.x_label = axis.label;
+  axes.log_x = axis.log;
+  axes.x_ticks = axis.xs;
+  return linePlotPng(axes, series);
 }
 
 /// table.md, runs.csv and the plots into `tmp`.

@@ -7,10 +7,12 @@
 #include "deroa/export/formats.hpp"
 #include "deroa/geometry/atomic_file.hpp"
 #include "deroa/geometry/error.hpp"
+#include "deroa/geometry/format.hpp"
 #include "deroa/geometry/geotiff.hpp"
 #include "deroa/planner/mission_document.hpp"
 #include "deroa/planner/planner.hpp"
 
+#include "mission_plots.hpp"
 #include "terrain_visibility.hpp"
 
 namespace deroa::cli {
@@ -27,6 +29,11 @@ std::string writeMissionFolder(const MissionFolder& folder, const planner::Missi
   result.looks.mat().convertTo(looks.mat(), CV_32F);
   posterior.add("looks", looks);
   const auto png = renderPathsPng(map, result, folder.title, folder.view);
+  const auto posterior_png = renderPosteriorPng(
+      map, result,
+      std::to_string(result.uavs.size()) + " UAVs, " +
+          geometry::formatNumber(result.duration_s / 60.0) + " min, seed " +
+          std::to_string(result.config.seed) + ": posterior p after every look (Bayes update)");
 
   // The mission folder's document, and from it the default exports (GeoJSON and one
   // QGroundControl .plan per UAV); a mission that cannot be exported still keeps its results.
@@ -43,6 +50,11 @@ std::string writeMissionFolder(const MissionFolder& folder, const planner::Missi
     geometry::writeTextFile(tmp / "metrics.json", planner::metricsToJson(result).dump(2) + "\n");
     for (const auto& f : exports.files) geometry::writeTextFile(tmp / f.name, f.text);
     geometry::writeTextFile(tmp / "paths.png", std::string(png.begin(), png.end()));
+    geometry::writeTextFile(tmp / "posterior.png",
+                            std::string(posterior_png.begin(), posterior_png.end()));
+    for (const auto& [name, plot] : missionPlots(result)) {
+      geometry::writeTextFile(tmp / name, std::string(plot.begin(), plot.end()));
+    }
     geometry::writeGeoTiff(tmp / "posterior.tif", posterior);
     for (const auto& [name, text] : folder.extra_files) {
       fs::create_directories((tmp / name).parent_path());
@@ -60,7 +72,8 @@ std::string writeMissionFolder(const MissionFolder& folder, const planner::Missi
   std::cout << planner::summaryText(result);
   std::cerr << warnings;
   std::cout << "wrote " << (out / "mission.json").string()
-            << ", mission.yaml, metrics.json, map.json, paths.png, posterior.tif";
+            << ", mission.yaml, metrics.json, map.json, paths.png, posterior.png, "
+               "plot-*.png, posterior.tif";
   for (const auto& f : exports.files) std::cout << ", " << f.name;
   if (!folder.extra_files.empty()) std::cout << ", history/";
   std::cout << "\n";

@@ -12,6 +12,7 @@
 
 #include "deroa/export/palette.hpp"
 #include "deroa/geometry/error.hpp"
+#include "deroa/geometry/format.hpp"
 #include "deroa/mapbuild/preview.hpp"
 #include "deroa/planner/metrics.hpp"
 
@@ -47,9 +48,11 @@ std::size_t mostHiddenStep(const planner::PlanningMap& map, const planner::Footp
 
 // Terrain occlusion at a glance: one footprint of the chosen UAV, visible cells tinted green and
 // hidden ones dark purple, with an enlarged inset and a one-line legend.
-void drawFootprintVisibility(mapbuild::MapPicture& pic, const planner::PlanningMap& map,
-                             const planner::MissionResult& result, const VisibilityView& view) {
-  if (!map.line_of_sight || !result.metrics.occlusion_modelled) return;
+std::vector<mapbuild::LegendEntry> drawFootprintVisibility(mapbuild::MapPicture& pic,
+                                                           const planner::PlanningMap& map,
+                                                           const planner::MissionResult& result,
+                                                           const VisibilityView& view) {
+  if (!map.line_of_sight || !result.metrics.occlusion_modelled) return {};
   const auto found = std::find_if(result.uavs.begin(), result.uavs.end(),
                                   [&](const planner::UavResult& u) { return u.id == view.uav_id; });
   if (found == result.uavs.end()) {
@@ -58,7 +61,7 @@ void drawFootprintVisibility(mapbuild::MapPicture& pic, const planner::PlanningM
                                               std::to_string(result.uavs.size()));
   }
   const planner::UavResult& uav = *found;
-  if (uav.track.empty()) return;
+  if (uav.track.empty()) return {};
   if (view.step && *view.step >= uav.track.size()) {
     throw InputError("--show-visibility", "UAV " + std::to_string(uav.id) +
                                               " has track steps 0 to " +
@@ -103,15 +106,12 @@ void drawFootprintVisibility(mapbuild::MapPicture& pic, const planner::PlanningM
     cv::circle(pic.image, mid, std::max(2, px / 4), uavColor(uav.id), cv::FILLED, cv::LINE_AA);
     cv::rectangle(pic.image, frame, {40, 40, 40}, 1);
   }
-  std::ostringstream minute;
-  minute.precision(1);
-  minute << std::fixed << p.time_s / 60.0;
-  const std::string legend = "footprint of UAV " + std::to_string(uav.id) + " at minute " +
-                             minute.str() + ": " + std::to_string(visible) +
-                             " cells visible (green), " + std::to_string(hidden) +
-                             " hidden by terrain (purple)";
-  cv::putText(pic.image, legend, {8, pic.image.rows - 8}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
-              {20, 20, 20}, 1, cv::LINE_AA);
+  const std::string at = "UAV " + std::to_string(uav.id) + " at minute " +
+                         geometry::formatNumber(std::round(p.time_s / 6.0) / 10.0);
+  return {
+      mapbuild::boxEntry("footprint of " + at + ": " + std::to_string(visible) + " cells visible",
+                         {80, 200, 60}),
+      mapbuild::boxEntry(std::to_string(hidden) + " hidden by terrain", {110, 30, 90})};
 }
 
 // How the paths of a mixed fleet's groups tell apart (the UAVs by colour).
@@ -160,39 +160,98 @@ void drawHome(cv::Mat& image, cv::Point at) {
   cv::polylines(image, triangle, true, {0, 0, 0}, 2, cv::LINE_AA);
 }
 
-// Mixed fleets: each group's line style and vehicle, and the home mark, in a box at the
-// bottom left of the map.
-void drawGroupLegend(mapbuild::MapPicture& pic, const geometry::GridSpec& spec,
-                     const std::vector<planner::VehicleGroup>& groups) {
-  std::vector<std::string> lines;
-  for (const planner::VehicleGroup& g : groups) {
-    lines.push_back(g.name + " (" + planner::vehicleTypeName(g.vehicle) + ")");
-  }
-  lines.push_back("home base");
-  constexpr int kRow = 18, kSample = 34;  // [px]
-  int width = 0;
-  for (const std::string& l : lines) {
-    int baseline = 0;
-    width = std::max(width, cv::getTextSize(l, cv::FONT_HERSHEY_SIMPLEX, 0.45, 1, &baseline).width);
-  }
-  // Above the footprint line that drawFootprintVisibility writes along the bottom edge.
-  const int bottom = static_cast<int>(std::lround(pic.offset.y + spec.rows * pic.scale)) - 24;
-  const cv::Rect box(static_cast<int>(pic.offset.x) + 6,
-                     bottom - kRow * static_cast<int>(lines.size()) - 6, width + kSample + 20,
-                     kRow * static_cast<int>(lines.size()) + 6);
-  cv::rectangle(pic.image, box, {255, 255, 255}, cv::FILLED);
-  cv::rectangle(pic.image, box, {40, 40, 40}, 1);
-  for (std::size_t i = 0; i < lines.size(); ++i) {
-    const int y = box.y + 6 + kRow * static_cast<int>(i) + kRow / 2;
-    const cv::Point from(box.x + 6, y), to(box.x + 6 + kSample, y);
-    if (i < groups.size()) {
-      drawStyledLine(pic.image, {from, to}, {60, 60, 60}, 2, groupLineStyle(static_cast<int>(i)));
-    } else {
-      drawHome(pic.image, (from + to) / 2);
+// A time mark every `interval_s` along a track: a white dot ringed in the UAV's colour, the
+// minute beside it when `labelled`.
+void drawTimeMarks(mapbuild::MapPicture& pic, const geometry::GridSpec& spec,
+                   const planner::UavResult& uav, double interval_s, bool labelled) {
+  const cv::Scalar color = uavColor(uav.id);
+  std::size_t k = 1;
+  for (double t = interval_s; k < uav.track.size(); t += interval_s) {
+    while (k < uav.track.size() && uav.track[k].time_s < t) ++k;
+    if (k >= uav.track.size()) break;
+    const planner::TrackPoint& a = uav.track[k - 1];
+    const planner::TrackPoint& b = uav.track[k];
+    const double f = b.time_s > a.time_s ? (t - a.time_s) / (b.time_s - a.time_s) : 1.0;
+    const cv::Point at = pic.toPixel(spec, a.xy + f * (b.xy - a.xy));
+    cv::circle(pic.image, at, 4, {255, 255, 255}, cv::FILLED, cv::LINE_AA);
+    cv::circle(pic.image, at, 4, color, 1, cv::LINE_AA);
+    if (labelled) {
+      const std::string minute = geometry::formatNumber(t / 60.0);
+      cv::putText(pic.image, minute, at + cv::Point(6, -4), cv::FONT_HERSHEY_SIMPLEX, 0.38,
+                  {255, 255, 255}, 3, cv::LINE_AA);
+      cv::putText(pic.image, minute, at + cv::Point(6, -4), cv::FONT_HERSHEY_SIMPLEX, 0.38, color,
+                  1, cv::LINE_AA);
     }
-    cv::putText(pic.image, lines[i], to + cv::Point(8, 5), cv::FONT_HERSHEY_SIMPLEX, 0.45,
-                {20, 20, 20}, 1, cv::LINE_AA);
   }
+}
+
+// The time between marks: a round number of minutes giving at most 8 marks per mission.
+double timeMarkInterval(double duration_s) {
+  for (const double minutes : {1.0, 2.0, 5.0, 10.0, 15.0, 20.0, 30.0, 60.0, 120.0}) {
+    if (duration_s / (60.0 * minutes) <= 8.0) return 60.0 * minutes;
+  }
+  return 240.0 * 60.0;
+}
+
+void drawFaultyMark(cv::Mat& image, cv::Point at) {
+  cv::line(image, at - cv::Point(7, 7), at + cv::Point(7, 7), {0, 0, 255}, 2, cv::LINE_AA);
+  cv::line(image, at + cv::Point(-7, 7), at + cv::Point(7, -7), {0, 0, 255}, 2, cv::LINE_AA);
+}
+
+cv::Point middle(const cv::Rect& r) {
+  return (r.tl() + r.br()) / 2;
+}
+
+// Every UAV's colour (and its group's line style), then the marks, groups and map symbols.
+std::vector<mapbuild::LegendEntry> pathsLegend(const planner::PlanningMap& map,
+                                               const planner::MissionResult& result,
+                                               double interval_s) {
+  const bool groups = !result.config.groups.empty();
+  std::vector<mapbuild::LegendEntry> legend;
+  for (const auto& uav : result.uavs) {
+    const cv::Scalar color = uavColor(uav.id);
+    const LineStyle style = groups ? groupLineStyle(uav.group) : LineStyle::Solid;
+    legend.push_back(
+        {"UAV " + std::to_string(uav.id), [color, style](cv::Mat& image, const cv::Rect& r) {
+           const int y = r.y + r.height / 2;
+           drawStyledLine(image, {{r.x, y}, {r.br().x, y}}, color, 2, style);
+         }});
+  }
+  legend.push_back({"start", [](cv::Mat& image, const cv::Rect& r) {
+                      cv::circle(image, middle(r), 6, {60, 60, 60}, 2, cv::LINE_AA);
+                    }});
+  legend.push_back({"end", [](cv::Mat& image, const cv::Rect& r) {
+                      cv::rectangle(image, middle(r) - cv::Point(5, 5), middle(r) + cv::Point(5, 5),
+                                    {60, 60, 60}, 2, cv::LINE_AA);
+                    }});
+  if (result.metrics.faulty_count > 0) {
+    legend.push_back({"faulty: where the UAV failed",
+                      [](cv::Mat& image, const cv::Rect& r) { drawFaultyMark(image, middle(r)); }});
+  }
+  legend.push_back({"every " + geometry::formatNumber(interval_s / 60.0) + " min of flight",
+                    [](cv::Mat& image, const cv::Rect& r) {
+                      cv::circle(image, middle(r), 4, {60, 60, 60}, 1, cv::LINE_AA);
+                    }});
+  for (std::size_t i = 0; i < result.config.groups.size(); ++i) {
+    const planner::VehicleGroup& g = result.config.groups[i];
+    const LineStyle style = groupLineStyle(static_cast<int>(i));
+    legend.push_back({g.name + " (" + planner::vehicleTypeName(g.vehicle) + ")",
+                      [style](cv::Mat& image, const cv::Rect& r) {
+                        const int y = r.y + r.height / 2;
+                        drawStyledLine(image, {{r.x, y}, {r.br().x, y}}, {60, 60, 60}, 2, style);
+                      }});
+  }
+  if (groups) {
+    legend.push_back({"home base", [](cv::Mat& image, const cv::Rect& r) {
+                        drawHome(image, middle(r) + cv::Point(0, 2));
+                      }});
+  }
+  legend.push_back(mapbuild::boxEntry("obstacle cells (not entered)", {128, 128, 128}));
+  if (!map.obstacles.empty()) legend.push_back(mapbuild::lineEntry("no-fly zones", {0, 0, 0}, 2));
+  legend.push_back({"search area: the map extent", [](cv::Mat& image, const cv::Rect& r) {
+                      cv::rectangle(image, r, {30, 30, 30}, 1);
+                    }});
+  return legend;
 }
 
 }  // namespace
@@ -200,14 +259,23 @@ void drawGroupLegend(mapbuild::MapPicture& pic, const geometry::GridSpec& spec,
 std::vector<unsigned char> renderPathsPng(const planner::PlanningMap& map,
                                           const planner::MissionResult& result,
                                           const std::string& title, const VisibilityView& view) {
+  return mapbuild::encodePng(pathsPicture(map, result, title, view).image);
+}
+
+mapbuild::MapPicture pathsPicture(const planner::PlanningMap& map,
+                                  const planner::MissionResult& result, const std::string& title,
+                                  const VisibilityView& view) {
   const auto& spec = map.prior.spec();
   geometry::Raster<float> obstacle(spec);
   map.obstacle.mat().convertTo(obstacle.mat(), CV_32F);
-  mapbuild::MapPicture pic = mapbuild::renderProbability(map.prior, obstacle, title);
+  mapbuild::MapPicture pic = mapbuild::renderProbability(map.prior, obstacle, title, "p",
+                                                         result.config.high_probability_threshold);
   mapbuild::drawPolygons(pic, spec, map.obstacles, {0, 0, 0});
-  drawFootprintVisibility(pic, map, result, view);
+  const std::vector<mapbuild::LegendEntry> visibility =
+      drawFootprintVisibility(pic, map, result, view);
   const int thick = pic.scale >= 4 ? 2 : 1;
   const bool groups = !result.config.groups.empty();
+  const double interval_s = timeMarkInterval(result.duration_s);
   for (const auto& uav : result.uavs) {
     if (uav.track.empty()) continue;
     mapbuild::Polyline line;
@@ -221,6 +289,7 @@ std::vector<unsigned char> renderPathsPng(const planner::PlanningMap& map,
     } else {
       mapbuild::drawLines(pic, spec, {line}, color, thick);
     }
+    drawTimeMarks(pic, spec, uav, interval_s, result.uavs.size() <= 12);
     const cv::Point start = pic.toPixel(spec, line.front());
     const cv::Point end = pic.toPixel(spec, line.back());
     cv::circle(pic.image, start, 6, color, 2, cv::LINE_AA);
@@ -228,16 +297,15 @@ std::vector<unsigned char> renderPathsPng(const planner::PlanningMap& map,
     cv::putText(pic.image, std::to_string(uav.id), start + cv::Point(7, -7),
                 cv::FONT_HERSHEY_SIMPLEX, 0.45, color, 1, cv::LINE_AA);
     if (uav.status == planner::UavStatus::Faulty) {
-      cv::line(pic.image, end - cv::Point(7, 7), end + cv::Point(7, 7), {0, 0, 255}, 2,
-               cv::LINE_AA);
-      cv::line(pic.image, end + cv::Point(-7, 7), end + cv::Point(7, -7), {0, 0, 255}, 2,
-               cv::LINE_AA);
-      // Left of the mark when it would run off the picture; a white halo keeps the red label
+      drawFaultyMark(pic.image, end);
+      // Left of the mark when it would run off the map; a white halo keeps the red label
       // readable on the dark-red high-probability cells.
       int baseline = 0;
       const cv::Size size = cv::getTextSize("Faulty", cv::FONT_HERSHEY_SIMPLEX, 0.5, 1, &baseline);
       cv::Point at = end + cv::Point(9, 4);
-      if (at.x + size.width > pic.image.cols) at.x = end.x - 9 - size.width;
+      if (at.x + size.width > pic.toPixel(spec, {spec.maxX(), spec.maxY()}).x) {
+        at.x = end.x - 9 - size.width;
+      }
       cv::putText(pic.image, "Faulty", at, cv::FONT_HERSHEY_SIMPLEX, 0.5, {255, 255, 255}, 3,
                   cv::LINE_AA);
       cv::putText(pic.image, "Faulty", at, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 255}, 1,
@@ -250,8 +318,32 @@ std::vector<unsigned char> renderPathsPng(const planner::PlanningMap& map,
         drawHome(pic.image, pic.toPixel(spec, uav.track.front().xy));
       }
     }
-    drawGroupLegend(pic, spec, result.config.groups);
   }
+  std::vector<mapbuild::LegendEntry> legend = pathsLegend(map, result, interval_s);
+  legend.insert(legend.end(), visibility.begin(), visibility.end());
+  mapbuild::drawLegend(pic, legend);
+  return pic;
+}
+
+std::vector<unsigned char> renderPosteriorPng(const planner::PlanningMap& map,
+                                              const planner::MissionResult& result,
+                                              const std::string& title) {
+  const auto& spec = map.prior.spec();
+  geometry::Raster<float> obstacle(spec);
+  map.obstacle.mat().convertTo(obstacle.mat(), CV_32F);
+  mapbuild::MapPicture pic = mapbuild::renderProbability(
+      result.posterior, obstacle, title, "posterior p", result.config.high_probability_threshold);
+  mapbuild::drawPolygons(pic, spec, map.obstacles, {0, 0, 0});
+  for (const auto& uav : result.uavs) {
+    mapbuild::Polyline line;
+    for (const auto& p : uav.track) line.push_back(p.xy);
+    mapbuild::drawLines(pic, spec, {line}, uavColor(uav.id), 1);
+  }
+  std::vector<mapbuild::LegendEntry> legend{
+      mapbuild::lineEntry("tracks flown (UAV colours as in paths.png)", {60, 60, 60}, 1),
+      mapbuild::boxEntry("obstacle cells (not entered)", {128, 128, 128})};
+  if (!map.obstacles.empty()) legend.push_back(mapbuild::lineEntry("no-fly zones", {0, 0, 0}, 2));
+  mapbuild::drawLegend(pic, legend);
   return mapbuild::encodePng(pic.image);
 }
 

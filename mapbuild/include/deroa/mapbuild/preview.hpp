@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -15,18 +16,59 @@
 
 namespace deroa::mapbuild {
 
-/// A probability map as a picture (like Figure 2 of the paper): light yellow (p = 0) to dark
-/// red (p = 1), obstacle cells grey, a colour bar with the 0.6 threshold marked, and a title.
-/// `pixels_per_cell` is chosen so the long side is about 900 px (never below 1/8 px per cell
-/// for huge grids). The returned `scale` converts cell coordinates to picture pixels.
+/// One entry of a map picture's legend: a label and what draws its sample into a small box.
+struct LegendEntry {
+  std::string label;
+  std::function<void(cv::Mat& image, const cv::Rect& sample)> draw;
+};
+
+/// A probability map as a picture a crew can be briefed from (like Figure 2 of the paper, with
+/// the furniture of a map): light yellow (p = 0) to dark red (p = 1), obstacle cells grey, a
+/// colour bar with the high-probability threshold marked, a title, coordinate ticks in the map
+/// CRS (bottom, left) and in WGS 84 latitude/longitude (top, right), a scale bar, a north arrow
+/// (true north at the map centre; grid north when the map has no CRS) and a note naming the
+/// CRS. `scale` is chosen so the long side is about 900 px (never below 1/8 px per cell for
+/// huge grids). What the furniture drew is recorded, so tests can check it against the grid.
 struct MapPicture {
   cv::Mat image;       ///< CV_8UC3, BGR
   double scale = 1.0;  ///< pixels per cell
   cv::Point2d offset;  ///< picture position of the grid's top-left corner [px]
   cv::Point toPixel(const geometry::GridSpec& spec, const Eigen::Vector2d& world) const;
+
+  /// A tick on an edge: the coordinate it marks and its pixel along the edge (x for the
+  /// bottom/top edges, y for the left/right ones).
+  struct Tick {
+    enum class Axis { X, Y, Lon, Lat } axis = Axis::X;
+    double value = 0.0;  ///< [m] in the map CRS, or [deg]
+    int pixel = 0;
+  };
+  std::vector<Tick> ticks;
+  struct ScaleBar {
+    double metres = 0.0;  ///< the length the bar stands for
+    cv::Rect bar;         ///< its pixels (width = metres / metres per pixel)
+  } scale_bar;
+  struct NorthArrow {
+    cv::Point tail, tip;      ///< [px]
+    double grid_angle_deg{};  ///< clockwise from grid north (the meridian convergence)
+    bool true_north = false;  ///< false: grid north (no CRS to find true north with)
+  } north;
+  /// The legend's entries and the box each sample was drawn in (drawLegend).
+  std::vector<std::pair<std::string, cv::Rect>> legend;
+  int footer_bottom = 0;  ///< the first picture row below the furniture [px]
 };
+
+/// `colour_label` names the mapped quantity under the colour bar ("p"); `threshold` is marked on
+/// the bar (mission.yaml's high_probability_threshold; 0.6 as in the paper).
 MapPicture renderProbability(const geometry::Raster<float>& p,
-                             const geometry::Raster<float>& obstacle, const std::string& title);
+                             const geometry::Raster<float>& obstacle, const std::string& title,
+                             const std::string& colour_label = "p", double threshold = 0.6);
+
+/// Draws the legend in rows under the map, growing the picture downwards as needed.
+void drawLegend(MapPicture& picture, const std::vector<LegendEntry>& entries);
+
+/// The usual samples: a line, a filled box, and text written over nothing.
+LegendEntry lineEntry(const std::string& label, const cv::Scalar& bgr, int thickness);
+LegendEntry boxEntry(const std::string& label, const cv::Scalar& bgr);
 
 /// Draws polylines (grid CRS) in one colour.
 void drawLines(MapPicture& picture, const geometry::GridSpec& spec,

@@ -145,6 +145,18 @@ struct PosSample {
   double bound = 0.0;   ///< best-cells prior mass of the cells the swaths could hold by then
 };
 
+/// Coverage so far, sampled at the end of every minute as PosSample: Eq. 8 and the
+/// high-probability coverage over the looks up to `minute`, each with its swath bound then
+/// (the swath cells of the track points flown by then over N_t, and over the high-probability
+/// cells).
+struct CoverageSample {
+  double minute = 0.0;  ///< mission time [min]
+  double coverage = 0.0;
+  double coverage_bound = 0.0;
+  double high_prob_coverage = 0.0;
+  double high_prob_bound = 0.0;
+};
+
 /// Mission metrics (section 4.1.3 and DESIGN.md). Fractions in [0, 1].
 struct Metrics {
   int uav_count = 0;
@@ -166,6 +178,8 @@ struct Metrics {
   /// detection probability P(t) of the moving target instead, bounded by Σ over frames of
   /// P_d × the unsearched predicted mass of the frame's best max|footprint| cells.
   std::vector<PosSample> pos_over_time;
+  /// One per minute as pos_over_time; the last is `coverage` and `high_prob_coverage`.
+  std::vector<CoverageSample> coverage_over_time;
   bool targets_move = false;  ///< targets.motion is not static
   /// P(T) = 1 − Π_k (1 − P(frame k detects | no detection before)) over every frame in time
   /// order, one target located by the normalized prior and moving by targets.motion between
