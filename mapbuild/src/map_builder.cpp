@@ -340,7 +340,49 @@ class MapBuild {
 
   BuiltMap run() {
     w_ = usedWeights(cfg_, out_.notes);
-    stage("grid");
+    // The stages this region needs, so that progress can say how far the build is.
+    struct Stage {
+      std::string name;
+      std::function<void()> run;
+    };
+    std::vector<Stage> stages;
+    stages.reserve(12);
+    stages.push_back(Stage{"grid", [this] { grid(); }});
+    if (cfg_.roads && w_.road > 0.0)
+      stages.push_back(Stage{"roads and their buffer", [this] { roads(); }});
+    // The terrain stage checks the DEM's values, before the slope reads it too.
+    if (cfg_.dem) stages.push_back(Stage{"terrain", [this] { terrain(); }});
+    if ((cfg_.dem || cfg_.slope) && w_.flatness > 0.0) {
+      stages.push_back(Stage{"slope", [this] { flatness(); }});
+    }
+    if (cfg_.vegetation && w_.vegetation > 0.0) {
+      stages.push_back(Stage{"vegetation", [this] {
+                               coverRaster(*cfg_.vegetation, "vegetation", factors_.vegetation);
+                             }});
+    }
+    if (cfg_.shelter && w_.shelter > 0.0) {
+      stages.push_back(
+          Stage{"shelter", [this] { coverRaster(*cfg_.shelter, "shelter", factors_.shelter); }});
+    }
+    if (cfg_.landcover && (w_.vegetation > 0.0 || w_.shelter > 0.0)) {
+      stages.push_back(Stage{"land cover", [this] { landcover(); }});
+    }
+    if (w_.history > 0.0) stages.push_back(Stage{"history", [this] { history(); }});
+    if (w_.last_known > 0.0)
+      stages.push_back(Stage{"last known position", [this] { lastKnown(); }});
+    Raster<std::uint8_t> obstacle;
+    stages.push_back(Stage{"obstacles", [this, &obstacle] { obstacle = obstacles(); }});
+    stages.push_back(Stage{"fusion", [this, &obstacle] { fuseIntoBundle(obstacle); }});
+    for (std::size_t k = 0; k < stages.size(); ++k) {
+      if (progress_)
+        progress_(stages[k].name, static_cast<int>(k), static_cast<int>(stages.size()));
+      stages[k].run();
+    }
+    return std::move(out_);
+  }
+
+ private:
+  void grid() {
     const RegionBox asked = regionBox(cfg_);
     spec_ = gridOver(asked, cfg_);
     if (auto note = growthNote(asked, spec_)) out_.notes.push_back(std::move(*note));
@@ -350,26 +392,6 @@ class MapBuild {
                {"weights_used", weightsJson(w_)},
                {"drop_factors", cfg_.drop_factors}};
     if (knowsTarget()) params_["combine"] = cfg_.combine == Combine::Sum ? "sum" : "product";
-    if (cfg_.roads && w_.road > 0.0) roads();
-    // The terrain stage checks the DEM's values, before the slope reads it too.
-    if (cfg_.dem) terrain();
-    if ((cfg_.dem || cfg_.slope) && w_.flatness > 0.0) flatness();
-    if (cfg_.vegetation && w_.vegetation > 0.0) {
-      coverRaster(*cfg_.vegetation, "vegetation", factors_.vegetation);
-    }
-    if (cfg_.shelter && w_.shelter > 0.0) coverRaster(*cfg_.shelter, "shelter", factors_.shelter);
-    if (cfg_.landcover && (w_.vegetation > 0.0 || w_.shelter > 0.0)) landcover();
-    if (w_.history > 0.0) history();
-    if (w_.last_known > 0.0) lastKnown();
-    const Raster<std::uint8_t> obstacle = obstacles();
-    stage("fusion");
-    fuseIntoBundle(obstacle);
-    return std::move(out_);
-  }
-
- private:
-  void stage(const char* name) const {
-    if (progress_) progress_(name);
   }
 
   /// Whether region.yaml says anything about the target itself (history, last known position,
@@ -394,7 +416,6 @@ class MapBuild {
   /// Roads and the Gaussian buffer (Eq. 1), burnt on a grid grown by a halo so roads just
   /// outside the region still raise the buffer inside it.
   void roads() {
-    stage("roads");
     const RegionConfig& cfg = cfg_;
     const double sigma_cells = cfg.sigma_m / spec_.cell_size;
     const int halo = static_cast<int>(std::ceil(cfg.halo_sigmas * sigma_cells));
@@ -408,7 +429,6 @@ class MapBuild {
     inputs_.back()["features_in_layer"] = lines.features_in_layer;
     inputs_.back()["features_used"] = lines.features_used;
     const auto mask = burnRoads(halo_spec, lines.lines);
-    stage("buffer");
     const BufferMethod method = autoBufferMethod(sigma_cells, halo_spec.rows, halo_spec.cols);
     cv::Mat p_rb = gaussianBuffer(mask.mat(), sigma_cells, method,
                                   cv::Rect(halo, halo, spec_.cols, spec_.rows));
@@ -440,7 +460,6 @@ class MapBuild {
 
   /// Elevation band and terrain voxel model (terrain occlusion), from the DEM.
   void terrain() {
-    stage("terrain");
     terrain_ = buildTerrain(cfg_, spec_);
     out_.notes.insert(out_.notes.end(), terrain_.notes.begin(), terrain_.notes.end());
   }
@@ -448,7 +467,6 @@ class MapBuild {
   /// Terrain flatness from a DEM (Horn slope on a grid at about the DEM's resolution, then
   /// averaged per cell) or from a slope raster.
   void flatness() {
-    stage("slope");
     const RegionConfig& cfg = cfg_;
     Raster<float> slope;
     if (cfg.dem) {
@@ -488,7 +506,6 @@ class MapBuild {
 
   /// A continuous vegetation or shelter raster, normalized to [0, 1].
   void coverRaster(const RasterSource& src, const char* role, Raster<float>& factor) {
-    stage(role);
     inputs_.push_back(inputRecord(role, src.path));
     const Raster<float> raw = readRasterOnGrid(src.path, src.band, spec_, Resampling::Average);
     std::array<double, 2> range{};
@@ -505,7 +522,6 @@ class MapBuild {
 
   /// Vegetation and shelter from land cover through region.yaml's class table.
   void landcover() {
-    stage("landcover");
     const LandcoverSource& lc = *cfg_.landcover;
     inputs_.push_back(inputRecord("landcover", lc.path));
     const WorkGrid wg = workGridFor(spec_, nativeCellSizeIn(lc.path, spec_.crs_wkt));
@@ -531,7 +547,6 @@ class MapBuild {
   /// features leave their weight in, each weight decayed by its age at history.as_of), divided
   /// by its maximum in the region; then the layers' weighted mean.
   void history() {
-    stage("history");
     const HistoryConfig& h = cfg_.history;
     double weight_sum = 0.0;
     for (const HistoryLayer& layer : h.layers) weight_sum += layer.weight;
@@ -623,7 +638,6 @@ class MapBuild {
   /// lost-person statistics of the subject's category, or the radii given), divided by its
   /// maximum.
   void lastKnown() {
-    stage("last known position");
     const LastKnownConfig& lk = *cfg_.last_known;
     const std::string source = cfg_.file.string();
     Eigen::Vector2d xy = lk.xy.value_or(Eigen::Vector2d::Zero());
@@ -690,7 +704,6 @@ class MapBuild {
   /// No-fly polygons grown by the safety buffer; every cell they touch is an obstacle.
   Raster<std::uint8_t> obstacles() {
     if (cfg_.no_fly) {
-      stage("no-fly");
       inputs_.push_back(inputRecord("no_fly", cfg_.no_fly->vector.path));
       const double b = cfg_.no_fly->buffer_m;
       const auto polys = readPolygons(cfg_.no_fly->vector, spec_.crs_wkt,

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "cli.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -64,9 +65,17 @@ std::optional<int> parseCount(const std::string& text) {
   return std::stoi(text);
 }
 
-void progress(const Dispatch& dispatch, const std::string& what) {
+void progress(const Dispatch& dispatch, const std::string& what, double done, double total,
+              const std::string& detail) {
   if (dispatch.quiet || !::isatty(STDERR_FILENO)) return;
-  std::cerr << "deroa: " << what << "\n";
+  constexpr int kWidth = 30;
+  const bool finished = done >= total;
+  const int filled =
+      finished ? kWidth : static_cast<int>(std::clamp(done / total, 0.0, 1.0) * kWidth);
+  // "\x1b[K" clears what a longer detail left on the line.
+  std::cerr << "\rderoa: " << what << " [" << std::string(static_cast<std::size_t>(filled), '#')
+            << std::string(static_cast<std::size_t>(kWidth - filled), '.') << "] " << detail
+            << "\x1b[K" << (finished ? "\n" : "") << std::flush;
 }
 
 int run(int argc, char** argv) {

@@ -42,8 +42,11 @@ CLI::Validator nonEmptyPath();
 /// options with several numbers in one value (--shard i/n, --show-visibility N:S).
 std::optional<int> parseCount(const std::string& text);
 
-/// Progress on stderr, only when stderr is a terminal and not --quiet.
-void progress(const Dispatch& dispatch, const std::string& what);
+/// Progress of long work on stderr, one line rewritten in place: "deroa: <what> [####....]
+/// <detail>" for `done` of `total`; the line ends when done reaches total. Only when stderr is a
+/// terminal and not --quiet.
+void progress(const Dispatch& dispatch, const std::string& what, double done, double total,
+              const std::string& detail);
 
 /// Parses, runs the subcommand and turns every error into one stderr line and an exit code.
 int run(int argc, char** argv);

@@ -17,7 +17,6 @@
 #include <thread>
 
 #include <opencv2/imgproc.hpp>
-#include <unistd.h>
 
 #include "deroa/geometry/atomic_file.hpp"
 #include "deroa/geometry/error.hpp"
@@ -243,14 +242,9 @@ int experiment(const Dispatch& d, const ExperimentOptions& o) {
   const int at_once = static_cast<int>(
       std::min<std::size_t>(static_cast<std::size_t>(jobs), std::max<std::size_t>(1, runs.size())));
   planner::checkExperimentMissions(cfg, map, at_once);
-  const bool tty = !d.quiet && ::isatty(STDERR_FILENO);
   const auto records = planner::runExperiment(map, cfg, runs, jobs, [&](int k, int n) {
-    if (!tty) return;
-    const int width = 40;
-    const int filled = n > 0 ? k * width / n : width;
-    std::cerr << "\rderoa: experiment " << o.kind << " [" << std::string(filled, '#')
-              << std::string(width - filled, '.') << "] " << k << "/" << n << std::flush;
-    if (k == n) std::cerr << "\n";
+    progress(d, "experiment " + o.kind, k, n,
+             std::to_string(k) + "/" + std::to_string(n) + " runs");
   });
 
   const fs::path out(o.out);

@@ -134,9 +134,14 @@ int mapBuild(const Dispatch& d, const std::string& config_path, const std::strin
   for (const auto& layer : cfg.history.layers) inputs.push_back(layer.vector.path);
   if (cfg.last_known && !cfg.last_known->table.empty()) inputs.push_back(cfg.last_known->table);
   const auto output_lock = claimOutputFolder(out_dir, "manifest.json", "deroa map bundle", inputs);
-  const auto built =
-      mapbuild::buildMap(cfg, [&](const std::string& s) { progress(d, "map build: " + s); });
-  progress(d, "map build: writing " + out_dir);
+  int stages = 1;
+  const auto built = mapbuild::buildMap(cfg, [&](const std::string& stage, int done, int total) {
+    stages = total + 1;  // and writing the bundle
+    progress(d, "map build", done, stages,
+             std::to_string(done + 1) + "/" + std::to_string(stages) + " " + stage);
+  });
+  progress(d, "map build", stages - 1, stages,
+           std::to_string(stages) + "/" + std::to_string(stages) + " writing " + out_dir);
   const auto& spec = built.bundle.layers.spec();
   std::ostringstream title;
   title << cfg.name << ": prior p ("
@@ -145,6 +150,7 @@ int mapBuild(const Dispatch& d, const std::string& config_path, const std::strin
   mapbuild::writeBundle(
       out_dir, built.bundle,
       mapbuild::previewPng(built.bundle.layers, built.marks, built.bundle.obstacles, title.str()));
+  progress(d, "map build", stages, stages, "done");
   for (const auto& note : built.notes) std::cout << "note: " << note << "\n";
   printSummary(out_dir, built.bundle);
   std::string bands;  // from the bundle itself, so the list cannot go stale (e.g. elevation)

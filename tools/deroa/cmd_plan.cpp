@@ -83,9 +83,9 @@ int plan(const Dispatch& d, const PlanOptions& o) {
   const planner::MissionResult result =
       planner::planMission(setup, [&](const planner::Progress& p) {
         std::ostringstream s;
-        s << "plan: minute " << std::fixed << std::setprecision(0) << p.time_s / 60 << " of "
+        s << "minute " << std::fixed << std::setprecision(0) << p.time_s / 60 << " of "
           << p.duration_s / 60 << ", " << p.working_uavs << " UAVs working";
-        progress(d, s.str());
+        progress(d, "plan", p.time_s, p.duration_s, s.str());
       });
 
   std::ostringstream title;

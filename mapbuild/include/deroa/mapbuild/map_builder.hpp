@@ -12,8 +12,9 @@
 
 namespace deroa::mapbuild {
 
-/// Called with a short stage name as the build goes ("roads", "buffer", ...).
-using ProgressCallback = std::function<void(const std::string& stage)>;
+/// Called as each stage of the build starts: its name ("roads and their buffer", "slope", ...),
+/// how many stages are done and how many the region needs.
+using ProgressCallback = std::function<void(const std::string& stage, int done, int total)>;
 
 struct BuiltMap {
   MapBundle bundle;
