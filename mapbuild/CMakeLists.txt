@@ -25,6 +25,7 @@ add_library(deroa_mapbuild
   src/preview.cpp
   src/prior_import.cpp
   src/road_buffer.cpp
+  src/search_area.cpp
   src/sha256.cpp
   src/synth.cpp
   src/terrain_build.cpp

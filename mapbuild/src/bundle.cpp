@@ -54,6 +54,12 @@ void checkBands(const geometry::LayeredGrid& layers, const fs::path& tif) {
   if (cv::countNonZero((obstacle != 0.0f) & (obstacle != 1.0f)) > 0) {
     throw InputError(tif.string(), "band 'obstacle' has values other than 0 and 1");
   }
+  if (layers.contains(kSearchAreaBand)) {
+    const cv::Mat_<float>& area = layers.at(kSearchAreaBand).mat();
+    if (cv::countNonZero((area != 0.0f) & (area != 1.0f)) > 0) {
+      throw InputError(tif.string(), "band 'search_area' has values other than 0 and 1");
+    }
+  }
   if (layers.spec().crs_wkt.empty()) throw InputError(tif.string(), "has no CRS");
 }
 
@@ -166,6 +172,10 @@ void writeBundle(const fs::path& dir, const MapBundle& bundle,
     const fs::path tif = tmp / "layers.tif";
     geometry::writeGeoTiff(tif, bundle.layers);
     writePolygonsGeoJson(tmp / "obstacles.geojson", bundle.obstacles, bundle.layers.spec().crs_wkt);
+    if (!bundle.search_area.empty()) {
+      writePolygonsGeoJson(tmp / "search_area.geojson", bundle.search_area,
+                           bundle.layers.spec().crs_wkt);
+    }
     json manifest = bundle.manifest;
     manifest["grid"] = gridRecord(bundle.layers.spec());
     manifest["layers"] = {
@@ -212,6 +222,13 @@ MapBundle readBundle(const fs::path& dir) {
     bundle.terrain_bt = checkTerrain(*t, dir, bundle.layers.spec(), manifest);
   }
   bundle.obstacles = readPolygonsGeoJson(polys);
+  if (bundle.layers.contains(kSearchAreaBand)) {
+    const fs::path area = dir / "search_area.geojson";
+    geometry::requireRegularFile(area, "a file",
+                                 "missing: the bundle has a search_area band but no polygons (" +
+                                     std::string(kRebuild) + ")");
+    bundle.search_area = readPolygonsGeoJson(area);
+  }
   return bundle;
 }
 

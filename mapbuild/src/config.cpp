@@ -116,6 +116,11 @@ void readLayers(const YamlSection& layers, const fs::path& base, RegionConfig& c
     cfg.no_fly = NoFlySource{source, n.number("buffer_m", kNonNegative).value_or(0.0)};
     n.finish();
   }
+  if (layers.has("search_area")) {
+    const YamlSection n = layers.child("search_area");
+    cfg.search_area = vectorSource(n, base);
+    n.finish();
+  }
   if (cfg.dem && cfg.slope) layers.fail("takes either 'dem' or 'slope', not both");
   if (cfg.landcover && (cfg.vegetation || cfg.shelter)) {
     layers.fail(

@@ -20,6 +20,7 @@
 #include "deroa/mapbuild/fusion.hpp"
 #include "deroa/mapbuild/history_density.hpp"
 #include "deroa/mapbuild/layer_reader.hpp"
+#include "deroa/mapbuild/search_area.hpp"
 #include "deroa/mapbuild/terrain_build.hpp"
 
 namespace deroa::mapbuild {
@@ -373,6 +374,7 @@ class MapBuild {
     Raster<std::uint8_t> obstacle;
     stages.push_back(Stage{"obstacles", [this, &obstacle] { obstacle = obstacles(); }});
     stages.push_back(Stage{"fusion", [this, &obstacle] { fuseIntoBundle(obstacle); }});
+    if (cfg_.search_area) stages.push_back(Stage{"search area", [this] { searchArea(); }});
     for (std::size_t k = 0; k < stages.size(); ++k) {
       if (progress_)
         progress_(stages[k].name, static_cast<int>(k), static_cast<int>(stages.size()));
@@ -725,6 +727,21 @@ class MapBuild {
   }
 
   /// The prior (Eq. 2) and the bundle's bands and manifest.
+  /// The search-area band and polygons, added to the fused bundle.
+  void searchArea() {
+    const VectorSource& src = *cfg_.search_area;
+    inputs_.push_back(inputRecord("search_area", src.path));
+    out_.bundle.manifest["inputs"] = inputs_;
+    const auto polygons =
+        readPolygons(src, spec_.crs_wkt,
+                     std::array<double, 4>{spec_.minX(), spec_.minY(), spec_.maxX(), spec_.maxY()});
+    out_.bundle.layers.add(kSearchAreaBand, searchAreaBand(spec_, polygons, src.path.string()));
+    out_.bundle.search_area = polygons;
+    out_.bundle.manifest["bands"] = out_.bundle.layers.names();
+    out_.bundle.manifest["statistics"] = bundleStatistics(out_.bundle.layers);
+    out_.marks.search_area = polygons;
+  }
+
   void fuseIntoBundle(const Raster<std::uint8_t>& obstacle) {
     for (Raster<float>* f :
          {&factors_.road_buffer, &factors_.flatness, &factors_.shelter, &factors_.vegetation}) {

@@ -418,6 +418,65 @@ void drawPolygons(MapPicture& pic, const geometry::GridSpec& spec,
   drawLines(pic, spec, rings, bgr, 2);
 }
 
+// OpenCV draws no dashes: the polyline is cut into pieces, the pattern running on over corners.
+void drawStyledLine(cv::Mat& image, const std::vector<cv::Point>& pts, const cv::Scalar& color,
+                    int thick, LineStyle style) {
+  if (style == LineStyle::Solid) {
+    cv::polylines(image, pts, false, color, thick, cv::LINE_AA);
+    return;
+  }
+  const double on = style == LineStyle::Dashed ? 9.0 : 1.0;  // [px]
+  const double period = on + (style == LineStyle::Dashed ? 6.0 : 4.0);
+  double phase = 0.0;  // how far into the current period [px]
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+    const cv::Point2d a = pts[i];
+    const cv::Point2d d = cv::Point2d(pts[i + 1]) - a;
+    const double length = std::hypot(d.x, d.y);
+    for (double t = 0.0; t < length;) {
+      const bool drawn = phase < on;
+      const double step = std::min(length - t, (drawn ? on : period) - phase);
+      if (drawn) {
+        const cv::Point2d from = a + d * (t / length), to = a + d * ((t + step) / length);
+        cv::line(image,
+                 {static_cast<int>(std::lround(from.x)), static_cast<int>(std::lround(from.y))},
+                 {static_cast<int>(std::lround(to.x)), static_cast<int>(std::lround(to.y))}, color,
+                 thick, cv::LINE_AA);
+      }
+      t += step;
+      phase += step;
+      if (phase >= period) phase = 0.0;
+    }
+  }
+}
+
+const cv::Scalar kSearchAreaColour(200, 90,
+                                   0);  // blue: apart from the red ramp and the black no-fly
+
+void drawSearchArea(MapPicture& pic, const geometry::GridSpec& spec,
+                    const std::vector<geometry::Polygon>& polygons) {
+  for (const auto& p : polygons) {
+    for (std::size_t k = 0; k <= p.holes.size(); ++k) {
+      const geometry::Ring& ring = k == 0 ? p.outer : p.holes[k - 1];
+      std::vector<cv::Point> pixels;
+      for (const auto& v : ring) pixels.push_back(pic.toPixel(spec, v));
+      if (!pixels.empty()) pixels.push_back(pixels.front());
+      drawStyledLine(pic.image, pixels, kSearchAreaColour, 2, LineStyle::Dashed);
+    }
+  }
+}
+
+LegendEntry searchAreaEntry(bool polygons) {
+  if (!polygons) {
+    return {"search area: the map extent",
+            [](cv::Mat& image, const cv::Rect& r) { cv::rectangle(image, r, kInk, 1); }};
+  }
+  return {
+      "search area (nothing outside is entered or counted)", [](cv::Mat& image, const cv::Rect& r) {
+        const int y = r.y + r.height / 2;
+        drawStyledLine(image, {{r.x, y}, {r.br().x, y}}, kSearchAreaColour, 2, LineStyle::Dashed);
+      }};
+}
+
 std::vector<unsigned char> encodePng(const cv::Mat& image) {
   std::vector<unsigned char> png;
   if (!cv::imencode(".png", image, png)) throw Error("cannot encode a PNG image");
@@ -439,6 +498,7 @@ std::vector<unsigned char> previewPng(const geometry::LayeredGrid& layers,
     cv::circle(map, pic.toPixel(spec, p) - clip.tl(), 3, history_colour, cv::FILLED, cv::LINE_AA);
   }
   drawPolygons(pic, spec, obstacles, {0, 0, 0});
+  drawSearchArea(pic, spec, marks.search_area);
   if (marks.last_known) {
     const cv::Point centre = pic.toPixel(spec, *marks.last_known) - clip.tl();
     const cv::Scalar ring_colour(40, 40, 40), lkp_colour(255, 90, 0);  // grey; blue
@@ -476,6 +536,7 @@ std::vector<unsigned char> previewPng(const geometry::LayeredGrid& layers,
           lineEntry("LKP distance rings: share of subjects found within", {40, 40, 40}, 1));
     }
   }
+  legend.push_back(searchAreaEntry(!marks.search_area.empty()));
   drawLegend(pic, legend);
   return encodePng(pic.image);
 }

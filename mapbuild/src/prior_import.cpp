@@ -1,19 +1,40 @@
 // SPDX-License-Identifier: MIT
 #include "deroa/mapbuild/prior_import.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <optional>
 
 #include "deroa/geometry/error.hpp"
+#include "deroa/geometry/format.hpp"
 #include "deroa/geometry/geotiff.hpp"
 #include "deroa/geometry/input_file.hpp"
 #include "deroa/mapbuild/layer_reader.hpp"
 #include "deroa/mapbuild/map_builder.hpp"
+#include "deroa/mapbuild/search_area.hpp"
 
 namespace deroa::mapbuild {
 
 using nlohmann::json;
 
-MapBundle importPrior(const PriorImport& in) {
+namespace {
+
+// Whether an existence map looks like probability of area: its values sum to about 1 and its
+// peak is far below the high-probability threshold (0.6 by default), so read as existence
+// every cell would be nearly certainly empty.
+std::optional<std::string> looksLikeMass(double sum, double peak) {
+  if (std::abs(sum - 1.0) > 0.05 || peak >= 0.1) return std::nullopt;
+  return "the values sum to " + geometry::formatNumber(std::round(sum * 1000.0) / 1000.0) +
+         " and peak at " + geometry::formatNumber(peak) +
+         ", far below the planner's 0.6 threshold: this looks like a probability-of-area map "
+         "(mass per cell), read here as the probability that a target is in each cell, so every "
+         "cell counts as nearly certainly empty; pass --prior-kind mass";
+}
+
+}  // namespace
+
+ImportedPrior importPrior(const PriorImport& in) {
   const std::string prior_path = in.prior.string();
   geometry::requireRegularFile(in.prior, "a raster");
   geometry::LayeredGrid source = geometry::readGeoTiff(in.prior);
@@ -23,29 +44,46 @@ MapBundle importPrior(const PriorImport& in) {
   }
   spec.crs_wkt = projectedMetricCrsWkt(spec.crs_wkt, prior_path);
   const geometry::Raster<float>& band = source.at(source.names().front());
+  const bool mass = in.kind == PriorKind::Mass;
   geometry::Raster<float> prior(spec);
   geometry::Raster<std::uint8_t> nodata(spec, 0);
-  long outside = 0;
+  long invalid = 0;
+  double sum = 0.0, peak = 0.0;
   for (int r = 0; r < spec.rows; ++r) {
     for (int c = 0; c < spec.cols; ++c) {
       const float v = band(r, c);
       if (std::isnan(v)) {
         nodata(r, c) = 1;
         prior(r, c) = 0.0f;
-      } else if (v < 0.0f || v > 1.0f) {
-        ++outside;
+      } else if (v < 0.0f || (!mass && v > 1.0f) || std::isinf(v)) {
+        ++invalid;
       } else {
         prior(r, c) = v;
+        sum += v;
+        peak = std::max(peak, static_cast<double>(v));
       }
     }
   }
-  if (outside > 0) {
-    throw InputError(prior_path, std::to_string(outside) +
-                                     " cells hold values outside [0,1]; a prior is a probability "
-                                     "per cell (rescale it first)");
+  if (invalid > 0) {
+    throw InputError(prior_path,
+                     std::to_string(invalid) +
+                         (mass ? " cells hold negative (or infinite) values; a probability-of-"
+                                 "area map holds non-negative mass per cell"
+                               : " cells hold values outside [0,1]; a prior is a probability per "
+                                 "cell (for a probability-of-area map, or any non-negative "
+                                 "weights, pass --prior-kind mass)"));
   }
   if (cv::countNonZero(nodata.mat()) == spec.cellCount()) {
     throw InputError(prior_path, "raster holds only nodata");
+  }
+  if (mass && !(peak > 0.0)) {
+    throw InputError(prior_path, "holds no mass: every cell is 0 (nothing to search for)");
+  }
+  ImportedPrior out;
+  if (mass) {
+    prior.mat() *= 1.0 / peak;
+  } else if (auto note = looksLikeMass(sum, peak)) {
+    out.notes.push_back(prior_path + ": " + *note);
   }
   std::vector<geometry::Polygon> obstacles;
   json inputs =
@@ -69,17 +107,38 @@ MapBundle importPrior(const PriorImport& in) {
   geometry::LayeredGrid layers(spec);
   layers.add("prior", prior);
   layers.add("obstacle", obstacle);
-  MapBundle bundle{layers, obstacles, {}};
-  bundle.manifest = {{"format", "deroa-map-bundle"},
-                     {"format_version", 1},
-                     {"kind", "imported"},
-                     {"bands", layers.names()},
-                     {"inputs", inputs},
-                     {"parameters",
-                      {{"no_fly_buffer_m", in.buffer_m},
-                       {"nodata_cells_as_obstacles", cv::countNonZero(nodata.mat())}}},
-                     {"statistics", bundleStatistics(layers)}};
-  return bundle;
+  std::vector<geometry::Polygon> search_area;
+  if (!in.search_area.empty()) {
+    search_area =
+        readPolygons({in.search_area, "", ""}, spec.crs_wkt,
+                     std::array<double, 4>{spec.minX(), spec.minY(), spec.maxX(), spec.maxY()});
+    layers.add(kSearchAreaBand, searchAreaBand(spec, search_area, in.search_area.string()));
+    inputs.push_back({{"role", "search_area"},
+                      {"path", in.search_area.string()},
+                      {"sha256", sha256File(in.search_area)}});
+  }
+  json parameters = {{"no_fly_buffer_m", in.buffer_m},
+                     {"nodata_cells_as_obstacles", cv::countNonZero(nodata.mat())},
+                     {"prior_kind", mass ? "mass" : "existence"}};
+  if (mass) {
+    parameters["mass_to_prior"] = {
+        {"rule",
+         "p = m / max m (the relative map scaled to a peak of 1; Eq. 9 normalizes p to "
+         "one target, so it is unchanged)"},
+        {"mass_sum", sum},
+        {"mass_max", peak}};
+  }
+  out.bundle.layers = layers;
+  out.bundle.obstacles = obstacles;
+  out.bundle.search_area = search_area;
+  out.bundle.manifest = {{"format", "deroa-map-bundle"},
+                         {"format_version", 1},
+                         {"kind", "imported"},
+                         {"bands", layers.names()},
+                         {"inputs", inputs},
+                         {"parameters", parameters},
+                         {"statistics", bundleStatistics(layers)}};
+  return out;
 }
 
 }  // namespace deroa::mapbuild

@@ -130,6 +130,7 @@ int mapBuild(const Dispatch& d, const std::string& config_path, const std::strin
   if (cfg.shelter) inputs.push_back(cfg.shelter->path);
   if (cfg.landcover) inputs.push_back(cfg.landcover->path);
   if (cfg.no_fly) inputs.push_back(cfg.no_fly->vector.path);
+  if (cfg.search_area) inputs.push_back(cfg.search_area->path);
   if (cfg.terrain.buildings) inputs.push_back(cfg.terrain.buildings->vector.path);
   for (const auto& layer : cfg.history.layers) inputs.push_back(layer.vector.path);
   if (cfg.last_known && !cfg.last_known->table.empty()) inputs.push_back(cfg.last_known->table);
@@ -172,12 +173,20 @@ int mapInfo(const std::string& dir) {
 
 int mapImport(const mapbuild::PriorImport& in, const std::string& out_dir) {
   geometry::requireRegularFile(in.prior, "a raster");
-  const auto output_lock =
-      claimOutputFolder(out_dir, "manifest.json", "deroa map bundle", {in.prior, in.obstacles});
-  const mapbuild::MapBundle bundle = mapbuild::importPrior(in);
-  mapbuild::writeBundle(out_dir, bundle,
-                        mapbuild::previewPng(bundle.layers, {}, bundle.obstacles,
-                                             "imported prior p: " + in.prior.filename().string()));
+  const auto output_lock = claimOutputFolder(out_dir, "manifest.json", "deroa map bundle",
+                                             {in.prior, in.obstacles, in.search_area});
+  const mapbuild::ImportedPrior imported = mapbuild::importPrior(in);
+  const mapbuild::MapBundle& bundle = imported.bundle;
+  mapbuild::PreviewMarks marks;
+  marks.search_area = bundle.search_area;
+  mapbuild::writeBundle(
+      out_dir, bundle,
+      mapbuild::previewPng(bundle.layers, marks, bundle.obstacles,
+                           std::string(in.kind == mapbuild::PriorKind::Mass
+                                           ? "imported probability of area as p = m / max m: "
+                                           : "imported prior p: ") +
+                               in.prior.filename().string()));
+  for (const auto& note : imported.notes) std::cout << "note: " << note << "\n";
   printSummary(out_dir, bundle);
   return kOk;
 }
@@ -207,20 +216,36 @@ void addMapCommands(CLI::App& app, Dispatch& d) {
   info->callback([&d, info_dir] { d.run = [info_dir] { return mapInfo(*info_dir); }; });
 
   struct ImportOpts {
-    std::string prior, obstacles, out;
+    std::string prior, obstacles, search_area, out;
     double buffer_m = 0.0;
+    mapbuild::PriorKind kind = mapbuild::PriorKind::Existence;
   };
   auto i = std::make_shared<ImportOpts>();
-  CLI::App* imp = map->add_subcommand(
-      "import", "Wrap a probability raster ([0,1], projected metric CRS) as a bundle");
+  CLI::App* imp = map->add_subcommand("import",
+                                      "Wrap a probability raster (existence [0,1] or probability "
+                                      "of area, projected metric CRS) as a bundle");
   imp->add_option("prior", i->prior, "Probability raster (GeoTIFF or any GDAL raster)")->required();
+  imp->add_option("--prior-kind", i->kind,
+                  "What the raster's values are: 'existence' (the probability that a target is "
+                  "in each cell, [0,1]) or 'mass' (probability of area summing to 1, or any "
+                  "non-negative weights; read as p = m / max m)")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, mapbuild::PriorKind>{{"existence", mapbuild::PriorKind::Existence},
+                                                     {"mass", mapbuild::PriorKind::Mass}},
+          CLI::ignore_case))
+      ->default_str("existence");
   imp->add_option("--obstacles", i->obstacles, "No-fly polygons (any OGR vector format)");
+  imp->add_option("--search-area", i->search_area,
+                  "Search-area polygons (any OGR vector format): nothing outside is entered or "
+                  "counted");
   imp->add_option("--buffer-m", i->buffer_m, "Safety buffer around the obstacles [m]")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   imp->add_option("-o,--out", i->out, "Output bundle folder")->required()->check(nonEmptyPath());
   imp->callback([&d, i] {
-    d.run = [i] { return mapImport({i->prior, i->obstacles, i->buffer_m}, i->out); };
+    d.run = [i] {
+      return mapImport({i->prior, i->kind, i->obstacles, i->buffer_m, i->search_area}, i->out);
+    };
   });
 
   struct SynthOpts {

@@ -115,41 +115,8 @@ std::vector<mapbuild::LegendEntry> drawFootprintVisibility(mapbuild::MapPicture&
 }
 
 // How the paths of a mixed fleet's groups tell apart (the UAVs by colour).
-enum class LineStyle { Solid, Dashed, Dotted };
-
-LineStyle groupLineStyle(int group) {
-  return static_cast<LineStyle>(group % 3);
-}
-
-// OpenCV draws no dashes: the polyline is cut into pieces, the pattern running on over corners.
-void drawStyledLine(cv::Mat& image, const std::vector<cv::Point>& pts, const cv::Scalar& color,
-                    int thick, LineStyle style) {
-  if (style == LineStyle::Solid) {
-    cv::polylines(image, pts, false, color, thick, cv::LINE_AA);
-    return;
-  }
-  const double on = style == LineStyle::Dashed ? 9.0 : 1.0;  // [px]
-  const double period = on + (style == LineStyle::Dashed ? 6.0 : 4.0);
-  double phase = 0.0;  // how far into the current period [px]
-  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
-    const cv::Point2d a = pts[i];
-    const cv::Point2d d = cv::Point2d(pts[i + 1]) - a;
-    const double length = std::hypot(d.x, d.y);
-    for (double t = 0.0; t < length;) {
-      const bool drawn = phase < on;
-      const double step = std::min(length - t, (drawn ? on : period) - phase);
-      if (drawn) {
-        const cv::Point2d from = a + d * (t / length), to = a + d * ((t + step) / length);
-        cv::line(image,
-                 {static_cast<int>(std::lround(from.x)), static_cast<int>(std::lround(from.y))},
-                 {static_cast<int>(std::lround(to.x)), static_cast<int>(std::lround(to.y))}, color,
-                 thick, cv::LINE_AA);
-      }
-      t += step;
-      phase += step;
-      if (phase >= period) phase = 0.0;
-    }
-  }
+mapbuild::LineStyle groupLineStyle(int group) {
+  return static_cast<mapbuild::LineStyle>(group % 3);
 }
 
 // A home base: a small house-like triangle, black on white so it reads on every colour.
@@ -210,11 +177,12 @@ std::vector<mapbuild::LegendEntry> pathsLegend(const planner::PlanningMap& map,
   std::vector<mapbuild::LegendEntry> legend;
   for (const auto& uav : result.uavs) {
     const cv::Scalar color = uavColor(uav.id);
-    const LineStyle style = groups ? groupLineStyle(uav.group) : LineStyle::Solid;
+    const mapbuild::LineStyle style =
+        groups ? groupLineStyle(uav.group) : mapbuild::LineStyle::Solid;
     legend.push_back(
         {"UAV " + std::to_string(uav.id), [color, style](cv::Mat& image, const cv::Rect& r) {
            const int y = r.y + r.height / 2;
-           drawStyledLine(image, {{r.x, y}, {r.br().x, y}}, color, 2, style);
+           mapbuild::drawStyledLine(image, {{r.x, y}, {r.br().x, y}}, color, 2, style);
          }});
   }
   legend.push_back({"start", [](cv::Mat& image, const cv::Rect& r) {
@@ -234,12 +202,13 @@ std::vector<mapbuild::LegendEntry> pathsLegend(const planner::PlanningMap& map,
                     }});
   for (std::size_t i = 0; i < result.config.groups.size(); ++i) {
     const planner::VehicleGroup& g = result.config.groups[i];
-    const LineStyle style = groupLineStyle(static_cast<int>(i));
-    legend.push_back({g.name + " (" + planner::vehicleTypeName(g.vehicle) + ")",
-                      [style](cv::Mat& image, const cv::Rect& r) {
-                        const int y = r.y + r.height / 2;
-                        drawStyledLine(image, {{r.x, y}, {r.br().x, y}}, {60, 60, 60}, 2, style);
-                      }});
+    const mapbuild::LineStyle style = groupLineStyle(static_cast<int>(i));
+    legend.push_back(
+        {g.name + " (" + planner::vehicleTypeName(g.vehicle) + ")",
+         [style](cv::Mat& image, const cv::Rect& r) {
+           const int y = r.y + r.height / 2;
+           mapbuild::drawStyledLine(image, {{r.x, y}, {r.br().x, y}}, {60, 60, 60}, 2, style);
+         }});
   }
   if (groups) {
     legend.push_back({"home base", [](cv::Mat& image, const cv::Rect& r) {
@@ -248,9 +217,7 @@ std::vector<mapbuild::LegendEntry> pathsLegend(const planner::PlanningMap& map,
   }
   legend.push_back(mapbuild::boxEntry("obstacle cells (not entered)", {128, 128, 128}));
   if (!map.obstacles.empty()) legend.push_back(mapbuild::lineEntry("no-fly zones", {0, 0, 0}, 2));
-  legend.push_back({"search area: the map extent", [](cv::Mat& image, const cv::Rect& r) {
-                      cv::rectangle(image, r, {30, 30, 30}, 1);
-                    }});
+  legend.push_back(mapbuild::searchAreaEntry(!map.search_area.empty()));
   return legend;
 }
 
@@ -271,6 +238,7 @@ mapbuild::MapPicture pathsPicture(const planner::PlanningMap& map,
   mapbuild::MapPicture pic = mapbuild::renderProbability(map.prior, obstacle, title, "p",
                                                          result.config.high_probability_threshold);
   mapbuild::drawPolygons(pic, spec, map.obstacles, {0, 0, 0});
+  mapbuild::drawSearchArea(pic, spec, map.search_area);
   const std::vector<mapbuild::LegendEntry> visibility =
       drawFootprintVisibility(pic, map, result, view);
   const int thick = pic.scale >= 4 ? 2 : 1;
@@ -285,7 +253,7 @@ mapbuild::MapPicture pathsPicture(const planner::PlanningMap& map,
       std::vector<cv::Point> pixels;
       for (const auto& v : line) pixels.push_back(pic.toPixel(spec, v));
       // Dashes and dots need the width to show.
-      drawStyledLine(pic.image, pixels, color, 2, groupLineStyle(uav.group));
+      mapbuild::drawStyledLine(pic.image, pixels, color, 2, groupLineStyle(uav.group));
     } else {
       mapbuild::drawLines(pic, spec, {line}, color, thick);
     }
@@ -334,6 +302,7 @@ std::vector<unsigned char> renderPosteriorPng(const planner::PlanningMap& map,
   mapbuild::MapPicture pic = mapbuild::renderProbability(
       result.posterior, obstacle, title, "posterior p", result.config.high_probability_threshold);
   mapbuild::drawPolygons(pic, spec, map.obstacles, {0, 0, 0});
+  mapbuild::drawSearchArea(pic, spec, map.search_area);
   for (const auto& uav : result.uavs) {
     mapbuild::Polyline line;
     for (const auto& p : uav.track) line.push_back(p.xy);
@@ -343,6 +312,7 @@ std::vector<unsigned char> renderPosteriorPng(const planner::PlanningMap& map,
       mapbuild::lineEntry("tracks flown (UAV colours as in paths.png)", {60, 60, 60}, 1),
       mapbuild::boxEntry("obstacle cells (not entered)", {128, 128, 128})};
   if (!map.obstacles.empty()) legend.push_back(mapbuild::lineEntry("no-fly zones", {0, 0, 0}, 2));
+  legend.push_back(mapbuild::searchAreaEntry(!map.search_area.empty()));
   mapbuild::drawLegend(pic, legend);
   return mapbuild::encodePng(pic.image);
 }

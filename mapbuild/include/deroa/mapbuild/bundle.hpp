@@ -23,6 +23,9 @@ inline const std::vector<std::string> kBundleBands = {"prior",   "road_buffer", 
 inline const std::string kHistoryBand = "history";
 inline const std::string kLastKnownBand = "last_known";
 inline const std::string kElevationBand = "elevation";
+/// With a search area (layers.search_area, map import --search-area): 1 inside, 0 outside; its
+/// polygons are search_area.geojson.
+inline const std::string kSearchAreaBand = "search_area";
 
 /// A map bundle: the directory `deroa map build` writes and `deroa plan` reads.
 ///
@@ -43,6 +46,8 @@ struct MapBundle {
   std::shared_ptr<const geometry::TerrainModel> terrain = nullptr;
   /// Set by readBundle when the bundle has a terrain model; load it with readBundleTerrain.
   std::optional<std::filesystem::path> terrain_bt = std::nullopt;
+  /// The search area's polygons [m, grid CRS]; empty = the whole map (no band search_area).
+  std::vector<geometry::Polygon> search_area{};
 };
 
 /// The manifest's "grid" section: CRS name, origin, cell size, rows, cols, extent.

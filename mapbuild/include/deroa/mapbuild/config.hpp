@@ -151,6 +151,8 @@ struct RegionConfig {
   std::optional<RasterSource> shelter;
   std::optional<LandcoverSource> landcover;
   std::optional<NoFlySource> no_fly;
+  /// layers.search_area: polygons outside of which nothing is searched or counted.
+  std::optional<VectorSource> search_area;
   HistoryConfig history;                      ///< `history:` section
   std::optional<LastKnownConfig> last_known;  ///< `last_known:` section
 

@@ -78,6 +78,18 @@ void drawLines(MapPicture& picture, const geometry::GridSpec& spec,
 void drawPolygons(MapPicture& picture, const geometry::GridSpec& spec,
                   const std::vector<geometry::Polygon>& polygons, const cv::Scalar& bgr);
 
+/// Line styles beside colour: OpenCV draws no dashes, so a polyline is cut into pieces, the
+/// pattern running on over corners.
+enum class LineStyle { Solid, Dashed, Dotted };
+void drawStyledLine(cv::Mat& image, const std::vector<cv::Point>& pixels, const cv::Scalar& bgr,
+                    int thickness, LineStyle style);
+
+/// Outlines the search area's polygons (dashed blue; holes too).
+void drawSearchArea(MapPicture& picture, const geometry::GridSpec& spec,
+                    const std::vector<geometry::Polygon>& polygons);
+/// Its legend entry; without polygons, the map's frame is the search area.
+LegendEntry searchAreaEntry(bool polygons);
+
 /// What the bundle preview draws over the prior (grid CRS).
 struct PreviewMarks {
   std::vector<Polyline> roads;
@@ -86,6 +98,7 @@ struct PreviewMarks {
   std::optional<Eigen::Vector2d> last_known;    ///< the last known position
   /// Its distance rings: (share of subjects found within, radius [m]).
   std::vector<std::pair<double, double>> rings;
+  std::vector<geometry::Polygon> search_area;  ///< empty: the whole map
 };
 
 /// The bundle preview: prior with roads, history, the last known position with its rings and

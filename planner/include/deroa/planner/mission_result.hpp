@@ -21,6 +21,9 @@ struct PlanningMap {
   geometry::Raster<float> prior;             ///< p ∈ [0, 1], no NaN
   geometry::Raster<std::uint8_t> obstacle;   ///< 1 = cannot be entered, never observed
   std::vector<geometry::Polygon> obstacles;  ///< obstacle polygons, grid CRS [m] (may be empty)
+  /// The search area's polygons, grid CRS [m]; empty = the whole map. Cells outside are marked
+  /// in `obstacle` too: never entered, never counted.
+  std::vector<geometry::Polygon> search_area{};
   /// Ground elevation [m AMSL] per cell (bundle band "elevation"); empty without a DEM.
   geometry::Raster<float> elevation;
   /// The bundle's road_buffer band (Eq. 1, 1 on a road), for road motion of targets; empty when
