@@ -45,6 +45,7 @@ add_subdirectory(mapbuild)
 add_subdirectory(planner)
 add_subdirectory(feedback)
 add_subdirectory(export)
+add_subdirectory(report)
 add_subdirectory(tools)
 
 if(DEROA_BUILD_TESTS)

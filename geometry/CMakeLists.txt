@@ -1,5 +1,6 @@
 add_library(deroa_geometry
   src/atomic_file.cpp
+  src/base64.cpp
   src/cell_iterators.cpp
   src/crs_transform.cpp
   src/format.cpp

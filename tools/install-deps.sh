@@ -20,6 +20,8 @@ packages=(
   clang-format                    # tools/format.sh --check, run by tools/test.sh
   python3
   parallel                        # GNU parallel: tools/cluster/scaling-parallel.sh and its CI test
+  chromium                        # headless rendering of deroa report in its CLI test (HTML → PNG/PDF)
+  poppler-utils                   # pdftoppm/pdfinfo: the report test reads the printed PDF
 )
 
 missing=()

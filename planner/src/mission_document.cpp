@@ -561,7 +561,9 @@ ScenarioSummary readScenario(const Reader& in, const json& scenario) {
   return s;
 }
 
-json readJson(const fs::path& file) {
+}  // namespace
+
+json readJsonFile(const fs::path& file) {
   const std::string text = geometry::readInputFile(file, "a JSON file");
   try {
     return json::parse(text);
@@ -569,8 +571,6 @@ json readJson(const fs::path& file) {
     throw InputError(file.string(), std::string("not valid JSON (") + e.what() + ")");
   }
 }
-
-}  // namespace
 
 GroupSummary vehicleOf(const ScenarioSummary& summary, const UavResult& u) {
   if (static_cast<std::size_t>(u.group) < summary.groups.size()) {
@@ -780,12 +780,12 @@ MissionDocument loadMissionFolder(const fs::path& dir) {
   geometry::requireRegularFile(map_file, "a JSON file",
                                "not found: the mission was planned by a deroa without export "
                                "support; run deroa plan again");
-  const json mission = readJson(mission_file);
-  const json map = readJson(map_file);
+  const json mission = readJsonFile(mission_file);
+  const json map = readJsonFile(map_file);
   json metrics;
   std::error_code ec;
   const fs::path metrics_file = dir / "metrics.json";
-  if (fs::exists(metrics_file, ec)) metrics = readJson(metrics_file);
+  if (fs::exists(metrics_file, ec)) metrics = readJsonFile(metrics_file);
   return readMissionDocument(mission, map, metrics.is_null() ? nullptr : &metrics, dir.string());
 }
 

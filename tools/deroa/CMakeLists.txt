@@ -5,6 +5,7 @@ add_library(deroa_cli STATIC
   cmd_export.cpp
   cmd_fly.cpp
   cmd_plan.cpp
+  cmd_report.cpp
   cmd_update.cpp
   mission_folder.cpp
   mission_loop.cpp
@@ -14,7 +15,7 @@ add_library(deroa_cli STATIC
   terrain_visibility.cpp
 )
 target_include_directories(deroa_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(deroa_cli PUBLIC deroa::mapbuild deroa::planner deroa::export deroa::feedback CLI11::CLI11 PRIVATE opencv_imgproc)
+target_link_libraries(deroa_cli PUBLIC deroa::mapbuild deroa::planner deroa::export deroa::feedback deroa::report CLI11::CLI11 PRIVATE opencv_imgproc)
 deroa_target_defaults(deroa_cli)
 
 add_executable(deroa main.cpp)

@@ -81,6 +81,7 @@ int run(int argc, char** argv) {
   addExportCommand(app, dispatch);
   addUpdateCommand(app, dispatch);
   addFlyCommand(app, dispatch);
+  addReportCommand(app, dispatch);
   addExperimentCommand(app, dispatch);
   geometry::removeTemporariesOnInterrupt();
   try {

@@ -25,6 +25,7 @@ void addExportCommand(CLI::App& app, Dispatch& dispatch);
 void addExperimentCommand(CLI::App& app, Dispatch& dispatch);
 void addUpdateCommand(CLI::App& app, Dispatch& dispatch);
 void addFlyCommand(CLI::App& app, Dispatch& dispatch);
+void addReportCommand(CLI::App& app, Dispatch& dispatch);
 
 /// A number in [lo, hi]: unlike CLI::Range, it refuses NaN (every comparison with NaN is false).
 CLI::Validator finiteIn(double lo, double hi);

@@ -69,4 +69,26 @@ geometry::OutputLock claimOutputFolder(const fs::path& out) {
   return geometry::lockOutput(out);
 }
 
+geometry::OutputLock claimOutputFile(const fs::path& out, const std::vector<fs::path>& inputs) {
+  std::error_code ec;
+  const fs::file_status s = fs::status(out, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory) {
+    throw InputError(out.string(), "cannot use this output path (" + ec.message() + ")");
+  }
+  if (fs::exists(s) && !fs::is_regular_file(s)) {
+    throw InputError(out.string(), fs::is_directory(s)
+                                       ? "is a folder; --out names the file to write"
+                                       : "exists and is not a regular file; choose a file for --out");
+  }
+  const fs::path file = resolved(out);
+  if (file.empty()) throw InputError(out.string(), "cannot resolve the output path");
+  for (const fs::path& input : inputs) {
+    if (resolved(input) == file) {
+      throw InputError(out.string(), "would replace " + input.string() +
+                                         ", an input of this run; choose another --out");
+    }
+  }
+  return geometry::lockOutput(out);
+}
+
 }  // namespace deroa::cli

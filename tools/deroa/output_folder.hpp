@@ -23,4 +23,10 @@ geometry::OutputLock claimOutputFolder(const std::filesystem::path& out, const s
 /// but must be a folder (or not exist yet) and not be written by another run.
 geometry::OutputLock claimOutputFolder(const std::filesystem::path& out);
 
+/// The same for an output that is one file (deroa report): refused when it is a folder, a
+/// device or anything but a regular file, when it cannot be resolved, when it is one of the
+/// run's `inputs`, or when another run is writing it.
+geometry::OutputLock claimOutputFile(const std::filesystem::path& out,
+                                     const std::vector<std::filesystem::path>& inputs);
+
 }  // namespace deroa::cli

@@ -84,6 +84,10 @@ std::vector<std::pair<std::string, std::string>> missionFiles(const MissionDocum
 MissionDocument readMissionDocument(const nlohmann::json& mission, const nlohmann::json& map,
                                     const nlohmann::json* metrics, const std::string& source);
 
+/// A JSON file of a mission folder (mission.json, map.json, metrics.json), parsed.
+/// @throws InputError naming the file when it is missing, not a file, unreadable or not JSON.
+nlohmann::json readJsonFile(const std::filesystem::path& file);
+
 /// The same from a mission folder written by `deroa plan` (metrics.json optional).
 /// @throws InputError naming the folder or file when it is missing or not valid JSON.
 MissionDocument loadMissionFolder(const std::filesystem::path& dir);
