@@ -12,12 +12,23 @@ std::string escape(std::string_view text) {
   out.reserve(text.size());
   for (const char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -34,9 +45,12 @@ Cell number(std::string_view s) {
 std::string table(const std::vector<std::string>& head, const std::vector<std::vector<Cell>>& rows,
                   const std::string& css_class) {
   std::string s = css_class.empty() ? "<table>\n" : "<table class=\"" + css_class + "\">\n";
-  s += "<thead><tr>";
-  for (const auto& h : head) s += "<th>" + escape(h) + "</th>";
-  s += "</tr></thead>\n<tbody>\n";
+  if (!head.empty()) {
+    s += "<thead><tr>";
+    for (const auto& h : head) s += "<th>" + escape(h) + "</th>";
+    s += "</tr></thead>\n";
+  }
+  s += "<tbody>\n";
   for (const auto& row : rows) {
     s += "<tr>";
     for (const Cell& c : row) s += (c.numeric ? "<td class=\"num\">" : "<td>") + c.html + "</td>";

@@ -19,10 +19,10 @@ struct Cell {
   std::string html;
   bool numeric = false;
 };
-Cell text(std::string_view s);     ///< escaped text
-Cell number(std::string_view s);   ///< escaped text, right-aligned
+Cell text(std::string_view s);    ///< escaped text
+Cell number(std::string_view s);  ///< escaped text, right-aligned
 
-/// A table with a header row; every row as many cells as `head`.
+/// A table with a header row (none when `head` is empty); every row as many cells as `head`.
 std::string table(const std::vector<std::string>& head, const std::vector<std::vector<Cell>>& rows,
                   const std::string& css_class = "");
 
@@ -30,12 +30,12 @@ std::string table(const std::vector<std::string>& head, const std::vector<std::v
 std::string heading(const std::string& id, const std::string& title);
 
 /// Numbers as the report prints them (the CLI test formats metrics.json the same way).
-std::string percent(double ratio);        ///< 0.0567 → "5.67 %"
-std::string probability(double p);        ///< 4 decimals: "0.0858"
-std::string kilometres(double m);         ///< from metres, 2 decimals: "26.93 km"
-std::string minutes(double s);            ///< from seconds, 1 decimal: "28.6 min"
-std::string metres(double m);             ///< 1 decimal: "101.0 m"
-std::string count(double n);              ///< a whole number: "31839"
+std::string percent(double ratio);  ///< 0.0567 → "5.67 %"
+std::string probability(double p);  ///< 4 decimals: "0.0858"
+std::string kilometres(double m);   ///< from metres, 2 decimals: "26.93 km"
+std::string minutes(double s);      ///< from seconds, 1 decimal: "28.6 min"
+std::string metres(double m);       ///< 1 decimal: "101.0 m"
+std::string count(double n);        ///< a whole number: "31839"
 
 /// A JSON scalar as text (strings bare, numbers shortest, booleans yes/no, null "none");
 /// arrays of scalars joined with ", ".

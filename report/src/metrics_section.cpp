@@ -107,8 +107,8 @@ class MetricsTables {
     const std::size_t n = minute->size();
     std::set<std::size_t> picked;
     for (const double share : {0.25, 0.5, 0.75, 1.0}) {
-      picked.insert(static_cast<std::size_t>(
-          std::max(1.0, std::ceil(share * static_cast<double>(n))) - 1.0));
+      picked.insert(
+          static_cast<std::size_t>(std::max(1.0, std::ceil(share * static_cast<double>(n))) - 1.0));
     }
     for (const std::size_t i : picked) {
       const json& t = (*minute)[i];
@@ -131,8 +131,8 @@ class MetricsTables {
   std::string html() {
     table("Other values recorded in metrics.json");
     for (const auto& [key, value] : leaves(m_, "")) {
-      rows_.push_back({html::text(key), html::number(html::jsonText(value)), html::text("—"),
-                       html::text("")});
+      rows_.push_back(
+          {html::text(key), html::number(html::jsonText(value)), html::text("—"), html::text("")});
     }
     flush();
     return out_;
@@ -256,8 +256,8 @@ void flightRows(MetricsTables& t) {
             "terrain_occlusion/note");
   t.textRow("Altitude reference", "terrain_occlusion/altitude_reference",
             "agl: above the ground below; amsl: above mean sea level.");
-  t.row("Footprint cells hidden by the terrain", "terrain_occlusion/hidden_footprint_cells_over_all_frames",
-        html::count,
+  t.row("Footprint cells hidden by the terrain",
+        "terrain_occlusion/hidden_footprint_cells_over_all_frames", html::count,
         "Cells of the sensor frames out of line of sight from the UAV, summed over all frames; "
         "they count neither for coverage nor for Eq. 9.",
         {{"of", "terrain_occlusion/footprint_cells_over_all_frames"}});
@@ -276,8 +276,7 @@ void planningRows(MetricsTables& t) {
   t.row("Planning", "timing_ms/planning_total", milliseconds,
         "Time inside the planner's cycles, all UAVs.");
   t.row("Planning cycle per UAV, median", "timing_ms/cycle_per_uav_median", milliseconds,
-        "One UAV's planning in one control cycle.",
-        {{"max", "timing_ms/cycle_per_uav_max"}});
+        "One UAV's planning in one control cycle.", {{"max", "timing_ms/cycle_per_uav_max"}});
   t.row("Planning calls", "timing_ms/planning_calls", html::count,
         "Planning cycles run, one per UAV per control cycle.");
   t.row("Optimizer bookkeeping", "timing_ms/de", milliseconds,
@@ -286,8 +285,8 @@ void planningRows(MetricsTables& t) {
         "Time inside the reward (sampled).");
   t.row("Map updates", "timing_ms/map_update", milliseconds,
         "Sensing simulation and Bayes updates (Eq. 3).");
-  t.row("Reward evaluations made", "timing_ms/reward_evaluations", html::count,
-        "Plans scored.", {{"of which resumed from the cache", "timing_ms/reward_cache_hits"}});
+  t.row("Reward evaluations made", "timing_ms/reward_evaluations", html::count, "Plans scored.",
+        {{"of which resumed from the cache", "timing_ms/reward_cache_hits"}});
 }
 
 }  // namespace

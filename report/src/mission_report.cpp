@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: MIT
+#include "deroa/report/mission_report.hpp"
+
 #include <system_error>
 
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/input_file.hpp"
 #include "deroa/geometry/iso_time.hpp"
 #include "deroa/mapbuild/layer_reader.hpp"
-#include "deroa/report/mission_report.hpp"
 
 namespace deroa::report {
 
@@ -103,9 +104,9 @@ MissionReport loadMissionReport(const fs::path& dir) {
     r.export_problem = e.what();
   }
   feedback::MissionClock clock;
-  if (r.plan.summary.start_time) clock.start_unix_s = geometry::parseIsoTime(*r.plan.summary.start_time);
-  r.history =
-      feedback::loadHistory(dir, r.plan.spec, static_cast<int>(r.plan.uavs.size()), clock);
+  if (r.plan.summary.start_time)
+    clock.start_unix_s = geometry::parseIsoTime(*r.plan.summary.start_time);
+  r.history = feedback::loadHistory(dir, r.plan.spec, static_cast<int>(r.plan.uavs.size()), clock);
   if (r.history) r.inputs.push_back(dir / "history" / "history.json");
   r.crs_name = mapbuild::crsName(r.plan.spec.crs_wkt);
   readBundleManifest(r);

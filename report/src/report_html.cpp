@@ -13,9 +13,9 @@
 
 namespace deroa::report {
 
-using nlohmann::json;
 using detail::member;
 using detail::numberAt;
+using nlohmann::json;
 
 namespace {
 
@@ -36,7 +36,14 @@ th, td { border: 1px solid #b8c0c8; padding: 3px 6px; text-align: left; vertical
 th { background: #e8edf2; }
 td.num { text-align: right; white-space: nowrap; font-variant-numeric: tabular-nums; }
 table.metrics td:last-child { color: #444; font-size: 9pt; }
-table.facts td:first-child { width: 22%; font-weight: bold; }
+table.facts td:first-child { width: 34%; font-weight: bold; }
+table.metrics { table-layout: fixed; }
+table.metrics th:nth-child(1) { width: 22%; }
+table.metrics th:nth-child(2) { width: 10%; }
+table.metrics th:nth-child(3) { width: 18%; }
+div.grid { display: grid; grid-template-columns: 1fr 1fr; column-gap: 1.5em; }
+div.grid > div { break-inside: avoid; page-break-inside: avoid; }
+table.pairs td:nth-child(odd) { font-weight: bold; }
 figure { margin: 1em 0; break-inside: avoid; page-break-inside: avoid; text-align: center; }
 figure img { max-width: 100%; height: auto; border: 1px solid #ccc; }
 figcaption { font-size: 9pt; color: #444; margin-top: 0.3em; }
@@ -63,8 +70,7 @@ const json& scenarioOf(const MissionReport& r) {
 }
 
 std::string speedText(double mps) {
-  return geometry::formatFixed(mps, 1) + " m/s (" + geometry::formatFixed(mps * 3.6, 0) +
-         " km/h)";
+  return geometry::formatFixed(mps, 1) + " m/s (" + geometry::formatFixed(mps * 3.6, 0) + " km/h)";
 }
 
 std::string footprintText(const json& j) {
@@ -77,7 +83,8 @@ std::string footprintText(const json& j) {
 std::string altitudeText(const json& s, std::optional<double> altitude_m) {
   if (!altitude_m) return html::notAvailable("not in the scenario");
   const bool amsl = text(s, "altitude_reference") == "amsl";
-  return html::metres(*altitude_m) + (amsl ? " above mean sea level (AMSL)" : " above the ground (AGL)");
+  return html::metres(*altitude_m) +
+         (amsl ? " above mean sea level (AMSL)" : " above the ground (AGL)");
 }
 
 using Facts = std::vector<std::vector<html::Cell>>;
@@ -87,8 +94,9 @@ void fact(Facts& f, const std::string& what, const std::string& value) {
 }
 
 void fleetFacts(const MissionReport& r, const json& s, Facts& f) {
-  fact(f, "UAVs", text(s, "uav_count") + " (" + text(r.metrics, "fleet/faulty", "?") +
-                      " faulty during the mission)");
+  fact(f, "UAVs",
+       text(s, "uav_count") + " (" + text(r.metrics, "fleet/faulty", "?") +
+           " faulty during the mission)");
   const json* groups = member(s, "groups");
   if (groups != nullptr && groups->is_array() && !groups->empty()) {
     for (const json& g : *groups) {
@@ -138,13 +146,13 @@ void mapFacts(const MissionReport& r, Facts& f) {
     fact(f, "terrain model",
          t != nullptr && t->is_object()
              ? text(*t, "file") + " (" + text(*t, "format", "") + "; " +
-                   geometry::formatNumber(numberAt(*t, "resolution_m").value_or(0.0)) +
-                   " m voxels)"
+                   geometry::formatNumber(numberAt(*t, "resolution_m").value_or(0.0)) + " m voxels)"
              : "none");
   }
-  fact(f, "grid", std::to_string(g.rows) + " x " + std::to_string(g.cols) + " cells of " +
-                      html::metres(g.cell_size) + " (" + html::kilometres(g.cols * g.cell_size) +
-                      " x " + html::kilometres(g.rows * g.cell_size) + ")");
+  fact(f, "grid",
+       std::to_string(g.rows) + " x " + std::to_string(g.cols) + " cells of " +
+           html::metres(g.cell_size) + " (" + html::kilometres(g.cols * g.cell_size) + " x " +
+           html::kilometres(g.rows * g.cell_size) + ")");
   fact(f, "CRS", r.crs_name);
   fact(f, "obstacle polygons (no-fly zones)", std::to_string(r.plan.obstacles.size()));
 }
@@ -169,13 +177,15 @@ std::string scenarioSection(const MissionReport& r) {
   sensorFacts(s, sensor);
   mapFacts(r, map);
   missionFacts(r, s, mission);
+  out += "<div class=\"grid\">\n";
   for (const auto& [title, facts] : {std::pair<const char*, const Facts*>{"Fleet", &fleet},
                                      {"Sensor", &sensor},
                                      {"Map", &map},
                                      {"Mission", &mission}}) {
-    out += "<h3>" + std::string(title) + "</h3>\n" + html::table({"item", "value"}, *facts, "facts");
+    out += "<div><h3>" + std::string(title) + "</h3>\n" + html::table({}, *facts, "facts") +
+           "</div>\n";
   }
-  return out;
+  return out + "</div>\n";
 }
 
 std::string picturesSection(const MissionReport& r) {
@@ -213,8 +223,9 @@ std::string heightText(const MissionReport& r, const planner::UavResult& u,
                        const exporter::ExportUav* e) {
   if (!r.exported) return html::notAvailable("the export refuses the mission, see below");
   if (e == nullptr) return html::notAvailable("no waypoints");
-  const bool ground = std::any_of(u.waypoints.begin(), u.waypoints.end(),
-                                  [](const planner::Waypoint& w) { return w.ground_m.has_value(); });
+  const bool ground =
+      std::any_of(u.waypoints.begin(), u.waypoints.end(),
+                  [](const planner::Waypoint& w) { return w.ground_m.has_value(); });
   if (!ground) return html::notAvailable("no terrain model: the map has no elevation band");
   return metresOrNa(e->max_height_above_ground_m, "mission.json gives no lowest ground per leg");
 }
@@ -232,13 +243,12 @@ std::string uavSection(const MissionReport& r) {
                                    [](const planner::UavResult& u) { return !u.sorties.empty(); });
   std::vector<std::string> head{"UAV"};
   if (groups) head.push_back("group / vehicle");
-  for (const char* h : {"status", "take-off [min]", "end [min]", "path length [km]", "waypoints",
-                        "turns"}) {
+  for (const char* h : {"status", "take-off", "end", "path length", "waypoints", "turns"}) {
     head.push_back(h);
   }
   if (sorties) head.push_back("sorties");
-  head.push_back("lowest clearance to obstacles [m]");
-  head.push_back("highest height above ground [m]");
+  head.push_back("lowest clearance to obstacles");
+  head.push_back("highest height above ground");
   std::vector<std::vector<html::Cell>> rows;
   for (const planner::UavResult& u : d.uavs) {
     const exporter::ExportUav* e = exportedUav(r, u.id);
@@ -256,7 +266,9 @@ std::string uavSection(const MissionReport& r) {
       row.push_back(html::text(html::notAvailable("does not fly")));
       row.push_back(html::text("—"));
     } else {
-      row.push_back(html::number(html::minutes(u.track.front().time_s)));
+      const bool airborne = !u.waypoints.empty() && u.waypoints.front().time_s > 0.0;
+      row.push_back(
+          html::number(html::minutes(u.track.front().time_s) + (airborne ? " (in the air)" : "")));
       row.push_back(html::number(html::minutes(u.track.back().time_s)));
     }
     row.push_back(html::number(html::kilometres(u.path_length_m)));
@@ -268,11 +280,12 @@ std::string uavSection(const MissionReport& r) {
     rows.push_back(std::move(row));
   }
   std::string out = html::heading("uavs", "UAVs") + html::table(head, rows, "uavs");
-  out += "<p class=\"note\">Take-off and end: mission times of the first and last point of the "
-         "UAV's cell track (a UAV re-planned in the air starts at its last reported state). "
-         "Clearance: the smallest distance of the straight waypoint legs to a no-fly polygon, "
-         "as deroa export checks them. Height above ground: the most a leg can be above the "
-         "lowest ground it crosses, at the altitudes deroa export flies (elevation band).</p>\n";
+  out +=
+      "<p class=\"note\">Take-off and end: mission times of the first and last point of the "
+      "UAV's cell track (a UAV re-planned in the air starts at its last reported state). "
+      "Clearance: the smallest distance of the straight waypoint legs to a no-fly polygon, "
+      "as deroa export checks them. Height above ground: the most a leg can be above the "
+      "lowest ground it crosses, at the altitudes deroa export flies (elevation band).</p>\n";
   if (!r.exported) {
     out += "<p class=\"note\">The export refuses this mission: " + html::escape(r.export_problem) +
            "</p>\n";
@@ -289,7 +302,8 @@ std::string joined(const std::vector<std::string>& items) {
 std::string historySection(const MissionReport& r) {
   std::string out = html::heading("history", "History of updates");
   if (!r.history) {
-    return out + "<p>Planned once, never updated from flown tracks (no history/history.json).</p>\n";
+    return out +
+           "<p>Planned once, never updated from flown tracks (no history/history.json).</p>\n";
   }
   std::vector<std::vector<html::Cell>> rows;
   for (const feedback::UpdateRecord& u : r.history->updates) {
@@ -297,7 +311,8 @@ std::string historySection(const MissionReport& r) {
     std::map<std::string, int> kinds;
     for (const feedback::Report& rep : s.reports) ++kinds[feedback::reportKindName(rep.kind)];
     std::string applied;
-    for (const auto& [k, n] : kinds) applied += (applied.empty() ? "" : ", ") + std::to_string(n) + " " + k;
+    for (const auto& [k, n] : kinds)
+      applied += (applied.empty() ? "" : ", ") + std::to_string(n) + " " + k;
     std::vector<std::string> on_plan;
     for (const int id : s.assumed_on_plan) on_plan.push_back("UAV " + std::to_string(id));
     const std::string coverage =
@@ -309,8 +324,9 @@ std::string historySection(const MissionReport& r) {
     rows.push_back({html::number(std::to_string(u.index)), html::number(html::minutes(s.now_s)),
                     html::text(u.from), html::text(joined(u.flown)), html::text(joined(u.reports)),
                     html::number(std::to_string(s.frames)), html::number(std::to_string(s.looks)),
-                    html::number(std::to_string(s.hidden)), html::text(applied.empty() ? "none" : applied),
-                    html::text(joined(on_plan)), html::number(coverage),
+                    html::number(std::to_string(s.hidden)),
+                    html::text(applied.empty() ? "none" : applied), html::text(joined(on_plan)),
+                    html::number(coverage),
                     html::number(geometry::formatFixed(s.mass_before, 1) + " -> " +
                                  geometry::formatFixed(s.mass_after, 1)),
                     html::text(joined(s.warnings))});
@@ -319,19 +335,20 @@ std::string historySection(const MissionReport& r) {
                       "looks", "hidden by terrain", "reports applied", "flown on their plan",
                       "flown coverage (Eq. 8)", "belief mass before -> after", "warnings"},
                      rows, "history");
-  out += "<p class=\"note\">Each update replays the flown frames as looks (Eq. 3 with no "
-         "detection, cells hidden by the terrain left out) and applies the reports; flown "
-         "coverage counts the cells looked at by all flights so far; belief mass is the sum of "
-         "p over the enterable cells.</p>\n";
+  out +=
+      "<p class=\"note\">Each update replays the flown frames as looks (Eq. 3 with no "
+      "detection, cells hidden by the terrain left out) and applies the reports; flown "
+      "coverage counts the cells looked at by all flights so far; belief mass is the sum of "
+      "p over the enterable cells.</p>\n";
   std::vector<std::vector<html::Cell>> state;
   for (std::size_t i = 0; i < r.history->state.uavs.size(); ++i) {
     const planner::UavStart& s = r.history->state.uavs[i];
     std::string status = planner::uavStatusName(s.status);
     if (s.status_time_s) status += " since " + html::minutes(*s.status_time_s);
-    state.push_back({html::number(std::to_string(i + 1)), html::text(status),
-                     html::number(std::to_string(s.pose.cell.row) + ", " +
-                                  std::to_string(s.pose.cell.col)),
-                     html::number(html::minutes(s.pose.time_s))});
+    state.push_back(
+        {html::number(std::to_string(i + 1)), html::text(status),
+         html::number(std::to_string(s.pose.cell.row) + ", " + std::to_string(s.pose.cell.col)),
+         html::number(html::minutes(s.pose.time_s))});
   }
   out += "<h3>Each UAV after the last update (where this plan starts from)</h3>\n" +
          html::table({"UAV", "status", "cell (row, col)", "at"}, state);
@@ -339,20 +356,24 @@ std::string historySection(const MissionReport& r) {
 }
 
 std::string scenarioAppendix(const MissionReport& r) {
+  constexpr std::size_t kPairsPerRow = 3;
   std::vector<std::vector<html::Cell>> rows;
   for (const auto& [key, value] : scenarioOf(r).items()) {
     if (key == "groups") continue;  // in the fleet table
-    rows.push_back({html::text(key), html::text(html::jsonText(value))});
+    if (rows.empty() || rows.back().size() == 2 * kPairsPerRow) rows.emplace_back();
+    rows.back().push_back(html::text(key));
+    rows.back().push_back(html::text(html::jsonText(value)));
   }
-  return html::heading("parameters", "Every scenario parameter") +
-         html::table({"key", "value"}, rows, "facts");
+  if (!rows.empty()) rows.back().resize(2 * kPairsPerRow);
+  return html::heading("parameters", "Every scenario parameter (metrics.json scenario)") +
+         html::table({}, rows, "pairs");
 }
 
 }  // namespace
 
 std::string reportHtml(const MissionReport& r) {
   const std::string name = r.source.filename().empty() ? r.source.parent_path().filename().string()
-                                                        : r.source.filename().string();
+                                                       : r.source.filename().string();
   std::string out =
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
       "<meta name=\"generator\" content=\"deroa report\">\n<title>" +
@@ -361,8 +382,8 @@ std::string reportHtml(const MissionReport& r) {
   out += "<h1>" + html::escape("Search mission " + name) + "</h1>\n";
   out += "<p class=\"lead\">" +
          html::escape("deroa mission report of " + r.source.string() + ": " +
-                      std::to_string(r.plan.uavs.size()) + " UAVs, T = " +
-                      html::minutes(r.plan.summary.duration_s) + ", seed " +
+                      std::to_string(r.plan.uavs.size()) +
+                      " UAVs, T = " + html::minutes(r.plan.summary.duration_s) + ", seed " +
                       std::to_string(r.plan.summary.seed) + ".") +
          "</p>\n";
   out += scenarioSection(r);

@@ -119,33 +119,23 @@ std::string replaceAll(std::string s, const std::string& from, const std::string
 /// Builds once per binary (cached under ::testing::TempDir(), since gtest_discover_tests runs
 /// each case in its own process): the Andorra sample bundle and, when asked, a mission on it.
 fs::path sampleOutput(const std::string& what) {
-  const auto stamp = fs::last_write_time(DEROA_BINARY).time_since_epoch().count();
-  const fs::path cache =
-      fs::path(::testing::TempDir()) / ("deroa-badinput-" + what + "-" + std::to_string(stamp));
-  const fs::path result = cache / (what == "bundle" ? "andorra.map" : "mission");
-  if (fs::exists(result)) return result;
-  const fs::path work = cache.string() + ".work-" + std::to_string(::getpid());
-  std::error_code ec;
-  fs::remove_all(work, ec);
-  fs::create_directories(work);
-  const fs::path samples = fs::path(DEROA_SAMPLES) / "andorra";
-  std::vector<std::string> argv{DEROA_BINARY, "--quiet"};
-  if (what == "bundle") {
-    argv.insert(argv.end(), {"map", "build", (samples / "region.yaml").string(), "--out",
-                             (work / "andorra.map").string()});
-  } else {
-    argv.insert(argv.end(),
-                {"plan", "--map", sampleOutput("bundle").string(), "--mission",
-                 (samples / "mission.yaml").string(), "--out", (work / "mission").string()});
-  }
-  const RunResult r = runCommand(argv, work);
-  if (r.exit_code != 0) {
-    ADD_FAILURE() << "preparing the sample " << what << " failed: " << describe(r);
-    return result;
-  }
-  fs::rename(work, cache, ec);  // another process may have won the race: fine
-  fs::remove_all(work, ec);
-  return result;
+  const fs::path cache = sharedOutput("badinput-" + what, [&what](const fs::path& work) {
+    const fs::path samples = fs::path(DEROA_SAMPLES) / "andorra";
+    std::vector<std::string> argv{DEROA_BINARY, "--quiet"};
+    if (what == "bundle") {
+      argv.insert(argv.end(), {"map", "build", (samples / "region.yaml").string(), "--out",
+                               (work / "andorra.map").string()});
+    } else {
+      argv.insert(argv.end(),
+                  {"plan", "--map", sampleOutput("bundle").string(), "--mission",
+                   (samples / "mission.yaml").string(), "--out", (work / "mission").string()});
+    }
+    const RunResult r = runCommand(argv, work);
+    if (r.exit_code != 0)
+      ADD_FAILURE() << "preparing the sample " << what << " failed: " << describe(r);
+    return r.exit_code == 0;
+  });
+  return cache / (what == "bundle" ? "andorra.map" : "mission");
 }
 
 /// Every entry under `root` (relative path → file bytes, "<dir>", "<fifo>" or "<link to

@@ -64,30 +64,36 @@ double inkShare(const cv::Mat& bgr) {
   return static_cast<double>(ink) / (static_cast<double>(bgr.rows) * bgr.cols);
 }
 
-// One planned mission (m0) and the same updated after 5 flown minutes (m1) for the suite.
+// One planned mission (m0) and the same updated after 5 flown minutes (m1), made once per
+// binary for every test process (about 1 s).
 class ReportCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    scratch_ = new TempDir();
-    const fs::path bundle = scratch_->path() / "andorra.map";
-    const fs::path mission = scratch_->path() / "mission.yaml";
-    const fs::path flown = scratch_->path() / "f1";
-    writeFile(mission, kMission);
-    planned_ = scratch_->path() / "m0";
-    updated_ = scratch_->path() / "m1";
-    const std::vector<std::vector<std::string>> steps{
-        {"map", "build", (kSamples / "andorra/region.yaml").string(), "--out", bundle.string()},
-        {"plan", "--map", bundle.string(), "--mission", mission.string(), "--out",
-         planned_.string()},
-        {"fly", planned_.string(), "--until", "5", "--out", flown.string()},
-        {"update", planned_.string(), "--flown", (flown / "flown.geojson").string(), "--reports",
-         (flown / "reports.geojson").string(), "--out", updated_.string()}};
-    for (const auto& args : steps) {
-      const RunResult r = deroa(*scratch_, args);
-      ASSERT_EQ(r.exit_code, 0) << describe(r);
-    }
+    const fs::path shared = sharedOutput("report-missions", [](const fs::path& work) {
+      const fs::path bundle = work / "andorra.map";
+      const fs::path mission = work / "mission.yaml";
+      const fs::path flown = work / "f1";
+      writeFile(mission, kMission);
+      const std::vector<std::vector<std::string>> steps{
+          {"map", "build", (kSamples / "andorra/region.yaml").string(), "--out", bundle.string()},
+          {"plan", "--map", bundle.string(), "--mission", mission.string(), "--out",
+           (work / "m0").string()},
+          {"fly", (work / "m0").string(), "--until", "5", "--out", flown.string()},
+          {"update", (work / "m0").string(), "--flown", (flown / "flown.geojson").string(),
+           "--reports", (flown / "reports.geojson").string(), "--out", (work / "m1").string()}};
+      for (const auto& args : steps) {
+        const RunResult r = deroa(work, args);
+        if (r.exit_code != 0) {
+          ADD_FAILURE() << describe(r);
+          return false;
+        }
+      }
+      return true;
+    });
+    planned_ = shared / "m0";
+    updated_ = shared / "m1";
+    ASSERT_TRUE(fs::exists(updated_ / "mission.json"));
   }
-  static void TearDownTestSuite() { delete scratch_; }
 
   /// Writes the report of `mission` into `dir` and returns its path.
   static fs::path report(const TempDir& dir, const fs::path& mission) {
@@ -113,11 +119,9 @@ class ReportCli : public ::testing::Test {
     return runCommand(argv, dir.path());
   }
 
-  static TempDir* scratch_;
   static fs::path planned_;
   static fs::path updated_;
 };
-TempDir* ReportCli::scratch_ = nullptr;
 fs::path ReportCli::planned_;
 fs::path ReportCli::updated_;
 
@@ -246,7 +250,8 @@ TEST_F(ReportCli, APlannedMissionHasNoHistoryAndShowsThePlotsPresentInOrder) {
   const std::string html = readFile(mission / "report.html");
   EXPECT_NE(html.find("never updated"), std::string::npos);
   std::size_t last = 0;
-  for (const char* f : {"alt=\"paths.png\"", "alt=\"posterior.png\"", "alt=\"plot-detection.png\""}) {
+  for (const char* f :
+       {"alt=\"paths.png\"", "alt=\"posterior.png\"", "alt=\"plot-detection.png\""}) {
     const std::size_t at = html.find(f);
     ASSERT_NE(at, std::string::npos) << f;
     EXPECT_GT(at, last) << f << " out of order";
@@ -270,10 +275,8 @@ TEST_F(ReportCli, BadInputNamesTheFileAndKeepsThePreviousReport) {
     std::string words;
   };
   const std::string metrics = readFile(planned_ / "metrics.json");
-  for (const Case& c : {Case{dir.path() / "missing", "missing"},
-                        Case{dir.path(), "mission.json"},
-                        Case{broken, "metrics.json"},
-                        Case{planned_, "an input of this run"}}) {
+  for (const Case& c : {Case{dir.path() / "missing", "missing"}, Case{dir.path(), "mission.json"},
+                        Case{broken, "metrics.json"}, Case{planned_, "an input of this run"}}) {
     // The last case asks for the mission's own metrics.json as the output.
     const fs::path target = c.mission == planned_ ? planned_ / "metrics.json" : out;
     const RunResult r = deroa(dir, {"report", c.mission.string(), "--out", target.string()});

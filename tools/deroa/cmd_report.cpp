@@ -20,8 +20,9 @@ struct ReportOptions {
 };
 
 int writeReport(const ReportOptions& o) {
-  const std::filesystem::path out =
-      o.out.empty() ? std::filesystem::path(o.mission_dir) / "report.html" : std::filesystem::path(o.out);
+  const std::filesystem::path out = o.out.empty()
+                                        ? std::filesystem::path(o.mission_dir) / "report.html"
+                                        : std::filesystem::path(o.out);
   const report::MissionReport r = report::loadMissionReport(o.mission_dir);
   const auto output_lock = claimOutputFile(out, r.inputs);
   geometry::writeTextFile(out, report::reportHtml(r));

@@ -76,9 +76,10 @@ geometry::OutputLock claimOutputFile(const fs::path& out, const std::vector<fs::
     throw InputError(out.string(), "cannot use this output path (" + ec.message() + ")");
   }
   if (fs::exists(s) && !fs::is_regular_file(s)) {
-    throw InputError(out.string(), fs::is_directory(s)
-                                       ? "is a folder; --out names the file to write"
-                                       : "exists and is not a regular file; choose a file for --out");
+    throw InputError(out.string(),
+                     fs::is_directory(s)
+                         ? "is a folder; --out names the file to write"
+                         : "exists and is not a regular file; choose a file for --out");
   }
   const fs::path file = resolved(out);
   if (file.empty()) throw InputError(out.string(), "cannot resolve the output path");

@@ -23,7 +23,7 @@ struct ReportImage {
 
 /// Everything the report of a mission folder shows, read and checked.
 struct MissionReport {
-  std::filesystem::path source;  ///< the mission folder
+  std::filesystem::path source;   ///< the mission folder
   planner::MissionDocument plan;  ///< mission.json and map.json
   nlohmann::json metrics;         ///< metrics.json, all of it
   /// The mission as `deroa export` sees it (legs checked against the obstacles, flown
@@ -31,13 +31,13 @@ struct MissionReport {
   std::optional<exporter::ExportMission> exported;
   std::string export_problem;  ///< why `exported` is empty: the export's message
   std::optional<feedback::MissionHistory> history;  ///< history/ of an updated mission
-  std::string crs_name;                              ///< "WGS 84 / UTM zone 31N (EPSG:32631)"
+  std::string crs_name;                             ///< "WGS 84 / UTM zone 31N (EPSG:32631)"
   /// The bundle's manifest.json when the bundle map.json names can be found from the current
   /// folder (its identity: config, hashes, bands); null otherwise, `bundle_note` says why.
   nlohmann::json bundle_manifest;
   std::string bundle_note;
-  std::vector<ReportImage> images;          ///< the pictures found, in report order
-  std::vector<std::string> missing_images;  ///< the optional pictures the folder lacks
+  std::vector<ReportImage> images;            ///< the pictures found, in report order
+  std::vector<std::string> missing_images;    ///< the optional pictures the folder lacks
   std::vector<std::filesystem::path> inputs;  ///< every file read, so no output replaces one
 };
 
