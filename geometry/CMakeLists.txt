@@ -10,6 +10,7 @@ add_library(deroa_geometry
   src/grid_spec.cpp
   src/input_file.cpp
   src/layered_grid.cpp
+  src/markup.cpp
   src/memory.cpp
   src/polygon.cpp
   src/terrain.cpp

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "deroa/export/mission_export.hpp"
+#include "deroa/geometry/markup.hpp"
 
 namespace deroa::exporter::detail {
 
@@ -39,7 +40,7 @@ std::string metres(double v);
 /// A number for JSON rounded to `decimals` (nlohmann prints the shortest exact form of that).
 double rounded(double v, int decimals);
 
-std::string xmlEscape(const std::string& s);
+using geometry::xmlEscape;  // KML, GPX
 std::string csvField(const std::string& s);
 
 /// The UAV's colour (palette.hpp) as KML's aabbggrr and as #rrggbb (GeoJSON "stroke").

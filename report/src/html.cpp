@@ -4,34 +4,12 @@
 #include <cmath>
 
 #include "deroa/geometry/format.hpp"
+#include "deroa/geometry/markup.hpp"
 
 namespace deroa::report::html {
 
 std::string escape(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&#39;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
+  return geometry::xmlEscape(text);
 }
 
 Cell text(std::string_view s) {

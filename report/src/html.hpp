@@ -11,7 +11,7 @@
 
 namespace deroa::report::html {
 
-/// `text` with &, <, >, " and ' escaped, for element content and attribute values.
+/// `text` for element content and attribute values (geometry::xmlEscape).
 std::string escape(std::string_view text);
 
 /// One table cell: its HTML (already escaped) and whether it holds a number (right-aligned).
