@@ -6,6 +6,7 @@ deroa_add_test_suite(deroa_geometry_tests
   grid_spec_test.cpp
   input_file_test.cpp
   polygon_test.cpp
+  text_encoding_test.cpp
   yaml_checks_test.cpp
 )
 target_link_libraries(deroa_geometry_tests PRIVATE deroa::geometry GDAL::GDAL)
