@@ -112,8 +112,8 @@ void fleetFacts(const MissionReport& r, const json& s, Facts& f) {
     const auto v = numberAt(s, "speed_mps");
     fact(f, "speed", v ? speedText(*v) : html::notAvailable("not in the scenario"));
     fact(f, "altitude", altitudeText(s, numberAt(s, "altitude_m")));
+    if (const auto e = numberAt(s, "endurance_s")) fact(f, "endurance", html::minutes(*e));
   }
-  if (const auto e = numberAt(s, "endurance_s")) fact(f, "endurance", html::minutes(*e));
   fact(f, "return to base", text(s, "return_to_base", "no"));
 }
 
@@ -227,6 +227,10 @@ std::string heightText(const MissionReport& r, const planner::UavResult& u,
       std::any_of(u.waypoints.begin(), u.waypoints.end(),
                   [](const planner::Waypoint& w) { return w.ground_m.has_value(); });
   if (!ground) return html::notAvailable("no terrain model: the map has no elevation band");
+  const bool legs =
+      std::any_of(e->sorties.begin(), e->sorties.end(),
+                  [](const exporter::ExportSortie& f) { return f.end - f.begin > 1; });
+  if (!legs) return html::notAvailable("no legs: one waypoint per flight");
   return metresOrNa(e->max_height_above_ground_m, "mission.json gives no lowest ground per leg");
 }
 

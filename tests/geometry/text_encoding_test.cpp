@@ -26,7 +26,7 @@ TEST(Base64Encode, KeepsEveryByteValue) {
   const std::string text = base64Encode(bytes);
   EXPECT_EQ(text.size(), 4u * ((bytes.size() + 2) / 3));
   EXPECT_EQ(text.substr(0, 8), "AAECAwQF");
-  EXPECT_EQ(text.substr(text.size() - 4), "/P3+/w==");
+  EXPECT_EQ(text.substr(text.size() - 8), "/P3+/w==");
   EXPECT_EQ(text.find('\n'), std::string::npos);
 }
 
