@@ -263,6 +263,30 @@ TEST_F(ReportCli, APlannedMissionHasNoHistoryAndShowsThePlotsPresentInOrder) {
   EXPECT_EQ(html.find("no terrain model"), std::string::npos);
 }
 
+TEST_F(ReportCli, ListsAMetricItDoesNotKnowAndSaysWhenThereIsNoTerrainModel) {
+  TempDir dir;
+  const fs::path mission = dir.path() / "mission";
+  fs::copy(planned_, mission, fs::copy_options::recursive);
+  json metrics = readJson(mission / "metrics.json");
+  metrics["a_newer_metric"] = {{"value", 0.125}};
+  writeFile(mission / "metrics.json", metrics.dump(2));
+  // The mission as planned on a map without an elevation band.
+  json plan = readJson(mission / "mission.json");
+  for (auto& u : plan["uavs"]) {
+    for (auto& w : u["waypoints"]) {
+      for (const char* k : {"ground_m", "leg_max_ground_m", "leg_min_ground_m"}) w.erase(k);
+    }
+  }
+  writeFile(mission / "mission.json", plan.dump(1));
+  const fs::path out = dir.path() / "report.html";
+  const RunResult r = deroa(dir, {"report", mission.string(), "--out", out.string()});
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  const std::string html = readFile(out);
+  EXPECT_NE(html.find("<td>a_newer_metric/value</td><td class=\"num\">0.125</td>"),
+            std::string::npos);
+  EXPECT_NE(html.find("n/a (no terrain model: the map has no elevation band)"), std::string::npos);
+}
+
 TEST_F(ReportCli, BadInputNamesTheFileAndKeepsThePreviousReport) {
   TempDir dir;
   const fs::path out = dir.path() / "report.html";
