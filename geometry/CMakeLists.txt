@@ -1,5 +1,6 @@
 add_library(deroa_geometry
   src/atomic_file.cpp
+  src/base64.cpp
   src/cell_iterators.cpp
   src/crs_transform.cpp
   src/format.cpp
@@ -9,6 +10,7 @@ add_library(deroa_geometry
   src/grid_spec.cpp
   src/input_file.cpp
   src/layered_grid.cpp
+  src/markup.cpp
   src/memory.cpp
   src/polygon.cpp
   src/terrain.cpp
