@@ -91,9 +91,11 @@ std::string geoJsonFile(const ExportMission& m) {
                           {"safety_margin_m", m.margin_m},
                           {"fill", "#808080"}}}});
   }
-  features.push_back({{"type", "Feature"},
-                      {"geometry", polygonGeometry(m.search_area)},
-                      {"properties", {{"kind", "search_area"}, {"fill-opacity", 0.0}}}});
+  for (const auto& p : m.search_area) {
+    features.push_back({{"type", "Feature"},
+                        {"geometry", polygonGeometry(p)},
+                        {"properties", {{"kind", "search_area"}, {"fill-opacity", 0.0}}}});
+  }
   json fc;
   fc["type"] = "FeatureCollection";
   fc["name"] = title(m);

@@ -74,6 +74,20 @@ void uavPlacemarks(std::ostringstream& s, const ExportMission& m, const ExportUa
   }
 }
 
+// A polygon (holes too) on the ground, as a Placemark.
+void polygonPlacemark(std::ostream& s, const std::string& name, const char* style,
+                      const LonLatPolygon& p) {
+  s << "<Placemark><name>" << xmlEscape(name) << "</name><styleUrl>" << style << "</styleUrl>\n"
+    << "<Polygon><tessellate>1</tessellate><altitudeMode>clampToGround</altitudeMode>\n"
+    << "<outerBoundaryIs><LinearRing><coordinates>" << kmlCoords(p.outer, true)
+    << "</coordinates></LinearRing></outerBoundaryIs>\n";
+  for (const auto& h : p.holes) {
+    s << "<innerBoundaryIs><LinearRing><coordinates>" << kmlCoords(h, true)
+      << "</coordinates></LinearRing></innerBoundaryIs>\n";
+  }
+  s << "</Polygon></Placemark>\n";
+}
+
 }  // namespace
 
 std::string kmlFile(const ExportMission& m) {
@@ -103,22 +117,15 @@ std::string kmlFile(const ExportMission& m) {
   }
   s << "<Folder><name>No-fly zones</name>\n";
   for (std::size_t i = 0; i < m.no_fly.size(); ++i) {
-    const LonLatPolygon& p = m.no_fly[i];
-    s << "<Placemark><name>No-fly " << i + 1 << "</name><styleUrl>#no-fly</styleUrl>\n"
-      << "<Polygon><tessellate>1</tessellate><altitudeMode>clampToGround</altitudeMode>\n"
-      << "<outerBoundaryIs><LinearRing><coordinates>" << kmlCoords(p.outer, true)
-      << "</coordinates></LinearRing></outerBoundaryIs>\n";
-    for (const auto& h : p.holes) {
-      s << "<innerBoundaryIs><LinearRing><coordinates>" << kmlCoords(h, true)
-        << "</coordinates></LinearRing></innerBoundaryIs>\n";
-    }
-    s << "</Polygon></Placemark>\n";
+    polygonPlacemark(s, "No-fly " + std::to_string(i + 1), "#no-fly", m.no_fly[i]);
   }
-  s << "</Folder>\n<Folder><name>Search area</name>\n"
-    << "<Placemark><name>Search area</name><styleUrl>#search-area</styleUrl>\n"
-    << "<Polygon><tessellate>1</tessellate><altitudeMode>clampToGround</altitudeMode>\n"
-    << "<outerBoundaryIs><LinearRing><coordinates>" << kmlCoords(m.search_area.outer, true)
-    << "</coordinates></LinearRing></outerBoundaryIs>\n</Polygon></Placemark>\n</Folder>\n"
+  s << "</Folder>\n<Folder><name>Search area</name>\n";
+  for (std::size_t i = 0; i < m.search_area.size(); ++i) {
+    polygonPlacemark(
+        s, m.search_area.size() == 1 ? "Search area" : "Search area " + std::to_string(i + 1),
+        "#search-area", m.search_area[i]);
+  }
+  s << "</Folder>\n"
     << "</Document>\n</kml>\n";
   return s.str();
 }

@@ -125,19 +125,21 @@ void checkLegs(ExportMission& m, const std::vector<geometry::Polygon>& no_fly,
   }
 }
 
-/// Waypoints, the search area (the map extent) and the no-fly zones in WGS 84, with one PROJ
-/// transformation.
+/// Waypoints, the search area (its polygons, or the map extent) and the no-fly zones in
+/// WGS 84, with one PROJ transformation.
 void georeference(ExportMission& m, const std::vector<geometry::Polygon>& no_fly,
-                  const std::string& map_file) {
+                  std::vector<geometry::Polygon> search_area, const std::string& map_file) {
   std::vector<Eigen::Vector2d> xy;
   for (const auto& u : m.uavs) {
     for (const auto& w : u.waypoints) xy.push_back(w.xy);
   }
-  const geometry::Ring extent = extentRing(m.spec);
-  xy.insert(xy.end(), extent.begin(), extent.end());
-  for (const auto& p : no_fly) {
-    xy.insert(xy.end(), p.outer.begin(), p.outer.end());
-    for (const auto& h : p.holes) xy.insert(xy.end(), h.begin(), h.end());
+  if (search_area.empty()) search_area.push_back({extentRing(m.spec), {}});
+  const std::vector<geometry::Polygon>& area = search_area;
+  for (const std::vector<geometry::Polygon>* polygons : {&area, &no_fly}) {
+    for (const auto& p : *polygons) {
+      xy.insert(xy.end(), p.outer.begin(), p.outer.end());
+      for (const auto& h : p.holes) xy.insert(xy.end(), h.begin(), h.end());
+    }
   }
   const std::vector<Eigen::Vector2d> ll = geometry::toLonLat(xy, m.spec.crs_wkt, map_file);
   std::size_t next = 0;
@@ -150,17 +152,20 @@ void georeference(ExportMission& m, const std::vector<geometry::Polygon>& no_fly
   for (auto& u : m.uavs) {
     for (auto& w : u.waypoints) w.lon_lat = ll[next++];
   }
-  m.search_area.outer = take(extent.size());
-  orient(m.search_area.outer, true);
-  for (const auto& p : no_fly) {
-    LonLatPolygon q;
-    q.outer = take(p.outer.size());
-    orient(q.outer, true);
-    for (const auto& h : p.holes) {
-      q.holes.push_back(take(h.size()));
-      orient(q.holes.back(), false);
+  using Polygons = const std::vector<geometry::Polygon>*;
+  for (auto [polygons, out] :
+       {std::pair<Polygons, std::vector<LonLatPolygon>*>{&area, &m.search_area},
+        std::pair<Polygons, std::vector<LonLatPolygon>*>{&no_fly, &m.no_fly}}) {
+    for (const auto& p : *polygons) {
+      LonLatPolygon q;
+      q.outer = take(p.outer.size());
+      orient(q.outer, true);
+      for (const auto& h : p.holes) {
+        q.holes.push_back(take(h.size()));
+        orient(q.holes.back(), false);
+      }
+      out->push_back(std::move(q));
     }
-    m.no_fly.push_back(std::move(q));
   }
 }
 
@@ -195,7 +200,7 @@ ExportMission prepareExport(const planner::MissionDocument& doc, const ExportOpt
       geometry::bufferedUnion(out.obstacles, options.margin_m);
   checkLegs(out, no_fly, mission_file);
   for (ExportUav& u : out.uavs) detail::resolveAltitudes(out, u, options, mission_file);
-  georeference(out, no_fly, map_file);
+  georeference(out, no_fly, doc.search_area, map_file);
   return out;
 }
 

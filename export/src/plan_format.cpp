@@ -78,7 +78,12 @@ std::string planFile(const ExportMission& m, const ExportUav& u, const ExportSor
   mission["items"] = std::move(items);
 
   json polygons = json::array();
-  polygons.push_back(fencePolygon(m.search_area.outer, true));
+  // The search area is the inclusion fence; its holes are exclusion polygons (QGC fence
+  // polygons have no holes).
+  for (const auto& p : m.search_area) {
+    polygons.push_back(fencePolygon(p.outer, true));
+    for (const auto& h : p.holes) polygons.push_back(fencePolygon(h, false));
+  }
   // QGC fence polygons have no holes: a hole in a no-fly zone stays fenced (conservative).
   for (const auto& p : m.no_fly) polygons.push_back(fencePolygon(p.outer, false));
 

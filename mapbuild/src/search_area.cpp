@@ -13,11 +13,9 @@ geometry::Raster<float> searchAreaBand(const geometry::GridSpec& spec,
                                        const std::vector<geometry::Polygon>& polygons,
                                        const std::string& source) {
   if (polygons.empty()) {
-    throw InputError(source, "holds no search-area polygon within the map (x " +
-                                 geometry::formatNumber(spec.minX()) + " .. " +
-                                 geometry::formatNumber(spec.maxX()) + ", y " +
-                                 geometry::formatNumber(spec.minY()) + " .. " +
-                                 geometry::formatNumber(spec.maxY()) + " in the map CRS)");
+    throw InputError(source, cv::format("holds no search-area polygon within the map (x %.0f .. "
+                                        "%.0f, y %.0f .. %.0f in the map CRS)",
+                                        spec.minX(), spec.maxX(), spec.minY(), spec.maxY()));
   }
   geometry::Raster<float> inside(spec, 0.0f);
   for (const geometry::Polygon& p : polygons) {

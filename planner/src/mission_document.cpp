@@ -581,12 +581,14 @@ GroupSummary vehicleOf(const ScenarioSummary& summary, const UavResult& u) {
 
 MissionDocument missionDocument(const MissionResult& result,
                                 const std::vector<geometry::Polygon>& obstacles,
-                                const std::string& bundle, const std::string& source) {
+                                const std::string& bundle, const std::string& source,
+                                const std::vector<geometry::Polygon>& search_area) {
   MissionDocument doc;
   doc.source = source;
   doc.spec = result.spec;
   doc.bundle = bundle;
   doc.obstacles = obstacles;
+  doc.search_area = search_area;
   const MissionConfig& c = result.config;
   doc.summary.altitude_m = c.altitude_m;
   doc.summary.altitude_reference = c.altitude_reference;
@@ -673,22 +675,36 @@ json missionJson(const MissionDocument& doc) {
   return j;
 }
 
-json mapJson(const MissionDocument& doc) {
+namespace {
+
+json polygonsJson(const std::vector<geometry::Polygon>& polygons) {
   json polys = json::array();
-  for (const auto& p : doc.obstacles) {
+  for (const auto& p : polygons) {
     json holes = json::array();
     for (const auto& h : p.holes) holes.push_back(ringJson(h));
     polys.push_back({{"outer", ringJson(p.outer)}, {"holes", std::move(holes)}});
   }
+  return polys;
+}
+
+}  // namespace
+
+json mapJson(const MissionDocument& doc) {
   json j;
   j["format"] = kMapFormat;
   j["bundle"] = doc.bundle;
   j["crs_wkt"] = doc.spec.crs_wkt;
   j["grid"] = gridJson(doc.spec);
-  j["obstacles"] = std::move(polys);
+  j["obstacles"] = polygonsJson(doc.obstacles);
+  if (!doc.search_area.empty()) j["search_area"] = polygonsJson(doc.search_area);
   j["conventions"] = {{"obstacles",
                        "polygons of the bundle's obstacles.geojson, map CRS [m]; "
                        "outer ring counter-clockwise, holes clockwise, open rings"}};
+  if (!doc.search_area.empty()) {
+    j["conventions"]["search_area"] =
+        "polygons of the bundle's search_area.geojson, as obstacles; nothing outside was entered "
+        "or counted";
+  }
   return j;
 }
 
@@ -724,17 +740,23 @@ MissionDocument readMissionDocument(const json& mission, const json& map, const 
   if (map.contains("bundle") && map["bundle"].is_string()) {
     doc.bundle = map["bundle"].get<std::string>();
   }
-  const json& polys = in_map.array(map, "obstacles", "");
-  for (std::size_t i = 0; i < polys.size(); ++i) {
-    const std::string where = "obstacles[" + std::to_string(i) + "]";
-    geometry::Polygon p;
-    p.outer = in_map.ring(in_map.member(polys[i], "outer", where + "."), where + ".outer");
-    const json& holes = in_map.array(polys[i], "holes", where + ".");
-    for (std::size_t h = 0; h < holes.size(); ++h) {
-      p.holes.push_back(in_map.ring(holes[h], where + ".holes[" + std::to_string(h) + "]"));
+  auto polygons = [&](const char* key) {
+    std::vector<geometry::Polygon> out;
+    const json& polys = in_map.array(map, key, "");
+    for (std::size_t i = 0; i < polys.size(); ++i) {
+      const std::string where = std::string(key) + "[" + std::to_string(i) + "]";
+      geometry::Polygon p;
+      p.outer = in_map.ring(in_map.member(polys[i], "outer", where + "."), where + ".outer");
+      const json& holes = in_map.array(polys[i], "holes", where + ".");
+      for (std::size_t h = 0; h < holes.size(); ++h) {
+        p.holes.push_back(in_map.ring(holes[h], where + ".holes[" + std::to_string(h) + "]"));
+      }
+      out.push_back(geometry::validatedPolygon(std::move(p), in_map.file + ": " + where));
     }
-    doc.obstacles.push_back(geometry::validatedPolygon(std::move(p), in_map.file + ": " + where));
-  }
+    return out;
+  };
+  doc.obstacles = polygons("obstacles");
+  if (map.contains("search_area")) doc.search_area = polygons("search_area");
 
   doc.scenario = in_mission.member(mission, "scenario", "");
   doc.summary = readScenario(in_mission, doc.scenario);

@@ -418,7 +418,8 @@ TEST(ExportCheck, NoFlyPolygonsAreExportedCounterClockwiseInWgs84) {
     a += p.x() * q.y() - q.x() * p.y();
   }
   EXPECT_GT(a, 0.0);
-  EXPECT_EQ(m.search_area.outer.size(), 32u);
+  ASSERT_EQ(m.search_area.size(), 1u);  // the map extent
+  EXPECT_EQ(m.search_area[0].outer.size(), 32u);
 }
 
 // --- every waypoint on the map, in its cell, on its track; times forward ---

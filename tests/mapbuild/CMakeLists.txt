@@ -9,6 +9,7 @@ deroa_add_test_suite(deroa_mapbuild_tests
   history_density_test.cpp
   map_builder_test.cpp
   road_burning_test.cpp
+  search_area_test.cpp
   sha256_test.cpp
   vector_filter_test.cpp
 )

@@ -38,7 +38,7 @@ std::string writeMissionFolder(const MissionFolder& folder, const planner::Missi
   // The mission folder's document, and from it the default exports (GeoJSON and one
   // QGroundControl .plan per UAV); a mission that cannot be exported still keeps its results.
   const planner::MissionDocument doc =
-      planner::missionDocument(result, map.obstacles, folder.bundle, folder.out);
+      planner::missionDocument(result, map.obstacles, folder.bundle, folder.out, map.search_area);
   const exporter::DefaultExports exports = exporter::defaultPlanExports(doc);
 
   const fs::path out(folder.out);

@@ -119,7 +119,8 @@ struct ExportMission {
   std::vector<geometry::Polygon> obstacles;  ///< the map's obstacle polygons [m, map CRS]
   double margin_m = 0.0;
   std::vector<LonLatPolygon> no_fly;  ///< obstacles buffered by margin_m, in WGS 84
-  LonLatPolygon search_area;          ///< the map extent, in WGS 84
+  /// The search area in WGS 84: the bundle's search-area polygons, or the map extent.
+  std::vector<LonLatPolygon> search_area;
 };
 
 /// A planned mission ready for the format writers (formats.hpp): every simplified leg checked

@@ -51,6 +51,8 @@ struct MissionDocument {
   geometry::GridSpec spec;  ///< grid and map CRS (WKT)
   std::string bundle;       ///< the map bundle it was planned on, as given to deroa plan
   std::vector<geometry::Polygon> obstacles;  ///< the bundle's obstacle polygons [m, map CRS]
+  /// The bundle's search-area polygons [m, map CRS]; empty = the whole map.
+  std::vector<geometry::Polygon> search_area;
   ScenarioSummary summary;
   nlohmann::json scenario;  ///< mission.json's "scenario", all of it
   std::vector<UavResult> uavs;
@@ -60,10 +62,12 @@ struct MissionDocument {
 };
 
 /// The document of a mission just planned on a map whose obstacle polygons are `obstacles`
-/// (result.spec carries the CRS), planned on the bundle `bundle`, in folder `source`.
+/// and search area `search_area` (result.spec carries the CRS), planned on the bundle
+/// `bundle`, in folder `source`.
 MissionDocument missionDocument(const MissionResult& result,
                                 const std::vector<geometry::Polygon>& obstacles,
-                                const std::string& bundle, const std::string& source);
+                                const std::string& bundle, const std::string& source,
+                                const std::vector<geometry::Polygon>& search_area = {});
 
 /// mission.json and map.json. Times to 1 ms and coordinates to 1 mm, so the text does not
 /// depend on last-bit noise; reading and writing again gives the same bytes.
