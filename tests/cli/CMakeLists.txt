@@ -9,6 +9,7 @@ deroa_add_test_suite(deroa_cli_tests
   mixed_fleet_test.cpp
   moving_target_test.cpp
   progress_test.cpp
+  search_area_test.cpp
   sample_data_test.cpp
 )
 target_include_directories(deroa_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
