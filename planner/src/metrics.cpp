@@ -311,6 +311,25 @@ DetectionOverTime detectionOverTime(const MissionResult& result, const PlanningM
   }
   std::stable_sort(frames.begin(), frames.end(),
                    [](const Frame& a, const Frame& b) { return a.t < b.t; });
+  // The fleet's distance flown by each frame [km]: every UAV's track up to that time, legs
+  // counted when their end is reached (a UAV's own frame, the leg into its point).
+  const double gamma = result.config.discount_per_km;
+  std::vector<std::size_t> reached(result.uavs.size(), 0);
+  double fleet_km = 0.0;
+  auto flownBy = [&](double t) {
+    for (std::size_t k = 0; k < result.uavs.size(); ++k) {
+      const auto& track = result.uavs[k].track;
+      for (std::size_t& i = reached[k]; i + 1 < track.size() && track[i + 1].time_s <= t; ++i) {
+        fleet_km += (track[i + 1].xy - track[i].xy).norm() / 1000.0;
+      }
+    }
+    return fleet_km;
+  };
+  // Static targets: the best-cells bound after each frame (swath cells so far).
+  const std::vector<double> best =
+      motion == nullptr ? bestCellsMass(prior, obstacle) : std::vector<double>{};
+  std::int64_t swath = 0;
+  double static_bound = 0.0;
   // The best-cells mass of u at the current step, summed over the largest max|footprint|.
   std::vector<float> scratch;
   auto bestMass = [&] {
@@ -346,13 +365,24 @@ DetectionOverTime detectionOverTime(const MissionResult& result, const PlanningM
     area += (1.0 - found) * (f.t - t_prev);
     t_prev = f.t;
     const TrackPoint& p = result.uavs[f.uav].track[f.point];
+    const double weight = std::pow(gamma, flownBy(f.t));
+    const double found_before = found;
     for (const int i :
          frameCells(tables.of(result.uavs[f.uav]), obstacle, p.cell, p.heading, visibility)) {
       float& v = q[static_cast<std::size_t>(i)];
       found += p_d * v;
       v *= static_cast<float>(1.0 - p_d);
     }
+    out.discounted_probability += weight * (found - found_before);
     bound += p_d * best_now;
+    if (motion != nullptr) {
+      out.discounted_bound += weight * p_d * best_now;
+    } else {
+      swath += swathCellsAt(tables.of(result.uavs[f.uav]), result.uavs[f.uav].track, f.point);
+      const double b = bestOf(best, swath);
+      out.discounted_bound += weight * (b - static_bound);
+      static_bound = b;
+    }
     const std::size_t minute = minuteOf(f.t, minutes);
     found_by[minute] = found;
     bound_by[minute] = bound;
@@ -486,6 +516,8 @@ void computeMetrics(MissionResult& result, const PlanningMap& map, const FleetFo
   m.cumulative_detection_probability = detection.final_probability;
   m.expected_time_to_detection_s = detection.expected_time_s;
   m.escaped_mass = detection.escaped_mass;
+  m.discounted_detection = detection.discounted_probability;
+  m.discounted_detection_bound = std::min(1.0, detection.discounted_bound);
   if (motion != nullptr) m.pos_over_time = detection.per_minute;
 
   m.targets_total = static_cast<int>(result.targets.size());

@@ -208,6 +208,10 @@ void readMission(const YamlSection& mission, MissionConfig& cfg) {
   }
   mission.read("targets", cfg.target_count, 0);
   mission.read("high_probability_threshold", cfg.high_probability_threshold, kUnit);
+  mission.read("discount_per_km", cfg.discount_per_km, kUnit);
+  if (!(cfg.discount_per_km > 0.0)) {
+    mission.failKey("discount_per_km", "must lie in (0, 1]: 1 counts a find the same whenever");
+  }
   mission.finish();
 }
 

@@ -77,6 +77,12 @@ std::string outcomeLines(const MissionResult& r) {
                 "min; escaped off the map: %.4f of the mass)\n",
                 m.expected_time_to_detection_s / 60.0, r.duration_s / 60.0, m.escaped_mass);
   s += expected;
+  char discounted[256];
+  std::snprintf(discounted, sizeof(discounted),
+                "  time-discounted detection (gamma = %.3g per fleet km):  %.4f    (<= P(T); "
+                "bound %.4f)\n",
+                r.config.discount_per_km, m.discounted_detection, m.discounted_detection_bound);
+  s += discounted;
   if (!r.config.simulate) {
     return s +
            "  observations: expected (every look a non-detection; --simulate for a "
@@ -266,10 +272,15 @@ nlohmann::json metricsToJson(const MissionResult& r) {
       {"expected_time_to_detection_s", m.expected_time_to_detection_s},
       {"expected_time_bound_mission_s", r.duration_s},
       {"escaped_mass", m.escaped_mass},
+      {"discount_per_km", r.config.discount_per_km},
+      {"discounted_probability", m.discounted_detection},
+      {"discounted_bound", m.discounted_detection_bound},
       {"note",
        "P(T) = 1 - prod_k (1 - P(frame k detects | none before)), one target located by the "
        "normalized prior, every frame in time order (Eq. 9 for static targets); expected time "
-       "= E[min(T_d, T)] = integral of 1 - P(t) over the mission, so at most T"}};
+       "= E[min(T_d, T)] = integral of 1 - P(t) over the mission, so at most T; discounted "
+       "probability = sum over frames of the newly detected mass times gamma^D, D the fleet's "
+       "distance flown by then [km], with the same sum over the best-cells bound's increments"}};
   j["targets"] = {{"total", m.targets_total},
                   {"found", m.targets_found},
                   {"true_detections", m.true_detections},

@@ -73,6 +73,13 @@ struct DetectionOverTime {
   double final_probability = 0.0;     ///< P(T)
   double expected_time_s = 0.0;       ///< E[min(T_d, T)]
   double escaped_mass = 0.0;          ///< unsearched mass off the map by T
+  /// Σ over frames of the mass the frame newly detects × γ^D, D the fleet's distance flown by
+  /// then [km], γ = MissionConfig::discount_per_km: finding early scores more.
+  double discounted_probability = 0.0;
+  /// Its bound: the same sum over the increments of the best-cells bound (static targets: the
+  /// best-cells mass of the swath cells flown by each frame; moving: P_d × the best predicted
+  /// mass per frame). A bound since γ^D never grows along the frames.
+  double discounted_bound = 0.0;
 };
 DetectionOverTime detectionOverTime(const MissionResult& result, const PlanningMap& map,
                                     const FleetFootprints& tables, const LineOfSight* visibility,

@@ -172,6 +172,9 @@ struct MissionConfig {
   std::optional<std::string> start_time;
   int target_count = 10;                    ///< M simulated ground-truth targets (simulate)
   double high_probability_threshold = 0.6;  ///< τ: "high-probability" cells have p > τ
+  /// γ of the time-discounted detection score: mass found after the fleet has flown D km in all
+  /// counts γ^D (mission.discount_per_km, in (0, 1]).
+  double discount_per_km = 0.95;
   /// targets.motion: how targets move between looks (static by default).
   MotionConfig motion;
   /// targets.last_known: the belief at t = 0 is this sighting moved by `motion` since

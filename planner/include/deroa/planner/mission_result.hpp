@@ -193,6 +193,10 @@ struct Metrics {
   double expected_time_to_detection_s = 0.0;
   /// Share of the one target's prior mass carried off the map by the motion by T (unsearched).
   double escaped_mass = 0.0;
+  /// Finding early: each newly detected mass × γ^(fleet distance flown by then, km)
+  /// (DetectionOverTime::discounted_probability), ≤ P(T), with its bound.
+  double discounted_detection = 0.0;
+  double discounted_detection_bound = 0.0;
   double swath_area_ratio = 0.0;  ///< N·(πab + 2b·v·T)/area_enterable, continuous form
   /// Reach bound on `coverage`: the share of enterable cells within (path flown + footprint
   /// reach) of some UAV's start — what the fleet could see at all from where it took off. Far
