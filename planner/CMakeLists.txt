@@ -7,12 +7,14 @@ add_library(deroa_planner
   src/experiment_runner.cpp
   src/faults.cpp
   src/greedy.cpp
+  src/guidance.cpp
   src/lawnmower.cpp
   src/metrics.cpp
   src/memory_budget.cpp
   src/mission_config.cpp
   src/mission_document.cpp
   src/mission_setup.cpp
+  src/pattern_planner.cpp
   src/plan_cache.cpp
   src/planner.cpp
   src/planner_registry.cpp
@@ -20,6 +22,7 @@ add_library(deroa_planner
   src/return_field.cpp
   src/reward.cpp
   src/run_records.cpp
+  src/search_patterns.cpp
   src/search_simulation.cpp
   src/sensor.cpp
   src/simplify.cpp

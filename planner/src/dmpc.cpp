@@ -47,6 +47,7 @@ struct DmpcCoordinator::Impl {
     std::unique_ptr<RewardEvaluator> evaluator;
     std::unique_ptr<TimedReward> reward;
     std::unique_ptr<TurnPlanner> planner;
+    bool cooperative = false;  // its planner plans inside the allocation
   };
 
   struct Uav {
@@ -351,7 +352,7 @@ struct DmpcCoordinator::Impl {
   void allocate(bool keep) {
     std::vector<AllocatedUav> fleet;
     for (const Uav& o : uavs) {
-      if (!o.flying) continue;
+      if (!o.flying || !vehicle(o).cooperative) continue;
       // A share grows with how fast a UAV searches: its speed times its swath.
       const MissionConfig& v = vehicle(o).config;
       const double swath_m =
@@ -368,7 +369,7 @@ struct DmpcCoordinator::Impl {
   /// Before `u` plans: a new allocation when the period is over or the fleet changed, and its
   /// share's values re-read now and then.
   AllocationView shareOf(const Uav& u) {
-    if (!allocation) return {};
+    if (!allocation || !vehicle(u).cooperative) return {};
     constexpr int kRefreshEvery = 5;  // planning calls
     if (fleet_changed) {
       allocate(false);
@@ -492,11 +493,17 @@ struct DmpcCoordinator::Impl {
 
   /// The DMPC loop: the UAV with the earliest clock plans and flies next until none flies.
   void fly(const ProgressCallback& progress) {
-    const PlannerEntry& entry = plannerEntry(config.planner.kind);
     const bool detection_objective = planningObjective(config) == Objective::Pos;
+    // Each group plans with its own planner (fleet.groups[i].planner, else planner.kind); the
+    // allocation shares the map among the UAVs of the cooperative ones.
+    bool any_cooperative = false;
+    for (Vehicle& v : vehicles) {
+      v.cooperative = plannerEntry(v.config.planner.kind).cooperative;
+      any_cooperative = any_cooperative || v.cooperative;
+    }
     // The detection objective follows the predicted mass itself (its gains are scaled by the
     // peak within reach, so every plan has a gradient towards it): no share to pull towards.
-    if (entry.cooperative && !detection_objective) {
+    if (any_cooperative && !detection_objective) {
       allocation = std::make_unique<SearchAllocation>(world, config.planner.allocation,
                                                       config.planner.horizon, config.seed);
       calls_since_refresh.assign(uavs.size(), 0);
@@ -514,10 +521,11 @@ struct DmpcCoordinator::Impl {
             forecast_frames, static_cast<int>(std::ceil(plan_s / world.motion()->stepS())) + 1);
       }
     }
-    for (Vehicle& v : vehicles) {
+    for (std::size_t g = 0; g < vehicles.size(); ++g) {
+      Vehicle& v = vehicles[g];
       RewardParams params = rewardParams(v.config, setup.duration_s, visibility.get());
       params.detection_objective = detection_objective;
-      if (allocation) params.attraction_weight = config.planner.allocation.weight;
+      if (allocation && v.cooperative) params.attraction_weight = config.planner.allocation.weight;
       if (forecasting) params.forecast = &forecast;
       v.evaluator = std::make_unique<RewardEvaluator>(world, v.tables, params);
       v.reward = std::make_unique<TimedReward>(*v.evaluator);
@@ -529,7 +537,12 @@ struct DmpcCoordinator::Impl {
       planner_setup.reward = params;
       planner_setup.starts = setup.starts;
       planner_setup.duration_s = setup.duration_s;
-      v.planner = entry.make(planner_setup);
+      if (!config.groups.empty()) {
+        for (const Uav& o : uavs) {
+          if (o.group == static_cast<int>(g)) planner_setup.uavs.push_back(o.id - 1);
+        }
+      }
+      v.planner = plannerEntry(v.config.planner.kind).make(planner_setup);
     }
 
     std::vector<NeighbourPlan> scratch(uavs.size());

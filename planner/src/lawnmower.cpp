@@ -9,15 +9,6 @@
 
 namespace deroa::planner {
 
-namespace {
-constexpr int kUnreachable = std::numeric_limits<int>::max();
-constexpr long long kDeadEnd = 1LL << 60;  // above every distance score (≤ 2^20·10^6 + cells²)
-
-int chebyshev(geometry::Cell a, geometry::Cell b) {
-  return std::max(std::abs(a.row - b.row), std::abs(a.col - b.col));
-}
-}  // namespace
-
 nlohmann::json LawnmowerPlanner::budget(const MissionConfig& /*config*/) {
   return {{"fitness_calls_per_cycle", 0}, {"note", "boustrophedon strips; no reward evaluations"}};
 }
@@ -25,8 +16,8 @@ nlohmann::json LawnmowerPlanner::budget(const MissionConfig& /*config*/) {
 LawnmowerPlanner::LawnmowerPlanner(const PlannerSetup& setup)
     : setup_(setup),
       horizon_(setup.config->planner.horizon),
-      field_capacity_(
-          std::max<std::size_t>(65, 2 * static_cast<std::size_t>(setup.config->uav_count))) {
+      fields_(*setup.world,
+              std::max<std::size_t>(65, 2 * static_cast<std::size_t>(setup.config->uav_count))) {
   const geometry::GridSpec& spec = setup.map->prior.spec();
   const auto& obstacle = setup.map->obstacle;
   const int rows = spec.rows;
@@ -118,48 +109,6 @@ LawnmowerPlanner::LawnmowerPlanner(const PlannerSetup& setup)
   }
 }
 
-const std::vector<int>& LawnmowerPlanner::distanceTo(geometry::Cell goal) {
-  const geometry::GridSpec& spec = setup_.map->prior.spec();
-  const int key = goal.row * spec.cols + goal.col;
-  ++field_uses_;
-  const auto cached = fields_.find(key);
-  if (cached != fields_.end()) {
-    cached->second.last_use = field_uses_;
-    return cached->second.distance;
-  }
-  if (fields_.size() >= field_capacity_) {
-    const auto oldest = std::min_element(
-        fields_.begin(), fields_.end(),
-        [](const auto& a, const auto& b) { return a.second.last_use < b.second.last_use; });
-    fields_.erase(oldest);
-  }
-  std::vector<int> d(static_cast<std::size_t>(spec.cellCount()), kUnreachable);
-  std::vector<int> queue;  // breadth-first order; the front is queue[head]
-  queue.reserve(d.size());
-  d[static_cast<std::size_t>(key)] = 0;
-  queue.push_back(key);
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    const int i = queue[head];
-    const int r = i / spec.cols;
-    const int c = i % spec.cols;
-    for (int h = 0; h < kHeadingCount; ++h) {
-      const geometry::Cell nb{r + kHeadingDRow[h], c + kHeadingDCol[h]};
-      if (!setup_.world->enterable(nb)) {
-        continue;
-      }
-      const int j = nb.row * spec.cols + nb.col;
-      if (d[static_cast<std::size_t>(j)] == kUnreachable) {
-        d[static_cast<std::size_t>(j)] = d[static_cast<std::size_t>(i)] + 1;
-        queue.push_back(j);
-      }
-    }
-  }
-  DistanceField& field = fields_[key];
-  field.distance = std::move(d);
-  field.last_use = field_uses_;
-  return field.distance;
-}
-
 SweepSegment LawnmowerPlanner::segmentOf(const UavState& u, const Guide& g) {
   const int n = static_cast<int>(u.segments.size());
   if (g.pass % 2 == 0) {
@@ -179,7 +128,7 @@ void LawnmowerPlanner::startPhase(UavState& u, Guide& g, const Pose& pose) {
   const SweepSegment s = segmentOf(u, g);
   const geometry::Cell entry{s.from, s.col};
   const geometry::Cell exit{s.to, s.col};
-  const int d = chebyshev(pose.cell, g.sweeping ? exit : entry);
+  const int d = chebyshevCells(pose.cell, g.sweeping ? exit : entry);
   // Generous: a U-turn plus detours around obstacles, in diagonal-step times.
   const double step_s =
       std::sqrt(2.0) * setup_.map->prior.spec().cell_size / setup_.config->speed_mps;
@@ -197,7 +146,7 @@ void LawnmowerPlanner::advance(UavState& u, Guide& g, const Pose& pose) {
     bool done = false;
     if (!g.sweeping) {
       // Entry reached: within a cell of it, or already on the column past it.
-      const bool near = chebyshev(pose.cell, {s.from, s.col}) <= 1;
+      const bool near = chebyshevCells(pose.cell, {s.from, s.col}) <= 1;
       const bool past = std::abs(pose.cell.col - s.col) <= 1 &&
                         dir * (pose.cell.row - s.from) >= 0 && dir * (s.to - pose.cell.row) >= 0;
       if (near || past) {
@@ -253,40 +202,8 @@ PlanChoice LawnmowerPlanner::plan(const PlanRequest& request, Rng& /*rng*/) {
   Pose pose = request.pose;
   for (int k = 0; k < horizon_; ++k) {
     const geometry::Cell goal = target(u, g, pose);
-    const std::vector<int>* field = g.sweeping ? nullptr : &distanceTo(goal);
-    Turn best = 0;
-    long long best_score = std::numeric_limits<long long>::max();
-    for (const Turn t : {0, -1, 1}) {
-      if (!ev.stepFeasible(pose, t)) {
-        continue;
-      }
-      const Pose next = stepPose(pose, t, timing);
-      const long long dr = next.cell.row - goal.row;
-      const long long dc = next.cell.col - goal.col;
-      long long score = dr * dr + dc * dc;  // squared distance [cells²]
-      if (field != nullptr) {
-        const int d = (*field)[static_cast<std::size_t>(next.cell.row * spec.cols + next.cell.col)];
-        score += static_cast<long long>(d == kUnreachable ? 1 << 20 : d) * 1000000LL;
-      }
-      // A step after which no step is feasible boxes the UAV in: taken only when nothing else
-      // is feasible. (A UAV entering its sweep facing the wrong way keeps flying away from the
-      // goal, which moves with it; without this it flew straight into the map edge, where all
-      // three moves leave the map, and stopped there. Now it turns along the edge and back.)
-      bool dead_end = true;
-      for (const Turn t2 : {0, -1, 1}) {
-        if (ev.stepFeasible(next, t2)) {
-          dead_end = false;
-          break;
-        }
-      }
-      if (dead_end) {
-        score += kDeadEnd;
-      }
-      if (score < best_score) {
-        best_score = score;
-        best = t;
-      }
-    }
+    const std::vector<int>* field = g.sweeping ? nullptr : &fields_.to(goal);
+    const Turn best = steerTowards(ev, pose, goal, field, TurnSet(), timing, spec.cols);
     out.turns[static_cast<std::size_t>(k)] = best;
     pose = stepPose(pose, best, timing);
     advance(u, g, pose);

@@ -211,6 +211,38 @@ void readMission(const YamlSection& mission, MissionConfig& cfg) {
   mission.finish();
 }
 
+void readPattern(const YamlSection& pattern, PatternSettings& p) {
+  if (const auto xy = pattern.numbers<2>("datum_xy"))
+    p.datum_xy = Eigen::Vector2d((*xy)[0], (*xy)[1]);
+  if (const auto ll = pattern.numbers<2>("datum_lat_lon")) {
+    if (p.datum_xy) pattern.failKey("datum_lat_lon", "cannot be given together with 'datum_xy'");
+    if (std::abs((*ll)[0]) > 90.0 || std::abs((*ll)[1]) > 180.0) {
+      pattern.failKey("datum_lat_lon", "must be [latitude, longitude] in degrees");
+    }
+    p.datum_lat_lon = Eigen::Vector2d((*ll)[0], (*ll)[1]);
+  }
+  if (const auto s = pattern.number("spacing_m")) {
+    if (!(*s > 0.0)) {
+      pattern.failKey("spacing_m", "(the track spacing S) must be > 0, found " + formatNumber(*s));
+    }
+    p.spacing_m = *s;
+  }
+  if (const auto c = pattern.number("coverage_factor")) {
+    if (!(*c > 0.0)) {
+      pattern.failKey("coverage_factor", "(C = W / S) must be > 0, found " + formatNumber(*c));
+    }
+    p.coverage_factor = *c;
+  }
+  if (const auto o = pattern.number("orientation_deg", {-360.0, 360.0})) p.orientation_deg = *o;
+  if (const auto r = pattern.number("radius_m")) {
+    if (!(*r > 0.0)) {
+      pattern.failKey("radius_m", "(the sector radius R) must be > 0, found " + formatNumber(*r));
+    }
+    p.radius_m = *r;
+  }
+  pattern.finish();
+}
+
 void readPlanner(const YamlSection& planner, MissionConfig& cfg) {
   PlannerSettings& p = cfg.planner;
   if (const auto kind = planner.text("kind")) {
@@ -248,6 +280,7 @@ void readPlanner(const YamlSection& planner, MissionConfig& cfg) {
       planner.failKey("objective", "must be auto, reward or pos, found '" + *objective + "'");
     }
   }
+  readPattern(planner.child("pattern"), p.pattern);
   const YamlSection weights = planner.child("weights");
   readWeights(weights, "inside", p.weights_inside);
   readWeights(weights, "outside", p.weights_outside);
@@ -430,6 +463,12 @@ void readGroups(const YamlSection& fleet, MissionConfig& cfg) {
     if (const auto base = g.numbers<2>("base_xy")) {
       group.bases = {Eigen::Vector2d((*base)[0], (*base)[1])};
     }
+    if (const auto kind = g.text("planner")) {
+      if (findPlanner(*kind) == nullptr) {
+        g.failKey("planner", "must be one of " + plannerNameList() + ", found '" + *kind + "'");
+      }
+      group.planner = *kind;
+    }
     g.finish();
     cfg.uav_count += group.count;
     cfg.groups.push_back(std::move(group));
@@ -586,6 +625,22 @@ void validateConfig(const MissionConfig& c, const std::string& source) {
             formatNumber(bytes / 1e9) + " GB for the optimizer, over the memory budget of " +
             formatNumber(c.limits.max_memory_gb) + " GB (limits.max_memory_gb)");
   }
+  const PatternSettings& pattern = c.planner.pattern;
+  if (pattern.spacing_m && !(*pattern.spacing_m > 0.0)) {
+    bad("planner.pattern.spacing_m",
+        "(the track spacing S) must be > 0, found " + formatNumber(*pattern.spacing_m));
+  }
+  if (!(pattern.coverage_factor > 0.0 && std::isfinite(pattern.coverage_factor))) {
+    bad("planner.pattern.coverage_factor",
+        "(C = W / S) must be > 0, found " + formatNumber(pattern.coverage_factor));
+  }
+  if (pattern.radius_m && !(*pattern.radius_m > 0.0)) {
+    bad("planner.pattern.radius_m",
+        "(the sector radius R) must be > 0, found " + formatNumber(*pattern.radius_m));
+  }
+  if (pattern.datum_xy && pattern.datum_lat_lon) {
+    bad("planner.pattern.datum_lat_lon", "cannot be given together with 'datum_xy'");
+  }
   if (!(c.planner.de.mutation_factor >= 0.0 && c.planner.de.mutation_factor <= 2.0)) {
     bad("planner.mutation_factor", "must lie in [0, 2]");
   }
@@ -647,6 +702,7 @@ MissionConfig groupConfig(const MissionConfig& config, int group) {
     c.bases = g.bases;
     c.spread_bases = 0;
   }
+  if (g.planner) c.planner.kind = *g.planner;
   return c;
 }
 

@@ -11,6 +11,7 @@
 #include "deroa/geometry/format.hpp"
 #include "deroa/planner/kinematics.hpp"
 #include "deroa/planner/memory_budget.hpp"
+#include "deroa/planner/search_patterns.hpp"
 
 namespace deroa::planner {
 
@@ -186,6 +187,24 @@ void checkAgainstMap(const MissionConfig& config, const PlanningMap& map,
              "'fleet.altitude_reference: agl'";
         throw InputError(source, s.str());
       }
+    }
+  }
+  // The search patterns' datum (planner.pattern): on the map and enterable.
+  if (const auto datum = patternDatumXy(config.planner.pattern, spec)) {
+    const std::string key = patternDatumKey(config.planner.pattern);
+    const std::string at = "[" + geometry::formatCoordinate(datum->x()) + ", " +
+                           geometry::formatCoordinate(datum->y()) + "] m in the map CRS";
+    const auto cell = geometry::cellAt(spec, *datum);
+    if (!cell) {
+      throw InputError(source, "key '" + key + "' (" + at + ") lies off the map (x " +
+                                   geometry::formatNumber(spec.minX()) + ".." +
+                                   geometry::formatNumber(spec.maxX()) + ", y " +
+                                   geometry::formatNumber(spec.minY()) + ".." +
+                                   geometry::formatNumber(spec.maxY()) + ")");
+    }
+    if (map.obstacle(*cell) != 0) {
+      throw InputError(source, "key '" + key + "' (" + at + ", cell " + cellText(*cell) +
+                                   ") lies in an obstacle / no-fly cell");
     }
   }
   // A UAV that returns lands at its base: that base has to be a place it can land.

@@ -6,6 +6,7 @@
 #include "deroa/planner/deroa_planner.hpp"
 #include "deroa/planner/greedy_planner.hpp"
 #include "deroa/planner/lawnmower_planner.hpp"
+#include "deroa/planner/pattern_planner.hpp"
 #include "deroa/planner/pso_planner.hpp"
 
 namespace deroa::planner {
@@ -35,6 +36,10 @@ const std::vector<PlannerEntry>& plannerRegistry() {
       entry<PsoPlanner>("pso", "PSO", 0x1478C8, Allocation::On),
       entry<GreedyPlanner>("greedy", "GS", 0x28A028, Allocation::On),
       entry<LawnmowerPlanner>("lawnmower", "Lawnmower", 0x787878),
+      entry<ExpandingSquarePlanner>("expanding-square", "Expanding square", 0xE08C14),
+      entry<SectorPlanner>("sector", "Sector", 0x14A0A0),
+      entry<CreepingLinePlanner>("creeping-line", "Creeping line", 0x505AB4),
+      entry<RingsPlanner>("rings", "Rings", 0xB45078),
   };
   return planners;
 }

@@ -11,6 +11,7 @@ deroa_add_test_suite(deroa_planner_tests
   footprint_test.cpp
   kinematics_test.cpp
   memory_budget_test.cpp
+  patterns_test.cpp
   mission_document_test.cpp
   reward_test.cpp
   rng_test.cpp

@@ -137,7 +137,13 @@ TEST_P(PlannerContract, ReversalLeadsOutOfADeadEndCorridor) {
   checkContract(map, cfg, r);
   EXPECT_FALSE(r.uavs[0].stopped_early);
   EXPECT_GE(reversals(r.uavs[0]), 1);
-  EXPECT_GT(r.metrics.coverage, boxed.metrics.coverage + 0.2);  // boxed: the east half
+  // A search pattern around a datum (the corridor's middle) zigzags about it, reversing at every
+  // leg, and covers its neighbourhood first: in 40 min less than the boxed run to the east end.
+  const bool around_datum =
+      GetParam() == "expanding-square" || GetParam() == "sector" || GetParam() == "rings";
+  if (!around_datum) {
+    EXPECT_GT(r.metrics.coverage, boxed.metrics.coverage + 0.2);  // boxed: the east half
+  }
 }
 
 TEST_P(PlannerContract, FleetWithoutSeparationStartsFromOneCell) {

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "deroa/planner/guidance.hpp"
 #include "deroa/planner/turn_planner.hpp"
 
 namespace deroa::planner {
@@ -69,23 +70,15 @@ class LawnmowerPlanner final : public TurnPlanner {
   void advance(UavState& u, Guide& g, const Pose& pose);
   void startPhase(UavState& u, Guide& g, const Pose& pose);
   geometry::Cell target(const UavState& u, const Guide& g, const Pose& pose) const;
-  const std::vector<int>& distanceTo(geometry::Cell c);
 
   PlannerSetup setup_;
   int horizon_;
   int lookahead_ = 3;
   std::vector<UavState> uavs_;
-  // Distance fields (8-connected BFS over enterable cells), cached per target cell (grid
-  // index). Every UAV in transit uses the field of its own goal on every planning call, so the
-  // cache holds two per UAV (its goal and the next one its look-ahead reaches), at least 65;
-  // beyond that the least recently used field is dropped.
-  struct DistanceField {
-    std::vector<int> distance;
-    std::int64_t last_use = 0;
-  };
-  std::unordered_map<int, DistanceField> fields_;
-  std::size_t field_capacity_ = 65;
-  std::int64_t field_uses_ = 0;
+  // Distance fields to the sweeps' entries, cached. Every UAV in transit uses the field of its
+  // own goal on every planning call, so the cache holds two per UAV (its goal and the next one
+  // its look-ahead reaches), at least 65.
+  DistanceFields fields_;
 };
 
 }  // namespace deroa::planner

@@ -45,6 +45,21 @@ struct PsoParams {
 /// is pos when targets move (targets.motion), the reward otherwise.
 enum class Objective { Auto, Reward, Pos };
 
+/// mission.yaml `planner.pattern:` — the IAMSAR search patterns' parameters (kinds
+/// expanding-square, sector, creeping-line, rings; planner/README.md, "Search patterns"). Unset
+/// keys take the pattern's defaults there.
+struct PatternSettings {
+  std::optional<Eigen::Vector2d> datum_xy;       ///< [m, map CRS]; unset: the prior's centroid
+  std::optional<Eigen::Vector2d> datum_lat_lon;  ///< [deg, WGS 84] latitude, longitude
+  /// Track spacing S [m]; unset: S = W / C, W the sweep width (swath 2·semi-minor, ≥ 1 cell).
+  std::optional<double> spacing_m;
+  double coverage_factor = 1.0;  ///< C = W / S (IAMSAR); > 1 closer tracks, < 1 wider
+  /// Bearing of the first leg [deg, 0 = north, clockwise]; creeping line: of its legs
+  /// (unset: along the longer side of the area), others: unset = 0.
+  std::optional<double> orientation_deg;
+  std::optional<double> radius_m;  ///< sector search radius R [m]; unset: 5·S
+};
+
 /// mission.yaml `planner:` — the per-UAV optimizer inside the shared DMPC loop and its settings
 /// (planner/README.md, "Planners").
 struct PlannerSettings {
@@ -59,6 +74,7 @@ struct PlannerSettings {
   RewardWeights weights_inside{0.2, 0.3, 0.5};   ///< UAV in a cell with prior p > τ (Eq. 6)
   RewardWeights weights_outside{0.2, 0.1, 0.7};  ///< otherwise (Eq. 7)
   Objective objective = Objective::Auto;
+  PatternSettings pattern;  ///< planner.pattern (the search-pattern kinds)
 };
 
 /// "UAV `uav` fails at `time_s`" (UAV ids are 1-based, as in the paper's figures).
@@ -106,6 +122,9 @@ struct VehicleGroup {
   double tilt_deg = 0.0;
   /// Where the group takes off [m, grid CRS]; empty = the fleet's bases.
   std::vector<Eigen::Vector2d> bases;
+  /// The group's planner (fleet.groups[i].planner, a name of plannerRegistry()); unset = the
+  /// mission's planner.kind.
+  std::optional<std::string> planner;
 };
 
 /// Everything in mission.yaml, in SI units. Defaults follow the paper (section 4.1.2).
@@ -247,8 +266,9 @@ inline int groupCount(const MissionConfig& config) {
 int groupOfUav(const MissionConfig& config, int index);
 
 /// The config of group `group`'s vehicles: the fleet and sensor fields replaced by the group's
-/// (speed, altitude, turns, endurance, reserve, turnaround, sensor, bases, vehicle), the groups
-/// list kept; uav_count stays the whole fleet's. Without groups, the config.
+/// (speed, altitude, turns, endurance, reserve, turnaround, sensor, bases, vehicle, and
+/// planner.kind when the group names a planner), the groups list kept; uav_count stays the
+/// whole fleet's. Without groups, the config.
 MissionConfig groupConfig(const MissionConfig& config, int group);
 
 /// Straight-step time cell_size / speed [s].

@@ -79,7 +79,9 @@ struct PlannerSetup {
   const MissionConfig* config = nullptr;
   RewardParams reward;                 ///< the L-step reward's parameters
   std::vector<geometry::Cell> starts;  ///< start cells, index = UAV id − 1
-  double duration_s = 0.0;             ///< mission time T [s]
+  /// The UAVs (0-based) this planner plans for: its group's (fleet.groups); empty = all.
+  std::vector<int> uavs;
+  double duration_s = 0.0;  ///< mission time T [s]
 };
 
 /// The per-UAV optimizer behind the shared DMPC loop (OMPL-style: one interface, several
