@@ -195,19 +195,16 @@ PlanChoice LawnmowerPlanner::plan(const PlanRequest& request, Rng& /*rng*/) {
   if (u.segments.empty()) {
     return out;
   }
-  RewardEvaluator& ev = request.reward->evaluator();
   const geometry::GridSpec& spec = setup_.map->prior.spec();
-  const StepTiming timing = stepTiming(*setup_.config, spec);
-  Guide g = u.guide;  // look-ahead copy: only executed steps advance the real guide
-  Pose pose = request.pose;
-  for (int k = 0; k < horizon_; ++k) {
-    const geometry::Cell goal = target(u, g, pose);
-    const std::vector<int>* field = g.sweeping ? nullptr : &fields_.to(goal);
-    const Turn best = steerTowards(ev, pose, goal, field, TurnSet(), timing, spec.cols);
-    out.turns[static_cast<std::size_t>(k)] = best;
-    pose = stepPose(pose, best, timing);
-    advance(u, g, pose);
-  }
+  // The look-ahead copy of the guide: only executed steps advance the real one.
+  out.turns = guidedTurns(
+      horizon_, request.pose, u.guide, request.reward->evaluator(), TurnSet(),
+      stepTiming(*setup_.config, spec), spec.cols,
+      [&](const Pose& pose, const Guide& g) {
+        const geometry::Cell goal = target(u, g, pose);
+        return GuidedGoal{goal, g.sweeping ? nullptr : &fields_.to(goal)};
+      },
+      [&](Guide& g, const Pose& pose) { advance(u, g, pose); });
   return out;
 }
 

@@ -236,6 +236,10 @@ void PatternPlanner::startGoal(const UavState& u, Guide& g, const Pose& pose) {
 }
 
 void PatternPlanner::advance(const UavState& u, Guide& g, const Pose& pose) {
+  if (!g.started) {
+    g.started = true;  // the first goal's time budget runs from the first planning call
+    startGoal(u, g, pose);
+  }
   const std::size_t longest = std::max(u.tracks[0].size(), u.tracks[1].size());
   for (std::size_t guard = 0; guard < 2 * longest + 4; ++guard) {
     const std::vector<geometry::Cell>& track = u.tracks[static_cast<std::size_t>(g.pass)];
@@ -256,31 +260,23 @@ void PatternPlanner::advance(const UavState& u, Guide& g, const Pose& pose) {
 
 PlanChoice PatternPlanner::plan(const PlanRequest& request, Rng& /*rng*/) {
   UavState& u = uavs_[static_cast<std::size_t>(request.uav_index)];
-  if (!u.started) {
-    u.started = true;
-    startGoal(u, u.guide, request.pose);
-  }
   advance(u, u.guide, request.pose);
   PlanChoice out;
-  out.turns.assign(static_cast<std::size_t>(horizon_), 0);
-  RewardEvaluator& ev = request.reward->evaluator();
-  const int cols = setup_.world->spec().cols;
-  Guide g = u.guide;  // look-ahead copy: only executed steps advance the real guide
-  Pose pose = request.pose;
-  for (int k = 0; k < horizon_; ++k) {
-    const std::vector<geometry::Cell>& track = u.tracks[static_cast<std::size_t>(g.pass)];
-    // Without a track (no part, or nothing of it reachable): straight on, turning at edges.
-    const geometry::Cell goal =
-        g.next < track.size() ? track[g.next]
-                              : geometry::Cell{pose.cell.row + 3 * kHeadingDRow[pose.heading],
-                                               pose.cell.col + 3 * kHeadingDCol[pose.heading]};
-    const std::vector<int>* field =
-        g.next < track.size() && chebyshevCells(pose.cell, goal) > 2 ? &fields_.to(goal) : nullptr;
-    const Turn best = steerTowards(ev, pose, goal, field, turns_, timing_, cols);
-    out.turns[static_cast<std::size_t>(k)] = best;
-    pose = stepPose(pose, best, timing_);
-    advance(u, g, pose);
-  }
+  // The look-ahead copy of the guide: only executed steps advance the real one.
+  out.turns = guidedTurns(
+      horizon_, request.pose, u.guide, request.reward->evaluator(), turns_, timing_,
+      setup_.world->spec().cols,
+      [&](const Pose& pose, const Guide& g) {
+        const std::vector<geometry::Cell>& track = u.tracks[static_cast<std::size_t>(g.pass)];
+        if (g.next >= track.size()) {
+          // Without a track (no part, or none of it reachable): straight on, turning at edges.
+          return GuidedGoal{{pose.cell.row + 3 * kHeadingDRow[pose.heading],
+                             pose.cell.col + 3 * kHeadingDCol[pose.heading]}};
+        }
+        const geometry::Cell goal = track[g.next];
+        return GuidedGoal{goal, chebyshevCells(pose.cell, goal) > 2 ? &fields_.to(goal) : nullptr};
+      },
+      [&](Guide& g, const Pose& pose) { advance(u, g, pose); });
   return out;
 }
 

@@ -69,13 +69,7 @@ struct Built {
         cfg(std::move(c)),
         world(map.prior, map.obstacle, cfg.detection),
         tables(footprintShape(cfg), map.prior.spec().cell_size) {
-    PlannerSetup setup;
-    setup.map = &map;
-    setup.world = &world;
-    setup.tables = &tables;
-    setup.config = &cfg;
-    setup.starts = setUpMission(cfg, map, "test").starts;
-    planner = plannerEntry(cfg.planner.kind).make(setup);
+    planner = plannerEntry(cfg.planner.kind).make(test::plannerSetup(map, world, tables, cfg));
   }
   const PatternPlanner& pattern() const { return dynamic_cast<const PatternPlanner&>(*planner); }
 };
@@ -376,12 +370,17 @@ TEST(PlannerPatterns, CreepingLineGivesEachUavAContiguousBlockOfLegs) {
 
 // --- flown in the DMPC loop -----------------------------------------------------------------
 
-/// The first index k ≥ from of `track` within one cell of `cell`, or track.size().
-std::size_t passesNear(const UavResult& u, geometry::Cell cell, std::size_t from) {
-  for (std::size_t k = from; k < u.track.size(); ++k) {
-    if (chebyshevCells(u.track[k].cell, cell) <= 1) return k;
+/// `u` passes within one cell of the first `count` turn points of `path` (after its start), in
+/// their order.
+void expectTurnPointsFlown(const UavResult& u, const PatternPath& path, std::size_t count) {
+  ASSERT_GT(path.size(), count);
+  std::size_t at = 0;
+  for (std::size_t k = 1; k <= count; ++k) {
+    const geometry::Cell corner{static_cast<int>(std::lround(path[k].row)),
+                                static_cast<int>(std::lround(path[k].col))};
+    while (at < u.track.size() && chebyshevCells(u.track[at].cell, corner) > 1) ++at;
+    ASSERT_LT(at, u.track.size()) << "turn point " << k << " not reached";
   }
-  return u.track.size();
 }
 
 TEST(PlannerPatterns, FlownSquareVisitsItsTurnPointsInOrder) {
@@ -391,14 +390,7 @@ TEST(PlannerPatterns, FlownSquareVisitsItsTurnPointsInOrder) {
   c.duration_s = 90.0 * 60.0;
   c.turns = TurnSet(2);  // 90° per step: the square's corners can be flown
   const MissionResult r = planMission(map, c);
-  const PatternPath path = Built(map, c).pattern().path(0);
-  std::size_t at = 0;
-  for (std::size_t k = 1; k < 9; ++k) {
-    const geometry::Cell corner{static_cast<int>(std::lround(path[k].row)),
-                                static_cast<int>(std::lround(path[k].col))};
-    at = passesNear(r.uavs[0], corner, at);
-    ASSERT_LT(at, r.uavs[0].track.size()) << "turn point " << k << " not reached";
-  }
+  expectTurnPointsFlown(r.uavs[0], Built(map, c).pattern().path(0), 8);
 }
 
 TEST(PlannerPatterns, SameSeedSameTracksForEveryPattern) {
@@ -441,14 +433,7 @@ TEST(PlannerPatterns, OneGroupFliesASpiralWhileTheOtherPlans) {
   alone.sensor_radius_m = 1500.0;
   alone.turns = TurnSet(2);
   alone.starts = {r.uavs[0].track.front().cell};
-  const PatternPath path = Built(map, alone).pattern().path(0);
-  std::size_t at = 0;
-  for (std::size_t k = 1; k < 7; ++k) {
-    const geometry::Cell corner{static_cast<int>(std::lround(path[k].row)),
-                                static_cast<int>(std::lround(path[k].col))};
-    at = passesNear(r.uavs[0], corner, at);
-    ASSERT_LT(at, r.uavs[0].track.size()) << "turn point " << k << " not reached";
-  }
+  expectTurnPointsFlown(r.uavs[0], Built(map, alone).pattern().path(0), 6);
   // Group B's UAVs do not: their first minutes are not a square spiral around the datum.
   for (int u = 1; u < 3; ++u) {
     EXPECT_GT(chebyshevCells(r.uavs[static_cast<std::size_t>(u)].track[5].cell, {18, 18}), 3);

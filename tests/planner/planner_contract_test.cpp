@@ -225,13 +225,7 @@ TEST(PlannerBaselines, LawnmowerStripsPartitionTheColumnsAndSweepsAreSwathApart)
   cfg.sensor_radius_m = 2500.0;  // swath 2R = 5 cells
   WorldModel world(map.prior, map.obstacle, cfg.detection);
   FootprintTables tables(footprintShape(cfg), 1000.0);
-  PlannerSetup setup;
-  setup.map = &map;
-  setup.world = &world;
-  setup.tables = &tables;
-  setup.config = &cfg;
-  setup.starts = setUpMission(cfg, map, "test").starts;
-  LawnmowerPlanner mower(setup);
+  LawnmowerPlanner mower(test::plannerSetup(map, world, tables, cfg));
   int next = 0;
   std::vector<std::pair<int, int>> strips;
   for (int i = 0; i < 3; ++i) {

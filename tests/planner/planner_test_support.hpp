@@ -15,7 +15,9 @@
 #include "deroa/planner/mission_config.hpp"
 #include "deroa/planner/mission_document.hpp"
 #include "deroa/planner/mission_result.hpp"
+#include "deroa/planner/mission_setup.hpp"
 #include "deroa/planner/rng.hpp"
+#include "deroa/planner/turn_planner.hpp"
 
 namespace deroa::planner::test {
 
@@ -99,6 +101,19 @@ inline std::string validationError(const MissionConfig& c, const PlanningMap& ma
     return e.what();
   }
   return "";
+}
+
+/// What the DMPC loop hands a planner of `cfg` on `map` (the starts of setUpMission), for
+/// building one directly.
+inline PlannerSetup plannerSetup(const PlanningMap& map, const WorldModel& world,
+                                 const FootprintTables& tables, const MissionConfig& cfg) {
+  PlannerSetup setup;
+  setup.map = &map;
+  setup.world = &world;
+  setup.tables = &tables;
+  setup.config = &cfg;
+  setup.starts = setUpMission(cfg, map, "test").starts;
+  return setup;
 }
 
 /// mission.json of a planned result (no obstacles, no bundle).

@@ -53,4 +53,29 @@ Turn steerTowards(RewardEvaluator& evaluator, const Pose& pose, geometry::Cell g
                   const std::vector<int>* field, const TurnSet& turns, const StepTiming& timing,
                   int cols);
 
+/// Where a guided step heads: the goal cell and, to route around obstacles, its distance field
+/// (nullptr: straight at it).
+struct GuidedGoal {
+  geometry::Cell cell;
+  const std::vector<int>* field = nullptr;
+};
+
+/// The `horizon` turns of a guided plan from `pose`: each step heads for `goal_of(pose, guide)`
+/// (steerTowards), then `advance(guide, pose)` moves the guide on from the new pose. `guide`
+/// is the planner's guide copied, so only the executed steps advance the planner's own.
+template <class Guide, class GoalOf, class Advance>
+std::vector<Turn> guidedTurns(int horizon, Pose pose, Guide guide, RewardEvaluator& evaluator,
+                              const TurnSet& turns, const StepTiming& timing, int cols,
+                              GoalOf goal_of, Advance advance) {
+  std::vector<Turn> out(static_cast<std::size_t>(horizon), 0);
+  for (int k = 0; k < horizon; ++k) {
+    const GuidedGoal goal = goal_of(pose, guide);
+    const Turn best = steerTowards(evaluator, pose, goal.cell, goal.field, turns, timing, cols);
+    out[static_cast<std::size_t>(k)] = best;
+    pose = stepPose(pose, best, timing);
+    advance(guide, pose);
+  }
+  return out;
+}
+
 }  // namespace deroa::planner

@@ -54,6 +54,7 @@ class PatternPlanner : public TurnPlanner {
     int pass = 0;
     double since_s = 0.0;   // when the goal became the goal [s]
     double budget_s = 0.0;  // time allowed to reach it [s]
+    bool started = false;   // the first goal set
   };
   struct UavState {
     std::array<PatternPath, 2> paths;
@@ -61,7 +62,6 @@ class PatternPlanner : public TurnPlanner {
     // The distance field from the start while laying out (reachable cells); null afterwards.
     std::shared_ptr<const std::vector<int>> reach;
     Guide guide;
-    bool started = false;
   };
 
   void layOut(SearchPattern pattern, const std::vector<int>& members);
@@ -79,31 +79,16 @@ class PatternPlanner : public TurnPlanner {
   DistanceFields fields_;
 };
 
-/// IAMSAR expanding square from the datum (expanding-square).
-class ExpandingSquarePlanner final : public PatternPlanner {
+/// The registry's planner of one pattern.
+template <SearchPattern kPattern>
+class SearchPatternPlanner final : public PatternPlanner {
  public:
-  explicit ExpandingSquarePlanner(const PlannerSetup& setup)
-      : PatternPlanner(setup, SearchPattern::ExpandingSquare) {}
+  explicit SearchPatternPlanner(const PlannerSetup& setup) : PatternPlanner(setup, kPattern) {}
 };
 
-/// IAMSAR sector search around the datum (sector).
-class SectorPlanner final : public PatternPlanner {
- public:
-  explicit SectorPlanner(const PlannerSetup& setup)
-      : PatternPlanner(setup, SearchPattern::Sector) {}
-};
-
-/// IAMSAR creeping line / parallel track over the area (creeping-line).
-class CreepingLinePlanner final : public PatternPlanner {
- public:
-  explicit CreepingLinePlanner(const PlannerSetup& setup)
-      : PatternPlanner(setup, SearchPattern::CreepingLine) {}
-};
-
-/// Concentric rings around the datum (rings).
-class RingsPlanner final : public PatternPlanner {
- public:
-  explicit RingsPlanner(const PlannerSetup& setup) : PatternPlanner(setup, SearchPattern::Rings) {}
-};
+using ExpandingSquarePlanner = SearchPatternPlanner<SearchPattern::ExpandingSquare>;
+using SectorPlanner = SearchPatternPlanner<SearchPattern::Sector>;
+using CreepingLinePlanner = SearchPatternPlanner<SearchPattern::CreepingLine>;
+using RingsPlanner = SearchPatternPlanner<SearchPattern::Rings>;
 
 }  // namespace deroa::planner
