@@ -56,32 +56,67 @@ const std::vector<int>& DistanceFields::to(geometry::Cell goal) {
   return field.distance;
 }
 
+namespace {
+
+/// The scores of steerTowards: lower is better.
+struct Steering {
+  RewardEvaluator* evaluator;
+  geometry::Cell goal;
+  const std::vector<int>* field;
+  const TurnSet* turns;
+  const StepTiming* timing;
+  int cols;
+
+  /// How far `p` is from the goal: its distance field's steps (unreachable 2^20), then the
+  /// squared distance [cells²].
+  long long distance(const Pose& p) const {
+    const long long dr = p.cell.row - goal.row;
+    const long long dc = p.cell.col - goal.col;
+    long long score = dr * dr + dc * dc;
+    if (field != nullptr) {
+      const int d = (*field)[static_cast<std::size_t>(p.cell.row * cols + p.cell.col)];
+      score += static_cast<long long>(d == kUnreachableCell ? 1 << 20 : d) * 1000000LL;
+    }
+    return score;
+  }
+
+  bool opens(const Pose& p) const {
+    return std::any_of(turns->begin(), turns->end(),
+                       [&](Turn t) { return evaluator->stepFeasible(p, t); });
+  }
+
+  /// The score of the feasible step `turn` from `pose` looking `depth` steps ahead: the best
+  /// continuation's, or where it ends (within a cell of the goal, or at depth 1). A step after
+  /// which no step is feasible boxes the UAV in: taken only when nothing else is feasible. (A
+  /// UAV entering its sweep facing the wrong way keeps flying away from the goal, which moves
+  /// with it; without this it flew straight into the map edge, where all three moves leave the
+  /// map, and stopped there. Now it turns along the edge and back.)
+  long long score(const Pose& pose, Turn turn, int depth) const {
+    const Pose next = stepPose(pose, turn, *timing);
+    if (depth <= 1 || chebyshevCells(next.cell, goal) <= 1) {
+      return distance(next) + (opens(next) ? 0 : kDeadEnd);
+    }
+    long long best = std::numeric_limits<long long>::max();
+    for (const Turn t : *turns) {
+      if (evaluator->stepFeasible(next, t)) best = std::min(best, score(next, t, depth - 1));
+    }
+    return best == std::numeric_limits<long long>::max() ? distance(next) + kDeadEnd : best;
+  }
+};
+
+}  // namespace
+
 Turn steerTowards(RewardEvaluator& evaluator, const Pose& pose, geometry::Cell goal,
                   const std::vector<int>* field, const TurnSet& turns, const StepTiming& timing,
-                  int cols) {
+                  int cols, int depth) {
+  const Steering steering{&evaluator, goal, field, &turns, &timing, cols};
   Turn best = 0;
   long long best_score = std::numeric_limits<long long>::max();
   for (const Turn t : turns) {
     if (!evaluator.stepFeasible(pose, t)) {
       continue;
     }
-    const Pose next = stepPose(pose, t, timing);
-    const long long dr = next.cell.row - goal.row;
-    const long long dc = next.cell.col - goal.col;
-    long long score = dr * dr + dc * dc;  // squared distance [cells²]
-    if (field != nullptr) {
-      const int d = (*field)[static_cast<std::size_t>(next.cell.row * cols + next.cell.col)];
-      score += static_cast<long long>(d == kUnreachableCell ? 1 << 20 : d) * 1000000LL;
-    }
-    // A step after which no step is feasible boxes the UAV in: taken only when nothing else
-    // is feasible. (A UAV entering its sweep facing the wrong way keeps flying away from the
-    // goal, which moves with it; without this it flew straight into the map edge, where all
-    // three moves leave the map, and stopped there. Now it turns along the edge and back.)
-    const bool dead_end = std::none_of(turns.begin(), turns.end(),
-                                       [&](Turn t2) { return evaluator.stepFeasible(next, t2); });
-    if (dead_end) {
-      score += kDeadEnd;
-    }
+    const long long score = steering.score(pose, t, depth);
     if (score < best_score) {
       best_score = score;
       best = t;

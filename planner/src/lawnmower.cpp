@@ -199,7 +199,7 @@ PlanChoice LawnmowerPlanner::plan(const PlanRequest& request, Rng& /*rng*/) {
   // The look-ahead copy of the guide: only executed steps advance the real one.
   out.turns = guidedTurns(
       horizon_, request.pose, u.guide, request.reward->evaluator(), TurnSet(),
-      stepTiming(*setup_.config, spec), spec.cols,
+      stepTiming(*setup_.config, spec), spec.cols, 1,
       [&](const Pose& pose, const Guide& g) {
         const geometry::Cell goal = target(u, g, pose);
         return GuidedGoal{goal, g.sweeping ? nullptr : &fields_.to(goal)};

@@ -59,6 +59,8 @@ PatternPlanner::PatternPlanner(const PlannerSetup& setup, SearchPattern pattern)
     : setup_(setup),
       horizon_(setup.config->planner.horizon),
       turns_(setup.config->turns),
+      // Deep enough to see round a U-turn: four steps of 45°, two of 90° or 135°, one of 180°.
+      lookahead_((4 + turns_.maxTurn() - 1) / turns_.maxTurn()),
       timing_(stepTiming(*setup.config, setup.world->spec())),
       fields_(*setup.world,
               std::max<std::size_t>(65, 2 * static_cast<std::size_t>(setup.config->uav_count))) {
@@ -265,7 +267,7 @@ PlanChoice PatternPlanner::plan(const PlanRequest& request, Rng& /*rng*/) {
   // The look-ahead copy of the guide: only executed steps advance the real one.
   out.turns = guidedTurns(
       horizon_, request.pose, u.guide, request.reward->evaluator(), turns_, timing_,
-      setup_.world->spec().cols,
+      setup_.world->spec().cols, lookahead_,
       [&](const Pose& pose, const Guide& g) {
         const std::vector<geometry::Cell>& track = u.tracks[static_cast<std::size_t>(g.pass)];
         if (g.next >= track.size()) {

@@ -46,12 +46,15 @@ class DistanceFields {
 
 /// The turn of `turns` (in their order of preference; ties keep the earlier) that passes
 /// RewardEvaluator::stepFeasible and ends closest to `goal`: by the distance field `field` when
-/// given (unreachable counts 2^20 steps), then by squared distance [cells²]. A step after which
-/// no step of `turns` is feasible boxes the UAV in and is taken only when every feasible step is
-/// one. 0 (straight) when no turn is feasible. `cols` = the map's columns (the field's rows).
+/// given (unreachable counts 2^20 steps), then by squared distance [cells²]. With `depth` > 1 a
+/// turn scores as its best continuation of up to `depth` feasible steps (ending early within a
+/// cell of the goal), so that a UAV whose goal lies behind it turns the way that gets it round
+/// (with ±45° a U-turn takes four steps). A step after which no step of `turns` is feasible boxes
+/// the UAV in and is taken only when every feasible step is one. 0 (straight) when no turn is
+/// feasible. `cols` = the map's columns (the field's rows).
 Turn steerTowards(RewardEvaluator& evaluator, const Pose& pose, geometry::Cell goal,
                   const std::vector<int>* field, const TurnSet& turns, const StepTiming& timing,
-                  int cols);
+                  int cols, int depth = 1);
 
 /// Where a guided step heads: the goal cell and, to route around obstacles, its distance field
 /// (nullptr: straight at it).
@@ -61,16 +64,18 @@ struct GuidedGoal {
 };
 
 /// The `horizon` turns of a guided plan from `pose`: each step heads for `goal_of(pose, guide)`
-/// (steerTowards), then `advance(guide, pose)` moves the guide on from the new pose. `guide`
-/// is the planner's guide copied, so only the executed steps advance the planner's own.
+/// (steerTowards looking `depth` steps ahead), then `advance(guide, pose)` moves the guide on
+/// from the new pose. `guide` is the planner's guide copied, so only the executed steps advance
+/// the planner's own.
 template <class Guide, class GoalOf, class Advance>
 std::vector<Turn> guidedTurns(int horizon, Pose pose, Guide guide, RewardEvaluator& evaluator,
-                              const TurnSet& turns, const StepTiming& timing, int cols,
+                              const TurnSet& turns, const StepTiming& timing, int cols, int depth,
                               GoalOf goal_of, Advance advance) {
   std::vector<Turn> out(static_cast<std::size_t>(horizon), 0);
   for (int k = 0; k < horizon; ++k) {
     const GuidedGoal goal = goal_of(pose, guide);
-    const Turn best = steerTowards(evaluator, pose, goal.cell, goal.field, turns, timing, cols);
+    const Turn best =
+        steerTowards(evaluator, pose, goal.cell, goal.field, turns, timing, cols, depth);
     out[static_cast<std::size_t>(k)] = best;
     pose = stepPose(pose, best, timing);
     advance(guide, pose);

@@ -26,7 +26,8 @@ enum class SearchPattern { ExpandingSquare, Sector, CreepingLine, Rings };
 /// cell (Chebyshev), or skipped when not reached within (3·d + 24) diagonal-step times, d its
 /// distance when it became the goal. A goal more than two cells away is approached down its
 /// breadth-first distance field (around obstacles); each step is the turn of the vehicle's
-/// turn set that passes RewardEvaluator::stepFeasible and ends closest (steerTowards). When the
+/// turn set that passes RewardEvaluator::stepFeasible and, looking as many steps ahead as a
+/// U-turn takes (four with ±45°), gets closest (steerTowards). When the
 /// track is done the UAV flies it again (the sector search rotated by half the angle between
 /// its radials on every second pass). Makes no reward evaluations.
 class PatternPlanner : public TurnPlanner {
@@ -73,6 +74,7 @@ class PatternPlanner : public TurnPlanner {
   PlannerSetup setup_;
   int horizon_;
   TurnSet turns_;
+  int lookahead_;  // steps each guided step looks ahead (steerTowards' depth)
   StepTiming timing_;
   PatternFrame frame_;
   std::vector<UavState> uavs_;
