@@ -10,11 +10,13 @@
 # bases: 1 = the mission's base (fleet.base_xy unset: the map centre); k > 1 = fleet.bases: k,
 # the centres of k near-square parts of the map (4: the quadrants' centres), UAV i from base i mod k.
 # Seeds: run r uses seed base_seed + r for every planner and cell (paired runs). Without a
-# planners: key every planner of the registry runs (deroa, deroa-paper, pso, greedy, lawnmower,
-# expanding-square, sector, creeping-line, rings).
+# planners: key every planner of the registry runs, the search patterns (expanding-square,
+# sector, creeping-line, rings) too; this file names the five its committed results were run
+# with.
 kind: scaling
 mission: scaling-mission.yaml
 base_seed: 7000
+planners: [deroa, deroa-paper, pso, greedy, lawnmower]
 scaling:
   fleet_sizes: [2, 10, 30, 100]
   times_min: [30, 150, 300]
