@@ -368,6 +368,27 @@ TEST(PlannerPatterns, CreepingLineGivesEachUavAContiguousBlockOfLegs) {
   EXPECT_LT(ranges[1].second, ranges[2].first);
 }
 
+TEST(PlannerPatterns, SteeringLooksAUTurnAheadPastAnObstacleOnTheInnerSide) {
+  // Flying west along row 5 just past the goal (6, 12), a box south of the row: every single
+  // 45° turn leads farther from the goal (the left one is blocked), so one step ahead keeps
+  // flying west; four steps ahead see that turning right (north) gets round.
+  PlanningMap map = test::randomMap(12, 20, 1, 0, 0);
+  for (int r = 6; r <= 8; ++r) {
+    for (int c = 4; c <= 11; ++c) map.obstacle(r, c) = 1;
+  }
+  WorldModel world(map.prior, map.obstacle, {0.9, 0.05});
+  test::StepEvaluator step(world);
+  RewardEvaluator& ev = step.evaluator;
+  const Pose pose{{5, 10}, 6, 0.0};  // heading west
+  ev.begin(pose, {}, false);
+  DistanceFields fields(world, 4);
+  const geometry::Cell goal{6, 12};
+  const TurnSet turns;
+  const StepTiming timing;
+  EXPECT_EQ(steerTowards(ev, pose, goal, &fields.to(goal), turns, timing, 20, 1), 0);
+  EXPECT_EQ(steerTowards(ev, pose, goal, &fields.to(goal), turns, timing, 20, 4), 1);
+}
+
 // --- flown in the DMPC loop -----------------------------------------------------------------
 
 /// `u` passes within one cell of the first `count` turn points of `path` (after its start), in

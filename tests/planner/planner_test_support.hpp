@@ -16,6 +16,7 @@
 #include "deroa/planner/mission_document.hpp"
 #include "deroa/planner/mission_result.hpp"
 #include "deroa/planner/mission_setup.hpp"
+#include "deroa/planner/reward.hpp"
 #include "deroa/planner/rng.hpp"
 #include "deroa/planner/turn_planner.hpp"
 
@@ -115,6 +116,21 @@ inline PlannerSetup plannerSetup(const PlanningMap& map, const WorldModel& world
   setup.starts = setUpMission(cfg, map, "test").starts;
   return setup;
 }
+
+/// A reward evaluator over `world` for tests of single steps and short plans: a 500 m footprint
+/// on 1 km cells, horizon 4, no mission end, no separation.
+struct StepEvaluator {
+  explicit StepEvaluator(const WorldModel& world)
+      : tables({500, 500}, 1000.0), evaluator(world, tables, params()) {}
+  static RewardParams params() {
+    RewardParams rp;
+    rp.horizon = 4;
+    rp.end_time_s = 1e9;
+    return rp;
+  }
+  FootprintTables tables;
+  RewardEvaluator evaluator;
+};
 
 /// mission.json of a planned result (no obstacles, no bundle).
 inline nlohmann::json missionJsonOf(const MissionResult& r) {

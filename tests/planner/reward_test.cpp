@@ -279,11 +279,8 @@ TEST(PlannerReward, ObstacleAndEdgeMakeAPlanInfeasibleAndRankBelowFeasible) {
   PlanningMap map = test::randomMap(10, 10, 3);
   map.obstacle(3, 5) = 1;
   WorldModel world(map.prior, map.obstacle, {0.9, 0.05});
-  const FootprintTables tables({500, 500}, 1000.0);
-  RewardParams rp;
-  rp.horizon = 4;
-  rp.end_time_s = 1e9;
-  RewardEvaluator ev(world, tables, rp);
+  test::StepEvaluator step(world);
+  RewardEvaluator& ev = step.evaluator;
   ev.begin(Pose{{5, 5}, 0, 0.0}, {}, false);
   const std::vector<Turn> into_obstacle{0, 0, 0, 0};  // (4,5) then (3,5)
   const auto r1 = ev.evaluate(into_obstacle.data());
