@@ -142,6 +142,10 @@ nlohmann::json scenarioJson(const MissionResult& r, bool always_name_planner) {
                         {"turnaround_s", v.turnaround_s},
                         {"footprint_semi_major_m", f.semi_major_m},
                         {"footprint_semi_minor_m", f.semi_minor_m}});
+      // Only when given: files of missions without group planners stay as they were.
+      if (const auto& kind = c.groups[static_cast<std::size_t>(g)].planner) {
+        groups.back()["planner"] = *kind;
+      }
     }
     s["groups"] = std::move(groups);
   }

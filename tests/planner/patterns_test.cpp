@@ -445,6 +445,9 @@ TEST(PlannerPatterns, OneGroupFliesASpiralWhileTheOtherPlans) {
   c.groups = {spiral, planned};
   const MissionResult r = planMission(map, c);
   EXPECT_GT(r.metrics.timing.reward_evaluations, 0);  // group B plans with DE
+  const nlohmann::json groups = test::missionJsonOf(r)["scenario"]["groups"];
+  EXPECT_EQ(groups[0].value("planner", ""), "expanding-square");
+  EXPECT_FALSE(groups[1].contains("planner"));
 
   // Group A's UAV flies the spiral it would fly alone.
   MissionConfig alone = c;
