@@ -88,6 +88,24 @@ TEST(ExperimentRunner, MergedShardsEqualTheUnshardedRunWhateverTheJobs) {
   EXPECT_THROW(mergeRecords({whole, whole}, "merge"), InputError);
 }
 
+TEST(ExperimentRunner, EveryPlannerOfTheRegistryRunsInAnExperiment) {
+  const PlanningMap map = test::randomMap(25, 25, 3, 3, 1);
+  ExperimentConfig c = smallExperiment();
+  c.planners = plannerNames();
+  c.times_min = {20};
+  c.runs = 1;
+  const auto records = runExperiment(map, c, experimentRuns(c), 2);
+  ASSERT_EQ(records.size(), plannerRegistry().size());
+  const std::string md = experimentMarkdown(c, records);
+  for (const PlannerEntry& e : plannerRegistry()) {
+    const auto r = std::find_if(records.begin(), records.end(),
+                                [&](const RunRecord& x) { return x.spec.planner == e.name; });
+    ASSERT_NE(r, records.end()) << e.name;
+    EXPECT_GT(r->coverage, 0.0) << e.name;
+    EXPECT_NE(md.find(e.title + " (ours)"), std::string::npos) << e.title;
+  }
+}
+
 TEST(ExperimentRunner, CsvRoundTripsExactlyAndTableAgreesWithIt) {
   const PlanningMap map = test::randomMap(25, 25, 3, 3, 0);
   ExperimentConfig c = smallExperiment();
