@@ -137,7 +137,13 @@ TEST_P(PlannerContract, ReversalLeadsOutOfADeadEndCorridor) {
   checkContract(map, cfg, r);
   EXPECT_FALSE(r.uavs[0].stopped_early);
   EXPECT_GE(reversals(r.uavs[0]), 1);
-  EXPECT_GT(r.metrics.coverage, boxed.metrics.coverage + 0.2);  // boxed: the east half
+  // A search pattern around a datum (the corridor's middle) zigzags about it, reversing at every
+  // leg, and covers its neighbourhood first: in 40 min less than the boxed run to the east end.
+  const bool around_datum =
+      GetParam() == "expanding-square" || GetParam() == "sector" || GetParam() == "rings";
+  if (!around_datum) {
+    EXPECT_GT(r.metrics.coverage, boxed.metrics.coverage + 0.2);  // boxed: the east half
+  }
 }
 
 TEST_P(PlannerContract, FleetWithoutSeparationStartsFromOneCell) {
@@ -219,13 +225,7 @@ TEST(PlannerBaselines, LawnmowerStripsPartitionTheColumnsAndSweepsAreSwathApart)
   cfg.sensor_radius_m = 2500.0;  // swath 2R = 5 cells
   WorldModel world(map.prior, map.obstacle, cfg.detection);
   FootprintTables tables(footprintShape(cfg), 1000.0);
-  PlannerSetup setup;
-  setup.map = &map;
-  setup.world = &world;
-  setup.tables = &tables;
-  setup.config = &cfg;
-  setup.starts = setUpMission(cfg, map, "test").starts;
-  LawnmowerPlanner mower(setup);
+  LawnmowerPlanner mower(test::plannerSetup(map, world, tables, cfg));
   int next = 0;
   std::vector<std::pair<int, int>> strips;
   for (int i = 0; i < 3; ++i) {

@@ -15,7 +15,10 @@
 #include "deroa/planner/mission_config.hpp"
 #include "deroa/planner/mission_document.hpp"
 #include "deroa/planner/mission_result.hpp"
+#include "deroa/planner/mission_setup.hpp"
+#include "deroa/planner/reward.hpp"
 #include "deroa/planner/rng.hpp"
+#include "deroa/planner/turn_planner.hpp"
 
 namespace deroa::planner::test {
 
@@ -100,6 +103,34 @@ inline std::string validationError(const MissionConfig& c, const PlanningMap& ma
   }
   return "";
 }
+
+/// What the DMPC loop hands a planner of `cfg` on `map` (the starts of setUpMission), for
+/// building one directly.
+inline PlannerSetup plannerSetup(const PlanningMap& map, const WorldModel& world,
+                                 const FootprintTables& tables, const MissionConfig& cfg) {
+  PlannerSetup setup;
+  setup.map = &map;
+  setup.world = &world;
+  setup.tables = &tables;
+  setup.config = &cfg;
+  setup.starts = setUpMission(cfg, map, "test").starts;
+  return setup;
+}
+
+/// A reward evaluator over `world` for tests of single steps and short plans: a 500 m footprint
+/// on 1 km cells, horizon 4, no mission end, no separation.
+struct StepEvaluator {
+  explicit StepEvaluator(const WorldModel& world)
+      : tables({500, 500}, 1000.0), evaluator(world, tables, params()) {}
+  static RewardParams params() {
+    RewardParams rp;
+    rp.horizon = 4;
+    rp.end_time_s = 1e9;
+    return rp;
+  }
+  FootprintTables tables;
+  RewardEvaluator evaluator;
+};
 
 /// mission.json of a planned result (no obstacles, no bundle).
 inline nlohmann::json missionJsonOf(const MissionResult& r) {
