@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The two observation models (mission.simulate) and the POS curve of metrics.json.
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -152,6 +153,63 @@ TEST(ObservationModel, CoverageOverTimeMatchesANaiveRecountWithinItsBounds) {
     EXPECT_DOUBLE_EQ(curve.back().coverage, r.metrics.coverage);
     EXPECT_DOUBLE_EQ(curve.back().high_prob_coverage, r.metrics.high_prob_coverage);
     EXPECT_DOUBLE_EQ(curve.back().coverage_bound, r.metrics.coverage_bound);
+  }
+}
+
+// The time-discounted detection score against a naive recomputation: frames in time order, the
+// detected mass after frame k from the look counts (Eq. 9 over frames 1..k), each increment
+// weighted by γ^D, D the whole fleet's path flown by then; within its bound, equal to P(T) at γ
+// = 1.
+TEST(ObservationModel, DiscountedDetectionMatchesANaiveRecomputation) {
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const PlanningMap map = test::randomMap(22, 27, seed, 4, 2);
+    for (const double gamma : {1.0, 0.97, 0.8}) {
+      MissionConfig cfg = test::smallConfig(1 + static_cast<int>(seed), seed);
+      cfg.duration_s = 60.0 * 25.0;
+      cfg.discount_per_km = gamma;
+      const MissionResult r = planMission(map, cfg);
+      const FootprintTables tables(r.footprint, map.prior.spec().cell_size);
+      struct Frame {
+        double t;
+        std::size_t uav, point;
+      };
+      std::vector<Frame> frames;
+      for (std::size_t u = 0; u < r.uavs.size(); ++u) {
+        for (std::size_t i = 0; i < r.uavs[u].track.size(); ++i) {
+          if (r.uavs[u].track[i].sensing) frames.push_back({r.uavs[u].track[i].time_s, u, i});
+        }
+      }
+      std::stable_sort(frames.begin(), frames.end(),
+                       [](const Frame& a, const Frame& b) { return a.t < b.t; });
+      geometry::Raster<std::int32_t> looks(map.prior.spec(), 0);
+      double before = 0.0, score = 0.0;
+      for (const Frame& f : frames) {
+        const auto& p = r.uavs[f.uav].track[f.point];
+        for (const int i : frameCells(tables, map.obstacle, p.cell, p.heading)) {
+          ++looks(i / map.prior.cols(), i % map.prior.cols());
+        }
+        const double after =
+            discoveryProbability(map.prior, map.obstacle, looks, cfg.detection.p_d);
+        double fleet_m = 0.0;
+        for (const auto& u : r.uavs) {
+          for (std::size_t i = 1; i < u.track.size() && u.track[i].time_s <= f.t; ++i) {
+            fleet_m += (u.track[i].xy - u.track[i - 1].xy).norm();
+          }
+        }
+        score += (after - before) * std::pow(gamma, fleet_m / 1000.0);
+        before = after;
+      }
+      SCOPED_TRACE("seed " + std::to_string(seed) + ", gamma " + std::to_string(gamma));
+      EXPECT_NEAR(r.metrics.discounted_detection, score, 1e-5);
+      EXPECT_LE(r.metrics.discounted_detection, r.metrics.discounted_detection_bound + 1e-9);
+      EXPECT_LE(r.metrics.discounted_detection, r.metrics.cumulative_detection_probability + 1e-9);
+      if (gamma == 1.0) {
+        EXPECT_NEAR(r.metrics.discounted_detection, r.metrics.cumulative_detection_probability,
+                    1e-5);
+      } else {
+        EXPECT_LT(r.metrics.discounted_detection, r.metrics.cumulative_detection_probability);
+      }
+    }
   }
 }
 
