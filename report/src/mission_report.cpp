@@ -23,12 +23,13 @@ struct ImageSpec {
 };
 constexpr ImageSpec kImages[] = {
     {"paths.png",
-     "The prior map with each UAV's path in its own colour: start circle, end square, faulty "
-     "UAVs crossed and labelled (paths.png)"},
+     "The prior map with each UAV's path in its own colour: start circle, end square, a mark "
+     "every few minutes, faulty UAVs crossed and labelled"},
     {"posterior.png", "The map after every look of the mission: the posterior of Eq. 3"},
     {"plot-coverage.png", "Grid coverage rate (Eq. 8) over the mission time, with its bounds"},
     {"plot-high-prob-coverage.png",
-     "Coverage of the high-probability cells (prior p above the threshold) over the mission time"},
+     "Coverage of the high-probability cells (prior p above the threshold) over the mission time, "
+     "with its swath bound"},
     {"plot-detection.png",
      "Probability of detection (Eq. 9, POS) over the mission time, with its best-cells bound"},
 };

@@ -241,17 +241,15 @@ TEST_F(ReportCli, APlannedMissionHasNoHistoryAndShowsThePlotsPresentInOrder) {
   TempDir dir;
   const fs::path mission = dir.path() / "mission";
   fs::copy(planned_, mission, fs::copy_options::recursive);
-  // Stand-ins for the pictures deroa plan may add: any PNG will do.
-  for (const char* f : {"plot-detection.png", "posterior.png"}) {
-    fs::copy_file(mission / "paths.png", mission / f);
-  }
+  // A folder of an older deroa, without the coverage plot: the report says it is missing.
+  fs::remove(mission / "plot-coverage.png");
   const RunResult r = deroa(dir, {"report", mission.string()});  // default --out
   ASSERT_EQ(r.exit_code, 0) << describe(r);
   const std::string html = readFile(mission / "report.html");
   EXPECT_NE(html.find("never updated"), std::string::npos);
   std::size_t last = 0;
-  for (const char* f :
-       {"alt=\"paths.png\"", "alt=\"posterior.png\"", "alt=\"plot-detection.png\""}) {
+  for (const char* f : {"alt=\"paths.png\"", "alt=\"posterior.png\"",
+                        "alt=\"plot-high-prob-coverage.png\"", "alt=\"plot-detection.png\""}) {
     const std::size_t at = html.find(f);
     ASSERT_NE(at, std::string::npos) << f;
     EXPECT_GT(at, last) << f << " out of order";
