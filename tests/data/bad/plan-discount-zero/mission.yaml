@@ -1,0 +1,3 @@
+fleet: {count: 1, altitude_m: 250, speed_kmh: 54, endurance_h: 0.5}
+sensor: {half_angle_deg: 22}
+mission: {duration_min: 3, separation_m: 150, comm_range_m: 5000, discount_per_km: 0}
