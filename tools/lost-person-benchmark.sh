@@ -8,7 +8,8 @@ cd "$(dirname "$0")/.."
 deroa=${DEROA_BUILD_DIR:-build}/tools/deroa/deroa
 out=${1:-out/lost-person-benchmark}
 bench=samples/lost-person-benchmark
-planners="deroa deroa-paper pso greedy lawnmower expanding-square sector creeping-line rings"
+# deroa+pos: the default planner with planner.objective: pos (detection over the horizon).
+planners="deroa deroa+pos deroa-paper pso greedy lawnmower expanding-square sector creeping-line rings"
 mkdir -p "$out"
 for region in "$bench"/region-*.yaml; do
   site=$(basename "$region" .yaml); site=${site#region-}
@@ -19,10 +20,16 @@ for region in "$bench"/region-*.yaml; do
     minutes=$(python3 -c "print(round(100 / (0.6 * $n), 4))")
     mission="$out/$site-$n.yaml"
     sed -e "s/@COUNT@/$n/" -e "s/@BASE@/$lkp/" -e "s/@MINUTES@/$minutes/" "$bench/mission.yaml.in" > "$mission"
+    { cat "$mission"; echo "planner: {objective: pos}"; } > "$out/$site-$n-pos.yaml"
     for planner in $planners; do
       run="$out/$site-$n-$planner"
-      "$deroa" -q plan --map "$out/$site.map" --mission "$mission" --planner "$planner" \
-        --out "$run" > /dev/null 2>&1
+      if [ "$planner" = deroa+pos ]; then
+        "$deroa" -q plan --map "$out/$site.map" --mission "$out/$site-$n-pos.yaml" \
+          --out "$run" > /dev/null 2>&1
+      else
+        "$deroa" -q plan --map "$out/$site.map" --mission "$mission" --planner "$planner" \
+          --out "$run" > /dev/null 2>&1
+      fi
       echo "$site $n $planner $run"
     done
   done
