@@ -479,7 +479,10 @@ LegendEntry searchAreaEntry(bool polygons) {
 
 std::vector<unsigned char> encodePng(const cv::Mat& image) {
   std::vector<unsigned char> png;
-  if (!cv::imencode(".png", image, png)) throw Error("cannot encode a PNG image");
+  // The best compression: pictures go inline into reports, and encoding stays a few ms.
+  if (!cv::imencode(".png", image, png, {cv::IMWRITE_PNG_COMPRESSION, 9})) {
+    throw Error("cannot encode a PNG image");
+  }
   return png;
 }
 
