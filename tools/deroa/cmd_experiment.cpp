@@ -7,7 +7,6 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
-#include <iomanip>
 #include <iostream>
 #include <limits>
 #include <map>
@@ -15,8 +14,6 @@
 #include <optional>
 #include <sstream>
 #include <thread>
-
-#include <opencv2/imgproc.hpp>
 
 #include "deroa/geometry/atomic_file.hpp"
 #include "deroa/geometry/error.hpp"
