@@ -479,8 +479,9 @@ LegendEntry searchAreaEntry(bool polygons) {
 
 std::vector<unsigned char> encodePng(const cv::Mat& image) {
   std::vector<unsigned char> png;
-  // The best compression: pictures go inline into reports, and encoding stays a few ms.
-  if (!cv::imencode(".png", image, png, {cv::IMWRITE_PNG_COMPRESSION, 9})) {
+  // zlib's default level: a third of the size of OpenCV's default (pictures go inline into
+  // reports) at a fraction of the time of level 9.
+  if (!cv::imencode(".png", image, png, {cv::IMWRITE_PNG_COMPRESSION, 6})) {
     throw Error("cannot encode a PNG image");
   }
   return png;
