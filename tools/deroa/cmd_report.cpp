@@ -27,7 +27,10 @@ int writeReport(const ReportOptions& o) {
   const auto output_lock = claimOutputFile(out, r.inputs);
   geometry::writeTextFile(out, report::reportHtml(r));
   std::cout << "wrote " << out.string() << " (" << r.images.size() << " pictures";
-  if (r.history) std::cout << ", " << r.history->updates.size() << " updates";
+  if (r.history) {
+    const std::size_t n = r.history->updates.size();
+    std::cout << ", " << n << (n == 1 ? " update" : " updates");
+  }
   std::cout << ")\n";
   return kOk;
 }
