@@ -21,8 +21,7 @@ def read_runs(listing):
             "discounted": m["detection"]["discounted_probability"],
             "discounted_bound": m["detection"]["discounted_bound"],
             "coverage": m["coverage_eq8"]["fleet"],
-            "path_km": m["path_length_m"]["fleet"] / 1000.0 if isinstance(m["path_length_m"], dict)
-            else m["path_length_m"] / 1000.0,
+            "path_km": m["path_length_m"] / 1000.0,
             "expected_min": m["detection"]["expected_time_to_detection_s"] / 60.0,
             "plan_s": m["timing_ms"]["mission_total"] / 1000.0,
         })
@@ -54,7 +53,7 @@ def bar_chart(path, title, planners, series, colours):
         out.append(f'<text x="{cx:.1f}" y="{h - bottom + 14}" text-anchor="end" '
                    f'transform="rotate(-35 {cx:.1f} {h - bottom + 14})">{p}</text>')
     for j, (label, _) in enumerate(series):
-        y = h - 24 + 0 * j
+        y = h - 24
         x = left + 300 * j
         out.append(f'<rect x="{x}" y="{y - 10}" width="14" height="10" fill="{colours[j]}"/>')
         out.append(f'<text x="{x + 20}" y="{y}">{label}</text>')

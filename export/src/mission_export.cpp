@@ -152,11 +152,9 @@ void georeference(ExportMission& m, const std::vector<geometry::Polygon>& no_fly
   for (auto& u : m.uavs) {
     for (auto& w : u.waypoints) w.lon_lat = ll[next++];
   }
-  using Polygons = const std::vector<geometry::Polygon>*;
-  for (auto [polygons, out] :
-       {std::pair<Polygons, std::vector<LonLatPolygon>*>{&area, &m.search_area},
-        std::pair<Polygons, std::vector<LonLatPolygon>*>{&no_fly, &m.no_fly}}) {
-    for (const auto& p : *polygons) {
+  auto takePolygons = [&](const std::vector<geometry::Polygon>& polygons,
+                          std::vector<LonLatPolygon>& out) {
+    for (const auto& p : polygons) {
       LonLatPolygon q;
       q.outer = take(p.outer.size());
       orient(q.outer, true);
@@ -164,9 +162,11 @@ void georeference(ExportMission& m, const std::vector<geometry::Polygon>& no_fly
         q.holes.push_back(take(h.size()));
         orient(q.holes.back(), false);
       }
-      out->push_back(std::move(q));
+      out.push_back(std::move(q));
     }
-  }
+  };
+  takePolygons(area, m.search_area);  // in the order the points were queued
+  takePolygons(no_fly, m.no_fly);
 }
 
 }  // namespace

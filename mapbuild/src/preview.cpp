@@ -70,16 +70,6 @@ int degreesWidth(const std::string& number) {
   return textSize(number).width + 7 + textSize("N").width;
 }
 
-// A round step (1, 2 or 5 × 10^k) giving about `count` intervals over `range`.
-double niceStep(double range, double count) {
-  const double raw = range / count;
-  const double decade = std::pow(10.0, std::floor(std::log10(raw)));
-  for (const double f : {1.0, 2.0, 5.0}) {
-    if (f * decade >= raw) return f * decade;
-  }
-  return 10.0 * decade;
-}
-
 // The largest round length (1, 2 or 5 × 10^k) not above `v`.
 double roundDown(double v) {
   const double decade = std::pow(10.0, std::floor(std::log10(v)));
@@ -98,20 +88,11 @@ std::string fixed(double v, int decimals) {
   return cv::format("%.*f", decimals, v);
 }
 
-// Multiples of `step` in [lo, hi].
-std::vector<double> multiplesIn(double lo, double hi, double step) {
-  std::vector<double> out;
-  for (double k = std::ceil(lo / step - 1e-9); k * step <= hi + 1e-9 * step; k += 1.0) {
-    out.push_back(k * step);
-  }
-  return out;
-}
-
 // Ticks of the map CRS: x along the bottom edge, y along the left one, about every 120 px.
 void drawGridTicks(MapPicture& pic, const geometry::GridSpec& spec, const cv::Rect& area) {
   const double m_per_px = spec.cell_size / pic.scale;
-  const double step = niceStep(std::max(area.width, area.height) * m_per_px,
-                               std::max(area.width, area.height) / 120.0);
+  const double step = roundStep(std::max(area.width, area.height) * m_per_px,
+                                std::max(area.width, area.height) / 120.0);
   const int decimals = decimalsOf(step);
   for (const double x : multiplesIn(spec.minX(), spec.maxX(), step)) {
     const int px = area.x + static_cast<int>(std::lround((x - spec.minX()) / m_per_px));
@@ -167,22 +148,23 @@ bool drawLonLatTicks(MapPicture& pic, const geometry::GridSpec& spec, const cv::
     along_right.push_back(py);
     right.emplace_back(spec.maxX(), spec.maxY() - py * m_per_px);
   }
-  std::vector<Eigen::Vector2d> top_ll, right_ll;
+  std::vector<Eigen::Vector2d> edges = top;  // one PROJ transformation for both edges
+  edges.insert(edges.end(), right.begin(), right.end());
+  std::vector<Eigen::Vector2d> ll;
   try {
-    top_ll = geometry::toLonLat(top, spec.crs_wkt);
-    right_ll = geometry::toLonLat(right, spec.crs_wkt);
+    ll = geometry::toLonLat(edges, spec.crs_wkt);
   } catch (const InputError&) {
     return false;
   }
   std::vector<double> lon, lat;
-  for (const auto& v : top_ll) lon.push_back(v.x());
-  for (const auto& v : right_ll) lat.push_back(v.y());
+  for (std::size_t i = 0; i < top.size(); ++i) lon.push_back(ll[i].x());
+  for (std::size_t i = top.size(); i < ll.size(); ++i) lat.push_back(ll[i].y());
   auto span = [](const std::vector<double>& v) {
     const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
     return std::max(*hi - *lo, 1e-9);
   };
-  const double lon_step = niceStep(span(lon), std::max(2.0, area.width / 150.0));
-  const double lat_step = niceStep(span(lat), std::max(2.0, area.height / 120.0));
+  const double lon_step = roundStep(span(lon), std::max(2.0, area.width / 150.0));
+  const double lat_step = roundStep(span(lat), std::max(2.0, area.height / 120.0));
   for (const EdgeCrossing& c : crossings(along_top, lon, lon_step)) {
     const int px = area.x + static_cast<int>(std::lround(c.at));
     cv::line(pic.image, {px, area.y - 5}, {px, area.y}, kInk, 1);
@@ -256,6 +238,23 @@ void drawNorthArrow(MapPicture& pic, const geometry::GridSpec& spec, cv::Point c
 }
 
 }  // namespace
+
+double roundStep(double range, double count) {
+  const double raw = range / count;
+  const double decade = std::pow(10.0, std::floor(std::log10(raw)));
+  for (const double f : {1.0, 2.0, 5.0}) {
+    if (f * decade >= raw) return f * decade;
+  }
+  return 10.0 * decade;
+}
+
+std::vector<double> multiplesIn(double lo, double hi, double step) {
+  std::vector<double> out;
+  for (double k = std::ceil(lo / step - 1e-9); k * step <= hi + 1e-9 * step; k += 1.0) {
+    out.push_back(k * step);
+  }
+  return out;
+}
 
 cv::Point MapPicture::toPixel(const geometry::GridSpec& spec, const Eigen::Vector2d& world) const {
   const Eigen::Vector2d g = geometry::worldToGrid(spec, world);

@@ -128,9 +128,6 @@ ImportedPrior importPrior(const PriorImport& in) {
         {"mass_sum", sum},
         {"mass_max", peak}};
   }
-  out.bundle.layers = layers;
-  out.bundle.obstacles = obstacles;
-  out.bundle.search_area = search_area;
   out.bundle.manifest = {{"format", "deroa-map-bundle"},
                          {"format_version", 1},
                          {"kind", "imported"},
@@ -138,6 +135,9 @@ ImportedPrior importPrior(const PriorImport& in) {
                          {"inputs", inputs},
                          {"parameters", parameters},
                          {"statistics", bundleStatistics(layers)}};
+  out.bundle.layers = std::move(layers);
+  out.bundle.obstacles = std::move(obstacles);
+  out.bundle.search_area = std::move(search_area);
   return out;
 }
 

@@ -277,7 +277,7 @@ std::vector<double> bestCellsMass(const geometry::Raster<float>& prior,
 DetectionOverTime detectionOverTime(const MissionResult& result, const PlanningMap& map,
                                     const FleetFootprints& tables, const LineOfSight* visibility,
                                     const TargetMotion* motion, bool first_frames_observed,
-                                    int first_step) {
+                                    int first_step, const std::vector<double>* best_cells) {
   DetectionOverTime out;
   const auto& prior = map.prior;
   const auto& obstacle = map.obstacle;
@@ -326,8 +326,9 @@ DetectionOverTime detectionOverTime(const MissionResult& result, const PlanningM
     return fleet_km;
   };
   // Static targets: the best-cells bound after each frame (swath cells so far).
-  const std::vector<double> best =
-      motion == nullptr ? bestCellsMass(prior, obstacle) : std::vector<double>{};
+  std::vector<double> computed;
+  if (motion == nullptr && best_cells == nullptr) computed = bestCellsMass(prior, obstacle);
+  const std::vector<double>& best = best_cells != nullptr ? *best_cells : computed;
   std::int64_t swath = 0;
   double static_bound = 0.0;
   // The best-cells mass of u at the current step, summed over the largest max|footprint|.
@@ -510,8 +511,8 @@ void computeMetrics(MissionResult& result, const PlanningMap& map, const FleetFo
       swathCellsByMinute(result, tables, result.pos_gain_per_minute.size());
   m.pos_over_time = posOverTime(result, best, swath, enterableMass(prior, obstacle));
   m.coverage_over_time = coverageOverTime(result, map, tables, visibility, swath, tau);
-  const DetectionOverTime detection =
-      detectionOverTime(result, map, tables, visibility, motion, first_frames_observed, first_step);
+  const DetectionOverTime detection = detectionOverTime(result, map, tables, visibility, motion,
+                                                        first_frames_observed, first_step, &best);
   m.targets_move = motion != nullptr;
   m.cumulative_detection_probability = detection.final_probability;
   m.expected_time_to_detection_s = detection.expected_time_s;

@@ -28,32 +28,15 @@ std::string shortNumber(double v) {
   return s.str();
 }
 
-// Round values (1, 2 or 5 × 10^k apart) spanning [lo, hi] in about five steps.
+// Round values spanning [lo, hi] in about five steps.
 std::vector<double> roundTicks(double lo, double hi) {
-  const double raw = (hi - lo) / 5.0;
-  const double decade = std::pow(10.0, std::floor(std::log10(raw)));
-  double step = 10.0 * decade;
-  for (const double f : {1.0, 2.0, 5.0}) {
-    if (f * decade >= raw) {
-      step = f * decade;
-      break;
-    }
-  }
-  std::vector<double> ticks;
-  for (double k = std::ceil(lo / step - 1e-9); k * step <= hi + 1e-9 * step; k += 1.0) {
-    ticks.push_back(k * step);
-  }
-  return ticks;
+  return mapbuild::multiplesIn(lo, hi, mapbuild::roundStep(hi - lo, 5.0));
 }
 
-void dashedLine(cv::Mat& img, cv::Point a, cv::Point b, const cv::Scalar& bgr, int thick) {
-  const double length = std::hypot(b.x - a.x, b.y - a.y);
-  for (double t = 0.0; t < length; t += 12.0) {
-    const double u = std::min(length, t + 7.0);
-    const cv::Point from = a + (b - a) * (t / length);
-    const cv::Point to = a + (b - a) * (u / length);
-    cv::line(img, from, to, bgr, thick, cv::LINE_AA);
-  }
+// Bounds are dashed.
+void line(cv::Mat& img, cv::Point a, cv::Point b, const cv::Scalar& bgr, bool dashed) {
+  mapbuild::drawStyledLine(img, {a, b}, bgr, 2,
+                           dashed ? mapbuild::LineStyle::Dashed : mapbuild::LineStyle::Solid);
 }
 
 }  // namespace
@@ -113,20 +96,11 @@ std::vector<unsigned char> linePlotPng(const PlotAxes& axes,
       }
       if (s.markers) cv::circle(img, p, 3, s.bgr, cv::FILLED);
       if (i == 0) continue;
-      const cv::Point q{px(s.x[i - 1]), py(s.y[i - 1])};
-      if (s.dashed) {
-        dashedLine(img, q, p, s.bgr, 2);
-      } else {
-        cv::line(img, q, p, s.bgr, 2, cv::LINE_AA);
-      }
+      line(img, {px(s.x[i - 1]), py(s.y[i - 1])}, p, s.bgr, s.dashed);
     }
     const int y = kTop + 20 + 22 * static_cast<int>(k);
     const cv::Point a{kWidth - kRight + 15, y}, b{kWidth - kRight + 45, y};
-    if (s.dashed) {
-      dashedLine(img, a, b, s.bgr, 2);
-    } else {
-      cv::line(img, a, b, s.bgr, 2, cv::LINE_AA);
-    }
+    line(img, a, b, s.bgr, s.dashed);
     text(img, s.label, {kWidth - kRight + 52, y + 5}, 0.45);
   }
   return mapbuild::encodePng(img);

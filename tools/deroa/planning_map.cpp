@@ -11,12 +11,7 @@ planner::PlanningMap planningMap(const mapbuild::MapBundle& bundle) {
   map.obstacles = bundle.obstacles;
   if (bundle.layers.contains(mapbuild::kSearchAreaBand)) {
     // Outside the search area nothing is entered nor counted: obstacles to the planner.
-    const geometry::Raster<float>& inside = bundle.layers.at(mapbuild::kSearchAreaBand);
-    for (int r = 0; r < map.obstacle.rows(); ++r) {
-      for (int c = 0; c < map.obstacle.cols(); ++c) {
-        if (inside(r, c) == 0.0f) map.obstacle(r, c) = 1;
-      }
-    }
+    map.obstacle.mat().setTo(1, bundle.layers.at(mapbuild::kSearchAreaBand).mat() == 0.0f);
     map.search_area = bundle.search_area;
   }
   if (bundle.layers.contains("road_buffer")) map.road_buffer = bundle.layers.at("road_buffer");

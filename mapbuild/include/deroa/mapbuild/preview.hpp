@@ -78,6 +78,11 @@ void drawLines(MapPicture& picture, const geometry::GridSpec& spec,
 void drawPolygons(MapPicture& picture, const geometry::GridSpec& spec,
                   const std::vector<geometry::Polygon>& polygons, const cv::Scalar& bgr);
 
+/// A round step (1, 2 or 5 × 10^k) giving about `count` intervals over `range` (ticks of maps and
+/// plots), and the multiples of `step` in [lo, hi].
+double roundStep(double range, double count);
+std::vector<double> multiplesIn(double lo, double hi, double step);
+
 /// Line styles beside colour: OpenCV draws no dashes, so a polyline is cut into pieces, the
 /// pattern running on over corners.
 enum class LineStyle { Solid, Dashed, Dotted };

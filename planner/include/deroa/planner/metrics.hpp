@@ -81,10 +81,12 @@ struct DetectionOverTime {
   /// mass per frame). A bound since γ^D never grows along the frames.
   double discounted_bound = 0.0;
 };
+/// `best_cells`: bestCellsMass of the map when the caller has it (computed otherwise).
 DetectionOverTime detectionOverTime(const MissionResult& result, const PlanningMap& map,
                                     const FleetFootprints& tables, const LineOfSight* visibility,
                                     const TargetMotion* motion, bool first_frames_observed,
-                                    int first_step = 0);
+                                    int first_step = 0,
+                                    const std::vector<double>* best_cells = nullptr);
 
 /// Entry k (k = 0 .. enterable cells): the sum of the k largest normalized prior masses q(c)
 /// over enterable cells, largest first (all 0 when the prior has no mass).
