@@ -18,6 +18,7 @@ add_library(deroa_planner
   src/plan_cache.cpp
   src/planner.cpp
   src/planner_registry.cpp
+  src/portfolio.cpp
   src/pso.cpp
   src/return_field.cpp
   src/reward.cpp

@@ -120,10 +120,10 @@ std::string comparisonTable(const ExperimentConfig& c, const std::vector<RunReco
     s << ' ' << t.bound_title << " |";
   }
   const bool has_deroa =
-      std::find(c.planners.begin(), c.planners.end(), defaultPlannerName()) != c.planners.end();
+      std::find(c.planners.begin(), c.planners.end(), kReferencePlanner) != c.planners.end();
   if (has_deroa) {
     for (const std::string& k : c.planners) {
-      if (k != defaultPlannerName()) {
+      if (k != kReferencePlanner) {
         s << " p DEROA vs " << title(k) << " |";
       }
     }
@@ -167,9 +167,9 @@ std::string comparisonTable(const ExperimentConfig& c, const std::vector<RunReco
           s << ' ' << (limit ? geometry::formatFixed(*limit, 3) : "–") << " |";
         }
         if (has_deroa) {
-          const auto& d = values[defaultPlannerName()];
+          const auto& d = values[kReferencePlanner];
           for (const std::string& k : c.planners) {
-            if (k == defaultPlannerName()) {
+            if (k == kReferencePlanner) {
               continue;
             }
             const WelchResult w = welchTTest(d, values[k]);

@@ -471,6 +471,11 @@ void readGroups(const YamlSection& fleet, MissionConfig& cfg) {
       if (findPlanner(*kind) == nullptr) {
         g.failKey("planner", "must be one of " + plannerNameList() + ", found '" + *kind + "'");
       }
+      if (findPlanner(*kind)->portfolio) {
+        g.failKey("planner", "'" + *kind +
+                                 "' chooses a planner for the whole fleet; give a group one "
+                                 "planner (planner.kind: auto plans the groups without one)");
+      }
       group.planner = *kind;
     }
     g.finish();

@@ -8,6 +8,7 @@
 
 #include "deroa/geometry/format.hpp"
 #include "deroa/planner/planner_registry.hpp"
+#include "deroa/planner/portfolio.hpp"
 
 namespace deroa::planner {
 
@@ -94,6 +95,47 @@ std::string outcomeLines(const MissionResult& r) {
                 "detections, %d false alarms)\n",
                 m.targets_found, m.targets_total, m.true_detections, m.false_alarms);
   return s + line;
+}
+
+/// metrics.json "planner" of `auto`: the planner flown, its budget, and every candidate's scores.
+nlohmann::json portfolioJson(const MissionResult& r) {
+  const PortfolioCandidate& flown = r.portfolio[static_cast<std::size_t>(r.portfolio_choice)];
+  nlohmann::json candidates = nlohmann::json::array();
+  for (const PortfolioCandidate& c : r.portfolio) {
+    candidates.push_back({{"kind", c.kind},
+                          {"probability_of_detection", c.probability},
+                          {"discounted_probability", c.discounted},
+                          {"score", c.score},
+                          {"planning_ms", c.mission_ms}});
+  }
+  return {{"flew", flown.kind},
+          {"flown_budget", plannerJson(candidateConfig(r.config, flown.kind))},
+          {"candidates", std::move(candidates)}};
+}
+
+/// The summary's line on what `auto` chose, e.g. "auto flew Expanding square: (P + D) / 2 =
+/// 0.6020 (best of DEROA 0.5913, ...)".
+std::string portfolioLine(const MissionResult& r) {
+  if (r.portfolio.empty()) return "";
+  const PortfolioCandidate& flown = r.portfolio[static_cast<std::size_t>(r.portfolio_choice)];
+  std::string others;
+  for (const PortfolioCandidate& c : r.portfolio) {
+    others += (others.empty() ? "" : ", ") + plannerEntry(c.kind).title + " " +
+              geometry::formatFixed(c.score, 4);
+  }
+  return "  planner auto flew " + plannerEntry(flown.kind).title +
+         ": score (P(T) + D) / 2 = " + geometry::formatFixed(flown.score, 4) + ", the best of " +
+         others + "\n";
+}
+
+/// planMission for a planner of the DMPC loop.
+MissionResult planOnePlanner(const MissionSetup& setup, const ProgressCallback& progress) {
+  if (setup.config.simulate) {
+    SimulatedSearch truth(*setup.map, setup.config, std::nullopt, setup.motion);
+    return DmpcCoordinator(setup, truth).run(progress);
+  }
+  ExpectedSearch expected;
+  return DmpcCoordinator(setup, expected).run(progress);
 }
 
 }  // namespace
@@ -187,12 +229,10 @@ nlohmann::json plannerJson(const MissionConfig& c) {
 }
 
 MissionResult planMission(const MissionSetup& setup, const ProgressCallback& progress) {
-  if (setup.config.simulate) {
-    SimulatedSearch truth(*setup.map, setup.config, std::nullopt, setup.motion);
-    return DmpcCoordinator(setup, truth).run(progress);
+  if (plannerEntry(setup.config.planner.kind).portfolio) {
+    return planPortfolio(setup, &planOnePlanner, progress);
   }
-  ExpectedSearch expected;
-  return DmpcCoordinator(setup, expected).run(progress);
+  return planOnePlanner(setup, progress);
 }
 
 MissionResult planMission(const PlanningMap& map, const MissionConfig& config,
@@ -208,6 +248,7 @@ nlohmann::json metricsToJson(const MissionResult& r) {
   j["format"] = "deroa-metrics/1";
   j["scenario"] = scenarioJson(r, true);
   j["planner"] = plannerJson(r.config);
+  if (!r.portfolio.empty()) j["planner"].update(portfolioJson(r));
   j["fleet"] = {{"uavs", m.uav_count}, {"faulty", m.faulty_count}};
   j["cells"] = {{"enterable", m.enterable_cells},
                 {"high_probability", m.high_prob_cells},
@@ -360,6 +401,7 @@ std::string summaryText(const MissionResult& r) {
       m.turns_after, m.path_length_m / 1000.0, t.cycle_median_ms, t.cycle_max_ms, t.planning_calls,
       t.de_ms, t.reward_ms, t.map_update_ms, t.mission_ms);
   std::string out = buf;
+  out.insert(out.find('\n') + 1, portfolioLine(r));
   if (r.config.altitude_reference == AltitudeReference::Amsl && !r.config.sensor_radius_m) {
     char line[256];
     if (r.footprint.height_is_mean_above_ground) {

@@ -27,10 +27,32 @@ PlannerEntry entry(std::string name, std::string title, std::uint32_t colour,
           &Planner::settings};
 }
 
+/// `auto`: the portfolio (portfolio.hpp). Its settings are the patterns' keys (a candidate may
+/// be a pattern), its budget its candidates' (metrics.json lists them).
+PlannerEntry portfolioEntry() {
+  PlannerEntry e{"auto",
+                 "Auto",
+                 0x202020,
+                 false,
+                 [](const PlannerSetup&) -> std::unique_ptr<TurnPlanner> {
+                   throw std::logic_error("planner 'auto' is planned by planPortfolio");
+                 },
+                 [](const MissionConfig&) {
+                   return nlohmann::json{
+                       {"note",
+                        "auto: the mission planned with each candidate planner, the plan of the "
+                        "highest (P + D) / 2 flown (candidates)"}};
+                 },
+                 &PatternPlanner::settings};
+  e.portfolio = true;
+  return e;
+}
+
 }  // namespace
 
 const std::vector<PlannerEntry>& plannerRegistry() {
   static const std::vector<PlannerEntry> planners = {
+      portfolioEntry(),
       entry<DeroaPlanner>("deroa", "DEROA", 0xDC2828, Allocation::On),
       entry<DeroaPaperPlanner>("deroa-paper", "DEROA-paper", 0x8C1E8C),
       entry<PsoPlanner>("pso", "PSO", 0x1478C8, Allocation::On),

@@ -152,8 +152,9 @@ TEST_F(PlanCli, OperationalByDefaultSimulatedOnRequest) {
   EXPECT_NE(out.find("POS, probability of success so far"), std::string::npos) << out;
   const auto& curve = metrics["pos_over_time"];
   ASSERT_EQ(curve["minute"].size(), 10u);
-  EXPECT_DOUBLE_EQ(curve["pos"].back().get<double>(),
-                   metrics["discovery_probability_eq9"]["fleet"].get<double>());
+  // Summed minute by minute, so equal to Eq. 9's closed form up to rounding.
+  EXPECT_NEAR(curve["pos"].back().get<double>(),
+              metrics["discovery_probability_eq9"]["fleet"].get<double>(), 1e-12);
   const auto [sim_out, simulated] = plan("simulated", {"--simulate"}, mission);
   EXPECT_EQ(simulated["observations"]["model"], "simulated");
   EXPECT_EQ(simulated["targets"]["total"], 10);

@@ -177,7 +177,7 @@ TEST_P(PlannerContract, SameSeedSameResult) {
   const MissionResult a = planMission(map, cfg);
   const MissionResult b = planMission(map, cfg);
   EXPECT_EQ(test::missionJsonOf(a).dump(), test::missionJsonOf(b).dump());
-  EXPECT_EQ(test::missionJsonOf(a)["scenario"].value("planner", std::string("deroa")), GetParam());
+  EXPECT_EQ(test::missionJsonOf(a)["scenario"].value("planner", defaultPlannerName()), GetParam());
 }
 
 TEST_P(PlannerContract, CoversSomethingAndLookaheadPlannersFlyTheWholeMission) {

@@ -166,7 +166,7 @@ TEST(TerrainCli, ExperimentRunsMatchPlanWithOcclusion) {
   ASSERT_EQ(r.exit_code, 0) << describe(r);
   EXPECT_NE(r.out.find("terrain occlusion modelled"), std::string::npos) << r.out;
   // --simulate: the experiments fly the simulated ground truth.
-  r = deroa(dir, {"plan", "--simulate", "--map", map.string(), "--mission",
+  r = deroa(dir, {"plan", "--simulate", "--planner", "deroa", "--map", map.string(), "--mission",
                   (dir.path() / "mission.yaml").string(), "--out", (dir.path() / "plan").string()});
   ASSERT_EQ(r.exit_code, 0) << describe(r);
   std::ifstream in(dir.path() / "plan" / "metrics.json");
@@ -186,7 +186,7 @@ TEST(TerrainCli, ExperimentRunsMatchPlanWithOcclusion) {
             "seed: 2\nfleet: {count: 2, speed_kmh: 54, altitude_m: 60, endurance_h: 1,"
             " base_xy: [401500, 4698500]}\nsensor: {half_angle_deg: 80, occlusion: false}\n"
             "mission: {duration_min: 10, separation_m: 150, comm_range_m: 3000, targets: 2}\n");
-  r = deroa(dir, {"plan", "--simulate", "--map", map.string(), "--mission",
+  r = deroa(dir, {"plan", "--simulate", "--planner", "deroa", "--map", map.string(), "--mission",
                   (dir.path() / "flat.yaml").string(), "--out", (dir.path() / "flat").string()});
   ASSERT_EQ(r.exit_code, 0) << describe(r);
   std::ifstream flat_in(dir.path() / "flat" / "metrics.json");

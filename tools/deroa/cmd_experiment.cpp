@@ -261,7 +261,7 @@ int experiment(const Dispatch& d, const ExperimentOptions& o) {
     if (kind == planner::ExperimentKind::Feasibility) {
       for (const int n : cfg.fleet_sizes) {  // Figures 3–5: DEROA, run 0
         planner::RunSpec s;
-        s.planner = planner::defaultPlannerName();
+        s.planner = planner::kReferencePlanner;
         s.uav_count = n;
         s.time_min = cfg.times_min.front();
         s.seed = cfg.base_seed;

@@ -20,6 +20,10 @@ namespace deroa::planner {
 /// The paper's four experiments (section 4) and ours over fleet size, time and bases.
 enum class ExperimentKind { Feasibility, Robustness, Quality, Runtime, Scaling };
 
+/// The planner the experiments' tables compare the others with (p-values, "where DEROA does
+/// not come out ahead") and the feasibility figures draw: the paper's method as `deroa` plans it.
+inline const std::string kReferencePlanner = "deroa";
+
 const char* experimentKindName(ExperimentKind kind);
 std::optional<ExperimentKind> parseExperimentKind(const std::string& name);
 

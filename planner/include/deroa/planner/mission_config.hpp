@@ -63,9 +63,9 @@ struct PatternSettings {
 /// mission.yaml `planner:` — the per-UAV optimizer inside the shared DMPC loop and its settings
 /// (planner/README.md, "Planners").
 struct PlannerSettings {
-  std::string kind = "deroa";  ///< planner.kind: a name of plannerRegistry()
-  int horizon = 8;             ///< L, steps per plan (individual dimension)
-  int steps_per_cycle = 1;     ///< steps executed before re-planning
+  std::string kind = "auto";  ///< planner.kind: a name of plannerRegistry()
+  int horizon = 8;            ///< L, steps per plan (individual dimension)
+  int steps_per_cycle = 1;    ///< steps executed before re-planning
   /// DE population, generations, F, CR, reset rate; PSO takes its swarm size and iterations
   /// from the population and generations, so both make the same fitness calls.
   DeParams de;

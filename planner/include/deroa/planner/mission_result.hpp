@@ -218,6 +218,15 @@ struct Metrics {
   Timing timing;
 };
 
+/// One plan the default planner `auto` compared (portfolio.hpp).
+struct PortfolioCandidate {
+  std::string kind;          ///< its planner.kind
+  double probability = 0.0;  ///< P(T), Metrics::cumulative_detection_probability
+  double discounted = 0.0;   ///< D, Metrics::discounted_detection
+  double score = 0.0;        ///< portfolioScore: (P + D) / 2
+  double mission_ms = 0.0;   ///< its planning time [ms]
+};
+
 /// Everything a plan run produces.
 struct MissionResult {
   MissionConfig config;
@@ -233,6 +242,10 @@ struct MissionResult {
   /// gain of its looks, Σ p·P_d·(1 − P_d)^n over them (prior p, n earlier looks of the cell).
   std::vector<double> pos_gain_per_minute;
   Metrics metrics;
+  /// planner.kind auto: every candidate in portfolioKinds' order, and the one flown (its
+  /// index); empty for a single planner.
+  std::vector<PortfolioCandidate> portfolio{};
+  int portfolio_choice = -1;
 };
 
 }  // namespace deroa::planner

@@ -26,6 +26,9 @@ struct PlannerEntry {
   std::function<nlohmann::json(const MissionConfig&)> budget;
   /// The planner's own parameters as scenario keys of mission.json and metrics.json.
   std::function<nlohmann::json(const MissionConfig&)> settings;
+  /// Not a per-UAV planner but the portfolio of other planners (`auto`, portfolio.hpp): planMission
+  /// plans with each and keeps the best; `make` is never called.
+  bool portfolio = false;
 };
 
 /// Every planner, the default first.

@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: MIT
+#include "deroa/planner/portfolio.hpp"
+
+#include <chrono>
+#include <exception>
+#include <optional>
+#include <thread>
+
+namespace deroa::planner {
+
+std::vector<std::string> portfolioKinds(const MissionConfig& config) {
+  if (config.fault_mode != FaultMode::None) return {"deroa"};
+  return {"deroa", "expanding-square", "sector", "creeping-line", "rings", "lawnmower", "greedy"};
+}
+
+MissionConfig candidateConfig(const MissionConfig& config, const std::string& kind) {
+  MissionConfig c = config;
+  c.planner.kind = kind;
+  if (kind == "deroa" && c.planner.objective == Objective::Auto) {
+    c.planner.objective = Objective::Pos;
+  }
+  return c;
+}
+
+double portfolioScore(const Metrics& metrics) {
+  return 0.5 * (metrics.cumulative_detection_probability + metrics.discounted_detection);
+}
+
+MissionResult planPortfolio(const MissionSetup& setup, const PlanOne& plan_one,
+                            const ProgressCallback& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<std::string> kinds = portfolioKinds(setup.config);
+  std::vector<std::optional<MissionResult>> results(kinds.size());
+  auto plan = [&](std::size_t i, const ProgressCallback& report) {
+    MissionSetup s = setup;
+    s.config = candidateConfig(setup.config, kinds[i]);
+    results[i] = plan_one(s, report);
+  };
+  // The first candidate (DEROA, by far the longest) here, the rest beside it.
+  std::exception_ptr failure;
+  std::thread others([&] {
+    try {
+      for (std::size_t i = 1; i < kinds.size(); ++i) plan(i, {});
+    } catch (...) {
+      failure = std::current_exception();
+    }
+  });
+  try {
+    plan(0, progress);
+  } catch (...) {
+    others.join();
+    throw;
+  }
+  others.join();
+  if (failure) std::rethrow_exception(failure);
+
+  std::vector<PortfolioCandidate> candidates;
+  std::size_t best = 0;
+  for (std::size_t i = 0; i < kinds.size(); ++i) {
+    const Metrics& m = results[i]->metrics;
+    candidates.push_back({kinds[i], m.cumulative_detection_probability, m.discounted_detection,
+                          portfolioScore(m), m.timing.mission_ms});
+    if (candidates[i].score > candidates[best].score) best = i;
+  }
+  MissionResult out = std::move(*results[best]);
+  out.config = setup.config;
+  out.portfolio = std::move(candidates);
+  out.portfolio_choice = static_cast<int>(best);
+  out.metrics.timing.mission_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace deroa::planner
