@@ -24,6 +24,7 @@ def read_runs(listing):
             "path_km": m["path_length_m"] / 1000.0,
             "expected_min": m["detection"]["expected_time_to_detection_s"] / 60.0,
             "plan_s": m["timing_ms"]["mission_total"] / 1000.0,
+            "flew": m["planner"].get("flew", planner),
         })
     return rows
 
@@ -79,8 +80,14 @@ def main(listing, results):
              "detecting the one target of the prior), beside its best-cells bound; D = the "
              "time-discounted score (each newly detected mass × 0.95^(fleet km flown by then)), "
              "beside its bound. A 100 km flight budget in all; **bold**: the best of the row. "
-             "`deroa+pos` is the default planner with `planner.objective: pos` (the detection "
-             "probability each plan adds over its horizon instead of the paper's S1–S4).", ""]
+             "`auto` is the default planner: it plans the mission with DEROA and with DEROA "
+             "guided by the expanding square (both on the detection objective, 6 DE "
+             "generations), greedy, every pattern and the lawnmower, and flies the plan of the "
+             "highest (P + D) / 2 (row `auto flew`). The other columns are each planner with "
+             "its defaults: `deroa` and `deroa-spiral` on the paper's S1–S4 reward (the default "
+             "objective for a static target), `deroa+pos` is `deroa` with "
+             "`planner.objective: pos` (the detection probability each plan adds over its "
+             "horizon) and its 24 generations.", ""]
     for n in sizes:
         lines += [f"## {n} UAV{'s' if n > 1 else ''} ({100 / n:.0f} km each)", "",
                   "| site | " + " | ".join(planners) + " |",
@@ -89,16 +96,26 @@ def main(listing, results):
             for s in sites:
                 vals = [by[(s, n, p)][metric] for p in planners]
                 best = max(vals)
-                bound = by[(s, n, planners[0])][metric.replace("p_eq9", "p") + "_bound"]
+                # Each plan's bound counts its own km flown: the row's is the largest.
+                bound = max(by[(s, n, p)][metric.replace("p_eq9", "p") + "_bound"]
+                            for p in planners)
                 cells = [f"**{v:.3f}**" if v == best else f"{v:.3f}" for v in vals]
                 lines.append(f"| {s} {label} (bound {bound:.3f}) | " + " | ".join(cells) + " |")
         mean = {p: (sum(by[(s, n, p)]["p_eq9"] for s in sites) / len(sites),
                     sum(by[(s, n, p)]["discounted"] for s in sites) / len(sites)) for p in planners}
-        lines.append("| mean P | " + " | ".join(f"{mean[p][0]:.3f}" for p in planners) + " |")
-        lines.append("| mean D | " + " | ".join(f"{mean[p][1]:.3f}" for p in planners) + " |")
-        times = [by[(s, n, "deroa")]["plan_s"] for s in sites]
-        lines += ["", f"Planning the whole mission with deroa: {min(times):.2f}–{max(times):.2f} s "
-                  "(median of one run per site).", ""]
+        for k, label in ((0, "P"), (1, "D")):
+            best = max(mean[p][k] for p in planners)
+            lines.append(f"| mean {label} | " + " | ".join(
+                f"**{mean[p][k]:.3f}**" if mean[p][k] == best else f"{mean[p][k]:.3f}"
+                for p in planners) + " |")
+        lines.append("| auto flew | " + " | ".join(
+            ", ".join(by[(s, n, p)]["flew"] for s in sites) if p == "auto" else ""
+            for p in planners) + " |")
+        for p in ("auto", "deroa+pos"):
+            times = [by[(s, n, p)]["plan_s"] for s in sites]
+            lines.append(f"\nPlanning the whole mission with {p}: {min(times):.2f}–{max(times):.2f} s "
+                         "(one run per site).")
+        lines.append("")
         bar_chart(os.path.join(results, f"benchmark-{n}uav.svg"),
                   f"{n} UAV{'s' if n > 1 else ''}, 100 km in all: mean over {len(sites)} sites",
                   planners,

@@ -8,8 +8,9 @@ cd "$(dirname "$0")/.."
 deroa=${DEROA_BUILD_DIR:-build}/tools/deroa/deroa
 out=${1:-out/lost-person-benchmark}
 bench=samples/lost-person-benchmark
-# deroa+pos: the default planner with planner.objective: pos (detection over the horizon).
-planners="deroa deroa+pos deroa-paper pso greedy lawnmower expanding-square sector creeping-line rings"
+# auto: the default planner; deroa+pos: DEROA with planner.objective: pos (detection over the
+# horizon), as auto plans it.
+planners="auto deroa deroa+pos deroa-spiral deroa-paper pso greedy lawnmower expanding-square sector creeping-line rings"
 mkdir -p "$out"
 for region in "$bench"/region-*.yaml; do
   site=$(basename "$region" .yaml); site=${site#region-}
@@ -24,7 +25,7 @@ for region in "$bench"/region-*.yaml; do
     for planner in $planners; do
       run="$out/$site-$n-$planner"
       if [ "$planner" = deroa+pos ]; then
-        "$deroa" -q plan --map "$out/$site.map" --mission "$out/$site-$n-pos.yaml" \
+        "$deroa" -q plan --map "$out/$site.map" --mission "$out/$site-$n-pos.yaml" --planner deroa \
           --out "$run" > /dev/null 2>&1
       else
         "$deroa" -q plan --map "$out/$site.map" --mission "$mission" --planner "$planner" \

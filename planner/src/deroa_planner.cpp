@@ -31,6 +31,20 @@ nlohmann::json DeroaPlanner::budget(const MissionConfig& c) {
   return j;
 }
 
+namespace {
+
+PlanChoice choice(DeResult best, std::int64_t seed_evaluations, double reward_ms) {
+  PlanChoice out;
+  out.turns = std::move(best.best);
+  out.value = best.value;
+  out.evaluations = static_cast<int>(best.evaluations + seed_evaluations);
+  out.cache_hits = best.cache_hits;
+  out.reward_ms = reward_ms;
+  return out;
+}
+
+}  // namespace
+
 /// Depth by depth, every kept prefix extended by every turn and scored as a whole plan with a
 /// straight tail; the kBeamWidth best prefixes (ties: the order tried) go on.
 std::vector<Turn> DeroaPlanner::beamSeed(TimedReward& reward, std::int64_t& evaluations) {
@@ -61,6 +75,13 @@ std::vector<Turn> DeroaPlanner::beamSeed(TimedReward& reward, std::int64_t& eval
 }
 
 PlanChoice DeroaPlanner::plan(const PlanRequest& request, Rng& rng) {
+  return planTowards(request, rng, nullptr);
+}
+
+PlanChoice DeroaPlanner::planTowards(const PlanRequest& request, Rng& rng,
+                                     const std::vector<Turn>* guide) {
+  const std::size_t fixed_seeds = beam_seed_ ? 3 : 2;
+  seeds_.resize(fixed_seeds + (guide != nullptr ? 1 : 0), seeds_[0]);
   std::fill(seeds_[0].begin(), seeds_[0].end(), 0);
   std::fill(seeds_[1].begin(), seeds_[1].end(), 0);
   std::copy(request.previous->begin(), request.previous->end(), seeds_[1].begin());
@@ -68,14 +89,23 @@ PlanChoice DeroaPlanner::plan(const PlanRequest& request, Rng& rng) {
   TimedReward& reward = *request.reward;
   std::int64_t seed_evaluations = 0;
   if (beam_seed_) seeds_[2] = beamSeed(reward, seed_evaluations);
-  DeResult best = de_.optimize(seeds_, rng, [&](const Turn* x) { return reward(x); });
-  PlanChoice out;
-  out.turns = std::move(best.best);
-  out.value = best.value;
-  out.evaluations = best.evaluations + seed_evaluations;
-  out.cache_hits = best.cache_hits;
-  out.reward_ms = request.reward->ms() - ms0;
-  return out;
+  if (guide == nullptr) {
+    DeResult best = de_.optimize(seeds_, rng, [&](const Turn* x) { return reward(x); });
+    return choice(std::move(best), seed_evaluations, request.reward->ms() - ms0);
+  }
+  seeds_.back() = *guide;
+  const std::size_t horizon = guide->size();
+  DeResult best = de_.optimize(seeds_, rng, [&](const Turn* x) {
+    std::size_t follows = 0;
+    while (follows < horizon && x[follows] == (*guide)[follows]) ++follows;
+    return reward(x) + kGuideTieBreak * static_cast<double>(follows);
+  });
+  return choice(std::move(best), seed_evaluations, request.reward->ms() - ms0);
+}
+
+PlanChoice SpiralDeroaPlanner::plan(const PlanRequest& request, Rng& rng) {
+  const PlanChoice spiral = spiral_.plan(request, rng);
+  return planTowards(request, rng, &spiral.turns);
 }
 
 }  // namespace deroa::planner

@@ -9,6 +9,7 @@
 #include "deroa/geometry/crs_transform.hpp"
 #include "deroa/geometry/error.hpp"
 #include "deroa/geometry/format.hpp"
+#include "deroa/geometry/polygon.hpp"
 #include "deroa/planner/kinematics.hpp"
 #include "deroa/planner/memory_budget.hpp"
 #include "deroa/planner/search_patterns.hpp"
@@ -201,6 +202,17 @@ void checkAgainstMap(const MissionConfig& config, const PlanningMap& map,
                                    geometry::formatNumber(spec.maxX()) + ", y " +
                                    geometry::formatNumber(spec.minY()) + ".." +
                                    geometry::formatNumber(spec.maxY()) + ")");
+    }
+    const bool in_area =
+        map.search_area.empty() ||
+        std::any_of(map.search_area.begin(), map.search_area.end(),
+                    [&](const geometry::Polygon& a) {
+                      return geometry::covers(a, geometry::cellCenter(spec, *cell));
+                    });
+    if (!in_area) {
+      throw InputError(source, "key '" + key + "' (" + at + ", cell " + cellText(*cell) +
+                                   ") lies outside the search area (the bundle's "
+                                   "search_area.geojson)");
     }
     if (map.obstacle(*cell) != 0) {
       throw InputError(source, "key '" + key + "' (" + at + ", cell " + cellText(*cell) +

@@ -54,6 +54,7 @@ const std::vector<PlannerEntry>& plannerRegistry() {
   static const std::vector<PlannerEntry> planners = {
       portfolioEntry(),
       entry<DeroaPlanner>("deroa", "DEROA", 0xDC2828, Allocation::On),
+      entry<SpiralDeroaPlanner>("deroa-spiral", "DEROA + spiral", 0xE0503C, Allocation::On),
       entry<DeroaPaperPlanner>("deroa-paper", "DEROA-paper", 0x8C1E8C),
       entry<PsoPlanner>("pso", "PSO", 0x1478C8, Allocation::On),
       entry<GreedyPlanner>("greedy", "GS", 0x28A028, Allocation::On),

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "deroa/planner/portfolio.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <exception>
 #include <optional>
@@ -10,14 +11,19 @@ namespace deroa::planner {
 
 std::vector<std::string> portfolioKinds(const MissionConfig& config) {
   if (config.fault_mode != FaultMode::None) return {"deroa"};
-  return {"deroa", "expanding-square", "sector", "creeping-line", "rings", "lawnmower", "greedy"};
+  // The two DEROA first (the longest, one per thread), then the rest.
+  return {"deroa",         "deroa-spiral", "greedy",    "sector",
+          "creeping-line", "rings",        "lawnmower", "expanding-square"};
 }
 
 MissionConfig candidateConfig(const MissionConfig& config, const std::string& kind) {
   MissionConfig c = config;
   c.planner.kind = kind;
-  if (kind == "deroa" && c.planner.objective == Objective::Auto) {
-    c.planner.objective = Objective::Pos;
+  if (kind == "deroa" || kind == "deroa-spiral") {
+    if (c.planner.objective == Objective::Auto) c.planner.objective = Objective::Pos;
+    if (c.planner.de.generations == DeParams{}.generations) {
+      c.planner.de.generations = kPortfolioGenerations;
+    }
   }
   return c;
 }
@@ -36,22 +42,32 @@ MissionResult planPortfolio(const MissionSetup& setup, const PlanOne& plan_one,
     s.config = candidateConfig(setup.config, kinds[i]);
     results[i] = plan_one(s, report);
   };
-  // The first candidate (DEROA, by far the longest) here, the rest beside it.
+  // Two workers: this thread plans the first candidate (reporting progress), the other the
+  // second, then each takes the next one left. Candidates are independent, so the order in
+  // which they finish changes nothing.
+  std::atomic<std::size_t> next{2};
+  auto work = [&](std::size_t first, const ProgressCallback& report) {
+    if (first >= kinds.size()) return;
+    plan(first, report);
+    for (std::size_t i = next++; i < kinds.size(); i = next++) plan(i, {});
+  };
   std::exception_ptr failure;
-  std::thread others([&] {
+  std::thread other([&] {
     try {
-      for (std::size_t i = 1; i < kinds.size(); ++i) plan(i, {});
+      work(1, {});
     } catch (...) {
       failure = std::current_exception();
+      next = kinds.size();
     }
   });
   try {
-    plan(0, progress);
+    work(0, progress);
   } catch (...) {
-    others.join();
+    next = kinds.size();
+    other.join();
     throw;
   }
-  others.join();
+  other.join();
   if (failure) std::rethrow_exception(failure);
 
   std::vector<PortfolioCandidate> candidates;

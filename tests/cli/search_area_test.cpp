@@ -105,6 +105,16 @@ TEST(SearchAreaCli, PlansAndExportsInsideAConcaveAreaWithAHole) {
   EXPECT_EQ(fence[0]["polygon"].size(), outerRing().size());
   EXPECT_FALSE(fence[1]["inclusion"].get<bool>());
   EXPECT_EQ(fence[1]["polygon"].size(), holeRing().size());
+
+  // A pattern datum in the hole is outside the search area: refused, naming the key.
+  const fs::path in_hole = dir.path() / "datum.yaml";
+  writeFile(in_hole, readFile(mission) + "planner: {pattern: {datum_xy: [379100, 4708000]}}\n");
+  r = deroa(dir, {"plan", "--map", imported.string(), "--mission", in_hole.string(), "--out",
+                  (dir.path() / "d").string()});
+  EXPECT_EQ(r.exit_code, 1) << describe(r);
+  EXPECT_NE(r.err.find("planner.pattern.datum_xy"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("outside the search area"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "d"));
 }
 
 }  // namespace

@@ -12,6 +12,8 @@ deroa_add_test_suite(deroa_planner_tests
   kinematics_test.cpp
   memory_budget_test.cpp
   patterns_test.cpp
+  portfolio_test.cpp
+  spiral_deroa_test.cpp
   mission_document_test.cpp
   reward_test.cpp
   rng_test.cpp

@@ -139,8 +139,9 @@ TEST_P(PlannerContract, ReversalLeadsOutOfADeadEndCorridor) {
   EXPECT_GE(reversals(r.uavs[0]), 1);
   // A search pattern around a datum (the corridor's middle) zigzags about it, reversing at every
   // leg, and covers its neighbourhood first: in 40 min less than the boxed run to the east end.
-  const bool around_datum =
-      GetParam() == "expanding-square" || GetParam() == "sector" || GetParam() == "rings";
+  // DEROA guided by the expanding square follows it where the reward ties (a cell is a cell).
+  const bool around_datum = GetParam() == "expanding-square" || GetParam() == "sector" ||
+                            GetParam() == "rings" || GetParam() == "deroa-spiral";
   if (!around_datum) {
     EXPECT_GT(r.metrics.coverage, boxed.metrics.coverage + 0.2);  // boxed: the east half
   }

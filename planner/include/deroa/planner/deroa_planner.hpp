@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "deroa/planner/de_optimizer.hpp"
+#include "deroa/planner/pattern_planner.hpp"
 #include "deroa/planner/turn_planner.hpp"
 
 namespace deroa::planner {
@@ -21,6 +22,14 @@ class DeroaPlanner : public TurnPlanner {
 
   static constexpr int kBeamWidth = 16;
 
+ protected:
+  /// plan() with, when `guide` is given, the guide's turns as one more seed and equal plans
+  /// told apart by how many of their first turns follow the guide (kGuideTieBreak each).
+  PlanChoice planTowards(const PlanRequest& request, Rng& rng, const std::vector<Turn>* guide);
+
+  /// Far below any difference of two plans' values that matters (values are in [-2, 1]).
+  static constexpr double kGuideTieBreak = 1e-9;
+
  private:
   std::vector<Turn> beamSeed(TimedReward& reward, std::int64_t& evaluations);
 
@@ -28,6 +37,24 @@ class DeroaPlanner : public TurnPlanner {
   TurnSet turns_;
   bool beam_seed_ = false;
   std::vector<std::vector<Turn>> seeds_;
+};
+
+/// DEROA guided by the expanding square (`deroa-spiral`): each cycle the square's next turns
+/// (PatternPlanner, its guide following where the UAV actually flies) are one more seed, and of
+/// equally good plans the one following the square longest is flown. So DEROA flies the spiral
+/// wherever nothing nearby pays more over its horizon, and leaves it for what does.
+class SpiralDeroaPlanner final : public DeroaPlanner {
+ public:
+  explicit SpiralDeroaPlanner(const PlannerSetup& setup)
+      : DeroaPlanner(setup), spiral_(setup, SearchPattern::ExpandingSquare) {}
+  static nlohmann::json budget(const MissionConfig& config) { return DeroaPlanner::budget(config); }
+  static nlohmann::json settings(const MissionConfig& config) {
+    return PatternPlanner::settings(config);
+  }
+  PlanChoice plan(const PlanRequest& request, Rng& rng) override;
+
+ private:
+  PatternPlanner spiral_;
 };
 
 /// The paper's DEROA: DE only, whatever the objective.

@@ -17,13 +17,20 @@ namespace deroa::planner {
 /// sensor model (P(T) and the time-discounted score D are expectations over the looks), never
 /// from the simulated ground truth.
 
-/// The candidates `auto` compares for `config`: DEROA and every search pattern and the
-/// lawnmower; DEROA alone when UAVs can fail (faults scheduled or random), since it re-plans
-/// around a failure and a pattern does not re-split its legs.
+/// The candidates `auto` compares for `config`: DEROA, DEROA guided by the expanding square,
+/// greedy, every search pattern and the lawnmower; DEROA alone when UAVs can fail (faults
+/// scheduled or random), since it re-plans around a failure and a pattern does not re-split
+/// its legs.
 std::vector<std::string> portfolioKinds(const MissionConfig& config);
 
-/// `config` planned by `kind`: planner.kind = kind, and DEROA's objective, when left to auto,
-/// the detection objective (pos) — the probability the plans add, which `auto` scores.
+/// DE generations of auto's DEROA candidates when planner.generations is left at its default:
+/// their beam-search seed carries the plan (on the lost-person benchmark P and D moved within
+/// their run-to-run spread from 6 to 24 generations), so the time goes to more candidates.
+inline constexpr int kPortfolioGenerations = 6;
+
+/// `config` planned by `kind`: planner.kind = kind; for the DEROA candidates the detection
+/// objective (pos, the probability the plans add, which `auto` scores) when planner.objective
+/// is auto, and kPortfolioGenerations when planner.generations is the default.
 MissionConfig candidateConfig(const MissionConfig& config, const std::string& kind);
 
 /// What `auto` maximizes: the mean of P(T) (Eq. 9 for static targets) and D.
@@ -32,8 +39,8 @@ double portfolioScore(const Metrics& metrics);
 /// One mission planned by one planner (planMission for a single planner).
 using PlanOne = std::function<MissionResult(const MissionSetup&, const ProgressCallback&)>;
 
-/// Plans `setup` (planner.kind a portfolio) with each of portfolioKinds: DEROA on this thread
-/// with `progress`, the others one after another on a second thread. Returns the plan of the
+/// Plans `setup` (planner.kind a portfolio) with each of portfolioKinds on two threads (this one
+/// plans the first candidate with `progress`). Returns the plan of the
 /// highest portfolioScore (ties: the earlier candidate) with the mission's own config, every
 /// candidate's scores in MissionResult::portfolio and the whole run's wall time as
 /// Timing::mission_ms. Deterministic given the config.
