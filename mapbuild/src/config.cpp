@@ -121,6 +121,20 @@ void readLayers(const YamlSection& layers, const fs::path& base, RegionConfig& c
     cfg.search_area = vectorSource(n, base);
     n.finish();
   }
+  if (layers.has("prior")) {
+    const YamlSection n = layers.child("prior");
+    PriorLayerSource prior{resolvedPath(n, base), bandOf(n)};
+    const std::string kind = n.text("kind").value_or("existence");
+    if (kind != "existence" && kind != "mass") {
+      n.failKey("kind",
+                "must be 'existence' (the probability that a target is in each cell, [0,1]) or "
+                "'mass' (probability of area, or any non-negative weights), found '" +
+                    kind + "'");
+    }
+    prior.kind = kind == "mass" ? PriorKind::Mass : PriorKind::Existence;
+    cfg.prior = prior;
+    n.finish();
+  }
   if (cfg.dem && cfg.slope) layers.fail("takes either 'dem' or 'slope', not both");
   if (cfg.landcover && (cfg.vegetation || cfg.shelter)) {
     layers.fail(
@@ -159,6 +173,7 @@ void readWeights(const YamlSection& n, RegionConfig& cfg) {
   n.read("vegetation", w.vegetation, kNonNegative);
   n.read("history", w.history, kNonNegative);
   n.read("last_known", w.last_known, kNonNegative);
+  n.read("prior", w.prior, kNonNegative);
   n.finish();
 }
 
@@ -168,10 +183,10 @@ void readDropFactors(const YamlSection& root, RegionConfig& cfg) {
     const std::string at = "drop_factors[" + std::to_string(i) + "]";
     const std::string f = root.textAt(items[i], at);
     if (f != "road" && f != "flatness" && f != "shelter" && f != "vegetation" && f != "history" &&
-        f != "last_known") {
+        f != "last_known" && f != "prior") {
       root.failAt(items[i], at,
                   "names an unknown factor '" + f +
-                      "' (road, flatness, shelter, vegetation, history, last_known)");
+                      "' (road, flatness, shelter, vegetation, history, last_known, prior)");
     }
     cfg.drop_factors.push_back(f);
   }
@@ -215,6 +230,7 @@ RegionConfig regionConfigFrom(const YamlSection& root, const fs::path& yaml) {
        : f == "shelter"    ? w.shelter
        : f == "history"    ? w.history
        : f == "last_known" ? w.last_known
+       : f == "prior"      ? w.prior
                            : w.vegetation) = 0.0;
     }
   }

@@ -13,7 +13,8 @@ void validateWeights(const FusionWeights& w, const std::string& source, Combine 
   const std::pair<const char*, double> all[] = {
       {"road", w.road},       {"flatness", w.flatness},
       {"shelter", w.shelter}, {"vegetation", w.vegetation},
-      {"history", w.history}, {"last_known", w.last_known}};
+      {"history", w.history}, {"last_known", w.last_known},
+      {"prior", w.prior}};
   double sum = 0.0;
   for (const auto& [name, value] : all) {
     if (!std::isfinite(value) || value < 0.0) {
@@ -28,6 +29,7 @@ void validateWeights(const FusionWeights& w, const std::string& source, Combine 
         << " + shelter " << w.shelter << " + vegetation " << w.vegetation;
     if (w.history > 0.0) msg << " + history " << w.history;
     if (w.last_known > 0.0) msg << " + last_known " << w.last_known;
+    if (w.prior > 0.0) msg << " + prior " << w.prior;
     msg << " = " << sum;
     throw InputError(source, msg.str());
   }
@@ -43,13 +45,14 @@ geometry::Raster<float> fuse(const Factors& f, const FusionWeights& w,
     cv::scaleAdd(f.vegetation.mat(), w.vegetation, p, p);
     if (w.history > 0.0) cv::scaleAdd(f.history.mat(), w.history, p, p);
     if (w.last_known > 0.0) cv::scaleAdd(f.last_known.mat(), w.last_known, p, p);
+    if (w.prior > 0.0) cv::scaleAdd(f.prior_layer.mat(), w.prior, p, p);
     cv::min(p, 1.0, p);  // rounding only: the weights sum to 1 and the factors are in [0,1]
     p.setTo(0.0f, obstacle.mat());
     return prior;
   }
-  // Two independent pieces of evidence multiply: where (the other factors, Eq. 2 with their
-  // weights renormalized) and how far (the rings). A weighted sum for "where" keeps one factor
-  // at 0 (no road within 9 σ, a steep slope) from ruling a cell out.
+  // Independent pieces of evidence multiply: where (the other factors, Eq. 2 with their
+  // weights renormalized), how far (the rings) and the prior layer. A weighted sum for "where"
+  // keeps one factor at 0 (no road within 9 σ, a steep slope) from ruling a cell out.
   cv::Mat where(p.size(), CV_64F, cv::Scalar(0.0));
   cv::Mat term;
   double where_weight = 0.0;
@@ -65,9 +68,20 @@ geometry::Raster<float> fuse(const Factors& f, const FusionWeights& w,
     cv::scaleAdd(term, weight, where, where);
     where_weight += weight;
   }
-  f.last_known.mat().convertTo(term, CV_64F);
-  if (w.last_known != 1.0) cv::pow(term, w.last_known, term);
-  cv::Mat product = where.mul(term, where_weight > 0.0 ? 1.0 / where_weight : 0.0);
+  cv::Mat product;
+  if (where_weight > 0.0) {
+    product = where * (1.0 / where_weight);
+  } else {
+    product = cv::Mat(p.size(), CV_64F, cv::Scalar(1.0));
+  }
+  const std::pair<const geometry::Raster<float>*, double> exponent_factors[] = {
+      {&f.last_known, w.last_known}, {&f.prior_layer, w.prior}};
+  for (const auto& [factor, exponent] : exponent_factors) {
+    if (!(exponent > 0.0)) continue;
+    factor->mat().convertTo(term, CV_64F);
+    if (exponent != 1.0) cv::pow(term, exponent, term);
+    product = product.mul(term);
+  }
   product.setTo(0.0, obstacle.mat());
   double best = 0.0;
   cv::minMaxLoc(product, nullptr, &best);

@@ -20,6 +20,7 @@
 #include "deroa/mapbuild/fusion.hpp"
 #include "deroa/mapbuild/history_density.hpp"
 #include "deroa/mapbuild/layer_reader.hpp"
+#include "deroa/mapbuild/prior_import.hpp"
 #include "deroa/mapbuild/search_area.hpp"
 #include "deroa/mapbuild/terrain_build.hpp"
 
@@ -46,6 +47,7 @@ const fs::path* layerPath(const RegionConfig& cfg, const std::string& key) {
   if (key == "shelter" && cfg.shelter) return &cfg.shelter->path;
   if (key == "landcover" && cfg.landcover) return &cfg.landcover->path;
   if (key == "no_fly" && cfg.no_fly) return &cfg.no_fly->vector.path;
+  if (key == "prior" && cfg.prior) return &cfg.prior->path;
   return nullptr;
 }
 
@@ -253,22 +255,26 @@ FusionWeights usedWeights(const RegionConfig& cfg, std::vector<std::string>& not
   const std::pair<const char*, bool> fed[] = {
       {"road", cfg.roads.has_value()},           {"flatness", cfg.dem || cfg.slope},
       {"shelter", cfg.shelter || cfg.landcover}, {"vegetation", cfg.vegetation || cfg.landcover},
-      {"history", !cfg.history.layers.empty()},  {"last_known", cfg.last_known.has_value()}};
+      {"history", !cfg.history.layers.empty()},  {"last_known", cfg.last_known.has_value()},
+      {"prior", cfg.prior.has_value()}};
   auto weight_of = [&](const std::string& f) -> double& {
     if (f == "road") return w.road;
     if (f == "flatness") return w.flatness;
     if (f == "shelter") return w.shelter;
     if (f == "history") return w.history;
     if (f == "last_known") return w.last_known;
+    if (f == "prior") return w.prior;
     return w.vegetation;
   };
   // What is known about the target must count: a section without a weight is a mistake.
-  for (const char* name : {"history", "last_known"}) {
-    const bool given =
-        name == std::string("history") ? !cfg.history.layers.empty() : cfg.last_known.has_value();
+  for (const char* name : {"history", "last_known", "prior"}) {
+    const std::string n = name;
+    const bool given = n == "history"      ? !cfg.history.layers.empty()
+                       : n == "last_known" ? cfg.last_known.has_value()
+                                           : cfg.prior.has_value();
     if (given && !drop.count(name) && !(weight_of(name) > 0.0)) {
       throw InputError(
-          source, std::string("'") + name + "' is given but weights." + name +
+          source, "'" + (n == "prior" ? "layers.prior" : n) + "' is given but weights." + n +
                       " is 0, so it would not count; give it a weight" +
                       (cfg.combine == Combine::Sum ? " (and lower the others so that they sum to 1)"
                                                    : " (an exponent: 1 takes it as it is)"));
@@ -285,19 +291,29 @@ FusionWeights usedWeights(const RegionConfig& cfg, std::vector<std::string>& not
                                    name + "' under drop_factors");
     }
   }
-  const double kept = w.road + w.flatness + w.shelter + w.vegetation + w.history + w.last_known;
+  const double kept =
+      w.road + w.flatness + w.shelter + w.vegetation + w.history + w.last_known + w.prior;
   if (kept <= 0.0) throw InputError(source, "every factor with a weight was dropped");
-  if (cfg.combine == Combine::Product && !(w.last_known > 0.0 && kept > w.last_known)) {
-    throw InputError(source, w.last_known > 0.0
-                                 ? "combine: product multiplies the last_known rings with the "
-                                   "other factors, but no other factor has a weight"
-                                 : "combine: product multiplies the distance rings of "
-                                   "'last_known' with the other factors; give last_known (with "
-                                   "a weight) or use combine: sum");
+  if (cfg.combine == Combine::Product) {
+    // The product needs a factor raised to its weight (the rings, the prior layer) and a second
+    // piece of evidence to multiply it with.
+    const int multiplied = (w.last_known > 0.0 ? 1 : 0) + (w.prior > 0.0 ? 1 : 0);
+    const bool where = kept > w.last_known + w.prior;
+    if (multiplied == 0) {
+      throw InputError(source,
+                       "combine: product multiplies the distance rings of 'last_known' (or "
+                       "layers.prior) with the other factors; give last_known or layers.prior "
+                       "(with a weight) or use combine: sum");
+    }
+    if (multiplied == 1 && !where) {
+      throw InputError(source, std::string("combine: product multiplies the ") +
+                                   (w.last_known > 0.0 ? "last_known rings" : "prior layer") +
+                                   " with the other factors, but no other factor has a weight");
+    }
   }
   if (!drop.empty() && cfg.combine == Combine::Sum) {
-    w = {w.road / kept,       w.flatness / kept, w.shelter / kept,
-         w.vegetation / kept, w.history / kept,  w.last_known / kept};
+    w = {w.road / kept,       w.flatness / kept, w.shelter / kept,   w.vegetation / kept,
+         w.history / kept,    w.last_known / kept, w.prior / kept};
     std::string names;
     for (const auto& f : drop) names += (names.empty() ? "" : ", ") + f;
     std::string note = "dropped factor(s) " + names + "; weights renormalized to road " +
@@ -307,6 +323,7 @@ FusionWeights usedWeights(const RegionConfig& cfg, std::vector<std::string>& not
                        geometry::formatNumber(w.vegetation);
     if (w.history > 0.0) note += ", history " + geometry::formatNumber(w.history);
     if (w.last_known > 0.0) note += ", last_known " + geometry::formatNumber(w.last_known);
+    if (w.prior > 0.0) note += ", prior " + geometry::formatNumber(w.prior);
     notes.push_back(note);
   }
   return w;
@@ -371,6 +388,7 @@ class MapBuild {
     if (w_.history > 0.0) stages.push_back(Stage{"history", [this] { history(); }});
     if (w_.last_known > 0.0)
       stages.push_back(Stage{"last known position", [this] { lastKnown(); }});
+    if (w_.prior > 0.0) stages.push_back(Stage{"prior layer", [this] { priorLayer(); }});
     Raster<std::uint8_t> obstacle;
     stages.push_back(Stage{"obstacles", [this, &obstacle] { obstacle = obstacles(); }});
     stages.push_back(Stage{"fusion", [this, &obstacle] { fuseIntoBundle(obstacle); }});
@@ -399,8 +417,9 @@ class MapBuild {
   /// Whether region.yaml says anything about the target itself (history, last known position,
   /// or the product rule); without, the manifest keeps the layout of Eq. 2 alone.
   bool knowsTarget() const {
-    return !cfg_.history.layers.empty() || cfg_.last_known || cfg_.combine == Combine::Product ||
-           cfg_.weights.history > 0.0 || cfg_.weights.last_known > 0.0;
+    return !cfg_.history.layers.empty() || cfg_.last_known || cfg_.prior ||
+           cfg_.combine == Combine::Product || cfg_.weights.history > 0.0 ||
+           cfg_.weights.last_known > 0.0 || cfg_.weights.prior > 0.0;
   }
 
   json weightsJson(const FusionWeights& w) const {
@@ -412,6 +431,8 @@ class MapBuild {
       j["history"] = w.history;
       j["last_known"] = w.last_known;
     }
+    // Only with a prior layer (or its weight), so that earlier regions keep their manifests.
+    if (cfg_.prior || cfg_.weights.prior > 0.0) j["prior"] = w.prior;
     return j;
   }
 
@@ -703,6 +724,85 @@ class MapBuild {
     }
   }
 
+  /// The prior layer (layers.prior): averaged onto the map cells and converted by its kind as
+  /// map import converts a raster (existence as it is, mass as m / max m); cells without data
+  /// become obstacles, as in map import.
+  void priorLayer() {
+    const std::string file = cfg_.prior->path.string();
+    const std::string key = "layers.prior";
+    try {
+      readPriorLayer(key);
+    } catch (const InputError& e) {
+      // The reader's errors (missing file, no such band, no CRS) name the file; say which key
+      // gave it, as the conversion's errors do.
+      const std::string what = e.what();
+      const std::string prefix = file + ": ";
+      if (what.rfind(prefix, 0) != 0 || what.find("key '" + key) != std::string::npos) throw;
+      throw InputError(file, "key '" + key + "': " + what.substr(prefix.size()));
+    }
+  }
+
+  void readPriorLayer(const std::string& key) {
+    const PriorLayerSource& src = *cfg_.prior;
+    const std::string file = src.path.string();
+    const SourceValues native = checkPriorNativeValues(src, key);
+    // The mean of the layer's cells in each map cell: for mass that is the mass per area times
+    // a constant (a map cell's area), which p = m / max m divides out, so the relative map is
+    // kept whether the layer's cells are finer or coarser than the map's.
+    const Raster<float> values = readRasterOnGrid(src.path, src.band, spec_, Resampling::Average);
+    ConvertedPrior converted = priorFromValues(values, src.kind, file, key, native);
+    const MissingCells missing = missingCells(values, layerExtent(src.path, spec_.crs_wkt).box);
+    if (converted.note) out_.notes.push_back(*converted.note);
+    if (missing.total() > 0) {
+      out_.notes.push_back("prior: " + describeMissing(missing, src.path.filename().string()) +
+                           " have no prior: obstacles (as map import makes nodata cells)");
+    }
+    inputs_.push_back(inputRecord("prior", src.path));
+    inputs_.back()["band"] = src.band;
+    inputs_.back()["kind"] = src.kind == PriorKind::Mass ? "mass" : "existence";
+    json record = priorConversionRecord(converted, src.kind);
+    record["path"] = file;
+    record["band"] = src.band;
+    record["resampling"] =
+        "mean of the layer's cells in each map cell (GDAL average), then converted by its kind "
+        "as map import does";
+    record["void_cells_as_obstacles"] = missing.voids;
+    record["cells_outside_layer_as_obstacles"] = missing.outside;
+    params_["prior_layer"] = std::move(record);
+    factors_.prior_layer = std::move(converted.prior);
+    prior_nodata_ = std::move(converted.nodata);
+  }
+
+  /// The prior layer's own cells inside the region must be valid for its kind before they are
+  /// averaged (a negative cell beside positive ones would be hidden in their mean); returns
+  /// their peak (over the region and one cell around it) and how many of them a map cell holds,
+  /// for the looks-like-mass note.
+  SourceValues checkPriorNativeValues(const PriorLayerSource& src, const std::string& key) const {
+    long invalid = 0;
+    SourceValues native;
+    double cell_m = spec_.cell_size;
+    forEachNativeStrip(src.path, src.band, spec_, [&](const NativeStrip& strip) {
+      cell_m = strip.cell_m;
+      const cv::Mat_<float>& v = strip.values;
+      for (int r = strip.own_begin; r < strip.own_end; ++r) {
+        for (int c = 0; c < v.cols; ++c) {
+          const float value = v(r, c);
+          if (std::isnan(value)) continue;
+          if (validPriorValue(value, src.kind)) {
+            native.peak = std::max(native.peak, static_cast<double>(value));
+            continue;
+          }
+          // The strips reach one cell beyond the region: count only the cells inside it.
+          const auto centre = strip.centre(strip.first_row + r, strip.first_col + c);
+          if (centre && geometry::cellAt(spec_, *centre)) ++invalid;
+        }
+      }
+    });
+    if (invalid > 0) throw invalidPriorValues(invalid, src.kind, src.path.string(), key);
+    native.cells_per_value = (spec_.cell_size / cell_m) * (spec_.cell_size / cell_m);
+    return native;
+  }
+
   /// No-fly polygons grown by the safety buffer; every cell they touch is an obstacle.
   Raster<std::uint8_t> obstacles() {
     if (cfg_.no_fly) {
@@ -719,9 +819,17 @@ class MapBuild {
       if (polys.empty()) out_.notes.push_back("no-fly layer has no polygon inside the region");
     }
     Raster<std::uint8_t> obstacle = geometry::rasterizePolygons(spec_, out_.bundle.obstacles);
-    if (cv::countNonZero(obstacle.mat()) == spec_.cellCount()) {
+    if (cfg_.no_fly && cv::countNonZero(obstacle.mat()) == spec_.cellCount()) {
       throw InputError(cfg_.no_fly->vector.path.string(),
                        "no-fly zones cover every cell of the region");
+    }
+    if (!prior_nodata_.mat().empty()) {
+      cv::bitwise_or(obstacle.mat(), prior_nodata_.mat(), obstacle.mat());
+      if (cv::countNonZero(obstacle.mat()) == spec_.cellCount()) {
+        throw InputError(cfg_.prior->path.string(),
+                         "key 'layers.prior': its cells without data and the no-fly zones cover "
+                         "every cell of the region");
+      }
     }
     return obstacle;
   }
@@ -764,6 +872,7 @@ class MapBuild {
     layers.add("obstacle", obstacle_f);
     if (w_.history > 0.0) layers.add(kHistoryBand, factors_.history);
     if (w_.last_known > 0.0) layers.add(kLastKnownBand, factors_.last_known);
+    if (w_.prior > 0.0) layers.add(kPriorLayerBand, factors_.prior_layer);
     if (cfg_.dem) layers.add(kElevationBand, terrain_.elevation);
     json manifest = {{"format", "deroa-map-bundle"},
                      {"format_version", 1},
@@ -785,15 +894,25 @@ class MapBuild {
 
   std::string fusionText() const {
     if (cfg_.combine == Combine::Product) {
-      return "prior = last_known_band^last_known * (road*road_buffer + flatness*flatness + "
-             "shelter*shelter + vegetation*vegetation + history*history) / (road + flatness + "
-             "shelter + vegetation + history) (weights_used), 0 in obstacle cells, divided by "
-             "its maximum over the enterable cells";
+      std::string text = "prior = ";
+      if (w_.last_known > 0.0) text += "last_known_band^last_known * ";
+      if (w_.prior > 0.0) text += "prior_layer_band^prior * ";
+      if (w_.road + w_.flatness + w_.shelter + w_.vegetation + w_.history > 0.0) {
+        text +=
+            "(road*road_buffer + flatness*flatness + shelter*shelter + vegetation*vegetation + "
+            "history*history) / (road + flatness + shelter + vegetation + history)";
+      } else {
+        text.resize(text.size() - 3);  // the last " * "
+      }
+      return text +
+             " (weights_used), 0 in obstacle cells, divided by its maximum over the enterable "
+             "cells";
     }
     std::string text =
         "prior = road*road_buffer + flatness*flatness + shelter*shelter + vegetation*vegetation";
     if (w_.history > 0.0) text += " + history*history";
     if (w_.last_known > 0.0) text += " + last_known*last_known";
+    if (w_.prior > 0.0) text += " + prior*prior_layer";
     return text + " (Eq. 2, weights_used), 0 in obstacle cells";
   }
 
@@ -804,6 +923,7 @@ class MapBuild {
   json inputs_ = json::array();
   json params_;
   Factors factors_;  // a factor without a layer (weight 0) stays 0 everywhere
+  Raster<std::uint8_t> prior_nodata_;  // the prior layer's cells without data: obstacles
   BuiltTerrain terrain_;
   BuiltMap out_;
 };

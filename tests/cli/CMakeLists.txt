@@ -10,6 +10,7 @@ deroa_add_test_suite(deroa_cli_tests
   moving_target_test.cpp
   progress_test.cpp
   search_area_test.cpp
+  prior_layer_test.cpp
   sample_data_test.cpp
 )
 target_include_directories(deroa_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

@@ -8,6 +8,7 @@ deroa_add_test_suite(deroa_mapbuild_tests
   history_build_test.cpp
   history_density_test.cpp
   map_builder_test.cpp
+  prior_layer_test.cpp
   road_burning_test.cpp
   search_area_test.cpp
   sha256_test.cpp

@@ -191,5 +191,88 @@ TEST(Fusion, TheProductOfRandomLayersIsRingsTimesTheRenormalizedSum) {
   }
 }
 
+// Seven random factors: the six above and the prior layer.
+Factors randomFactorsWithPrior(const GridSpec& spec, std::mt19937_64& rng) {
+  Factors f = randomFactors(spec, rng);
+  f.prior_layer = Raster<float>(spec);
+  for (int r = 0; r < spec.rows; ++r) {
+    for (int c = 0; c < spec.cols; ++c) f.prior_layer(r, c) = float(test::uniform01(rng));
+  }
+  return f;
+}
+
+TEST(Fusion, TheSumAddsThePriorLayerWithItsWeight) {
+  const GridSpec spec = smallGrid();
+  std::mt19937_64 rng(5);
+  const Factors f = randomFactorsWithPrior(spec, rng);
+  Raster<std::uint8_t> obstacle(spec, 0);
+  obstacle(2, 3) = 1;
+  const FusionWeights w{0.2, 0.1, 0.05, 0.05, 0.1, 0.1, 0.4};
+  EXPECT_NO_THROW(validateWeights(w, "x"));
+  const auto prior = fuse(f, w, obstacle);
+  for (int r = 0; r < spec.rows; ++r) {
+    for (int c = 0; c < spec.cols; ++c) {
+      const double p = 0.2 * f.road_buffer(r, c) + 0.1 * f.flatness(r, c) +
+                       0.05 * f.shelter(r, c) + 0.05 * f.vegetation(r, c) +
+                       0.1 * f.history(r, c) + 0.1 * f.last_known(r, c) +
+                       0.4 * f.prior_layer(r, c);
+      ASSERT_NEAR(prior(r, c), obstacle(r, c) ? 0.0 : p, 1e-6) << r << "," << c;
+    }
+  }
+  // Its weight counts toward the sum of 1.
+  expectWeightError({0.7, 0.1, 0.1, 0.1, 0.0, 0.0, 0.2}, "prior 0.2");
+  expectWeightError({0.7, 0.1, 0.1, 0.1, 0.0, 0.0, -0.1}, "weights.prior");
+}
+
+TEST(Fusion, ThePriorLayerAloneIsItselfInTheSum) {
+  const GridSpec spec = smallGrid();
+  std::mt19937_64 rng(6);
+  Factors f = randomFactorsWithPrior(spec, rng);
+  const auto prior =
+      fuse(f, {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0}, Raster<std::uint8_t>(spec, 0));
+  for (int r = 0; r < spec.rows; ++r) {
+    for (int c = 0; c < spec.cols; ++c) ASSERT_EQ(prior(r, c), f.prior_layer(r, c));
+  }
+}
+
+TEST(Fusion, TheProductRaisesThePriorLayerToItsWeight) {
+  const GridSpec spec = smallGrid();
+  std::mt19937_64 rng(31);
+  const Factors f = randomFactorsWithPrior(spec, rng);
+  Raster<std::uint8_t> obstacle(spec, 0);
+  obstacle(4, 4) = 1;
+  // Rings and prior layer with a where; prior layer and where; rings and prior layer only.
+  for (const FusionWeights& w :
+       {FusionWeights{0.8, 0.3, 0.0, 0.1, 0.5, 1.5, 0.7}, FusionWeights{0.5, 0.5, 0, 0, 0, 0, 2.0},
+        FusionWeights{0, 0, 0, 0, 0, 1.0, 1.0}}) {
+    EXPECT_NO_THROW(validateWeights(w, "x", Combine::Product));
+    const auto prior = fuse(f, w, obstacle, Combine::Product);
+    const double where_weight = w.road + w.flatness + w.shelter + w.vegetation + w.history;
+    cv::Mat expected(spec.rows, spec.cols, CV_64F);
+    for (int r = 0; r < spec.rows; ++r) {
+      for (int c = 0; c < spec.cols; ++c) {
+        double where = 1.0;
+        if (where_weight > 0.0) {
+          where = (w.road * f.road_buffer(r, c) + w.flatness * f.flatness(r, c) +
+                   w.shelter * f.shelter(r, c) + w.vegetation * f.vegetation(r, c) +
+                   w.history * f.history(r, c)) /
+                  where_weight;
+        }
+        const double rings = w.last_known > 0.0 ? std::pow(f.last_known(r, c), w.last_known) : 1.0;
+        const double layer = std::pow(f.prior_layer(r, c), w.prior);
+        expected.at<double>(r, c) = obstacle(r, c) ? 0.0 : where * rings * layer;
+      }
+    }
+    double best = 0.0;
+    cv::minMaxLoc(expected, nullptr, &best);
+    for (int r = 0; r < spec.rows; ++r) {
+      for (int c = 0; c < spec.cols; ++c) {
+        ASSERT_NEAR(prior(r, c), expected.at<double>(r, c) / best, 1e-5)
+            << r << "," << c << " ω_p " << w.prior;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace deroa::mapbuild

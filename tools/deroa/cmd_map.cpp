@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "deroa/geometry/error.hpp"
+#include "deroa/geometry/format.hpp"
 #include "deroa/geometry/geotiff.hpp"
 #include "deroa/geometry/input_file.hpp"
 #include "deroa/mapbuild/bundle.hpp"
@@ -53,8 +54,23 @@ void printTerrain(std::ostream& out, const fs::path& dir, const json& manifest) 
 // What the manifest says about the target: the fusion rule, history layers, last known position.
 void printKnownTarget(std::ostream& out, const json& parameters) {
   if (!parameters.contains("combine")) return;
+  const bool prior_layer = parameters.contains("prior_layer");
   out << "fusion                " << parameters["combine"].get<std::string>()
-      << (parameters["combine"] == "sum" ? " (Eq. 2)" : " (rings x where)") << "\n";
+      << (parameters["combine"] == "sum"
+              ? " (Eq. 2)"
+              : (prior_layer ? " (rings x prior layer x where)" : " (rings x where)"))
+      << "\n";
+  if (prior_layer) {
+    const json& p = parameters["prior_layer"];
+    const bool mass = p["prior_kind"] == "mass";
+    out << "prior layer           " << (mass ? "mass, read as p = m / max m" : "existence")
+        << ", band " << p["band"].get<int>() << ", weight "
+        << geometry::formatNumber(parameters["weights_used"]["prior"].get<double>());
+    const long obstacles = p["void_cells_as_obstacles"].get<long>() +
+                           p["cells_outside_layer_as_obstacles"].get<long>();
+    if (obstacles > 0) out << ", " << obstacles << " cells without data as obstacles";
+    out << ": " << fs::path(p["path"].get<std::string>()).filename().string() << "\n";
+  }
   if (parameters.contains("history")) {
     for (const json& layer : parameters["history"]["layers"]) {
       out << "history layer         " << layer["kind"].get<std::string>() << ", "
@@ -131,6 +147,7 @@ int mapBuild(const Dispatch& d, const std::string& config_path, const std::strin
   if (cfg.landcover) inputs.push_back(cfg.landcover->path);
   if (cfg.no_fly) inputs.push_back(cfg.no_fly->vector.path);
   if (cfg.search_area) inputs.push_back(cfg.search_area->path);
+  if (cfg.prior) inputs.push_back(cfg.prior->path);
   if (cfg.terrain.buildings) inputs.push_back(cfg.terrain.buildings->vector.path);
   for (const auto& layer : cfg.history.layers) inputs.push_back(layer.vector.path);
   if (cfg.last_known && !cfg.last_known->table.empty()) inputs.push_back(cfg.last_known->table);

@@ -17,11 +17,12 @@ namespace deroa::mapbuild {
 /// Band names of a built bundle, in band order.
 inline const std::vector<std::string> kBundleBands = {"prior",   "road_buffer", "flatness",
                                                       "shelter", "vegetation",  "obstacle"};
-/// Optional bands after those, in this order: the history factor and the last-known-position
-/// factor [0, 1] when region.yaml gives them, and the highest ground elevation per cell
-/// [m AMSL] when it gives a DEM.
+/// Optional bands after those, in this order: the history factor, the last-known-position
+/// factor and the prior-layer factor (layers.prior converted to p) [0, 1] when region.yaml
+/// gives them, and the highest ground elevation per cell [m AMSL] when it gives a DEM.
 inline const std::string kHistoryBand = "history";
 inline const std::string kLastKnownBand = "last_known";
+inline const std::string kPriorLayerBand = "prior_layer";
 inline const std::string kElevationBand = "elevation";
 /// With a search area (layers.search_area, map import --search-area): 1 inside, 0 outside; its
 /// polygons are search_area.geojson.

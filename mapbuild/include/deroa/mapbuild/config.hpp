@@ -44,6 +44,25 @@ struct DemSource {
   int band = 1;
 };
 
+/// What a probability raster's values are (map import's --prior-kind, layers.prior.kind).
+enum class PriorKind {
+  /// The probability that a target is in the cell, each in [0, 1] (deroa's prior p).
+  Existence,
+  /// Probability of area: the share of the target's location probability in the cell (summing
+  /// to 1), or any non-negative weights. Read as p = m / max m: the same relative map scaled
+  /// to a peak of 1, so Eq. 9 (which normalizes p to one target) is unchanged and the
+  /// high-probability threshold τ marks the cells of at least τ times the peak density.
+  Mass,
+};
+
+/// layers.prior: a probability map made by another tool (e.g. a lost-person model), one
+/// factor of the fusion.
+struct PriorLayerSource {
+  std::filesystem::path path;
+  int band = 1;
+  PriorKind kind = PriorKind::Existence;
+};
+
 /// Factor values of one land-cover class.
 struct CoverValues {
   double vegetation = 0.0;  ///< [0,1]
@@ -117,14 +136,15 @@ struct LastKnownConfig {
 /// How the factors make the prior.
 enum class Combine {
   Sum,  ///< Eq. 2: Σ ω_f·p_f, the weights summing to 1
-  /// Independent evidence: the distance rings (how far) times Eq. 2 of the other factors
-  /// (where), renormalized to 1 at the best enterable cell
+  /// Independent evidence: the distance rings (how far) and the prior layer times Eq. 2 of the
+  /// other factors (where), renormalized to 1 at the best enterable cell
   Product,
 };
 
-/// Fusion weights (ω_r, ω_s, ω_c, ω_v of Eq. 2, and the history and last-known factors); ≥ 0.
-/// With Combine::Sum they sum to 1; with Combine::Product last_known is the rings' exponent and
-/// the others are renormalized among themselves.
+/// Fusion weights (ω_r, ω_s, ω_c, ω_v of Eq. 2, and the history, last-known and prior-layer
+/// factors); ≥ 0. With Combine::Sum they sum to 1; with Combine::Product last_known and prior
+/// are the exponents of the rings and of the prior layer, and the others are renormalized among
+/// themselves.
 struct FusionWeights {
   double road = 0.7;
   double flatness = 0.1;
@@ -132,6 +152,7 @@ struct FusionWeights {
   double vegetation = 0.1;
   double history = 0.0;
   double last_known = 0.0;
+  double prior{0.0};  ///< ω_p of layers.prior; 0 without one
 };
 
 /// The whole of region.yaml. Every field has a documented default (see mapbuild/README.md).
@@ -153,6 +174,8 @@ struct RegionConfig {
   std::optional<NoFlySource> no_fly;
   /// layers.search_area: polygons outside of which nothing is searched or counted.
   std::optional<VectorSource> search_area;
+  /// layers.prior: a probability raster (existence or mass) fused as the factor p_prior.
+  std::optional<PriorLayerSource> prior{};
   HistoryConfig history;                      ///< `history:` section
   std::optional<LastKnownConfig> last_known;  ///< `last_known:` section
 
