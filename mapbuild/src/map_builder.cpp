@@ -312,8 +312,8 @@ FusionWeights usedWeights(const RegionConfig& cfg, std::vector<std::string>& not
     }
   }
   if (!drop.empty() && cfg.combine == Combine::Sum) {
-    w = {w.road / kept,       w.flatness / kept, w.shelter / kept,   w.vegetation / kept,
-         w.history / kept,    w.last_known / kept, w.prior / kept};
+    w = {w.road / kept,    w.flatness / kept,   w.shelter / kept, w.vegetation / kept,
+         w.history / kept, w.last_known / kept, w.prior / kept};
     std::string names;
     for (const auto& f : drop) names += (names.empty() ? "" : ", ") + f;
     std::string note = "dropped factor(s) " + names + "; weights renormalized to road " +
@@ -922,7 +922,7 @@ class MapBuild {
   GridSpec spec_;
   json inputs_ = json::array();
   json params_;
-  Factors factors_;  // a factor without a layer (weight 0) stays 0 everywhere
+  Factors factors_;                    // a factor without a layer (weight 0) stays 0 everywhere
   Raster<std::uint8_t> prior_nodata_;  // the prior layer's cells without data: obstacles
   BuiltTerrain terrain_;
   BuiltMap out_;

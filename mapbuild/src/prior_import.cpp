@@ -87,8 +87,8 @@ ConvertedPrior priorFromValues(const geometry::Raster<float>& values, PriorKind 
   }
   if (kind == PriorKind::Mass) {
     if (!(out.peak > 0.0)) {
-      throw InputError(file, keyPrefix(yaml_key) +
-                                 "holds no mass: every cell is 0 (nothing to search for)");
+      throw InputError(
+          file, keyPrefix(yaml_key) + "holds no mass: every cell is 0 (nothing to search for)");
     }
     out.prior.mat() *= 1.0 / out.peak;
   } else if (auto note = looksLikeMass(source ? out.sum * source->cells_per_value : out.sum,

@@ -212,10 +212,9 @@ TEST(Fusion, TheSumAddsThePriorLayerWithItsWeight) {
   const auto prior = fuse(f, w, obstacle);
   for (int r = 0; r < spec.rows; ++r) {
     for (int c = 0; c < spec.cols; ++c) {
-      const double p = 0.2 * f.road_buffer(r, c) + 0.1 * f.flatness(r, c) +
-                       0.05 * f.shelter(r, c) + 0.05 * f.vegetation(r, c) +
-                       0.1 * f.history(r, c) + 0.1 * f.last_known(r, c) +
-                       0.4 * f.prior_layer(r, c);
+      const double p = 0.2 * f.road_buffer(r, c) + 0.1 * f.flatness(r, c) + 0.05 * f.shelter(r, c) +
+                       0.05 * f.vegetation(r, c) + 0.1 * f.history(r, c) +
+                       0.1 * f.last_known(r, c) + 0.4 * f.prior_layer(r, c);
       ASSERT_NEAR(prior(r, c), obstacle(r, c) ? 0.0 : p, 1e-6) << r << "," << c;
     }
   }
@@ -228,8 +227,7 @@ TEST(Fusion, ThePriorLayerAloneIsItselfInTheSum) {
   const GridSpec spec = smallGrid();
   std::mt19937_64 rng(6);
   Factors f = randomFactorsWithPrior(spec, rng);
-  const auto prior =
-      fuse(f, {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0}, Raster<std::uint8_t>(spec, 0));
+  const auto prior = fuse(f, {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0}, Raster<std::uint8_t>(spec, 0));
   for (int r = 0; r < spec.rows; ++r) {
     for (int c = 0; c < spec.cols; ++c) ASSERT_EQ(prior(r, c), f.prior_layer(r, c));
   }

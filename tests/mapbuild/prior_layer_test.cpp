@@ -91,7 +91,8 @@ TEST(PriorLayer, AHandComputedMassRasterBecomesItsShareOfThePeak) {
 // A 20 × 15 raster of random values in [0, 1) (times `scale`), a few cells nodata (-9999).
 std::vector<float> randomValues(std::mt19937_64& rng, double scale) {
   std::vector<float> v(20 * 15);
-  for (float& x : v) x = test::uniform01(rng) < 0.05 ? -9999.0f : float(scale * test::uniform01(rng));
+  for (float& x : v)
+    x = test::uniform01(rng) < 0.05 ? -9999.0f : float(scale * test::uniform01(rng));
   v[7] = -9999.0f;
   return v;
 }
@@ -103,11 +104,10 @@ TEST(PriorLayer, APriorOnlyRegionEqualsMapImportOfTheSameRaster) {
     const bool mass = kind == PriorKind::Mass;
     const fs::path tif =
         utmRaster(dir / "p.tif", 20, 15, 50, randomValues(rng, mass ? 7.0 : 1.0), -9999.0);
-    const BuiltMap built =
-        build(dir, region(20, 15, 50,
-                          std::string("layers:\n  prior: {path: p.tif, kind: ") +
-                              (mass ? "mass" : "existence") + "}\n") +
-                       kPriorOnly);
+    const BuiltMap built = build(dir, region(20, 15, 50,
+                                             std::string("layers:\n  prior: {path: p.tif, kind: ") +
+                                                 (mass ? "mass" : "existence") + "}\n") +
+                                          kPriorOnly);
     PriorImport in;
     in.prior = tif;
     in.kind = kind;
@@ -156,8 +156,7 @@ TEST(PriorLayer, AnExistenceLayerThatLooksLikeMassGetsTheImportsNote) {
   const BuiltMap averaged =
       build(fine, region(40, 50, 50, "layers:\n  prior: {path: poa.tif}\n") + kPriorOnly);
   ASSERT_EQ(averaged.notes.size(), 1u);
-  EXPECT_NE(averaged.notes[0].find("the values sum to 1 "), std::string::npos)
-      << averaged.notes[0];
+  EXPECT_NE(averaged.notes[0].find("the values sum to 1 "), std::string::npos) << averaged.notes[0];
 }
 
 TEST(PriorLayer, MassIsAveragedOntoCoarserCellsAndKeepsItsRelativeMap) {
@@ -191,13 +190,14 @@ TEST(PriorLayer, AReprojectedLayerLandsInTheRightCells) {
   const int rows = static_cast<int>((lat1 - corners[0].y()) / step);
   std::vector<Eigen::Vector2d> centres;
   for (int r = 0; r < rows; ++r) {
-    for (int c = 0; c < cols; ++c) centres.emplace_back(lon0 + (c + 0.5) * step, lat1 - (r + 0.5) * step);
+    for (int c = 0; c < cols; ++c)
+      centres.emplace_back(lon0 + (c + 0.5) * step, lat1 - (r + 0.5) * step);
   }
   const auto xy = geometry::fromLonLat(centres, utm);
   std::vector<float> m(xy.size(), 0.0f);
   for (std::size_t i = 0; i < xy.size(); ++i) {
-    const bool in = xy[i].x() > 381000 && xy[i].x() < 381500 && xy[i].y() > 4701000 &&
-                    xy[i].y() < 4701300;
+    const bool in =
+        xy[i].x() > 381000 && xy[i].x() < 381500 && xy[i].y() > 4701000 && xy[i].y() < 4701300;
     m[i] = in ? 1.0f : 0.0f;
   }
   test::writeFloatTiff(dir / "poa.tif", rows, cols, {lon0, step, 0, lat1, 0, -step},
@@ -242,6 +242,48 @@ TEST(PriorLayer, SumsWithTheOtherFactorsByItsWeight) {
   for (int i = 0; i < 9; ++i) {
     EXPECT_NEAR(built.bundle.layers.at("prior")(i / 3, i % 3), 0.4 * 0.5 + 0.6 * 0.1 * i, 1e-6);
   }
+}
+
+TEST(PriorLayer, TheProductRaisesItToItsWeightAndRescalesToTheBestCell) {
+  test::TempDir dir;
+  // p_prior = 0.1·i, vegetation 0.5 except 1 in cell 4: p ∝ veg · p_prior², best cell 8.
+  std::vector<float> v(9), veg(9, 0.5f);
+  for (int i = 0; i < 9; ++i) v[static_cast<std::size_t>(i)] = 0.1f * static_cast<float>(i);
+  veg[4] = 1.0f;
+  utmRaster(dir / "p.tif", 3, 3, 100, v);
+  utmRaster(dir / "veg.tif", 3, 3, 100, veg);
+  const BuiltMap built =
+      build(dir, region(3, 3, 100,
+                        "layers:\n  prior: {path: p.tif}\n  vegetation: {path: veg.tif}\n"
+                        "combine: product\n"
+                        "weights: {road: 0, flatness: 0, shelter: 0, vegetation: 1, prior: 2}\n"));
+  const double best = 0.5 * 0.8 * 0.8;
+  for (int i = 0; i < 9; ++i) {
+    const double want = veg[static_cast<std::size_t>(i)] * std::pow(0.1 * i, 2.0) / best;
+    EXPECT_NEAR(built.bundle.layers.at("prior")(i / 3, i % 3), want, 1e-5) << i;
+  }
+  const std::string fusion = built.bundle.manifest["fusion"];
+  EXPECT_EQ(fusion.rfind("prior = prior_layer_band^prior * (road*road_buffer", 0), 0u) << fusion;
+  // The prior layer alone is no product.
+  const std::string e = buildError(
+      dir, region(3, 3, 100,
+                  "layers:\n  prior: {path: p.tif}\ncombine: product\n"
+                  "weights: {road: 0, flatness: 0, shelter: 0, vegetation: 0, prior: 1}\n"));
+  EXPECT_NE(e.find("multiplies the prior layer with the other factors, but no other factor"),
+            std::string::npos)
+      << e;
+}
+
+TEST(PriorLayer, ItsExtentCanBeTheRegion) {
+  test::TempDir dir;
+  utmRaster(dir / "p.tif", 4, 6, 100, std::vector<float>(24, 0.5f));
+  const BuiltMap built = build(dir,
+                               "region:\n  extent_of: prior\n  cell_size_m: 200\n"
+                               "layers:\n  prior: {path: p.tif}\n" +
+                                   std::string(kPriorOnly));
+  EXPECT_EQ(built.bundle.layers.spec().rows, 2);
+  EXPECT_EQ(built.bundle.layers.spec().cols, 3);
+  EXPECT_NEAR(built.bundle.layers.at("prior")(1, 2), 0.5, 1e-6);
 }
 
 TEST(PriorLayer, BadInputNamesTheFileTheKeyAndTheProblem) {
