@@ -122,6 +122,17 @@ TEST(PriorLayerCli, AMassMapInWgs84IsFusedWithTheSampleLayers) {
       << r.out;
   EXPECT_NE(r.out.find("prior_layer"), std::string::npos) << r.out;
 
+  // With combine: product the prior layer is a factor; map info says what was multiplied.
+  test::writeFile(dir / "region.yaml",
+                  sampleWithPrior("{path: " + (dir / "poa.tif").string() + ", kind: mass}",
+                                  "{road: 0.7, flatness: 0.1, shelter: 0.1, vegetation: 0.1, "
+                                  "prior: 1}\ncombine: product"));
+  const fs::path product = dir.path() / "product.map";
+  r = deroa(dir, {"map", "build", (dir / "region.yaml").string(), "--out", product.string()});
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  EXPECT_NE(r.out.find("fusion                product (prior layer x where)"), std::string::npos)
+      << r.out;
+
   // The same map given as existence: built as it is, with map import's note.
   test::writeFile(dir / "region.yaml",
                   sampleWithPrior("{path: " + (dir / "poa.tif").string() + "}",

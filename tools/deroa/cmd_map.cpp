@@ -55,11 +55,21 @@ void printTerrain(std::ostream& out, const fs::path& dir, const json& manifest) 
 void printKnownTarget(std::ostream& out, const json& parameters) {
   if (!parameters.contains("combine")) return;
   const bool prior_layer = parameters.contains("prior_layer");
-  out << "fusion                " << parameters["combine"].get<std::string>()
-      << (parameters["combine"] == "sum"
-              ? " (Eq. 2)"
-              : (prior_layer ? " (rings x prior layer x where)" : " (rings x where)"))
-      << "\n";
+  std::string rule = " (Eq. 2)";
+  if (parameters["combine"] != "sum") {
+    // The pieces the product multiplies: the rings, the prior layer, the weighted sum of the rest.
+    const json& w = parameters["weights_used"];
+    const bool where = w["road"].get<double>() + w["flatness"].get<double>() +
+                           w["shelter"].get<double>() + w["vegetation"].get<double>() +
+                           w["history"].get<double>() >
+                       0.0;
+    rule.clear();
+    if (parameters.contains("last_known")) rule += " x rings";
+    if (prior_layer) rule += " x prior layer";
+    if (where) rule += " x where";
+    rule = rule.empty() ? "" : " (" + rule.substr(3) + ")";
+  }
+  out << "fusion                " << parameters["combine"].get<std::string>() << rule << "\n";
   if (prior_layer) {
     const json& p = parameters["prior_layer"];
     const bool mass = p["prior_kind"] == "mass";
