@@ -19,7 +19,8 @@ std::vector<std::string> portfolioKinds(const MissionConfig& config) {
 MissionConfig candidateConfig(const MissionConfig& config, const std::string& kind) {
   MissionConfig c = config;
   c.planner.kind = kind;
-  if (kind == "deroa" || kind == "deroa-spiral") {
+  // A portfolio of one (faults) is that planner as the mission configures it.
+  if (portfolioKinds(config).size() > 1 && (kind == "deroa" || kind == "deroa-spiral")) {
     if (c.planner.objective == Objective::Auto) c.planner.objective = Objective::Pos;
     if (c.planner.de.generations == DeParams{}.generations) {
       c.planner.de.generations = kPortfolioGenerations;

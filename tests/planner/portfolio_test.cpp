@@ -72,9 +72,13 @@ TEST(Portfolio, IsTheDefaultAndFliesTheBestCandidateAsPlannedAlone) {
   }
 }
 
-TEST(Portfolio, DeroaCandidatePlansTheDetectionObjectiveUnlessTheMissionSaysOtherwise) {
+TEST(Portfolio, DeroaCandidatesPlanTheDetectionObjectiveUnlessTheMissionSaysOtherwise) {
   MissionConfig cfg;
   EXPECT_EQ(candidateConfig(cfg, "deroa").planner.objective, Objective::Pos);
+  EXPECT_EQ(candidateConfig(cfg, "deroa-spiral").planner.objective, Objective::Pos);
+  EXPECT_EQ(candidateConfig(cfg, "deroa").planner.de.generations, kPortfolioGenerations);
+  cfg.planner.de.generations = 30;
+  EXPECT_EQ(candidateConfig(cfg, "deroa").planner.de.generations, 30);
   EXPECT_EQ(candidateConfig(cfg, "expanding-square").planner.objective, Objective::Auto);
   EXPECT_EQ(candidateConfig(cfg, "rings").planner.kind, "rings");
   cfg.planner.objective = Objective::Reward;
@@ -91,8 +95,15 @@ TEST(Portfolio, PlansDeroaAloneWhenUavsCanFail) {
   const MissionResult r = planMission(map, cfg);
   ASSERT_EQ(r.portfolio.size(), 1u);
   EXPECT_EQ(r.portfolio[0].kind, "deroa");
-  EXPECT_TRUE(
-      sameCells(trackCells(r), trackCells(planMission(map, candidateConfig(cfg, "deroa")))));
+  // deroa exactly as the mission configures it: the same mission.json as planner.kind deroa
+  // but for the planner's name.
+  EXPECT_EQ(candidateConfig(cfg, "deroa").planner.objective, Objective::Auto);
+  EXPECT_EQ(candidateConfig(cfg, "deroa").planner.de.generations, cfg.planner.de.generations);
+  MissionConfig deroa = cfg;
+  deroa.planner.kind = "deroa";
+  nlohmann::json alone = test::missionJsonOf(planMission(map, deroa));
+  alone["scenario"].erase("planner");
+  EXPECT_EQ(test::missionJsonOf(r).dump(), alone.dump());
   EXPECT_EQ(r.metrics.faulty_count, 1);
 }
 

@@ -28,9 +28,10 @@ std::vector<std::string> portfolioKinds(const MissionConfig& config);
 /// their run-to-run spread from 6 to 24 generations), so the time goes to more candidates.
 inline constexpr int kPortfolioGenerations = 6;
 
-/// `config` planned by `kind`: planner.kind = kind; for the DEROA candidates the detection
-/// objective (pos, the probability the plans add, which `auto` scores) when planner.objective
-/// is auto, and kPortfolioGenerations when planner.generations is the default.
+/// `config` planned by `kind`: planner.kind = kind; when `auto` compares several candidates,
+/// for the DEROA ones the detection objective (pos, the probability the plans add, which
+/// `auto` scores) when planner.objective is auto, and kPortfolioGenerations when
+/// planner.generations is the default. With one candidate (faults) it is `deroa` as configured.
 MissionConfig candidateConfig(const MissionConfig& config, const std::string& kind);
 
 /// What `auto` maximizes: the mean of P(T) (Eq. 9 for static targets) and D.
