@@ -118,6 +118,11 @@ nlohmann::json portfolioJson(const MissionResult& r) {
 std::string portfolioLine(const MissionResult& r) {
   if (r.portfolio.empty()) return "";
   const PortfolioCandidate& flown = r.portfolio[static_cast<std::size_t>(r.portfolio_choice)];
+  if (r.portfolio.size() == 1) {
+    return "  planner auto flew " + plannerEntry(flown.kind).title +
+           ", its only candidate when UAVs can fail: score (P(T) + D) / 2 = " +
+           geometry::formatFixed(flown.score, 4) + "\n";
+  }
   std::string others;
   for (const PortfolioCandidate& c : r.portfolio) {
     others += (others.empty() ? "" : ", ") + plannerEntry(c.kind).title + " " +

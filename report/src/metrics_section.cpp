@@ -126,6 +126,35 @@ class MetricsTables {
     }
   }
 
+  /// planner auto: the planner it flew and one row per candidate it compared (score, P(T), D,
+  /// planning time), the flown one marked.
+  bool has(std::string_view key) const { return member(m_, key) != nullptr; }
+
+  void portfolioRows() {
+    used_.insert("planner/flown_budget");
+    used_.insert("planner/candidates");
+    const json* flew = member(m_, "planner/flew");
+    const json* candidates = member(m_, "planner/candidates");
+    if (flew == nullptr || candidates == nullptr || !candidates->is_array()) return;
+    textRow("Planner flown", "planner/flew",
+            "auto planned the mission with each candidate below and flew the plan of the highest "
+            "score (P(T) + D) / 2, both expectations from the prior and the sensor model.");
+    for (const json& c : *candidates) {
+      const std::optional<double> score = numberAt(c, "score");
+      const std::optional<double> p = numberAt(c, "probability_of_detection");
+      const std::optional<double> d = numberAt(c, "discounted_probability");
+      const std::optional<double> ms = numberAt(c, "planning_ms");
+      const json* kind = member(c, "kind");
+      if (!score || !p || !d || !ms || kind == nullptr || !kind->is_string()) continue;
+      const bool flown = *kind == *flew;
+      rows_.push_back(
+          {html::text("Candidate " + kind->get<std::string>() + (flown ? " (flown)" : "")),
+           html::number(geometry::formatFixed(*score, 4)),
+           html::text("P(T) " + html::probability(*p) + "; D " + html::probability(*d)),
+           html::text("Score (P(T) + D) / 2 of its plan, planned in " + milliseconds(*ms) + ".")});
+    }
+  }
+
   /// Every number, text and yes/no of metrics.json that no row showed (the scenario has its
   /// own section), then all tables as HTML.
   std::string html() {
@@ -269,8 +298,15 @@ void planningRows(MetricsTables& t) {
   t.table("Planning");
   t.textRow("Planner", "planner/kind", "The planning method (planner/README.md, Planners). ",
             "planner/note");
-  t.row("Fitness calls per UAV per cycle", "planner/fitness_calls_per_cycle", html::count,
-        "Reward evaluations each planning cycle of one UAV asks for.");
+  t.portfolioRows();
+  const bool portfolio = t.has("planner/flown_budget");
+  t.row("Fitness calls per UAV per cycle",
+        portfolio ? "planner/flown_budget/fitness_calls_per_cycle"
+                  : "planner/fitness_calls_per_cycle",
+        html::count,
+        portfolio ? "Reward evaluations each planning cycle of one UAV of the flown planner asks "
+                    "for."
+                  : "Reward evaluations each planning cycle of one UAV asks for.");
   t.row("Whole mission", "timing_ms/mission_total", milliseconds,
         "Wall-clock time of planning the whole mission (this machine; not reproducible).");
   t.row("Planning", "timing_ms/planning_total", milliseconds,

@@ -151,6 +151,24 @@ TEST_F(ReportCli, IsOneSelfContainedPageWithoutScript) {
   EXPECT_EQ(fs::directory_iterator(dir.path())->path().filename(), "report.html");
 }
 
+TEST_F(ReportCli, ListsEveryCandidateTheDefaultPlannerComparedAndTheOneItFlew) {
+  TempDir dir;
+  const std::string html = readFile(report(dir, updated_));
+  const json planner = readJson(updated_ / "metrics.json")["planner"];
+  ASSERT_EQ(planner["kind"], "auto");
+  ASSERT_GE(planner["candidates"].size(), 2u);
+  EXPECT_NE(html.find("<td>Planner flown</td><td>" + planner["flew"].get<std::string>()),
+            std::string::npos);
+  for (const json& c : planner["candidates"]) {
+    const std::string kind = c["kind"].get<std::string>();
+    const std::string row = "<td>Candidate " + kind + (kind == planner["flew"] ? " (flown)" : "") +
+                            "</td><td class=\"num\">" + fixed(c["score"].get<double>(), 4) +
+                            "</td>";
+    EXPECT_NE(html.find(row), std::string::npos) << row;
+  }
+  EXPECT_EQ(html.find("planner/candidates"), std::string::npos) << "listed as a raw value";
+}
+
 TEST_F(ReportCli, ChromiumLoadsEveryImageAndShowsTheKeyNumbers) {
   const std::string missing = missingTool({{kChromium, "chromium"}});
   if (!missing.empty()) GTEST_SKIP() << missing;
