@@ -67,6 +67,7 @@ TEST(PlannerFaults, ReplanningAdaptsAfterAFailure) {
   // afterwards the survivors' plans change (the failed UAV no longer constrains or shares).
   const PlanningMap map = test::randomMap(30, 30, 8, 5, 0);
   MissionConfig cfg = test::smallConfig(3, 8);
+  cfg.planner.kind = "deroa";  // auto would compare other planners when nothing fails
   cfg.comm_range_m = 60000.0;
   const MissionResult base = planMission(map, cfg);
   cfg.fault_mode = FaultMode::Scheduled;

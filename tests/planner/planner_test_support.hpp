@@ -132,6 +132,15 @@ struct StepEvaluator {
   RewardEvaluator evaluator;
 };
 
+/// Every UAV's track cells, one UAV after the other.
+inline std::vector<geometry::Cell> trackCells(const MissionResult& r) {
+  std::vector<geometry::Cell> cells;
+  for (const UavResult& u : r.uavs) {
+    for (const TrackPoint& p : u.track) cells.push_back(p.cell);
+  }
+  return cells;
+}
+
 /// mission.json of a planned result (no obstacles, no bundle).
 inline nlohmann::json missionJsonOf(const MissionResult& r) {
   return missionJson(missionDocument(r, {}, "", ""));

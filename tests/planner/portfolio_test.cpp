@@ -18,14 +18,6 @@
 namespace deroa::planner {
 namespace {
 
-std::vector<geometry::Cell> trackCells(const MissionResult& r) {
-  std::vector<geometry::Cell> cells;
-  for (const UavResult& u : r.uavs) {
-    for (const TrackPoint& p : u.track) cells.push_back(p.cell);
-  }
-  return cells;
-}
-
 bool sameCells(const std::vector<geometry::Cell>& a, const std::vector<geometry::Cell>& b) {
   return std::equal(a.begin(), a.end(), b.begin(), b.end(),
                     [](geometry::Cell x, geometry::Cell y) { return x == y; });
@@ -56,7 +48,7 @@ TEST(Portfolio, IsTheDefaultAndFliesTheBestCandidateAsPlannedAlone) {
     }
     ASSERT_EQ(r.portfolio_choice, static_cast<int>(best));
     flown.push_back(kinds[best]);
-    EXPECT_TRUE(sameCells(trackCells(r), trackCells(alone[best]))) << kinds[best];
+    EXPECT_TRUE(sameCells(test::trackCells(r), test::trackCells(alone[best]))) << kinds[best];
     EXPECT_EQ(r.metrics.discovery_probability, alone[best].metrics.discovery_probability);
     // The mission's own config, so mission.json replays as auto.
     EXPECT_EQ(r.config.planner.kind, "auto");

@@ -11,14 +11,6 @@
 namespace deroa::planner {
 namespace {
 
-std::vector<geometry::Cell> cellsOf(const MissionResult& r) {
-  std::vector<geometry::Cell> cells;
-  for (const UavResult& u : r.uavs) {
-    for (const TrackPoint& p : u.track) cells.push_back(p.cell);
-  }
-  return cells;
-}
-
 TEST(SpiralDeroa, FliesTheExpandingSquareWhereEveryPlanTies) {
   for (const int uavs : {1, 3}) {
     PlanningMap map = test::randomMap(31, 31, 5, 0, 2);
@@ -30,8 +22,8 @@ TEST(SpiralDeroa, FliesTheExpandingSquareWhereEveryPlanTies) {
     const MissionResult square = planMission(map, cfg);
     cfg.planner.kind = "deroa-spiral";
     const MissionResult guided = planMission(map, cfg);
-    const auto a = cellsOf(square);
-    const auto b = cellsOf(guided);
+    const auto a = test::trackCells(square);
+    const auto b = test::trackCells(guided);
     ASSERT_EQ(a.size(), b.size());
     for (std::size_t i = 0; i < a.size(); ++i) {
       ASSERT_TRUE(a[i] == b[i]) << uavs << " UAVs, track point " << i;
