@@ -7,6 +7,8 @@
 
 #include "deroa/geometry/error.hpp"
 #include "deroa/planner/kinematics.hpp"
+#include "deroa/planner/planner_registry.hpp"
+#include "deroa/planner/portfolio.hpp"
 #include "deroa/planner/sensor.hpp"
 
 namespace deroa::planner {
@@ -62,8 +64,11 @@ PlanningMemory estimatePlanningMemory(const MissionConfig& config, const Plannin
 void checkPlanningMemory(const MissionConfig& config, const PlanningMap& map,
                          const std::string& source, int parallel_runs) {
   const PlanningMemory m = estimatePlanningMemory(config, map);
+  const bool portfolio =
+      plannerEntry(config.planner.kind).portfolio && portfolioKinds(config).size() > 1;
+  const int missions = portfolio ? kPortfolioMissionsInMemory : 1;
   const double runs = std::max(1, parallel_runs);
-  const double total = m.total() * runs;
+  const double total = m.total() * runs * missions;
   const double budget = config.limits.max_memory_gb * kGb;
   if (total <= budget) return;
   struct Part {
@@ -82,6 +87,10 @@ void checkPlanningMemory(const MissionConfig& config, const PlanningMap& map,
   std::ostringstream s;
   s << "planning needs an estimated " << gb(total);
   if (runs > 1) s << " (" << runs << " runs at once)";
+  if (portfolio) {
+    s << " (planner auto holds " << missions << " missions at once: two being planned and the "
+      << "best so far)";
+  }
   s << ", mostly " << top.what << ": " << gb(top.bytes) << ", over the memory budget of "
     << gb(budget) << " (limits.max_memory_gb); make the mission smaller or raise the limit";
   throw InputError(source, s.str());

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "deroa/geometry/error.hpp"
+#include "deroa/planner/portfolio.hpp"
 
 #include "planner_test_support.hpp"
 
@@ -79,10 +80,33 @@ TEST(PlannerMemoryBudget, OversizedFootprintIsRefusedNamingTheSensorAndTheBudget
 TEST(PlannerMemoryBudget, ParallelRunsMultiplyTheEstimate) {
   const PlanningMap map = test::randomMap(10, 12, 1);
   MissionConfig c = test::smallConfig(2);
+  c.planner.kind = "deroa";
   const double one = estimatePlanningMemory(c, map).total();
   c.limits.max_memory_gb = 1.5 * one / 1e9;
   EXPECT_NO_THROW(checkPlanningMemory(c, map, "m.yaml", 1));
   EXPECT_THROW(checkPlanningMemory(c, map, "m.yaml", 2), InputError);
+}
+
+TEST(PlannerMemoryBudget, AutoCountsTheMissionsItHoldsAtOnce) {
+  const PlanningMap map = test::randomMap(10, 12, 1);
+  MissionConfig c = test::smallConfig(2);
+  c.planner.kind = "auto";
+  const double one = estimatePlanningMemory(c, map).total();
+  c.limits.max_memory_gb = (kPortfolioMissionsInMemory - 0.5) * one / 1e9;
+  try {
+    checkPlanningMemory(c, map, "m.yaml", 1);
+    ADD_FAILURE() << "auto's " << kPortfolioMissionsInMemory << " missions fit the budget";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("planner auto holds 3 missions"), std::string::npos)
+        << e.what();
+  }
+  c.limits.max_memory_gb = (kPortfolioMissionsInMemory + 0.5) * one / 1e9;
+  EXPECT_NO_THROW(checkPlanningMemory(c, map, "m.yaml", 1));
+  // With faults auto is deroa alone: one mission.
+  c.fault_mode = FaultMode::Scheduled;
+  c.scheduled_faults = {{1, 60.0}};
+  c.limits.max_memory_gb = 1.5 * one / 1e9;
+  EXPECT_NO_THROW(checkPlanningMemory(c, map, "m.yaml", 1));
 }
 
 }  // namespace

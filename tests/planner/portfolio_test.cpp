@@ -77,6 +77,15 @@ TEST(Portfolio, DeroaCandidatesPlanTheDetectionObjectiveUnlessTheMissionSaysOthe
   EXPECT_EQ(candidateConfig(cfg, "deroa").planner.objective, Objective::Reward);
 }
 
+TEST(Portfolio, ChoosesOnlyForGroupsWithoutAPlannerOfTheirOwn) {
+  MissionConfig cfg;
+  cfg.groups.resize(2);
+  cfg.groups[0].planner = "greedy";
+  EXPECT_GT(portfolioKinds(cfg).size(), 1u);
+  cfg.groups[1].planner = "lawnmower";
+  EXPECT_EQ(portfolioKinds(cfg), std::vector<std::string>{"deroa"});
+}
+
 TEST(Portfolio, PlansDeroaAloneWhenUavsCanFail) {
   const PlanningMap map = test::randomMap(25, 25, 7, 3, 0);
   MissionConfig cfg = test::smallConfig(3, 7);

@@ -20,7 +20,8 @@ namespace deroa::planner {
 /// The candidates `auto` compares for `config`: DEROA, DEROA guided by the expanding square,
 /// greedy, every search pattern and the lawnmower; DEROA alone when UAVs can fail (faults
 /// scheduled or random), since it re-plans around a failure and a pattern does not re-split
-/// its legs.
+/// its legs, and when every group of fleet.groups names its own planner (nothing is left to
+/// choose).
 std::vector<std::string> portfolioKinds(const MissionConfig& config);
 
 /// DE generations of auto's DEROA candidates when planner.generations is left at its default:
@@ -33,6 +34,9 @@ inline constexpr int kPortfolioGenerations = 6;
 /// `auto` scores) when planner.objective is auto, and kPortfolioGenerations when
 /// planner.generations is the default. With one candidate (faults) it is `deroa` as configured.
 MissionConfig candidateConfig(const MissionConfig& config, const std::string& kind);
+
+/// Missions `auto` holds in memory at once: two being planned and the best plan so far.
+inline constexpr int kPortfolioMissionsInMemory = 3;
 
 /// What `auto` maximizes: the mean of P(T) (Eq. 9 for static targets) and D.
 double portfolioScore(const Metrics& metrics);

@@ -18,7 +18,9 @@ namespace deroa::planner {
 class LineOfSight {
  public:
   virtual ~LineOfSight() = default;
-  /// True when the ground point of `target` can be seen from the UAV above `uav`.
+  /// True when the ground point of `target` can be seen from the UAV above `uav`. Called from
+  /// two threads at once when `auto` plans two candidates on one map, so it must not change
+  /// shared state (the memo, VisibilityCache, is per mission).
   virtual bool visible(geometry::Cell uav, geometry::Cell target) const = 0;
 };
 
