@@ -52,23 +52,6 @@ void writeMassMap(const fs::path& path, double lon, double lat) {
   writeFloatTiff(path, rows, cols, {lon0, step, 0, lat1, 0, -step}, epsgWkt(4326), {m});
 }
 
-// (lon, lat) in UTM 31N, through OSR.
-std::array<double, 2> utm31(double lon, double lat) {
-  OGRSpatialReferenceH wgs = OSRNewSpatialReference(nullptr);
-  OGRSpatialReferenceH utm = OSRNewSpatialReference(nullptr);
-  OSRImportFromEPSG(wgs, 4326);
-  OSRImportFromEPSG(utm, 32631);
-  OSRSetAxisMappingStrategy(wgs, OAMS_TRADITIONAL_GIS_ORDER);
-  OSRSetAxisMappingStrategy(utm, OAMS_TRADITIONAL_GIS_ORDER);
-  OGRCoordinateTransformationH t = OCTNewCoordinateTransformation(wgs, utm);
-  double x = lon, y = lat;
-  OCTTransform(t, 1, &x, &y, nullptr);
-  OCTDestroyCoordinateTransformation(t);
-  OSRDestroySpatialReference(wgs);
-  OSRDestroySpatialReference(utm);
-  return {x, y};
-}
-
 TEST(PriorLayerCli, AMassMapInWgs84IsFusedWithTheSampleLayers) {
   TempDir dir;
   writeMassMap(dir / "poa.tif", 1.551, 42.511);  // a layer cell's centre
@@ -110,7 +93,7 @@ TEST(PriorLayerCli, AMassMapInWgs84IsFusedWithTheSampleLayers) {
     n += 1.0;
   }
   ASSERT_GT(n, 0.0);
-  const auto centre = utm31(1.551, 42.511);
+  const Eigen::Vector2d centre = test::osrUtm31n({1.551, 42.511});
   EXPECT_NEAR(rows / n, (4716000 - centre[1]) / 100.0, 1.0);
   EXPECT_NEAR(cols / n, (centre[0] - 371000) / 100.0, 1.0);
 

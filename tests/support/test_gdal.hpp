@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
 #include <cpl_conv.h>
 #include <cpl_error.h>
 #include <gdal.h>
@@ -70,6 +71,25 @@ inline std::string epsgWkt(int code) {
   CPLFree(wkt);
   OSRDestroySpatialReference(srs);
   return out;
+}
+
+/// WGS 84 (lon, lat) to UTM 31N with the OSR C API, independently of deroa::geometry.
+inline Eigen::Vector2d osrUtm31n(const Eigen::Vector2d& lon_lat) {
+  registerGdal();
+  OGRSpatialReferenceH wgs84 = OSRNewSpatialReference(nullptr);
+  OGRSpatialReferenceH utm = OSRNewSpatialReference(nullptr);
+  OSRImportFromEPSG(wgs84, 4326);
+  OSRImportFromEPSG(utm, 32631);
+  OSRSetAxisMappingStrategy(wgs84, OAMS_TRADITIONAL_GIS_ORDER);
+  OSRSetAxisMappingStrategy(utm, OAMS_TRADITIONAL_GIS_ORDER);
+  OGRCoordinateTransformationH ct = OCTNewCoordinateTransformation(wgs84, utm);
+  double x = lon_lat.x(), y = lon_lat.y();
+  const bool ok = ct != nullptr && OCTTransform(ct, 1, &x, &y, nullptr) != 0;
+  if (ct != nullptr) OCTDestroyCoordinateTransformation(ct);
+  OSRDestroySpatialReference(wgs84);
+  OSRDestroySpatialReference(utm);
+  if (!ok) throw std::runtime_error("test: OSR cannot convert the point");
+  return {x, y};
 }
 
 /// True when two WKT strings describe the same CRS (OSRIsSame).
