@@ -81,7 +81,7 @@ PlanChoice DeroaPlanner::plan(const PlanRequest& request, Rng& rng) {
 PlanChoice DeroaPlanner::planTowards(const PlanRequest& request, Rng& rng,
                                      const std::vector<Turn>* guide) {
   const std::size_t fixed_seeds = beam_seed_ ? 3 : 2;
-  seeds_.resize(fixed_seeds + (guide != nullptr ? 1 : 0), seeds_[0]);
+  seeds_.resize(fixed_seeds + (guide != nullptr ? 1 : 0), std::vector<Turn>(seeds_[0].size(), 0));
   std::fill(seeds_[0].begin(), seeds_[0].end(), 0);
   std::fill(seeds_[1].begin(), seeds_[1].end(), 0);
   std::copy(request.previous->begin(), request.previous->end(), seeds_[1].begin());

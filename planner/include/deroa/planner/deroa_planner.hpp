@@ -47,7 +47,6 @@ class SpiralDeroaPlanner final : public DeroaPlanner {
  public:
   explicit SpiralDeroaPlanner(const PlannerSetup& setup)
       : DeroaPlanner(setup), spiral_(setup, SearchPattern::ExpandingSquare) {}
-  static nlohmann::json budget(const MissionConfig& config) { return DeroaPlanner::budget(config); }
   static nlohmann::json settings(const MissionConfig& config) {
     return PatternPlanner::settings(config);
   }
