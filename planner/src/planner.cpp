@@ -118,19 +118,22 @@ nlohmann::json portfolioJson(const MissionResult& r) {
 std::string portfolioLine(const MissionResult& r) {
   if (r.portfolio.empty()) return "";
   const PortfolioCandidate& flown = r.portfolio[static_cast<std::size_t>(r.portfolio_choice)];
+  const std::string head = "  planner auto flew " + plannerEntry(flown.kind).title;
+  const std::string score = "score (P(T) + D) / 2 = " + geometry::formatFixed(flown.score, 4);
   if (r.portfolio.size() == 1) {
-    return "  planner auto flew " + plannerEntry(flown.kind).title +
-           ", its only candidate when UAVs can fail: score (P(T) + D) / 2 = " +
-           geometry::formatFixed(flown.score, 4) + "\n";
+    return head +
+           ", its only candidate for this mission (UAVs can fail, or every group names "
+           "its planner): " +
+           score + "\n";
   }
   std::string others;
   for (const PortfolioCandidate& c : r.portfolio) {
     others += (others.empty() ? "" : ", ") + plannerEntry(c.kind).title + " " +
               geometry::formatFixed(c.score, 4);
   }
-  return "  planner auto flew " + plannerEntry(flown.kind).title +
-         ": score (P(T) + D) / 2 = " + geometry::formatFixed(flown.score, 4) + ", the best of " +
-         others + "\n";
+  return head + ": " + score + ", the best of " + others + "; the timings below are the flown " +
+         "plan's, but 'whole mission' is the wall time of all " +
+         std::to_string(r.portfolio.size()) + " candidates (two threads)\n";
 }
 
 /// planMission for a planner of the DMPC loop.

@@ -308,7 +308,11 @@ void planningRows(MetricsTables& t) {
                     "for."
                   : "Reward evaluations each planning cycle of one UAV asks for.");
   t.row("Whole mission", "timing_ms/mission_total", milliseconds,
-        "Wall-clock time of planning the whole mission (this machine; not reproducible).");
+        portfolio ? "Wall-clock time of planning the whole mission with every candidate above, "
+                    "on two threads (this machine; not reproducible); the rows below are the "
+                    "flown plan's."
+                  : "Wall-clock time of planning the whole mission (this machine; not "
+                    "reproducible).");
   t.row("Planning", "timing_ms/planning_total", milliseconds,
         "Time inside the planner's cycles, all UAVs.");
   t.row("Planning cycle per UAV, median", "timing_ms/cycle_per_uav_median", milliseconds,
